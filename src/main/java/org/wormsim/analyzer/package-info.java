@@ -1,0 +1,2 @@
+/** WormAnalyzer pipeline stages (threshold, regions, holes, thinning, pruning) that turn frames into body-file paths. */
+package org.wormsim.analyzer;

@@ -1,0 +1,62 @@
+package org.wormsim.cli;
+
+import java.io.PrintWriter;
+import org.wormsim.io.InputException;
+import org.wormsim.io.Version;
+import org.wormsim.model.ConfigException;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+
+/** The top-level {@code wormsim} command; maps user errors to exit code 2 and one line on stderr. */
+@Command(name = "wormsim", mixinStandardHelpOptions = true, versionProvider = WormsimCommand.VersionProvider.class,
+        description = "C. elegans crawling simulator and worm video analyzer.",
+        subcommands = {SimulateCommand.class, BenchCommand.class, CommandLine.HelpCommand.class})
+public final class WormsimCommand implements Runnable {
+    /** Exit code for usage and input errors. */
+    public static final int EXIT_USAGE = 2;
+    /** Exit code when some items of a batch failed. */
+    public static final int EXIT_PARTIAL = 1;
+
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public void run() {
+        throw new CommandLine.ParameterException(spec.commandLine(), "a subcommand is required");
+    }
+
+    /** A configured command line: user errors print one line and exit 2, bugs keep their trace. */
+    public static CommandLine commandLine() {
+        CommandLine cl = new CommandLine(new WormsimCommand());
+        cl.setExecutionExceptionHandler(WormsimCommand::handle);
+        cl.setParameterExceptionHandler((ex, args) -> {
+            PrintWriter err = ex.getCommandLine().getErr();
+            err.println("wormsim: " + ex.getMessage());
+            err.println("Try 'wormsim " + ex.getCommandLine().getCommandName() + " --help' for usage.");
+            err.flush();
+            return EXIT_USAGE;
+        });
+        return cl;
+    }
+
+    private static int handle(Exception ex, CommandLine cl, CommandLine.ParseResult parsed) {
+        PrintWriter err = cl.getErr();
+        if (ex instanceof InputException || ex instanceof ConfigException) {
+            err.println("wormsim: " + ex.getMessage());
+            err.flush();
+            return EXIT_USAGE;
+        }
+        err.println("wormsim: internal error: " + ex);
+        ex.printStackTrace(err);
+        err.flush();
+        return 70;
+    }
+
+    /** Reports the build's version. */
+    static final class VersionProvider implements CommandLine.IVersionProvider {
+        @Override
+        public String[] getVersion() {
+            return new String[] {"wormsim " + Version.get()};
+        }
+    }
+}

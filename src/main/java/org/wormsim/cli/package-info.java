@@ -1,0 +1,2 @@
+/** Picocli command-line front end: parses, validates and delegates each subcommand. */
+package org.wormsim.cli;

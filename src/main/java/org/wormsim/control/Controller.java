@@ -1,0 +1,18 @@
+package org.wormsim.control;
+
+import org.wormsim.model.BodyState;
+import org.wormsim.model.MuscleActivations;
+
+/**
+ * Turns time and body state into muscle activations. Called at the control rate with
+ * non-decreasing times; implementations may keep internal state (the CPG's shift register) but no
+ * static state.
+ */
+public interface Controller {
+    /**
+     * @param timeS simulated time, s ≥ 0, non-decreasing between calls
+     * @param state the body at that time (a proprioceptive controller reads it; the CPG does not)
+     * @return activation of every muscle cell
+     */
+    MuscleActivations update(double timeS, BodyState state);
+}

@@ -1,0 +1,64 @@
+package org.wormsim.control;
+
+import org.wormsim.model.BodyState;
+import org.wormsim.model.Cpg;
+import org.wormsim.model.Muscle;
+import org.wormsim.model.MuscleActivations;
+
+/**
+ * The clock-driven central pattern generator of SPEC §4. Interneuron activations a_k start at 0;
+ * at every tick n (times n·Δt, n ≥ 1) each joint takes its anterior neighbour's previous value and
+ * the head joint takes sin(2πn/λ); values hold between ticks. Motor activation is |a_k|·w_k,
+ * routed to the ventral cells (MVL, MVR) when a_k &gt; 0 and to the dorsal cells (MDL, MDR) when
+ * a_k &lt; 0 (cross-inhibition).
+ */
+public final class CpgController implements Controller {
+    private final Cpg cpg;
+    private final double[] interneurons;
+    private long ticks;
+
+    public CpgController(Cpg cpg) {
+        this.cpg = cpg;
+        this.interneurons = new double[cpg.weights().size()];
+    }
+
+    @Override
+    public MuscleActivations update(double timeS, BodyState state) {
+        long due = (long) Math.floor(timeS * 1000.0 / cpg.intervalMs() + 1e-9);
+        while (ticks < due) {
+            tick();
+        }
+        return activations();
+    }
+
+    /** Advances the pattern one tick. */
+    void tick() {
+        ticks++;
+        System.arraycopy(interneurons, 0, interneurons, 1, interneurons.length - 1);
+        interneurons[0] = Math.sin(2 * Math.PI * ticks / cpg.wavelengthJoints());
+    }
+
+    /** Interneuron activation a_k of joint {@code k} (0-based) after the ticks so far. */
+    public double interneuron(int k) {
+        return interneurons[k];
+    }
+
+    /** Number of ticks taken so far. */
+    public long ticks() {
+        return ticks;
+    }
+
+    private MuscleActivations activations() {
+        Muscle[] rows = Muscle.values();
+        double[] a = new double[interneurons.length * rows.length];
+        for (int k = 0; k < interneurons.length; k++) {
+            double ak = interneurons[k];
+            double motor = Math.abs(ak) * cpg.weight(k);
+            for (Muscle m : rows) {
+                boolean on = ak > 0 ? m.ventral() : ak < 0 && !m.ventral();
+                a[k * rows.length + m.ordinal()] = on ? motor : 0;
+            }
+        }
+        return MuscleActivations.of(a);
+    }
+}

@@ -1,0 +1,208 @@
+package org.wormsim.io;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.JsonMappingException;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
+import com.fasterxml.jackson.databind.exc.ValueInstantiationException;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.Iterator;
+import java.util.List;
+import java.util.Map;
+import org.wormsim.model.ConfigException;
+
+/**
+ * Loads a parameter record from the embedded defaults (a JSON resource), deep-merged with an
+ * optional override file holding any subset of the keys, then with {@code key=value} overrides on
+ * dotted paths ({@code cpg.intervalMs=120}, {@code cpg.weights[3]=0.5}). The result is bound with
+ * the strict mapper; every failure becomes a {@link ConfigException} naming the field.
+ */
+public final class ConfigLoader<T> {
+    private final Class<T> type;
+    private final String resource;
+
+    /** Loader of the worm model and run parameters, defaults from {@code resources/model.json}. */
+    public static ConfigLoader<org.wormsim.model.WormConfig> model() {
+        return new ConfigLoader<>(org.wormsim.model.WormConfig.class, "/model.json");
+    }
+
+    public ConfigLoader(Class<T> type, String resource) {
+        this.type = type;
+        this.resource = resource;
+    }
+
+    /** The embedded defaults. */
+    public T defaults() {
+        return load(null, List.of());
+    }
+
+    public T load(Path overrideFile, List<String> sets) {
+        ObjectNode tree = defaultsTree();
+        if (overrideFile != null) {
+            merge(tree, readFile(overrideFile), "");
+        }
+        for (String s : sets) {
+            applySet(tree, s);
+        }
+        return bind(tree);
+    }
+
+    /** Binds a complete tree (e.g. a resolved config written by an earlier run). */
+    public T bind(JsonNode tree) {
+        try {
+            return Json.mapper().treeToValue(tree, type);
+        } catch (ValueInstantiationException e) {
+            Throwable c = e.getCause();
+            String path = path(e);
+            if (c instanceof ConfigException ce) {
+                throw path.isEmpty() ? ce : ce.within(path);
+            }
+            throw new ConfigException(path.isEmpty() ? "config" : path, String.valueOf(c == null ? e.getOriginalMessage() : c.getMessage()));
+        } catch (UnrecognizedPropertyException e) {
+            String p = path(e);
+            throw new ConfigException(p, "unknown key (known: " + e.getKnownPropertyIds() + ")");
+        } catch (JsonMappingException e) {
+            String p = path(e);
+            String msg = e.getOriginalMessage();
+            if (msg.startsWith("Missing required creator property") || msg.contains("Null value for creator property")) {
+                msg = "is missing";
+            } else {
+                msg = firstLine(msg);
+            }
+            throw new ConfigException(p.isEmpty() ? "config" : p, msg);
+        } catch (JsonProcessingException e) {
+            throw new ConfigException("config", firstLine(e.getOriginalMessage()));
+        }
+    }
+
+    /** The defaults as a mutable JSON tree. */
+    public ObjectNode defaultsTree() {
+        try (InputStream in = ConfigLoader.class.getResourceAsStream(resource)) {
+            if (in == null) {
+                throw new IllegalStateException("embedded defaults " + resource + " missing from the build");
+            }
+            return (ObjectNode) Json.mapper().readTree(in);
+        } catch (IOException e) {
+            throw new IllegalStateException("embedded defaults " + resource + " unreadable", e);
+        }
+    }
+
+    private static JsonNode readFile(Path file) {
+        try {
+            JsonNode n = Json.mapper().readTree(Files.readString(file));
+            if (n == null || !n.isObject()) {
+                throw new InputException(file + ": expected a JSON object");
+            }
+            return n;
+        } catch (NoSuchFileException e) {
+            throw new InputException(file + ": no such file");
+        } catch (JsonProcessingException e) {
+            throw new InputException(file + ": not valid JSON: " + firstLine(e.getOriginalMessage())
+                    + (e.getLocation() == null ? "" : " (line " + e.getLocation().getLineNr() + ")"));
+        } catch (IOException e) {
+            throw new InputException(file + ": cannot read: " + e.getMessage());
+        }
+    }
+
+    private static void merge(ObjectNode base, JsonNode over, String prefix) {
+        Iterator<Map.Entry<String, JsonNode>> it = over.fields();
+        while (it.hasNext()) {
+            Map.Entry<String, JsonNode> e = it.next();
+            String key = prefix + e.getKey();
+            JsonNode existing = base.get(e.getKey());
+            if (existing == null) {
+                throw new ConfigException(key, "unknown key");
+            }
+            if (existing.isObject() && e.getValue().isObject()) {
+                merge((ObjectNode) existing, e.getValue(), key + ".");
+            } else {
+                base.set(e.getKey(), e.getValue());
+            }
+        }
+    }
+
+    private static void applySet(ObjectNode tree, String assignment) {
+        int eq = assignment.indexOf('=');
+        if (eq <= 0) {
+            throw new InputException("--set " + assignment + ": expected key=value");
+        }
+        String key = assignment.substring(0, eq).trim();
+        String raw = assignment.substring(eq + 1).trim();
+        JsonNode value;
+        try {
+            value = Json.mapper().readTree(raw);
+        } catch (JsonProcessingException e) {
+            value = null;
+        }
+        if (value == null || value.isMissingNode()) {
+            value = Json.mapper().getNodeFactory().textNode(raw);
+        }
+        String[] parts = key.split("\\.");
+        JsonNode node = tree;
+        for (int i = 0; i < parts.length; i++) {
+            String part = parts[i];
+            int idx = -1;
+            int br = part.indexOf('[');
+            if (br >= 0 && part.endsWith("]")) {
+                try {
+                    idx = Integer.parseInt(part.substring(br + 1, part.length() - 1));
+                } catch (NumberFormatException e) {
+                    throw new ConfigException(key, "bad index");
+                }
+                part = part.substring(0, br);
+            }
+            JsonNode child = node.get(part);
+            if (!(node instanceof ObjectNode obj) || child == null) {
+                throw new ConfigException(key, "unknown key");
+            }
+            boolean last = i == parts.length - 1;
+            if (idx >= 0) {
+                if (!(child instanceof ArrayNode arr) || idx >= arr.size()) {
+                    throw new ConfigException(key, "index out of range");
+                }
+                if (last) {
+                    arr.set(idx, value);
+                    return;
+                }
+                node = arr.get(idx);
+            } else if (last) {
+                if (child.isContainerNode() && !value.isContainerNode()) {
+                    throw new ConfigException(key, "is a group of settings, not a single value");
+                }
+                obj.set(part, value);
+                return;
+            } else {
+                node = child;
+            }
+        }
+    }
+
+    private static String path(JsonMappingException e) {
+        StringBuilder b = new StringBuilder();
+        for (JsonMappingException.Reference r : e.getPath()) {
+            if (r.getFieldName() != null) {
+                if (b.length() > 0) {
+                    b.append('.');
+                }
+                b.append(r.getFieldName());
+            } else if (r.getIndex() >= 0) {
+                b.append('[').append(r.getIndex()).append(']');
+            }
+        }
+        return b.toString();
+    }
+
+    private static String firstLine(String s) {
+        if (s == null) {
+            return "invalid";
+        }
+        int nl = s.indexOf('\n');
+        return nl < 0 ? s : s.substring(0, nl);
+    }
+}

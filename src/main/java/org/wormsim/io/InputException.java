@@ -1,0 +1,14 @@
+package org.wormsim.io;
+
+/** A user input (file, option, value) that cannot be used; the message is one line naming it. */
+public final class InputException extends RuntimeException {
+    private static final long serialVersionUID = 1L;
+
+    public InputException(String message) {
+        super(message);
+    }
+
+    public InputException(String message, Throwable cause) {
+        super(message, cause);
+    }
+}

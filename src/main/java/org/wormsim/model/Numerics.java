@@ -1,0 +1,31 @@
+package org.wormsim.model;
+
+/**
+ * How the physics is integrated (SPEC §5).
+ *
+ * @param engine formulation
+ * @param stepMs fixed physics step, ms, in (0, 50]
+ * @param controlIntervalMs interval at which the controller recomputes activations, ms; a whole
+ *     multiple of {@code stepMs}
+ */
+public record Numerics(Engine engine, double stepMs, double controlIntervalMs) {
+    public Numerics {
+        Check.present("engine", engine);
+        Check.range("stepMs", stepMs, 1e-3, 50);
+        Check.positive("controlIntervalMs", controlIntervalMs);
+        double ratio = controlIntervalMs / stepMs;
+        if (Math.abs(ratio - Math.rint(ratio)) > 1e-9 || Math.rint(ratio) < 1) {
+            throw new ConfigException("controlIntervalMs",
+                    "must be a whole multiple of stepMs (" + stepMs + "), got " + controlIntervalMs);
+        }
+    }
+
+    public double stepS() {
+        return stepMs / 1000.0;
+    }
+
+    /** Physics steps per control update, ≥ 1. */
+    public int stepsPerControl() {
+        return (int) Math.rint(controlIntervalMs / stepMs);
+    }
+}

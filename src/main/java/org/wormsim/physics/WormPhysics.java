@@ -1,0 +1,28 @@
+package org.wormsim.physics;
+
+import org.wormsim.model.BodyState;
+import org.wormsim.model.MuscleActivations;
+
+/**
+ * One simulated worm world advanced in fixed steps. Internal units and engine objects stay inside;
+ * everything that comes out is in µm, seconds and radians.
+ */
+public interface WormPhysics extends AutoCloseable {
+    /**
+     * Advances the world by one fixed step with the given activations held constant over it.
+     *
+     * @throws SimulationFailure when the state goes numerically wrong (NaN, joints pulled apart,
+     *     body leaving the plane); the message says when and where
+     */
+    void step(MuscleActivations activations);
+
+    /** Simulated time, s. */
+    double timeS();
+
+    /** The current state in user units. */
+    BodyState snapshot();
+
+    /** Releases engine resources; the world cannot be stepped afterwards. */
+    @Override
+    void close();
+}

@@ -1,0 +1,2 @@
+/** Comparison reports of simulation against video, with plots. */
+package org.wormsim.report;

@@ -1,0 +1,2 @@
+/** The fixed-step simulation loop, its recorders and the run output folder. */
+package org.wormsim.sim;
