@@ -1,0 +1,353 @@
+package org.wormsim.physics;
+
+/**
+ * One implicit (backward-Euler) step of the planar worm as an incremental convex minimisation in
+ * the velocities (Kane, Marsden, Ortiz &amp; West 2000; Moreau's sweeping process for the friction):
+ *
+ * <pre>
+ *   Φ(u) = Σ_i ½ (t_i − t_i⁻)ᵀ M_i (t_i − t_i⁻)                       inertia (momentum of the last step)
+ *        + h Σ_k [ E_k(θ_k + h x_k) + ½ b'_k x_k² ]                  joint energy at the END of the step + damping
+ *        + h Σ_rows w_r ψ_ε(a_rᵀ t_i)                                Coulomb dissipation N(μ_ax|v_ax| + μ_lat|v_lat|)
+ * </pre>
+ *
+ * over u = (t_0, x_1 … x_{n−1}): the base twist and the joint rates (reduced coordinates; the pin
+ * joints hold exactly). E_k is the convex, piecewise-quadratic energy of {@link PlanarJointLaw}
+ * (so the elastic torque is fully implicit, not linearised). The friction rows are the contact
+ * corners merged exactly: a box's two corners at the same axial position share one lateral
+ * velocity, and the two at the same side share one axial velocity, so 4 corners with N = mg/4 give
+ * 2 axial rows (at ±r, weight 2μ_ax N) and 2 lateral rows (at ±l/2, weight 2μ_lat N), each bounded
+ * independently (ODE's friction pyramid). Directions and lever arms are frozen at the start of the
+ * step, as in ODE.
+ *
+ * <p>ψ_ε is |s| with the kink rounded by a quadratic (Huber) over |s| &lt; ε: the friction force is
+ * exactly Coulomb (w·sign s) once the contact slides faster than ε, and a stuck contact may creep at
+ * most ε. Φ is then C¹ and piecewise quadratic; Newton's method with an exact line search on the
+ * piecewise-linear derivative terminates when the active pattern (which rows stick, which linear
+ * piece each joint is on) stops changing and the full step is taken: the minimiser of that piece is
+ * then the exact minimiser. The Newton system is solved in O(n) by {@link ChainSolver}.
+ */
+final class PlanarStepSolver {
+    private static final int ROWS = 4;
+    private final int n;
+    private final double h;
+    private final double eps;
+    private final int maxIterations;
+    private final PlanarJointLaw law;
+    private final ChainSolver chain;
+    private final double[] rowA;
+    private final double[] rowW;
+    private final double[] mass;
+    private final double[] tPrev;
+    private final double[] theta0;
+    private final double[] drive;
+    private final double[] bFit;
+    /** Iterate: twists (3 per body) and joint rates. */
+    private final double[] tw;
+    private final double[] x;
+    private final byte[] pattern;
+    private final byte[] trialPattern;
+    private int lastIterations;
+    private boolean lastConverged;
+
+    /**
+     * @param bodies number of segments
+     * @param stepS step h, s
+     * @param frictionSmoothing ε, m/s: width of the rounded Coulomb kink
+     * @param maxIterations Newton iteration cap
+     */
+    PlanarStepSolver(int bodies, double stepS, double frictionSmoothing, int maxIterations, PlanarJointLaw law) {
+        this.n = bodies;
+        this.h = stepS;
+        this.eps = frictionSmoothing;
+        this.maxIterations = maxIterations;
+        this.law = law;
+        this.chain = new ChainSolver(bodies);
+        rowA = new double[3 * ROWS * bodies];
+        rowW = new double[ROWS * bodies];
+        mass = new double[6 * bodies];
+        tPrev = new double[3 * bodies];
+        theta0 = new double[bodies - 1];
+        drive = new double[bodies - 1];
+        bFit = new double[bodies - 1];
+        tw = new double[3 * bodies];
+        x = new double[bodies - 1];
+        pattern = new byte[ROWS * bodies + bodies - 1];
+        trialPattern = new byte[pattern.length];
+    }
+
+    /** Sets body {@code i}'s mass block and friction rows from its pose relative to the reference point. */
+    void setBody(int i, double cx, double cy, double ex, double ey, double halfLength, double radius,
+            double m, double inertia, double normalPerCorner, double muAx, double muLat) {
+        int o = 6 * i;
+        mass[o] = inertia + m * (cx * cx + cy * cy);
+        mass[o + 1] = -m * cy;
+        mass[o + 2] = m * cx;
+        mass[o + 3] = m;
+        mass[o + 4] = 0;
+        mass[o + 5] = m;
+        double nx = -ey;
+        double ny = ex;
+        int r = ROWS * i;
+        // axial rows: direction e, through the corners at ±r across the body
+        row(r, cx + radius * nx, cy + radius * ny, ex, ey, 2 * muAx * normalPerCorner);
+        row(r + 1, cx - radius * nx, cy - radius * ny, ex, ey, 2 * muAx * normalPerCorner);
+        // lateral rows: direction n, through the corners at ±l/2 along the body
+        row(r + 2, cx + halfLength * ex, cy + halfLength * ey, nx, ny, 2 * muLat * normalPerCorner);
+        row(r + 3, cx - halfLength * ex, cy - halfLength * ey, nx, ny, 2 * muLat * normalPerCorner);
+    }
+
+    private void row(int r, double px, double py, double dx, double dy, double w) {
+        rowA[3 * r] = px * dy - py * dx;
+        rowA[3 * r + 1] = dx;
+        rowA[3 * r + 2] = dy;
+        rowW[r] = w;
+    }
+
+    /** Body {@code i}'s twist at the end of the last step, (ω, velocity of the point at the reference). */
+    void setPreviousTwist(int i, double omega, double vx, double vy) {
+        tPrev[3 * i] = omega;
+        tPrev[3 * i + 1] = vx;
+        tPrev[3 * i + 2] = vy;
+    }
+
+    /**
+     * Sets joint {@code k}: pivot (relative to the reference point), bend at the step start, muscle
+     * drive, the bend sign σ (ω_{k+1} = ω_k − σ x_k) and whether to fit the damping exponentially.
+     */
+    void setJoint(int k, double px, double py, double sigma, double theta, double u, boolean fitted) {
+        double[] s = chain.s();
+        s[3 * k] = -sigma;
+        s[3 * k + 1] = -sigma * py;
+        s[3 * k + 2] = sigma * px;
+        theta0[k] = theta;
+        drive[k] = u;
+        bFit[k] = fitted ? law.fittedDamping(h, law.stiffness(theta, u)) : law.damping();
+    }
+
+    /**
+     * Minimises Φ starting from the given base twist and joint rates.
+     *
+     * @return false when the Newton system became singular
+     */
+    boolean solve(double w0, double vx0, double vy0, double[] rates) {
+        System.arraycopy(rates, 0, x, 0, n - 1);
+        tw[0] = w0;
+        tw[1] = vx0;
+        tw[2] = vy0;
+        propagate(tw, x);
+        double[] dT = chain.twist();
+        double[] dX = chain.rate();
+        int it = 0;
+        lastConverged = false;
+        while (it < maxIterations) {
+            it++;
+            assemble();
+            if (!chain.solve()) {
+                lastIterations = it;
+                return false;
+            }
+            double slope0 = -dot(chain.f(), dT) - dot(chain.c(), dX);
+            if (!(slope0 < 0)) {
+                lastConverged = slope0 == 0 || Double.isFinite(slope0);
+                break;
+            }
+            double alpha = 1;
+            double slope1 = slope(1, dT, dX);
+            if (slope1 > 1e-9 * -slope0) {
+                alpha = lineSearch(slope0, slope1, dT, dX);
+            }
+            boolean same = alpha == 1 && java.util.Arrays.equals(pattern, trialPattern);
+            for (int j = 0; j < 3 * n; j++) {
+                tw[j] += alpha * dT[j];
+            }
+            for (int k = 0; k < n - 1; k++) {
+                x[k] += alpha * dX[k];
+            }
+            if (same) {
+                lastConverged = true;
+                break;
+            }
+        }
+        lastIterations = it;
+        return true;
+    }
+
+    /** Illinois regula falsi for the root of the piecewise-linear φ'(α) on [0, 1]. */
+    private double lineSearch(double s0, double s1, double[] dT, double[] dX) {
+        double lo = 0;
+        double flo = s0;
+        double hi = 1;
+        double fhi = s1;
+        int side = 0;
+        double a = 1;
+        for (int i = 0; i < 60; i++) {
+            a = (lo * fhi - hi * flo) / (fhi - flo);
+            double fa = slope(a, dT, dX);
+            if (Math.abs(fa) <= 1e-9 * -s0) {
+                break;
+            }
+            if (fa < 0) {
+                lo = a;
+                flo = fa;
+                if (side == -1) {
+                    fhi *= 0.5;
+                }
+                side = -1;
+            } else {
+                hi = a;
+                fhi = fa;
+                if (side == 1) {
+                    flo *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        return a;
+    }
+
+    private static double dot(double[] a, double[] b) {
+        double s = 0;
+        for (int i = 0; i < a.length; i++) {
+            s += a[i] * b[i];
+        }
+        return s;
+    }
+
+    /** Twists of all bodies from the base twist in t[0..2] and the joint rates. */
+    private void propagate(double[] t, double[] rates) {
+        double[] s = chain.s();
+        for (int k = 0; k < n - 1; k++) {
+            for (int c = 0; c < 3; c++) {
+                t[3 * k + 3 + c] = t[3 * k + c] + s[3 * k + c] * rates[k];
+            }
+        }
+    }
+
+    /** Gradient (as −f, −c) and Hessian (D, g) of Φ at the iterate, into the chain solver; records the pattern. */
+    private void assemble() {
+        double[] d = chain.d();
+        double[] f = chain.f();
+        for (int i = 0; i < n; i++) {
+            int o = 6 * i;
+            int q = 3 * i;
+            double t0 = tw[q];
+            double t1 = tw[q + 1];
+            double t2 = tw[q + 2];
+            double e0 = t0 - tPrev[q];
+            double e1 = t1 - tPrev[q + 1];
+            double e2 = t2 - tPrev[q + 2];
+            double g0 = mass[o] * e0 + mass[o + 1] * e1 + mass[o + 2] * e2;
+            double g1 = mass[o + 1] * e0 + mass[o + 3] * e1 + mass[o + 4] * e2;
+            double g2 = mass[o + 2] * e0 + mass[o + 4] * e1 + mass[o + 5] * e2;
+            System.arraycopy(mass, o, d, o, 6);
+            for (int r = ROWS * i; r < ROWS * i + ROWS; r++) {
+                double a0 = rowA[3 * r];
+                double a1 = rowA[3 * r + 1];
+                double a2 = rowA[3 * r + 2];
+                double v = a0 * t0 + a1 * t1 + a2 * t2;
+                double hw = h * rowW[r];
+                double force;
+                if (v >= eps) {
+                    force = hw;
+                    pattern[r] = 2;
+                } else if (v <= -eps) {
+                    force = -hw;
+                    pattern[r] = 0;
+                } else {
+                    force = hw * v / eps;
+                    pattern[r] = 1;
+                    double k = hw / eps;
+                    d[o] += k * a0 * a0;
+                    d[o + 1] += k * a0 * a1;
+                    d[o + 2] += k * a0 * a2;
+                    d[o + 3] += k * a1 * a1;
+                    d[o + 4] += k * a1 * a2;
+                    d[o + 5] += k * a2 * a2;
+                }
+                g0 += force * a0;
+                g1 += force * a1;
+                g2 += force * a2;
+            }
+            f[q] = -g0;
+            f[q + 1] = -g1;
+            f[q + 2] = -g2;
+        }
+        double[] g = chain.g();
+        double[] c = chain.c();
+        int base = ROWS * n;
+        for (int k = 0; k < n - 1; k++) {
+            double th = theta0[k] + h * x[k];
+            c[k] = -h * (-law.torque(th, drive[k]) + bFit[k] * x[k]);
+            g[k] = h * (h * law.stiffness(th, drive[k]) + bFit[k]);
+            pattern[base + k] = (byte) law.piece(th);
+        }
+    }
+
+    /** φ'(α) = ∇Φ(u + αΔ)·Δ along the Newton direction; records the pattern at that point. */
+    private double slope(double alpha, double[] dT, double[] dX) {
+        double sum = 0;
+        for (int i = 0; i < n; i++) {
+            int o = 6 * i;
+            int q = 3 * i;
+            double t0 = tw[q] + alpha * dT[q];
+            double t1 = tw[q + 1] + alpha * dT[q + 1];
+            double t2 = tw[q + 2] + alpha * dT[q + 2];
+            double e0 = t0 - tPrev[q];
+            double e1 = t1 - tPrev[q + 1];
+            double e2 = t2 - tPrev[q + 2];
+            double g0 = mass[o] * e0 + mass[o + 1] * e1 + mass[o + 2] * e2;
+            double g1 = mass[o + 1] * e0 + mass[o + 3] * e1 + mass[o + 4] * e2;
+            double g2 = mass[o + 2] * e0 + mass[o + 4] * e1 + mass[o + 5] * e2;
+            for (int r = ROWS * i; r < ROWS * i + ROWS; r++) {
+                double a0 = rowA[3 * r];
+                double a1 = rowA[3 * r + 1];
+                double a2 = rowA[3 * r + 2];
+                double v = a0 * t0 + a1 * t1 + a2 * t2;
+                double hw = h * rowW[r];
+                double force;
+                if (v >= eps) {
+                    force = hw;
+                    trialPattern[r] = 2;
+                } else if (v <= -eps) {
+                    force = -hw;
+                    trialPattern[r] = 0;
+                } else {
+                    force = hw * v / eps;
+                    trialPattern[r] = 1;
+                }
+                g0 += force * a0;
+                g1 += force * a1;
+                g2 += force * a2;
+            }
+            sum += g0 * dT[q] + g1 * dT[q + 1] + g2 * dT[q + 2];
+        }
+        int base = ROWS * n;
+        for (int k = 0; k < n - 1; k++) {
+            double xk = x[k] + alpha * dX[k];
+            double th = theta0[k] + h * xk;
+            sum += h * (-law.torque(th, drive[k]) + bFit[k] * xk) * dX[k];
+            trialPattern[base + k] = (byte) law.piece(th);
+        }
+        return sum;
+    }
+
+    /** Twist of body {@code i} at the solution, component c (0 = ω, 1 = v_x, 2 = v_y at the reference). */
+    double twist(int i, int c) {
+        return tw[3 * i + c];
+    }
+
+    /** Rate of joint k at the solution, rad/s. */
+    double rate(int k) {
+        return x[k];
+    }
+
+    /** Newton iterations taken by the last solve. */
+    int lastIterations() {
+        return lastIterations;
+    }
+
+    /** Whether the last solve ended on an unchanged pattern with a full step (the exact minimiser). */
+    boolean lastConverged() {
+        return lastConverged;
+    }
+}

@@ -1,0 +1,49 @@
+package org.wormsim.physics;
+
+import java.util.Locale;
+import org.wormsim.io.ConfigLoader;
+import org.wormsim.model.Engine;
+import org.wormsim.model.Friction;
+import org.wormsim.model.Numerics;
+import org.wormsim.model.WormConfig;
+
+/**
+ * Measurement probe (not a unit test) for the planar engine under the CPG: speed, forward speed,
+ * amplitude, per-joint mean bend, wave frequency. Usage (from the repository root):
+ *
+ * <pre>
+ *   mvn -q -B -o test-compile
+ *   java -cp target/classes:target/test-classes:$(cat cp.txt) org.wormsim.physics.PlanarProbe \
+ *       [stepMs=10] [seconds=40] [warmupS=6.6] [epsUmPerS=1e-3] [fitted=true] [lateral=10] [axial=0.1] [controlMs=10]
+ * </pre>
+ */
+public final class PlanarProbe {
+    private PlanarProbe() {
+    }
+
+    public static void main(String[] args) {
+        double stepMs = arg(args, 0, 10);
+        double seconds = arg(args, 1, 40);
+        double warmup = arg(args, 2, 6.6);
+        double eps = arg(args, 3, 1e-3);
+        boolean fitted = args.length <= 4 || Boolean.parseBoolean(args[4]);
+        WormConfig base = ConfigLoader.model().defaults();
+        double lateral = arg(args, 5, base.environment().friction().lateral());
+        double axial = arg(args, 6, base.environment().friction().axial());
+        double control = arg(args, 7, base.numerics().controlIntervalMs());
+        WormConfig cfg = base.withNumerics(new Numerics(Engine.PLANAR, stepMs, control))
+                .withFriction(new Friction(axial, lateral));
+        PlanarOptions opt = PlanarOptions.DEFAULT.withFrictionSmoothing(eps).withFittedDamping(fitted);
+        PlanarWorm[] last = new PlanarWorm[1];
+        GaitMeasurement.Gait g = GaitMeasurement.run(cfg, c -> last[0] = new PlanarWorm(c, opt), seconds, warmup, 0.05);
+        System.out.printf(Locale.ROOT, "planar h=%.3g ms eps=%.3g um/s fitted=%s mu_ax=%.3g mu_lat=%.3g control=%.3g ms%n",
+                stepMs, eps, fitted, axial, lateral, control);
+        System.out.println("  " + g.summary());
+        System.out.printf(Locale.ROOT, "  newton iterations/step %.2f, unconverged steps %d, heading change %.1f deg%n",
+                last[0].meanNewtonIterations(), last[0].unconvergedSteps(), Math.toDegrees(g.headingChangeRad()));
+    }
+
+    private static double arg(String[] a, int i, double def) {
+        return a.length > i ? Double.parseDouble(a[i]) : def;
+    }
+}
