@@ -42,11 +42,23 @@ final class PlanarJointLaw {
 
     /** Local stiffness k = −dτ/dθ on the piece containing {@code theta}, N·m/rad. */
     double stiffness(double theta, double u) {
-        double k = spring - u * slope * Math.signum(theta);
-        if (Math.abs(theta) < eps) {
-            k += pressure / eps;
-        }
-        return k;
+        return stiffnessOnPiece(u, piece(theta));
+    }
+
+    /**
+     * Torque of the linear piece {@code piece} (see {@link #piece}) extended to all θ; equals
+     * {@link #torque} when θ lies on that piece.
+     */
+    double torqueOnPiece(double theta, double u, int piece) {
+        double a = piece <= 1 ? -theta : theta;
+        double pr = piece == 0 ? -pressure : piece == 3 ? pressure : pressure * theta / eps;
+        return u * (slope * a + fMax) - spring * theta - pr;
+    }
+
+    /** Stiffness −dτ/dθ of linear piece {@code piece}. */
+    double stiffnessOnPiece(double u, int piece) {
+        double k = spring + (piece <= 1 ? u * slope : -u * slope);
+        return piece == 1 || piece == 2 ? k + pressure / eps : k;
     }
 
     /** Index (0–3) of the linear piece of τ containing {@code theta}: (−∞,−ε], (−ε,0], (0,ε), [ε,∞). */
@@ -58,6 +70,11 @@ final class PlanarJointLaw {
             return 1;
         }
         return theta < eps ? 2 : 3;
+    }
+
+    /** Pressure smoothing ε, rad: the breakpoints of τ are −ε, 0 and ε. */
+    double band() {
+        return eps;
     }
 
     /** Torsional damping b, N·m·s/rad. */

@@ -47,6 +47,10 @@ final class PlanarStepSolver {
     private final byte[] pattern;
     private final byte[] trialPattern;
     private int lastIterations;
+    private boolean havePattern;
+    private long slopeEvaluations;
+    private double searchSlope0;
+    private final BreakpointLineSearch lineSearch;
     private boolean lastConverged;
 
     /**
@@ -62,6 +66,7 @@ final class PlanarStepSolver {
         this.maxIterations = maxIterations;
         this.law = law;
         this.chain = new ChainSolver(bodies);
+        this.lineSearch = new BreakpointLineSearch(2 * ROWS * bodies + 3 * (bodies - 1));
         rowA = new double[3 * ROWS * bodies];
         rowW = new double[ROWS * bodies];
         mass = new double[6 * bodies];
@@ -141,22 +146,42 @@ final class PlanarStepSolver {
         lastConverged = false;
         while (it < maxIterations) {
             it++;
-            assemble();
+            // First iteration: minimise the quadratic of the last step's final pattern (an active-set
+            // guess, usually right); later ones: plain Newton on the pattern at the iterate.
+            boolean guess = it == 1 && havePattern;
+            assemble(guess);
             if (!chain.solve()) {
                 lastIterations = it;
+                havePattern = false;
                 return false;
             }
-            double slope0 = -dot(chain.f(), dT) - dot(chain.c(), dX);
-            if (!(slope0 < 0)) {
-                lastConverged = slope0 == 0 || Double.isFinite(slope0);
+            if (guess) {
+                // the guessed piece's minimiser lies on that piece: it is the exact minimiser of Φ
+                slope(1, dT, dX);
+                if (java.util.Arrays.equals(pattern, trialPattern)) {
+                    for (int j = 0; j < 3 * n; j++) {
+                        tw[j] += dT[j];
+                    }
+                    for (int k = 0; k < n - 1; k++) {
+                        x[k] += dX[k];
+                    }
+                    lastConverged = true;
+                    break;
+                }
+            }
+            double alpha = search(dT, dX);
+            if (!(searchSlope0 < 0)) {
+                if (guess) {
+                    continue;
+                }
+                lastConverged = Double.isFinite(searchSlope0);
                 break;
             }
-            double alpha = 1;
-            double slope1 = slope(1, dT, dX);
-            if (slope1 > 1e-9 * -slope0) {
-                alpha = lineSearch(slope0, slope1, dT, dX);
+            boolean same = false;
+            if (alpha == 1) {
+                slope(1, dT, dX);
+                same = java.util.Arrays.equals(pattern, trialPattern);
             }
-            boolean same = alpha == 1 && java.util.Arrays.equals(pattern, trialPattern);
             for (int j = 0; j < 3 * n; j++) {
                 tw[j] += alpha * dT[j];
             }
@@ -169,40 +194,86 @@ final class PlanarStepSolver {
             }
         }
         lastIterations = it;
+        havePattern = lastConverged;
         return true;
     }
 
-    /** Illinois regula falsi for the root of the piecewise-linear φ'(α) on [0, 1]. */
-    private double lineSearch(double s0, double s1, double[] dT, double[] dX) {
-        double lo = 0;
-        double flo = s0;
-        double hi = 1;
-        double fhi = s1;
-        int side = 0;
-        double a = 1;
-        for (int i = 0; i < 60; i++) {
-            a = (lo * fhi - hi * flo) / (fhi - flo);
-            double fa = slope(a, dT, dX);
-            if (Math.abs(fa) <= 1e-9 * -s0) {
-                break;
-            }
-            if (fa < 0) {
-                lo = a;
-                flo = fa;
-                if (side == -1) {
-                    fhi *= 0.5;
+    /**
+     * Exact line search: the minimiser over α ∈ [0, 1] of Φ(u + αΔ), from φ'(0), φ''(0⁺) and the
+     * breakpoints where a friction row enters or leaves its rounded band or a joint changes piece.
+     * Stores φ'(0) in {@link #searchSlope0}.
+     */
+    private double search(double[] dT, double[] dX) {
+        lineSearch.clear();
+        double f = 0;
+        double s = 0;
+        for (int i = 0; i < n; i++) {
+            int o = 6 * i;
+            int q = 3 * i;
+            double d0 = dT[q];
+            double d1 = dT[q + 1];
+            double d2 = dT[q + 2];
+            double e0 = tw[q] - tPrev[q];
+            double e1 = tw[q + 1] - tPrev[q + 1];
+            double e2 = tw[q + 2] - tPrev[q + 2];
+            double m0 = mass[o] * d0 + mass[o + 1] * d1 + mass[o + 2] * d2;
+            double m1 = mass[o + 1] * d0 + mass[o + 3] * d1 + mass[o + 4] * d2;
+            double m2 = mass[o + 2] * d0 + mass[o + 4] * d1 + mass[o + 5] * d2;
+            f += m0 * e0 + m1 * e1 + m2 * e2;
+            s += m0 * d0 + m1 * d1 + m2 * d2;
+            for (int r = ROWS * i; r < ROWS * i + ROWS; r++) {
+                double a0 = rowA[3 * r];
+                double a1 = rowA[3 * r + 1];
+                double a2 = rowA[3 * r + 2];
+                double v = a0 * tw[q] + a1 * tw[q + 1] + a2 * tw[q + 2];
+                double dv = a0 * d0 + a1 * d1 + a2 * d2;
+                double hw = h * rowW[r];
+                f += hw * Math.max(-1, Math.min(1, v / eps)) * dv;
+                double curv = hw / eps * dv * dv;
+                boolean inBand = Math.abs(v) < eps || (v == eps && dv < 0) || (v == -eps && dv > 0);
+                if (inBand) {
+                    s += curv;
                 }
-                side = -1;
-            } else {
-                hi = a;
-                fhi = fa;
-                if (side == 1) {
-                    flo *= 0.5;
+                if (dv != 0) {
+                    double lo = (-eps - v) / dv;
+                    double hi = (eps - v) / dv;
+                    if (lo > 0 && lo <= 1) {
+                        lineSearch.add(lo, dv > 0 ? curv : -curv);
+                    }
+                    if (hi > 0 && hi <= 1) {
+                        lineSearch.add(hi, dv > 0 ? -curv : curv);
+                    }
                 }
-                side = 1;
             }
         }
-        return a;
+        double band = law.band();
+        for (int k = 0; k < n - 1; k++) {
+            double th = theta0[k] + h * x[k];
+            double dth = h * dX[k];
+            double u = drive[k];
+            int piece = law.piece(th);
+            if (dth > 0 && (th == -band || th == 0)) {
+                piece++;
+            }
+            f += h * (-law.torque(th, u) + bFit[k] * x[k]) * dX[k];
+            s += h * (h * law.stiffnessOnPiece(u, piece) + bFit[k]) * dX[k] * dX[k];
+            if (dth != 0) {
+                double scale = h * h * dX[k] * dX[k];
+                for (int b = -1; b <= 1; b++) {
+                    double alpha = (b * band - th) / dth;
+                    if (alpha > 0 && alpha <= 1) {
+                        int below = b + 1;
+                        double jump = scale * (law.stiffnessOnPiece(u, below + 1) - law.stiffnessOnPiece(u, below));
+                        lineSearch.add(alpha, dth > 0 ? jump : -jump);
+                    }
+                }
+            }
+        }
+        searchSlope0 = f;
+        if (!(f < 0)) {
+            return 0;
+        }
+        return lineSearch.root(f, s);
     }
 
     private static double dot(double[] a, double[] b) {
@@ -223,8 +294,12 @@ final class PlanarStepSolver {
         }
     }
 
-    /** Gradient (as −f, −c) and Hessian (D, g) of Φ at the iterate, into the chain solver; records the pattern. */
-    private void assemble() {
+    /**
+     * Gradient (as −f, −c) and Hessian (D, g) at the iterate of the quadratic piece of Φ that holds
+     * it, or, with {@code keepPattern}, of the piece recorded in {@link #pattern} (extended beyond its
+     * borders), into the chain solver; records the pattern used.
+     */
+    private void assemble(boolean keepPattern) {
         double[] d = chain.d();
         double[] f = chain.f();
         for (int i = 0; i < n; i++) {
@@ -247,15 +322,14 @@ final class PlanarStepSolver {
                 double v = a0 * t0 + a1 * t1 + a2 * t2;
                 double hw = h * rowW[r];
                 double force;
-                if (v >= eps) {
+                int piece = keepPattern ? pattern[r] : v >= eps ? 2 : v <= -eps ? 0 : 1;
+                pattern[r] = (byte) piece;
+                if (piece == 2) {
                     force = hw;
-                    pattern[r] = 2;
-                } else if (v <= -eps) {
+                } else if (piece == 0) {
                     force = -hw;
-                    pattern[r] = 0;
                 } else {
                     force = hw * v / eps;
-                    pattern[r] = 1;
                     double k = hw / eps;
                     d[o] += k * a0 * a0;
                     d[o + 1] += k * a0 * a1;
@@ -277,14 +351,16 @@ final class PlanarStepSolver {
         int base = ROWS * n;
         for (int k = 0; k < n - 1; k++) {
             double th = theta0[k] + h * x[k];
-            c[k] = -h * (-law.torque(th, drive[k]) + bFit[k] * x[k]);
-            g[k] = h * (h * law.stiffness(th, drive[k]) + bFit[k]);
-            pattern[base + k] = (byte) law.piece(th);
+            int piece = keepPattern ? pattern[base + k] : law.piece(th);
+            pattern[base + k] = (byte) piece;
+            c[k] = -h * (-law.torqueOnPiece(th, drive[k], piece) + bFit[k] * x[k]);
+            g[k] = h * (h * law.stiffnessOnPiece(drive[k], piece) + bFit[k]);
         }
     }
 
     /** φ'(α) = ∇Φ(u + αΔ)·Δ along the Newton direction; records the pattern at that point. */
     private double slope(double alpha, double[] dT, double[] dX) {
+        slopeEvaluations++;
         double sum = 0;
         for (int i = 0; i < n; i++) {
             int o = 6 * i;
@@ -339,6 +415,11 @@ final class PlanarStepSolver {
     /** Rate of joint k at the solution, rad/s. */
     double rate(int k) {
         return x[k];
+    }
+
+    /** Line-search derivative evaluations since construction (diagnostics). */
+    long slopeEvaluations() {
+        return slopeEvaluations;
     }
 
     /** Newton iterations taken by the last solve. */

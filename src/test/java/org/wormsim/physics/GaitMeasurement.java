@@ -24,15 +24,15 @@ import org.wormsim.model.WormConfig;
  */
 final class GaitMeasurement {
     record Gait(double speedUmPerS, double amplitudePct, double[] meanBend, double frequencyHz,
-            double simS, double wallS, double headingChangeRad) {
+            double simS, double wallS, double headingChangeRad, double cpuS) {
         double realTimeFactor() {
             return simS / wallS;
         }
 
         String summary() {
             StringBuilder b = new StringBuilder(String.format(Locale.ROOT,
-                    "speed %.2f um/s  amplitude %.2f %%  freq %.3f Hz  %.0fx real time (%.1f s in %.2f s)%n  mean|bend|:",
-                    speedUmPerS, amplitudePct, frequencyHz, realTimeFactor(), simS, wallS));
+                    "speed %.2f um/s  amplitude %.2f %%  freq %.3f Hz  %.0fx real time (%.1f s in %.2f s wall, %.2f s thread CPU incl. frames: %.0fx)%n  mean|bend|:",
+                    speedUmPerS, amplitudePct, frequencyHz, realTimeFactor(), simS, wallS, cpuS, simS / cpuS));
             for (int k = 0; k < meanBend.length; k++) {
                 b.append(String.format(Locale.ROOT, " %.4f", meanBend[k]));
             }
@@ -53,6 +53,8 @@ final class GaitMeasurement {
         List<BodyState> frames = new ArrayList<>();
         CpgController cpg = new CpgController(config.cpg());
         long wallNs = 0;
+        java.lang.management.ThreadMXBean mx = java.lang.management.ManagementFactory.getThreadMXBean();
+        long cpu0 = mx.getCurrentThreadCpuTime();
         try (WormPhysics worm = engine.apply(config)) {
             MuscleActivations a = null;
             for (long s = 0; s < total; s++) {
@@ -67,7 +69,10 @@ final class GaitMeasurement {
                 }
             }
         }
-        return measure(frames, lengthUm, seconds, wallNs * 1e-9);
+        double cpuS = (mx.getCurrentThreadCpuTime() - cpu0) * 1e-9;
+        Gait g = measure(frames, lengthUm, seconds, wallNs * 1e-9);
+        return new Gait(g.speedUmPerS(), g.amplitudePct(), g.meanBend(), g.frequencyHz(), seconds, g.wallS(),
+                g.headingChangeRad(), cpuS);
     }
 
     static Gait measure(List<BodyState> frames, double lengthUm, double simS, double wallS) {
@@ -109,7 +114,7 @@ final class GaitMeasurement {
         double span = frames.get(m - 1).timeS() - frames.get(0).timeS();
         double heading = Math.atan2(firstAxis[0] * lastAxis[1] - firstAxis[1] * lastAxis[0],
                 firstAxis[0] * lastAxis[0] + firstAxis[1] * lastAxis[1]);
-        return new Gait(forward / span, 100 * amp / m, bend, frequency(frames), simS, wallS, heading);
+        return new Gait(forward / span, 100 * amp / m, bend, frequency(frames), simS, wallS, heading, Double.NaN);
     }
 
     private static double frequency(List<BodyState> frames) {
