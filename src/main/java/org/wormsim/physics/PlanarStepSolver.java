@@ -29,7 +29,7 @@ package org.wormsim.physics;
 final class PlanarStepSolver {
     private static final int ROWS = 4;
     private final int n;
-    private final double h;
+    private double h;
     private final double eps;
     private final int maxIterations;
     private final PlanarJointLaw law;
@@ -106,6 +106,11 @@ final class PlanarStepSolver {
         rowA[3 * r + 1] = dx;
         rowA[3 * r + 2] = dy;
         rowW[r] = w;
+    }
+
+    /** Step length of the coming solve, s (set before {@link #setJoint}). */
+    void setStep(double stepS) {
+        this.h = stepS;
     }
 
     /** Body {@code i}'s twist at the end of the last step, (ω, velocity of the point at the reference). */

@@ -20,15 +20,16 @@ import org.wormsim.model.WormConfig;
  * L/R drive at some joint is rejected with {@link IllegalArgumentException}.
  *
  * <p>Conventions: φ_i is the angle of segment i's body x axis (head → tail) from the world x
- * axis, counter-clockwise seen from above (+z); the D/V bend is θ_k = φ_k − φ_{k+1}, i.e. the
- * anterior segment's rotation relative to the posterior one about +z, so a positive D/V torque
- * (+τ ẑ on S_k, −τ ẑ on S_{k+1}) increases θ_k. The worm starts straight along the world x axis,
- * head toward +x, its length centred on the origin. Skeleton points lie on the agar (z = 0); a
- * segment's centre is at its box half-height (z = r_i).
+ * axis, counter-clockwise seen from above (+z); the D/V bend is θ_k = φ_{k+1} − φ_k, the
+ * posterior segment's rotation relative to the anterior one about +z (OdeWorm's −angle1 of its
+ * universal joint, whose axis 1 is S_k's z), so a positive D/V torque (−τ ẑ on S_k, +τ ẑ on
+ * S_{k+1}) increases θ_k. The worm starts straight along the world x axis, head toward +x, its
+ * length centred on the origin. Heights match OdeWorm's resting boxes: a segment's centre is at
+ * z = r_i; the head and tail tips (face centres) at r_1 and r_N; joint k at (r_k + r_{k+1})/2.
  */
 public final class PlanarWorm implements WormPhysics {
-    /** σ in θ_k = σ(φ_k − φ_{k+1}). */
-    static final double SIGMA = 1;
+    /** σ in θ_k = σ(φ_k − φ_{k+1}): −1, the posterior segment's rotation relative to the anterior one (as OdeWorm). */
+    static final double SIGMA = -1;
     private static final double UM = 1e-6;
 
     private final int n;
@@ -44,14 +45,15 @@ public final class PlanarWorm implements WormPhysics {
     private final JointTorqueModel torques;
     private final PlanarStepSolver solver;
 
-    private double baseX;
-    private double baseY;
-    private double basePhi;
-    private final double[] theta;
+    private final boolean bdf2;
+    /** Reduced coordinates q = (x, y of S1's centre, φ_1, θ_1 … θ_{N−1}), m and rad; the last step's, and a work copy. */
+    private final double[] q;
+    private final double[] qPrev;
+    private final double[] qHat;
     private final double[] rate;
-    private final double[] vcx;
-    private final double[] vcy;
-    private final double[] omega;
+    /** Per segment (ω, v_x, v_y of the centre) at the end of the last step, and of the one before. */
+    private final double[] vel;
+    private final double[] velPrev;
     private final double[] phi;
     private final double[] cx;
     private final double[] cy;
@@ -96,67 +98,87 @@ public final class PlanarWorm implements WormPhysics {
         PlanarJointLaw law = new PlanarJointLaw(torques);
         solver = new PlanarStepSolver(n, h, options.frictionSmoothingUmPerS() * UM,
                 options.maxNewtonIterations(), law);
-        theta = new double[n - 1];
+        bdf2 = options.integrator() == PlanarOptions.Integrator.BDF2;
+        q = new double[n + 2];
+        qPrev = new double[n + 2];
+        qHat = new double[n + 2];
         rate = new double[n - 1];
         drive = new double[n - 1];
-        vcx = new double[n];
-        vcy = new double[n];
-        omega = new double[n];
+        vel = new double[3 * n];
+        velPrev = new double[3 * n];
         phi = new double[n];
         cx = new double[n];
         cy = new double[n];
         jx = new double[n - 1];
         jy = new double[n - 1];
-        baseX = body.lengthUm() * UM / 2 - halfLen[0];
-        baseY = 0;
-        basePhi = Math.PI;
-        kinematics();
+        q[0] = body.lengthUm() * UM / 2 - halfLen[0];
+        q[2] = Math.PI;
+        kinematics(q);
     }
 
+    /**
+     * One step. Backward Euler: q_{n+1} = q_n + h u. BDF2 (after the first step): the same convex
+     * minimisation with step h' = 2h/3 from the predictor q̂ = (4q_n − q_{n−1})/3 (and momentum
+     * (4v_n − v_{n−1})/3), i.e. (3q_{n+1} − 4q_n + q_{n−1})/(2h) = u; contact geometry at q̂.
+     */
     @Override
     public void step(MuscleActivations activations) {
         if (closed) {
             throw new IllegalStateException("planar worm is closed");
         }
         setDrive(activations);
+        boolean second = bdf2 && steps > 0;
+        double hs = second ? 2 * h / 3 : h;
+        for (int j = 0; j < q.length; j++) {
+            qHat[j] = second ? (4 * q[j] - qPrev[j]) / 3 : q[j];
+        }
+        kinematics(qHat);
         int ref = n / 2;
         double rx = cx[ref];
         double ry = cy[ref];
+        solver.setStep(hs);
         for (int i = 0; i < n; i++) {
             double x = cx[i] - rx;
             double y = cy[i] - ry;
             solver.setBody(i, x, y, Math.cos(phi[i]), Math.sin(phi[i]), halfLen[i], radius[i], mass[i],
                     inertia[i], normal[i], muAx, muLat);
-            solver.setPreviousTwist(i, omega[i], vcx[i] + omega[i] * y, vcy[i] - omega[i] * x);
+            double w = predict(3 * i, second);
+            solver.setPreviousTwist(i, w, predict(3 * i + 1, second) + w * y, predict(3 * i + 2, second) - w * x);
         }
         for (int k = 0; k < n - 1; k++) {
-            solver.setJoint(k, jx[k] - rx, jy[k] - ry, SIGMA, theta[k], drive[k], fitted);
+            solver.setJoint(k, jx[k] - rx, jy[k] - ry, SIGMA, qHat[3 + k], drive[k], fitted && !second);
         }
         double x0 = cx[0] - rx;
         double y0 = cy[0] - ry;
-        if (!solver.solve(omega[0], vcx[0] + omega[0] * y0, vcy[0] - omega[0] * x0, rate)) {
+        if (!solver.solve(vel[0], vel[1] + vel[0] * y0, vel[2] - vel[0] * x0, rate)) {
             throw new SimulationFailure(timeS(), "singular step system (check friction and masses)");
         }
         newtonIterations += solver.lastIterations();
         if (!solver.lastConverged()) {
             unconvergedSteps++;
         }
+        System.arraycopy(q, 0, qPrev, 0, q.length);
+        System.arraycopy(vel, 0, velPrev, 0, vel.length);
         for (int i = 0; i < n; i++) {
             double w = solver.twist(i, 0);
-            omega[i] = w;
-            vcx[i] = solver.twist(i, 1) - w * (cy[i] - ry);
-            vcy[i] = solver.twist(i, 2) + w * (cx[i] - rx);
+            vel[3 * i] = w;
+            vel[3 * i + 1] = solver.twist(i, 1) - w * (cy[i] - ry);
+            vel[3 * i + 2] = solver.twist(i, 2) + w * (cx[i] - rx);
         }
-        baseX += h * vcx[0];
-        baseY += h * vcy[0];
-        basePhi += h * omega[0];
+        q[0] = qHat[0] + hs * vel[1];
+        q[1] = qHat[1] + hs * vel[2];
+        q[2] = qHat[2] + hs * vel[0];
         for (int k = 0; k < n - 1; k++) {
             rate[k] = solver.rate(k);
-            theta[k] += h * rate[k];
+            q[3 + k] = qHat[3 + k] + hs * rate[k];
         }
         steps++;
         validate();
-        kinematics();
+        kinematics(q);
+    }
+
+    private double predict(int j, boolean second) {
+        return second ? (4 * vel[j] - velPrev[j]) / 3 : vel[j];
     }
 
     private void setDrive(MuscleActivations a) {
@@ -178,28 +200,32 @@ public final class PlanarWorm implements WormPhysics {
     }
 
     private void validate() {
-        if (!Double.isFinite(baseX) || !Double.isFinite(baseY) || !Double.isFinite(basePhi)
-                || !Double.isFinite(vcx[0]) || !Double.isFinite(vcy[0]) || !Double.isFinite(omega[0])) {
-            throw new SimulationFailure(timeS(), "segment S1 pose or velocity is not finite");
+        for (int i = 0; i < n; i++) {
+            if (!Double.isFinite(vel[3 * i]) || !Double.isFinite(vel[3 * i + 1]) || !Double.isFinite(vel[3 * i + 2])) {
+                throw new SimulationFailure(timeS(), "segment S" + (i + 1) + " velocity is not finite");
+            }
+        }
+        if (!Double.isFinite(q[0]) || !Double.isFinite(q[1]) || !Double.isFinite(q[2])) {
+            throw new SimulationFailure(timeS(), "segment S1 pose is not finite");
         }
         for (int k = 0; k < n - 1; k++) {
-            if (!Double.isFinite(theta[k]) || !Double.isFinite(rate[k])) {
+            if (!Double.isFinite(q[3 + k]) || !Double.isFinite(rate[k])) {
                 throw new SimulationFailure(timeS(), "joint J" + (k + 1) + " bend or rate is not finite");
             }
         }
     }
 
-    /** Segment headings, centres and joint pivots from the reduced coordinates. */
-    private void kinematics() {
-        phi[0] = basePhi;
-        cx[0] = baseX;
-        cy[0] = baseY;
+    /** Segment headings, centres and joint pivots from reduced coordinates {@code c}. */
+    private void kinematics(double[] c) {
+        phi[0] = c[2];
+        cx[0] = c[0];
+        cy[0] = c[1];
         for (int i = 0; i < n - 1; i++) {
             double ex = Math.cos(phi[i]);
             double ey = Math.sin(phi[i]);
             jx[i] = cx[i] + halfLen[i] * ex;
             jy[i] = cy[i] + halfLen[i] * ey;
-            phi[i + 1] = phi[i] - SIGMA * theta[i];
+            phi[i + 1] = phi[i] - SIGMA * c[3 + i];
             cx[i + 1] = jx[i] + halfLen[i + 1] * Math.cos(phi[i + 1]);
             cy[i + 1] = jy[i] + halfLen[i + 1] * Math.sin(phi[i + 1]);
         }
@@ -215,13 +241,16 @@ public final class PlanarWorm implements WormPhysics {
         double[] pts = new double[3 * (n + 1)];
         pts[0] = (cx[0] - halfLen[0] * Math.cos(phi[0])) / UM;
         pts[1] = (cy[0] - halfLen[0] * Math.sin(phi[0])) / UM;
+        pts[2] = radius[0] / UM;
         for (int k = 0; k < n - 1; k++) {
             pts[3 * k + 3] = jx[k] / UM;
             pts[3 * k + 4] = jy[k] / UM;
+            pts[3 * k + 5] = (radius[k] + radius[k + 1]) / 2 / UM;
         }
         int t = n - 1;
         pts[3 * n] = (cx[t] + halfLen[t] * Math.cos(phi[t])) / UM;
         pts[3 * n + 1] = (cy[t] + halfLen[t] * Math.sin(phi[t])) / UM;
+        pts[3 * n + 2] = radius[t] / UM;
         double[] poses = new double[7 * n];
         for (int i = 0; i < n; i++) {
             poses[7 * i] = cx[i] / UM;
@@ -233,7 +262,7 @@ public final class PlanarWorm implements WormPhysics {
         double[] ang = new double[2 * (n - 1)];
         double[] rt = new double[2 * (n - 1)];
         for (int k = 0; k < n - 1; k++) {
-            ang[2 * k] = theta[k];
+            ang[2 * k] = q[3 + k];
             rt[2 * k] = rate[k];
         }
         return new BodyState(timeS(), pts, poses, ang, rt);
