@@ -1,0 +1,38 @@
+package org.wormsim.physics;
+
+import org.wormsim.io.ConfigLoader;
+import org.wormsim.model.Engine;
+import org.wormsim.model.Friction;
+import org.wormsim.model.Muscle;
+import org.wormsim.model.MuscleActivations;
+import org.wormsim.model.Numerics;
+import org.wormsim.model.WormConfig;
+
+/** Configurations and activations shared by the planar engine's tests. */
+final class PlanarTestWorms {
+    /** The recommended planar step, ms. */
+    static final double STEP_MS = 2.5;
+
+    private PlanarTestWorms() {
+    }
+
+    /** The default worm on the planar engine at {@code stepMs}, control every 10 ms. */
+    static WormConfig config(double stepMs) {
+        return ConfigLoader.model().defaults().withNumerics(new Numerics(Engine.PLANAR, stepMs, 10));
+    }
+
+    static WormConfig config(double stepMs, double axial, double lateral) {
+        return config(stepMs).withFriction(new Friction(axial, lateral));
+    }
+
+    /** Both cells of one side of joint {@code joint} (0-based) at activation {@code a}; all else relaxed. */
+    static MuscleActivations side(int joints, int joint, boolean ventral, double a) {
+        double[] v = new double[joints * 4];
+        for (Muscle m : Muscle.values()) {
+            if (m.ventral() == ventral) {
+                v[joint * 4 + m.ordinal()] = a;
+            }
+        }
+        return MuscleActivations.of(v);
+    }
+}
