@@ -55,6 +55,8 @@ public final class PlanarWorm implements WormPhysics {
     private final double[] vel;
     private final double[] velPrev;
     private final double[] phi;
+    private final double[] ex;
+    private final double[] ey;
     private final double[] cx;
     private final double[] cy;
     private final double[] jx;
@@ -107,6 +109,8 @@ public final class PlanarWorm implements WormPhysics {
         vel = new double[3 * n];
         velPrev = new double[3 * n];
         phi = new double[n];
+        ex = new double[n];
+        ey = new double[n];
         cx = new double[n];
         cy = new double[n];
         jx = new double[n - 1];
@@ -132,7 +136,9 @@ public final class PlanarWorm implements WormPhysics {
         for (int j = 0; j < q.length; j++) {
             qHat[j] = second ? (4 * q[j] - qPrev[j]) / 3 : q[j];
         }
-        kinematics(qHat);
+        if (second) {
+            kinematics(qHat);
+        }
         int ref = n / 2;
         double rx = cx[ref];
         double ry = cy[ref];
@@ -140,7 +146,7 @@ public final class PlanarWorm implements WormPhysics {
         for (int i = 0; i < n; i++) {
             double x = cx[i] - rx;
             double y = cy[i] - ry;
-            solver.setBody(i, x, y, Math.cos(phi[i]), Math.sin(phi[i]), halfLen[i], radius[i], mass[i],
+            solver.setBody(i, x, y, ex[i], ey[i], halfLen[i], radius[i], mass[i],
                     inertia[i], normal[i], muAx, muLat);
             double w = predict(3 * i, second);
             solver.setPreviousTwist(i, w, predict(3 * i + 1, second) + w * y, predict(3 * i + 2, second) - w * x);
@@ -215,19 +221,21 @@ public final class PlanarWorm implements WormPhysics {
         }
     }
 
-    /** Segment headings, centres and joint pivots from reduced coordinates {@code c}. */
+    /** Segment headings, axes, centres and joint pivots from reduced coordinates {@code c}. */
     private void kinematics(double[] c) {
         phi[0] = c[2];
         cx[0] = c[0];
         cy[0] = c[1];
+        ex[0] = Math.cos(phi[0]);
+        ey[0] = Math.sin(phi[0]);
         for (int i = 0; i < n - 1; i++) {
-            double ex = Math.cos(phi[i]);
-            double ey = Math.sin(phi[i]);
-            jx[i] = cx[i] + halfLen[i] * ex;
-            jy[i] = cy[i] + halfLen[i] * ey;
+            jx[i] = cx[i] + halfLen[i] * ex[i];
+            jy[i] = cy[i] + halfLen[i] * ey[i];
             phi[i + 1] = phi[i] - SIGMA * c[3 + i];
-            cx[i + 1] = jx[i] + halfLen[i + 1] * Math.cos(phi[i + 1]);
-            cy[i + 1] = jy[i] + halfLen[i + 1] * Math.sin(phi[i + 1]);
+            ex[i + 1] = Math.cos(phi[i + 1]);
+            ey[i + 1] = Math.sin(phi[i + 1]);
+            cx[i + 1] = jx[i] + halfLen[i + 1] * ex[i + 1];
+            cy[i + 1] = jy[i] + halfLen[i + 1] * ey[i + 1];
         }
     }
 
@@ -239,8 +247,8 @@ public final class PlanarWorm implements WormPhysics {
     @Override
     public BodyState snapshot() {
         double[] pts = new double[3 * (n + 1)];
-        pts[0] = (cx[0] - halfLen[0] * Math.cos(phi[0])) / UM;
-        pts[1] = (cy[0] - halfLen[0] * Math.sin(phi[0])) / UM;
+        pts[0] = (cx[0] - halfLen[0] * ex[0]) / UM;
+        pts[1] = (cy[0] - halfLen[0] * ey[0]) / UM;
         pts[2] = radius[0] / UM;
         for (int k = 0; k < n - 1; k++) {
             pts[3 * k + 3] = jx[k] / UM;
@@ -248,8 +256,8 @@ public final class PlanarWorm implements WormPhysics {
             pts[3 * k + 5] = (radius[k] + radius[k + 1]) / 2 / UM;
         }
         int t = n - 1;
-        pts[3 * n] = (cx[t] + halfLen[t] * Math.cos(phi[t])) / UM;
-        pts[3 * n + 1] = (cy[t] + halfLen[t] * Math.sin(phi[t])) / UM;
+        pts[3 * n] = (cx[t] + halfLen[t] * ex[t]) / UM;
+        pts[3 * n + 1] = (cy[t] + halfLen[t] * ey[t]) / UM;
         pts[3 * n + 2] = radius[t] / UM;
         double[] poses = new double[7 * n];
         for (int i = 0; i < n; i++) {
