@@ -48,7 +48,7 @@ final class PlanarStepSolver {
     private final byte[] trialPattern;
     private int lastIterations;
     private boolean havePattern;
-    private long slopeEvaluations;
+    private long searches;
     private double searchSlope0;
     private final BreakpointLineSearch lineSearch;
     private boolean lastConverged;
@@ -162,7 +162,7 @@ final class PlanarStepSolver {
             }
             if (guess) {
                 // the guessed piece's minimiser lies on that piece: it is the exact minimiser of Φ
-                slope(1, dT, dX);
+                classify(dT, dX);
                 if (java.util.Arrays.equals(pattern, trialPattern)) {
                     for (int j = 0; j < 3 * n; j++) {
                         tw[j] += dT[j];
@@ -184,7 +184,7 @@ final class PlanarStepSolver {
             }
             boolean same = false;
             if (alpha == 1) {
-                slope(1, dT, dX);
+                classify(dT, dX);
                 same = java.util.Arrays.equals(pattern, trialPattern);
             }
             for (int j = 0; j < 3 * n; j++) {
@@ -209,6 +209,7 @@ final class PlanarStepSolver {
      * Stores φ'(0) in {@link #searchSlope0}.
      */
     private double search(double[] dT, double[] dX) {
+        searches++;
         lineSearch.clear();
         double f = 0;
         double s = 0;
@@ -279,14 +280,6 @@ final class PlanarStepSolver {
             return 0;
         }
         return lineSearch.root(f, s);
-    }
-
-    private static double dot(double[] a, double[] b) {
-        double s = 0;
-        for (int i = 0; i < a.length; i++) {
-            s += a[i] * b[i];
-        }
-        return s;
     }
 
     /** Twists of all bodies from the base twist in t[0..2] and the joint rates. */
@@ -363,53 +356,22 @@ final class PlanarStepSolver {
         }
     }
 
-    /** φ'(α) = ∇Φ(u + αΔ)·Δ along the Newton direction; records the pattern at that point. */
-    private double slope(double alpha, double[] dT, double[] dX) {
-        slopeEvaluations++;
-        double sum = 0;
+    /** Records in {@link #trialPattern} the pattern (row bands, joint pieces) at u + Δ. */
+    private void classify(double[] dT, double[] dX) {
         for (int i = 0; i < n; i++) {
-            int o = 6 * i;
             int q = 3 * i;
-            double t0 = tw[q] + alpha * dT[q];
-            double t1 = tw[q + 1] + alpha * dT[q + 1];
-            double t2 = tw[q + 2] + alpha * dT[q + 2];
-            double e0 = t0 - tPrev[q];
-            double e1 = t1 - tPrev[q + 1];
-            double e2 = t2 - tPrev[q + 2];
-            double g0 = mass[o] * e0 + mass[o + 1] * e1 + mass[o + 2] * e2;
-            double g1 = mass[o + 1] * e0 + mass[o + 3] * e1 + mass[o + 4] * e2;
-            double g2 = mass[o + 2] * e0 + mass[o + 4] * e1 + mass[o + 5] * e2;
+            double t0 = tw[q] + dT[q];
+            double t1 = tw[q + 1] + dT[q + 1];
+            double t2 = tw[q + 2] + dT[q + 2];
             for (int r = ROWS * i; r < ROWS * i + ROWS; r++) {
-                double a0 = rowA[3 * r];
-                double a1 = rowA[3 * r + 1];
-                double a2 = rowA[3 * r + 2];
-                double v = a0 * t0 + a1 * t1 + a2 * t2;
-                double hw = h * rowW[r];
-                double force;
-                if (v >= eps) {
-                    force = hw;
-                    trialPattern[r] = 2;
-                } else if (v <= -eps) {
-                    force = -hw;
-                    trialPattern[r] = 0;
-                } else {
-                    force = hw * v / eps;
-                    trialPattern[r] = 1;
-                }
-                g0 += force * a0;
-                g1 += force * a1;
-                g2 += force * a2;
+                double v = rowA[3 * r] * t0 + rowA[3 * r + 1] * t1 + rowA[3 * r + 2] * t2;
+                trialPattern[r] = (byte) (v >= eps ? 2 : v <= -eps ? 0 : 1);
             }
-            sum += g0 * dT[q] + g1 * dT[q + 1] + g2 * dT[q + 2];
         }
         int base = ROWS * n;
         for (int k = 0; k < n - 1; k++) {
-            double xk = x[k] + alpha * dX[k];
-            double th = theta0[k] + h * xk;
-            sum += h * (-law.torque(th, drive[k]) + bFit[k] * xk) * dX[k];
-            trialPattern[base + k] = (byte) law.piece(th);
+            trialPattern[base + k] = (byte) law.piece(theta0[k] + h * (x[k] + dX[k]));
         }
-        return sum;
     }
 
     /** Twist of body {@code i} at the solution, component c (0 = ω, 1 = v_x, 2 = v_y at the reference). */
@@ -422,9 +384,9 @@ final class PlanarStepSolver {
         return x[k];
     }
 
-    /** Line-search derivative evaluations since construction (diagnostics). */
-    long slopeEvaluations() {
-        return slopeEvaluations;
+    /** Line searches since construction (diagnostics). */
+    long searches() {
+        return searches;
     }
 
     /** Newton iterations taken by the last solve. */

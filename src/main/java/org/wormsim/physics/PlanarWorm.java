@@ -281,9 +281,9 @@ public final class PlanarWorm implements WormPhysics {
         return steps == 0 ? 0 : (double) newtonIterations / steps;
     }
 
-    /** Mean line-search derivative evaluations per step so far (diagnostics). */
-    public double meanLineSearchEvaluations() {
-        return steps == 0 ? 0 : (double) solver.slopeEvaluations() / steps;
+    /** Mean exact line searches per step so far (diagnostics). */
+    public double meanLineSearches() {
+        return steps == 0 ? 0 : (double) solver.searches() / steps;
     }
 
     /** Steps whose Newton solve hit the iteration cap before its pattern settled (diagnostics). */

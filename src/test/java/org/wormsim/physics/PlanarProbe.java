@@ -41,8 +41,8 @@ public final class PlanarProbe {
         System.out.printf(Locale.ROOT, "planar h=%.3g ms eps=%.3g um/s fitted=%s mu_ax=%.3g mu_lat=%.3g control=%.3g ms %s%n",
                 stepMs, eps, fitted, axial, lateral, control, integ);
         System.out.println("  " + g.summary());
-        System.out.printf(Locale.ROOT, "  newton iterations/step %.2f, line-search evaluations/step %.2f, unconverged steps %d, heading change %.1f deg%n",
-                last[0].meanNewtonIterations(), last[0].meanLineSearchEvaluations(), last[0].unconvergedSteps(), Math.toDegrees(g.headingChangeRad()));
+        System.out.printf(Locale.ROOT, "  newton iterations/step %.2f, line searches/step %.2f, unconverged steps %d, heading change %.1f deg%n",
+                last[0].meanNewtonIterations(), last[0].meanLineSearches(), last[0].unconvergedSteps(), Math.toDegrees(g.headingChangeRad()));
     }
 
     private static double arg(String[] a, int i, double def) {
