@@ -1,0 +1,65 @@
+package org.wormsim.physics;
+
+/**
+ * Tuning knobs of the ODE formulation that are not model parameters (the model lives in
+ * {@link org.wormsim.model.WormConfig}); the defaults are the measured choice of docs/PHYSICS.md.
+ *
+ * @param contacts how boxes touch the agar
+ * @param fittedDamping replace the damping b by the exponentially fitted b' = hk/(e^{hk/b} − 1) so
+ *     that one implicit step is exact for a joint relaxing under a constant load
+ * @param stiffnessFloor lower bound of the linearised joint stiffness, as a fraction of k_s
+ * @param contactErp error reduction of the contact normal rows
+ * @param contactCfm constraint force mixing of the contact normal rows, internal units
+ * @param gapFraction a joint whose anchor points separate by more than this fraction of the shorter
+ *     adjacent segment fails the run (SPEC/brief: 0.01; measurements may relax it to see the error)
+ * @param quickStepIterations 0 for ODE's exact solver {@code step}; otherwise the iteration count of
+ *     the iterative {@code quickStep} (measured: see docs/PHYSICS.md)
+ */
+public record OdeOptions(ContactModel contacts, boolean fittedDamping, double stiffnessFloor, double contactErp,
+        double contactCfm, double gapFraction, int quickStepIterations) {
+    public OdeOptions {
+        if (contacts == null) {
+            throw new IllegalArgumentException("contacts must be given");
+        }
+        if (!(stiffnessFloor > 0)) {
+            throw new IllegalArgumentException("stiffnessFloor must be > 0, got " + stiffnessFloor);
+        }
+        if (!(contactErp > 0 && contactErp <= 1)) {
+            throw new IllegalArgumentException("contactErp must be in (0, 1], got " + contactErp);
+        }
+        if (quickStepIterations < 0) {
+            throw new IllegalArgumentException("quickStepIterations must be >= 0, got " + quickStepIterations);
+        }
+        if (!(gapFraction > 0)) {
+            throw new IllegalArgumentException("gapFraction must be > 0, got " + gapFraction);
+        }
+        if (!(contactCfm >= 0)) {
+            throw new IllegalArgumentException("contactCfm must be >= 0, got " + contactCfm);
+        }
+    }
+
+    /** The measured default. */
+    public static OdeOptions defaults() {
+        return new OdeOptions(ContactModel.CORNERS4, true, 0.1, 0.2, 1e-5, 0.01, 0);
+    }
+
+    public OdeOptions withContacts(ContactModel c) {
+        return new OdeOptions(c, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction, quickStepIterations);
+    }
+
+    public OdeOptions withFittedDamping(boolean f) {
+        return new OdeOptions(contacts, f, stiffnessFloor, contactErp, contactCfm, gapFraction, quickStepIterations);
+    }
+
+    public OdeOptions withGapFraction(double g) {
+        return new OdeOptions(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, g, quickStepIterations);
+    }
+
+    public OdeOptions withQuickStep(int iterations) {
+        return new OdeOptions(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction, iterations);
+    }
+
+    public OdeOptions withStiffnessFloor(double f) {
+        return new OdeOptions(contacts, fittedDamping, f, contactErp, contactCfm, gapFraction, quickStepIterations);
+    }
+}
