@@ -1,0 +1,40 @@
+package org.wormsim.skeleton;
+
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * The frames of one skeleton file, head first, with what they mean.
+ *
+ * @param unit coordinate unit
+ * @param points points per frame (N+1 for N segments)
+ * @param fps nominal frame rate, frames/s &gt; 0
+ * @param segmentation how the points were placed, e.g. {@code table1} or {@code uniform}
+ * @param provenance free key/value provenance (source, program version, settings), in order
+ * @param frames every frame of the source, in order
+ */
+public record SkeletonSeries(LengthUnit unit, int points, double fps, String segmentation,
+        Map<String, String> provenance, List<SkeletonFrame> frames) {
+    public SkeletonSeries {
+        if (points < 2) {
+            throw new IllegalArgumentException("a skeleton needs at least 2 points, got " + points);
+        }
+        if (!(fps > 0) || !Double.isFinite(fps)) {
+            throw new IllegalArgumentException("fps must be > 0, got " + fps);
+        }
+        provenance = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(provenance));
+        frames = List.copyOf(frames);
+        for (SkeletonFrame f : frames) {
+            if (f.ok() && f.spine().size() != points) {
+                throw new IllegalArgumentException("frame " + f.index() + " has " + f.spine().size()
+                        + " points, expected " + points);
+            }
+        }
+    }
+
+    /** Number of frames with a skeleton. */
+    public long okCount() {
+        return frames.stream().filter(SkeletonFrame::ok).count();
+    }
+}
