@@ -108,9 +108,6 @@ public final class SkeletonFile {
         } catch (IOException e) {
             throw new InputException(file + ": cannot read: " + e.getMessage());
         } catch (IllegalArgumentException e) {
-            if (e instanceof InputException ie) {
-                throw ie;
-            }
             throw new InputException(file + ": " + e.getMessage());
         }
     }
