@@ -32,6 +32,11 @@ public final class ConfigLoader<T> {
         return new ConfigLoader<>(org.wormsim.model.WormConfig.class, "/model.json");
     }
 
+    /** Loader of the WormAnalyzer settings, defaults from {@code resources/analyzer.json}. */
+    public static ConfigLoader<org.wormsim.analyzer.AnalyzerConfig> analyzer() {
+        return new ConfigLoader<>(org.wormsim.analyzer.AnalyzerConfig.class, "/analyzer.json");
+    }
+
     public ConfigLoader(Class<T> type, String resource) {
         this.type = type;
         this.resource = resource;
