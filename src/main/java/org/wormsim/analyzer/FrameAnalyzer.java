@@ -37,6 +37,11 @@ public final class FrameAnalyzer {
         this.light = pol.equals("auto") ? null : pol.equals("light");
     }
 
+    /** Whether the worm was taken as lighter than its field (decided on the first frame when auto). */
+    public boolean wormIsLight() {
+        return Boolean.TRUE.equals(light);
+    }
+
     /** Analyses the next frame: {@code image} is the ROI's pixels. */
     public FrameAnalysis analyze(GrayImage image) {
         if (light == null) {
@@ -83,7 +88,7 @@ public final class FrameAnalyzer {
         if (atRoiEdge) {
             return new FrameAnalysis(FrameStatus.TOUCHES_BORDER, null, inRoi, mask, null);
         }
-        if (loops.apply(worm, filled)) {
+        if (filled.count() != area && loops.apply(worm, filled)) {
             return new FrameAnalysis(FrameStatus.LOOP, null, inRoi, mask, null);
         }
         BinaryImage skel = thinning.apply(mask);

@@ -5,6 +5,7 @@ import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Map;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
@@ -34,19 +35,34 @@ public final class Wcon {
         AtomicFile.write(file, out -> Json.mapper().writeValue(new NonClosing(out), root));
     }
 
+    /**
+     * Writes frames whose point counts may differ (e.g. the analyzer's pixel paths, which
+     * {@link SkeletonSeries} cannot hold).
+     */
+    public static void writeFrames(Path file, LengthUnit unit, double fps, String segmentation,
+            Map<String, String> provenance, List<SkeletonFrame> frames, Head head) throws IOException {
+        ObjectNode root = toJson(unit, fps, segmentation, provenance, frames, head);
+        AtomicFile.write(file, out -> Json.mapper().writeValue(new NonClosing(out), root));
+    }
+
     static ObjectNode toJson(SkeletonSeries s, Head head) {
+        return toJson(s.unit(), s.fps(), s.segmentation(), s.provenance(), s.frames(), head);
+    }
+
+    private static ObjectNode toJson(LengthUnit unit, double fps, String segmentation, Map<String, String> provenance,
+            List<SkeletonFrame> frames, Head head) {
         JsonNodeFactory f = JsonNodeFactory.instance;
         ObjectNode root = f.objectNode();
         ObjectNode units = root.putObject("units");
-        String u = s.unit() == LengthUnit.UM ? "um" : "pixels";
+        String u = unit == LengthUnit.UM ? "um" : "pixels";
         units.put("t", "s");
         units.put("x", u);
         units.put("y", u);
         ObjectNode meta = root.putObject("metadata");
         meta.put("software", "wormsim " + Version.get());
-        meta.put("segmentation", s.segmentation());
-        meta.put("fps", s.fps());
-        for (Map.Entry<String, String> e : s.provenance().entrySet()) {
+        meta.put("segmentation", segmentation);
+        meta.put("fps", fps);
+        for (Map.Entry<String, String> e : provenance.entrySet()) {
             meta.put(e.getKey(), e.getValue());
         }
         ArrayNode data = root.putArray("data");
@@ -55,7 +71,7 @@ public final class Wcon {
         ArrayNode t = rec.putArray("t");
         ArrayNode xs = rec.putArray("x");
         ArrayNode ys = rec.putArray("y");
-        for (SkeletonFrame fr : s.frames()) {
+        for (SkeletonFrame fr : frames) {
             if (!fr.ok()) {
                 continue;
             }

@@ -1,0 +1,165 @@
+package org.wormsim.cli;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.attribute.FileTime;
+import java.util.ArrayList;
+import java.util.EnumMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.stream.Stream;
+import org.wormsim.analyzer.AnalyzerConfig;
+import org.wormsim.analyzer.FrameAnalyzer;
+import org.wormsim.analyzer.LocalThreshold;
+import org.wormsim.analyzer.Thresholder;
+import org.wormsim.io.BodyFile;
+import org.wormsim.io.InputException;
+import org.wormsim.io.Version;
+import org.wormsim.io.Wcon;
+import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.skeleton.LengthUnit;
+import org.wormsim.skeleton.SkeletonFrame;
+import org.wormsim.video.AdaptiveThreshold;
+import org.wormsim.video.FrameSource;
+import org.wormsim.video.OverlayWriter;
+
+/**
+ * Analyses one clip into its outputs in the output folder: {@code NAME.body.txt}, {@code NAME.wcon}
+ * and, on request, an overlay ({@code NAME.overlay.avi} for videos, {@code NAME.overlay/} of PNGs
+ * for image folders). Each output is written atomically and the body file last, so a body file
+ * that exists is complete; a clip whose body file is newer than the input and records the same
+ * settings and analyzer version is skipped.
+ */
+final class AnalyzeClip {
+    /** What became of one clip. */
+    record Outcome(Path input, boolean skipped, int frames, Map<FrameStatus, Integer> counts, Path bodyFile) {
+    }
+
+    private final AnalyzerConfig config;
+    private final String settingsJson;
+    private final boolean overlay;
+    private final boolean force;
+    private final AnalyzeProgress progress;
+
+    AnalyzeClip(AnalyzerConfig config, String settingsJson, boolean overlay, boolean force, AnalyzeProgress progress) {
+        this.config = config;
+        this.settingsJson = settingsJson;
+        this.overlay = overlay;
+        this.force = force;
+        this.progress = progress;
+    }
+
+    /** Output base name of an input: its file name without extension (a folder's own name). */
+    static String baseName(Path input) {
+        Path fn = input.toAbsolutePath().normalize().getFileName();
+        String n = fn == null ? "input" : fn.toString();
+        int dot = n.lastIndexOf('.');
+        return !Files.isDirectory(input) && dot > 0 ? n.substring(0, dot) : n;
+    }
+
+    static Thresholder thresholder(AnalyzerConfig c) {
+        return c.threshold().method().equals("adaptive") ? new AdaptiveThreshold(c.threshold().adaptive())
+                : new LocalThreshold(c.threshold().local());
+    }
+
+    Outcome run(Path input, Path outDir) throws IOException {
+        String name = baseName(input);
+        Path body = outDir.resolve(name + BodyFile.SUFFIX);
+        Path wcon = outDir.resolve(name + ".wcon");
+        Path over = outDir.resolve(name + (Files.isDirectory(input) ? ".overlay" : ".overlay.avi"));
+        if (!force && upToDate(input, body, wcon, over)) {
+            return new Outcome(input, true, 0, Map.of(), body);
+        }
+        AnalyzerConfig.Input in = config.input();
+        int[] range = in.frameRange();
+        double fps = in.fps() > 0 ? in.fps() : Double.NaN;
+        try (FrameSource src = FrameSource.open(input, in.roiBox(), fps, range[0], range[1])) {
+            double usedFps = in.fps() > 0 ? in.fps() : src.nativeFps();
+            FrameAnalyzer analyzer = new FrameAnalyzer(config, thresholder(config), src.roi());
+            int expected = src.expectedFrames() < 0 ? -1
+                    : (range[1] < 0 ? src.expectedFrames() : Math.min(src.expectedFrames(), range[1] + 1)) - range[0];
+            progress.start(name, expected);
+            int[] sizeSeen = {src.width(), src.height(), 0};
+            List<BodyFrame> frames;
+            try (OverlayWriter ow = overlay ? new OverlayWriter(over, Files.isDirectory(input), usedFps, src.roi()) : null) {
+                frames = AnalyzeRunner.run(src, analyzer, (f, a) -> {
+                    if (f.frameWidth() > 0 && (f.frameWidth() != sizeSeen[0] || f.frameHeight() != sizeSeen[1])) {
+                        sizeSeen[2] = 1;
+                    }
+                    if (ow != null) {
+                        ow.write(f.index(), f.image(), a, a == null ? FrameStatus.DECODE_ERROR.token() : a.status().token());
+                    }
+                }, progress);
+                if (frames.isEmpty()) {
+                    throw new InputException(input + ": no frames");
+                }
+                progress.finish();
+                Map<String, String> prov = new LinkedHashMap<>();
+                prov.put("analyzer", "wormsim " + Version.get());
+                prov.put("polarity", analyzer.wormIsLight() ? "light worm on dark field" : "dark worm on light field");
+                if (sizeSeen[2] != 0) {
+                    prov.put("frame_size_note", "images differ in size; frame_size is the first one's and each path"
+                            + " is in its own image's pixels");
+                }
+                prov.put("settings", settingsJson);
+                BodyRecording rec = new BodyRecording(input.toAbsolutePath().normalize().toString(), src.width(),
+                        src.height(), new int[] {src.roi().x(), src.roi().y(), src.roi().w(), src.roi().h()}, usedFps,
+                        in.umPerPx() > 0 ? in.umPerPx() : Double.NaN, prov, frames, null);
+                writeWcon(wcon, rec);
+                if (ow != null) {
+                    ow.commit();
+                }
+                BodyFile.write(body, rec);
+            }
+            Map<FrameStatus, Integer> counts = new EnumMap<>(FrameStatus.class);
+            for (BodyFrame f : frames) {
+                counts.merge(f.status(), 1, Integer::sum);
+            }
+            return new Outcome(input, false, frames.size(), counts, body);
+        }
+    }
+
+    private static void writeWcon(Path wcon, BodyRecording rec) throws IOException {
+        boolean um = rec.hasPixelSize();
+        List<SkeletonFrame> sf = new ArrayList<>(rec.frames().size());
+        for (BodyFrame f : rec.frames()) {
+            sf.add(new SkeletonFrame(f.index(), f.timeS(), f.status(),
+                    f.ok() ? (um ? f.pathPx().scaled(rec.umPerPx()) : f.pathPx()) : null));
+        }
+        Map<String, String> prov = new LinkedHashMap<>(rec.provenance());
+        prov.put("source", rec.source());
+        prov.put("units_note", um ? "um, from um_per_px " + rec.umPerPx() : "pixels: no pixel size was given");
+        Wcon.writeFrames(wcon, um ? LengthUnit.UM : LengthUnit.PX, rec.fps(), "pixel_path", prov, sf, Wcon.Head.UNKNOWN);
+    }
+
+    private boolean upToDate(Path input, Path body, Path wcon, Path over) throws IOException {
+        if (!Files.isRegularFile(body) || !Files.exists(wcon) || (overlay && !Files.exists(over)) || !Files.exists(input)) {
+            return false;
+        }
+        Map<String, String> h = BodyFile.readHeader(body);
+        if (!settingsJson.equals(h.get("settings")) || !("wormsim " + Version.get()).equals(h.get("analyzer"))) {
+            return false;
+        }
+        FileTime made = Files.getLastModifiedTime(body);
+        return newest(input).compareTo(made) < 0;
+    }
+
+    private static FileTime newest(Path input) throws IOException {
+        FileTime t = Files.getLastModifiedTime(input);
+        if (Files.isDirectory(input)) {
+            try (Stream<Path> s = Files.list(input)) {
+                for (Path p : s.toList()) {
+                    FileTime pt = Files.getLastModifiedTime(p);
+                    if (pt.compareTo(t) > 0) {
+                        t = pt;
+                    }
+                }
+            }
+        }
+        return t;
+    }
+}

@@ -1,0 +1,192 @@
+package org.wormsim.cli;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import org.wormsim.analyzer.AnalyzerConfig;
+import org.wormsim.io.ConfigLoader;
+import org.wormsim.io.InputException;
+import org.wormsim.io.Json;
+import org.wormsim.model.ConfigException;
+import org.wormsim.skeleton.FrameStatus;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/**
+ * {@code wormsim analyze INPUT... --out DIR}: video files or image folders to body files, WCON and
+ * optional overlays (SPEC §6). Settings: {@code resources/analyzer.json}, then {@code --config},
+ * then {@code --set}, then the explicit options. One input that fails exits 2 with one line; in
+ * a batch each failure is reported, the others still run, and the exit code is 1.
+ */
+@Command(name = "analyze", mixinStandardHelpOptions = true, sortOptions = false,
+        description = "Turn worm videos or image folders into body files (centre-line pixel paths).")
+public final class AnalyzeCommand implements Callable<Integer> {
+    @Parameters(arity = "1..*", paramLabel = "INPUT", description = "Video files or folders of PNG/JPEG/TIFF images.")
+    private List<Path> inputs;
+
+    @Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
+    private Path out;
+
+    @Option(names = "--roi", paramLabel = "x,y,w,h", description = "Analyse only this region (pixels).")
+    private String roi;
+
+    @Option(names = "--frames", paramLabel = "from:to", description = "Frame range, inclusive; either side may be empty.")
+    private String frames;
+
+    @Option(names = "--fps", paramLabel = "F", description = "Frame rate (required for image folders; overrides the container's).")
+    private Double fps;
+
+    @Option(names = "--um-per-px", paramLabel = "S", description = "Pixel size in µm; without it outputs stay in pixels.")
+    private Double umPerPx;
+
+    @Option(names = "--invert", description = "Light worm on a dark field (default: decided on the first frame).")
+    private boolean invert;
+
+    @Option(names = "--threshold", paramLabel = "METHOD", description = "local (3x3 rule, default) or adaptive (OpenCV).")
+    private String threshold;
+
+    @Option(names = "--dark-sigmas", paramLabel = "K", description = "Local rule: noise sigmas below background for worm.")
+    private Double darkSigmas;
+
+    @Option(names = "--edge-sigmas", paramLabel = "K", description = "Local rule: 3x3 std, in noise sigmas, marking an edge.")
+    private Double edgeSigmas;
+
+    @Option(names = "--block-size", paramLabel = "N", description = "Adaptive: odd block side, px.")
+    private Integer blockSize;
+
+    @Option(names = "--block-offset", paramLabel = "C", description = "Adaptive: gray levels below the block mean.")
+    private Double blockOffset;
+
+    @Option(names = "--overlay", description = "Also write the frames with mask outline, centre line and ends drawn.")
+    private boolean overlay;
+
+    @Option(names = "--force", description = "Redo clips whose outputs are up to date.")
+    private boolean force;
+
+    @Option(names = "--config", paramLabel = "FILE", description = "JSON file with any subset of the settings.")
+    private Path config;
+
+    @Option(names = "--set", paramLabel = "key=value", description = "Override one setting, e.g. threshold.local.darkSigmas=4.")
+    private List<String> sets = new ArrayList<>();
+
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() throws Exception {
+        AnalyzerConfig cfg = ConfigLoader.analyzer().load(config, allSets());
+        String settings = Json.mapper().writer().without(SerializationFeature.INDENT_OUTPUT).writeValueAsString(cfg);
+        PrintWriter stdout = spec.commandLine().getOut();
+        PrintWriter stderr = spec.commandLine().getErr();
+        Map<String, Path> names = new HashMap<>();
+        for (Path in : inputs) {
+            Path prev = names.put(AnalyzeClip.baseName(in), in);
+            if (prev != null && !prev.toAbsolutePath().normalize().equals(in.toAbsolutePath().normalize())) {
+                throw new InputException(in + ": its outputs would overwrite those of " + prev + " (same name)");
+            }
+        }
+        AnalyzeProgress progress = new AnalyzeProgress(stderr, System.console() != null);
+        AnalyzeClip clip = new AnalyzeClip(cfg, settings, overlay, force, progress);
+        if (inputs.size() == 1) {
+            report(stdout, clip.run(inputs.get(0), out));
+            return 0;
+        }
+        List<String> failures = new ArrayList<>();
+        for (Path in : inputs) {
+            try {
+                report(stdout, clip.run(in, out));
+            } catch (InputException | ConfigException e) {
+                failures.add(e.getMessage());
+                stderr.println("wormsim: " + e.getMessage());
+                stderr.flush();
+            } catch (java.io.IOException e) {
+                failures.add(in + ": cannot write outputs: " + e.getMessage());
+                stderr.println("wormsim: " + in + ": cannot write outputs: " + e.getMessage());
+                stderr.flush();
+            } catch (RuntimeException e) {
+                failures.add(in + ": internal error: " + e);
+                stderr.println("wormsim: " + in + ": internal error: " + e);
+                stderr.flush();
+            }
+        }
+        stdout.println((inputs.size() - failures.size()) + " of " + inputs.size() + " clips done, "
+                + failures.size() + " failed" + (failures.isEmpty() ? "" : ":"));
+        for (String f : failures) {
+            stdout.println("  FAILED " + f);
+        }
+        stdout.flush();
+        return failures.isEmpty() ? 0 : WormsimCommand.EXIT_PARTIAL;
+    }
+
+    private static void report(PrintWriter out, AnalyzeClip.Outcome o) {
+        if (o.skipped()) {
+            out.println(o.input() + ": up to date, skipped (" + o.bodyFile() + "; --force redoes it)");
+        } else {
+            StringBuilder b = new StringBuilder().append(o.input()).append(": ").append(o.frames()).append(" frames:");
+            String sep = " ";
+            for (FrameStatus s : FrameStatus.values()) {
+                Integer n = o.counts().get(s);
+                if (n != null) {
+                    b.append(sep).append(s.token()).append(' ').append(n);
+                    sep = ", ";
+                }
+            }
+            out.println(b.append(" -> ").append(o.bodyFile()));
+        }
+        out.flush();
+    }
+
+    /** The user's --set list followed by the explicit options, which therefore win. */
+    private List<String> allSets() throws JsonProcessingException {
+        List<String> s = new ArrayList<>(sets);
+        if (roi != null) {
+            AnalyzerConfig.parseRoi("--roi", roi);
+            s.add("input.roi=" + quote(roi));
+        }
+        if (frames != null) {
+            AnalyzerConfig.parseFrames("--frames", frames);
+            s.add("input.frames=" + quote(frames));
+        }
+        if (fps != null) {
+            if (!(fps > 0) || fps.isInfinite()) {
+                throw new ConfigException("--fps", "must be > 0, got " + fps);
+            }
+            s.add("input.fps=" + fps);
+        }
+        if (umPerPx != null) {
+            if (!(umPerPx > 0) || umPerPx.isInfinite()) {
+                throw new ConfigException("--um-per-px", "must be > 0, got " + umPerPx);
+            }
+            s.add("input.umPerPx=" + umPerPx);
+        }
+        if (invert) {
+            s.add("threshold.polarity=\"light\"");
+        }
+        if (threshold != null) {
+            s.add("threshold.method=" + quote(threshold));
+        }
+        add(s, "threshold.local.darkSigmas", darkSigmas);
+        add(s, "threshold.local.edgeSigmas", edgeSigmas);
+        add(s, "threshold.adaptive.blockSize", blockSize);
+        add(s, "threshold.adaptive.offset", blockOffset);
+        return s;
+    }
+
+    private static void add(List<String> s, String key, Number v) {
+        if (v != null) {
+            s.add(key + "=" + v);
+        }
+    }
+
+    private static String quote(String v) throws JsonProcessingException {
+        return Json.mapper().writeValueAsString(v);
+    }
+}

@@ -1,0 +1,231 @@
+package org.wormsim.io;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.skeleton.HeadTag;
+import org.wormsim.skeleton.Spine;
+
+/**
+ * Reads and writes body files ({@code *.body.txt}, docs/FORMATS.md "Body files"): {@code #} header
+ * lines of {@code key: value} (source, frame size, ROI, fps, pixel size, head tag, then the
+ * provenance: analyzer version and resolved settings), a column line {@code frame t status path},
+ * and one line per input frame: index, timestamp, status and, when {@code ok}, the ordered pixel
+ * path as space-separated {@code x,y} pairs in full-frame pixels. Writes are atomic.
+ */
+public final class BodyFile {
+    /** First line of every body file. */
+    public static final String MAGIC = "# wormsim body v1";
+    public static final String SUFFIX = ".body.txt";
+    static final String COLUMNS = "frame t status path";
+    private static final Set<String> RESERVED = Set.of("source", "frame_size", "roi", "fps", "um_per_px", "unit",
+            "head_tag");
+
+    private BodyFile() {
+    }
+
+    public static void write(Path file, BodyRecording r) throws IOException {
+        AtomicFile.write(file, out -> out.write(format(r).getBytes(StandardCharsets.UTF_8)));
+    }
+
+    /** The file's full text. */
+    public static String format(BodyRecording r) {
+        StringBuilder b = new StringBuilder(4096 + r.frames().size() * 64);
+        b.append(MAGIC).append('\n');
+        header(b, "source", r.source());
+        header(b, "frame_size", r.frameWidthPx() + "x" + r.frameHeightPx());
+        int[] roi = r.roi();
+        header(b, "roi", roi[0] + "," + roi[1] + "," + roi[2] + "," + roi[3]);
+        header(b, "fps", Double.toString(r.fps()));
+        header(b, "um_per_px", r.hasPixelSize() ? Double.toString(r.umPerPx()) : "unknown");
+        header(b, "unit", "px");
+        header(b, "head_tag", r.headTag() == null ? "none" : formatTag(r.headTag()));
+        for (Map.Entry<String, String> e : r.provenance().entrySet()) {
+            String k = e.getKey();
+            if (RESERVED.contains(k) || k.contains(":") || k.isBlank() || k.contains("\n")) {
+                throw new IllegalArgumentException("provenance key '" + k + "' is reserved or malformed");
+            }
+            header(b, k, e.getValue());
+        }
+        b.append(COLUMNS).append('\n');
+        for (BodyFrame f : r.frames()) {
+            b.append(f.index()).append(' ');
+            Decimal.append(b, f.timeS(), 6).append(' ').append(f.status().token());
+            if (f.ok()) {
+                Spine p = f.pathPx();
+                for (int i = 0; i < p.size(); i++) {
+                    b.append(' ');
+                    coord(b, p.x(i)).append(',');
+                    coord(b, p.y(i));
+                }
+            }
+            b.append('\n');
+        }
+        return b.toString();
+    }
+
+    private static void header(StringBuilder b, String key, String value) {
+        b.append("# ").append(key).append(": ").append(value.replace('\n', ' ').replace('\r', ' ')).append('\n');
+    }
+
+    private static StringBuilder coord(StringBuilder b, double v) {
+        if (v == Math.rint(v) && Math.abs(v) < 1e9) {
+            return b.append((long) v);
+        }
+        return Decimal.append(b, v, 3);
+    }
+
+    private static String formatTag(HeadTag t) {
+        return "frame=" + t.frame() + " x=" + t.xPx() + " y=" + t.yPx() + " source="
+                + t.source().name().toLowerCase(java.util.Locale.ROOT) + " confidence=" + t.confidence();
+    }
+
+    private static HeadTag parseTag(String s) {
+        Map<String, String> kv = new LinkedHashMap<>();
+        for (String part : s.trim().split("\\s+")) {
+            int eq = part.indexOf('=');
+            if (eq <= 0) {
+                throw new IllegalArgumentException("head_tag: expected key=value pairs, got '" + s + "'");
+            }
+            kv.put(part.substring(0, eq), part.substring(eq + 1));
+        }
+        try {
+            return new HeadTag(Integer.parseInt(kv.get("frame")), Double.parseDouble(kv.get("x")),
+                    Double.parseDouble(kv.get("y")),
+                    HeadTag.Source.valueOf(kv.get("source").toUpperCase(java.util.Locale.ROOT)),
+                    Double.parseDouble(kv.get("confidence")));
+        } catch (NullPointerException e) {
+            throw new IllegalArgumentException("head_tag: needs frame, x, y, source and confidence, got '" + s + "'");
+        }
+    }
+
+    /**
+     * The header's {@code key: value} lines only, in order (cheap: stops at the column line), or an
+     * empty map when the file is missing or not a body file.
+     */
+    public static Map<String, String> readHeader(Path file) {
+        Map<String, String> meta = new LinkedHashMap<>();
+        try (BufferedReader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
+            if (!MAGIC.equals(r.readLine())) {
+                return meta;
+            }
+            String line;
+            while ((line = r.readLine()) != null && line.startsWith("#")) {
+                int c = line.indexOf(':');
+                if (c > 0) {
+                    meta.put(line.substring(1, c).trim(), line.substring(c + 1).trim());
+                }
+            }
+            return COLUMNS.equals(line) ? meta : new LinkedHashMap<>();
+        } catch (IOException e) {
+            return new LinkedHashMap<>();
+        }
+    }
+
+    public static BodyRecording read(Path file) {
+        try (BufferedReader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
+            String first = r.readLine();
+            if (!MAGIC.equals(first)) {
+                throw new InputException(file + ": not a wormsim body file (first line must be '" + MAGIC + "')");
+            }
+            Map<String, String> meta = new LinkedHashMap<>();
+            String line;
+            int lineNo = 1;
+            while ((line = r.readLine()) != null && line.startsWith("#")) {
+                lineNo++;
+                int c = line.indexOf(':');
+                if (c < 0) {
+                    throw new InputException(file + ": line " + lineNo + ": header line without 'key: value'");
+                }
+                meta.put(line.substring(1, c).trim(), line.substring(c + 1).trim());
+            }
+            lineNo++;
+            if (!COLUMNS.equals(line)) {
+                throw new InputException(file + ": line " + lineNo + ": missing column line '" + COLUMNS + "'");
+            }
+            String source = require(file, meta, "source");
+            String[] size = require(file, meta, "frame_size").split("x");
+            String[] roiS = require(file, meta, "roi").split(",");
+            double fps = Double.parseDouble(require(file, meta, "fps"));
+            String ump = require(file, meta, "um_per_px");
+            String tag = require(file, meta, "head_tag");
+            if (size.length != 2 || roiS.length != 4) {
+                throw new InputException(file + ": frame_size must be WxH and roi x,y,w,h");
+            }
+            int[] roi = new int[4];
+            for (int i = 0; i < 4; i++) {
+                roi[i] = Integer.parseInt(roiS[i].trim());
+            }
+            Map<String, String> prov = new LinkedHashMap<>(meta);
+            prov.keySet().removeAll(RESERVED);
+            List<BodyFrame> frames = new ArrayList<>();
+            while ((line = r.readLine()) != null) {
+                lineNo++;
+                if (!line.isEmpty()) {
+                    frames.add(parseFrame(file, lineNo, line));
+                }
+            }
+            return new BodyRecording(source, Integer.parseInt(size[0]), Integer.parseInt(size[1]), roi, fps,
+                    ump.equals("unknown") ? Double.NaN : Double.parseDouble(ump), prov, frames,
+                    tag.equals("none") ? null : parseTag(tag));
+        } catch (NoSuchFileException e) {
+            throw new InputException(file + ": no such file");
+        } catch (IOException e) {
+            throw new InputException(file + ": cannot read: " + e.getMessage());
+        } catch (IllegalArgumentException e) {
+            throw new InputException(file + ": " + e.getMessage());
+        }
+    }
+
+    private static BodyFrame parseFrame(Path file, int lineNo, String line) {
+        String[] c = line.split(" ");
+        if (c.length < 3) {
+            throw new InputException(file + ": line " + lineNo + ": expected 'frame t status [x,y …]'");
+        }
+        try {
+            int index = Integer.parseInt(c[0]);
+            double t = Double.parseDouble(c[1]);
+            FrameStatus st = FrameStatus.fromToken(c[2]);
+            if (st != FrameStatus.OK) {
+                if (c.length != 3) {
+                    throw new IllegalArgumentException("a frame with status " + c[2] + " carries no path");
+                }
+                return new BodyFrame(index, t, st, null);
+            }
+            if (c.length == 3) {
+                throw new IllegalArgumentException("an ok frame needs a path");
+            }
+            double[] xy = new double[2 * (c.length - 3)];
+            for (int i = 3; i < c.length; i++) {
+                int comma = c[i].indexOf(',');
+                if (comma < 0) {
+                    throw new IllegalArgumentException("point '" + c[i] + "' is not x,y");
+                }
+                xy[2 * (i - 3)] = Double.parseDouble(c[i].substring(0, comma));
+                xy[2 * (i - 3) + 1] = Double.parseDouble(c[i].substring(comma + 1));
+            }
+            return new BodyFrame(index, t, st, Spine.of(xy));
+        } catch (IllegalArgumentException e) {
+            throw new InputException(file + ": line " + lineNo + ": " + e.getMessage());
+        }
+    }
+
+    private static String require(Path file, Map<String, String> meta, String key) {
+        String v = meta.get(key);
+        if (v == null) {
+            throw new InputException(file + ": header lacks '# " + key + ": …'");
+        }
+        return v;
+    }
+}

@@ -1,0 +1,202 @@
+package org.wormsim.video;
+
+import java.io.IOException;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.Comparator;
+import java.util.stream.Stream;
+import org.bytedeco.ffmpeg.global.avcodec;
+import org.bytedeco.ffmpeg.global.avutil;
+import org.bytedeco.javacv.FFmpegFrameRecorder;
+import org.bytedeco.javacv.OpenCVFrameConverter;
+import org.bytedeco.opencv.global.opencv_imgcodecs;
+import org.bytedeco.opencv.global.opencv_imgproc;
+import org.bytedeco.opencv.opencv_core.Mat;
+import org.bytedeco.opencv.opencv_core.Point;
+import org.bytedeco.opencv.opencv_core.Scalar;
+import org.wormsim.analyzer.BinaryImage;
+import org.wormsim.analyzer.Box;
+import org.wormsim.analyzer.FrameAnalysis;
+import org.wormsim.analyzer.GrayImage;
+import org.wormsim.skeleton.Spine;
+
+/**
+ * Writes "what the analyzer saw": each ROI frame in gray with the worm mask's outline (green), the
+ * pruned centre line (red), its two endpoints (blue circles) and the frame's status. Either an
+ * MJPEG AVI (one size for all frames) or a folder of PNGs; both are written under a temporary name
+ * and moved into place by {@link #commit()}, and deleted by {@link #close()} otherwise.
+ */
+public final class OverlayWriter implements AutoCloseable {
+    private final Path target;
+    private final Path temp;
+    private final boolean png;
+    private final double fps;
+    private final Box roi;
+    private final OpenCVFrameConverter.ToMat converter = new OpenCVFrameConverter.ToMat();
+    private FFmpegFrameRecorder recorder;
+    private int written;
+    private boolean committed;
+
+    /**
+     * @param target the AVI file or PNG folder to create
+     * @param png a PNG folder (true) or an MJPEG AVI (false)
+     * @param fps frame rate of the AVI
+     * @param roi the ROI, to place full-frame paths on the ROI image
+     */
+    public OverlayWriter(Path target, boolean png, double fps, Box roi) throws IOException {
+        this.target = target;
+        this.png = png;
+        this.fps = fps;
+        this.roi = roi;
+        Path dir = target.toAbsolutePath().getParent();
+        Files.createDirectories(dir);
+        this.temp = png ? Files.createTempDirectory(dir, "." + target.getFileName() + ".")
+                : dir.resolve("." + target.getFileName() + "." + ProcessHandle.current().pid() + ".part.avi");
+    }
+
+    /** Draws and appends one frame; {@code image} is the ROI (null when it failed to decode). */
+    public void write(int index, GrayImage image, FrameAnalysis a, String status) throws IOException {
+        int w = image != null ? image.width() : roi.w();
+        int h = image != null ? image.height() : roi.h();
+        try (Mat gray = image != null ? Mats.fromGray(image) : new Mat(h, w, org.bytedeco.opencv.global.opencv_core.CV_8UC1,
+                new Scalar(0)); Mat bgr = new Mat()) {
+            opencv_imgproc.cvtColor(gray, bgr, opencv_imgproc.COLOR_GRAY2BGR);
+            if (a != null) {
+                draw(bgr, a);
+            }
+            try (Point org = new Point(3, 14); Scalar white = new Scalar(0, 255, 255, 0)) {
+                opencv_imgproc.putText(bgr, index + " " + status, org, opencv_imgproc.FONT_HERSHEY_PLAIN, 1.0, white);
+            }
+            if (png) {
+                Path f = temp.resolve(String.format("%06d.png", index));
+                if (!opencv_imgcodecs.imwrite(f.toString(), bgr)) {
+                    throw new IOException(f + ": cannot write overlay PNG");
+                }
+            } else {
+                record(bgr);
+            }
+            written++;
+        }
+    }
+
+    private void record(Mat bgr) throws IOException {
+        try {
+            if (recorder == null) {
+                recorder = new FFmpegFrameRecorder(temp.toFile(), bgr.cols(), bgr.rows());
+                recorder.setFormat("avi");
+                recorder.setVideoCodec(avcodec.AV_CODEC_ID_MJPEG);
+                recorder.setPixelFormat(avutil.AV_PIX_FMT_YUVJ420P);
+                recorder.setFrameRate(fps);
+                recorder.setVideoQuality(3);
+                recorder.start();
+            }
+            if (bgr.cols() != recorder.getImageWidth() || bgr.rows() != recorder.getImageHeight()) {
+                try (Mat resized = new Mat()) {
+                    opencv_imgproc.resize(bgr, resized, new org.bytedeco.opencv.opencv_core.Size(
+                            recorder.getImageWidth(), recorder.getImageHeight()));
+                    recorder.record(converter.convert(resized));
+                }
+            } else {
+                recorder.record(converter.convert(bgr));
+            }
+        } catch (FFmpegFrameRecorder.Exception e) {
+            throw new IOException(target + ": cannot encode overlay video: " + e.getMessage(), e);
+        }
+    }
+
+    private void draw(Mat bgr, FrameAnalysis a) {
+        BinaryImage m = a.mask();
+        Box b = a.maskBox();
+        org.bytedeco.javacpp.indexer.UByteIndexer ix = bgr.createIndexer();
+        try {
+            if (m != null) {
+                for (int y = 0; y < m.height(); y++) {
+                    for (int x = 0; x < m.width(); x++) {
+                        if (m.get(x, y) && (!m.get(x - 1, y) || !m.get(x + 1, y) || !m.get(x, y - 1) || !m.get(x, y + 1))) {
+                            put(ix, b.x() + x, b.y() + y, 0, 220, 0);
+                        }
+                    }
+                }
+            }
+            Spine p = a.pathPx();
+            if (p != null) {
+                for (int i = 0; i < p.size(); i++) {
+                    put(ix, (int) Math.round(p.x(i)) - roi.x(), (int) Math.round(p.y(i)) - roi.y(), 0, 0, 255);
+                }
+            }
+        } finally {
+            ix.close();
+        }
+        Spine p = a.pathPx();
+        if (p != null) {
+            for (int i : new int[] {0, p.size() - 1}) {
+                try (Point c = new Point((int) Math.round(p.x(i)) - roi.x(), (int) Math.round(p.y(i)) - roi.y());
+                        Scalar blue = new Scalar(255, 80, 0, 0)) {
+                    opencv_imgproc.circle(bgr, c, 3, blue);
+                }
+            }
+        }
+    }
+
+    private static void put(org.bytedeco.javacpp.indexer.UByteIndexer ix, int x, int y, int bl, int g, int r) {
+        if (x >= 0 && y >= 0 && y < ix.size(0) && x < ix.size(1)) {
+            ix.put(y, x, 0, bl);
+            ix.put(y, x, 1, g);
+            ix.put(y, x, 2, r);
+        }
+    }
+
+    /** Finishes the output and moves it into place. */
+    public void commit() throws IOException {
+        if (recorder != null) {
+            try {
+                recorder.stop();
+                recorder.release();
+            } catch (FFmpegFrameRecorder.Exception e) {
+                throw new IOException(target + ": cannot finish overlay video: " + e.getMessage(), e);
+            }
+            recorder = null;
+        }
+        if (written == 0) {
+            return;
+        }
+        deleteRecursively(target);
+        try {
+            Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE);
+        } catch (AtomicMoveNotSupportedException e) {
+            Files.move(temp, target);
+        }
+        committed = true;
+    }
+
+    @Override
+    public void close() throws IOException {
+        if (recorder != null) {
+            try {
+                recorder.release();
+            } catch (FFmpegFrameRecorder.Exception e) {
+                // released either way
+            }
+        }
+        if (!committed) {
+            deleteRecursively(temp);
+        }
+    }
+
+    private static void deleteRecursively(Path p) throws IOException {
+        if (!Files.exists(p)) {
+            return;
+        }
+        if (Files.isDirectory(p)) {
+            try (Stream<Path> s = Files.walk(p)) {
+                for (Path q : s.sorted(Comparator.reverseOrder()).toList()) {
+                    Files.delete(q);
+                }
+            }
+        } else {
+            Files.delete(p);
+        }
+    }
+}
