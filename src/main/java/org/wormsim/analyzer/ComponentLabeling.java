@@ -24,6 +24,15 @@ final class ComponentLabeling {
     private ComponentLabeling() {
     }
 
+    private static int visit(boolean[] px, int[] label, int[] queue, int tail, boolean value, int n, boolean inside,
+            int j) {
+        if (inside && px[j] == value && label[j] == 0) {
+            label[j] = n;
+            queue[tail++] = j;
+        }
+        return tail;
+    }
+
     static Labels label(boolean[] px, int w, int h, boolean value, boolean eight) {
         int[] label = new int[px.length];
         int[] queue = new int[px.length];
@@ -44,23 +53,19 @@ final class ComponentLabeling {
             while (head < tail) {
                 int i = queue[head++];
                 int x = i % w;
-                int y = i / w;
-                for (int dy = -1; dy <= 1; dy++) {
-                    int yy = y + dy;
-                    if (yy < 0 || yy >= h) {
-                        continue;
-                    }
-                    for (int dx = -1; dx <= 1; dx++) {
-                        int xx = x + dx;
-                        if (xx < 0 || xx >= w || (dx == 0 && dy == 0) || (!eight && dx != 0 && dy != 0)) {
-                            continue;
-                        }
-                        int j = yy * w + xx;
-                        if (px[j] == value && label[j] == 0) {
-                            label[j] = n;
-                            queue[tail++] = j;
-                        }
-                    }
+                boolean l = x > 0;
+                boolean r = x < w - 1;
+                boolean u = i >= w;
+                boolean d = i < px.length - w;
+                tail = visit(px, label, queue, tail, value, n, l, i - 1);
+                tail = visit(px, label, queue, tail, value, n, r, i + 1);
+                tail = visit(px, label, queue, tail, value, n, u, i - w);
+                tail = visit(px, label, queue, tail, value, n, d, i + w);
+                if (eight) {
+                    tail = visit(px, label, queue, tail, value, n, u && l, i - w - 1);
+                    tail = visit(px, label, queue, tail, value, n, u && r, i - w + 1);
+                    tail = visit(px, label, queue, tail, value, n, d && l, i + w - 1);
+                    tail = visit(px, label, queue, tail, value, n, d && r, i + w + 1);
                 }
             }
             sizes[n] = tail;

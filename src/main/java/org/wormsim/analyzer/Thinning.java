@@ -58,11 +58,20 @@ public final class Thinning {
                 p[(y + 1) * w + x + 1] = in.get(x, y);
             }
         }
-        boolean[] mark = new boolean[p.length];
+        int[] live = new int[in.count()];
+        int n = 0;
+        for (int i = 0; i < p.length; i++) {
+            if (p[i]) {
+                live[n++] = i;
+            }
+        }
+        int[] del = new int[n];
         boolean changed = true;
         while (changed) {
-            changed = subIteration(p, mark, w, h, 0);
-            changed |= subIteration(p, mark, w, h, 1);
+            int before = n;
+            n = subIteration(p, live, n, del, w, 0);
+            n = subIteration(p, live, n, del, w, 1);
+            changed = n < before;
         }
         removeStairs(p, w, h);
         boolean[] out = new boolean[in.width() * in.height()];
@@ -72,40 +81,42 @@ public final class Thinning {
         return BinaryImage.wrap(in.width(), in.height(), out);
     }
 
-    private boolean subIteration(boolean[] p, boolean[] mark, int w, int h, int iter) {
-        boolean any = false;
-        for (int y = 1; y < h - 1; y++) {
-            for (int x = 1; x < w - 1; x++) {
-                int i = y * w + x;
-                if (!p[i]) {
-                    continue;
-                }
-                boolean p2 = p[i - w];
-                boolean p3 = p[i - w + 1];
-                boolean p4 = p[i + 1];
-                boolean p5 = p[i + w + 1];
-                boolean p6 = p[i + w];
-                boolean p7 = p[i + w - 1];
-                boolean p8 = p[i - 1];
-                boolean p9 = p[i - w - 1];
-                boolean del = algorithm == Algorithm.GUO_HALL
-                        ? guoHall(iter, p2, p3, p4, p5, p6, p7, p8, p9)
-                        : zhangSuen(iter, p2, p3, p4, p5, p6, p7, p8, p9);
-                if (del) {
-                    mark[i] = true;
-                    any = true;
-                }
+    /**
+     * One parallel sub-iteration over the {@code n} live pixels: marks the deletable ones against
+     * the unchanged image, then deletes them and compacts {@code live}; returns the new count.
+     */
+    private int subIteration(boolean[] p, int[] live, int n, int[] del, int w, int iter) {
+        int d = 0;
+        for (int k = 0; k < n; k++) {
+            int i = live[k];
+            boolean p2 = p[i - w];
+            boolean p3 = p[i - w + 1];
+            boolean p4 = p[i + 1];
+            boolean p5 = p[i + w + 1];
+            boolean p6 = p[i + w];
+            boolean p7 = p[i + w - 1];
+            boolean p8 = p[i - 1];
+            boolean p9 = p[i - w - 1];
+            boolean rm = algorithm == Algorithm.GUO_HALL
+                    ? guoHall(iter, p2, p3, p4, p5, p6, p7, p8, p9)
+                    : zhangSuen(iter, p2, p3, p4, p5, p6, p7, p8, p9);
+            if (rm) {
+                del[d++] = k;
             }
         }
-        if (any) {
-            for (int i = 0; i < p.length; i++) {
-                if (mark[i]) {
-                    p[i] = false;
-                    mark[i] = false;
-                }
+        if (d == 0) {
+            return n;
+        }
+        for (int j = 0; j < d; j++) {
+            p[live[del[j]]] = false;
+        }
+        int m = 0;
+        for (int k = 0; k < n; k++) {
+            if (p[live[k]]) {
+                live[m++] = live[k];
             }
         }
-        return any;
+        return m;
     }
 
     private static int b(boolean v) {

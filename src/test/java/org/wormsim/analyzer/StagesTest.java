@@ -1,0 +1,261 @@
+package org.wormsim.analyzer;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.skeleton.Spine;
+
+class StagesTest {
+    private static final Thinning GUO_HALL = new Thinning(new Thinning.Settings("guo_hall"));
+    private static final Thinning ZHANG_SUEN = new Thinning(new Thinning.Settings("zhang_suen"));
+
+    private static final String[] THICK_LINE = {
+        "..........................",
+        ".########################.",
+        ".########################.",
+        ".########################.",
+        "..........................",
+    };
+
+    private static final String[] RING = {
+        "...........",
+        "...#####...",
+        "..##...##..",
+        ".##.....##.",
+        ".#.......#.",
+        ".#.......#.",
+        ".#.......#.",
+        ".##.....##.",
+        "..##...##..",
+        "...#####...",
+        "...........",
+    };
+
+    @Test
+    void thickLineThinsToOnePixelWideAndKeepsItsEnds() {
+        for (Thinning t : new Thinning[] {GUO_HALL, ZHANG_SUEN}) {
+            BinaryImage s = t.apply(BinaryImage.fromAscii(THICK_LINE));
+            assertOnePixelWide(s);
+            Box b = s.bounds();
+            assertTrue(b.x() <= 3 && b.right() >= 23, "ends kept within the half-width + 1 px:\n" + s);
+            assertEquals(1, b.h(), "a straight line stays straight:\n" + s);
+        }
+    }
+
+    @Test
+    void twoPixelLineThinsToOnePixelWideAndKeepsItsEnds() {
+        BinaryImage s = GUO_HALL.apply(BinaryImage.fromAscii(
+                "....................",
+                ".##################.",
+                ".##################.",
+                "...................."));
+        assertOnePixelWide(s);
+        Box b = s.bounds();
+        assertTrue(b.x() <= 2 && b.right() >= 18, "ends kept:\n" + s);
+    }
+
+    @Test
+    void twoPixelDiagonalLineThinsToOneConnectedPixelLine() {
+        String[] rows = new String[12];
+        for (int y = 0; y < 12; y++) {
+            StringBuilder r = new StringBuilder(".".repeat(14));
+            r.setCharAt(y + 1, '#');
+            r.setCharAt(y + 2, '#');
+            rows[y] = r.toString();
+        }
+        BinaryImage s = GUO_HALL.apply(BinaryImage.fromAscii(rows));
+        assertOnePixelWide(s);
+        EndpointPruning.Result p = new EndpointPruning().apply(s);
+        assertEquals(FrameStatus.OK, p.status());
+        assertEquals(s.count(), p.path().size(), "no side branches:\n" + s);
+        assertTrue(p.path().length() > 13, "ends kept, length " + p.path().length());
+    }
+
+    @Test
+    void thinnedLineHasNoStairSteps() {
+        BinaryImage staircase = BinaryImage.fromAscii(
+                "........",
+                ".##.....",
+                "..##....",
+                "...##...",
+                "....##..",
+                "........");
+        BinaryImage s = GUO_HALL.apply(staircase);
+        assertOnePixelWide(s);
+        for (int y = 0; y < s.height(); y++) {
+            for (int x = 0; x < s.width(); x++) {
+                if (s.get(x, y)) {
+                    boolean corner = (s.get(x, y - 1) || s.get(x, y + 1)) && (s.get(x - 1, y) || s.get(x + 1, y));
+                    assertFalse(corner, "4-connected corner at " + x + "," + y + ":\n" + s);
+                }
+            }
+        }
+    }
+
+    @Test
+    void ringStaysARingUntilHolesAreFilledThenBecomesADisc() {
+        BinaryImage ring = BinaryImage.fromAscii(RING);
+        BinaryImage kept = new LargestRegion().apply(ring);
+        assertEquals(ring, kept, "the ring is one region");
+        BinaryImage skel = GUO_HALL.apply(kept);
+        assertEquals(FrameStatus.LOOP, new EndpointPruning().apply(skel).status(), "a ring thins to a loop:\n" + skel);
+        BinaryImage disc = new HoleFilling().apply(kept);
+        assertTrue(disc.get(5, 5) && disc.get(3, 4), "centre filled:\n" + disc);
+        assertEquals(ring.count() + 37, disc.count(), "exactly the hole was filled:\n" + disc);
+        EndpointPruning.Result after = new EndpointPruning().apply(GUO_HALL.apply(disc));
+        assertEquals(FrameStatus.OK, after.status(), "a disc thins to a dot or a short line");
+    }
+
+    @Test
+    void loopDetectionTellsEnclosedAgarFromASmallCoreHole() {
+        BinaryImage ring = BinaryImage.fromAscii(RING);
+        BinaryImage disc = new HoleFilling().apply(ring);
+        assertTrue(new LoopDetection(new LoopDetection.Settings(3)).apply(ring, disc));
+        BinaryImage thinCore = BinaryImage.fromAscii(
+                "............",
+                ".##########.",
+                ".#........#.",
+                ".##########.",
+                "............");
+        assertFalse(new LoopDetection(new LoopDetection.Settings(2)).apply(thinCore, new HoleFilling().apply(thinCore)));
+    }
+
+    @Test
+    void ofThreeBlobsTheLargestSurvives() {
+        BinaryImage in = BinaryImage.fromAscii(
+                "##......###",
+                "##......###",
+                "........###",
+                "...#.......",
+                "..###......",
+                "...#.......");
+        BinaryImage out = new LargestRegion().apply(in);
+        assertEquals(9, out.count());
+        assertTrue(out.get(9, 1) && !out.get(0, 0) && !out.get(3, 4));
+    }
+
+    @Test
+    void diagonalNeighboursBelongToOneRegion() {
+        BinaryImage in = BinaryImage.fromAscii(
+                "#....",
+                ".#...",
+                "..#..",
+                "....#");
+        assertEquals(3, new LargestRegion().apply(in).count());
+    }
+
+    @Test
+    void tSkeletonPrunesToItsLongestEndpointPath() {
+        BinaryImage t = BinaryImage.fromAscii(
+                "...............",
+                ".#############.",
+                ".......#.......",
+                ".......#.......",
+                ".......#.......",
+                "...............");
+        EndpointPruning.Result r = new EndpointPruning().apply(t);
+        assertEquals(FrameStatus.OK, r.status());
+        Spine p = r.path();
+        assertEquals(13, p.size());
+        assertEquals(12.0, p.length(), 1e-9);
+        assertEquals(1, p.y(0));
+        assertEquals(1, p.y(p.size() - 1));
+        assertEquals(12, Math.abs(p.x(0) - p.x(p.size() - 1)));
+    }
+
+    @Test
+    void ySkeletonPrunesToTheLongerArmAndStem() {
+        BinaryImage y = BinaryImage.fromAscii(
+                "#.......#..",
+                ".#.....#...",
+                "..#...#....",
+                "...#.#.....",
+                "....#......",
+                "....#......",
+                "....#......",
+                "....#......",
+                "....#......",
+                "....#......",
+                "....#......",
+                "....#......",
+                "....#......");
+        EndpointPruning.Result r = new EndpointPruning().apply(y);
+        Spine p = r.path();
+        assertEquals(4 * Math.sqrt(2) + 8, p.length(), 1e-9, "one arm plus the stem beats arm to arm (8 sqrt 2)");
+        assertEquals(12.0, Math.max(p.y(0), p.y(p.size() - 1)));
+        assertEquals(0.0, Math.min(p.y(0), p.y(p.size() - 1)));
+    }
+
+    @Test
+    void stagesDoNotMutateTheirInput() {
+        BinaryImage ring = BinaryImage.fromAscii(RING);
+        BinaryImage copy = BinaryImage.of(ring.width(), ring.height(), ring.toArray());
+        new LargestRegion().apply(ring);
+        new HoleFilling().apply(ring);
+        GUO_HALL.apply(ring);
+        ZHANG_SUEN.apply(ring);
+        new EndpointPruning().apply(ring);
+        new LoopDetection(new LoopDetection.Settings(2)).apply(ring, new HoleFilling().apply(ring));
+        assertEquals(copy, ring);
+        GrayImage g = GrayImage.fromAscii("99999", "90009", "99999");
+        GrayImage gc = GrayImage.of(5, 3, g.toArray());
+        new LocalThreshold(new LocalThreshold.Settings(3, 6, 2)).apply(g);
+        new PolarityDetection().apply(g);
+        g.inverted();
+        assertEquals(gc, g);
+    }
+
+    @Test
+    void localRuleMarksADarkStripeOnALightField() {
+        String[] rows = new String[9];
+        for (int y = 0; y < rows.length; y++) {
+            rows[y] = y >= 3 && y <= 5 ? "888822222222222288888" : "888888888898888888888";
+        }
+        BinaryImage b = new LocalThreshold(new LocalThreshold.Settings(5, 6, 2)).apply(GrayImage.fromAscii(rows));
+        assertTrue(b.get(10, 4) && b.get(5, 3) && b.get(15, 5), "stripe is worm:\n" + b);
+        assertFalse(b.get(10, 0) || b.get(10, 8) || b.get(1, 4), "field is not:\n" + b);
+    }
+
+    @Test
+    void polarityDetectionSeesALightWormOnBlack() {
+        String[] rows = new String[9];
+        for (int y = 0; y < rows.length; y++) {
+            rows[y] = y >= 3 && y <= 5 ? "000066666666666600000" : "000000000000000000000";
+        }
+        assertTrue(new PolarityDetection().apply(GrayImage.fromAscii(rows)));
+        assertFalse(new PolarityDetection().apply(GrayImage.fromAscii(rows).inverted()));
+    }
+
+    /** Every pixel has at most two 8-neighbours except at junctions, and no 2×2 block is full. */
+    private static void assertOnePixelWide(BinaryImage s) {
+        for (int y = 0; y < s.height() - 1; y++) {
+            for (int x = 0; x < s.width() - 1; x++) {
+                assertFalse(s.get(x, y) && s.get(x + 1, y) && s.get(x, y + 1) && s.get(x + 1, y + 1),
+                        "2x2 block at " + x + "," + y + ":\n" + s);
+            }
+        }
+        assertEquals(1, componentCount(s), "one 8-connected piece:\n" + s);
+        for (int y = 0; y < s.height(); y++) {
+            for (int x = 0; x < s.width(); x++) {
+                if (s.get(x, y)) {
+                    int n = 0;
+                    for (int dy = -1; dy <= 1; dy++) {
+                        for (int dx = -1; dx <= 1; dx++) {
+                            if ((dx != 0 || dy != 0) && s.get(x + dx, y + dy)) {
+                                n++;
+                            }
+                        }
+                    }
+                    assertTrue(n <= 2, "pixel " + x + "," + y + " has " + n + " neighbours:\n" + s);
+                }
+            }
+        }
+    }
+
+    private static int componentCount(BinaryImage s) {
+        return ComponentLabeling.label(s.toArray(), s.width(), s.height(), true, true).count();
+    }
+}
