@@ -1,0 +1,76 @@
+package org.wormsim.io;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.skeleton.HeadTag;
+import org.wormsim.skeleton.Spine;
+
+class BodyFileTest {
+    private static BodyRecording sample(HeadTag tag, double umPerPx) {
+        Map<String, String> prov = new LinkedHashMap<>();
+        prov.put("analyzer", "wormsim test");
+        prov.put("settings", "{\"a\":1,\"b\":\"x: y\"}");
+        List<BodyFrame> frames = List.of(
+                new BodyFrame(0, 0, FrameStatus.OK, Spine.of(new double[] {10, 20, 11, 21, 12, 21})),
+                new BodyFrame(1, 0.03125, FrameStatus.LOOP, null),
+                new BodyFrame(2, 0.0625, FrameStatus.OK, Spine.of(new double[] {10.5, 20.25})),
+                new BodyFrame(3, 0.09375, FrameStatus.DECODE_ERROR, null));
+        return new BodyRecording("/clips/a b.avi", 640, 480, new int[] {5, 6, 300, 200}, 32, umPerPx, prov, frames, tag);
+    }
+
+    @Test
+    void writtenBodyFileReadsBackIdentically(@TempDir Path dir) throws Exception {
+        Path f = dir.resolve("a.body.txt");
+        BodyRecording r = sample(null, Double.NaN);
+        BodyFile.write(f, r);
+        BodyRecording back = BodyFile.read(f);
+        assertEquals(r.source(), back.source());
+        assertEquals(640, back.frameWidthPx());
+        assertEquals(480, back.frameHeightPx());
+        assertArrayEquals(r.roi(), back.roi());
+        assertEquals(32, back.fps());
+        assertTrue(Double.isNaN(back.umPerPx()));
+        assertEquals(r.provenance(), back.provenance());
+        assertEquals(r.frames(), back.frames());
+        assertNull(back.headTag());
+        assertTrue(Files.readString(f).contains("\n0 0.000000 ok 10,20 11,21 12,21\n1 0.031250 loop\n"));
+    }
+
+    @Test
+    void headTagAndPixelSizeSurviveARewrite(@TempDir Path dir) throws Exception {
+        Path f = dir.resolve("a.body.txt");
+        BodyFile.write(f, sample(null, 2.5));
+        HeadTag tag = new HeadTag(0, 10, 20, HeadTag.Source.MANUAL, 1);
+        BodyFile.write(f, BodyFile.read(f).withHeadTag(tag));
+        BodyRecording back = BodyFile.read(f);
+        assertEquals(tag, back.headTag());
+        assertEquals(2.5, back.umPerPx());
+        assertEquals(4, back.frames().size());
+    }
+
+    @Test
+    void damagedBodyFileIsRejectedNamingFileAndLine(@TempDir Path dir) throws Exception {
+        Path f = dir.resolve("a.body.txt");
+        BodyFile.write(f, sample(null, Double.NaN));
+        Files.writeString(f, Files.readString(f).replace("1 0.031250 loop", "1 0.031250 ok"));
+        InputException e = assertThrows(InputException.class, () -> BodyFile.read(f));
+        assertTrue(e.getMessage().startsWith(f + ": line "), e.getMessage());
+        Files.writeString(f, "hello\n");
+        assertThrows(InputException.class, () -> BodyFile.read(f));
+        assertTrue(BodyFile.readHeader(f).isEmpty());
+    }
+}
