@@ -37,7 +37,7 @@ final class VideoFileSource implements FrameSource {
             grabber.start();
         } catch (Exception | LinkageError e) {
             closeQuietly();
-            throw new InputException(input + ": not a video FFmpeg can read (" + oneLine(e) + ")");
+            throw new InputException(input + ": not a video FFmpeg can read (" + ffmpegReason(e) + ")");
         }
         if (!grabber.hasVideo() || grabber.getImageWidth() <= 0 || grabber.getImageHeight() <= 0) {
             closeQuietly();
@@ -57,7 +57,20 @@ final class VideoFileSource implements FrameSource {
         this.fps = f;
         this.from = from;
         this.to = to;
-        this.expected = grabber.getLengthInVideoFrames();
+        this.expected = announcedFrames();
+    }
+
+    /** The stream header's frame count (AVI/MP4 store it; it survives truncation), else FFmpeg's estimate. */
+    private int announcedFrames() {
+        int vs = grabber.getVideoStream();
+        org.bytedeco.ffmpeg.avformat.AVFormatContext fc = grabber.getFormatContext();
+        if (fc != null && vs >= 0 && vs < fc.nb_streams()) {
+            long n = fc.streams(vs).nb_frames();
+            if (n > 0 && n < Integer.MAX_VALUE) {
+                return (int) n;
+            }
+        }
+        return grabber.getLengthInVideoFrames();
     }
 
     @Override
@@ -149,6 +162,22 @@ final class VideoFileSource implements FrameSource {
         } catch (Exception e) {
             // nothing useful to do: the grabber is released either way
         }
+    }
+
+    /** FFmpeg's own text for the error code in a grabber message, else the message's first line. */
+    static String ffmpegReason(Throwable e) {
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("error (-?\\d+)").matcher(oneLine(e));
+        if (m.find()) {
+            byte[] buf = new byte[256];
+            if (avutil.av_strerror(Integer.parseInt(m.group(1)), buf, buf.length) == 0) {
+                int n = 0;
+                while (n < buf.length && buf[n] != 0) {
+                    n++;
+                }
+                return new String(buf, 0, n, java.nio.charset.StandardCharsets.UTF_8);
+            }
+        }
+        return oneLine(e);
     }
 
     static String oneLine(Throwable e) {

@@ -1,0 +1,218 @@
+package org.wormsim.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.attribute.FileTime;
+import java.util.List;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.io.BodyFile;
+import org.wormsim.io.Json;
+import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.video.TestVideos;
+import picocli.CommandLine;
+
+class AnalyzeCommandTest {
+    static final Path TIERPSY = Path.of("data/tierpsy-lowres/test.avi");
+    static final Path BROEKMANS = Path.of("data/broekmans-omega-turn/Video_S1_omega_turn.avi");
+    static final Path WORMPOSE = Path.of("data/wormpose-sample/frames");
+
+    record Run(int exit, String out, String err) {
+    }
+
+    static Run run(String... args) {
+        CommandLine cl = WormsimCommand.commandLine();
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        cl.setOut(new PrintWriter(out));
+        cl.setErr(new PrintWriter(err));
+        int exit = cl.execute(args);
+        return new Run(exit, out.toString(), err.toString());
+    }
+
+    private static List<String> listing(Path dir) throws Exception {
+        if (!Files.exists(dir)) {
+            return List.of();
+        }
+        try (Stream<Path> s = Files.list(dir)) {
+            return s.map(p -> p.getFileName().toString()).sorted().toList();
+        }
+    }
+
+    @Test
+    void videoBecomesBodyFileWconAndOverlay(@TempDir Path out) throws Exception {
+        Run r = run("analyze", TIERPSY.toString(), "--frames", "0:59", "--overlay", "--out", out.toString());
+        assertEquals(0, r.exit(), r.err());
+        assertTrue(r.out().contains("60 frames: ok"), r.out());
+        assertEquals(List.of("test.body.txt", "test.overlay.avi", "test.wcon"), listing(out), "no temporary files left");
+        BodyRecording b = BodyFile.read(out.resolve("test.body.txt"));
+        assertEquals(60, b.frames().size());
+        assertEquals(15, b.fps());
+        assertEquals(128, b.frameWidthPx());
+        assertTrue(Double.isNaN(b.umPerPx()));
+        assertTrue(b.provenance().get("settings").contains("\"frames\":\"0:59\""));
+        assertTrue(b.provenance().get("analyzer").startsWith("wormsim "));
+        assertTrue(Files.readString(out.resolve("test.body.txt")).contains("# um_per_px: unknown\n# unit: px\n"));
+        JsonNode w = Json.mapper().readTree(out.resolve("test.wcon").toFile());
+        assertEquals("pixels", w.at("/units/x").asText());
+        assertEquals("?", w.at("/data/0/head").asText());
+        long ok = b.frames().stream().filter(f -> f.ok()).count();
+        assertEquals(ok, w.at("/data/0/t").size());
+        assertEquals(b.frames().stream().filter(f -> f.ok()).findFirst().get().pathPx().size(), w.at("/data/0/x/0").size());
+        assertTrue(Files.size(out.resolve("test.overlay.avi")) > 10_000);
+    }
+
+    @Test
+    void imageFolderWithPixelSizeGivesMicrometreWconAndPngOverlay(@TempDir Path out) throws Exception {
+        Run r = run("analyze", WORMPOSE.toString(), "--fps", "15", "--frames", "150:159", "--um-per-px", "4",
+                "--overlay", "--out", out.toString());
+        assertEquals(0, r.exit(), r.err());
+        BodyRecording b = BodyFile.read(out.resolve("frames.body.txt"));
+        assertEquals(10, b.frames().size());
+        assertEquals(150, b.frames().get(0).index());
+        assertEquals(10.0, b.frames().get(0).timeS(), 1e-9);
+        assertEquals(4.0, b.umPerPx());
+        JsonNode w = Json.mapper().readTree(out.resolve("frames.wcon").toFile());
+        assertEquals("um", w.at("/units/x").asText());
+        assertEquals(10, listing(out.resolve("frames.overlay")).size());
+    }
+
+    @Test
+    void upToDateClipIsSkippedUnlessForcedOrSettingsChange(@TempDir Path out) throws Exception {
+        String[] args = {"analyze", TIERPSY.toString(), "--frames", "0:9", "--out", out.toString()};
+        assertEquals(0, run(args).exit());
+        Path body = out.resolve("test.body.txt");
+        FileTime first = Files.getLastModifiedTime(body);
+        Run again = run(args);
+        assertEquals(0, again.exit());
+        assertTrue(again.out().contains("up to date, skipped"), again.out());
+        assertEquals(first, Files.getLastModifiedTime(body));
+        Run forced = run("analyze", TIERPSY.toString(), "--frames", "0:9", "--force", "--out", out.toString());
+        assertTrue(forced.out().contains("10 frames"), forced.out());
+        Run changed = run("analyze", TIERPSY.toString(), "--frames", "0:9", "--set", "region.minAreaPx=40",
+                "--out", out.toString());
+        assertTrue(changed.out().contains("10 frames"), "new settings redo the clip: " + changed.out());
+    }
+
+    @Test
+    void batchGoesOnAfterAFailedClipAndExitsOne(@TempDir Path dir) throws Exception {
+        Path out = dir.resolve("out");
+        Path missing = dir.resolve("missing.avi");
+        Run r = run("analyze", missing.toString(), TIERPSY.toString(), "--frames", "0:19", "--out", out.toString());
+        assertEquals(1, r.exit());
+        assertTrue(r.err().contains("wormsim: " + missing + ": no such file or folder"), r.err());
+        assertTrue(r.out().contains("1 of 2 clips done, 1 failed"), r.out());
+        assertTrue(r.out().contains("FAILED " + missing), r.out());
+        assertTrue(r.out().contains("20 frames: ok"), "per-clip counts by status: " + r.out());
+        assertEquals(List.of("test.body.txt", "test.wcon"), listing(out));
+    }
+
+    @Test
+    void missingFileExitsTwoNamingIt(@TempDir Path dir) {
+        Path f = dir.resolve("nope.avi");
+        assertBadInput(run("analyze", f.toString(), "--out", dir.resolve("o").toString()), f + ": no such file or folder");
+    }
+
+    @Test
+    void truncatedVideoIsRejectedWithoutAPartialBodyFile(@TempDir Path dir) throws Exception {
+        Path cut = dir.resolve("cut.avi");
+        byte[] all = Files.readAllBytes(BROEKMANS);
+        Files.write(cut, java.util.Arrays.copyOf(all, all.length * 2 / 5));
+        Path out = dir.resolve("o");
+        Run r = run("analyze", cut.toString(), "--roi", "25,61,691,515", "--overlay", "--out", out.toString());
+        assertBadInput(r, cut + ": truncated or corrupt video");
+        assertEquals(List.of(), listing(out), "nothing written, nothing left over");
+    }
+
+    @Test
+    void videoWithZeroFramesExitsTwo(@TempDir Path dir) throws Exception {
+        Path f = TestVideos.zeroFrames(dir.resolve("empty.avi"));
+        Run r = run("analyze", f.toString(), "--out", dir.resolve("o").toString());
+        assertEquals(2, r.exit(), r.err());
+        assertTrue(r.err().startsWith("wormsim: " + f + ": "), r.err());
+        assertEquals(1, r.err().strip().lines().count(), r.err());
+        assertFalse(Files.exists(dir.resolve("o/empty.body.txt")));
+    }
+
+    @Test
+    void frameRangeBeyondTheEndExitsTwo(@TempDir Path dir) {
+        assertBadInput(run("analyze", TIERPSY.toString(), "--frames", "9000:", "--out", dir.toString()),
+                TIERPSY + ": no frames at or after frame 9000");
+    }
+
+    @Test
+    void textFileNamedAviExitsTwo(@TempDir Path dir) throws Exception {
+        Path f = Files.writeString(dir.resolve("notes.avi"), "this is not a video\n");
+        assertBadInput(run("analyze", f.toString(), "--out", dir.resolve("o").toString()),
+                f + ": not a video FFmpeg can read (Invalid data found when processing input)");
+    }
+
+    @Test
+    void roiOutsideTheFrameExitsTwo(@TempDir Path dir) {
+        assertBadInput(run("analyze", TIERPSY.toString(), "--roi", "100,50,64,64", "--out", dir.toString()),
+                TIERPSY + ": ROI 100,50,64,64 (x,y,w,h) is outside the 128x96 frame");
+    }
+
+    @Test
+    void malformedRoiExitsTwo(@TempDir Path dir) {
+        assertBadInput(run("analyze", TIERPSY.toString(), "--roi", "1,2,3", "--out", dir.toString()),
+                "--roi: expected x,y,w,h, got '1,2,3'");
+    }
+
+    @Test
+    void emptyImageFolderExitsTwo(@TempDir Path dir) throws Exception {
+        Path empty = Files.createDirectory(dir.resolve("frames"));
+        Files.writeString(empty.resolve("readme.txt"), "no images here");
+        assertBadInput(run("analyze", empty.toString(), "--fps", "10", "--out", dir.resolve("o").toString()),
+                empty + ": folder holds no PNG, JPEG or TIFF images");
+    }
+
+    @Test
+    void imageFolderWithoutFrameRateExitsTwo(@TempDir Path dir) {
+        assertBadInput(run("analyze", WORMPOSE.toString(), "--out", dir.toString()),
+                WORMPOSE + ": an image folder has no frame rate; pass --fps");
+    }
+
+    @Test
+    void unreadableImageInAFolderIsADecodeErrorFrame(@TempDir Path dir) throws Exception {
+        Path frames = Files.createDirectory(dir.resolve("clip"));
+        for (int i = 150; i < 155; i++) {
+            Files.copy(WORMPOSE.resolve(String.format("%05d.png", i)), frames.resolve(String.format("%05d.png", i)));
+        }
+        Files.writeString(frames.resolve("00152.png"), "broken");
+        Run r = run("analyze", frames.toString(), "--fps", "15", "--out", dir.resolve("o").toString());
+        assertEquals(0, r.exit(), r.err());
+        BodyRecording b = BodyFile.read(dir.resolve("o/clip.body.txt"));
+        assertEquals(5, b.frames().size());
+        assertEquals(FrameStatus.DECODE_ERROR, b.frames().get(2).status());
+    }
+
+    @Test
+    void badConfigValueExitsTwoNamingTheKey(@TempDir Path dir) {
+        assertBadInput(run("analyze", TIERPSY.toString(), "--set", "thinning.algorithm=\"magic\"", "--out", dir.toString()),
+                "thinning.algorithm: must be guo_hall or zhang_suen, got 'magic'");
+    }
+
+    @Test
+    void benchAnalyzeReportsDecodeAndPipelineSpeed() {
+        Run r = run("bench", "analyze", TIERPSY.toString());
+        assertEquals(0, r.exit(), r.err());
+        assertTrue(r.out().contains("decode only:    563 frames"), r.out());
+        assertTrue(r.out().matches("(?s).*whole pipeline: 563 frames in [0-9.]+ s = [0-9]+ frames/s.*"), r.out());
+    }
+
+    private static void assertBadInput(Run r, String message) {
+        assertEquals(2, r.exit(), r.err());
+        assertTrue(r.err().startsWith("wormsim: " + message), r.err());
+        assertEquals(1, r.err().strip().lines().count(), "one line: " + r.err());
+    }
+}

@@ -1,0 +1,24 @@
+package org.wormsim.video;
+
+import java.nio.file.Path;
+import org.bytedeco.ffmpeg.global.avcodec;
+import org.bytedeco.javacv.FFmpegFrameRecorder;
+
+/** Writes odd videos for tests. */
+public final class TestVideos {
+    private TestVideos() {
+    }
+
+    /** A valid AVI container with a video stream and no frames. */
+    public static Path zeroFrames(Path file) throws Exception {
+        try (FFmpegFrameRecorder r = new FFmpegFrameRecorder(file.toFile(), 64, 48)) {
+            r.setFormat("avi");
+            r.setVideoCodec(avcodec.AV_CODEC_ID_MJPEG);
+            r.setPixelFormat(org.bytedeco.ffmpeg.global.avutil.AV_PIX_FMT_YUVJ420P);
+            r.setFrameRate(10);
+            r.start();
+            r.stop();
+        }
+        return file;
+    }
+}
