@@ -10,15 +10,27 @@ import org.wormsim.model.MuscleActivations;
  * at every tick n (times n·Δt, n ≥ 1) each joint takes its anterior neighbour's previous value and
  * the head joint takes sin(2πn/λ); values hold between ticks. Motor activation is |a_k|·w_k,
  * routed to the ventral cells (MVL, MVR) when a_k &gt; 0 and to the dorsal cells (MDL, MDR) when
- * a_k &lt; 0 (cross-inhibition).
+ * a_k &lt; 0 (cross-inhibition). An optional phase offset φ₀ makes the head take
+ * sin(2πn/λ + φ₀), so seeded runs start the gait at different phases.
  */
 public final class CpgController implements Controller {
     private final Cpg cpg;
     private final double[] interneurons;
+    private final double phaseRad;
     private long ticks;
 
+    /** The paper's CPG, head phase 0 at the start. */
     public CpgController(Cpg cpg) {
+        this(cpg, 0.0);
+    }
+
+    /** @param phaseRad head oscillator phase offset φ₀, rad, finite */
+    public CpgController(Cpg cpg, double phaseRad) {
+        if (!Double.isFinite(phaseRad)) {
+            throw new IllegalArgumentException("phase must be finite");
+        }
         this.cpg = cpg;
+        this.phaseRad = phaseRad;
         this.interneurons = new double[cpg.weights().size()];
     }
 
@@ -35,7 +47,7 @@ public final class CpgController implements Controller {
     void tick() {
         ticks++;
         System.arraycopy(interneurons, 0, interneurons, 1, interneurons.length - 1);
-        interneurons[0] = Math.sin(2 * Math.PI * ticks / cpg.wavelengthJoints());
+        interneurons[0] = Math.sin(2 * Math.PI * ticks / cpg.wavelengthJoints() + phaseRad);
     }
 
     /** Interneuron activation a_k of joint {@code k} (0-based) after the ticks so far. */

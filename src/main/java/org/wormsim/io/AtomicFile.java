@@ -39,6 +39,15 @@ public final class AtomicFile {
         }
     }
 
+    /** Writes {@code value} as indented JSON with the strict mapper. */
+    public static void writeJson(Path target, Object value) throws IOException {
+        byte[] bytes = Json.mapper().writeValueAsBytes(value);
+        write(target, out -> {
+            out.write(bytes);
+            out.write('\n');
+        });
+    }
+
     public static void writeString(Path target, String text) throws IOException {
         write(target, out -> out.write(text.getBytes(java.nio.charset.StandardCharsets.UTF_8)));
     }

@@ -31,7 +31,7 @@ public final class Wcon {
 
     public static void write(Path file, SkeletonSeries s, Head head) throws IOException {
         ObjectNode root = toJson(s, head);
-        AtomicFile.write(file, out -> Json.mapper().writeValue(new NonClosing(out), root));
+        AtomicFile.writeJson(file, root);
     }
 
     static ObjectNode toJson(SkeletonSeries s, Head head) {
@@ -74,22 +74,5 @@ public final class Wcon {
 
     private static double round(double v, int digits) {
         return Double.parseDouble(Decimal.format(v, digits));
-    }
-
-    /** Lets Jackson write into a stream that {@link AtomicFile} closes itself. */
-    private static final class NonClosing extends java.io.FilterOutputStream {
-        NonClosing(java.io.OutputStream out) {
-            super(out);
-        }
-
-        @Override
-        public void write(byte[] b, int off, int len) throws IOException {
-            out.write(b, off, len);
-        }
-
-        @Override
-        public void close() throws IOException {
-            flush();
-        }
     }
 }

@@ -1,0 +1,111 @@
+package org.wormsim.sim;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Map;
+import java.util.stream.Stream;
+import org.wormsim.io.AtomicFile;
+import org.wormsim.io.InputException;
+import org.wormsim.io.Json;
+import org.wormsim.io.SkeletonFile;
+import org.wormsim.io.Version;
+import org.wormsim.io.Wcon;
+import org.wormsim.model.WormConfig;
+import org.wormsim.skeleton.LengthUnit;
+import org.wormsim.skeleton.SkeletonSeries;
+
+/**
+ * The output folder of one {@code simulate} run: {@code config.json} (the resolved config),
+ * {@code run.json} (program version, run options, outcome), {@code worm.skeleton.csv} and
+ * {@code worm.wcon}. Each file is written atomically; nothing here depends on the wall clock, so the
+ * same config and options give byte-identical files.
+ */
+public final class RunOutput {
+    public static final String CONFIG = "config.json";
+    public static final String RUN = "run.json";
+    public static final String SKELETON = "worm" + SkeletonFile.SUFFIX;
+    public static final String WCON = "worm.wcon";
+
+    private final Path dir;
+
+    private RunOutput(Path dir) {
+        this.dir = dir;
+    }
+
+    /**
+     * Prepares {@code dir}: creates it, or accepts it if empty, or if {@code force}.
+     *
+     * @throws InputException when it cannot be created or written, or holds files and not force
+     */
+    public static RunOutput prepare(Path dir, boolean force) {
+        if (Files.exists(dir) && !Files.isDirectory(dir)) {
+            throw new InputException("--out " + dir + ": exists and is not a directory");
+        }
+        if (Files.isDirectory(dir) && !force) {
+            try (Stream<Path> s = Files.list(dir)) {
+                if (s.findAny().isPresent()) {
+                    throw new InputException("--out " + dir + ": directory is not empty (use --force to overwrite)");
+                }
+            } catch (IOException e) {
+                throw new InputException("--out " + dir + ": cannot list: " + e.getMessage());
+            }
+        }
+        try {
+            Files.createDirectories(dir);
+            Path probe = Files.createTempFile(dir, ".probe", ".part");
+            Files.delete(probe);
+        } catch (IOException e) {
+            throw new InputException("--out " + dir + ": cannot write there (" + e.getClass().getSimpleName()
+                    + (e.getMessage() == null ? "" : ": " + e.getMessage()) + ")");
+        }
+        return new RunOutput(dir);
+    }
+
+    public Path dir() {
+        return dir;
+    }
+
+    /** Provenance lines for the skeleton file header. */
+    public static Map<String, String> provenance(Map<String, Object> options) {
+        Map<String, String> p = new LinkedHashMap<>();
+        p.put("source", "wormsim simulate");
+        p.put("version", Version.get());
+        options.forEach((k, v) -> p.put(k, String.valueOf(v)));
+        return p;
+    }
+
+    public void write(WormConfig config, Map<String, Object> options, Recording rec, double fps, JsonNode summary)
+            throws IOException {
+        AtomicFile.writeJson(dir.resolve(CONFIG), config);
+        Map<String, Object> opts = new LinkedHashMap<>(options);
+        if (!rec.complete()) {
+            opts.put("failure", rec.failure().getMessage());
+        }
+        SkeletonSeries series = new SkeletonSeries(LengthUnit.UM, config.body().segmentCount() + 1, fps,
+                "simulated joints", provenance(opts), rec.frames());
+        SkeletonFile.write(dir.resolve(SKELETON), series);
+        Wcon.write(dir.resolve(WCON), series, Wcon.Head.L);
+        ObjectNode run = Json.mapper().createObjectNode();
+        run.put("program", "wormsim");
+        run.put("version", Version.get());
+        run.set("options", Json.mapper().valueToTree(options));
+        run.put("framesRecorded", rec.frames().size());
+        run.put("complete", rec.complete());
+        if (!rec.complete()) {
+            run.put("failure", rec.failure().getMessage());
+        }
+        if (summary != null) {
+            run.set("summary", summary);
+        }
+        AtomicFile.writeJson(dir.resolve(RUN), run);
+    }
+
+    /** The skeleton series a run folder holds. */
+    public SkeletonSeries skeletons() {
+        return SkeletonFile.read(dir.resolve(SKELETON));
+    }
+}

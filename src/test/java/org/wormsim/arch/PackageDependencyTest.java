@@ -1,0 +1,123 @@
+package org.wormsim.arch;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.DataInputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+
+/**
+ * Keeps dependencies pointing inward, by reading the constant pool of every compiled class (JVM
+ * spec §4.4): each engine library is referenced from its one package only, and the domain
+ * packages reference no engine, no video library and no GUI toolkit.
+ */
+class PackageDependencyTest {
+    private static final Path CLASSES = Path.of("target", "classes", "org", "wormsim");
+    private static final Map<String, String> OWNER = Map.of(
+            "org/ode4j/", "physics",
+            "com/jme3/", "render",
+            "org/bytedeco/", "video");
+    private static final List<String> INWARD = List.of("model", "control", "skeleton", "features");
+    private static final List<String> FORBIDDEN_INWARD = List.of("org/ode4j/", "com/jme3/", "org/bytedeco/",
+            "javax/swing/", "java/awt/", "org/jfree/", "picocli/");
+
+    @Test
+    void engineLibrariesAreUsedOnlyByTheirOwnPackage() throws IOException {
+        List<String> violations = new ArrayList<>();
+        for (Path cls : classFiles()) {
+            String pkg = packageOf(cls);
+            for (String ref : referencedNames(cls)) {
+                OWNER.forEach((prefix, owner) -> {
+                    if (ref.contains(prefix) && !pkg.equals(owner)) {
+                        violations.add(CLASSES.relativize(cls) + " uses " + prefix + " (only " + owner + " may)");
+                    }
+                });
+            }
+        }
+        assertEquals(List.of(), violations.stream().distinct().toList());
+    }
+
+    @Test
+    void domainPackagesKnowNoEngineVideoOrGui() throws IOException {
+        List<String> violations = new ArrayList<>();
+        for (Path cls : classFiles()) {
+            String pkg = packageOf(cls);
+            if (!INWARD.contains(pkg)) {
+                continue;
+            }
+            for (String ref : referencedNames(cls)) {
+                for (String bad : FORBIDDEN_INWARD) {
+                    if (ref.contains(bad)) {
+                        violations.add(CLASSES.relativize(cls) + " uses " + bad);
+                    }
+                }
+                for (String outer : List.of("physics", "render", "video", "analyzer", "headtag", "report", "cli", "sim")) {
+                    if (ref.contains("org/wormsim/" + outer + "/")) {
+                        violations.add(CLASSES.relativize(cls) + " depends on outer package " + outer);
+                    }
+                }
+            }
+        }
+        assertEquals(List.of(), violations.stream().distinct().toList());
+    }
+
+    @Test
+    void everyPackageHasPackageInfo() throws IOException {
+        try (Stream<Path> dirs = Files.list(CLASSES)) {
+            for (Path d : dirs.filter(Files::isDirectory).toList()) {
+                assertTrue(Files.exists(d.resolve("package-info.class")) || Files.exists(
+                        Path.of("src", "main", "java", "org", "wormsim", d.getFileName().toString(), "package-info.java")),
+                        "package-info.java missing in " + d.getFileName());
+            }
+        }
+    }
+
+    private static List<Path> classFiles() throws IOException {
+        assertTrue(Files.isDirectory(CLASSES), "compiled classes expected at " + CLASSES);
+        try (Stream<Path> s = Files.walk(CLASSES)) {
+            return s.filter(p -> p.toString().endsWith(".class")).sorted().toList();
+        }
+    }
+
+    private static String packageOf(Path cls) {
+        return CLASSES.relativize(cls).getName(0).toString();
+    }
+
+    /** Every UTF-8 constant of a class file: class names, descriptors and signatures among them. */
+    static List<String> referencedNames(Path cls) throws IOException {
+        List<String> out = new ArrayList<>();
+        try (InputStream raw = Files.newInputStream(cls); DataInputStream in = new DataInputStream(raw)) {
+            in.readInt();
+            in.readUnsignedShort();
+            in.readUnsignedShort();
+            int count = in.readUnsignedShort();
+            for (int i = 1; i < count; i++) {
+                int tag = in.readUnsignedByte();
+                switch (tag) {
+                    case 1 -> out.add(in.readUTF());
+                    case 3, 4 -> in.readInt();
+                    case 5, 6 -> {
+                        in.readLong();
+                        i++;
+                    }
+                    case 7, 8, 16, 19, 20 -> in.readUnsignedShort();
+                    case 9, 10, 11, 12, 17, 18 -> in.readInt();
+                    case 15 -> {
+                        in.readUnsignedByte();
+                        in.readUnsignedShort();
+                    }
+                    default -> throw new IOException(cls + ": unknown constant pool tag " + tag);
+                }
+            }
+        }
+        return out;
+    }
+}
