@@ -15,7 +15,9 @@ public enum FrameStatus {
     /** The centre line is implausibly short. */
     TOO_SHORT,
     /** The frame could not be decoded. */
-    DECODE_ERROR;
+    DECODE_ERROR,
+    /** A centre line was found but head tracking could not tell its head end from its tail. */
+    HEAD_UNKNOWN;
 
     /** Token used in files, e.g. {@code no_worm}. */
     public String token() {

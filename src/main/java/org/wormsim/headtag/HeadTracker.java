@@ -1,0 +1,128 @@
+package org.wormsim.headtag;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Collections;
+import java.util.List;
+import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.skeleton.HeadTag;
+import org.wormsim.skeleton.Spine;
+
+/**
+ * Orders each frame's centre line head → tail, starting from a head tag (SPEC §7). The one piece
+ * of code that gives every path a head.
+ * <p>
+ * The reference is the head position last decided, starting with the tag's position. For each
+ * frame with a path, d₁ and d₂ are the distances from the reference to the path's two ends; the
+ * nearer end is the head, provided the decision is clear:
+ * <ul>
+ * <li>d_near ≤ {@code maxJump} · L (L the path's length): the largest jump the head may make
+ *     since the reference was set — across a gap of frames without a path as well as between
+ *     consecutive frames; default {@value #DEFAULT_MAX_JUMP} body lengths;</li>
+ * <li>d_near ≤ {@code ratio} · d_far: one end is clearly nearer; default {@value #DEFAULT_RATIO}.</li>
+ * </ul>
+ * A clear frame is oriented and becomes the new reference; it is {@link Decision#TRACKED} when
+ * the frame before it was clear too, otherwise {@link Decision#REACQUIRED}. A frame that is not
+ * clear is {@link Decision#UNDECIDED}: its status becomes {@link FrameStatus#HEAD_UNKNOWN} and
+ * the reference stays where it was, so later frames re-acquire against the last known head.
+ * Tracking runs forward from the tag's frame to the end and backward from it to the start.
+ */
+public final class HeadTracker {
+    public static final double DEFAULT_MAX_JUMP = 0.3;
+    public static final double DEFAULT_RATIO = 0.5;
+
+    /** What tracking made of one frame. */
+    public enum Decision {
+        /** Oriented; the previous frame was oriented too. */
+        TRACKED,
+        /** Oriented after frames without a path or undecided frames (or at the tag). */
+        REACQUIRED,
+        /** Has a path but neither end is clearly the head. */
+        UNDECIDED,
+        /** Has no path. */
+        NO_PATH
+    }
+
+    /**
+     * Frames in input order with paths head first (undecided ones without a path), and the
+     * decision for each.
+     */
+    public record Result(List<BodyFrame> frames, List<Decision> decisions) {
+        public Result {
+            frames = List.copyOf(frames);
+            decisions = List.copyOf(decisions);
+        }
+
+        public long count(Decision d) {
+            return decisions.stream().filter(x -> x == d).count();
+        }
+    }
+
+    private final double maxJump;
+    private final double ratio;
+
+    public HeadTracker() {
+        this(DEFAULT_MAX_JUMP, DEFAULT_RATIO);
+    }
+
+    /**
+     * @param maxJump largest head jump, body lengths, &gt; 0
+     * @param ratio largest d_near / d_far for a clear decision, in (0, 1]
+     */
+    public HeadTracker(double maxJump, double ratio) {
+        if (!(maxJump > 0) || !(ratio > 0 && ratio <= 1)) {
+            throw new IllegalArgumentException("need maxJump > 0 and ratio in (0, 1]");
+        }
+        this.maxJump = maxJump;
+        this.ratio = ratio;
+    }
+
+    /** Orients {@code frames} from {@code tag}. */
+    public Result track(List<BodyFrame> frames, HeadTag tag) {
+        int n = frames.size();
+        BodyFrame[] out = new BodyFrame[n];
+        Decision[] dec = new Decision[n];
+        int start = 0;
+        while (start < n && frames.get(start).index() < tag.frame()) {
+            start++;
+        }
+        double[] head = {tag.xPx(), tag.yPx()};
+        boolean clear = false;
+        for (int i = start; i < n; i++) {
+            clear = step(frames.get(i), head, clear, out, dec, i);
+        }
+        head = new double[] {tag.xPx(), tag.yPx()};
+        clear = false;
+        for (int i = start - 1; i >= 0; i--) {
+            clear = step(frames.get(i), head, clear, out, dec, i);
+        }
+        return new Result(Arrays.asList(out), Collections.unmodifiableList(new ArrayList<>(Arrays.asList(dec))));
+    }
+
+    /** Decides frame i against {@code head} (updated in place); returns whether it was clear. */
+    private boolean step(BodyFrame f, double[] head, boolean prevClear, BodyFrame[] out, Decision[] dec, int i) {
+        if (!f.ok()) {
+            out[i] = f;
+            dec[i] = Decision.NO_PATH;
+            return false;
+        }
+        Spine p = f.pathPx();
+        int last = p.size() - 1;
+        double dFirst = Math.hypot(p.x(0) - head[0], p.y(0) - head[1]);
+        double dLast = Math.hypot(p.x(last) - head[0], p.y(last) - head[1]);
+        double near = Math.min(dFirst, dLast);
+        double far = Math.max(dFirst, dLast);
+        if (near > maxJump * p.length() || near > ratio * far) {
+            out[i] = new BodyFrame(f.index(), f.timeS(), FrameStatus.HEAD_UNKNOWN, null);
+            dec[i] = Decision.UNDECIDED;
+            return false;
+        }
+        Spine oriented = dFirst <= dLast ? p : p.reversed();
+        head[0] = oriented.x(0);
+        head[1] = oriented.y(0);
+        out[i] = new BodyFrame(f.index(), f.timeS(), FrameStatus.OK, oriented);
+        dec[i] = prevClear ? Decision.TRACKED : Decision.REACQUIRED;
+        return true;
+    }
+}

@@ -1,0 +1,109 @@
+package org.wormsim.headtag;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.wormsim.headtag.HeadTracker.Decision;
+import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.skeleton.HeadTag;
+import org.wormsim.skeleton.Spine;
+
+class HeadTrackerTest {
+    /** A 300 px worm crawling along +x, head at x = 400 + 5 i, with a gentle wave. */
+    private static Spine worm(int i, boolean headFirst) {
+        int n = 60;
+        double[] xy = new double[2 * n];
+        double head = 400 + 5 * i;
+        for (int k = 0; k < n; k++) {
+            double x = head - 300.0 * k / (n - 1);
+            xy[2 * k] = x;
+            xy[2 * k + 1] = 200 + 30 * Math.sin(2 * Math.PI * (x / 200));
+        }
+        Spine s = Spine.of(xy);
+        return headFirst ? s : s.reversed();
+    }
+
+    private static BodyFrame ok(int i, Spine s) {
+        return new BodyFrame(i, i / 5.0, FrameStatus.OK, s);
+    }
+
+    private static void assertHeadAt(BodyFrame f, int i) {
+        assertEquals(400 + 5 * i, f.pathPx().x(0), 1e-9, "head of frame " + i);
+    }
+
+    @Test
+    void keepsTheHeadWhenThePathOrderFlipsEveryFewFrames() {
+        List<BodyFrame> frames = new ArrayList<>();
+        for (int i = 0; i < 40; i++) {
+            frames.add(ok(i, worm(i, (i / 3) % 2 == 0)));
+        }
+        HeadTag tag = new HeadTag(0, 402, 199, HeadTag.Source.MANUAL, 1);
+
+        HeadTracker.Result r = new HeadTracker().track(frames, tag);
+
+        for (int i = 0; i < 40; i++) {
+            assertHeadAt(r.frames().get(i), i);
+        }
+        assertEquals(Decision.REACQUIRED, r.decisions().get(0));
+        assertEquals(39, r.count(Decision.TRACKED));
+    }
+
+    @Test
+    void reacquiresTheHeadAfterAGapWithinTheLargestJump() {
+        List<BodyFrame> frames = new ArrayList<>();
+        for (int i = 0; i < 30; i++) {
+            boolean gap = i >= 10 && i < 18;
+            frames.add(gap ? new BodyFrame(i, i / 5.0, FrameStatus.NO_WORM, null) : ok(i, worm(i, i % 2 == 0)));
+        }
+
+        HeadTracker.Result r = new HeadTracker().track(frames, new HeadTag(0, 400, 200, HeadTag.Source.MANUAL, 1));
+
+        assertEquals(Decision.NO_PATH, r.decisions().get(12));
+        assertEquals(Decision.REACQUIRED, r.decisions().get(18));
+        for (int i = 18; i < 30; i++) {
+            assertHeadAt(r.frames().get(i), i);
+        }
+    }
+
+    @Test
+    void flagsFramesWhereTheHeadJumpedTooFarOrBothEndsAreEquallyNear() {
+        List<BodyFrame> frames = new ArrayList<>();
+        frames.add(ok(0, worm(0, true)));
+        frames.add(ok(1, worm(30, false)));
+        double[] ring = new double[2 * 40];
+        for (int k = 0; k < 40; k++) {
+            double a = 0.25 + (2 * Math.PI - 0.5) * k / 39;
+            ring[2 * k] = 380 + 20 * Math.cos(a);
+            ring[2 * k + 1] = 200 + 20 * Math.sin(a);
+        }
+        frames.add(ok(2, Spine.of(ring)));
+        frames.add(ok(3, worm(3, false)));
+
+        HeadTracker.Result r = new HeadTracker().track(frames, new HeadTag(0, 400, 200, HeadTag.Source.MANUAL, 1));
+
+        assertEquals(Decision.UNDECIDED, r.decisions().get(1), "head 150 px away is beyond 0.3 L");
+        assertEquals(Decision.UNDECIDED, r.decisions().get(2), "both ends near the head");
+        assertEquals(FrameStatus.HEAD_UNKNOWN, r.frames().get(2).status());
+        assertNull(r.frames().get(2).pathPx());
+        assertEquals(Decision.REACQUIRED, r.decisions().get(3));
+        assertHeadAt(r.frames().get(3), 3);
+    }
+
+    @Test
+    void tracksBackwardFromATagOnALaterFrame() {
+        List<BodyFrame> frames = new ArrayList<>();
+        for (int i = 0; i < 20; i++) {
+            frames.add(ok(i, worm(i, i % 4 < 2)));
+        }
+
+        HeadTracker.Result r = new HeadTracker().track(frames, new HeadTag(10, 450, 200, HeadTag.Source.AUTO, 0.8));
+
+        for (int i = 0; i < 20; i++) {
+            assertHeadAt(r.frames().get(i), i);
+        }
+    }
+}
