@@ -1,0 +1,124 @@
+package org.wormsim.cli;
+
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.wormsim.features.ClipFeatures;
+import org.wormsim.features.FeatureExtractor;
+import org.wormsim.io.AtomicFile;
+import org.wormsim.io.FeatureTables;
+import org.wormsim.io.InputException;
+import org.wormsim.io.SkeletonInputs;
+import org.wormsim.io.Version;
+import org.wormsim.skeleton.SkeletonSeries;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code wormsim features INPUT... --out DIR}: measures skeleton files, WCON files or folders of
+ * them (docs/FEATURES.md) and writes, per clip, {@code <clip>.frames.csv} and
+ * {@code <clip>.summary.csv}, and across clips {@code clips.csv}, {@code across_clips.csv} and
+ * {@code features.json} (version, inputs, headline figures).
+ */
+@Command(name = "features", mixinStandardHelpOptions = true,
+        description = "Compute locomotion features from skeleton files, WCON files or folders of them.")
+public final class FeaturesCommand implements Callable<Integer> {
+    @Parameters(arity = "1..*", paramLabel = "INPUT",
+            description = "*.skeleton.csv, skeleton.csv, *.wcon, or a folder holding them (e.g. a simulate output)")
+    private List<Path> inputs;
+
+    @Option(names = "--out", required = true, paramLabel = "DIR", description = "output folder")
+    private Path out;
+
+    @Spec
+    private picocli.CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() throws IOException {
+        PrintWriter stdout = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        List<SkeletonInputs.Input> found = SkeletonInputs.resolve(inputs);
+        List<FeatureTables.Named> done = new ArrayList<>();
+        JsonNodeFactory jf = JsonNodeFactory.instance;
+        ArrayNode clipsJson = jf.arrayNode();
+        int failed = 0;
+        for (SkeletonInputs.Input in : found) {
+            SkeletonSeries s;
+            try {
+                s = SkeletonInputs.load(in.file());
+            } catch (InputException e) {
+                err.println("wormsim: " + e.getMessage());
+                failed++;
+                continue;
+            }
+            ClipFeatures f = FeatureExtractor.extract(s);
+            FeatureTables.writeFrames(out.resolve(in.name() + ".frames.csv"), f);
+            FeatureTables.writeSummary(out.resolve(in.name() + ".summary.csv"), f);
+            done.add(new FeatureTables.Named(in.name(), f));
+            clipsJson.add(clipJson(jf, in, s, f));
+            stdout.println(headline(in.name(), f));
+        }
+        if (!done.isEmpty()) {
+            FeatureTables.writeClips(out.resolve("clips.csv"), done);
+            FeatureTables.writeAcrossClips(out.resolve("across_clips.csv"), done);
+            ObjectNode root = jf.objectNode();
+            root.put("software", "wormsim");
+            root.put("version", Version.get());
+            root.put("command", "features");
+            root.set("clips", clipsJson);
+            root.put("failed_inputs", failed);
+            AtomicFile.writeJson(out.resolve("features.json"), root);
+        }
+        err.flush();
+        if (failed > 0) {
+            return done.isEmpty() ? WormsimCommand.EXIT_USAGE : WormsimCommand.EXIT_PARTIAL;
+        }
+        return 0;
+    }
+
+    private static ObjectNode clipJson(JsonNodeFactory jf, SkeletonInputs.Input in, SkeletonSeries s, ClipFeatures f) {
+        ObjectNode c = jf.objectNode();
+        c.put("name", in.name());
+        c.put("input", in.file().toString());
+        c.put("unit", s.unit().token());
+        c.put("points", s.points());
+        c.put("segmentation", s.segmentation());
+        c.put("fps", s.fps());
+        f.clipValues().forEach((k, v) -> {
+            if (Double.isFinite(v)) {
+                c.put(k, v);
+            } else {
+                c.putNull(k);
+            }
+        });
+        putFinite(c, "mean_forward_velocity", f.meanForwardSpeedUmPerS());
+        putFinite(c, "mean_amplitude_pct", f.amplitudePercent());
+        putFinite(c, "mean_length", f.meanLengthUm());
+        return c;
+    }
+
+    private static void putFinite(ObjectNode c, String k, double v) {
+        if (Double.isFinite(v)) {
+            c.put(k, v);
+        } else {
+            c.putNull(k);
+        }
+    }
+
+    static String headline(String name, ClipFeatures f) {
+        String u = f.unit().token();
+        return String.format(Locale.ROOT,
+                "%s: %d/%d frames, forward velocity %.1f %s/s, amplitude %.1f %%, frequency %.3f Hz, wavelength %.2f L",
+                name, f.okFrames(), f.frames().size(), f.meanForwardSpeedUmPerS(), u, f.amplitudePercent(),
+                f.frequencyHz(), f.wavelengthBodyLengths());
+    }
+}

@@ -1,0 +1,99 @@
+package org.wormsim.io;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.stream.Stream;
+import org.wormsim.skeleton.SkeletonSeries;
+
+/**
+ * Finds skeleton inputs given on a command line: skeleton files ({@code *.skeleton.csv} or
+ * {@code skeleton.csv}), WCON files ({@code *.wcon}) and folders holding them (such as a
+ * {@code simulate} output folder; not searched recursively). Where a folder holds a skeleton file
+ * and a WCON file of the same name, only the skeleton file is taken (they hold the same frames).
+ * Each input gets a clip name: its file name without the suffix, prefixed by its folder's name
+ * when that name is already taken (e.g. two {@code simulate} folders both holding {@code worm}).
+ */
+public final class SkeletonInputs {
+    /** One input and the name it is reported under. */
+    public record Input(String name, Path file) {
+    }
+
+    private SkeletonInputs() {
+    }
+
+    public static List<Input> resolve(List<Path> args) {
+        List<Path> files = new ArrayList<>();
+        for (Path a : args) {
+            if (Files.isDirectory(a)) {
+                List<Path> found = inFolder(a);
+                if (found.isEmpty()) {
+                    throw new InputException(a + ": folder holds no *.skeleton.csv, skeleton.csv or *.wcon file");
+                }
+                files.addAll(found);
+            } else if (Files.isRegularFile(a)) {
+                if (stem(a) == null) {
+                    throw new InputException(a + ": not a skeleton file (*.skeleton.csv, skeleton.csv) or WCON (*.wcon)");
+                }
+                files.add(a);
+            } else {
+                throw new InputException(a + ": no such file or folder");
+            }
+        }
+        List<Input> out = new ArrayList<>();
+        Set<String> taken = new HashSet<>();
+        for (Path f : files) {
+            String name = stem(f);
+            if (taken.contains(name)) {
+                Path parent = f.toAbsolutePath().getParent();
+                name = (parent.getFileName() == null ? "root" : parent.getFileName().toString()) + "-" + name;
+            }
+            String base = name;
+            for (int k = 2; taken.contains(name); k++) {
+                name = base + "-" + k;
+            }
+            taken.add(name);
+            out.add(new Input(name, f));
+        }
+        return out;
+    }
+
+    /** Reads a skeleton file or WCON file, by its name. */
+    public static SkeletonSeries load(Path file) {
+        return file.getFileName().toString().endsWith(".wcon") ? WconReader.read(file) : SkeletonFile.read(file);
+    }
+
+    private static List<Path> inFolder(Path dir) {
+        try (Stream<Path> s = Files.list(dir)) {
+            List<Path> all = s.filter(Files::isRegularFile).filter(p -> stem(p) != null).sorted().toList();
+            Set<String> csvStems = new HashSet<>();
+            for (Path p : all) {
+                if (!p.toString().endsWith(".wcon")) {
+                    csvStems.add(stem(p));
+                }
+            }
+            return all.stream().filter(p -> !p.toString().endsWith(".wcon") || !csvStems.contains(stem(p))).toList();
+        } catch (IOException e) {
+            throw new InputException(dir + ": cannot list folder: " + e.getMessage());
+        }
+    }
+
+    /** The clip name of a skeleton input, or null when the file is not one. */
+    static String stem(Path p) {
+        String n = p.getFileName().toString();
+        if (n.equals("skeleton.csv")) {
+            return "skeleton";
+        }
+        if (n.endsWith(SkeletonFile.SUFFIX) && n.length() > SkeletonFile.SUFFIX.length()) {
+            return n.substring(0, n.length() - SkeletonFile.SUFFIX.length());
+        }
+        if (n.endsWith(".wcon") && n.length() > 5) {
+            return n.substring(0, n.length() - 5);
+        }
+        return null;
+    }
+}
