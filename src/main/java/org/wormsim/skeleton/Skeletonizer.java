@@ -1,0 +1,56 @@
+package org.wormsim.skeleton;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * Turns head-first pixel paths (a body recording after head tracking) into a skeleton series
+ * (SPEC §8): each path is smoothed ({@link Segmentation#smooth}, half-window
+ * {@value #SMOOTH_HALF_WINDOW}) so that stair steps do not count as length, cut by arc length into
+ * the segmentation's points, and scaled to µm when the pixel size is known (else left in px, and
+ * the series says so). Frames without a path keep their status; a path too short to cut becomes
+ * {@link FrameStatus#TOO_SHORT}.
+ */
+public final class Skeletonizer {
+    public static final int SMOOTH_HALF_WINDOW = 3;
+
+    private Skeletonizer() {
+    }
+
+    /**
+     * @param rec the recording, its ok paths head first
+     * @param seg how to cut each path
+     * @param provenance extra provenance lines (e.g. the head tag and tracking counts), after the
+     *     recording's own
+     */
+    public static SkeletonSeries of(BodyRecording rec, Segmentation seg, Map<String, String> provenance) {
+        boolean um = rec.hasPixelSize();
+        List<SkeletonFrame> frames = new ArrayList<>();
+        for (BodyFrame f : rec.frames()) {
+            if (!f.ok()) {
+                frames.add(new SkeletonFrame(f.index(), f.timeS(), f.status(), null));
+                continue;
+            }
+            Spine path = f.pathPx();
+            if (path.size() < 2 || !(path.length() > 0)) {
+                frames.add(new SkeletonFrame(f.index(), f.timeS(), FrameStatus.TOO_SHORT, null));
+                continue;
+            }
+            Spine cut = seg.cut(Segmentation.smooth(path, SMOOTH_HALF_WINDOW));
+            frames.add(SkeletonFrame.ok(f.index(), f.timeS(), um ? cut.scaled(rec.umPerPx()) : cut));
+        }
+        Map<String, String> prov = new LinkedHashMap<>();
+        prov.put("source", rec.source());
+        prov.put("um_per_px", um ? Double.toString(rec.umPerPx()) : "unknown");
+        prov.put("pieces", Integer.toString(seg.points() - 1));
+        prov.putAll(rec.provenance());
+        prov.putAll(provenance);
+        prov.remove("unit");
+        prov.remove("points");
+        prov.remove("fps");
+        prov.remove("segmentation");
+        return new SkeletonSeries(um ? LengthUnit.UM : LengthUnit.PX, seg.points(), rec.fps(), seg.name(), prov, frames);
+    }
+}

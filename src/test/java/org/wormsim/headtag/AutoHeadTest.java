@@ -1,0 +1,75 @@
+package org.wormsim.headtag;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+import org.wormsim.features.SyntheticWorm;
+import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.skeleton.Spine;
+
+class AutoHeadTest {
+    private static final double FPS = 10;
+
+    /** A crawling worm in pixels (1 px = 1 µm), path order flipped on odd frames; head at the larger x. */
+    private static BodyRecording crawl(boolean cameraFollows) {
+        SyntheticWorm worm = new SyntheticWorm(300, 20, 0.6, 0.4);
+        List<BodyFrame> frames = new ArrayList<>();
+        for (int i = 0; i < 80; i++) {
+            Spine s = worm.at(i / FPS, SyntheticWorm.uniform(150));
+            if (cameraFollows) {
+                s = shift(s, -worm.forwardSpeed() * i / FPS);
+            }
+            frames.add(new BodyFrame(i, i / FPS, FrameStatus.OK, i % 2 == 1 ? s.reversed() : s));
+        }
+        return new BodyRecording("synthetic", 2000, 2000, new int[] {0, 0, 2000, 2000}, FPS, Double.NaN, Map.of(),
+                frames, null);
+    }
+
+    private static Spine shift(Spine s, double dx) {
+        double[] xy = s.toArray();
+        for (int k = 0; k < xy.length; k += 2) {
+            xy[k] += dx;
+        }
+        return Spine.of(xy);
+    }
+
+    private static void assertPicksLeadingEnd(BodyRecording rec) {
+        AutoHead.Choice c = AutoHead.choose(rec);
+
+        Spine p = rec.frames().get(0).pathPx();
+        double headX = Math.max(p.x(0), p.x(p.size() - 1));
+        assertEquals(headX, c.tag().xPx(), 1e-9, "the leading end is the head");
+        assertEquals(0, c.tag().frame());
+        assertTrue(c.tag().confidence() > 0.8, "confidence " + c.tag().confidence());
+    }
+
+    @Test
+    void picksTheLeadingEndOfACrawlingWorm() {
+        assertPicksLeadingEnd(crawl(false));
+    }
+
+    @Test
+    void picksTheHeadFromTheBodyWaveWhenTheCameraFollowsTheWorm() {
+        BodyRecording rec = crawl(true);
+
+        AutoHead.Choice c = AutoHead.choose(rec);
+
+        assertTrue(Math.abs(c.motionCue()) < 0.5, "little net motion in the image: " + c.motionCue());
+        assertPicksLeadingEnd(rec);
+    }
+
+    @Test
+    void givesNoTagWhenNoFrameHasAPath() {
+        BodyRecording rec = new BodyRecording("empty", 10, 10, new int[] {0, 0, 10, 10}, 5, Double.NaN, Map.of(),
+                List.of(new BodyFrame(0, 0, FrameStatus.NO_WORM, null)), null);
+
+        assertNull(AutoHead.choose(rec));
+    }
+}

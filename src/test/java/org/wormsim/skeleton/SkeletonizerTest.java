@@ -1,0 +1,51 @@
+package org.wormsim.skeleton;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import java.util.List;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+import org.wormsim.io.ConfigLoader;
+
+class SkeletonizerTest {
+    private static BodyRecording rec(double umPerPx) {
+        double[] xy = new double[2 * 101];
+        for (int i = 0; i <= 100; i++) {
+            xy[2 * i] = 300 - 2 * i;
+            xy[2 * i + 1] = 50;
+        }
+        List<BodyFrame> frames = List.of(new BodyFrame(0, 0, FrameStatus.OK, Spine.of(xy)),
+                new BodyFrame(1, 0.2, FrameStatus.LOOP, null),
+                new BodyFrame(2, 0.4, FrameStatus.OK, Spine.of(new double[] {5, 5, 5, 5})));
+        return new BodyRecording("clip.avi", 640, 480, new int[] {0, 0, 640, 480}, 5, umPerPx, Map.of("analyzer", "x"),
+                frames, null);
+    }
+
+    @Test
+    void cutsHeadFirstPathsIntoTable1PointsInMicrometres() {
+        Segmentation seg = Segmentation.table1(ConfigLoader.model().defaults().body());
+
+        SkeletonSeries s = Skeletonizer.of(rec(5), seg, Map.of("head_tag", "manual"));
+
+        assertEquals(LengthUnit.UM, s.unit());
+        assertEquals(26, s.points());
+        assertEquals("table1", s.segmentation());
+        Spine sp = s.frames().get(0).spine();
+        assertEquals(1500, sp.x(0), 1e-9);
+        assertEquals(1500 - 0.05 * 1000, sp.x(1), 1e-9);
+        assertEquals(500, sp.x(25), 1e-9);
+        assertEquals(FrameStatus.LOOP, s.frames().get(1).status());
+        assertEquals(FrameStatus.TOO_SHORT, s.frames().get(2).status());
+        assertEquals("manual", s.provenance().get("head_tag"));
+    }
+
+    @Test
+    void staysInPixelsWhenThePixelSizeIsUnknown() {
+        SkeletonSeries s = Skeletonizer.of(rec(Double.NaN), Segmentation.uniform(25), Map.of());
+
+        assertEquals(LengthUnit.PX, s.unit());
+        assertEquals(26, s.points());
+        assertEquals(300 - 8, s.frames().get(0).spine().x(1), 1e-9);
+        assertEquals("unknown", s.provenance().get("um_per_px"));
+    }
+}
