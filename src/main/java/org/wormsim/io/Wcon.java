@@ -42,7 +42,7 @@ public final class Wcon {
     public static void writeFrames(Path file, LengthUnit unit, double fps, String segmentation,
             Map<String, String> provenance, List<SkeletonFrame> frames, Head head) throws IOException {
         ObjectNode root = toJson(unit, fps, segmentation, provenance, frames, head);
-        AtomicFile.write(file, out -> Json.mapper().writeValue(new NonClosing(out), root));
+        AtomicFile.writeJson(file, root);
     }
 
     static ObjectNode toJson(SkeletonSeries s, Head head) {
