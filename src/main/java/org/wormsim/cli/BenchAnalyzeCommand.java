@@ -18,7 +18,9 @@ import picocli.CommandLine.Parameters;
 
 /**
  * {@code wormsim bench analyze CLIP}: frames/s of decoding alone, then of the whole pipeline
- * (decode thread + analysis thread, no files written), on the same clip in one run.
+ * (decode thread + analysis thread, no files written), on the same clip in one run. Timing starts
+ * once the source is open (native libraries loaded); the JIT warms up within the run. CPU time is
+ * the whole process's, so it shows the cost per frame whatever else loads the machine.
  */
 @Command(name = "analyze", mixinStandardHelpOptions = true,
         description = "Benchmark the analyzer: decode-only and whole-pipeline frames/s on one clip.")
@@ -38,6 +40,12 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
+    /** CPU time of the whole process (all threads, native decoder threads too), ns; 0 when unavailable. */
+    private static long cpuNs() {
+        java.lang.management.OperatingSystemMXBean os = java.lang.management.ManagementFactory.getOperatingSystemMXBean();
+        return os instanceof com.sun.management.OperatingSystemMXBean sun ? sun.getProcessCpuTime() : 0;
+    }
+
     @Override
     public Integer call() throws Exception {
         List<String> s = new ArrayList<>(sets);
@@ -52,29 +60,41 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
         double f = cfg.input().fps() > 0 ? cfg.input().fps() : Double.NaN;
         int[] range = cfg.input().frameRange();
         PrintWriter out = spec.commandLine().getOut();
-        long t0 = System.nanoTime();
         int decoded = 0;
+        long t0;
+        long c0;
         try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1])) {
+            t0 = System.nanoTime();
+            c0 = cpuNs();
             while (src.next() != null) {
                 decoded++;
             }
         }
         double decodeS = (System.nanoTime() - t0) / 1e9;
-        long t1 = System.nanoTime();
+        double decodeCpu = (cpuNs() - c0) / 1e9;
         List<BodyFrame> frames;
+        long t1;
+        long c1;
         try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1])) {
             FrameAnalyzer a = new FrameAnalyzer(cfg, AnalyzeClip.thresholder(cfg), src.roi());
+            t1 = System.nanoTime();
+            c1 = cpuNs();
             frames = AnalyzeRunner.run(src, a, (fr, an) -> { }, new AnalyzeProgress(out, false));
         }
         double allS = (System.nanoTime() - t1) / 1e9;
+        double allCpu = (cpuNs() - c1) / 1e9;
         long ok = frames.stream().filter(BodyFrame::ok).count();
         double dFps = decoded / decodeS;
         double pFps = frames.size() / allS;
+        int cores = Runtime.getRuntime().availableProcessors();
         out.println("clip: " + clip + (roi == null ? "" : " (ROI " + roi + ")") + ", threshold " + cfg.threshold().method()
-                + ", " + Runtime.getRuntime().availableProcessors() + " cores");
-        out.println(String.format(Locale.ROOT, "decode only:    %d frames in %.2f s = %.0f frames/s", decoded, decodeS, dFps));
-        out.println(String.format(Locale.ROOT, "whole pipeline: %d frames in %.2f s = %.0f frames/s (%.0f%% of decode-only; %d ok)",
-                frames.size(), allS, pFps, 100 * pFps / dFps, ok));
+                + ", " + cores + " cores, load average " + String.format(Locale.ROOT, "%.1f",
+                        java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage()));
+        out.println(String.format(Locale.ROOT, "decode only:    %d frames in %.2f s = %.0f frames/s (CPU %.2f ms/frame)",
+                decoded, decodeS, dFps, 1000 * decodeCpu / Math.max(1, decoded)));
+        out.println(String.format(Locale.ROOT,
+                "whole pipeline: %d frames in %.2f s = %.0f frames/s (%.0f%% of decode-only; CPU %.2f ms/frame; %d ok)",
+                frames.size(), allS, pFps, 100 * pFps / dFps, 1000 * allCpu / Math.max(1, frames.size()), ok));
         out.flush();
         return 0;
     }

@@ -18,10 +18,14 @@ final class Mats {
         int w = m.cols();
         int h = m.rows();
         byte[] p = new byte[w * h];
-        try (UByteIndexer ix = m.createIndexer()) {
-            for (int y = 0; y < h; y++) {
-                for (int x = 0; x < w; x++) {
-                    p[y * w + x] = (byte) ix.get(y, x);
+        if (m.isContinuous()) {
+            m.data().get(p);
+        } else {
+            try (UByteIndexer ix = m.createIndexer()) {
+                for (int y = 0; y < h; y++) {
+                    for (int x = 0; x < w; x++) {
+                        p[y * w + x] = (byte) ix.get(y, x);
+                    }
                 }
             }
         }
