@@ -74,6 +74,7 @@ final class AnalyzeClip {
         if (!force && upToDate(input, body, wcon, over)) {
             return new Outcome(input, true, 0, Map.of(), body);
         }
+        removeLeftovers(outDir, name);
         AnalyzerConfig.Input in = config.input();
         int[] range = in.frameRange();
         double fps = in.fps() > 0 ? in.fps() : Double.NaN;
@@ -120,6 +121,27 @@ final class AnalyzeClip {
                 counts.merge(f.status(), 1, Integer::sum);
             }
             return new Outcome(input, false, frames.size(), counts, body);
+        }
+    }
+
+    /** Deletes temporary outputs of this clip left by an interrupted earlier run (hidden {@code .NAME.*} files). */
+    private static void removeLeftovers(Path outDir, String name) throws IOException {
+        if (!Files.isDirectory(outDir)) {
+            return;
+        }
+        String prefix = "." + name + ".";
+        try (Stream<Path> s = Files.list(outDir)) {
+            for (Path p : s.filter(p -> p.getFileName().toString().startsWith(prefix)).toList()) {
+                if (Files.isDirectory(p)) {
+                    try (Stream<Path> w = Files.walk(p)) {
+                        for (Path q : w.sorted(java.util.Comparator.reverseOrder()).toList()) {
+                            Files.deleteIfExists(q);
+                        }
+                    }
+                } else {
+                    Files.deleteIfExists(p);
+                }
+            }
         }
     }
 

@@ -66,8 +66,9 @@ public final class OverlayWriter implements AutoCloseable {
             if (a != null) {
                 draw(bgr, a);
             }
-            try (Point org = new Point(3, 14); Scalar white = new Scalar(0, 255, 255, 0)) {
-                opencv_imgproc.putText(bgr, index + " " + status, org, opencv_imgproc.FONT_HERSHEY_PLAIN, 1.0, white);
+            double scale = Math.max(0.5, Math.min(1.0, w / 400.0));
+            try (Point org = new Point(2, (int) Math.round(12 * scale) + 1); Scalar yellow = new Scalar(0, 255, 255, 0)) {
+                opencv_imgproc.putText(bgr, index + " " + status, org, opencv_imgproc.FONT_HERSHEY_PLAIN, scale, yellow);
             }
             if (png) {
                 Path f = temp.resolve(String.format("%06d.png", index));

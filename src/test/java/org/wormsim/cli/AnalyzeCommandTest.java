@@ -104,6 +104,15 @@ class AnalyzeCommandTest {
     }
 
     @Test
+    void rerunAfterAnInterruptedRunCleansUpAndFinishes(@TempDir Path out) throws Exception {
+        Files.writeString(out.resolve(".test.body.txt.123.part"), "half a file");
+        Files.createDirectories(out.resolve(".test.overlay.avi.9.part.avi"));
+        Run r = run("analyze", TIERPSY.toString(), "--frames", "0:4", "--out", out.toString());
+        assertEquals(0, r.exit(), r.err());
+        assertEquals(List.of("test.body.txt", "test.wcon"), listing(out));
+    }
+
+    @Test
     void batchGoesOnAfterAFailedClipAndExitsOne(@TempDir Path dir) throws Exception {
         Path out = dir.resolve("out");
         Path missing = dir.resolve("missing.avi");
