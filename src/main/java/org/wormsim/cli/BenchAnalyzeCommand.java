@@ -18,7 +18,9 @@ import picocli.CommandLine.Parameters;
 
 /**
  * {@code wormsim bench analyze CLIP}: frames/s of decoding alone, then of the whole pipeline
- * (decode thread + analysis thread, no files written), on the same clip in one run. Timing starts
+ * (decode thread + analysis thread, no files written) twice, on the same clip in one run: "cold"
+ * includes the JIT compiling the analyzer (what a single-clip {@code analyze} pays), "warm" is the
+ * steady state later clips of a batch run at. Timing starts
  * once the source is open (native libraries loaded); the JIT warms up within the run. CPU time is
  * the whole process's, so it shows the cost per frame whatever else loads the machine.
  */
@@ -39,6 +41,27 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
 
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
+
+    /** One timed run of the whole pipeline. */
+    private record Pass(int frames, long ok, double wallS, double cpuS) {
+    }
+
+    private Pass pipeline(AnalyzerConfig cfg, double f, int[] range, PrintWriter out) throws java.io.IOException {
+        try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1])) {
+            FrameAnalyzer a = new FrameAnalyzer(cfg, AnalyzeClip.thresholder(cfg), src.roi());
+            long t = System.nanoTime();
+            long c = cpuNs();
+            List<BodyFrame> frames = AnalyzeRunner.run(src, a, (fr, an) -> { }, new AnalyzeProgress(out, false));
+            return new Pass(frames.size(), frames.stream().filter(BodyFrame::ok).count(), (System.nanoTime() - t) / 1e9,
+                    (cpuNs() - c) / 1e9);
+        }
+    }
+
+    private static void print(PrintWriter out, String label, Pass p, double decodeFps) {
+        double fps = p.frames() / p.wallS();
+        out.println(String.format(Locale.ROOT, "%s %d frames in %.2f s = %.0f frames/s (%.0f%% of decode-only; CPU %.2f ms/frame; %d ok)",
+                label, p.frames(), p.wallS(), fps, 100 * fps / decodeFps, 1000 * p.cpuS() / Math.max(1, p.frames()), p.ok()));
+    }
 
     /** CPU time of the whole process (all threads, native decoder threads too), ns; 0 when unavailable. */
     private static long cpuNs() {
@@ -72,29 +95,17 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
         }
         double decodeS = (System.nanoTime() - t0) / 1e9;
         double decodeCpu = (cpuNs() - c0) / 1e9;
-        List<BodyFrame> frames;
-        long t1;
-        long c1;
-        try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1])) {
-            FrameAnalyzer a = new FrameAnalyzer(cfg, AnalyzeClip.thresholder(cfg), src.roi());
-            t1 = System.nanoTime();
-            c1 = cpuNs();
-            frames = AnalyzeRunner.run(src, a, (fr, an) -> { }, new AnalyzeProgress(out, false));
-        }
-        double allS = (System.nanoTime() - t1) / 1e9;
-        double allCpu = (cpuNs() - c1) / 1e9;
-        long ok = frames.stream().filter(BodyFrame::ok).count();
+        Pass cold = pipeline(cfg, f, range, out);
+        Pass warm = pipeline(cfg, f, range, out);
         double dFps = decoded / decodeS;
-        double pFps = frames.size() / allS;
         int cores = Runtime.getRuntime().availableProcessors();
         out.println("clip: " + clip + (roi == null ? "" : " (ROI " + roi + ")") + ", threshold " + cfg.threshold().method()
                 + ", " + cores + " cores, load average " + String.format(Locale.ROOT, "%.1f",
                         java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage()));
-        out.println(String.format(Locale.ROOT, "decode only:    %d frames in %.2f s = %.0f frames/s (CPU %.2f ms/frame)",
+        out.println(String.format(Locale.ROOT, "decode only:           %d frames in %.2f s = %.0f frames/s (CPU %.2f ms/frame)",
                 decoded, decodeS, dFps, 1000 * decodeCpu / Math.max(1, decoded)));
-        out.println(String.format(Locale.ROOT,
-                "whole pipeline: %d frames in %.2f s = %.0f frames/s (%.0f%% of decode-only; CPU %.2f ms/frame; %d ok)",
-                frames.size(), allS, pFps, 100 * pFps / dFps, 1000 * allCpu / Math.max(1, frames.size()), ok));
+        print(out, "whole pipeline, cold:", cold, dFps);
+        print(out, "whole pipeline, warm:", warm, dFps);
         out.flush();
         return 0;
     }

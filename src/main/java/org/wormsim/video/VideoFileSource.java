@@ -2,23 +2,34 @@ package org.wormsim.video;
 
 import java.nio.ByteBuffer;
 import java.nio.file.Path;
+import java.util.Set;
 import org.bytedeco.ffmpeg.global.avutil;
 import org.bytedeco.javacv.FFmpegFrameGrabber;
 import org.bytedeco.javacv.Frame;
+import org.bytedeco.javacv.FrameGrabber;
 import org.wormsim.analyzer.Box;
 import org.wormsim.analyzer.GrayImage;
 import org.wormsim.io.InputException;
 
 /**
- * Frames of a video file decoded by FFmpeg (JavaCV's {@link FFmpegFrameGrabber}), converted to
- * 8-bit gray by FFmpeg itself and cropped to the ROI. A frame that fails to decode is reported as
+ * Frames of a video file decoded by FFmpeg (JavaCV's {@link FFmpegFrameGrabber}) as 8-bit gray,
+ * cropped to the ROI. For YUV-family decoders the luma plane is read as is (limited-range luma
+ * stretched to 0–255 on the ROI only), which spares a colour conversion of every full frame;
+ * other formats are converted to gray by FFmpeg. A frame that fails to decode is reported as
  * such; after {@value #MAX_CONSECUTIVE_ERRORS} failures in a row, or when the stream ends well
  * before the frame count the container announces, the whole input is rejected as corrupt.
  */
 final class VideoFileSource implements FrameSource {
     static final int MAX_CONSECUTIVE_ERRORS = 10;
+    /** Decoder formats whose first plane is the luma: their gray image is read without conversion. */
+    private static final Set<Integer> Y_PLANE = Set.of(avutil.AV_PIX_FMT_YUV420P, avutil.AV_PIX_FMT_YUVJ420P,
+            avutil.AV_PIX_FMT_YUV422P, avutil.AV_PIX_FMT_YUVJ422P, avutil.AV_PIX_FMT_YUV444P, avutil.AV_PIX_FMT_YUVJ444P,
+            avutil.AV_PIX_FMT_YUV440P, avutil.AV_PIX_FMT_YUVJ440P, avutil.AV_PIX_FMT_YUV411P, avutil.AV_PIX_FMT_YUV410P,
+            avutil.AV_PIX_FMT_NV12, avutil.AV_PIX_FMT_NV21, avutil.AV_PIX_FMT_GRAY8);
     private final Path input;
     private final FFmpegFrameGrabber grabber;
+    /** Maps limited-range luma (16–235) to 0–255, or null when the luma is full range already. */
+    private final byte[] lut;
     private final Box roi;
     private final double fps;
     private final int from;
@@ -31,14 +42,15 @@ final class VideoFileSource implements FrameSource {
     VideoFileSource(Path input, Box roi, double fps, int from, int to) {
         this.input = input;
         avutil.av_log_set_level(avutil.AV_LOG_QUIET);
-        grabber = new FFmpegFrameGrabber(input.toFile());
-        grabber.setPixelFormat(avutil.AV_PIX_FMT_GRAY8);
-        try {
-            grabber.start();
-        } catch (Exception | LinkageError e) {
-            closeQuietly();
-            throw new InputException(input + ": not a video FFmpeg can read (" + ffmpegReason(e) + ")");
+        FFmpegFrameGrabber g = start(input, true);
+        if (!Y_PLANE.contains(g.getPixelFormat())) {
+            close(g);
+            g = start(input, false);
+            lut = null;
+        } else {
+            lut = fullRange(g) ? null : limitedToFullRange();
         }
+        grabber = g;
         if (!grabber.hasVideo() || grabber.getImageWidth() <= 0 || grabber.getImageHeight() <= 0) {
             closeQuietly();
             throw new InputException(input + ": holds no video stream");
@@ -58,6 +70,54 @@ final class VideoFileSource implements FrameSource {
         this.from = from;
         this.to = to;
         this.expected = announcedFrames();
+    }
+
+    /**
+     * Starts a grabber: {@code raw} keeps the decoder's own pixel format (the luma plane is the gray
+     * image, no colour conversion of the full frame); otherwise FFmpeg converts to 8-bit gray.
+     */
+    private static FFmpegFrameGrabber start(Path input, boolean raw) {
+        FFmpegFrameGrabber g = new FFmpegFrameGrabber(input.toFile());
+        if (raw) {
+            g.setImageMode(FrameGrabber.ImageMode.RAW);
+        } else {
+            g.setPixelFormat(avutil.AV_PIX_FMT_GRAY8);
+        }
+        try {
+            g.start();
+            return g;
+        } catch (Exception | LinkageError e) {
+            close(g);
+            throw new InputException(input + ": not a video FFmpeg can read (" + ffmpegReason(e) + ")");
+        }
+    }
+
+    private static boolean fullRange(FFmpegFrameGrabber g) {
+        int pf = g.getPixelFormat();
+        if (pf == avutil.AV_PIX_FMT_GRAY8 || pf == avutil.AV_PIX_FMT_YUVJ420P || pf == avutil.AV_PIX_FMT_YUVJ422P
+                || pf == avutil.AV_PIX_FMT_YUVJ444P || pf == avutil.AV_PIX_FMT_YUVJ440P) {
+            return true;
+        }
+        org.bytedeco.ffmpeg.avformat.AVFormatContext fc = g.getFormatContext();
+        int vs = g.getVideoStream();
+        return fc != null && vs >= 0 && vs < fc.nb_streams()
+                && fc.streams(vs).codecpar().color_range() == avutil.AVCOL_RANGE_JPEG;
+    }
+
+    private static byte[] limitedToFullRange() {
+        byte[] t = new byte[256];
+        for (int v = 0; v < 256; v++) {
+            t[v] = (byte) Math.max(0, Math.min(255, Math.round((v - 16) * 255.0 / 219.0)));
+        }
+        return t;
+    }
+
+    private static void close(FFmpegFrameGrabber g) {
+        try {
+            g.close();
+        } catch (Exception e) {
+            // released either way
+        }
     }
 
     /** The stream header's frame count (AVI/MP4 store it; it survives truncation), else FFmpeg's estimate. */
@@ -148,6 +208,11 @@ final class VideoFileSource implements FrameSource {
         for (int y = 0; y < roi.h(); y++) {
             buf.get((roi.y() + y) * stride + roi.x(), p, y * roi.w(), roi.w());
         }
+        if (lut != null) {
+            for (int i = 0; i < p.length; i++) {
+                p[i] = lut[p[i] & 0xFF];
+            }
+        }
         return GrayImage.wrap(roi.w(), roi.h(), p);
     }
 
@@ -157,11 +222,7 @@ final class VideoFileSource implements FrameSource {
     }
 
     private void closeQuietly() {
-        try {
-            grabber.close();
-        } catch (Exception e) {
-            // nothing useful to do: the grabber is released either way
-        }
+        close(grabber);
     }
 
     /** FFmpeg's own text for the error code in a grabber message, else the message's first line. */

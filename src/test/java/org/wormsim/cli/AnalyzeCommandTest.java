@@ -215,8 +215,10 @@ class AnalyzeCommandTest {
     void benchAnalyzeReportsDecodeAndPipelineSpeed() {
         Run r = run("bench", "analyze", TIERPSY.toString());
         assertEquals(0, r.exit(), r.err());
-        assertTrue(r.out().contains("decode only:    563 frames"), r.out());
-        assertTrue(r.out().matches("(?s).*whole pipeline: 563 frames in [0-9.]+ s = [0-9]+ frames/s.*"), r.out());
+        assertTrue(r.out().matches("(?s).*decode only: +563 frames in [0-9.]+ s = [0-9]+ frames/s.*"), r.out());
+        assertTrue(r.out().matches("(?s).*whole pipeline, cold: 563 frames in [0-9.]+ s = [0-9]+ frames/s.*"), r.out());
+        assertTrue(r.out().matches("(?s).*whole pipeline, warm: 563 frames in [0-9.]+ s = [0-9]+ frames/s .*% of decode-only.*"),
+                r.out());
     }
 
     private static void assertBadInput(Run r, String message) {
