@@ -1,9 +1,6 @@
 package org.wormsim.analyzer;
 
-import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.List;
-import java.util.PriorityQueue;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
@@ -16,6 +13,7 @@ import org.wormsim.skeleton.Spine;
 public final class EndpointPruning {
     /** Endpoints beyond this many are searched by a double sweep instead of from every one. */
     private static final int MAX_EXHAUSTIVE = 24;
+    private static final double SQRT2 = Math.sqrt(2);
 
     /**
      * The outcome.
@@ -31,56 +29,60 @@ public final class EndpointPruning {
         int h = skel.height();
         int[] index = new int[w * h];
         Arrays.fill(index, -1);
-        List<Integer> pix = new ArrayList<>();
+        int n = 0;
+        int[] pix = new int[skel.count()];
         for (int y = 0; y < h; y++) {
             for (int x = 0; x < w; x++) {
                 if (skel.get(x, y)) {
-                    index[y * w + x] = pix.size();
-                    pix.add(y * w + x);
+                    index[y * w + x] = n;
+                    pix[n++] = y * w + x;
                 }
             }
         }
-        int n = pix.size();
         if (n == 0) {
             return new Result(FrameStatus.NO_WORM, null);
         }
         if (n == 1) {
-            int i = pix.get(0);
-            return new Result(FrameStatus.OK, Spine.of(new double[] {i % w, i / w}));
+            return new Result(FrameStatus.OK, Spine.of(new double[] {pix[0] % w, pix[0] / w}));
         }
-        int[][] nb = new int[n][];
-        List<Integer> ends = new ArrayList<>();
+        // neighbours of node k: nb[8k … 8k+deg[k]-1]; diagonal steps flagged in diag
+        int[] nb = new int[8 * n];
+        boolean[] diag = new boolean[8 * n];
+        int[] deg = new int[n];
+        int[] ends = new int[n];
+        int nEnds = 0;
         for (int k = 0; k < n; k++) {
-            int i = pix.get(k);
-            int x = i % w;
-            int y = i / w;
-            int[] tmp = new int[8];
-            int c = 0;
+            int x = pix[k] % w;
+            int y = pix[k] / w;
             for (int dy = -1; dy <= 1; dy++) {
                 for (int dx = -1; dx <= 1; dx++) {
                     if ((dx != 0 || dy != 0) && skel.get(x + dx, y + dy)) {
-                        tmp[c++] = index[(y + dy) * w + x + dx];
+                        nb[8 * k + deg[k]] = index[(y + dy) * w + x + dx];
+                        diag[8 * k + deg[k]] = dx != 0 && dy != 0;
+                        deg[k]++;
                     }
                 }
             }
-            nb[k] = Arrays.copyOf(tmp, c);
-            if (c == 1 || (c == 2 && touching(pix.get(tmp[0]), pix.get(tmp[1]), w))) {
-                ends.add(k);
+            if (deg[k] == 1 || (deg[k] == 2 && touching(pix[nb[8 * k]], pix[nb[8 * k + 1]], w))) {
+                ends[nEnds++] = k;
             }
         }
-        if (ends.isEmpty()) {
+        if (nEnds == 0) {
             return new Result(FrameStatus.LOOP, null);
         }
-        int bestA = ends.get(0);
-        int bestB = ends.get(0);
+        int[] sources = nEnds <= MAX_EXHAUSTIVE ? Arrays.copyOf(ends, nEnds)
+                : new int[] {farthest(ends[0], nb, diag, deg, ends, nEnds)};
+        int bestA = ends[0];
+        int bestB = ends[0];
         double best = -1;
         int[] bestPrev = null;
-        List<Integer> sources = ends.size() <= MAX_EXHAUSTIVE ? ends : List.of(farthest(ends.get(0), nb, pix, w, ends));
+        double[] d = new double[n];
         for (int a : sources) {
             int[] prev = new int[n];
-            double[] d = dijkstra(a, nb, pix, w, prev);
-            for (int b : ends) {
-                if (d[b] > best && Double.isFinite(d[b])) {
+            dijkstra(a, nb, diag, deg, d, prev);
+            for (int j = 0; j < nEnds; j++) {
+                int b = ends[j];
+                if (Double.isFinite(d[b]) && d[b] > best) {
                     best = d[b];
                     bestA = a;
                     bestB = b;
@@ -88,16 +90,19 @@ public final class EndpointPruning {
                 }
             }
         }
-        List<Integer> chain = new ArrayList<>();
+        int len = 1;
         for (int k = bestB; k != bestA; k = bestPrev[k]) {
-            chain.add(k);
+            len++;
         }
-        chain.add(bestA);
-        double[] xy = new double[2 * chain.size()];
-        for (int j = 0; j < chain.size(); j++) {
-            int i = pix.get(chain.get(chain.size() - 1 - j));
-            xy[2 * j] = i % w;
-            xy[2 * j + 1] = i / w;
+        double[] xy = new double[2 * len];
+        int j = len - 1;
+        for (int k = bestB; ; k = bestPrev[k]) {
+            xy[2 * j] = pix[k] % w;
+            xy[2 * j + 1] = pix[k] / w;
+            j--;
+            if (k == bestA) {
+                break;
+            }
         }
         return new Result(FrameStatus.OK, Spine.of(xy));
     }
@@ -106,43 +111,78 @@ public final class EndpointPruning {
         return Math.abs(i % w - j % w) <= 1 && Math.abs(i / w - j / w) <= 1;
     }
 
-    private static int farthest(int a, int[][] nb, List<Integer> pix, int w, List<Integer> ends) {
-        double[] d = dijkstra(a, nb, pix, w, new int[nb.length]);
+    private static int farthest(int a, int[] nb, boolean[] diag, int[] deg, int[] ends, int nEnds) {
+        double[] d = new double[deg.length];
+        dijkstra(a, nb, diag, deg, d, new int[deg.length]);
         int best = a;
-        for (int b : ends) {
-            if (Double.isFinite(d[b]) && d[b] > d[best]) {
-                best = b;
+        for (int j = 0; j < nEnds; j++) {
+            if (Double.isFinite(d[ends[j]]) && d[ends[j]] > d[best]) {
+                best = ends[j];
             }
         }
         return best;
     }
 
-    private static double[] dijkstra(int src, int[][] nb, List<Integer> pix, int w, int[] prev) {
-        int n = nb.length;
-        double[] d = new double[n];
+    /** Geodesic distances from {@code src} into {@code d} (∞ when unreachable), predecessors into {@code prev}. */
+    private static void dijkstra(int src, int[] nb, boolean[] diag, int[] deg, double[] d, int[] prev) {
+        int n = deg.length;
         Arrays.fill(d, Double.POSITIVE_INFINITY);
         Arrays.fill(prev, -1);
+        // binary min-heap of (key, node), lazy deletion; at most one entry per edge relaxation
+        double[] key = new double[8 * n + 1];
+        int[] node = new int[8 * n + 1];
+        int size = 0;
         d[src] = 0;
-        PriorityQueue<double[]> q = new PriorityQueue<>((u, v) -> Double.compare(u[0], v[0]));
-        q.add(new double[] {0, src});
-        while (!q.isEmpty()) {
-            double[] top = q.poll();
-            int u = (int) top[1];
-            if (top[0] > d[u]) {
+        key[0] = 0;
+        node[0] = src;
+        size = 1;
+        while (size > 0) {
+            double du = key[0];
+            int u = node[0];
+            size--;
+            key[0] = key[size];
+            node[0] = node[size];
+            siftDown(key, node, size);
+            if (du > d[u]) {
                 continue;
             }
-            int pu = pix.get(u);
-            for (int v : nb[u]) {
-                int pv = pix.get(v);
-                double step = (pu % w != pv % w && pu / w != pv / w) ? Math.sqrt(2) : 1;
-                double nd = d[u] + step;
+            for (int e = 8 * u; e < 8 * u + deg[u]; e++) {
+                int v = nb[e];
+                double nd = du + (diag[e] ? SQRT2 : 1);
                 if (nd < d[v]) {
                     d[v] = nd;
                     prev[v] = u;
-                    q.add(new double[] {nd, v});
+                    int i = size++;
+                    while (i > 0 && key[(i - 1) / 2] > nd) {
+                        key[i] = key[(i - 1) / 2];
+                        node[i] = node[(i - 1) / 2];
+                        i = (i - 1) / 2;
+                    }
+                    key[i] = nd;
+                    node[i] = v;
                 }
             }
         }
-        return d;
+    }
+
+    private static void siftDown(double[] key, int[] node, int size) {
+        int i = 0;
+        while (true) {
+            int l = 2 * i + 1;
+            if (l >= size) {
+                return;
+            }
+            int c = l + 1 < size && key[l + 1] < key[l] ? l + 1 : l;
+            if (key[c] >= key[i]) {
+                return;
+            }
+            double tk = key[i];
+            int tn = node[i];
+            key[i] = key[c];
+            node[i] = node[c];
+            key[c] = tk;
+            node[c] = tn;
+            i = c;
+        }
     }
 }
