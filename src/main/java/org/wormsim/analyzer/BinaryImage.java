@@ -71,6 +71,11 @@ public final class BinaryImage {
         return x >= 0 && y >= 0 && x < width && y < height && set[y * width + x];
     }
 
+    /** The flags themselves, for read-only use by the stages of this package (no copy). */
+    boolean[] raw() {
+        return set;
+    }
+
     /** A copy of the flags. */
     public boolean[] toArray() {
         return set.clone();

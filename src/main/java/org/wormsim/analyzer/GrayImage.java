@@ -58,6 +58,11 @@ public final class GrayImage {
         return pixels[y * width + x] & 0xFF;
     }
 
+    /** The pixels themselves, for read-only use by the stages of this package (no copy). */
+    byte[] raw() {
+        return pixels;
+    }
+
     /** A copy of the pixels. */
     public byte[] toArray() {
         return pixels.clone();

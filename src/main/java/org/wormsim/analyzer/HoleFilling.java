@@ -8,7 +8,7 @@ public final class HoleFilling {
     public BinaryImage apply(BinaryImage in) {
         int w = in.width();
         int h = in.height();
-        boolean[] px = in.toArray();
+        boolean[] px = in.raw();
         ComponentLabeling.Labels l = ComponentLabeling.label(px, w, h, false, false);
         int background = l.largest();
         int[] lab = l.label();

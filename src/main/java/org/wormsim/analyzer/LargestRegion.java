@@ -9,7 +9,7 @@ public final class LargestRegion {
     public BinaryImage apply(BinaryImage in) {
         int w = in.width();
         int h = in.height();
-        boolean[] px = in.toArray();
+        boolean[] px = in.raw();
         ComponentLabeling.Labels l = ComponentLabeling.label(px, w, h, true, true);
         int keep = l.largest();
         boolean[] out = new boolean[px.length];

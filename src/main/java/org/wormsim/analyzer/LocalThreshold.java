@@ -35,7 +35,7 @@ public final class LocalThreshold implements Thresholder {
     public BinaryImage apply(GrayImage img) {
         int w = img.width();
         int h = img.height();
-        byte[] p = img.toArray();
+        byte[] p = img.raw();
         int[] hist = new int[256];
         for (byte b : p) {
             hist[b & 0xFF]++;

@@ -53,10 +53,9 @@ public final class Thinning {
         int w = in.width() + 2;
         int h = in.height() + 2;
         boolean[] p = new boolean[w * h];
+        boolean[] src = in.raw();
         for (int y = 0; y < in.height(); y++) {
-            for (int x = 0; x < in.width(); x++) {
-                p[(y + 1) * w + x + 1] = in.get(x, y);
-            }
+            System.arraycopy(src, y * in.width(), p, (y + 1) * w + 1, in.width());
         }
         int[] live = new int[in.count()];
         int n = 0;
