@@ -95,8 +95,15 @@ public final class AnalyzeCommand implements Callable<Integer> {
         }
         AnalyzeProgress progress = new AnalyzeProgress(stderr, System.console() != null);
         AnalyzeClip clip = new AnalyzeClip(cfg, settings, overlay, force, progress);
+        if (java.nio.file.Files.exists(out) && !java.nio.file.Files.isDirectory(out)) {
+            throw new InputException(out + ": --out must be a folder, this is a file");
+        }
         if (inputs.size() == 1) {
-            report(stdout, clip.run(inputs.get(0), out));
+            try {
+                report(stdout, clip.run(inputs.get(0), out));
+            } catch (java.io.IOException e) {
+                throw new InputException(inputs.get(0) + ": cannot write outputs to " + out + ": " + e.getMessage(), e);
+            }
             return 0;
         }
         List<String> failures = new ArrayList<>();

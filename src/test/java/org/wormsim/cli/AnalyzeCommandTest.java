@@ -206,6 +206,31 @@ class AnalyzeCommandTest {
     }
 
     @Test
+    void outputFolderThatIsAFileExitsTwo(@TempDir Path dir) throws Exception {
+        Path f = Files.writeString(dir.resolve("out"), "x");
+        assertBadInput(run("analyze", TIERPSY.toString(), "--out", f.toString()), f + ": --out must be a folder");
+    }
+
+    @Test
+    void progressBarShowsFramesRateAndTimeLeft() {
+        StringWriter w = new StringWriter();
+        AnalyzeProgress p = new AnalyzeProgress(new PrintWriter(w), true);
+        p.start("clip", 100);
+        for (int i = 0; i < 10; i++) {
+            p.advance();
+        }
+        assertTrue(w.toString().matches("(?s)\\rclip \\[#* *\\] 1/100 frames +[0-9]+ frames/s.*left.*"), w.toString());
+        p.finish();
+        assertTrue(w.toString().contains("10/100 frames"), w.toString());
+        StringWriter quiet = new StringWriter();
+        AnalyzeProgress q = new AnalyzeProgress(new PrintWriter(quiet), false);
+        q.start("clip", 100);
+        q.advance();
+        q.finish();
+        assertEquals("", quiet.toString(), "silent when not a terminal");
+    }
+
+    @Test
     void badConfigValueExitsTwoNamingTheKey(@TempDir Path dir) {
         assertBadInput(run("analyze", TIERPSY.toString(), "--set", "thinning.algorithm=\"magic\"", "--out", dir.toString()),
                 "thinning.algorithm: must be guo_hall or zhang_suen, got 'magic'");
