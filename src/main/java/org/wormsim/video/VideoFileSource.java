@@ -16,8 +16,8 @@ import org.wormsim.io.InputException;
  * cropped to the ROI. For YUV-family decoders the luma plane is read as is (limited-range luma
  * stretched to 0–255 on the ROI only), which spares a colour conversion of every full frame;
  * other formats are converted to gray by FFmpeg. A frame that fails to decode is reported as
- * such; after {@value #MAX_CONSECUTIVE_ERRORS} failures in a row, or when the stream ends well
- * before the frame count the container announces, the whole input is rejected as corrupt.
+ * such; after {@value #MAX_CONSECUTIVE_ERRORS} failures in a row, or when the stream ends short of
+ * the frame count the container announces, the whole input is rejected as corrupt.
  */
 final class VideoFileSource implements FrameSource {
     static final int MAX_CONSECUTIVE_ERRORS = 10;
@@ -190,9 +190,13 @@ final class VideoFileSource implements FrameSource {
         return null;
     }
 
-    /** Rejects a stream that ended long before the container's announced length (truncated file). */
+    /**
+     * Rejects a stream that ends more than two frames short of the length its container announces:
+     * a truncated file, or damage FFmpeg skipped over, after which frame indices and timestamps
+     * could not be trusted.
+     */
     private void checkComplete(int decoded) {
-        if (expected > 0 && decoded < expected * 0.95 && decoded < expected - 2) {
+        if (expected > 0 && decoded < expected - 2) {
             throw new InputException(input + ": truncated or corrupt video: stream ends after " + decoded
                     + " of the " + expected + " frames the container announces");
         }

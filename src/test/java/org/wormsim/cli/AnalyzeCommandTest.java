@@ -143,6 +143,19 @@ class AnalyzeCommandTest {
     }
 
     @Test
+    void videoDamagedInTheMiddleIsRejectedRatherThanMisnumbered(@TempDir Path dir) throws Exception {
+        byte[] all = Files.readAllBytes(TIERPSY);
+        java.util.Random rnd = new java.util.Random(1);
+        for (int i = 200_000; i < 260_000; i++) {
+            all[i] = (byte) rnd.nextInt(256);
+        }
+        Path bad = Files.write(dir.resolve("garbled.avi"), all);
+        Path out = dir.resolve("o");
+        assertBadInput(run("analyze", bad.toString(), "--out", out.toString()), bad + ": truncated or corrupt video");
+        assertEquals(List.of(), listing(out));
+    }
+
+    @Test
     void videoWithZeroFramesExitsTwo(@TempDir Path dir) throws Exception {
         Path f = TestVideos.zeroFrames(dir.resolve("empty.avi"));
         Run r = run("analyze", f.toString(), "--out", dir.resolve("o").toString());
