@@ -35,6 +35,8 @@ final class VideoFileSource implements FrameSource {
     private final int from;
     private final int to;
     private final int expected;
+    /** Whether {@link #expected} is the stream header's count (exact) or FFmpeg's estimate from the duration. */
+    private final boolean exact;
     private int nextIndex;
     private int consecutiveErrors;
     private int delivered;
@@ -69,7 +71,8 @@ final class VideoFileSource implements FrameSource {
         this.fps = f;
         this.from = from;
         this.to = to;
-        this.expected = announcedFrames();
+        this.expected = announcedFrames(grabber);
+        this.exact = headerCount(grabber) > 0;
     }
 
     /**
@@ -121,16 +124,19 @@ final class VideoFileSource implements FrameSource {
     }
 
     /** The stream header's frame count (AVI/MP4 store it; it survives truncation), else FFmpeg's estimate. */
-    private int announcedFrames() {
-        int vs = grabber.getVideoStream();
-        org.bytedeco.ffmpeg.avformat.AVFormatContext fc = grabber.getFormatContext();
+    private static int announcedFrames(FFmpegFrameGrabber g) {
+        long n = headerCount(g);
+        return n > 0 ? (int) n : g.getLengthInVideoFrames();
+    }
+
+    private static long headerCount(FFmpegFrameGrabber g) {
+        int vs = g.getVideoStream();
+        org.bytedeco.ffmpeg.avformat.AVFormatContext fc = g.getFormatContext();
         if (fc != null && vs >= 0 && vs < fc.nb_streams()) {
             long n = fc.streams(vs).nb_frames();
-            if (n > 0 && n < Integer.MAX_VALUE) {
-                return (int) n;
-            }
+            return n > 0 && n < Integer.MAX_VALUE ? n : 0;
         }
-        return grabber.getLengthInVideoFrames();
+        return 0;
     }
 
     @Override
@@ -191,12 +197,13 @@ final class VideoFileSource implements FrameSource {
     }
 
     /**
-     * Rejects a stream that ends more than two frames short of the length its container announces:
-     * a truncated file, or damage FFmpeg skipped over, after which frame indices and timestamps
-     * could not be trusted.
+     * Rejects a stream that ends more than two frames short of the length its stream header
+     * announces: a truncated file, or damage FFmpeg skipped over, after which frame indices and
+     * timestamps could not be trusted. When the container has no frame count (e.g. Matroska) and
+     * FFmpeg estimated it from the duration, only a stream 10% short is rejected.
      */
     private void checkComplete(int decoded) {
-        if (expected > 0 && decoded < expected - 2) {
+        if (expected > 0 && (exact ? decoded < expected - 2 : decoded < 0.9 * expected)) {
             throw new InputException(input + ": truncated or corrupt video: stream ends after " + decoded
                     + " of the " + expected + " frames the container announces");
         }

@@ -72,6 +72,22 @@ class AnalyzeCommandTest {
     }
 
     @Test
+    void matroskaAndMp4InputsAreAnalysedToo(@TempDir Path dir) throws Exception {
+        Path mkv = TestVideos.transcode(TIERPSY, dir.resolve("clip_a.mkv"), "matroska",
+                org.bytedeco.ffmpeg.global.avcodec.AV_CODEC_ID_FFV1, 30);
+        Path mp4 = TestVideos.transcode(TIERPSY, dir.resolve("clip_b.mp4"), "mp4",
+                org.bytedeco.ffmpeg.global.avcodec.AV_CODEC_ID_MPEG4, 30);
+        Path out = dir.resolve("o");
+        Run r = run("analyze", mkv.toString(), mp4.toString(), "--out", out.toString());
+        assertEquals(0, r.exit(), r.err());
+        for (String name : List.of("clip_a", "clip_b")) {
+            BodyRecording b = BodyFile.read(out.resolve(name + ".body.txt"));
+            assertEquals(30, b.frames().size(), name);
+            assertTrue(b.frames().stream().filter(f -> f.ok()).count() >= 25, name + ": " + r.out());
+        }
+    }
+
+    @Test
     void imageFolderWithPixelSizeGivesMicrometreWconAndPngOverlay(@TempDir Path out) throws Exception {
         Run r = run("analyze", WORMPOSE.toString(), "--fps", "15", "--frames", "150:159", "--um-per-px", "4",
                 "--overlay", "--out", out.toString());
