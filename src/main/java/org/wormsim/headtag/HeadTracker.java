@@ -27,10 +27,16 @@ import org.wormsim.skeleton.Spine;
  * clear is {@link Decision#UNDECIDED}: its status becomes {@link FrameStatus#HEAD_UNKNOWN} and
  * the reference stays where it was, so later frames re-acquire against the last known head.
  * Tracking runs forward from the tag's frame to the end and backward from it to the start.
+ * <p>
+ * Proximity cannot carry the head through a long gap in which the worm may coil and uncoil (head
+ * and tail can swap places), so the oriented frames are grouped into <em>runs</em>: a new run
+ * starts wherever more than {@code maxGapS} (default {@value #DEFAULT_MAX_GAP_S} s) passed since
+ * the last oriented frame. {@link RunCheck} can then test each run on its own.
  */
 public final class HeadTracker {
     public static final double DEFAULT_MAX_JUMP = 0.3;
     public static final double DEFAULT_RATIO = 0.5;
+    public static final double DEFAULT_MAX_GAP_S = 1.0;
 
     /** What tracking made of one frame. */
     public enum Decision {
@@ -41,17 +47,30 @@ public final class HeadTracker {
         /** Has a path but neither end is clearly the head. */
         UNDECIDED,
         /** Has no path. */
-        NO_PATH
+        NO_PATH,
+        /** Oriented by proximity, then turned round by {@link RunCheck}. */
+        REORIENTED
+    }
+
+    /**
+     * Oriented frames that proximity linked without a long gap.
+     *
+     * @param from first frame position in the list
+     * @param to last frame position, inclusive
+     * @param tagged whether the run holds the tagged frame (its orientation is the tag's)
+     */
+    public record Run(int from, int to, boolean tagged) {
     }
 
     /**
      * Frames in input order with paths head first (undecided ones without a path), and the
      * decision for each.
      */
-    public record Result(List<BodyFrame> frames, List<Decision> decisions) {
+    public record Result(List<BodyFrame> frames, List<Decision> decisions, List<Run> runs) {
         public Result {
             frames = List.copyOf(frames);
             decisions = List.copyOf(decisions);
+            runs = List.copyOf(runs);
         }
 
         public long count(Decision d) {
@@ -61,21 +80,24 @@ public final class HeadTracker {
 
     private final double maxJump;
     private final double ratio;
+    private final double maxGapS;
 
     public HeadTracker() {
-        this(DEFAULT_MAX_JUMP, DEFAULT_RATIO);
+        this(DEFAULT_MAX_JUMP, DEFAULT_RATIO, DEFAULT_MAX_GAP_S);
     }
 
     /**
      * @param maxJump largest head jump, body lengths, &gt; 0
      * @param ratio largest d_near / d_far for a clear decision, in (0, 1]
+     * @param maxGapS longest time between oriented frames within one run, s, &gt; 0
      */
-    public HeadTracker(double maxJump, double ratio) {
-        if (!(maxJump > 0) || !(ratio > 0 && ratio <= 1)) {
-            throw new IllegalArgumentException("need maxJump > 0 and ratio in (0, 1]");
+    public HeadTracker(double maxJump, double ratio, double maxGapS) {
+        if (!(maxJump > 0) || !(ratio > 0 && ratio <= 1) || !(maxGapS > 0)) {
+            throw new IllegalArgumentException("need maxJump > 0, ratio in (0, 1] and maxGapS > 0");
         }
         this.maxJump = maxJump;
         this.ratio = ratio;
+        this.maxGapS = maxGapS;
     }
 
     /** Orients {@code frames} from {@code tag}. */
@@ -97,7 +119,39 @@ public final class HeadTracker {
         for (int i = start - 1; i >= 0; i--) {
             clear = step(frames.get(i), head, clear, out, dec, i);
         }
-        return new Result(Arrays.asList(out), Collections.unmodifiableList(new ArrayList<>(Arrays.asList(dec))));
+        List<BodyFrame> oriented = Arrays.asList(out);
+        return new Result(oriented, Arrays.asList(dec), runs(oriented, start));
+    }
+
+    /** Runs of oriented frames split where more than maxGapS passed between oriented frames. */
+    private List<Run> runs(List<BodyFrame> f, int tagPos) {
+        List<Run> runs = new ArrayList<>();
+        int from = -1;
+        int prev = -1;
+        for (int i = 0; i <= f.size(); i++) {
+            boolean ok = i < f.size() && f.get(i).ok();
+            if (ok && from >= 0 && f.get(i).timeS() - f.get(prev).timeS() > maxGapS) {
+                runs.add(new Run(from, prev, contains(f, from, prev, tagPos)));
+                from = -1;
+            }
+            if (ok) {
+                from = from < 0 ? i : from;
+                prev = i;
+            }
+            if (i == f.size() && from >= 0) {
+                runs.add(new Run(from, prev, contains(f, from, prev, tagPos)));
+            }
+        }
+        return Collections.unmodifiableList(runs);
+    }
+
+    /** Whether the tag (first frame at or after the tag's index, position tagPos) falls in from … to. */
+    private static boolean contains(List<BodyFrame> f, int from, int to, int tagPos) {
+        int t = tagPos;
+        while (t < f.size() && !f.get(t).ok()) {
+            t++;
+        }
+        return t >= from && t <= to;
     }
 
     /** Decides frame i against {@code head} (updated in place); returns whether it was clear. */

@@ -69,7 +69,12 @@ public final class WconReader {
                         + "'); one worm per file is supported");
             }
             id = rid;
-            boolean reverse = rec.path("head").asText("L").equals("R");
+            String head = rec.path("head").asText("L");
+            if (head.equals("?")) {
+                throw new IllegalArgumentException("WCON without a head (head \"?\", e.g. the analyzer's paths): "
+                        + "tag and skeletonize the body file first");
+            }
+            boolean reverse = head.equals("R");
             JsonNode t = need(rec, "t");
             JsonNode xs = need(rec, "x");
             JsonNode ys = need(rec, "y");
