@@ -11,7 +11,7 @@ import picocli.CommandLine.Command;
 @Command(name = "wormsim", mixinStandardHelpOptions = true, versionProvider = WormsimCommand.VersionProvider.class,
         description = "C. elegans crawling simulator and worm video analyzer.",
         subcommands = {SimulateCommand.class, AnalyzeCommand.class,
-            TagCommand.class, SkeletonizeCommand.class, FeaturesCommand.class,
+            TagCommand.class, SkeletonizeCommand.class, FeaturesCommand.class, CompareCommand.class,
             BenchCommand.class, CommandLine.HelpCommand.class})
 public final class WormsimCommand implements Runnable {
     /** Exit code for usage and input errors. */

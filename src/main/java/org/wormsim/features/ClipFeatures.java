@@ -21,9 +21,11 @@ public final class ClipFeatures {
     private final double distance;
     private final double netDisplacement;
     private final double duration;
+    private final double[] jointPositions;
 
     ClipFeatures(LengthUnit unit, int joints, List<FrameFeatures> frames, BodyWave.Result wave, double distance,
-            double netDisplacement, double duration) {
+            double netDisplacement, double duration, double[] jointPositions) {
+        this.jointPositions = jointPositions.clone();
         this.unit = unit;
         this.joints = joints;
         this.frames = List.copyOf(frames);
@@ -153,6 +155,15 @@ public final class ClipFeatures {
     /** Time from the first to the last frame with a skeleton, s. */
     public double durationS() {
         return duration;
+    }
+
+    /**
+     * Where each joint's bend is centred along the body, as a fraction of its length (mean over
+     * frames of (s_{k−1} + 2 s_k + s_{k+1}) / 4, s the points' arc positions): lets joints of
+     * different segmentations be compared.
+     */
+    public double[] jointPositions() {
+        return jointPositions.clone();
     }
 
     /** Number of frames with a skeleton. */

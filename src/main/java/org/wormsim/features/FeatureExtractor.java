@@ -72,7 +72,7 @@ public final class FeatureExtractor {
         }
         BodyWave.Result wave = BodyWave.of(t, bend, jointPos);
         return new ClipFeatures(s.unit(), joints, out, wave, pathLength(cx, cy), netDisplacement(t, cx, cy),
-                duration(t, cx));
+                duration(t, cx), jointPos);
     }
 
     /**
