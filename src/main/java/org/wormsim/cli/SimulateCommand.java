@@ -1,13 +1,102 @@
 package org.wormsim.cli;
 
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Random;
 import java.util.concurrent.Callable;
+import org.wormsim.control.CpgController;
+import org.wormsim.io.ConfigLoader;
+import org.wormsim.io.InputException;
+import org.wormsim.model.WormConfig;
+import org.wormsim.physics.Physics;
+import org.wormsim.sim.Recording;
+import org.wormsim.sim.RunOutput;
+import org.wormsim.sim.RunSummary;
+import org.wormsim.sim.Simulation;
+import org.wormsim.sim.SkeletonRecorder;
+import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
 
-/** {@code wormsim simulate}: runs the worm headless and writes its skeletons. */
-@Command(name = "simulate", mixinStandardHelpOptions = true, description = "Run the simulator headless.")
+/** {@code wormsim simulate}: runs the worm headless and writes its skeletons, WCON and summary. */
+@Command(name = "simulate", mixinStandardHelpOptions = true, sortOptions = false,
+        description = "Run the simulator headless on the embedded defaults (or a config) and write skeletons.")
 public final class SimulateCommand implements Callable<Integer> {
+    /** Longest run accepted, simulated seconds (one day). */
+    static final double MAX_SECONDS = 86_400;
+
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Option(names = "--seconds", defaultValue = "30", description = "Simulated duration, s (default ${DEFAULT-VALUE}).")
+    private double seconds;
+
+    @Option(names = "--fps", defaultValue = "25", description = "Skeleton frames per simulated second (default ${DEFAULT-VALUE}).")
+    private double fps;
+
+    @Option(names = "--out", required = true, description = "Output folder.")
+    private Path out;
+
+    @Option(names = "--force", description = "Write into a non-empty --out, replacing its files.")
+    private boolean force;
+
+    @Option(names = "--seed", description = "Start the CPG at a random head phase drawn from this seed (default: phase 0).")
+    private Long seed;
+
+    @Option(names = "--config", description = "JSON file overriding any subset of the defaults.")
+    private Path config;
+
+    @Option(names = "--set", description = "Override one value, e.g. cpg.intervalMs=120 (repeatable).")
+    private List<String> sets = new ArrayList<>();
+
+    @Option(names = "--quiet", description = "Print no summary.")
+    private boolean quiet;
+
     @Override
-    public Integer call() {
-        throw new UnsupportedOperationException("simulate is being built");
+    public Integer call() throws IOException {
+        WormConfig cfg = ConfigLoader.model().load(config, sets);
+        validate(cfg);
+        RunOutput output = RunOutput.prepare(out, force);
+        Map<String, Object> options = new LinkedHashMap<>();
+        options.put("seconds", seconds);
+        options.put("fps", fps);
+        options.put("seed", seed == null ? "none" : seed);
+        options.put("engine", cfg.numerics().engine().name());
+        double phase = seed == null ? 0.0 : 2 * Math.PI * new Random(seed).nextDouble();
+        PrintWriter err = spec.commandLine().getErr();
+        Recording rec;
+        try (Simulation sim = new Simulation(Physics.create(cfg), new CpgController(cfg.cpg(), phase), cfg.numerics());
+             ProgressBar bar = ProgressBar.onTerminal(err, "simulate")) {
+            rec = new SkeletonRecorder(seconds, fps).run(sim, seconds > 3 ? bar : f -> { });
+        }
+        RunSummary summary = RunSummary.of(cfg, rec, fps);
+        output.write(cfg, options, rec, fps, summary);
+        PrintWriter o = spec.commandLine().getOut();
+        if (!quiet) {
+            o.print(summary.text(out));
+            o.flush();
+        }
+        if (!rec.complete()) {
+            err.println("wormsim: " + rec.failure().getMessage() + "; the " + rec.frames().size()
+                    + " frames before it are in " + out);
+            err.flush();
+            return 1;
+        }
+        return 0;
+    }
+
+    private void validate(WormConfig cfg) {
+        if (!(seconds > 0) || seconds > MAX_SECONDS) {
+            throw new InputException("--seconds: must be > 0 and <= " + (long) MAX_SECONDS + ", got " + seconds);
+        }
+        double maxFps = 1.0 / cfg.numerics().stepS();
+        if (!(fps > 0) || fps > maxFps) {
+            throw new InputException("--fps: must be > 0 and <= " + maxFps + " (one frame per physics step), got " + fps);
+        }
     }
 }

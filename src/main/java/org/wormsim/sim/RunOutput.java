@@ -1,6 +1,5 @@
 package org.wormsim.sim;
 
-import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.nio.file.Files;
@@ -9,6 +8,7 @@ import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.stream.Stream;
 import org.wormsim.io.AtomicFile;
+import org.wormsim.io.FeatureTables;
 import org.wormsim.io.InputException;
 import org.wormsim.io.Json;
 import org.wormsim.io.SkeletonFile;
@@ -20,8 +20,9 @@ import org.wormsim.skeleton.SkeletonSeries;
 
 /**
  * The output folder of one {@code simulate} run: {@code config.json} (the resolved config),
- * {@code run.json} (program version, run options, outcome), {@code worm.skeleton.csv} and
- * {@code worm.wcon}. Each file is written atomically; nothing here depends on the wall clock, so the
+ * {@code run.json} (program version, run options, outcome, summary), {@code worm.skeleton.csv},
+ * {@code worm.wcon}, and the features of docs/FEATURES.md per frame ({@code worm.frames.csv}) and
+ * per run ({@code worm.summary.csv}). Each file is written atomically; nothing here depends on the wall clock, so the
  * same config and options give byte-identical files.
  */
 public final class RunOutput {
@@ -29,6 +30,8 @@ public final class RunOutput {
     public static final String RUN = "run.json";
     public static final String SKELETON = "worm" + SkeletonFile.SUFFIX;
     public static final String WCON = "worm.wcon";
+    public static final String FRAMES = "worm.frames.csv";
+    public static final String FEATURES = "worm.summary.csv";
 
     private final Path dir;
 
@@ -78,7 +81,7 @@ public final class RunOutput {
         return p;
     }
 
-    public void write(WormConfig config, Map<String, Object> options, Recording rec, double fps, JsonNode summary)
+    public void write(WormConfig config, Map<String, Object> options, Recording rec, double fps, RunSummary summary)
             throws IOException {
         AtomicFile.writeJson(dir.resolve(CONFIG), config);
         Map<String, Object> opts = new LinkedHashMap<>(options);
@@ -98,8 +101,10 @@ public final class RunOutput {
         if (!rec.complete()) {
             run.put("failure", rec.failure().getMessage());
         }
-        if (summary != null) {
-            run.set("summary", summary);
+        run.set("summary", summary.toJson());
+        if (summary.features() != null) {
+            FeatureTables.writeFrames(dir.resolve(FRAMES), summary.features());
+            FeatureTables.writeSummary(dir.resolve(FEATURES), summary.features());
         }
         AtomicFile.writeJson(dir.resolve(RUN), run);
     }

@@ -1,0 +1,106 @@
+package org.wormsim.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class SimulateCommandTest {
+    @TempDir
+    Path dir;
+
+    private void assertUsageError(CliRun r, String expected) {
+        assertEquals(2, r.exit(), r.err());
+        assertTrue(r.err().contains(expected), r.err());
+        assertFalse(r.err().contains("Exception"), "no stack trace: " + r.err());
+        assertFalse(r.err().contains("\tat "), "no stack trace: " + r.err());
+    }
+
+    private boolean empty(Path d) throws Exception {
+        if (!Files.exists(d)) {
+            return true;
+        }
+        try (Stream<Path> s = Files.list(d)) {
+            return s.findAny().isEmpty();
+        }
+    }
+
+    @Test
+    void negativeDurationIsAUsageError() throws Exception {
+        Path out = dir.resolve("run");
+        assertUsageError(CliRun.of("simulate", "--seconds", "-1", "--out", out.toString()), "--seconds");
+        assertTrue(empty(out));
+    }
+
+    @Test
+    void absurdDurationIsAUsageError() {
+        assertUsageError(CliRun.of("simulate", "--seconds", "1e9", "--out", dir.resolve("r").toString()), "--seconds");
+    }
+
+    @Test
+    void nonNumericDurationIsAUsageError() {
+        assertUsageError(CliRun.of("simulate", "--seconds", "abc", "--out", dir.resolve("r").toString()), "--seconds");
+    }
+
+    @Test
+    void badConfigValueNamesTheField() throws Exception {
+        Path out = dir.resolve("run");
+        CliRun r = CliRun.of("simulate", "--seconds", "1", "--set", "environment.friction.lateral=-3", "--out", out.toString());
+        assertUsageError(r, "environment.friction.lateral");
+        assertEquals(1, r.errLines(), r.err());
+        assertTrue(empty(out));
+    }
+
+    @Test
+    void unknownConfigKeyInFileNamesTheKey() throws Exception {
+        Path cfg = dir.resolve("my.json");
+        Files.writeString(cfg, "{\"cpg\": {\"wavelength\": 20}}");
+        assertUsageError(CliRun.of("simulate", "--config", cfg.toString(), "--out", dir.resolve("r").toString()),
+                "cpg.wavelength");
+    }
+
+    @Test
+    void missingConfigFileIsNamed() {
+        assertUsageError(CliRun.of("simulate", "--config", dir.resolve("nope.json").toString(),
+                "--out", dir.resolve("r").toString()), "nope.json");
+    }
+
+    @Test
+    void nonEmptyOutWithoutForceIsRefused() throws Exception {
+        Path out = Files.createDirectories(dir.resolve("run"));
+        Files.writeString(out.resolve("keep.txt"), "mine");
+        assertUsageError(CliRun.of("simulate", "--seconds", "0.1", "--out", out.toString()), "--force");
+        assertEquals("mine", Files.readString(out.resolve("keep.txt")));
+    }
+
+    @Test
+    void unwritableOutIsAUsageError() throws Exception {
+        Path file = Files.writeString(dir.resolve("plain-file"), "x");
+        assertUsageError(CliRun.of("simulate", "--seconds", "0.1", "--out", file.resolve("sub").toString()), "--out");
+    }
+
+    @Test
+    void outThatIsAFileIsAUsageError() throws Exception {
+        Path file = Files.writeString(dir.resolve("plain-file"), "x");
+        assertUsageError(CliRun.of("simulate", "--seconds", "0.1", "--out", file.toString()), "not a directory");
+    }
+
+    @Test
+    void shortRunWritesConfigVersionSkeletonAndWcon() throws Exception {
+        Path out = dir.resolve("run");
+        CliRun r = CliRun.of("simulate", "--seconds", "0.4", "--fps", "10", "--out", out.toString());
+        assertEquals(0, r.exit(), r.err());
+        assertTrue(Files.readString(out.resolve("run.json")).contains("\"version\""));
+        assertTrue(Files.readString(out.resolve("config.json")).contains("\"wavelengthJoints\" : 22"));
+        long rows = Files.readAllLines(out.resolve("worm.skeleton.csv")).stream()
+                .filter(l -> !l.startsWith("#") && !l.startsWith("frame")).count();
+        assertEquals(5, rows);
+        assertTrue(Files.readString(out.resolve("worm.wcon")).contains("\"head\" : \"L\""));
+        assertTrue(r.out().contains("µm/s"), r.out());
+    }
+}
