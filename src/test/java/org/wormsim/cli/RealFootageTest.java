@@ -27,7 +27,22 @@ class RealFootageTest {
     private static final Path DATA = Path.of("..", "shared", "data");
 
     @TempDir
+    static Path shared;
+
+    @TempDir
     Path dir;
+
+    private static SkeletonSeries broekmans;
+
+    /** Broekmans left panel, frames 0–180, analysed, auto-tagged and cut into 25 equal pieces, once. */
+    private static synchronized SkeletonSeries broekmans() {
+        if (broekmans == null) {
+            Path video = DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi");
+            broekmans = pipeline(shared.resolve("broekmans"), video.toString(), "--roi", "25,61,691,515", "--frames",
+                    "0:180");
+        }
+        return broekmans;
+    }
 
     private static double pearson(List<Double> a, List<Double> b) {
         int n = a.size();
@@ -52,7 +67,7 @@ class RealFootageTest {
         return Math.atan2(ax * by - ay * bx, ax * bx + ay * by);
     }
 
-    private SkeletonSeries pipeline(String... analyzeArgs) {
+    private static SkeletonSeries pipeline(Path dir, String... analyzeArgs) {
         List<String> a = new ArrayList<>(List.of("analyze"));
         a.addAll(List.of(analyzeArgs));
         a.addAll(List.of("--out", dir.resolve("body").toString()));
@@ -79,9 +94,8 @@ class RealFootageTest {
      */
     @Test
     void broekmansJointAnglesFollowTheElegansBotKymogramWithTheAutoHead() throws Exception {
-        Path video = DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi");
-        assumeTrue(Files.exists(video), "real clip not available");
-        SkeletonSeries s = pipeline(video.toString(), "--roi", "25,61,691,515", "--frames", "0:180");
+        assumeTrue(Files.exists(DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi")), "real clip not available");
+        SkeletonSeries s = broekmans();
         Map<Integer, double[]> ref = new HashMap<>();
         for (String line : Files.readAllLines(DATA.resolve("broekmans-omega-turn/kymogram_omega-turn.csv")).subList(1, 601)) {
             String[] c = line.split(",");
@@ -118,7 +132,7 @@ class RealFootageTest {
     void autoHeadOnWormposeAgreesWithTierpsyHeads() throws Exception {
         Path frames = DATA.resolve("wormpose-sample/frames");
         assumeTrue(Files.isDirectory(frames), "real clip not available");
-        SkeletonSeries s = pipeline(frames.toString(), "--fps", "15");
+        SkeletonSeries s = pipeline(dir, frames.toString(), "--fps", "15");
         Map<Integer, double[]> tierpsy = new HashMap<>();
         for (String line : Files.readAllLines(DATA.resolve("wormpose-sample/skeletons.csv")).subList(1, 501)) {
             String[] c = line.split(",", -1);
@@ -148,5 +162,34 @@ class RealFootageTest {
         assertTrue(agree >= 0.95 * compared, "head agrees with Tierpsy in " + agree + " of " + compared + " frames");
         System.out.printf("wormpose: head agrees with Tierpsy in %d of %d frames, confidence %.2f%n", agree, compared,
                 tag.confidence());
+    }
+
+    @Test
+    void compareOfA30SecondSimulationWithTheBroekmansClipWritesPlotsWithData() throws Exception {
+        assumeTrue(Files.exists(DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi")), "real clip not available");
+        broekmans();
+        CliRun sim = CliRun.of("simulate", "--seconds", "30", "--set", "numerics.engine=PLANAR", "--quiet", "--out",
+                dir.resolve("run").toString());
+        assertEquals(0, sim.exit(), sim.err());
+
+        CliRun r = CliRun.of("compare", "--sim", dir.resolve("run").toString(), "--video",
+                shared.resolve("broekmans/sk").toString(), "--out", dir.resolve("report").toString());
+
+        assertEquals(0, r.exit(), r.err());
+        try (var pngs = Files.list(dir.resolve("report"))) {
+            List<Path> images = pngs.filter(p -> p.toString().endsWith(".png")).sorted().toList();
+            assertEquals(5, images.size(), images.toString());
+            for (Path png : images) {
+                java.awt.image.BufferedImage img = javax.imageio.ImageIO.read(png.toFile());
+                java.util.Set<Integer> colours = new java.util.HashSet<>();
+                for (int y = 0; y < img.getHeight(); y += 2) {
+                    for (int x = 0; x < img.getWidth(); x += 2) {
+                        colours.add(img.getRGB(x, y));
+                    }
+                }
+                assertTrue(colours.size() > 40, png.getFileName() + " shows data (" + colours.size() + " colours)");
+            }
+        }
+        assertTrue(Files.readString(dir.resolve("report/index.html")).contains("Video_S1_omega_turn"));
     }
 }
