@@ -1,16 +1,81 @@
 package org.wormsim.cli;
 
+import java.awt.GraphicsEnvironment;
+import java.awt.image.BufferedImage;
 import java.io.PrintWriter;
+import java.lang.reflect.InvocationTargetException;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.LinkedHashSet;
 import java.util.List;
+import java.util.Set;
+import java.util.concurrent.CountDownLatch;
+import javax.swing.SwingUtilities;
+import org.wormsim.analyzer.GrayImage;
+import org.wormsim.headtag.TaggingSession;
+import org.wormsim.headtag.TaggingWindow;
 import org.wormsim.io.InputException;
+import org.wormsim.video.FrameSource;
+import org.wormsim.video.SourceFrame;
 
-/** Opens the tagging window, or explains the headless alternatives when there is no display. */
+/** Opens the tagging window on a folder of body files and waits until it is closed. */
 final class TagWindowLauncher {
     private TagWindowLauncher() {
     }
 
     static int open(List<Path> files, PrintWriter out, PrintWriter err) {
-        throw new InputException("the tagging window is not available in this build; use --head x,y or --auto");
+        if (GraphicsEnvironment.isHeadless()) {
+            throw new InputException("no display for the tagging window; use 'wormsim tag CLIP --head x,y' or"
+                    + " 'wormsim tag FOLDER --auto' (or run under a desktop or xvfb-run)");
+        }
+        Set<Path> folders = new LinkedHashSet<>();
+        for (Path f : files) {
+            folders.add(f.toAbsolutePath().getParent());
+        }
+        if (folders.size() != 1) {
+            throw new InputException("the tagging window works on one folder at a time, got " + folders);
+        }
+        TaggingSession session = TaggingSession.open(folders.iterator().next());
+        CountDownLatch closed = new CountDownLatch(1);
+        try {
+            SwingUtilities.invokeAndWait(() -> {
+                TaggingWindow w = new TaggingWindow(session, TagWindowLauncher::firstFrame);
+                w.addWindowListener(new java.awt.event.WindowAdapter() {
+                    @Override
+                    public void windowClosed(java.awt.event.WindowEvent e) {
+                        closed.countDown();
+                    }
+                });
+                w.setLocationRelativeTo(null);
+                w.setVisible(true);
+            });
+            closed.await();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        } catch (InvocationTargetException e) {
+            throw new IllegalStateException(e.getCause());
+        }
+        out.println(session.taggedCount() + " of " + session.size() + " clips tagged");
+        return 0;
+    }
+
+    /** The clip's shown frame from its source video or image folder, full frame; null when unreadable. */
+    static BufferedImage firstFrame(TaggingSession.Clip c) {
+        if (c.shown() == null || !Files.exists(Path.of(c.recording().source()))) {
+            return null;
+        }
+        int idx = c.shown().index();
+        try (FrameSource src = FrameSource.open(Path.of(c.recording().source()), null, c.recording().fps(), idx, idx)) {
+            SourceFrame f = src.next();
+            return f == null || !f.decoded() ? null : toImage(f.image());
+        } catch (RuntimeException e) {
+            return null;
+        }
+    }
+
+    static BufferedImage toImage(GrayImage g) {
+        BufferedImage img = new BufferedImage(g.width(), g.height(), BufferedImage.TYPE_BYTE_GRAY);
+        img.getRaster().setDataElements(0, 0, g.width(), g.height(), g.toArray());
+        return img;
     }
 }
