@@ -1,0 +1,166 @@
+package org.wormsim.render;
+
+import com.jme3.asset.AssetManager;
+import com.jme3.light.AmbientLight;
+import com.jme3.light.DirectionalLight;
+import com.jme3.material.Material;
+import com.jme3.math.ColorRGBA;
+import com.jme3.math.Quaternion;
+import com.jme3.math.Vector3f;
+import com.jme3.scene.Geometry;
+import com.jme3.scene.Node;
+import com.jme3.scene.shape.Box;
+import com.jme3.scene.shape.Quad;
+import com.jme3.texture.Image;
+import com.jme3.texture.Texture;
+import com.jme3.texture.Texture2D;
+import com.jme3.util.BufferUtils;
+import java.nio.ByteBuffer;
+import java.util.SplittableRandom;
+import org.wormsim.model.Body;
+import org.wormsim.model.BodyState;
+
+/**
+ * The world a camera looks at: the worm as one box per segment (length l_i, cross-section 2r_i, as
+ * in the model) lying on a textured agar plane z = 0. Scene units are µm, z up. The scene only
+ * mirrors {@link BodyState} snapshots; it never advances anything itself.
+ */
+final class WormScene {
+    /** How the scene is drawn. */
+    enum Style {
+        /** Flat, unlit: a dark worm on light agar, as seen in transmitted light from above. */
+        MICROSCOPE,
+        /** Lit and coloured, for a person watching in 3D. */
+        VIEWER
+    }
+
+    /** Side of the agar plane, µm. */
+    static final float PLATE_UM = 60_000f;
+    /** Side of one repeat of the agar texture, µm. */
+    private static final float TILE_UM = 2_000f;
+    private static final int TEXTURE_PX = 512;
+
+    private final Node root = new Node("worm-scene");
+    private final Node worm = new Node("worm");
+    private final Geometry[] segments;
+
+    /**
+     * @param seed seeds the agar texture, so that renders are reproducible
+     */
+    WormScene(AssetManager assets, Body body, Style style, long seed) {
+        segments = new Geometry[body.segmentCount()];
+        Material wormMat = material(assets, style, style == Style.MICROSCOPE
+                ? new ColorRGBA(0.22f, 0.22f, 0.22f, 1f) : new ColorRGBA(0.85f, 0.62f, 0.45f, 1f));
+        Material headMat = style == Style.MICROSCOPE ? wormMat
+                : material(assets, style, new ColorRGBA(0.95f, 0.35f, 0.25f, 1f));
+        for (int i = 0; i < segments.length; i++) {
+            float hl = (float) body.segment(i).lengthUm() / 2f;
+            float r = (float) body.segment(i).radiusUm();
+            Geometry g = new Geometry("S" + (i + 1), new Box(hl, r, r));
+            g.setMaterial(i == 0 ? headMat : wormMat);
+            segments[i] = g;
+            worm.attachChild(g);
+        }
+        root.attachChild(worm);
+        root.attachChild(agar(assets, style, seed));
+        if (style == Style.VIEWER) {
+            DirectionalLight sun = new DirectionalLight(new Vector3f(-0.4f, -0.3f, -1f).normalizeLocal());
+            root.addLight(sun);
+            root.addLight(new AmbientLight(ColorRGBA.White.mult(0.45f)));
+        }
+    }
+
+    /** The node to attach under a viewport's root. */
+    Node node() {
+        return root;
+    }
+
+    /** Moves every segment box to its pose in {@code s}. */
+    void mirror(BodyState s) {
+        if (s.segmentCount() != segments.length) {
+            throw new IllegalArgumentException("state has " + s.segmentCount() + " segments, scene " + segments.length);
+        }
+        for (int i = 0; i < segments.length; i++) {
+            segments[i].setLocalTranslation((float) s.pose(i, 0), (float) s.pose(i, 1), (float) s.pose(i, 2));
+            segments[i].setLocalRotation(new Quaternion((float) s.pose(i, 4), (float) s.pose(i, 5),
+                    (float) s.pose(i, 6), (float) s.pose(i, 3)));
+        }
+    }
+
+    private static Material material(AssetManager assets, Style style, ColorRGBA colour) {
+        if (style == Style.MICROSCOPE) {
+            Material m = new Material(assets, "Common/MatDefs/Misc/Unshaded.j3md");
+            m.setColor("Color", colour);
+            return m;
+        }
+        Material m = new Material(assets, "Common/MatDefs/Light/Lighting.j3md");
+        m.setBoolean("UseMaterialColors", true);
+        m.setColor("Diffuse", colour);
+        m.setColor("Ambient", colour);
+        m.setColor("Specular", ColorRGBA.White.mult(0.2f));
+        m.setFloat("Shininess", 8f);
+        return m;
+    }
+
+    private static Geometry agar(AssetManager assets, Style style, long seed) {
+        Quad q = new Quad(PLATE_UM, PLATE_UM);
+        float reps = PLATE_UM / TILE_UM;
+        q.scaleTextureCoordinates(new com.jme3.math.Vector2f(reps, reps));
+        Geometry g = new Geometry("agar", q);
+        g.setLocalTranslation(-PLATE_UM / 2, -PLATE_UM / 2, 0f);
+        Texture2D tex = agarTexture(seed);
+        Material m;
+        if (style == Style.MICROSCOPE) {
+            m = new Material(assets, "Common/MatDefs/Misc/Unshaded.j3md");
+            m.setTexture("ColorMap", tex);
+        } else {
+            m = new Material(assets, "Common/MatDefs/Light/Lighting.j3md");
+            m.setTexture("DiffuseMap", tex);
+            m.setBoolean("UseMaterialColors", true);
+            m.setColor("Diffuse", new ColorRGBA(0.75f, 0.78f, 0.70f, 1f));
+            m.setColor("Ambient", new ColorRGBA(0.75f, 0.78f, 0.70f, 1f));
+        }
+        g.setMaterial(m);
+        return g;
+    }
+
+    /**
+     * Light agar with faint smooth blotches and fine grain, tileable: the slow plate drift shows in
+     * it, and it gives the thresholding something realistic to ignore.
+     */
+    private static Texture2D agarTexture(long seed) {
+        int n = TEXTURE_PX;
+        SplittableRandom rnd = new SplittableRandom(seed);
+        float[] v = new float[n * n];
+        // a few periodic low-frequency waves (tileable) plus per-texel grain
+        int waves = 6;
+        double[] kx = new double[waves];
+        double[] ky = new double[waves];
+        double[] ph = new double[waves];
+        for (int w = 0; w < waves; w++) {
+            kx[w] = 2 * Math.PI * (1 + rnd.nextInt(6)) / n;
+            ky[w] = 2 * Math.PI * (1 + rnd.nextInt(6)) / n;
+            ph[w] = rnd.nextDouble(2 * Math.PI);
+        }
+        for (int y = 0; y < n; y++) {
+            for (int x = 0; x < n; x++) {
+                double s = 0;
+                for (int w = 0; w < waves; w++) {
+                    s += Math.sin(kx[w] * x + ky[w] * y + ph[w]);
+                }
+                v[y * n + x] = (float) (0.80 + 0.012 * s + 0.02 * (rnd.nextDouble() - 0.5));
+            }
+        }
+        ByteBuffer buf = BufferUtils.createByteBuffer(n * n * 4);
+        for (float f : v) {
+            byte b = (byte) Math.max(0, Math.min(255, Math.round(f * 255)));
+            buf.put(b).put(b).put(b).put((byte) 255);
+        }
+        buf.flip();
+        Texture2D t = new Texture2D(new Image(Image.Format.RGBA8, n, n, buf, com.jme3.texture.image.ColorSpace.Linear));
+        t.setWrap(Texture.WrapMode.Repeat);
+        t.setMagFilter(Texture.MagFilter.Bilinear);
+        t.setMinFilter(Texture.MinFilter.BilinearNoMipMaps);
+        return t;
+    }
+}
