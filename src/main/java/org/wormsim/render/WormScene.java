@@ -64,9 +64,10 @@ final class WormScene {
         root.attachChild(worm);
         root.attachChild(agar(assets, style, seed));
         if (style == Style.VIEWER) {
-            DirectionalLight sun = new DirectionalLight(new Vector3f(-0.4f, -0.3f, -1f).normalizeLocal());
+            DirectionalLight sun = new DirectionalLight(new Vector3f(-0.4f, -0.3f, -1f).normalizeLocal(),
+                    ColorRGBA.White.mult(0.8f));
             root.addLight(sun);
-            root.addLight(new AmbientLight(ColorRGBA.White.mult(0.45f)));
+            root.addLight(new AmbientLight(ColorRGBA.White.mult(0.35f)));
         }
     }
 
@@ -117,8 +118,8 @@ final class WormScene {
             m = new Material(assets, "Common/MatDefs/Light/Lighting.j3md");
             m.setTexture("DiffuseMap", tex);
             m.setBoolean("UseMaterialColors", true);
-            m.setColor("Diffuse", new ColorRGBA(0.75f, 0.78f, 0.70f, 1f));
-            m.setColor("Ambient", new ColorRGBA(0.75f, 0.78f, 0.70f, 1f));
+            m.setColor("Diffuse", new ColorRGBA(0.42f, 0.46f, 0.38f, 1f));
+            m.setColor("Ambient", new ColorRGBA(0.42f, 0.46f, 0.38f, 1f));
         }
         g.setMaterial(m);
         return g;

@@ -2,13 +2,16 @@ package org.wormsim.render;
 
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
+import org.wormsim.model.Muscle;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.physics.WormPhysics;
 
 /**
- * Test double of the physics: a kinematic travelling bend wave on the default body, gliding at a
- * set speed along −x (head first), segments lying flat on the agar. Deterministic; ignores the
- * activations. Amplitude 0 gives the straight worm at rest.
+ * Test double of the physics (not a physics engine): the worm lying flat on the agar, its shape
+ * given by D/V joint angles. In wave mode the angles follow a kinematic travelling wave and the body
+ * glides along −x (head first) at a set speed; in driven mode each angle relaxes toward
+ * (ventral − dorsal activation) × 0.3 rad with a 50 ms time constant, so the states depend on
+ * every step and on the controller. Deterministic.
  */
 final class WavePhysics implements WormPhysics {
     private final Body body;
@@ -17,25 +20,52 @@ final class WavePhysics implements WormPhysics {
     private final double wavelengthBodies;
     private final double speedUmPerS;
     private final double stepS;
+    private final boolean driven;
+    private final double[] angles;
+    private final double[] rates;
     private long steps;
 
-    WavePhysics(Body body, double amplitudeRad, double frequencyHz, double wavelengthBodies,
-            double speedUmPerS, double stepS) {
+    private WavePhysics(Body body, double amplitudeRad, double frequencyHz, double wavelengthBodies,
+            double speedUmPerS, double stepS, boolean driven) {
         this.body = body;
         this.amplitudeRad = amplitudeRad;
         this.frequencyHz = frequencyHz;
         this.wavelengthBodies = wavelengthBodies;
         this.speedUmPerS = speedUmPerS;
         this.stepS = stepS;
+        this.driven = driven;
+        this.angles = new double[body.jointCount()];
+        this.rates = new double[body.jointCount()];
     }
 
-    /** The straight worm at rest. */
+    /** A kinematic wave of the given D/V amplitude, frequency and wavelength, gliding at {@code speedUmPerS}. */
+    static WavePhysics wave(Body body, double amplitudeRad, double frequencyHz, double wavelengthBodies,
+            double speedUmPerS, double stepS) {
+        return new WavePhysics(body, amplitudeRad, frequencyHz, wavelengthBodies, speedUmPerS, stepS, false);
+    }
+
+    /** The straight worm at rest, centred on the origin along x. */
     static WavePhysics atRest(Body body) {
-        return new WavePhysics(body, 0, 0, 1, 0, 0.01);
+        return wave(body, 0, 0, 1, 0, 0.01);
+    }
+
+    /** Angles driven by the activations (first-order lag), the body held in place. */
+    static WavePhysics driven(Body body, double stepS) {
+        return new WavePhysics(body, 0, 0, 1, 0, stepS, true);
     }
 
     @Override
-    public void step(MuscleActivations activations) {
+    public void step(MuscleActivations a) {
+        if (driven) {
+            double h = stepS / 0.05;
+            for (int k = 0; k < angles.length; k++) {
+                double target = 0.3 * (a.get(k, Muscle.MVL) + a.get(k, Muscle.MVR)
+                        - a.get(k, Muscle.MDL) - a.get(k, Muscle.MDR)) / 2;
+                double d = h * (target - angles[k]);
+                angles[k] += d;
+                rates[k] = d / stepS;
+            }
+        }
         steps++;
     }
 
@@ -46,36 +76,33 @@ final class WavePhysics implements WormPhysics {
 
     @Override
     public BodyState snapshot() {
-        return at(timeS());
+        double t = timeS();
+        if (!driven) {
+            double len = body.lengthUm();
+            for (int k = 0; k < angles.length; k++) {
+                double phase = 2 * Math.PI * (body.jointPositionUm(k) / len / wavelengthBodies - frequencyHz * t);
+                angles[k] = amplitudeRad * Math.sin(phase);
+                rates[k] = -2 * Math.PI * frequencyHz * amplitudeRad * Math.cos(phase);
+            }
+        }
+        return shape(t, -speedUmPerS * t);
     }
 
-    /** The body at time {@code t}. */
-    BodyState at(double t) {
+    private BodyState shape(double t, double offsetX) {
         int n = body.segmentCount();
-        double len = body.lengthUm();
-        double[] angles = new double[2 * (n - 1)];
-        double[] rates = new double[2 * (n - 1)];
         double[] heading = new double[n];
         for (int k = 0; k < n - 1; k++) {
-            double s = body.jointPositionUm(k) / len;
-            double phase = 2 * Math.PI * (s / wavelengthBodies - frequencyHz * t);
-            angles[2 * k] = amplitudeRad * Math.sin(phase);
-            rates[2 * k] = -2 * Math.PI * frequencyHz * amplitudeRad * Math.cos(phase);
-            heading[k + 1] = heading[k] + angles[2 * k];
+            heading[k + 1] = heading[k] + angles[k];
         }
         double mean = 0;
         for (double h : heading) {
             mean += h / n;
         }
         double[] pts = new double[3 * (n + 1)];
-        double x = 0;
-        double y = 0;
         for (int i = 0; i < n; i++) {
             heading[i] -= mean;
-            x += body.segment(i).lengthUm() * Math.cos(heading[i]);
-            y += body.segment(i).lengthUm() * Math.sin(heading[i]);
-            pts[3 * (i + 1)] = x;
-            pts[3 * (i + 1) + 1] = y;
+            pts[3 * (i + 1)] = pts[3 * i] + body.segment(i).lengthUm() * Math.cos(heading[i]);
+            pts[3 * (i + 1) + 1] = pts[3 * i + 1] + body.segment(i).lengthUm() * Math.sin(heading[i]);
         }
         double cx = 0;
         double cy = 0;
@@ -83,12 +110,12 @@ final class WavePhysics implements WormPhysics {
             cx += pts[3 * i] / (n + 1);
             cy += pts[3 * i + 1] / (n + 1);
         }
-        double[] poses = new double[7 * n];
         for (int i = 0; i <= n; i++) {
-            pts[3 * i] += -cx - speedUmPerS * t;
-            pts[3 * i + 1] += -cy;
+            pts[3 * i] += offsetX - cx;
+            pts[3 * i + 1] -= cy;
             pts[3 * i + 2] = body.segment(Math.min(i, n - 1)).radiusUm();
         }
+        double[] poses = new double[7 * n];
         for (int i = 0; i < n; i++) {
             poses[7 * i] = (pts[3 * i] + pts[3 * i + 3]) / 2;
             poses[7 * i + 1] = (pts[3 * i + 1] + pts[3 * i + 4]) / 2;
@@ -96,7 +123,13 @@ final class WavePhysics implements WormPhysics {
             poses[7 * i + 3] = Math.cos(heading[i] / 2);
             poses[7 * i + 6] = Math.sin(heading[i] / 2);
         }
-        return new BodyState(t, pts, poses, angles, rates);
+        double[] a2 = new double[2 * (n - 1)];
+        double[] r2 = new double[2 * (n - 1)];
+        for (int k = 0; k < n - 1; k++) {
+            a2[2 * k] = angles[k];
+            r2[2 * k] = rates[k];
+        }
+        return new BodyState(t, pts, poses, a2, r2);
     }
 
     @Override
