@@ -1,0 +1,86 @@
+package org.wormsim.render;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+import org.wormsim.control.CpgController;
+import org.wormsim.io.ConfigLoader;
+import org.wormsim.io.SkeletonFile;
+import org.wormsim.model.BodyState;
+import org.wormsim.model.Engine;
+import org.wormsim.model.Numerics;
+import org.wormsim.model.WormConfig;
+import org.wormsim.sim.Simulation;
+import org.wormsim.skeleton.LengthUnit;
+
+class HeadlessSceneTest {
+    private final WormConfig config = ConfigLoader.model().defaults();
+    private final Numerics numerics = new Numerics(Engine.PLANAR, 1, 10);
+
+    private Simulation simulation() {
+        return new Simulation(WavePhysics.driven(config.body(), numerics.stepS()), new CpgController(config.cpg()),
+                numerics);
+    }
+
+    private String skeletonFile(List<BodyState> states) {
+        GroundTruth g = new GroundTruth();
+        for (int i = 0; i < states.size(); i++) {
+            g.addMicrometres(i, states.get(i));
+        }
+        return SkeletonFile.format(g.series(LengthUnit.UM, config.body().segmentCount() + 1, 25, Map.of()));
+    }
+
+    @Test
+    void headlessSceneRecordsTheSameStatesAndSkeletonFileAsAPlainLoop() {
+        int frames = FrameSampler.frameCount(3.0, 25);
+        List<BodyState> plain = new ArrayList<>();
+        try (Simulation sim = simulation()) {
+            new FrameSampler(sim, 25, frames, (i, s) -> plain.add(s)).runToEnd();
+        }
+        List<BodyState> headless = new ArrayList<>();
+        try (Simulation sim = simulation()) {
+            HeadlessScene.run(new FrameSampler(sim, 25, frames, (i, s) -> headless.add(s)));
+        }
+        assertEquals(76, plain.size());
+        assertEquals(plain.size(), headless.size());
+        for (int f = 0; f < plain.size(); f++) {
+            BodyState a = plain.get(f);
+            BodyState b = headless.get(f);
+            assertEquals(a.timeS(), b.timeS(), 0.0);
+            for (int i = 0; i < a.segmentCount(); i++) {
+                double[] pa = new double[7];
+                double[] pb = new double[7];
+                for (int c = 0; c < 7; c++) {
+                    pa[c] = a.pose(i, c);
+                    pb[c] = b.pose(i, c);
+                }
+                assertArrayEquals(pa, pb, 0.0, "frame " + f + " segment " + i);
+            }
+            for (int k = 0; k < a.jointCount(); k++) {
+                assertEquals(a.dvAngle(k), b.dvAngle(k), 0.0);
+                assertEquals(a.dvRate(k), b.dvRate(k), 0.0);
+            }
+        }
+        assertEquals(skeletonFile(plain), skeletonFile(headless));
+        assertNotEquals(plain.get(10).dvAngle(0), plain.get(60).dvAngle(0), "the body moves");
+    }
+
+    @Test
+    void simulationFailureInsideTheHeadlessLoopReachesTheCaller() {
+        try (Simulation sim = simulation()) {
+            FrameSampler bad = new FrameSampler(sim, 25, 10, (i, s) -> {
+                if (i == 3) {
+                    throw new IllegalStateException("boom at frame 3");
+                }
+            });
+            IllegalStateException e = org.junit.jupiter.api.Assertions.assertThrows(IllegalStateException.class,
+                    () -> HeadlessScene.run(bad));
+            assertEquals("boom at frame 3", e.getMessage());
+        }
+    }
+}
