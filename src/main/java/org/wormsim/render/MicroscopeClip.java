@@ -1,0 +1,198 @@
+package org.wormsim.render;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.Semaphore;
+import org.wormsim.io.SkeletonFile;
+import org.wormsim.io.Version;
+import org.wormsim.io.Wcon;
+import org.wormsim.model.Body;
+import org.wormsim.model.BodyState;
+import org.wormsim.sim.Simulation;
+import org.wormsim.skeleton.LengthUnit;
+
+/**
+ * A synthetic microscope clip with its ground truth ({@code wormsim render}). The simulation is
+ * sampled first at the clip's frame rate; the fixed field of view is then centred on the box the
+ * worm's path covers (moving with the plate drift, if any); each frame is rendered offscreen, top
+ * down, and handed to an encoder thread that applies the optics and writes it, while the render
+ * thread draws the next. Beside the clip go the skeleton file and the WCON of the same frames, in
+ * the clip's pixel frame, with the pixel size in their provenance.
+ */
+public final class MicroscopeClip {
+    /** Frames allowed in flight between the render and the encoder thread. */
+    private static final int IN_FLIGHT = 6;
+
+    /**
+     * @param seconds clip length, simulated s &gt; 0
+     * @param fps frame rate, frames/s &gt; 0
+     * @param width image width, px
+     * @param height image height, px
+     * @param umPerPx pixel size, µm &gt; 0
+     * @param drift whether the plate drifts slowly under the camera
+     * @param seed seeds texture, illumination, noise and drift
+     */
+    public record Settings(double seconds, double fps, int width, int height, double umPerPx, boolean drift, long seed) {
+        public Settings {
+            if (!(seconds > 0) || !(fps > 0) || !(umPerPx > 0) || width < 16 || height < 16) {
+                throw new IllegalArgumentException("need seconds, fps, pixel size > 0 and at least 16×16 px");
+            }
+        }
+    }
+
+    /**
+     * @param frames frames written
+     * @param okFrames frames whose whole body lies inside the image
+     * @param view the field of view at t = 0
+     * @param skeleton the ground-truth skeleton file
+     * @param wcon the ground-truth WCON file
+     * @param renderFps frames rendered (and encoded) per wall-clock second
+     */
+    public record Result(int frames, long okFrames, TopDownView view, Path skeleton, Path wcon, double renderFps) {
+    }
+
+    private MicroscopeClip() {
+    }
+
+    /** The skeleton file beside {@code clip}: its name without extension + {@code .skeleton.csv}. */
+    public static Path skeletonPath(Path clip) {
+        return clip.resolveSibling(stem(clip) + SkeletonFile.SUFFIX);
+    }
+
+    /** The WCON file beside {@code clip}: its name without extension + {@code .wcon}. */
+    public static Path wconPath(Path clip) {
+        return clip.resolveSibling(stem(clip) + ".wcon");
+    }
+
+    private static String stem(Path clip) {
+        String n = clip.getFileName().toString();
+        int dot = n.lastIndexOf('.');
+        return dot > 0 ? n.substring(0, dot) : n;
+    }
+
+    /**
+     * Simulates, renders and writes the clip to {@code sink} and its ground truth beside {@code clip}.
+     *
+     * @throws GlUnavailableException when no OpenGL is available
+     */
+    public static Result render(Simulation sim, Body body, Settings s, Path clip, FrameSink sink) throws IOException {
+        int n = FrameSampler.frameCount(s.seconds(), s.fps());
+        List<BodyState> states = new ArrayList<>(n);
+        new FrameSampler(sim, s.fps(), n, (i, st) -> states.add(st)).runToEnd();
+        TopDownView base = fieldOfView(states, s);
+        PlateDrift drift = s.drift() ? PlateDrift.of(8, 15, s.seed()) : PlateDrift.none();
+        MicroscopeOptics optics = MicroscopeOptics.standard(s.seed());
+        double maxR = body.segments().stream().mapToDouble(g -> g.radiusUm()).max().orElse(0);
+        double margin = maxR / s.umPerPx() + 2;
+        GroundTruth truth = new GroundTruth();
+        long start = System.nanoTime();
+        ExecutorService encoder = Executors.newSingleThreadExecutor(r -> {
+            Thread t = new Thread(r, "wormsim-encoder");
+            t.setDaemon(true);
+            return t;
+        });
+        Semaphore slots = new Semaphore(IN_FLIGHT);
+        List<Future<?>> pending = new ArrayList<>();
+        try (OffscreenRenderer gl = OffscreenRenderer.open(body, s.width(), s.height(), s.seed())) {
+            for (int k = 0; k < n; k++) {
+                BodyState st = states.get(k);
+                TopDownView v = base.centredAt(base.centreXUm() + drift.dxUm(st.timeS()),
+                        base.centreYUm() + drift.dyUm(st.timeS()));
+                GrayFrame raw = gl.render(st, v);
+                truth.addPixels(k, st, v, margin);
+                slots.acquireUninterruptibly();
+                int index = k;
+                pending.add(encoder.submit(() -> {
+                    try {
+                        sink.write(index, optics.apply(raw, index));
+                        return null;
+                    } finally {
+                        slots.release();
+                    }
+                }));
+                failFast(pending);
+                pending.removeIf(Future::isDone);
+            }
+            for (Future<?> f : pending) {
+                join(f);
+            }
+        } finally {
+            encoder.shutdownNow();
+        }
+        sink.close();
+        double fps = n / ((System.nanoTime() - start) / 1e9);
+        Map<String, String> prov = provenance(s, base, optics);
+        var series = truth.series(LengthUnit.PX, body.segmentCount() + 1, s.fps(), prov);
+        Path skel = skeletonPath(clip);
+        Path wcon = wconPath(clip);
+        SkeletonFile.write(skel, series);
+        Wcon.write(wcon, series, Wcon.Head.L);
+        return new Result(n, series.okCount(), base, skel, wcon, fps);
+    }
+
+    /** The view centred on the box covered by every skeleton point of the clip. */
+    static TopDownView fieldOfView(List<BodyState> states, Settings s) {
+        double x0 = Double.MAX_VALUE;
+        double y0 = Double.MAX_VALUE;
+        double x1 = -Double.MAX_VALUE;
+        double y1 = -Double.MAX_VALUE;
+        for (BodyState st : states) {
+            for (int i = 0; i <= st.segmentCount(); i++) {
+                x0 = Math.min(x0, st.point(i, 0));
+                x1 = Math.max(x1, st.point(i, 0));
+                y0 = Math.min(y0, st.point(i, 1));
+                y1 = Math.max(y1, st.point(i, 1));
+            }
+        }
+        return new TopDownView(s.width(), s.height(), s.umPerPx(), (x0 + x1) / 2, (y0 + y1) / 2);
+    }
+
+    private static Map<String, String> provenance(Settings s, TopDownView v, MicroscopeOptics o) {
+        Map<String, String> p = new LinkedHashMap<>();
+        p.put("source", "wormsim render " + Version.get());
+        p.put("um_per_px", fmt(s.umPerPx()));
+        p.put("image_size", s.width() + "x" + s.height());
+        p.put("pixel_frame", "x right, y down, pixel centres at integers, origin at the top-left pixel");
+        p.put("view_centre_um", fmt(v.centreXUm()) + "," + fmt(v.centreYUm()));
+        p.put("drift", String.valueOf(s.drift()));
+        p.put("seed", String.valueOf(s.seed()));
+        p.put("optics", "blur_sigma_px=" + fmt(o.blurSigmaPx()) + " noise_sigma=" + fmt(o.noiseSigma())
+                + " vignette=" + fmt(o.vignette()) + " tilt=" + fmt(o.tilt()));
+        return p;
+    }
+
+    private static String fmt(double v) {
+        return String.format(Locale.ROOT, "%.6g", v);
+    }
+
+    private static void failFast(List<Future<?>> pending) throws IOException {
+        for (Future<?> f : pending) {
+            if (f.isDone()) {
+                join(f);
+            }
+        }
+    }
+
+    private static void join(Future<?> f) throws IOException {
+        try {
+            f.get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IOException("interrupted while encoding", e);
+        } catch (ExecutionException e) {
+            if (e.getCause() instanceof IOException io) {
+                throw io;
+            }
+            throw new IllegalStateException("encoding failed: " + e.getCause(), e.getCause());
+        }
+    }
+}

@@ -1,0 +1,135 @@
+package org.wormsim.video;
+
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.Locale;
+import org.bytedeco.ffmpeg.global.avcodec;
+import org.bytedeco.ffmpeg.global.avutil;
+import org.bytedeco.javacv.FFmpegFrameRecorder;
+import org.bytedeco.javacv.Frame;
+
+/**
+ * Writes 8-bit grey frames to a video file through FFmpeg, the codec chosen by the file's
+ * extension: {@code .mp4} H.264 (libopenh264, the only H.264 encoder in this FFmpeg build),
+ * {@code .avi} MJPEG, {@code .mkv} FFV1 (lossless). The file is written under a temporary name
+ * and moved into place on {@link #close()}, so a crash never leaves a clip that looks complete.
+ */
+public final class VideoSink implements AutoCloseable {
+    private final Path target;
+    private final Path temp;
+    private final int width;
+    private final int height;
+    private final FFmpegFrameRecorder recorder;
+    private final Frame frame;
+    private boolean closed;
+
+    /**
+     * @param width frame width, px (even for .mp4 and .avi)
+     * @param height frame height, px (even for .mp4 and .avi)
+     * @param fps frame rate, frames/s
+     * @throws IOException when the codec is unknown or FFmpeg cannot open the file
+     */
+    public VideoSink(Path target, int width, int height, double fps) throws IOException {
+        this.target = target;
+        this.width = width;
+        this.height = height;
+        String ext = extension(target);
+        Path dir = target.toAbsolutePath().getParent();
+        Files.createDirectories(dir);
+        this.temp = dir.resolve("." + target.getFileName() + ".part." + ext);
+        recorder = new FFmpegFrameRecorder(temp.toFile(), width, height, 0);
+        recorder.setFrameRate(fps);
+        switch (ext) {
+            case "mp4" -> {
+                requireEven(width, height, ext);
+                recorder.setFormat("mp4");
+                recorder.setVideoCodec(avcodec.AV_CODEC_ID_H264);
+                recorder.setPixelFormat(avutil.AV_PIX_FMT_YUV420P);
+                recorder.setVideoBitrate((int) Math.min(40e6, Math.max(2e6, 0.5 * width * height * fps)));
+                recorder.setGopSize((int) Math.max(1, Math.round(fps * 2)));
+            }
+            case "avi" -> {
+                requireEven(width, height, ext);
+                recorder.setFormat("avi");
+                recorder.setVideoCodec(avcodec.AV_CODEC_ID_MJPEG);
+                recorder.setPixelFormat(avutil.AV_PIX_FMT_YUVJ420P);
+                recorder.setVideoQuality(2);
+            }
+            case "mkv" -> {
+                recorder.setFormat("matroska");
+                recorder.setVideoCodec(avcodec.AV_CODEC_ID_FFV1);
+                recorder.setPixelFormat(avutil.AV_PIX_FMT_GRAY8);
+            }
+            default -> throw new IOException(target + ": unsupported video extension '." + ext
+                    + "' (use .mp4, .avi or .mkv)");
+        }
+        frame = new Frame(width, height, Frame.DEPTH_UBYTE, 1);
+        try {
+            recorder.start();
+        } catch (FFmpegFrameRecorder.Exception e) {
+            release();
+            throw new IOException(target + ": cannot start the video encoder: " + e.getMessage(), e);
+        }
+    }
+
+    /** Appends one frame: {@code grey} holds width × height bytes, rows top to bottom. */
+    public void write(byte[] grey) throws IOException {
+        if (grey.length != width * height) {
+            throw new IllegalArgumentException("frame has " + grey.length + " px, expected " + width * height);
+        }
+        ByteBuffer buf = (ByteBuffer) frame.image[0];
+        int stride = frame.imageStride;
+        for (int y = 0; y < height; y++) {
+            buf.position(y * stride);
+            buf.put(grey, y * width, width);
+        }
+        buf.rewind();
+        try {
+            recorder.record(frame, avutil.AV_PIX_FMT_GRAY8);
+        } catch (FFmpegFrameRecorder.Exception e) {
+            throw new IOException(target + ": encoding failed: " + e.getMessage(), e);
+        }
+    }
+
+    /** Finishes the file and moves it into place. */
+    @Override
+    public void close() throws IOException {
+        if (closed) {
+            return;
+        }
+        closed = true;
+        try {
+            recorder.stop();
+        } catch (FFmpegFrameRecorder.Exception e) {
+            release();
+            Files.deleteIfExists(temp);
+            throw new IOException(target + ": cannot finish the video: " + e.getMessage(), e);
+        }
+        release();
+        Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING);
+    }
+
+    private void release() {
+        try {
+            recorder.release();
+        } catch (FFmpegFrameRecorder.Exception e) {
+            // nothing more to free
+        }
+        frame.close();
+    }
+
+    private static String extension(Path p) {
+        String n = p.getFileName().toString();
+        int dot = n.lastIndexOf('.');
+        return dot < 0 ? "" : n.substring(dot + 1).toLowerCase(Locale.ROOT);
+    }
+
+    private static void requireEven(int w, int h, String ext) throws IOException {
+        if (w % 2 != 0 || h % 2 != 0) {
+            throw new IOException("." + ext + " needs an even frame size, got " + w + "x" + h);
+        }
+    }
+}
