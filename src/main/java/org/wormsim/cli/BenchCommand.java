@@ -5,13 +5,13 @@ import picocli.CommandLine.Command;
 
 /** {@code wormsim bench}: speed measurements whose figures go into the README. */
 @Command(name = "bench", mixinStandardHelpOptions = true, description = "Measure speed.",
-        subcommands = {BenchSimCommand.class})
+        subcommands = {BenchSimCommand.class, BenchRenderCommand.class})
 public final class BenchCommand implements Runnable {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
     @Override
     public void run() {
-        throw new CommandLine.ParameterException(spec.commandLine(), "choose what to benchmark: sim");
+        throw new CommandLine.ParameterException(spec.commandLine(), "choose what to benchmark: sim or render");
     }
 }

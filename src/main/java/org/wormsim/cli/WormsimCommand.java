@@ -10,7 +10,7 @@ import picocli.CommandLine.Command;
 /** The top-level {@code wormsim} command; maps user errors to exit code 2 and one line on stderr. */
 @Command(name = "wormsim", mixinStandardHelpOptions = true, versionProvider = WormsimCommand.VersionProvider.class,
         description = "C. elegans crawling simulator and worm video analyzer.",
-        subcommands = {SimulateCommand.class, BenchCommand.class, CommandLine.HelpCommand.class})
+        subcommands = {SimulateCommand.class, ViewCommand.class, RenderCommand.class, BenchCommand.class, CommandLine.HelpCommand.class})
 public final class WormsimCommand implements Runnable {
     /** Exit code for usage and input errors. */
     public static final int EXIT_USAGE = 2;

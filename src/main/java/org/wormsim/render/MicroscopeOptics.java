@@ -10,12 +10,15 @@ import java.util.SplittableRandom;
  * Deterministic: the noise of frame k depends only on the seed and k, not on threads or timing.
  */
 public final class MicroscopeOptics {
+    private static final int NOISE_TABLE = 1 << 16;
     private final double blurSigmaPx;
     private final double noiseSigma;
     private final double vignette;
     private final double tilt;
     private final long seed;
     private final double[] kernel;
+    /** Gaussian deviates × noiseSigma, drawn once from the seed; each pixel picks one at random. */
+    private final float[] noise;
     private float[] illumination;
     private int illumW;
     private int illumH;
@@ -38,6 +41,11 @@ public final class MicroscopeOptics {
         this.tilt = tilt;
         this.seed = seed;
         this.kernel = gaussian(blurSigmaPx);
+        this.noise = new float[NOISE_TABLE];
+        SplittableRandom rnd = new SplittableRandom(~seed);
+        for (int i = 0; i < NOISE_TABLE; i++) {
+            noise[i] = (float) (noiseSigma * gauss(rnd));
+        }
     }
 
     /** The defaults of {@code wormsim render}: a slightly soft, slightly noisy, unevenly lit field. */
@@ -76,40 +84,54 @@ public final class MicroscopeOptics {
         float[] light = illumination(w, h);
         SplittableRandom rnd = new SplittableRandom(seed * 0x9E3779B97F4A7C15L + index);
         byte[] out = new byte[w * h];
+        long bits = 0;
         for (int i = 0; i < out.length; i++) {
-            double v = a[i] * light[i];
+            float v = a[i] * light[i];
             if (noiseSigma > 0) {
-                v += noiseSigma * gauss(rnd);
+                if ((i & 3) == 0) {
+                    bits = rnd.nextLong();
+                }
+                v += noise[(int) (bits >>> (16 * (i & 3))) & (NOISE_TABLE - 1)];
             }
-            out[i] = (byte) Math.max(0, Math.min(255, (int) Math.round(v)));
+            int g = (int) (v + 0.5f);
+            out[i] = (byte) (g < 0 ? 0 : Math.min(255, g));
         }
         return new GrayFrame(w, h, out);
     }
 
     private float[] blur(float[] a, int w, int h) {
         int r = kernel.length / 2;
+        float[] k = new float[kernel.length];
+        for (int i = 0; i < k.length; i++) {
+            k[i] = (float) kernel[i];
+        }
+        float[] line = new float[Math.max(w, h) + 2 * r];
         float[] tmp = new float[a.length];
         for (int y = 0; y < h; y++) {
             int row = y * w;
+            for (int i = 0; i < line.length && i < w + 2 * r; i++) {
+                line[i] = a[row + Math.min(w - 1, Math.max(0, i - r))];
+            }
             for (int x = 0; x < w; x++) {
-                double s = 0;
-                for (int k = -r; k <= r; k++) {
-                    int xx = Math.min(w - 1, Math.max(0, x + k));
-                    s += kernel[k + r] * a[row + xx];
+                float s = 0;
+                for (int t = 0; t < k.length; t++) {
+                    s += k[t] * line[x + t];
                 }
-                tmp[row + x] = (float) s;
+                tmp[row + x] = s;
             }
         }
         float[] out = new float[a.length];
+        float[] acc = new float[w];
         for (int y = 0; y < h; y++) {
-            for (int x = 0; x < w; x++) {
-                double s = 0;
-                for (int k = -r; k <= r; k++) {
-                    int yy = Math.min(h - 1, Math.max(0, y + k));
-                    s += kernel[k + r] * tmp[yy * w + x];
+            java.util.Arrays.fill(acc, 0f);
+            for (int t = 0; t < k.length; t++) {
+                int src = Math.min(h - 1, Math.max(0, y + t - r)) * w;
+                float kt = k[t];
+                for (int x = 0; x < w; x++) {
+                    acc[x] += kt * tmp[src + x];
                 }
-                out[y * w + x] = (float) s;
             }
+            System.arraycopy(acc, 0, out, y * w, w);
         }
         return out;
     }

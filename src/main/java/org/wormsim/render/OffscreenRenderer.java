@@ -134,6 +134,7 @@ public final class OffscreenRenderer implements AutoCloseable {
         private WormScene scene;
         private FrameBuffer fb;
         private ByteBuffer rgba;
+        private byte[] rgbaBytes;
         private Request current;
         private boolean ready;
 
@@ -149,6 +150,7 @@ public final class OffscreenRenderer implements AutoCloseable {
             fb.setDepthTarget(FrameBuffer.FrameBufferTarget.newTarget(Image.Format.Depth));
             fb.addColorTarget(FrameBuffer.FrameBufferTarget.newTarget(Image.Format.RGBA8));
             rgba = BufferUtils.createByteBuffer(width * height * 4);
+            rgbaBytes = new byte[width * height * 4];
             viewPort.setOutputFrameBuffer(fb);
             viewPort.setBackgroundColor(new ColorRGBA(0.8f, 0.8f, 0.8f, 1f));
             viewPort.addProcessor(this);
@@ -217,6 +219,8 @@ public final class OffscreenRenderer implements AutoCloseable {
             }
             rgba.clear();
             renderer.readFrameBufferWithFormat(fb, rgba, Image.Format.RGBA8);
+            rgba.rewind();
+            rgba.get(rgbaBytes);
             byte[] grey = new byte[width * height];
             // GL rows run bottom to top; the frame's rows run top to bottom
             for (int y = 0; y < height; y++) {
@@ -224,8 +228,8 @@ public final class OffscreenRenderer implements AutoCloseable {
                 int dst = y * width;
                 for (int x = 0; x < width; x++) {
                     int p = src + 4 * x;
-                    int lum = (77 * (rgba.get(p) & 0xff) + 150 * (rgba.get(p + 1) & 0xff)
-                            + 29 * (rgba.get(p + 2) & 0xff)) >> 8;
+                    int lum = (77 * (rgbaBytes[p] & 0xff) + 150 * (rgbaBytes[p + 1] & 0xff)
+                            + 29 * (rgbaBytes[p + 2] & 0xff)) >> 8;
                     grey[dst + x] = (byte) lum;
                 }
             }

@@ -10,6 +10,7 @@ import com.jme3.math.Vector3f;
 import com.jme3.scene.Geometry;
 import com.jme3.scene.Node;
 import com.jme3.scene.shape.Box;
+import com.jme3.scene.shape.Cylinder;
 import com.jme3.scene.shape.Quad;
 import com.jme3.texture.Image;
 import com.jme3.texture.Texture;
@@ -22,7 +23,9 @@ import org.wormsim.model.BodyState;
 
 /**
  * The world a camera looks at: the worm as one box per segment (length l_i, cross-section 2r_i, as
- * in the model) lying on a textured agar plane z = 0. Scene units are µm, z up. The scene only
+ * in the model) lying on a textured agar plane z = 0. Seen through the microscope, a vertical disc
+ * at each joint fills the wedge the two boxes leave on the outside of a bend, so the silhouette is a
+ * smooth body, as a real worm's is. Scene units are µm, z up. The scene only
  * mirrors {@link BodyState} snapshots; it never advances anything itself.
  */
 final class WormScene {
@@ -43,6 +46,8 @@ final class WormScene {
     private final Node root = new Node("worm-scene");
     private final Node worm = new Node("worm");
     private final Geometry[] segments;
+    /** Microscope style only: a vertical disc at each joint filling the wedge between two boxes. */
+    private final Geometry[] joints;
 
     /**
      * @param seed seeds the agar texture, so that renders are reproducible
@@ -59,6 +64,14 @@ final class WormScene {
             Geometry g = new Geometry("S" + (i + 1), new Box(hl, r, r));
             g.setMaterial(i == 0 ? headMat : wormMat);
             segments[i] = g;
+            worm.attachChild(g);
+        }
+        joints = new Geometry[style == Style.MICROSCOPE ? body.jointCount() : 0];
+        for (int k = 0; k < joints.length; k++) {
+            float r = (float) Math.min(body.segment(k).radiusUm(), body.segment(k + 1).radiusUm());
+            Geometry g = new Geometry("J" + (k + 1), new Cylinder(2, 24, r, 2 * r, true));
+            g.setMaterial(wormMat);
+            joints[k] = g;
             worm.attachChild(g);
         }
         root.attachChild(worm);
@@ -85,6 +98,10 @@ final class WormScene {
             segments[i].setLocalTranslation((float) s.pose(i, 0), (float) s.pose(i, 1), (float) s.pose(i, 2));
             segments[i].setLocalRotation(new Quaternion((float) s.pose(i, 4), (float) s.pose(i, 5),
                     (float) s.pose(i, 6), (float) s.pose(i, 3)));
+        }
+        for (int k = 0; k < joints.length; k++) {
+            float r = ((Cylinder) joints[k].getMesh()).getRadius();
+            joints[k].setLocalTranslation((float) s.point(k + 1, 0), (float) s.point(k + 1, 1), r);
         }
     }
 

@@ -11,7 +11,8 @@ final class Regions {
     }
 
     /** A labelled region: its pixels' extents along and across its principal axis. */
-    record Region(int area, double lengthPx, double widthPx, double cx, double cy) {
+    record Region(int area, double lengthPx, double widthPx, double cx, double cy, int minX, int minY, int maxX,
+            int maxY) {
     }
 
     static Region largestDark(GrayFrame f, int threshold) {
@@ -74,9 +75,17 @@ final class Regions {
     private static Region measure(List<int[]> px) {
         double mx = 0;
         double my = 0;
+        int x0 = Integer.MAX_VALUE;
+        int y0 = Integer.MAX_VALUE;
+        int x1 = Integer.MIN_VALUE;
+        int y1 = Integer.MIN_VALUE;
         for (int[] p : px) {
             mx += p[0];
             my += p[1];
+            x0 = Math.min(x0, p[0]);
+            y0 = Math.min(y0, p[1]);
+            x1 = Math.max(x1, p[0]);
+            y1 = Math.max(y1, p[1]);
         }
         mx /= px.size();
         my /= px.size();
@@ -105,6 +114,6 @@ final class Regions {
             lo2 = Math.min(lo2, across);
             hi2 = Math.max(hi2, across);
         }
-        return new Region(px.size(), hi - lo + 1, hi2 - lo2 + 1, mx, my);
+        return new Region(px.size(), hi - lo + 1, hi2 - lo2 + 1, mx, my, x0, y0, x1, y1);
     }
 }

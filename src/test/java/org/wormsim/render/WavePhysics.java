@@ -89,47 +89,7 @@ final class WavePhysics implements WormPhysics {
     }
 
     private BodyState shape(double t, double offsetX) {
-        int n = body.segmentCount();
-        double[] heading = new double[n];
-        for (int k = 0; k < n - 1; k++) {
-            heading[k + 1] = heading[k] + angles[k];
-        }
-        double mean = 0;
-        for (double h : heading) {
-            mean += h / n;
-        }
-        double[] pts = new double[3 * (n + 1)];
-        for (int i = 0; i < n; i++) {
-            heading[i] -= mean;
-            pts[3 * (i + 1)] = pts[3 * i] + body.segment(i).lengthUm() * Math.cos(heading[i]);
-            pts[3 * (i + 1) + 1] = pts[3 * i + 1] + body.segment(i).lengthUm() * Math.sin(heading[i]);
-        }
-        double cx = 0;
-        double cy = 0;
-        for (int i = 0; i <= n; i++) {
-            cx += pts[3 * i] / (n + 1);
-            cy += pts[3 * i + 1] / (n + 1);
-        }
-        for (int i = 0; i <= n; i++) {
-            pts[3 * i] += offsetX - cx;
-            pts[3 * i + 1] -= cy;
-            pts[3 * i + 2] = body.segment(Math.min(i, n - 1)).radiusUm();
-        }
-        double[] poses = new double[7 * n];
-        for (int i = 0; i < n; i++) {
-            poses[7 * i] = (pts[3 * i] + pts[3 * i + 3]) / 2;
-            poses[7 * i + 1] = (pts[3 * i + 1] + pts[3 * i + 4]) / 2;
-            poses[7 * i + 2] = body.segment(i).radiusUm();
-            poses[7 * i + 3] = Math.cos(heading[i] / 2);
-            poses[7 * i + 6] = Math.sin(heading[i] / 2);
-        }
-        double[] a2 = new double[2 * (n - 1)];
-        double[] r2 = new double[2 * (n - 1)];
-        for (int k = 0; k < n - 1; k++) {
-            a2[2 * k] = angles[k];
-            r2[2 * k] = rates[k];
-        }
-        return new BodyState(t, pts, poses, a2, r2);
+        return FlatPose.of(body, t, angles, rates, offsetX);
     }
 
     @Override

@@ -1,0 +1,110 @@
+package org.wormsim.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.wormsim.control.CpgController;
+import org.wormsim.io.ConfigLoader;
+import org.wormsim.io.InputException;
+import org.wormsim.model.WormConfig;
+import org.wormsim.render.FrameSink;
+import org.wormsim.render.GlUnavailableException;
+import org.wormsim.render.GrayFrame;
+import org.wormsim.render.MicroscopeClip;
+import org.wormsim.render.PngFrames;
+import org.wormsim.sim.Simulation;
+import org.wormsim.video.VideoSink;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/** {@code wormsim render}: a synthetic microscope clip of the simulated worm, with its ground truth. */
+@Command(name = "render", mixinStandardHelpOptions = true,
+        description = {"Render a top-down microscope clip of the simulated worm (dark worm on light agar, blur,",
+            "noise, uneven illumination, optional plate drift) and write beside it the ground-truth",
+            "skeleton file (<clip>.skeleton.csv) and WCON (<clip>.wcon) of the same frames, in pixels."})
+public final class RenderCommand implements Callable<Integer> {
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Option(names = "--seconds", required = true, paramLabel = "S", description = "Simulated seconds to render.")
+    private double seconds;
+
+    @Option(names = "--fps", defaultValue = "5", paramLabel = "F", description = "Frames per second (default ${DEFAULT-VALUE}).")
+    private double fps;
+
+    @Option(names = "--size", defaultValue = "1024x768", paramLabel = "WxH", converter = ImageSize.Converter.class,
+            description = "Image size (default ${DEFAULT-VALUE}).")
+    private ImageSize size;
+
+    @Option(names = "--um-per-px", defaultValue = "4", paramLabel = "P", description = "Pixel size, µm (default ${DEFAULT-VALUE}).")
+    private double umPerPx;
+
+    @Option(names = "--out", required = true, paramLabel = "CLIP", description = "Video file: .mp4 (H.264), .avi (MJPEG) or .mkv (FFV1).")
+    private Path out;
+
+    @Option(names = "--frames-dir", paramLabel = "DIR", description = "Also write every frame as PNG into DIR.")
+    private Path framesDir;
+
+    @Option(names = "--drift", description = "Let the plate drift slowly under the camera.")
+    private boolean drift;
+
+    @Option(names = "--seed", defaultValue = "1", description = "Seed of texture, illumination, noise and drift (default ${DEFAULT-VALUE}).")
+    private long seed;
+
+    @Option(names = "--config", paramLabel = "FILE", description = "Model override file (JSON).")
+    private Path config;
+
+    @Option(names = "--set", paramLabel = "KEY=VALUE", description = "Override one model parameter.")
+    private List<String> sets = new ArrayList<>();
+
+    @Override
+    public Integer call() throws IOException {
+        if (!(seconds > 0) || !(fps > 0) || !(umPerPx > 0)) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--seconds, --fps and --um-per-px must be > 0");
+        }
+        WormConfig cfg = ConfigLoader.model().load(config, sets);
+        var settings = new MicroscopeClip.Settings(seconds, fps, size.width(), size.height(), umPerPx, drift, seed);
+        MicroscopeClip.Result r;
+        try (Simulation sim = new Simulation(Engines.create(cfg), new CpgController(cfg.cpg()), cfg.numerics())) {
+            r = MicroscopeClip.render(sim, cfg.body(), settings, out, sink(size));
+        } catch (GlUnavailableException e) {
+            throw new InputException("render: " + e.getMessage());
+        }
+        PrintWriter o = spec.commandLine().getOut();
+        o.printf(Locale.ROOT, "%s: %d frames %dx%d at %.6g µm/px, %d with the whole worm in view; %.1f frames/s%n",
+                out, r.frames(), size.width(), size.height(), umPerPx, r.okFrames(), r.renderFps());
+        o.println("ground truth: " + r.skeleton() + ", " + r.wcon());
+        if (r.okFrames() < r.frames()) {
+            o.println("note: the worm leaves the field in " + (r.frames() - r.okFrames())
+                    + " frames (marked touches_border); use a larger --um-per-px or --size");
+        }
+        o.flush();
+        return 0;
+    }
+
+    private FrameSink sink(ImageSize s) throws IOException {
+        VideoSink video;
+        try {
+            video = new VideoSink(out, s.width(), s.height(), fps);
+        } catch (IOException e) {
+            throw new InputException(e.getMessage());
+        }
+        FrameSink v = new FrameSink() {
+            @Override
+            public void write(int index, GrayFrame frame) throws IOException {
+                video.write(frame.toBytes());
+            }
+
+            @Override
+            public void close() throws IOException {
+                video.close();
+            }
+        };
+        return framesDir == null ? v : FrameSink.both(v, new PngFrames(framesDir));
+    }
+}

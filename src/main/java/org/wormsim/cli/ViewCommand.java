@@ -1,0 +1,44 @@
+package org.wormsim.cli;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.Callable;
+import org.wormsim.control.CpgController;
+import org.wormsim.io.ConfigLoader;
+import org.wormsim.io.InputException;
+import org.wormsim.model.WormConfig;
+import org.wormsim.render.GlUnavailableException;
+import org.wormsim.render.WormViewer;
+import org.wormsim.sim.Simulation;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/** {@code wormsim view}: the live 3D worm in a window. */
+@Command(name = "view", mixinStandardHelpOptions = true,
+        description = {"Watch the simulated worm crawl in 3D.",
+            "Keys: P/Space pause, N single step, +/- speed, F follow, Esc quit.",
+            "Mouse: left drag orbit, right drag pan, wheel zoom."})
+public final class ViewCommand implements Callable<Integer> {
+    @Option(names = "--config", paramLabel = "FILE", description = "Model override file (JSON).")
+    private Path config;
+
+    @Option(names = "--set", paramLabel = "KEY=VALUE", description = "Override one model parameter, e.g. cpg.intervalMs=120.")
+    private List<String> sets = new ArrayList<>();
+
+    @Option(names = "--size", paramLabel = "WxH", defaultValue = "1280x800", converter = ImageSize.Converter.class,
+            description = "Window size (default ${DEFAULT-VALUE}).")
+    private ImageSize size;
+
+    @Override
+    public Integer call() throws InterruptedException {
+        WormConfig cfg = ConfigLoader.model().load(config, sets);
+        try (Simulation sim = new Simulation(Engines.create(cfg), new CpgController(cfg.cpg()), cfg.numerics());
+                WormViewer v = WormViewer.open(sim, cfg.body(), size.width(), size.height())) {
+            v.awaitClosed();
+        } catch (GlUnavailableException e) {
+            throw new InputException("view: " + e.getMessage());
+        }
+        return 0;
+    }
+}
