@@ -67,11 +67,26 @@ public final class RenderCommand implements Callable<Integer> {
         if (!(seconds > 0) || !(fps > 0) || !(umPerPx > 0)) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--seconds, --fps and --um-per-px must be > 0");
         }
+        try {
+            VideoSink.checkSupported(out);
+            if (size.width() % 2 != 0 || size.height() % 2 != 0) {
+                throw new InputException("--size must be even in both directions for video, got "
+                        + size.width() + "x" + size.height());
+            }
+        } catch (IOException e) {
+            throw new InputException(e.getMessage());
+        }
         WormConfig cfg = ConfigLoader.model().load(config, sets);
         var settings = new MicroscopeClip.Settings(seconds, fps, size.width(), size.height(), umPerPx, drift, seed);
         MicroscopeClip.Result r;
         try (Simulation sim = new Simulation(Engines.create(cfg), new CpgController(cfg.cpg()), cfg.numerics())) {
-            r = MicroscopeClip.render(sim, cfg.body(), settings, out, sink(size));
+            VideoSink video = new VideoSink(out, size.width(), size.height(), fps);
+            try {
+                r = MicroscopeClip.render(sim, cfg.body(), settings, out, sink(video));
+            } catch (RuntimeException | IOException | Error e) {
+                video.abort();
+                throw e;
+            }
         } catch (GlUnavailableException e) {
             throw new InputException("render: " + e.getMessage());
         }
@@ -87,13 +102,7 @@ public final class RenderCommand implements Callable<Integer> {
         return 0;
     }
 
-    private FrameSink sink(ImageSize s) throws IOException {
-        VideoSink video;
-        try {
-            video = new VideoSink(out, s.width(), s.height(), fps);
-        } catch (IOException e) {
-            throw new InputException(e.getMessage());
-        }
+    private FrameSink sink(VideoSink video) throws IOException {
         FrameSink v = new FrameSink() {
             @Override
             public void write(int index, GrayFrame frame) throws IOException {

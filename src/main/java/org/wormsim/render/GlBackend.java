@@ -75,14 +75,22 @@ public enum GlBackend {
 
     /** Throws {@link GlUnavailableException} naming the missing package when this backend cannot work here. */
     public void requireInstalled() {
-        if (this == OSMESA && findLibrary(OSMESA_LIBRARY) == null) {
-            throw new GlUnavailableException("no OpenGL: " + OSMESA_LIBRARY + " not found; install "
-                    + OSMESA_PACKAGE + " (apt-get install " + OSMESA_PACKAGE + "), or run under Xvfb ("
-                    + XVFB_PACKAGES + ")");
+        String p = problem(n -> findLibrary(n) != null);
+        if (p != null) {
+            throw new GlUnavailableException(p);
         }
-        if (this == X11 && findLibrary("libGL.so.1") == null) {
-            throw new GlUnavailableException("no OpenGL: libGL.so.1 not found; install " + XVFB_PACKAGES);
+    }
+
+    /** What is missing for this backend, given which libraries are present; null when nothing is. */
+    String problem(java.util.function.Predicate<String> libraryPresent) {
+        if (this == OSMESA && !libraryPresent.test(OSMESA_LIBRARY)) {
+            return "no OpenGL: " + OSMESA_LIBRARY + " not found; install " + OSMESA_PACKAGE + " (apt-get install "
+                    + OSMESA_PACKAGE + "), or run under Xvfb (apt-get install " + XVFB_PACKAGES + ")";
         }
+        if (this == X11 && !libraryPresent.test("libGL.so.1")) {
+            return "no OpenGL: libGL.so.1 not found; install " + XVFB_PACKAGES + " (apt-get install " + XVFB_PACKAGES + ")";
+        }
+        return null;
     }
 
     /**

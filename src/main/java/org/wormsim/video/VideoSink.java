@@ -112,6 +112,31 @@ public final class VideoSink implements AutoCloseable {
         Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING);
     }
 
+    /** Gives up: frees the encoder and deletes the partial file; nothing appears at the target. */
+    public void abort() {
+        if (!closed) {
+            closed = true;
+            release();
+        }
+        try {
+            Files.deleteIfExists(temp);
+        } catch (IOException e) {
+            // best effort: the partial file has a hidden name
+        }
+    }
+
+    /**
+     * Checks that {@code target}'s extension names a supported container.
+     *
+     * @throws IOException naming the extension and the supported ones otherwise
+     */
+    public static void checkSupported(Path target) throws IOException {
+        String ext = extension(target);
+        if (!ext.equals("mp4") && !ext.equals("avi") && !ext.equals("mkv")) {
+            throw new IOException(target + ": unsupported video extension '." + ext + "' (use .mp4, .avi or .mkv)");
+        }
+    }
+
     private void release() {
         try {
             recorder.release();
