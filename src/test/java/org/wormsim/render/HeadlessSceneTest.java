@@ -15,7 +15,10 @@ import org.wormsim.model.BodyState;
 import org.wormsim.model.Engine;
 import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;
+import org.wormsim.sim.Recording;
 import org.wormsim.sim.Simulation;
+import org.wormsim.sim.SkeletonRecorder;
+import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.LengthUnit;
 
 class HeadlessSceneTest {
@@ -68,6 +71,27 @@ class HeadlessSceneTest {
         }
         assertEquals(skeletonFile(plain), skeletonFile(headless));
         assertNotEquals(plain.get(10).dvAngle(0), plain.get(60).dvAngle(0), "the body moves");
+    }
+
+    @Test
+    void headlessSceneWritesTheSameSkeletonFileAsTheSimulatorsRecorder() {
+        SkeletonRecorder recorder = new SkeletonRecorder(2.0, 10);
+        Recording plain;
+        try (Simulation sim = simulation()) {
+            plain = recorder.run(sim, p -> { });
+        }
+        List<BodyState> headless = new ArrayList<>();
+        try (Simulation sim = simulation()) {
+            HeadlessScene.run(new FrameSampler(sim, 10, recorder.frameCount(), (i, s) -> headless.add(s)));
+        }
+        int points = config.body().segmentCount() + 1;
+        String expected = SkeletonFile.format(new SkeletonSeries(LengthUnit.UM, points, 10, "table1", Map.of(),
+                plain.frames()));
+        GroundTruth g = new GroundTruth();
+        for (int i = 0; i < headless.size(); i++) {
+            g.addMicrometres(i, headless.get(i));
+        }
+        assertEquals(expected, SkeletonFile.format(g.series(LengthUnit.UM, points, 10, Map.of())));
     }
 
     @Test
