@@ -8,8 +8,6 @@ import com.jme3.system.AppSettings;
 import com.jme3.system.JmeContext;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
-import java.util.logging.Level;
-import java.util.logging.Logger;
 
 /**
  * Headless mode: the simulation runs inside a jME application with no GL context at all. jME only
@@ -29,8 +27,7 @@ public final class HeadlessScene {
      * Exceptions thrown by the simulation (e.g. a simulation failure) are rethrown unchanged.
      */
     public static void run(FrameSampler sampler) {
-        Logger jmeLog = Logger.getLogger("com.jme3");
-        jmeLog.setLevel(Level.WARNING);
+        JmeLogging logging = new JmeLogging();
         CompletableFuture<Void> done = new CompletableFuture<>();
         SimpleApplication app = new SimpleApplication(new AppState[] {new SamplerState(sampler, done)}) {
             @Override
@@ -63,6 +60,7 @@ public final class HeadlessScene {
             throw new IllegalStateException("headless run failed: " + e.getCause(), e.getCause());
         } finally {
             app.stop(true);
+            java.lang.ref.Reference.reachabilityFence(logging);
         }
     }
 

@@ -22,8 +22,6 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
-import java.util.logging.Level;
-import java.util.logging.Logger;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 
@@ -38,7 +36,7 @@ public final class OffscreenRenderer implements AutoCloseable {
     /** How long the render thread waits for work before drawing an idle frame, ms. */
     private static final long IDLE_WAIT_MS = 100;
 
-    private final Logger jmeLog = Logger.getLogger("com.jme3");
+    private final JmeLogging logging = new JmeLogging();
     private final int width;
     private final int height;
     private final App app;
@@ -53,7 +51,6 @@ public final class OffscreenRenderer implements AutoCloseable {
     private OffscreenRenderer(Body body, int width, int height, long seed) {
         this.width = width;
         this.height = height;
-        jmeLog.setLevel(Level.WARNING);
         backend = GlBackend.forOffscreen();
         AppSettings s = backend.configure(new AppSettings(true));
         s.setResolution(width, height);

@@ -18,8 +18,6 @@ import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
-import java.util.logging.Level;
-import java.util.logging.Logger;
 import org.wormsim.model.Body;
 import org.wormsim.sim.Simulation;
 
@@ -45,14 +43,13 @@ public final class WormViewer implements AutoCloseable {
     public record Status(double timeS, long steps, boolean paused, double speed, boolean following, String hud) {
     }
 
-    private final Logger jmeLog = Logger.getLogger("com.jme3");
+    private final JmeLogging logging = new JmeLogging();
     private final App app;
     private final CompletableFuture<Void> started = new CompletableFuture<>();
     private final CompletableFuture<Void> closedFuture = new CompletableFuture<>();
     private boolean closed;
 
     private WormViewer(Simulation sim, Body body, int width, int height) {
-        jmeLog.setLevel(Level.WARNING);
         AppSettings s = GlBackend.forWindow().configure(new AppSettings(true));
         s.setTitle("wormsim view");
         s.setResolution(width, height);
