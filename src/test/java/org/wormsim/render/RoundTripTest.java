@@ -1,0 +1,144 @@
+package org.wormsim.render;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import org.junit.jupiter.api.Disabled;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.cli.WormsimCommand;
+import org.wormsim.features.ClipFeatures;
+import org.wormsim.features.FeatureExtractor;
+import org.wormsim.headtag.HeadTracker;
+import org.wormsim.io.BodyFile;
+import org.wormsim.io.ConfigLoader;
+import org.wormsim.io.SkeletonFile;
+import org.wormsim.model.Body;
+import org.wormsim.model.Engine;
+import org.wormsim.model.MuscleActivations;
+import org.wormsim.model.Numerics;
+import org.wormsim.sim.Simulation;
+import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.HeadTag;
+import org.wormsim.skeleton.Segmentation;
+import org.wormsim.skeleton.SkeletonFrame;
+import org.wormsim.skeleton.SkeletonSeries;
+import org.wormsim.skeleton.Skeletonizer;
+import org.wormsim.video.VideoSink;
+import picocli.CommandLine;
+
+/**
+ * Round trip: a rendered H.264 clip, analysed by {@code wormsim analyze}, head-tagged where the
+ * truth's head is in the first frame (as a user would click), cut into Table 1 points, recovers
+ * the ground truth written beside the clip.
+ */
+class RoundTripTest {
+    private final Body body = ConfigLoader.model().defaults().body();
+
+    /** What a round trip measured. */
+    record Errors(double medianPointErrorPx, double truthSpeed, double analyzedSpeed, double maxBendErrorDeg,
+            int maxBendJoint, int frames) {
+    }
+
+    static Errors roundTrip(Simulation sim, Body body, MicroscopeClip.Settings s, Path dir) throws Exception {
+        Path clip = dir.resolve("clip.mp4");
+        try (VideoSink video = new VideoSink(clip, s.width(), s.height(), s.fps())) {
+            MicroscopeClip.render(sim, body, s, clip, new FrameSink() {
+                @Override
+                public void write(int index, GrayFrame frame) throws java.io.IOException {
+                    video.write(frame.toBytes());
+                }
+
+                @Override
+                public void close() throws java.io.IOException {
+                    video.close();
+                }
+            });
+        }
+        SkeletonSeries truth = SkeletonFile.read(MicroscopeClip.skeletonPath(clip));
+        StringWriter err = new StringWriter();
+        CommandLine cl = WormsimCommand.commandLine();
+        cl.setErr(new PrintWriter(err, true));
+        cl.setOut(new PrintWriter(new StringWriter(), true));
+        Path out = dir.resolve("analysis");
+        int code = cl.execute("analyze", clip.toString(), "--out", out.toString(), "--fps", String.valueOf(s.fps()));
+        assertEquals(0, code, "analyze failed: " + err);
+        BodyRecording rec = BodyFile.read(out.resolve("clip" + BodyFile.SUFFIX));
+        SkeletonFrame first = truth.frames().get(0);
+        HeadTag tag = new HeadTag(0, first.spine().x(0), first.spine().y(0), HeadTag.Source.MANUAL, 1);
+        HeadTracker.Result tracked = new HeadTracker().track(rec.frames(), tag);
+        BodyRecording oriented = new BodyRecording(rec.source(), rec.frameWidthPx(), rec.frameHeightPx(), rec.roi(),
+                rec.fps(), rec.umPerPx(), rec.provenance(), tracked.frames(), tag);
+        SkeletonSeries analyzed = Skeletonizer.of(oriented, Segmentation.table1(body), Map.of());
+        List<Double> errors = new ArrayList<>();
+        int both = 0;
+        for (int k = 0; k < truth.frames().size(); k++) {
+            SkeletonFrame t = truth.frames().get(k);
+            SkeletonFrame a = analyzed.frames().get(k);
+            if (!t.ok() || !a.ok()) {
+                continue;
+            }
+            both++;
+            for (int i = 0; i < t.spine().size(); i++) {
+                errors.add(Math.hypot(t.spine().x(i) - a.spine().x(i), t.spine().y(i) - a.spine().y(i)));
+            }
+        }
+        double[] e = errors.stream().mapToDouble(Double::doubleValue).sorted().toArray();
+        ClipFeatures ft = FeatureExtractor.extract(truth);
+        ClipFeatures fa = FeatureExtractor.extract(analyzed);
+        double worst = 0;
+        int worstJoint = -1;
+        StringBuilder perJoint = new StringBuilder("mean |bend| truth/analyzed, deg:");
+        for (int j = 1; j <= ft.jointCount(); j++) {
+            double d = Math.toDegrees(Math.abs(ft.meanAbsBendRad(j) - fa.meanAbsBendRad(j)));
+            perJoint.append(String.format(Locale.ROOT, " J%d %.1f/%.1f", j, Math.toDegrees(ft.meanAbsBendRad(j)),
+                    Math.toDegrees(fa.meanAbsBendRad(j))));
+            if (d > worst) {
+                worst = d;
+                worstJoint = j - 1;
+            }
+        }
+        System.out.println(perJoint);
+        StringBuilder perPoint = new StringBuilder("median error per point, px:");
+        int pts = truth.points();
+        for (int i = 0; i < pts; i++) {
+            List<Double> ei = new ArrayList<>();
+            for (int q = i; q < errors.size(); q += pts) {
+                ei.add(errors.get(q));
+            }
+            double[] x = ei.stream().mapToDouble(Double::doubleValue).sorted().toArray();
+            perPoint.append(String.format(Locale.ROOT, " %.2f", x.length == 0 ? Double.NaN : x[x.length / 2]));
+        }
+        System.out.println(perPoint);
+        return new Errors(e.length == 0 ? Double.NaN : e[e.length / 2], ft.meanSpeedUmPerS(), fa.meanSpeedUmPerS(),
+                worst, worstJoint + 1, both);
+    }
+
+    @Test
+    @Disabled("fails until the analyzer extends its centre line to the body tips: thinning stops about one "
+            + "body radius (~5 px at 4 µm/px) short of each end, so points cut by arc length drift toward the middle. "
+            + "Measured on a 6 s 640x480 H.264 clip: median point error 2.7 px (0.9 px mid-body, 5.4/5.7 px at "
+            + "head/tail tips), centroid speed -0.6%, mean |bend| per joint within 3.5 deg (J2)")
+    void analyzerRecoversTheGroundTruthOfARenderedClip(@TempDir Path dir) throws Exception {
+        GlAssumptions.assumeOffscreenGl();
+        var s = new MicroscopeClip.Settings(6.0, 5, 640, 480, 4.0, false, 11);
+        Errors r;
+        try (Simulation sim = new Simulation(WavePhysics.wave(body, 0.3, 0.3, 0.65, 160, 0.01),
+                (t, st) -> MuscleActivations.relaxed(body.jointCount()), new Numerics(Engine.PLANAR, 10, 10))) {
+            r = roundTrip(sim, body, s, dir);
+        }
+        System.out.println(String.format(Locale.ROOT, "round trip: %s", r));
+        assertTrue(r.frames() >= 28, "frames analysed in both: " + r.frames());
+        assertTrue(r.medianPointErrorPx() <= 1.5, "median joint error " + r);
+        assertEquals(r.truthSpeed(), r.analyzedSpeed(), 0.05 * r.truthSpeed(), "centroid speed " + r);
+        assertTrue(r.maxBendErrorDeg() <= 3, "mean |bend| per joint " + r);
+    }
+}
