@@ -80,7 +80,7 @@ public final class OffscreenRenderer implements AutoCloseable {
         } catch (ExecutionException | TimeoutException e) {
             r.close();
             Throwable c = e instanceof ExecutionException ? e.getCause() : e;
-            throw new GlUnavailableException("OpenGL offscreen context failed (" + r.backend + ": " + c
+            throw new GlUnavailableException("OpenGL offscreen context failed (" + r.backend + ": " + rootMessage(c)
                     + "); install " + GlBackend.OSMESA_PACKAGE + " or run under Xvfb (" + GlBackend.XVFB_PACKAGES + ")", c);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
@@ -242,6 +242,15 @@ public final class OffscreenRenderer implements AutoCloseable {
         @Override
         public void setProfiler(AppProfiler profiler) {
         }
+    }
+
+    /** The innermost cause's message, for a one-line report. */
+    static String rootMessage(Throwable t) {
+        Throwable c = t;
+        while (c.getCause() != null && c.getCause() != c) {
+            c = c.getCause();
+        }
+        return c.getMessage() != null ? c.getMessage() : c.toString();
     }
 
     /** Points an orthographic camera straight down so that it sees exactly {@code v}. */

@@ -76,7 +76,7 @@ public final class WormViewer implements AutoCloseable {
         } catch (ExecutionException | TimeoutException e) {
             v.close();
             Throwable c = e instanceof ExecutionException ? e.getCause() : e;
-            throw new GlUnavailableException("cannot open the window (" + c + "); on a machine without a GPU run "
+            throw new GlUnavailableException("cannot open the window (" + OffscreenRenderer.rootMessage(c) + "); on a machine without a GPU run "
                     + "under Xvfb with Mesa (apt-get install " + GlBackend.XVFB_PACKAGES + ")", c);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
