@@ -82,7 +82,11 @@ public final class RenderCommand implements Callable<Integer> {
         try (Simulation sim = new Simulation(Engines.create(cfg), new CpgController(cfg.cpg()), cfg.numerics())) {
             VideoSink video = new VideoSink(out, size.width(), size.height(), fps);
             try {
-                r = MicroscopeClip.render(sim, cfg.body(), settings, out, sink(video));
+                PrintWriter err = spec.commandLine().getErr();
+                try (ProgressBar simBar = ProgressBar.onTerminal(err, "simulating");
+                        ProgressBar renderBar = ProgressBar.onTerminal(err, "rendering ")) {
+                    r = MicroscopeClip.render(sim, cfg.body(), settings, out, sink(video), simBar, renderBar);
+                }
             } catch (RuntimeException | IOException | Error e) {
                 video.abort();
                 throw e;

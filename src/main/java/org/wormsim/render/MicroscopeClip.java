@@ -17,6 +17,7 @@ import org.wormsim.io.Version;
 import org.wormsim.io.Wcon;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
+import org.wormsim.sim.ProgressListener;
 import org.wormsim.sim.Simulation;
 import org.wormsim.skeleton.LengthUnit;
 
@@ -85,9 +86,21 @@ public final class MicroscopeClip {
      * @throws GlUnavailableException when no OpenGL is available
      */
     public static Result render(Simulation sim, Body body, Settings s, Path clip, FrameSink sink) throws IOException {
+        return render(sim, body, s, clip, sink, ProgressListener.NONE, ProgressListener.NONE);
+    }
+
+    /**
+     * As {@link #render(Simulation, Body, Settings, Path, FrameSink)}, reporting the progress of the
+     * simulation pass and of the render pass.
+     */
+    public static Result render(Simulation sim, Body body, Settings s, Path clip, FrameSink sink,
+            ProgressListener simulating, ProgressListener rendering) throws IOException {
         int n = FrameSampler.frameCount(s.seconds(), s.fps());
         List<BodyState> states = new ArrayList<>(n);
-        new FrameSampler(sim, s.fps(), n, (i, st) -> states.add(st)).runToEnd();
+        new FrameSampler(sim, s.fps(), n, (i, st) -> {
+            states.add(st);
+            simulating.progress((i + 1) / (double) n);
+        }).runToEnd();
         TopDownView base = fieldOfView(states, s);
         PlateDrift drift = s.drift() ? PlateDrift.of(8, 15, s.seed()) : PlateDrift.none();
         MicroscopeOptics optics = MicroscopeOptics.standard(s.seed());
@@ -121,6 +134,7 @@ public final class MicroscopeClip {
                 }));
                 failFast(pending);
                 pending.removeIf(Future::isDone);
+                rendering.progress((k + 1) / (double) n);
             }
             for (Future<?> f : pending) {
                 join(f);
