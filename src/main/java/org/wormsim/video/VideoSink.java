@@ -40,6 +40,8 @@ public final class VideoSink implements AutoCloseable {
         Path dir = target.toAbsolutePath().getParent();
         Files.createDirectories(dir);
         this.temp = dir.resolve("." + target.getFileName() + ".part." + ext);
+        // FFmpeg's own console chatter (stream dumps, encoder notes); failures still surface as exceptions
+        avutil.av_log_set_level(avutil.AV_LOG_ERROR);
         recorder = new FFmpegFrameRecorder(temp.toFile(), width, height, 0);
         recorder.setFrameRate(fps);
         switch (ext) {
