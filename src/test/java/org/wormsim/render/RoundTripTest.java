@@ -15,6 +15,7 @@ import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.cli.WormsimCommand;
+import org.wormsim.control.CpgController;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.headtag.HeadTracker;
@@ -22,9 +23,8 @@ import org.wormsim.io.BodyFile;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.Body;
-import org.wormsim.model.Engine;
-import org.wormsim.model.MuscleActivations;
-import org.wormsim.model.Numerics;
+import org.wormsim.model.WormConfig;
+import org.wormsim.physics.PlanarWorm;
 import org.wormsim.sim.Simulation;
 import org.wormsim.skeleton.BodyRecording;
 import org.wormsim.skeleton.HeadTag;
@@ -36,9 +36,10 @@ import org.wormsim.video.VideoSink;
 import picocli.CommandLine;
 
 /**
- * Round trip: a rendered H.264 clip, analysed by {@code wormsim analyze}, head-tagged where the
- * truth's head is in the first frame (as a user would click), cut into Table 1 points, recovers
- * the ground truth written beside the clip.
+ * Round trip: a clip of the planar engine's worm, rendered to H.264, analysed by
+ * {@code wormsim analyze}, head-tagged where the truth's head is in the first frame (as a user
+ * would click) and cut into Table 1 points, recovers the ground truth written beside the clip:
+ * median point error ≤ 1.5 px, centroid speed within 5%, mean |bend| of every joint within 3°.
  */
 class RoundTripTest {
     private final Body body = ConfigLoader.model().defaults().body();
@@ -123,16 +124,17 @@ class RoundTripTest {
     }
 
     @Test
-    @Disabled("fails until the analyzer extends its centre line to the body tips: thinning stops about one "
-            + "body radius (~5 px at 4 µm/px) short of each end, so points cut by arc length drift toward the middle. "
-            + "Measured on a 6 s 640x480 H.264 clip: median point error 2.7 px (0.9 px mid-body, 5.4/5.7 px at "
-            + "head/tail tips), centroid speed -0.6%, mean |bend| per joint within 3.5 deg (J2)")
+    @Disabled("fails until the analyzer extends its centre line to the body tips: thinning stops about one body "
+            + "radius (~5 px at 4 um/px) short of each end, so points cut by arc length drift toward the middle. "
+            + "Measured with the planar engine, 8 s, 640x480 H.264, 4 um/px: median point error 2.76 px (0.95 px "
+            + "mid-body, 5.3/5.4 px at the tips), centroid speed -0.2%, mean |bend| within 3 deg except J1 (7.8), "
+            + "J23 (4.1), J24 (3.6)")
     void analyzerRecoversTheGroundTruthOfARenderedClip(@TempDir Path dir) throws Exception {
         GlAssumptions.assumeOffscreenGl();
-        var s = new MicroscopeClip.Settings(6.0, 5, 640, 480, 4.0, false, 11);
+        var s = new MicroscopeClip.Settings(8.0, 5, 640, 480, 4.0, false, 11);
+        WormConfig cfg = ConfigLoader.model().load(null, List.of("numerics.engine=PLANAR"));
         Errors r;
-        try (Simulation sim = new Simulation(WavePhysics.wave(body, 0.3, 0.3, 0.65, 160, 0.01),
-                (t, st) -> MuscleActivations.relaxed(body.jointCount()), new Numerics(Engine.PLANAR, 10, 10))) {
+        try (Simulation sim = new Simulation(new PlanarWorm(cfg), new CpgController(cfg.cpg()), cfg.numerics())) {
             r = roundTrip(sim, body, s, dir);
         }
         System.out.println(String.format(Locale.ROOT, "round trip: %s", r));
