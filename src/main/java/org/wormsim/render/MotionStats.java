@@ -6,16 +6,19 @@ import org.wormsim.model.BodyState;
 /**
  * Running figures for the viewer's HUD from successive snapshots: centroid speed over the last
  * {@code windowS} simulated seconds, and the body-wave frequency from the last two upward zero
- * crossings of a mid-body joint's D/V bend.
+ * crossings (with hysteresis) of a mid-body joint's D/V bend.
  */
 public final class MotionStats {
+    /** A crossing counts when the bend goes from below −h to above +h, so jitter near 0 is ignored. */
+    static final double HYSTERESIS_RAD = 0.02;
+
     private record Sample(double t, double x, double y) {
     }
 
     private final double windowS;
     private final int joint;
     private final ArrayDeque<Sample> samples = new ArrayDeque<>();
-    private double lastAngle = Double.NaN;
+    private boolean armed;
     private double lastCrossing = Double.NaN;
     private double frequencyHz = Double.NaN;
 
@@ -45,13 +48,15 @@ public final class MotionStats {
             samples.removeFirst();
         }
         double a = s.dvAngle(joint);
-        if (lastAngle < 0 && a >= 0) {
+        if (a < -HYSTERESIS_RAD) {
+            armed = true;
+        } else if (armed && a > HYSTERESIS_RAD) {
+            armed = false;
             if (!Double.isNaN(lastCrossing) && s.timeS() > lastCrossing) {
                 frequencyHz = 1 / (s.timeS() - lastCrossing);
             }
             lastCrossing = s.timeS();
         }
-        lastAngle = a;
     }
 
     /** Centroid speed over the window, µm/s; NaN before two snapshots. */

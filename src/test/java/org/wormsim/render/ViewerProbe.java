@@ -3,18 +3,19 @@ package org.wormsim.render;
 import java.awt.Robot;
 import java.awt.event.KeyEvent;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.function.Predicate;
 import javax.imageio.ImageIO;
+import org.wormsim.control.CpgController;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Body;
-import org.wormsim.model.Engine;
-import org.wormsim.model.MuscleActivations;
-import org.wormsim.model.Numerics;
+import org.wormsim.model.WormConfig;
+import org.wormsim.physics.PlanarWorm;
 import org.wormsim.sim.Simulation;
 
 /**
- * Child-process half of the window test (it needs its own DISPLAY): opens the viewer on a crawling
- * test double, lets it run 2 simulated seconds, presses pause and step, saves a screenshot to
+ * Child-process half of the window test (it needs its own DISPLAY): opens the viewer on the planar
+ * engine's crawling worm, lets it run 2 simulated seconds, presses pause and step, saves a screenshot to
  * {@code args[0]}. Keys go through the X server (XTest, via AWT's Robot) to the window under the
  * pointer, as a user's would. Prints what it saw; exits 0 when every check held, 1 otherwise.
  */
@@ -23,9 +24,9 @@ public final class ViewerProbe {
     }
 
     public static void main(String[] args) throws Exception {
-        Body body = ConfigLoader.model().defaults().body();
-        Simulation sim = new Simulation(WavePhysics.wave(body, 0.35, 0.3, 0.65, 160, 0.01),
-                (t, s) -> MuscleActivations.relaxed(body.jointCount()), new Numerics(Engine.PLANAR, 10, 10));
+        WormConfig cfg = ConfigLoader.model().load(null, List.of("numerics.engine=PLANAR"));
+        Body body = cfg.body();
+        Simulation sim = new Simulation(new PlanarWorm(cfg), new CpgController(cfg.cpg()), cfg.numerics());
         int code = 1;
         try (WormViewer v = WormViewer.open(sim, body, 800, 600)) {
             Robot robot = new Robot();
