@@ -3,7 +3,11 @@ package org.wormsim.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Files;
 import java.nio.file.Path;
+import org.wormsim.io.SkeletonFile;
+import org.wormsim.skeleton.LengthUnit;
+import org.wormsim.skeleton.SkeletonSeries;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -35,6 +39,37 @@ class RenderCommandTest {
         CliRun r = CliRun.of("render", "--seconds", "0.2", "--size", "65x48", "--out", dir.resolve("c.mp4").toString());
         assertEquals(2, r.exit(), r.err());
         assertTrue(r.err().contains("even"), r.err());
+    }
+
+    @Test
+    void renderWritesClipFramesAndPixelGroundTruth(@TempDir Path dir) throws Exception {
+        org.junit.jupiter.api.Assumptions.assumeTrue(glAvailable(), "skipped: no OpenGL for offscreen rendering");
+        Path clip = dir.resolve("worm.mkv");
+        CliRun r = CliRun.of("render", "--seconds", "1", "--fps", "5", "--size", "320x240", "--um-per-px", "6",
+                "--out", clip.toString(), "--frames-dir", dir.resolve("frames").toString(), "--drift",
+                "--set", "numerics.engine=PLANAR");
+        assertEquals(0, r.exit(), r.err());
+        assertTrue(Files.size(clip) > 0);
+        try (var pngs = Files.list(dir.resolve("frames"))) {
+            assertEquals(6, pngs.filter(p -> p.toString().endsWith(".png")).count());
+        }
+        SkeletonSeries truth = SkeletonFile.read(dir.resolve("worm.skeleton.csv"));
+        assertEquals(LengthUnit.PX, truth.unit());
+        assertEquals(6, truth.okCount());
+        assertEquals("6.00000", truth.provenance().get("um_per_px"));
+        assertEquals("true", truth.provenance().get("drift"));
+        String wcon = Files.readString(dir.resolve("worm.wcon"));
+        assertTrue(wcon.contains("\"um_per_px\"") && wcon.contains("\"pixels\""), wcon.substring(0, 200));
+        assertTrue(r.out().contains("6 frames 320x240"), r.out());
+    }
+
+    private static boolean glAvailable() {
+        try {
+            org.wormsim.render.GlBackend.forOffscreen();
+            return true;
+        } catch (org.wormsim.render.GlUnavailableException e) {
+            return false;
+        }
     }
 
     @Test
