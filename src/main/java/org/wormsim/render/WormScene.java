@@ -127,6 +127,10 @@ final class WormScene {
         Geometry g = new Geometry("agar", q);
         g.setLocalTranslation(-PLATE_UM / 2, -PLATE_UM / 2, 0f);
         Texture2D tex = agarTexture(seed);
+        if (style == Style.VIEWER) {
+            // seen at a grazing angle from afar: mipmaps keep the grain from shimmering
+            tex.setMinFilter(Texture.MinFilter.Trilinear);
+        }
         Material m;
         if (style == Style.MICROSCOPE) {
             m = new Material(assets, "Common/MatDefs/Misc/Unshaded.j3md");
