@@ -16,6 +16,7 @@ import org.wormsim.render.GlUnavailableException;
 import org.wormsim.render.GrayFrame;
 import org.wormsim.render.MicroscopeClip;
 import org.wormsim.render.PngFrames;
+import org.wormsim.physics.Physics;
 import org.wormsim.sim.Simulation;
 import org.wormsim.video.VideoSink;
 import picocli.CommandLine;
@@ -79,7 +80,7 @@ public final class RenderCommand implements Callable<Integer> {
         WormConfig cfg = ConfigLoader.model().load(config, sets);
         var settings = new MicroscopeClip.Settings(seconds, fps, size.width(), size.height(), umPerPx, drift, seed);
         MicroscopeClip.Result r;
-        try (Simulation sim = new Simulation(Engines.create(cfg), new CpgController(cfg.cpg()), cfg.numerics())) {
+        try (Simulation sim = new Simulation(Physics.create(cfg), new CpgController(cfg.cpg()), cfg.numerics())) {
             VideoSink video = new VideoSink(out, size.width(), size.height(), fps);
             try {
                 PrintWriter err = spec.commandLine().getErr();

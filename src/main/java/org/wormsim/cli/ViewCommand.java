@@ -10,6 +10,7 @@ import org.wormsim.io.InputException;
 import org.wormsim.model.WormConfig;
 import org.wormsim.render.GlUnavailableException;
 import org.wormsim.render.WormViewer;
+import org.wormsim.physics.Physics;
 import org.wormsim.sim.Simulation;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -33,7 +34,7 @@ public final class ViewCommand implements Callable<Integer> {
     @Override
     public Integer call() throws InterruptedException {
         WormConfig cfg = ConfigLoader.model().load(config, sets);
-        try (Simulation sim = new Simulation(Engines.create(cfg), new CpgController(cfg.cpg()), cfg.numerics());
+        try (Simulation sim = new Simulation(Physics.create(cfg), new CpgController(cfg.cpg()), cfg.numerics());
                 WormViewer v = WormViewer.open(sim, cfg.body(), size.width(), size.height())) {
             v.awaitClosed();
         } catch (GlUnavailableException e) {
