@@ -12,9 +12,8 @@ import org.wormsim.control.CpgController;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.BodyState;
-import org.wormsim.model.Engine;
-import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;
+import org.wormsim.physics.Physics;
 import org.wormsim.sim.Recording;
 import org.wormsim.sim.Simulation;
 import org.wormsim.sim.SkeletonRecorder;
@@ -22,12 +21,11 @@ import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.LengthUnit;
 
 class HeadlessSceneTest {
-    private final WormConfig config = ConfigLoader.model().defaults();
-    private final Numerics numerics = new Numerics(Engine.PLANAR, 1, 10);
+    private final WormConfig config = ConfigLoader.model().load(null, List.of("numerics.engine=PLANAR"));
 
+    /** The real planar engine driven by the CPG. */
     private Simulation simulation() {
-        return new Simulation(WavePhysics.driven(config.body(), numerics.stepS()), new CpgController(config.cpg()),
-                numerics);
+        return new Simulation(Physics.create(config), new CpgController(config.cpg()), config.numerics());
     }
 
     private String skeletonFile(List<BodyState> states) {
