@@ -29,7 +29,10 @@ public final class BenchRenderCommand implements Callable<Integer> {
         }
         Body body = ConfigLoader.model().defaults().body();
         PrintWriter out = spec.commandLine().getOut();
-        out.println("size       backend  frames  render fps  ms/frame  +optics fps");
+        out.printf(Locale.ROOT, "load average %.2f on %d cores%n",
+                java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage(),
+                Runtime.getRuntime().availableProcessors());
+        out.println("size       backend  frames  render fps  ms/frame  cpu ms/frame  +optics fps");
         for (int[] s : new int[][] {{640, 480}, {1024, 768}}) {
             RenderBench.Result r;
             try {
@@ -37,8 +40,8 @@ public final class BenchRenderCommand implements Callable<Integer> {
             } catch (GlUnavailableException e) {
                 throw new InputException("bench render: " + e.getMessage());
             }
-            out.printf(Locale.ROOT, "%-10s %-8s %6d  %10.1f  %8.2f  %11.1f%n", s[0] + "x" + s[1], r.backend(),
-                    r.frames(), r.renderFps(), 1000 / r.renderFps(), r.opticsFps());
+            out.printf(Locale.ROOT, "%-10s %-8s %6d  %10.1f  %8.2f  %12.2f  %11.1f%n", s[0] + "x" + s[1], r.backend(),
+                    r.frames(), r.renderFps(), 1000 / r.renderFps(), r.renderCpuMs(), r.opticsFps());
             out.flush();
         }
         return 0;

@@ -16,9 +16,11 @@ public final class RenderBench {
      * @param frames frames timed (after warm-up)
      * @param backend the GL used
      * @param renderFps frames drawn and read back per second
+     * @param renderCpuMs process CPU time per drawn frame, ms (all threads; independent of other load)
      * @param opticsFps frames per second with the microscope optics added (same thread)
      */
-    public record Result(int width, int height, int frames, GlBackend backend, double renderFps, double opticsFps) {
+    public record Result(int width, int height, int frames, GlBackend backend, double renderFps, double renderCpuMs,
+            double opticsFps) {
     }
 
     private RenderBench() {
@@ -33,18 +35,29 @@ public final class RenderBench {
             for (int i = 0; i < 10; i++) {
                 r.render(pose(body, i), view);
             }
+            long c0 = cpuNanos();
             long t0 = System.nanoTime();
             for (int i = 0; i < frames; i++) {
                 r.render(pose(body, i), view);
             }
             long t1 = System.nanoTime();
+            long c1 = cpuNanos();
             for (int i = 0; i < frames; i++) {
                 optics.apply(r.render(pose(body, i), view), i);
             }
             long t2 = System.nanoTime();
             return new Result(width, height, frames, r.backend(), frames / ((t1 - t0) / 1e9),
-                    frames / ((t2 - t1) / 1e9));
+                    (c1 - c0) / 1e6 / frames, frames / ((t2 - t1) / 1e9));
         }
+    }
+
+    /** CPU time of the whole process, ns (−1 when the JVM cannot tell). */
+    private static long cpuNanos() {
+        if (java.lang.management.ManagementFactory.getOperatingSystemMXBean()
+                instanceof com.sun.management.OperatingSystemMXBean os) {
+            return os.getProcessCpuTime();
+        }
+        return -1;
     }
 
     private static BodyState pose(Body body, int i) {

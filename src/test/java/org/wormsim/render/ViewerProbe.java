@@ -49,6 +49,13 @@ public final class ViewerProbe {
                     "resume");
             System.out.println("resumed: " + resumed);
             check(resumed.hud().contains("t = "), "HUD shows time: " + resumed.hud());
+            press(robot, KeyEvent.VK_EQUALS);
+            waitFor(v, st -> st.speed() == 2.0, 5_000, "faster (+)");
+            press(robot, KeyEvent.VK_MINUS);
+            waitFor(v, st -> st.speed() == 1.0, 5_000, "slower (-)");
+            press(robot, KeyEvent.VK_F);
+            waitFor(v, st -> !st.following(), 5_000, "follow off (F)");
+            System.out.println("speed and follow keys: ok");
             ImageIO.write(v.screenshot(), "png", Path.of(args[0]).toFile());
             System.out.println("screenshot: " + args[0]);
             code = 0;
