@@ -1,8 +1,13 @@
 package org.wormsim.render;
 
+import org.junit.jupiter.api.Assertions;
 import org.junit.jupiter.api.Assumptions;
 
-/** Skips a rendering test, saying why, when this machine has no usable OpenGL. */
+/**
+ * Skips a rendering test, saying why, when this machine has no usable OpenGL (or no Xvfb). In CI
+ * (environment variable {@code CI} set, as CI services do) the same lack fails the test instead:
+ * CI installs Mesa, so rendering tests must run there.
+ */
 final class GlAssumptions {
     private GlAssumptions() {
     }
@@ -11,7 +16,16 @@ final class GlAssumptions {
         try {
             GlBackend.forOffscreen();
         } catch (GlUnavailableException e) {
-            Assumptions.abort("skipped, no OpenGL for offscreen rendering: " + e.getMessage());
+            unavailable("no OpenGL for offscreen rendering: " + e.getMessage());
         }
+    }
+
+    /** Skips (or, in CI, fails) with {@code why}. */
+    static void unavailable(String why) {
+        String ci = System.getenv("CI");
+        if (ci != null && !ci.isBlank() && !ci.equalsIgnoreCase("false")) {
+            Assertions.fail("CI must provide rendering: " + why);
+        }
+        Assumptions.abort("skipped, " + why);
     }
 }

@@ -11,7 +11,6 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -22,7 +21,9 @@ class WormViewerTest {
     @Test
     void windowRunsTwoSimulatedSecondsRespondsToPauseAndStepAndSavesAScreenshot() throws Exception {
         Path xvfb = Stream.find("Xvfb");
-        Assumptions.assumeTrue(xvfb != null, "skipped: Xvfb not installed (apt-get install " + GlBackend.XVFB_PACKAGES + ")");
+        if (xvfb == null) {
+            GlAssumptions.unavailable("Xvfb not installed (apt-get install " + GlBackend.XVFB_PACKAGES + ")");
+        }
         Path out = Path.of("target", "render-test").toAbsolutePath();
         Files.createDirectories(out);
         Path png = out.resolve("viewer.png");
