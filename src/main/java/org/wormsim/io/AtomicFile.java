@@ -26,6 +26,7 @@ public final class AtomicFile {
         Files.createDirectories(dir);
         Path tmp = Files.createTempFile(dir, "." + target.getFileName() + ".", ".part");
         try {
+            readableByAll(tmp);
             try (OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(tmp), 1 << 16)) {
                 body.write(out);
             }
@@ -37,6 +38,22 @@ public final class AtomicFile {
         } finally {
             Files.deleteIfExists(tmp);
         }
+    }
+
+    /** Temp files are created owner-only; the finished file gets the usual rw-r--r--. */
+    private static void readableByAll(Path p) throws IOException {
+        if (p.getFileSystem().supportedFileAttributeViews().contains("posix")) {
+            Files.setPosixFilePermissions(p, java.nio.file.attribute.PosixFilePermissions.fromString("rw-r--r--"));
+        }
+    }
+
+    /** Writes {@code value} as indented JSON with the strict mapper. */
+    public static void writeJson(Path target, Object value) throws IOException {
+        byte[] bytes = Json.mapper().writeValueAsBytes(value);
+        write(target, out -> {
+            out.write(bytes);
+            out.write('\n');
+        });
     }
 
     public static void writeString(Path target, String text) throws IOException {

@@ -1,0 +1,64 @@
+package org.wormsim.headtag;
+
+import java.util.Comparator;
+import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.HeadTag;
+import org.wormsim.skeleton.Spine;
+
+/**
+ * Chooses the head end from motion, for clips of forward crawling (SPEC §7, {@code tag --auto}).
+ * <ol>
+ * <li>Call the first point of the first frame with a path the provisional head and orient the
+ *     clip from it with {@link HeadTracker}; within each run (frames linked without a long gap)
+ *     the orientation is then consistent, up to one flip per run.</li>
+ * <li>Take the run with the most frames and measure its {@link MotionCue}: the body wave runs
+ *     head → tail and the head leads.</li>
+ * <li>The tag goes on that run's first frame, at the end the cue names (the provisional head when
+ *     S ≥ 0, else the other end), with the cue's confidence. Other runs follow from the tag by
+ *     tracking and {@link RunCheck}.</li>
+ * </ol>
+ */
+public final class AutoHead {
+    /**
+     * The chosen head and the evidence for it.
+     *
+     * @param tag an {@link HeadTag.Source#AUTO} tag
+     * @param cue the evidence, measured on the provisional orientation
+     */
+    public record Choice(HeadTag tag, MotionCue cue) {
+        public double waveCue() {
+            return cue.wave();
+        }
+
+        public double motionCue() {
+            return cue.motion();
+        }
+    }
+
+    private AutoHead() {
+    }
+
+    /** The head of {@code rec}, or null when no frame has a path. */
+    public static Choice choose(BodyRecording rec) {
+        BodyFrame first = rec.frames().stream().filter(BodyFrame::ok).findFirst().orElse(null);
+        if (first == null) {
+            return null;
+        }
+        Spine p = first.pathPx();
+        HeadTag provisional = new HeadTag(first.index(), p.x(0), p.y(0), HeadTag.Source.AUTO, 0);
+        HeadTracker.Result tracked = new HeadTracker().track(rec.frames(), provisional);
+        HeadTracker.Run run = tracked.runs().stream()
+                .max(Comparator.comparingLong(r -> okCount(tracked, r))).orElseThrow();
+        MotionCue cue = MotionCue.of(tracked.frames().subList(run.from(), run.to() + 1), rec.fps());
+        Spine q = tracked.frames().get(run.from()).pathPx();
+        int end = cue.score() >= 0 ? 0 : q.size() - 1;
+        HeadTag tag = new HeadTag(tracked.frames().get(run.from()).index(), q.x(end), q.y(end), HeadTag.Source.AUTO,
+                cue.confidence());
+        return new Choice(tag, cue);
+    }
+
+    private static long okCount(HeadTracker.Result r, HeadTracker.Run run) {
+        return r.frames().subList(run.from(), run.to() + 1).stream().filter(BodyFrame::ok).count();
+    }
+}
