@@ -4,10 +4,17 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.cli.WormsimCommand;
+import picocli.CommandLine;
 import org.wormsim.control.CpgController;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.SkeletonFile;
@@ -15,6 +22,7 @@ import org.wormsim.model.BodyState;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.Physics;
 import org.wormsim.sim.Recording;
+import org.wormsim.sim.RunOutput;
 import org.wormsim.sim.Simulation;
 import org.wormsim.sim.SkeletonRecorder;
 import org.wormsim.skeleton.SkeletonSeries;
@@ -90,6 +98,33 @@ class HeadlessSceneTest {
             g.addMicrometres(i, headless.get(i));
         }
         assertEquals(expected, SkeletonFile.format(g.series(LengthUnit.UM, points, 10, Map.of())));
+    }
+
+    @Test
+    void headlessSceneGivesTheSimulateCommandsSkeletonRows(@TempDir Path dir) throws Exception {
+        Path out = dir.resolve("run");
+        CommandLine cl = WormsimCommand.commandLine();
+        cl.setOut(new PrintWriter(new StringWriter(), true));
+        StringWriter err = new StringWriter();
+        cl.setErr(new PrintWriter(err, true));
+        int code = cl.execute("simulate", "--seconds", "2", "--fps", "10", "--set", "numerics.engine=PLANAR",
+                "--quiet", "--out", out.toString());
+        assertEquals(0, code, err.toString());
+        List<BodyState> headless = new ArrayList<>();
+        try (Simulation sim = simulation()) {
+            HeadlessScene.run(new FrameSampler(sim, 10, FrameSampler.frameCount(2, 10), (i, st) -> headless.add(st)));
+        }
+        GroundTruth g = new GroundTruth();
+        for (int i = 0; i < headless.size(); i++) {
+            g.addMicrometres(i, headless.get(i));
+        }
+        String mine = SkeletonFile.format(g.series(LengthUnit.UM, config.body().segmentCount() + 1, 10, Map.of()));
+        assertEquals(rows(Files.readString(out.resolve(RunOutput.SKELETON))), rows(mine));
+    }
+
+    /** The table of a skeleton file: from its column header on (the provenance lines differ). */
+    private static String rows(String file) {
+        return file.substring(file.indexOf("\nframe,t,status") + 1);
     }
 
     @Test
