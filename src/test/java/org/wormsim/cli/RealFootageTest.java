@@ -87,10 +87,10 @@ class RealFootageTest {
     }
 
     /**
-     * Acceptance asks for r ≥ 0.8; we measure 0.753. The gap is at the tail: the reference body
-     * appears to end about 7 % of a length short of our tail tip (dropping our last 15 px gives
-     * 0.85, and then the best time alignment is at zero lag). The head end, and with it
-     * {@code --auto}, agrees: with our orientation reversed r is about 0.
+     * Acceptance asks for r ≥ 0.8; we measure 0.753. The gap comes from the analyzer's centre
+     * line: in about a quarter of the frames it runs on from the tail into the worm's track, up to
+     * 45 px on a ~195 px worm (docs/FEATURES.md). Cutting those tails back to the median length
+     * gives 0.90. The head end, and with it {@code --auto}, agrees: reversed, r is about 0.
      */
     @Test
     void broekmansJointAnglesFollowTheElegansBotKymogramWithTheAutoHead() throws Exception {
