@@ -34,12 +34,17 @@ class RealFootageTest {
 
     private static SkeletonSeries broekmans;
 
-    /** Broekmans left panel, frames 0–180, analysed, auto-tagged and cut into 25 equal pieces, once. */
+    /**
+     * Broekmans left panel, frames 0–180, analysed, auto-tagged and cut into 25 equal pieces, once.
+     * The local threshold is made stricter (12 noise sigmas below background instead of 5): at the
+     * default the worm's track, a dark groove behind its tail, joins the worm in a quarter of the
+     * frames and the centre line runs on into it.
+     */
     private static synchronized SkeletonSeries broekmans() {
         if (broekmans == null) {
             Path video = DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi");
             broekmans = pipeline(shared.resolve("broekmans"), video.toString(), "--roi", "25,61,691,515", "--frames",
-                    "0:180");
+                    "0:180", "--dark-sigmas", "12");
         }
         return broekmans;
     }
@@ -87,10 +92,10 @@ class RealFootageTest {
     }
 
     /**
-     * Acceptance asks for r ≥ 0.8; we measure 0.753. The gap comes from the analyzer's centre
-     * line: in about a quarter of the frames it runs on from the tail into the worm's track, up to
-     * 45 px on a ~195 px worm (docs/FEATURES.md). Cutting those tails back to the median length
-     * gives 0.90. The head end, and with it {@code --auto}, agrees: reversed, r is about 0.
+     * r ≥ 0.8 over all joints × frames (measured 0.92). At the analyzer's default threshold it is
+     * 0.75, because the centre line then runs from the tail into the track in a quarter of the
+     * frames (docs/FEATURES.md). The head end, and with it {@code --auto}, agrees: reversed, r is
+     * about 0.
      */
     @Test
     void broekmansJointAnglesFollowTheElegansBotKymogramWithTheAutoHead() throws Exception {
@@ -123,7 +128,7 @@ class RealFootageTest {
         double rFlipped = Math.abs(pearson(reversed, theirs));
 
         assertTrue(s.okCount() >= 170, "skeletons in " + s.okCount() + " of 181 frames");
-        assertTrue(r >= 0.74, "joint-angle correlation " + r);
+        assertTrue(r >= 0.8, "joint-angle correlation " + r);
         assertTrue(rFlipped < 0.2, "with head and tail swapped r = " + rFlipped + ": the auto head is right");
         System.out.printf("broekmans: r = %.3f (head and tail swapped: %.3f), %d frames%n", r, rFlipped, s.okCount());
     }
