@@ -10,7 +10,9 @@ import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.io.BodyFile;
 import org.wormsim.io.SkeletonFile;
@@ -23,16 +25,16 @@ import org.wormsim.skeleton.Spine;
  * Real clips measured against someone else's measurement: analyze → tag --auto → skeletonize,
  * checked against the ElegansBot kymogram (Broekmans clip) and Tierpsy centre lines (wormpose).
  */
+@TestInstance(TestInstance.Lifecycle.PER_CLASS)
 class RealFootageTest {
     private static final Path DATA = Path.of("..", "shared", "data");
 
-    @TempDir
-    static Path shared;
+    /** Outputs shared by the tests of this class (the Broekmans analysis). */
+    private Path shared;
 
-    @TempDir
-    Path dir;
 
-    private static SkeletonSeries broekmans;
+    private SkeletonSeries broekmans;
+    private Path broekmansSkeletons;
 
     /**
      * Broekmans left panel, frames 0–180, analysed, auto-tagged and cut into 25 equal pieces, once.
@@ -40,11 +42,17 @@ class RealFootageTest {
      * default the worm's track, a dark groove behind its tail, joins the worm in a quarter of the
      * frames and the centre line runs on into it.
      */
-    private static synchronized SkeletonSeries broekmans() {
+    @BeforeAll
+    void classFolder(@TempDir Path dir) {
+        shared = dir;
+    }
+
+    private SkeletonSeries broekmans() {
         if (broekmans == null) {
             Path video = DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi");
             broekmans = pipeline(shared.resolve("broekmans"), video.toString(), "--roi", "25,61,691,515", "--frames",
                     "0:180", "--dark-sigmas", "12");
+            broekmansSkeletons = shared.resolve("broekmans/sk");
         }
         return broekmans;
     }
@@ -134,7 +142,7 @@ class RealFootageTest {
     }
 
     @Test
-    void autoHeadOnWormposeAgreesWithTierpsyHeads() throws Exception {
+    void autoHeadOnWormposeAgreesWithTierpsyHeads(@TempDir Path dir) throws Exception {
         Path frames = DATA.resolve("wormpose-sample/frames");
         assumeTrue(Files.isDirectory(frames), "real clip not available");
         SkeletonSeries s = pipeline(dir, frames.toString(), "--fps", "15");
@@ -170,7 +178,7 @@ class RealFootageTest {
     }
 
     @Test
-    void compareOfA30SecondSimulationWithTheBroekmansClipWritesPlotsWithData() throws Exception {
+    void compareOfA30SecondSimulationWithTheBroekmansClipWritesPlotsWithData(@TempDir Path dir) throws Exception {
         assumeTrue(Files.exists(DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi")), "real clip not available");
         broekmans();
         CliRun sim = CliRun.of("simulate", "--seconds", "30", "--set", "numerics.engine=PLANAR", "--quiet", "--out",
@@ -178,7 +186,7 @@ class RealFootageTest {
         assertEquals(0, sim.exit(), sim.err());
 
         CliRun r = CliRun.of("compare", "--sim", dir.resolve("run").toString(), "--video",
-                shared.resolve("broekmans/sk").toString(), "--out", dir.resolve("report").toString());
+                broekmansSkeletons.toString(), "--out", dir.resolve("report").toString());
 
         assertEquals(0, r.exit(), r.err());
         try (var pngs = Files.list(dir.resolve("report"))) {
