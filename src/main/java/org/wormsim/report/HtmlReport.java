@@ -124,13 +124,14 @@ public final class HtmlReport {
         }
         b.append("</div>\n<h2>Every feature</h2>\n<p>Mean over clips of each clip's mean (or clip-level value); ")
                 .append("difference = simulation − video. Also in <a href=\"comparison.csv\">comparison.csv</a>.</p>\n")
-                .append("<table><tr><th>feature</th><th>simulation</th><th>video</th><th>difference</th><th>%</th></tr>\n");
+                .append("<table><tr><th>feature</th><th>simulation</th><th>video</th><th>difference</th><th>%</th>"
+                        + "<th>N2 literature (SPEC §10)</th></tr>\n");
         for (Comparison.Row r : c.rows()) {
             b.append("<tr><td>").append(esc(r.feature())).append("</td>");
             for (double v : new double[] {r.simulation(), r.video(), r.difference(), r.relativePercent()}) {
                 b.append("<td>").append(Double.isFinite(v) ? String.format(Locale.ROOT, "%.4g", v) : "—").append("</td>");
             }
-            b.append("</tr>\n");
+            b.append("<td>").append(esc(Literature.of(r.feature()))).append("</td></tr>\n");
         }
         return b.append("</table>\n</body></html>\n").toString();
     }

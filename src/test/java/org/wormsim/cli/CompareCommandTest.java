@@ -87,6 +87,7 @@ class CompareCommandTest {
             assertTrue(hasColourNear(img, 0x1f77b4) && hasColourNear(img, 0xd62728), png + " draws both sides");
         }
         assertTrue(html.contains("frequency_hz") && html.contains("amplitude_pct"), "feature table");
+        assertTrue(html.contains("0.36 ± 0.08"), "literature column");
         List<String> csv = Files.readAllLines(report.resolve("comparison.csv"));
         String freq = csv.stream().filter(l -> l.startsWith("frequency_hz,")).findFirst().orElseThrow();
         String[] c = freq.split(",");
