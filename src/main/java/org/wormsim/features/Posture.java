@@ -4,8 +4,9 @@ import org.wormsim.skeleton.Spine;
 
 /**
  * The shape of one skeleton (points P0 = head … PN = tail), computed without reference to other
- * frames. The polyline is treated as a uniform line (mass per unit arc length), so the results do
- * not depend on how the points are spaced along it (Table 1 or uniform):
+ * frames. For the centroid the polyline is treated as a uniform line (mass per unit arc length),
+ * so it does not depend on how the points are spaced along it (Table 1 or uniform); bend angles
+ * do, since each spans two segments:
  * <ul>
  * <li>length L = Σ|P_{k+1} − P_k|;</li>
  * <li>centroid c = Σ l_k m_k / L, with l_k and m_k the length and midpoint of segment k
