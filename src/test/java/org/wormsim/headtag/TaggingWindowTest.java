@@ -61,15 +61,15 @@ class TaggingWindowTest {
         Path xvfb = xvfb();
         assumeTrue(xvfb != null, "Xvfb not installed");
         clips();
-        int display = 90 + (int) (ProcessHandle.current().pid() % 100);
-        Process server = new ProcessBuilder(xvfb.toString(), ":" + display, "-screen", "0", "1280x1024x24", "-nolisten",
-                "tcp").redirectErrorStream(true).redirectOutput(dir.resolve("xvfb.log").toFile()).start();
+        Process server = new ProcessBuilder(xvfb.toString(), "-displayfd", "1", "-screen", "0", "1280x1024x24",
+                "-nolisten", "tcp").redirectError(dir.resolve("xvfb.log").toFile()).start();
         Path shot = Path.of("target", "tagging-window.png").toAbsolutePath();
         try {
-            Path socket = Path.of("/tmp/.X11-unix/X" + display);
-            for (int i = 0; i < 50 && !Files.exists(socket); i++) {
-                Thread.sleep(100);
+            String display;
+            try (var out = new java.io.BufferedReader(new java.io.InputStreamReader(server.getInputStream()))) {
+                display = out.readLine();
             }
+            assertTrue(display != null && display.matches("\\d+"), "Xvfb chose a free display: " + display);
             List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                     "-Djava.awt.headless=false", "-cp", System.getProperty("java.class.path"),
                     TaggingWindowDriver.class.getName(), dir.toString(), shot.toString()));
