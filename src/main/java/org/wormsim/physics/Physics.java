@@ -9,7 +9,7 @@ public final class Physics {
 
     public static WormPhysics create(WormConfig config) {
         return switch (config.numerics().engine()) {
-            case ODE_3D -> throw new org.wormsim.io.InputException("numerics.engine: ODE_3D is not in this build yet");
+            case ODE_3D -> new OdeWorm(config);
             case PLANAR -> new PlanarWorm(config);
         };
     }

@@ -62,8 +62,9 @@ public final class RunOutput {
             Path probe = Files.createTempFile(dir, ".probe", ".part");
             Files.delete(probe);
         } catch (IOException e) {
-            throw new InputException("--out " + dir + ": cannot write there (" + e.getClass().getSimpleName()
-                    + (e.getMessage() == null ? "" : ": " + e.getMessage()) + ")");
+            String why = e instanceof java.nio.file.FileSystemException fs && fs.getReason() != null ? fs.getReason()
+                    : e instanceof java.nio.file.AccessDeniedException ? "permission denied" : String.valueOf(e.getMessage());
+            throw new InputException("--out " + dir + ": cannot write there: " + why);
         }
         return new RunOutput(dir);
     }
