@@ -103,4 +103,24 @@ class SimulateCommandTest {
         assertTrue(Files.readString(out.resolve("worm.wcon")).contains("\"head\" : \"L\""));
         assertTrue(r.out().contains("µm/s"), r.out());
     }
+
+    @Test
+    void sameConfigGivesByteIdenticalOutputs() throws Exception {
+        Path a = dir.resolve("a");
+        Path b = dir.resolve("b");
+        assertEquals(0, CliRun.of("simulate", "--seconds", "3", "--seed", "7", "--out", a.toString()).exit());
+        assertEquals(0, CliRun.of("simulate", "--seconds", "3", "--seed", "7", "--out", b.toString()).exit());
+        for (String f : new String[] {"worm.skeleton.csv", "worm.wcon", "config.json", "run.json", "worm.frames.csv"}) {
+            assertEquals(-1L, Files.mismatch(a.resolve(f), b.resolve(f)), f);
+        }
+    }
+
+    @Test
+    void differentSeedsStartTheGaitAtDifferentPhases() throws Exception {
+        Path a = dir.resolve("a");
+        Path b = dir.resolve("b");
+        assertEquals(0, CliRun.of("simulate", "--seconds", "2", "--seed", "1", "--out", a.toString()).exit());
+        assertEquals(0, CliRun.of("simulate", "--seconds", "2", "--seed", "2", "--out", b.toString()).exit());
+        assertTrue(Files.mismatch(a.resolve("worm.skeleton.csv"), b.resolve("worm.skeleton.csv")) >= 0);
+    }
 }
