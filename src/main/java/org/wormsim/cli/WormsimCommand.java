@@ -12,6 +12,7 @@ import picocli.CommandLine.Command;
         description = "C. elegans crawling simulator and worm video analyzer.",
         subcommands = {SimulateCommand.class, AnalyzeCommand.class,
             TagCommand.class, SkeletonizeCommand.class, FeaturesCommand.class, CompareCommand.class,
+            ViewCommand.class, RenderCommand.class,
             BenchCommand.class, CommandLine.HelpCommand.class})
 public final class WormsimCommand implements Runnable {
     /** Exit code for usage and input errors. */

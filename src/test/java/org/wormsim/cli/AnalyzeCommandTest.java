@@ -72,6 +72,22 @@ class AnalyzeCommandTest {
     }
 
     @Test
+    void matroskaAndMp4InputsAreAnalysedToo(@TempDir Path dir) throws Exception {
+        Path mkv = TestVideos.transcode(TIERPSY, dir.resolve("clip_a.mkv"), "matroska",
+                org.bytedeco.ffmpeg.global.avcodec.AV_CODEC_ID_FFV1, 30);
+        Path mp4 = TestVideos.transcode(TIERPSY, dir.resolve("clip_b.mp4"), "mp4",
+                org.bytedeco.ffmpeg.global.avcodec.AV_CODEC_ID_MPEG4, 30);
+        Path out = dir.resolve("o");
+        Run r = run("analyze", mkv.toString(), mp4.toString(), "--out", out.toString());
+        assertEquals(0, r.exit(), r.err());
+        for (String name : List.of("clip_a", "clip_b")) {
+            BodyRecording b = BodyFile.read(out.resolve(name + ".body.txt"));
+            assertEquals(30, b.frames().size(), name);
+            assertTrue(b.frames().stream().filter(f -> f.ok()).count() >= 25, name + ": " + r.out());
+        }
+    }
+
+    @Test
     void imageFolderWithPixelSizeGivesMicrometreWconAndPngOverlay(@TempDir Path out) throws Exception {
         Run r = run("analyze", WORMPOSE.toString(), "--fps", "15", "--frames", "150:159", "--um-per-px", "4",
                 "--overlay", "--out", out.toString());
@@ -143,6 +159,19 @@ class AnalyzeCommandTest {
     }
 
     @Test
+    void videoDamagedInTheMiddleIsRejectedRatherThanMisnumbered(@TempDir Path dir) throws Exception {
+        byte[] all = Files.readAllBytes(TIERPSY);
+        java.util.Random rnd = new java.util.Random(1);
+        for (int i = 200_000; i < 260_000; i++) {
+            all[i] = (byte) rnd.nextInt(256);
+        }
+        Path bad = Files.write(dir.resolve("garbled.avi"), all);
+        Path out = dir.resolve("o");
+        assertBadInput(run("analyze", bad.toString(), "--out", out.toString()), bad + ": truncated or corrupt video");
+        assertEquals(List.of(), listing(out));
+    }
+
+    @Test
     void videoWithZeroFramesExitsTwo(@TempDir Path dir) throws Exception {
         Path f = TestVideos.zeroFrames(dir.resolve("empty.avi"));
         Run r = run("analyze", f.toString(), "--out", dir.resolve("o").toString());
@@ -206,6 +235,31 @@ class AnalyzeCommandTest {
     }
 
     @Test
+    void outputFolderThatIsAFileExitsTwo(@TempDir Path dir) throws Exception {
+        Path f = Files.writeString(dir.resolve("out"), "x");
+        assertBadInput(run("analyze", TIERPSY.toString(), "--out", f.toString()), f + ": --out must be a folder");
+    }
+
+    @Test
+    void progressBarShowsFramesRateAndTimeLeft() {
+        StringWriter w = new StringWriter();
+        AnalyzeProgress p = new AnalyzeProgress(new PrintWriter(w), true);
+        p.start("clip", 100);
+        for (int i = 0; i < 10; i++) {
+            p.advance();
+        }
+        assertTrue(w.toString().matches("(?s)\\rclip \\[#* *\\] 1/100 frames +[0-9]+ frames/s.*left.*"), w.toString());
+        p.finish();
+        assertTrue(w.toString().contains("10/100 frames"), w.toString());
+        StringWriter quiet = new StringWriter();
+        AnalyzeProgress q = new AnalyzeProgress(new PrintWriter(quiet), false);
+        q.start("clip", 100);
+        q.advance();
+        q.finish();
+        assertEquals("", quiet.toString(), "silent when not a terminal");
+    }
+
+    @Test
     void badConfigValueExitsTwoNamingTheKey(@TempDir Path dir) {
         assertBadInput(run("analyze", TIERPSY.toString(), "--set", "thinning.algorithm=\"magic\"", "--out", dir.toString()),
                 "thinning.algorithm: must be guo_hall or zhang_suen, got 'magic'");
@@ -215,8 +269,10 @@ class AnalyzeCommandTest {
     void benchAnalyzeReportsDecodeAndPipelineSpeed() {
         Run r = run("bench", "analyze", TIERPSY.toString());
         assertEquals(0, r.exit(), r.err());
-        assertTrue(r.out().contains("decode only:    563 frames"), r.out());
-        assertTrue(r.out().matches("(?s).*whole pipeline: 563 frames in [0-9.]+ s = [0-9]+ frames/s.*"), r.out());
+        assertTrue(r.out().matches("(?s).*decode only: +563 frames in [0-9.]+ s = [0-9]+ frames/s.*"), r.out());
+        assertTrue(r.out().matches("(?s).*whole pipeline, cold: 563 frames in [0-9.]+ s = [0-9]+ frames/s.*"), r.out());
+        assertTrue(r.out().matches("(?s).*whole pipeline, warm: 563 frames in [0-9.]+ s = [0-9]+ frames/s .*% of decode-only.*"),
+                r.out());
     }
 
     private static void assertBadInput(Run r, String message) {
