@@ -94,10 +94,13 @@ public final class OverlayWriter implements AutoCloseable {
                 recorder.start();
             }
             if (bgr.cols() != recorder.getImageWidth() || bgr.rows() != recorder.getImageHeight()) {
-                try (Mat resized = new Mat()) {
-                    opencv_imgproc.resize(bgr, resized, new org.bytedeco.opencv.opencv_core.Size(
-                            recorder.getImageWidth(), recorder.getImageHeight()));
-                    recorder.record(converter.convert(resized));
+                // the encoder rounds odd sizes up: pad with black rather than rescale
+                try (Mat padded = new Mat(); Scalar black = new Scalar(0, 0, 0, 0)) {
+                    org.bytedeco.opencv.global.opencv_core.copyMakeBorder(bgr, padded, 0,
+                            Math.max(0, recorder.getImageHeight() - bgr.rows()), 0,
+                            Math.max(0, recorder.getImageWidth() - bgr.cols()),
+                            org.bytedeco.opencv.global.opencv_core.BORDER_CONSTANT, black);
+                    recorder.record(converter.convert(padded));
                 }
             } else {
                 recorder.record(converter.convert(bgr));
