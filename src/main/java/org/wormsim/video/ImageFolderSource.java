@@ -39,7 +39,7 @@ final class ImageFolderSource implements FrameSource {
             throw new InputException(folder + ": cannot list folder: " + e.getMessage());
         }
         if (files.isEmpty()) {
-            throw new InputException(folder + ": folder holds no PNG, JPEG or TIFF images");
+            throw new InputException(folder + ": folder holds no PNG, JPEG or TIFF images" + videoHint(folder));
         }
         if (!(fps > 0) || !Double.isFinite(fps)) {
             throw new InputException(folder + ": an image folder has no frame rate; pass --fps");
@@ -58,6 +58,17 @@ final class ImageFolderSource implements FrameSource {
         this.fps = fps;
         this.to = to < 0 ? files.size() - 1 : Math.min(to, files.size() - 1);
         this.nextIndex = from;
+    }
+
+    /** A hint when the folder holds videos instead: they are inputs themselves. */
+    private static String videoHint(Path folder) {
+        try (Stream<Path> s = Files.list(folder)) {
+            boolean videos = s.map(p -> p.getFileName().toString().toLowerCase(Locale.ROOT))
+                    .anyMatch(n -> n.matches(".*\\.(avi|mp4|mkv|mov|mpg|mpeg|wmv|m4v|webm)$"));
+            return videos ? " (it holds videos: pass them as inputs, e.g. " + folder.resolve("*.avi") + ")" : "";
+        } catch (IOException e) {
+            return "";
+        }
     }
 
     private static boolean isImage(Path p) {

@@ -215,6 +215,25 @@ class AnalyzeCommandTest {
     }
 
     @Test
+    void folderOfVideosSaysToPassTheVideos(@TempDir Path dir) throws Exception {
+        Path clips = Files.createDirectory(dir.resolve("clips"));
+        Files.copy(TIERPSY, clips.resolve("a.avi"));
+        assertBadInput(run("analyze", clips.toString(), "--fps", "15", "--out", dir.resolve("o").toString()),
+                clips + ": folder holds no PNG, JPEG or TIFF images (it holds videos: pass them as inputs");
+    }
+
+    @Test
+    void inputsWhoseOutputsWouldCollideExitTwo(@TempDir Path dir) throws Exception {
+        Path a = Files.createDirectories(dir.resolve("a"));
+        Path b = Files.createDirectories(dir.resolve("b"));
+        Files.copy(TIERPSY, a.resolve("clip.avi"));
+        Files.copy(TIERPSY, b.resolve("clip.avi"));
+        assertBadInput(run("analyze", a.resolve("clip.avi").toString(), b.resolve("clip.avi").toString(), "--out",
+                dir.resolve("o").toString()), b.resolve("clip.avi") + ": its outputs would overwrite those of "
+                + a.resolve("clip.avi"));
+    }
+
+    @Test
     void imageFolderWithoutFrameRateExitsTwo(@TempDir Path dir) {
         assertBadInput(run("analyze", WORMPOSE.toString(), "--out", dir.toString()),
                 WORMPOSE + ": an image folder has no frame rate; pass --fps");
