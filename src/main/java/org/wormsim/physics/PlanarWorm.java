@@ -1,0 +1,298 @@
+package org.wormsim.physics;
+
+import org.wormsim.model.Body;
+import org.wormsim.model.BodyState;
+import org.wormsim.model.Friction;
+import org.wormsim.model.MuscleActivations;
+import org.wormsim.model.WormConfig;
+
+/**
+ * The fast planar engine ({@code Engine.PLANAR}): the SPEC §1–3 worm restricted to the agar plane,
+ * pure Java, no ode4j. 25 rigid boxes (Table 1 sizes and masses, inertia m(l² + 4r²)/12 about the
+ * vertical) joined by 24 pin joints that bend D/V only, in reduced coordinates (centre and heading
+ * of S1, then the 24 bends), so the joints are exact. Each step is one backward-Euler step solved
+ * exactly as a convex minimisation ({@link PlanarStepSolver}) with the SPEC §2 torques
+ * ({@link PlanarJointLaw}) and ODE's box–plane Coulomb friction (4 bottom corners, N = mg/4 each,
+ * μ_ax along the segment axis and μ_lat across it bounded independently).
+ *
+ * <p>Restriction: the L/R component of the muscle torque is dropped. With the CPG the left and
+ * right cells of a side are co-activated and it cancels exactly; any activation with a non-zero
+ * L/R drive at some joint is rejected with {@link IllegalArgumentException}.
+ *
+ * <p>Conventions: φ_i is the angle of segment i's body x axis (head → tail) from the world x
+ * axis, counter-clockwise seen from above (+z); the D/V bend is θ_k = φ_{k+1} − φ_k, the
+ * posterior segment's rotation relative to the anterior one about +z (OdeWorm's −angle1 of its
+ * universal joint, whose axis 1 is S_k's z), so a positive D/V torque (−τ ẑ on S_k, +τ ẑ on
+ * S_{k+1}) increases θ_k. The worm starts straight along the world x axis, head toward +x, its
+ * length centred on the origin. Heights match OdeWorm's resting boxes: a segment's centre is at
+ * z = r_i; the head and tail tips (face centres) at r_1 and r_N; joint k at (r_k + r_{k+1})/2.
+ */
+public final class PlanarWorm implements WormPhysics {
+    /** σ in θ_k = σ(φ_k − φ_{k+1}): −1, the posterior segment's rotation relative to the anterior one (as OdeWorm). */
+    static final double SIGMA = -1;
+    private static final double UM = 1e-6;
+
+    private final int n;
+    private final double h;
+    private final double[] halfLen;
+    private final double[] radius;
+    private final double[] mass;
+    private final double[] inertia;
+    private final double[] normal;
+    private final double muAx;
+    private final double muLat;
+    private final boolean fitted;
+    private final JointTorqueModel torques;
+    private final PlanarStepSolver solver;
+
+    private final boolean bdf2;
+    /** Reduced coordinates q = (x, y of S1's centre, φ_1, θ_1 … θ_{N−1}), m and rad; the last step's, and a work copy. */
+    private final double[] q;
+    private final double[] qPrev;
+    private final double[] qHat;
+    private final double[] rate;
+    /** Per segment (ω, v_x, v_y of the centre) at the end of the last step, and of the one before. */
+    private final double[] vel;
+    private final double[] velPrev;
+    private final double[] phi;
+    private final double[] ex;
+    private final double[] ey;
+    private final double[] cx;
+    private final double[] cy;
+    private final double[] jx;
+    private final double[] jy;
+    private final double[] drive;
+    private MuscleActivations lastActivations;
+    private long steps;
+    private long newtonIterations;
+    private long unconvergedSteps;
+    private boolean closed;
+
+    /** A planar worm with the {@link PlanarOptions#DEFAULT} solver settings. */
+    public PlanarWorm(WormConfig config) {
+        this(config, PlanarOptions.DEFAULT);
+    }
+
+    public PlanarWorm(WormConfig config, PlanarOptions options) {
+        Body body = config.body();
+        n = body.segmentCount();
+        h = config.numerics().stepS();
+        Friction fr = config.environment().friction();
+        muAx = fr.axial();
+        muLat = fr.lateral();
+        fitted = options.fittedDamping();
+        double g = config.environment().gravityMPerS2();
+        halfLen = new double[n];
+        radius = new double[n];
+        mass = new double[n];
+        inertia = new double[n];
+        normal = new double[n];
+        for (int i = 0; i < n; i++) {
+            double l = body.segment(i).lengthUm() * UM;
+            double r = body.segment(i).radiusUm() * UM;
+            halfLen[i] = l / 2;
+            radius[i] = r;
+            mass[i] = body.segmentMassKg(i);
+            inertia[i] = mass[i] * (l * l + 4 * r * r) / 12;
+            normal[i] = mass[i] * g / 4;
+        }
+        torques = new JointTorqueModel(config.muscles());
+        PlanarJointLaw law = new PlanarJointLaw(torques);
+        solver = new PlanarStepSolver(n, h, options.frictionSmoothingUmPerS() * UM,
+                options.maxNewtonIterations(), law);
+        bdf2 = options.integrator() == PlanarOptions.Integrator.BDF2;
+        q = new double[n + 2];
+        qPrev = new double[n + 2];
+        qHat = new double[n + 2];
+        rate = new double[n - 1];
+        drive = new double[n - 1];
+        vel = new double[3 * n];
+        velPrev = new double[3 * n];
+        phi = new double[n];
+        ex = new double[n];
+        ey = new double[n];
+        cx = new double[n];
+        cy = new double[n];
+        jx = new double[n - 1];
+        jy = new double[n - 1];
+        q[0] = body.lengthUm() * UM / 2 - halfLen[0];
+        q[2] = Math.PI;
+        kinematics(q);
+    }
+
+    /**
+     * One step. Backward Euler: q_{n+1} = q_n + h u. BDF2 (after the first step): the same convex
+     * minimisation with step h' = 2h/3 from the predictor q̂ = (4q_n − q_{n−1})/3 (and momentum
+     * (4v_n − v_{n−1})/3), i.e. (3q_{n+1} − 4q_n + q_{n−1})/(2h) = u; contact geometry at q̂.
+     */
+    @Override
+    public void step(MuscleActivations activations) {
+        if (closed) {
+            throw new IllegalStateException("planar worm is closed");
+        }
+        setDrive(activations);
+        boolean second = bdf2 && steps > 0;
+        double hs = second ? 2 * h / 3 : h;
+        for (int j = 0; j < q.length; j++) {
+            qHat[j] = second ? (4 * q[j] - qPrev[j]) / 3 : q[j];
+        }
+        if (second) {
+            kinematics(qHat);
+        }
+        int ref = n / 2;
+        double rx = cx[ref];
+        double ry = cy[ref];
+        solver.setStep(hs);
+        for (int i = 0; i < n; i++) {
+            double x = cx[i] - rx;
+            double y = cy[i] - ry;
+            solver.setBody(i, x, y, ex[i], ey[i], halfLen[i], radius[i], mass[i],
+                    inertia[i], normal[i], muAx, muLat);
+            double w = predict(3 * i, second);
+            solver.setPreviousTwist(i, w, predict(3 * i + 1, second) + w * y, predict(3 * i + 2, second) - w * x);
+        }
+        for (int k = 0; k < n - 1; k++) {
+            solver.setJoint(k, jx[k] - rx, jy[k] - ry, SIGMA, qHat[3 + k], drive[k], fitted && !second);
+        }
+        double x0 = cx[0] - rx;
+        double y0 = cy[0] - ry;
+        if (!solver.solve(vel[0], vel[1] + vel[0] * y0, vel[2] - vel[0] * x0, rate)) {
+            throw new SimulationFailure(timeS(), "singular step system (check friction and masses)");
+        }
+        newtonIterations += solver.lastIterations();
+        if (!solver.lastConverged()) {
+            unconvergedSteps++;
+        }
+        System.arraycopy(q, 0, qPrev, 0, q.length);
+        System.arraycopy(vel, 0, velPrev, 0, vel.length);
+        for (int i = 0; i < n; i++) {
+            double w = solver.twist(i, 0);
+            vel[3 * i] = w;
+            vel[3 * i + 1] = solver.twist(i, 1) - w * (cy[i] - ry);
+            vel[3 * i + 2] = solver.twist(i, 2) + w * (cx[i] - rx);
+        }
+        q[0] = qHat[0] + hs * vel[1];
+        q[1] = qHat[1] + hs * vel[2];
+        q[2] = qHat[2] + hs * vel[0];
+        for (int k = 0; k < n - 1; k++) {
+            rate[k] = solver.rate(k);
+            q[3 + k] = qHat[3 + k] + hs * rate[k];
+        }
+        steps++;
+        validate();
+        kinematics(q);
+    }
+
+    private double predict(int j, boolean second) {
+        return second ? (4 * vel[j] - velPrev[j]) / 3 : vel[j];
+    }
+
+    private void setDrive(MuscleActivations a) {
+        if (a == lastActivations) {
+            return;
+        }
+        if (a.jointCount() != n - 1) {
+            throw new IllegalArgumentException("activations for " + a.jointCount() + " joints, worm has " + (n - 1));
+        }
+        for (int k = 0; k < n - 1; k++) {
+            Torque u = torques.muscleUnit(a, k);
+            if (Math.abs(u.lr()) > 1e-12) {
+                throw new IllegalArgumentException("planar engine drops the L/R muscle torque and accepts only "
+                        + "left/right-symmetric activations; joint " + (k + 1) + " has L/R drive " + u.lr());
+            }
+            drive[k] = u.dv();
+        }
+        lastActivations = a;
+    }
+
+    private void validate() {
+        for (int i = 0; i < n; i++) {
+            if (!Double.isFinite(vel[3 * i]) || !Double.isFinite(vel[3 * i + 1]) || !Double.isFinite(vel[3 * i + 2])) {
+                throw new SimulationFailure(timeS(), "segment S" + (i + 1) + " velocity is not finite");
+            }
+        }
+        if (!Double.isFinite(q[0]) || !Double.isFinite(q[1]) || !Double.isFinite(q[2])) {
+            throw new SimulationFailure(timeS(), "segment S1 pose is not finite");
+        }
+        for (int k = 0; k < n - 1; k++) {
+            if (!Double.isFinite(q[3 + k]) || !Double.isFinite(rate[k])) {
+                throw new SimulationFailure(timeS(), "joint J" + (k + 1) + " bend or rate is not finite");
+            }
+        }
+    }
+
+    /** Segment headings, axes, centres and joint pivots from reduced coordinates {@code c}. */
+    private void kinematics(double[] c) {
+        phi[0] = c[2];
+        cx[0] = c[0];
+        cy[0] = c[1];
+        ex[0] = Math.cos(phi[0]);
+        ey[0] = Math.sin(phi[0]);
+        for (int i = 0; i < n - 1; i++) {
+            jx[i] = cx[i] + halfLen[i] * ex[i];
+            jy[i] = cy[i] + halfLen[i] * ey[i];
+            phi[i + 1] = phi[i] - SIGMA * c[3 + i];
+            ex[i + 1] = Math.cos(phi[i + 1]);
+            ey[i + 1] = Math.sin(phi[i + 1]);
+            cx[i + 1] = jx[i] + halfLen[i + 1] * ex[i + 1];
+            cy[i + 1] = jy[i] + halfLen[i + 1] * ey[i + 1];
+        }
+    }
+
+    @Override
+    public double timeS() {
+        return steps * h;
+    }
+
+    @Override
+    public BodyState snapshot() {
+        double[] pts = new double[3 * (n + 1)];
+        pts[0] = (cx[0] - halfLen[0] * ex[0]) / UM;
+        pts[1] = (cy[0] - halfLen[0] * ey[0]) / UM;
+        pts[2] = radius[0] / UM;
+        for (int k = 0; k < n - 1; k++) {
+            pts[3 * k + 3] = jx[k] / UM;
+            pts[3 * k + 4] = jy[k] / UM;
+            pts[3 * k + 5] = (radius[k] + radius[k + 1]) / 2 / UM;
+        }
+        int t = n - 1;
+        pts[3 * n] = (cx[t] + halfLen[t] * ex[t]) / UM;
+        pts[3 * n + 1] = (cy[t] + halfLen[t] * ey[t]) / UM;
+        pts[3 * n + 2] = radius[t] / UM;
+        double[] poses = new double[7 * n];
+        for (int i = 0; i < n; i++) {
+            poses[7 * i] = cx[i] / UM;
+            poses[7 * i + 1] = cy[i] / UM;
+            poses[7 * i + 2] = radius[i] / UM;
+            poses[7 * i + 3] = Math.cos(phi[i] / 2);
+            poses[7 * i + 6] = Math.sin(phi[i] / 2);
+        }
+        double[] ang = new double[2 * (n - 1)];
+        double[] rt = new double[2 * (n - 1)];
+        for (int k = 0; k < n - 1; k++) {
+            ang[2 * k] = q[3 + k];
+            rt[2 * k] = rate[k];
+        }
+        return new BodyState(timeS(), pts, poses, ang, rt);
+    }
+
+    /** Mean Newton iterations per step so far (diagnostics). */
+    public double meanNewtonIterations() {
+        return steps == 0 ? 0 : (double) newtonIterations / steps;
+    }
+
+    /** Mean exact line searches per step so far (diagnostics). */
+    public double meanLineSearches() {
+        return steps == 0 ? 0 : (double) solver.searches() / steps;
+    }
+
+    /** Steps whose Newton solve hit the iteration cap before its pattern settled (diagnostics). */
+    public long unconvergedSteps() {
+        return unconvergedSteps;
+    }
+
+    @Override
+    public void close() {
+        closed = true;
+    }
+}
