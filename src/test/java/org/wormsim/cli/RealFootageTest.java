@@ -10,7 +10,9 @@ import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.io.BodyFile;
 import org.wormsim.io.SkeletonFile;
@@ -23,23 +25,34 @@ import org.wormsim.skeleton.Spine;
  * Real clips measured against someone else's measurement: analyze → tag --auto → skeletonize,
  * checked against the ElegansBot kymogram (Broekmans clip) and Tierpsy centre lines (wormpose).
  */
+@TestInstance(TestInstance.Lifecycle.PER_CLASS)
 class RealFootageTest {
     private static final Path DATA = Path.of("..", "shared", "data");
 
-    @TempDir
-    static Path shared;
+    /** Outputs shared by the tests of this class (the Broekmans analysis). */
+    private Path shared;
 
-    @TempDir
-    Path dir;
 
-    private static SkeletonSeries broekmans;
+    private SkeletonSeries broekmans;
+    private Path broekmansSkeletons;
 
-    /** Broekmans left panel, frames 0–180, analysed, auto-tagged and cut into 25 equal pieces, once. */
-    private static synchronized SkeletonSeries broekmans() {
+    /**
+     * Broekmans left panel, frames 0–180, analysed, auto-tagged and cut into 25 equal pieces, once.
+     * The local threshold is made stricter (12 noise sigmas below background instead of 5): at the
+     * default the worm's track, a dark groove behind its tail, joins the worm in a quarter of the
+     * frames and the centre line runs on into it.
+     */
+    @BeforeAll
+    void classFolder(@TempDir Path dir) {
+        shared = dir;
+    }
+
+    private SkeletonSeries broekmans() {
         if (broekmans == null) {
             Path video = DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi");
             broekmans = pipeline(shared.resolve("broekmans"), video.toString(), "--roi", "25,61,691,515", "--frames",
-                    "0:180");
+                    "0:180", "--dark-sigmas", "12");
+            broekmansSkeletons = shared.resolve("broekmans/sk");
         }
         return broekmans;
     }
@@ -87,10 +100,10 @@ class RealFootageTest {
     }
 
     /**
-     * Acceptance asks for r ≥ 0.8; we measure 0.753. The gap is at the tail: the reference body
-     * appears to end about 7 % of a length short of our tail tip (dropping our last 15 px gives
-     * 0.85, and then the best time alignment is at zero lag). The head end, and with it
-     * {@code --auto}, agrees: with our orientation reversed r is about 0.
+     * r ≥ 0.8 over all joints × frames (measured 0.92). At the analyzer's default threshold it is
+     * 0.75, because the centre line then runs from the tail into the track in a quarter of the
+     * frames (docs/FEATURES.md). The head end, and with it {@code --auto}, agrees: reversed, r is
+     * about 0.
      */
     @Test
     void broekmansJointAnglesFollowTheElegansBotKymogramWithTheAutoHead() throws Exception {
@@ -123,13 +136,13 @@ class RealFootageTest {
         double rFlipped = Math.abs(pearson(reversed, theirs));
 
         assertTrue(s.okCount() >= 170, "skeletons in " + s.okCount() + " of 181 frames");
-        assertTrue(r >= 0.74, "joint-angle correlation " + r);
+        assertTrue(r >= 0.8, "joint-angle correlation " + r);
         assertTrue(rFlipped < 0.2, "with head and tail swapped r = " + rFlipped + ": the auto head is right");
         System.out.printf("broekmans: r = %.3f (head and tail swapped: %.3f), %d frames%n", r, rFlipped, s.okCount());
     }
 
     @Test
-    void autoHeadOnWormposeAgreesWithTierpsyHeads() throws Exception {
+    void autoHeadOnWormposeAgreesWithTierpsyHeads(@TempDir Path dir) throws Exception {
         Path frames = DATA.resolve("wormpose-sample/frames");
         assumeTrue(Files.isDirectory(frames), "real clip not available");
         SkeletonSeries s = pipeline(dir, frames.toString(), "--fps", "15");
@@ -165,7 +178,7 @@ class RealFootageTest {
     }
 
     @Test
-    void compareOfA30SecondSimulationWithTheBroekmansClipWritesPlotsWithData() throws Exception {
+    void compareOfA30SecondSimulationWithTheBroekmansClipWritesPlotsWithData(@TempDir Path dir) throws Exception {
         assumeTrue(Files.exists(DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi")), "real clip not available");
         broekmans();
         CliRun sim = CliRun.of("simulate", "--seconds", "30", "--set", "numerics.engine=PLANAR", "--quiet", "--out",
@@ -173,7 +186,7 @@ class RealFootageTest {
         assertEquals(0, sim.exit(), sim.err());
 
         CliRun r = CliRun.of("compare", "--sim", dir.resolve("run").toString(), "--video",
-                shared.resolve("broekmans/sk").toString(), "--out", dir.resolve("report").toString());
+                broekmansSkeletons.toString(), "--out", dir.resolve("report").toString());
 
         assertEquals(0, r.exit(), r.err());
         try (var pngs = Files.list(dir.resolve("report"))) {
