@@ -28,16 +28,13 @@ class WormViewerTest {
         Files.createDirectories(out);
         Path png = out.resolve("viewer.png");
         Files.deleteIfExists(png);
-        int display = freeDisplay();
-        Process server = new ProcessBuilder(xvfb.toString(), ":" + display, "-screen", "0", "1024x768x24",
-                "-nolisten", "tcp").redirectErrorStream(true).redirectOutput(out.resolve("xvfb.log").toFile()).start();
+        // -displayfd: Xvfb picks a free display itself and prints its number (no race with other tests)
+        Process server = new ProcessBuilder(xvfb.toString(), "-displayfd", "1", "-screen", "0", "1024x768x24",
+                "-nolisten", "tcp").redirectError(out.resolve("xvfb.log").toFile()).start();
         try {
-            Path socket = Path.of("/tmp/.X11-unix/X" + display);
-            long end = System.currentTimeMillis() + 10_000;
-            while (!Files.exists(socket) && System.currentTimeMillis() < end && server.isAlive()) {
-                Thread.sleep(50);
-            }
-            assertTrue(Files.exists(socket), "Xvfb :" + display + " did not start");
+            String display = new java.io.BufferedReader(new java.io.InputStreamReader(server.getInputStream(),
+                    StandardCharsets.US_ASCII)).readLine();
+            assertTrue(display != null && display.matches("\\d+"), "Xvfb chose a display: " + display);
             String cp = System.getProperty("surefire.test.class.path", System.getProperty("java.class.path"));
             Path log = out.resolve("viewer-probe.log");
             ProcessBuilder pb = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
@@ -69,15 +66,6 @@ class WormViewerTest {
             }
         }
         return c.size();
-    }
-
-    private static int freeDisplay() {
-        for (int d = 90; d < 200; d++) {
-            if (!Files.exists(Path.of("/tmp/.X" + d + "-lock")) && !Files.exists(Path.of("/tmp/.X11-unix/X" + d))) {
-                return d;
-            }
-        }
-        throw new IllegalStateException("no free X display number in 90..199");
     }
 
     /** Finds executables on PATH. */
