@@ -126,9 +126,10 @@ class RoundTripTest {
     @Test
     @Disabled("fails until the analyzer extends its centre line to the body tips: thinning stops about one body "
             + "radius (~5 px at 4 um/px) short of each end, so points cut by arc length drift toward the middle. "
-            + "Measured with the planar engine, 8 s, 640x480 H.264, 4 um/px: median point error 2.76 px (0.95 px "
-            + "mid-body, 5.3/5.4 px at the tips), centroid speed -0.2%, mean |bend| within 3 deg except J1 (7.8), "
-            + "J23 (4.1), J24 (3.6)")
+            + "Measured with the default planar engine (2.5 ms), 8 s, 640x480 H.264, 4 um/px: median point error "
+            + "2.61 px (1.0 px mid-body, 5.3/5.4 px at the tips), centroid speed +0.3%, mean |bend| within 3 deg "
+            + "except J1 (8.4) and J23 (4.4). Run it anyway with "
+            + "-Djunit.jupiter.conditions.deactivate=org.junit.*DisabledCondition")
     void analyzerRecoversTheGroundTruthOfARenderedClip(@TempDir Path dir) throws Exception {
         GlAssumptions.assumeOffscreenGl();
         var s = new MicroscopeClip.Settings(8.0, 5, 640, 480, 4.0, false, 11);
