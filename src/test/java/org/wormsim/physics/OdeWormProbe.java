@@ -6,6 +6,7 @@ import java.util.Locale;
 import org.wormsim.control.CpgController;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Engine;
+import org.wormsim.model.Environment;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;
@@ -25,6 +26,9 @@ import org.wormsim.model.WormConfig;
  * A run is {@code contacts:stepMs:fit|plain:floor[:quickStepIterations]}; the control interval is the smallest multiple
  * of the step ≥ 10 ms. {@code gap=0.05} relaxes the joint-gap failure threshold (default 0.01 of the
  * shorter segment) so that coarse steps can be measured; the table reports the worst gap seen.
+ * {@code perturb=1e-9} scales gravity by 1 + 1e-9: the gait is chaotic (stick–slip friction), so
+ * such a run shows how far two practically identical runs drift apart — the noise floor of the
+ * comparisons.
  * Cost is reported as wall and thread-CPU time per step (the machine is shared; CPU time is the
  * fairer figure), real-time factor from CPU time.
  */
@@ -81,10 +85,11 @@ public final class OdeWormProbe {
         }
     }
 
-    /** Joint-gap failure threshold used by {@link #main}; relaxed so that coarse steps can be measured. */
-    private static double gapLimit = 0.01;
-
-    static Result run(String spec, double seconds, double warmup) {
+    /**
+     * @param gapLimit joint-gap failure threshold (fraction of the shorter segment)
+     * @param perturb relative change of gravity: a run that differs only by round-off, to see the spread
+     */
+    static Result run(String spec, double seconds, double warmup, double gapLimit, double perturb) {
         String[] p = spec.split(":");
         ContactModel c = ContactModel.valueOf(p[0]);
         double step = Double.parseDouble(p[1]);
@@ -93,7 +98,13 @@ public final class OdeWormProbe {
         int quick = p.length < 5 ? 0 : Integer.parseInt(p[4]);
         OdeOptions o = OdeOptions.defaults().withContacts(c).withFittedDamping(fit).withStiffnessFloor(floor)
                 .withGapFraction(gapLimit).withQuickStep(quick);
-        return run(spec, config(step), o, seconds, warmup);
+        WormConfig cfg = config(step);
+        if (perturb != 0) {
+            Environment e = cfg.environment();
+            cfg = new WormConfig(cfg.body(), cfg.muscles(), new Environment(e.gravityMPerS2() * (1 + perturb), e.friction()),
+                    cfg.cpg(), cfg.numerics());
+        }
+        return run(spec + (perturb != 0 ? " (g×(1+" + perturb + "))" : ""), cfg, o, seconds, warmup);
     }
 
     /** Largest |Δ mean bend| over joints relative to the reference's bend at that joint, %. */
@@ -108,6 +119,8 @@ public final class OdeWormProbe {
     public static void main(String[] args) {
         double seconds = 20;
         double warmup = 5;
+        double gapLimit = 0.01;
+        double perturb = 0;
         boolean showBends = false;
         List<String> specs = new ArrayList<>();
         for (String a : args) {
@@ -117,6 +130,8 @@ public final class OdeWormProbe {
                 warmup = Double.parseDouble(a.substring(7));
             } else if (a.startsWith("gap=")) {
                 gapLimit = Double.parseDouble(a.substring(4));
+            } else if (a.startsWith("perturb=")) {
+                perturb = Double.parseDouble(a.substring(8));
             } else if (a.equals("bends")) {
                 showBends = true;
             } else {
@@ -131,7 +146,7 @@ public final class OdeWormProbe {
         for (String spec : specs) {
             Result r;
             try {
-                r = run(spec, seconds, warmup);
+                r = run(spec, seconds, warmup, gapLimit, perturb);
             } catch (SimulationFailure e) {
                 System.out.println("| " + spec + " | FAILED: " + e.getMessage() + " |");
                 continue;
