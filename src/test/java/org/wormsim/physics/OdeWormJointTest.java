@@ -94,5 +94,9 @@ class OdeWormJointTest {
         BodyState s = settle(frictionless(), right, 0.2);
         assertTrue(s.lrAngle(J) > 0.02, "θ_lr = " + s.lrAngle(J));
         assertEquals(0, s.dvAngle(J), 1e-3);
+        // positive θ_lr turns the posterior segment up relative to the anterior one
+        double pitch13 = (s.point(J + 2, 2) - s.point(J + 1, 2)) / 40;
+        double pitch12 = (s.point(J + 1, 2) - s.point(J, 2)) / 55;
+        assertTrue(pitch13 - pitch12 > 0.02, "relative pitch " + (pitch13 - pitch12));
     }
 }
