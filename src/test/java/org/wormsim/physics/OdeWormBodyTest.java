@@ -4,7 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import org.junit.jupiter.api.Test;
 import org.ode4j.ode.DMass;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Segment;
@@ -12,7 +11,7 @@ import org.wormsim.model.WormConfig;
 
 /** The built bodies follow SPEC §1 (Table 1, masses, initial pose) and the snapshot is in µm. */
 class OdeWormBodyTest {
-    private final WormConfig config = ConfigLoader.model().defaults();
+    private final WormConfig config = OdeReference.config();
     private final Body body = config.body();
 
     @Test

@@ -4,7 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Friction;
 import org.wormsim.model.Muscle;
@@ -16,7 +15,7 @@ class OdeWormJointTest {
     private static final int J = 11; // joint J12, mid-body
 
     private static MuscleActivations only(int joint, Muscle... rows) {
-        WormConfig c = ConfigLoader.model().defaults();
+        WormConfig c = OdeReference.config();
         double[] a = new double[4 * c.body().jointCount()];
         for (Muscle m : rows) {
             a[4 * joint + m.ordinal()] = 1;
@@ -35,7 +34,7 @@ class OdeWormJointTest {
     }
 
     private static WormConfig frictionless() {
-        return ConfigLoader.model().defaults().withFriction(new Friction(0, 0));
+        return OdeReference.config().withFriction(new Friction(0, 0));
     }
 
     @Test
@@ -51,7 +50,7 @@ class OdeWormJointTest {
             }
         }
         // the same sign on the agar, where friction holds the body back
-        assertTrue(settle(ConfigLoader.model().defaults(), ventral, 0.3).dvAngle(J) > 0);
+        assertTrue(settle(OdeReference.config(), ventral, 0.3).dvAngle(J) > 0);
         assertTrue(settle(frictionless(), only(J, Muscle.MDL, Muscle.MDR), 0.3).dvAngle(J) < -0.1);
     }
 

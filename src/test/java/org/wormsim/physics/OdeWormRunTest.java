@@ -6,14 +6,13 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 import org.wormsim.control.CpgController;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.WormConfig;
 
 /** Whole runs of the reference engine under the CPG: determinism, stability, locomotion. */
 class OdeWormRunTest {
-    private final WormConfig config = ConfigLoader.model().defaults();
+    private final WormConfig config = OdeReference.config();
 
     /** Runs the CPG for {@code seconds}, feeding every frame (50 ms) after {@code warmup} to the metrics. */
     private BodyState run(double seconds, double warmup, GaitMetrics metrics) {

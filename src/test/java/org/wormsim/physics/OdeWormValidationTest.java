@@ -4,13 +4,12 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.WormConfig;
 
 /** The per-step validation reports when and where the state went wrong. */
 class OdeWormValidationTest {
-    private final WormConfig config = ConfigLoader.model().defaults();
+    private final WormConfig config = OdeReference.config();
 
     @Test
     void jointGapBeyondTheLimitFailsNamingTheJoint() {
