@@ -90,11 +90,16 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
     }
 
     /**
+     * @param openingRadiusPx radius r of the morphological opening applied to the threshold image
+     *     (removes set structures narrower than 2r+1 px), 0 for none
      * @param minAreaPx smallest worm region, px; smaller means no worm
      * @param maxAreaFraction largest worm region as a fraction of the ROI; larger means no worm
      */
-    public record Region(int minAreaPx, double maxAreaFraction) {
+    public record Region(int openingRadiusPx, int minAreaPx, double maxAreaFraction) {
         public Region {
+            if (openingRadiusPx < 0 || openingRadiusPx > 5) {
+                throw new ConfigException("openingRadiusPx", "must be in 0 … 5, got " + openingRadiusPx);
+            }
             if (minAreaPx < 1) {
                 throw new ConfigException("minAreaPx", "must be >= 1, got " + minAreaPx);
             }

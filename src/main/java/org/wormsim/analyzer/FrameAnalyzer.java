@@ -4,15 +4,20 @@ import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
 /**
- * The WormAnalyzer pipeline for one clip (SPEC §6): threshold → largest dark region → hole
- * filling → loop check → triple-pass thinning → endpoint pruning → length check. It works on a
+ * The WormAnalyzer pipeline for one clip (SPEC §6): threshold → opening → largest dark region →
+ * hole filling → loop check → triple-pass thinning → endpoint pruning → length check. It works on a
  * search window, the previous frame's worm box grown by a margin, and falls back to the whole ROI
- * when the window holds no worm or the worm reaches the window's edge. It keeps that box (and the
+ * when the window holds no worm or the worm reaches the window's edge; the background level and
+ * noise that the threshold compares with are estimated on the whole ROI every frame, so the
+ * result does not depend on the window. It keeps that box (and the
  * clip's polarity) between frames, so use one instance per clip, from one thread, in frame order.
  */
 public final class FrameAnalyzer {
+    /** Background statistics are taken on every 3rd pixel of every 3rd row of the ROI. */
+    private static final int BACKGROUND_STEP = 3;
     private final AnalyzerConfig config;
     private final Thresholder threshold;
+    private final Opening opening;
     private final LargestRegion largest = new LargestRegion();
     private final HoleFilling holes = new HoleFilling();
     private final LoopDetection loops;
@@ -32,6 +37,7 @@ public final class FrameAnalyzer {
         this.threshold = threshold;
         this.loops = new LoopDetection(new LoopDetection.Settings(config.shape().minHoleRadiusPx()));
         this.thinning = new Thinning(config.thinning());
+        this.opening = new Opening(config.region().openingRadiusPx());
         this.roi = roi;
         String pol = config.threshold().polarity();
         this.light = pol.equals("auto") ? null : pol.equals("light");
@@ -48,27 +54,31 @@ public final class FrameAnalyzer {
             light = new PolarityDetection().apply(image);
         }
         Box full = new Box(0, 0, image.width(), image.height());
+        Background bg = Background.of(image, BACKGROUND_STEP);
+        if (light) {
+            bg = bg.inverted();
+        }
         FrameAnalysis r = null;
         if (previous != null) {
             Box window = previous.grown(config.tracking().searchMarginPx(), full);
             if (window != null && !window.equals(full)) {
-                r = inWindow(image, window, full, true);
+                r = inWindow(image, bg, window, full, true);
             }
         }
         if (r == null) {
-            r = inWindow(image, full, full, false);
+            r = inWindow(image, bg, full, full, false);
         }
         previous = r.maskBox();
         return r;
     }
 
     /** The analysis within {@code window}, or null when it must be redone on the whole ROI. */
-    private FrameAnalysis inWindow(GrayImage image, Box window, Box full, boolean mayRetry) {
+    private FrameAnalysis inWindow(GrayImage image, Background bg, Box window, Box full, boolean mayRetry) {
         GrayImage g = window.equals(full) ? image : image.crop(window);
         if (light) {
             g = g.inverted();
         }
-        BinaryImage worm = largest.apply(threshold.apply(g));
+        BinaryImage worm = largest.apply(opening.apply(threshold.apply(g, bg)));
         int area = worm.count();
         if (area < config.region().minAreaPx()) {
             return mayRetry ? null : FrameAnalysis.none(FrameStatus.NO_WORM);

@@ -6,8 +6,8 @@ import org.wormsim.model.ConfigException;
  * The 3×3 local rule of SPEC §6, after the original WormAnalyzer: a pixel is worm when its 3×3
  * neighbourhood is darker than the estimated background, or when the neighbourhood's intensity
  * standard deviation is high compared with the image's noise level while its mean lies below the
- * background (an edge on the dark side). Background = image median; noise σ = 1.4826 × median
- * absolute deviation (a robust standard deviation, Hampel 1974), floored at {@code minNoise}.
+ * background (an edge on the dark side). Background B and noise σ come from {@link Background}
+ * (median and 1.4826 × median absolute deviation), σ floored at {@code minNoise}.
  * Formally, with m, s the mean and standard deviation of the 3×3 neighbourhood:
  * worm ⇔ m &lt; B − darkSigmas·σ ∨ (s &gt; edgeSigmas·σ ∧ m &lt; B).
  */
@@ -32,20 +32,12 @@ public final class LocalThreshold implements Thresholder {
     }
 
     @Override
-    public BinaryImage apply(GrayImage img) {
+    public BinaryImage apply(GrayImage img, Background bg) {
         int w = img.width();
         int h = img.height();
         byte[] p = img.raw();
-        int[] hist = new int[256];
-        for (byte b : p) {
-            hist[b & 0xFF]++;
-        }
-        int median = quantile(hist, p.length / 2);
-        int[] dev = new int[256];
-        for (int v = 0; v < 256; v++) {
-            dev[Math.abs(v - median)] += hist[v];
-        }
-        double sigma = Math.max(settings.minNoise(), 1.4826 * quantile(dev, p.length / 2));
+        int median = bg.median();
+        double sigma = Math.max(settings.minNoise(), bg.sigma());
         double dark = median - settings.darkSigmas() * sigma;
         double edgeVar = Math.pow(settings.edgeSigmas() * sigma, 2);
         // column sums of v and v² over 3 rows, then 3 columns
@@ -85,18 +77,6 @@ public final class LocalThreshold implements Thresholder {
             }
         }
         return BinaryImage.wrap(w, h, out);
-    }
-
-    /** The value at rank {@code k} (0-based) of a histogram. */
-    private static int quantile(int[] hist, int k) {
-        int acc = 0;
-        for (int v = 0; v < hist.length; v++) {
-            acc += hist[v];
-            if (acc > k) {
-                return v;
-            }
-        }
-        return hist.length - 1;
     }
 
     static void positive(String field, double v) {

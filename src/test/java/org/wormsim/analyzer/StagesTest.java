@@ -124,6 +124,28 @@ class StagesTest {
     }
 
     @Test
+    void openingCutsAThinTrackOffABodyAndKeepsTheBody() {
+        BinaryImage in = BinaryImage.fromAscii(
+                "..............",
+                ".#####........",
+                ".#####........",
+                ".#############",
+                ".#####........",
+                ".#####........",
+                "..............");
+        BinaryImage out = new Opening(1).apply(in);
+        assertEquals(BinaryImage.fromAscii(
+                "..............",
+                ".#####........",
+                ".#####........",
+                ".#####........",
+                ".#####........",
+                ".#####........",
+                ".............."), out);
+        assertEquals(in, new Opening(0).apply(in));
+    }
+
+    @Test
     void ofThreeBlobsTheLargestSurvives() {
         BinaryImage in = BinaryImage.fromAscii(
                 "##......###",
@@ -199,6 +221,7 @@ class StagesTest {
         ZHANG_SUEN.apply(ring);
         new EndpointPruning().apply(ring);
         new LoopDetection(new LoopDetection.Settings(2)).apply(ring, new HoleFilling().apply(ring));
+        new Opening(1).apply(ring);
         assertEquals(copy, ring);
         GrayImage g = GrayImage.fromAscii("99999", "90009", "99999");
         GrayImage gc = GrayImage.of(5, 3, g.toArray());
