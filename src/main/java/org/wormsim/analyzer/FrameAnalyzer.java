@@ -92,13 +92,14 @@ public final class FrameAnalyzer {
             return null;
         }
         BinaryImage mask = filled.crop(b);
-        if (filled.count() > config.region().maxAreaFraction() * full.w() * full.h()) {
+        int filledArea = filled.count();
+        if (filledArea > config.region().maxAreaFraction() * full.w() * full.h()) {
             return new FrameAnalysis(FrameStatus.NO_WORM, null, null, null, null);
         }
         if (atRoiEdge) {
             return new FrameAnalysis(FrameStatus.TOUCHES_BORDER, null, inRoi, mask, null);
         }
-        if (filled.count() != area && loops.apply(worm, filled)) {
+        if (filledArea != area && loops.apply(worm, filled)) {
             return new FrameAnalysis(FrameStatus.LOOP, null, inRoi, mask, null);
         }
         BinaryImage skel = thinning.apply(mask);
@@ -108,7 +109,7 @@ public final class FrameAnalyzer {
         }
         Spine local = p.path();
         double len = local.length();
-        double width = mask.count() / Math.max(1, len);
+        double width = filledArea / Math.max(1, len);
         if (len < config.shape().minLengthPx() || len < config.shape().minLengthPerWidth() * width) {
             return new FrameAnalysis(FrameStatus.TOO_SHORT, null, inRoi, mask, skel);
         }

@@ -40,40 +40,44 @@ public final class LocalThreshold implements Thresholder {
         double sigma = Math.max(settings.minNoise(), bg.sigma());
         double dark = median - settings.darkSigmas() * sigma;
         double edgeVar = Math.pow(settings.edgeSigmas() * sigma, 2);
-        // column sums of v and v² over 3 rows, then 3 columns
+        // with S, Q the sum of v and v² over the n pixels of the neighbourhood (n = 9 inside):
+        // m < dark ⇔ S < n·dark;  s² > edgeVar ⇔ n·Q − S² > n²·edgeVar;  m < B ⇔ S < n·B
+        double[] darkN = new double[10];
+        double[] varN = new double[10];
+        for (int n = 1; n <= 9; n++) {
+            darkN[n] = n * dark;
+            varN[n] = (double) n * n * edgeVar;
+        }
         boolean[] out = new boolean[w * h];
         int[] cs = new int[w];
         int[] cs2 = new int[w];
-        int[] cn = new int[w];
         for (int y = 0; y < h; y++) {
             int y0 = Math.max(0, y - 1);
             int y1 = Math.min(h - 1, y + 1);
+            int rowsN = y1 - y0 + 1;
             for (int x = 0; x < w; x++) {
                 int s = 0;
                 int s2 = 0;
-                for (int yy = y0; yy <= y1; yy++) {
-                    int v = p[yy * w + x] & 0xFF;
+                for (int i = y0 * w + x; i <= y1 * w + x; i += w) {
+                    int v = p[i] & 0xFF;
                     s += v;
                     s2 += v * v;
                 }
                 cs[x] = s;
                 cs2[x] = s2;
-                cn[x] = y1 - y0 + 1;
             }
+            int row = y * w;
             for (int x = 0; x < w; x++) {
-                int x0 = Math.max(0, x - 1);
-                int x1 = Math.min(w - 1, x + 1);
+                int x0 = x > 0 ? x - 1 : 0;
+                int x1 = x < w - 1 ? x + 1 : w - 1;
                 int s = 0;
-                int s2 = 0;
-                int n = 0;
+                long s2 = 0;
                 for (int xx = x0; xx <= x1; xx++) {
                     s += cs[xx];
                     s2 += cs2[xx];
-                    n += cn[xx];
                 }
-                double m = (double) s / n;
-                double var = (double) s2 / n - m * m;
-                out[y * w + x] = m < dark || (var > edgeVar && m < median);
+                int n = rowsN * (x1 - x0 + 1);
+                out[row + x] = s < darkN[n] || ((double) n * s2 - (double) s * s > varN[n] && s < n * median);
             }
         }
         return BinaryImage.wrap(w, h, out);

@@ -31,27 +31,55 @@ public final class Opening {
 
     /** One 1-D pass of width 2r+1 along rows (or columns): all set (erode) or any set (dilate). */
     private boolean[] pass(boolean[] src, int w, int h, boolean rows, boolean erode) {
+        return rows ? rowPass(src, w, h, erode) : columnPass(src, w, h, erode);
+    }
+
+    private boolean[] rowPass(boolean[] src, int w, int h, boolean erode) {
         boolean[] out = new boolean[src.length];
-        int len = rows ? w : h;
-        int lines = rows ? h : w;
-        int stride = rows ? 1 : w;
-        for (int line = 0; line < lines; line++) {
-            int base = rows ? line * w : line;
-            // running count of set pixels in the window [i-r, i+r] (outside the image counts as unset)
+        int full = 2 * r + 1;
+        for (int y = 0; y < h; y++) {
+            int base = y * w;
+            // running count of set pixels in [x-r, x+r]; outside the image counts as unset
             int count = 0;
-            for (int i = 0; i < Math.min(r, len); i++) {
-                count += src[base + i * stride] ? 1 : 0;
+            for (int i = 0; i < Math.min(r, w); i++) {
+                count += src[base + i] ? 1 : 0;
             }
-            for (int i = 0; i < len; i++) {
-                int add = i + r;
-                if (add < len && src[base + add * stride]) {
+            for (int x = 0; x < w; x++) {
+                if (x + r < w && src[base + x + r]) {
                     count++;
                 }
-                int drop = i - r - 1;
-                if (drop >= 0 && src[base + drop * stride]) {
+                if (x - r - 1 >= 0 && src[base + x - r - 1]) {
                     count--;
                 }
-                out[base + i * stride] = erode ? count == 2 * r + 1 : count > 0;
+                out[base + x] = erode ? count == full : count > 0;
+            }
+        }
+        return out;
+    }
+
+    /** The column pass, in row-major order with one running count per column (cache friendly). */
+    private boolean[] columnPass(boolean[] src, int w, int h, boolean erode) {
+        boolean[] out = new boolean[src.length];
+        int full = 2 * r + 1;
+        int[] count = new int[w];
+        for (int y = 0; y < Math.min(r, h); y++) {
+            for (int x = 0; x < w; x++) {
+                count[x] += src[y * w + x] ? 1 : 0;
+            }
+        }
+        for (int y = 0; y < h; y++) {
+            int add = (y + r) * w;
+            int drop = (y - r - 1) * w;
+            boolean hasAdd = y + r < h;
+            boolean hasDrop = y - r - 1 >= 0;
+            for (int x = 0; x < w; x++) {
+                if (hasAdd && src[add + x]) {
+                    count[x]++;
+                }
+                if (hasDrop && src[drop + x]) {
+                    count[x]--;
+                }
+                out[y * w + x] = erode ? count[x] == full : count[x] > 0;
             }
         }
         return out;

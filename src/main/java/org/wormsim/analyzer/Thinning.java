@@ -44,9 +44,26 @@ public final class Thinning {
     }
 
     private final Algorithm algorithm;
+    /** Deletion verdict per sub-iteration and 8-neighbour pattern (bit k−2 = P_k, P2 north, clockwise). */
+    private final boolean[][] deletable = new boolean[2][256];
 
     public Thinning(Settings settings) {
         this.algorithm = settings.parsed();
+        for (int iter = 0; iter < 2; iter++) {
+            for (int m = 0; m < 256; m++) {
+                boolean p2 = (m & 1) != 0;
+                boolean p3 = (m & 2) != 0;
+                boolean p4 = (m & 4) != 0;
+                boolean p5 = (m & 8) != 0;
+                boolean p6 = (m & 16) != 0;
+                boolean p7 = (m & 32) != 0;
+                boolean p8 = (m & 64) != 0;
+                boolean p9 = (m & 128) != 0;
+                deletable[iter][m] = algorithm == Algorithm.GUO_HALL
+                        ? guoHall(iter, p2, p3, p4, p5, p6, p7, p8, p9)
+                        : zhangSuen(iter, p2, p3, p4, p5, p6, p7, p8, p9);
+            }
+        }
     }
 
     public BinaryImage apply(BinaryImage in) {
@@ -86,20 +103,12 @@ public final class Thinning {
      */
     private int subIteration(boolean[] p, int[] live, int n, int[] del, int w, int iter) {
         int d = 0;
+        boolean[] table = deletable[iter];
         for (int k = 0; k < n; k++) {
             int i = live[k];
-            boolean p2 = p[i - w];
-            boolean p3 = p[i - w + 1];
-            boolean p4 = p[i + 1];
-            boolean p5 = p[i + w + 1];
-            boolean p6 = p[i + w];
-            boolean p7 = p[i + w - 1];
-            boolean p8 = p[i - 1];
-            boolean p9 = p[i - w - 1];
-            boolean rm = algorithm == Algorithm.GUO_HALL
-                    ? guoHall(iter, p2, p3, p4, p5, p6, p7, p8, p9)
-                    : zhangSuen(iter, p2, p3, p4, p5, p6, p7, p8, p9);
-            if (rm) {
+            int m = (p[i - w] ? 1 : 0) | (p[i - w + 1] ? 2 : 0) | (p[i + 1] ? 4 : 0) | (p[i + w + 1] ? 8 : 0)
+                    | (p[i + w] ? 16 : 0) | (p[i + w - 1] ? 32 : 0) | (p[i - 1] ? 64 : 0) | (p[i - w - 1] ? 128 : 0);
+            if (table[m]) {
                 del[d++] = k;
             }
         }
