@@ -54,7 +54,7 @@ class RealClipsTest {
     @Test
     void adaptiveThresholdAlsoFollowsTheWormposeCentreLines() throws Exception {
         List<Result> ours = analyze(WORMPOSE.resolve("frames"), null, 15, 0, -1, "adaptive");
-        int[] agree = agreement(ours, 2.0, 0.20);
+        int[] agree = agreement(ours, 2.0, 0.15);
         assertTrue(agree[0] >= 0.9 * agree[1], agree[0] + " of " + agree[1] + " frames agree");
     }
 
