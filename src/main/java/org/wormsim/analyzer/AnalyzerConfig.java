@@ -113,12 +113,18 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
      * @param minHoleRadiusPx inscribed radius of an enclosed hole that makes the frame a loop, px
      * @param minLengthPx shortest acceptable centre line, px
      * @param minLengthPerWidth shortest acceptable centre line in body widths (area / length)
+     * @param minLengthOfRecent shortest acceptable centre line as a fraction of the median length of
+     *     the clip's last {@value FrameAnalyzer#RECENT} measured frames (a body touching itself
+     *     gives a short cut), 0 for no such check
      */
-    public record Shape(int minHoleRadiusPx, double minLengthPx, double minLengthPerWidth) {
+    public record Shape(int minHoleRadiusPx, double minLengthPx, double minLengthPerWidth, double minLengthOfRecent) {
         public Shape {
             new LoopDetection.Settings(minHoleRadiusPx);
             if (!(minLengthPx >= 0) || !(minLengthPerWidth >= 0)) {
                 throw new ConfigException("minLengthPx", "lengths must be >= 0");
+            }
+            if (!(minLengthOfRecent >= 0 && minLengthOfRecent < 1)) {
+                throw new ConfigException("minLengthOfRecent", "must be in [0, 1), got " + minLengthOfRecent);
             }
         }
     }

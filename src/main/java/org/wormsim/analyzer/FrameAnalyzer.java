@@ -15,6 +15,10 @@ import org.wormsim.skeleton.Spine;
 public final class FrameAnalyzer {
     /** Background statistics are taken on every 3rd pixel of every 3rd row of the ROI. */
     private static final int BACKGROUND_STEP = 3;
+    /** How many recent centre-line lengths the relative length check looks at. */
+    public static final int RECENT = 25;
+    /** The relative length check starts once this many lengths are known. */
+    private static final int RECENT_MIN = 10;
     private final AnalyzerConfig config;
     private final Thresholder threshold;
     private final Opening opening;
@@ -25,6 +29,8 @@ public final class FrameAnalyzer {
     private final EndpointPruning pruning = new EndpointPruning();
     private final Box roi;
     private Box previous;
+    private final double[] recent = new double[RECENT];
+    private int recentCount;
     private Boolean light;
 
     /**
@@ -72,6 +78,17 @@ public final class FrameAnalyzer {
         return r;
     }
 
+    /** Median of the recent lengths (every frame that got this far counts, so it follows real change); 0 until enough. */
+    private double recentMedian() {
+        int n = Math.min(recentCount, RECENT);
+        if (n < RECENT_MIN) {
+            return 0;
+        }
+        double[] v = java.util.Arrays.copyOf(recent, n);
+        java.util.Arrays.sort(v);
+        return v[n / 2];
+    }
+
     /** The analysis within {@code window}, or null when it must be redone on the whole ROI. */
     private FrameAnalysis inWindow(GrayImage image, Background bg, Box window, Box full, boolean mayRetry) {
         GrayImage g = window.equals(full) ? image : image.crop(window);
@@ -111,6 +128,11 @@ public final class FrameAnalyzer {
         double len = local.length();
         double width = filledArea / Math.max(1, len);
         if (len < config.shape().minLengthPx() || len < config.shape().minLengthPerWidth() * width) {
+            return new FrameAnalysis(FrameStatus.TOO_SHORT, null, inRoi, mask, skel);
+        }
+        boolean shortCut = len < config.shape().minLengthOfRecent() * recentMedian();
+        recent[recentCount++ % RECENT] = len;
+        if (shortCut) {
             return new FrameAnalysis(FrameStatus.TOO_SHORT, null, inRoi, mask, skel);
         }
         double[] xy = local.toArray();
