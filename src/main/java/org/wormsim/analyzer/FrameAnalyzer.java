@@ -4,15 +4,24 @@ import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
 /**
- * The WormAnalyzer pipeline for one clip (SPEC §6): threshold → largest dark region → hole
- * filling → loop check → triple-pass thinning → endpoint pruning → length check. It works on a
+ * The WormAnalyzer pipeline for one clip (SPEC §6): threshold → opening → largest dark region →
+ * hole filling → loop check → triple-pass thinning → endpoint pruning → length check. It works on a
  * search window, the previous frame's worm box grown by a margin, and falls back to the whole ROI
- * when the window holds no worm or the worm reaches the window's edge. It keeps that box (and the
+ * when the window holds no worm or the worm reaches the window's edge; the background level and
+ * noise that the threshold compares with are estimated on the whole ROI every frame, so the
+ * result does not depend on the window. It keeps that box (and the
  * clip's polarity) between frames, so use one instance per clip, from one thread, in frame order.
  */
 public final class FrameAnalyzer {
+    /** Background statistics are taken on every 3rd pixel of every 3rd row of the ROI. */
+    private static final int BACKGROUND_STEP = 3;
+    /** How many recent centre-line lengths the relative length check looks at. */
+    public static final int RECENT = 25;
+    /** The relative length check starts once this many lengths are known. */
+    private static final int RECENT_MIN = 10;
     private final AnalyzerConfig config;
     private final Thresholder threshold;
+    private final Opening opening;
     private final LargestRegion largest = new LargestRegion();
     private final HoleFilling holes = new HoleFilling();
     private final LoopDetection loops;
@@ -20,6 +29,8 @@ public final class FrameAnalyzer {
     private final EndpointPruning pruning = new EndpointPruning();
     private final Box roi;
     private Box previous;
+    private final double[] recent = new double[RECENT];
+    private int recentCount;
     private Boolean light;
 
     /**
@@ -32,6 +43,7 @@ public final class FrameAnalyzer {
         this.threshold = threshold;
         this.loops = new LoopDetection(new LoopDetection.Settings(config.shape().minHoleRadiusPx()));
         this.thinning = new Thinning(config.thinning());
+        this.opening = new Opening(config.region().openingRadiusPx());
         this.roi = roi;
         String pol = config.threshold().polarity();
         this.light = pol.equals("auto") ? null : pol.equals("light");
@@ -48,27 +60,42 @@ public final class FrameAnalyzer {
             light = new PolarityDetection().apply(image);
         }
         Box full = new Box(0, 0, image.width(), image.height());
+        Background bg = Background.of(image, BACKGROUND_STEP);
+        if (light) {
+            bg = bg.inverted();
+        }
         FrameAnalysis r = null;
         if (previous != null) {
             Box window = previous.grown(config.tracking().searchMarginPx(), full);
             if (window != null && !window.equals(full)) {
-                r = inWindow(image, window, full, true);
+                r = inWindow(image, bg, window, full, true);
             }
         }
         if (r == null) {
-            r = inWindow(image, full, full, false);
+            r = inWindow(image, bg, full, full, false);
         }
         previous = r.maskBox();
         return r;
     }
 
+    /** Median of the recent lengths (every frame that got this far counts, so it follows real change); 0 until enough. */
+    private double recentMedian() {
+        int n = Math.min(recentCount, RECENT);
+        if (n < RECENT_MIN) {
+            return 0;
+        }
+        double[] v = java.util.Arrays.copyOf(recent, n);
+        java.util.Arrays.sort(v);
+        return v[n / 2];
+    }
+
     /** The analysis within {@code window}, or null when it must be redone on the whole ROI. */
-    private FrameAnalysis inWindow(GrayImage image, Box window, Box full, boolean mayRetry) {
+    private FrameAnalysis inWindow(GrayImage image, Background bg, Box window, Box full, boolean mayRetry) {
         GrayImage g = window.equals(full) ? image : image.crop(window);
         if (light) {
             g = g.inverted();
         }
-        BinaryImage worm = largest.apply(threshold.apply(g));
+        BinaryImage worm = largest.apply(opening.apply(threshold.apply(g, bg)));
         int area = worm.count();
         if (area < config.region().minAreaPx()) {
             return mayRetry ? null : FrameAnalysis.none(FrameStatus.NO_WORM);
@@ -82,13 +109,14 @@ public final class FrameAnalyzer {
             return null;
         }
         BinaryImage mask = filled.crop(b);
-        if (filled.count() > config.region().maxAreaFraction() * full.w() * full.h()) {
+        int filledArea = filled.count();
+        if (filledArea > config.region().maxAreaFraction() * full.w() * full.h()) {
             return new FrameAnalysis(FrameStatus.NO_WORM, null, null, null, null);
         }
         if (atRoiEdge) {
             return new FrameAnalysis(FrameStatus.TOUCHES_BORDER, null, inRoi, mask, null);
         }
-        if (filled.count() != area && loops.apply(worm, filled)) {
+        if (filledArea != area && loops.apply(worm, filled)) {
             return new FrameAnalysis(FrameStatus.LOOP, null, inRoi, mask, null);
         }
         BinaryImage skel = thinning.apply(mask);
@@ -98,8 +126,13 @@ public final class FrameAnalyzer {
         }
         Spine local = p.path();
         double len = local.length();
-        double width = mask.count() / Math.max(1, len);
+        double width = filledArea / Math.max(1, len);
         if (len < config.shape().minLengthPx() || len < config.shape().minLengthPerWidth() * width) {
+            return new FrameAnalysis(FrameStatus.TOO_SHORT, null, inRoi, mask, skel);
+        }
+        boolean shortCut = len < config.shape().minLengthOfRecent() * recentMedian();
+        recent[recentCount++ % RECENT] = len;
+        if (shortCut) {
             return new FrameAnalysis(FrameStatus.TOO_SHORT, null, inRoi, mask, skel);
         }
         double[] xy = local.toArray();

@@ -6,8 +6,8 @@ import org.wormsim.model.ConfigException;
  * The 3×3 local rule of SPEC §6, after the original WormAnalyzer: a pixel is worm when its 3×3
  * neighbourhood is darker than the estimated background, or when the neighbourhood's intensity
  * standard deviation is high compared with the image's noise level while its mean lies below the
- * background (an edge on the dark side). Background = image median; noise σ = 1.4826 × median
- * absolute deviation (a robust standard deviation, Hampel 1974), floored at {@code minNoise}.
+ * background (an edge on the dark side). Background B and noise σ come from {@link Background}
+ * (median and 1.4826 × median absolute deviation), σ floored at {@code minNoise}.
  * Formally, with m, s the mean and standard deviation of the 3×3 neighbourhood:
  * worm ⇔ m &lt; B − darkSigmas·σ ∨ (s &gt; edgeSigmas·σ ∧ m &lt; B).
  */
@@ -32,71 +32,55 @@ public final class LocalThreshold implements Thresholder {
     }
 
     @Override
-    public BinaryImage apply(GrayImage img) {
+    public BinaryImage apply(GrayImage img, Background bg) {
         int w = img.width();
         int h = img.height();
         byte[] p = img.raw();
-        int[] hist = new int[256];
-        for (byte b : p) {
-            hist[b & 0xFF]++;
-        }
-        int median = quantile(hist, p.length / 2);
-        int[] dev = new int[256];
-        for (int v = 0; v < 256; v++) {
-            dev[Math.abs(v - median)] += hist[v];
-        }
-        double sigma = Math.max(settings.minNoise(), 1.4826 * quantile(dev, p.length / 2));
+        int median = bg.median();
+        double sigma = Math.max(settings.minNoise(), bg.sigma());
         double dark = median - settings.darkSigmas() * sigma;
         double edgeVar = Math.pow(settings.edgeSigmas() * sigma, 2);
-        // column sums of v and v² over 3 rows, then 3 columns
+        // with S, Q the sum of v and v² over the n pixels of the neighbourhood (n = 9 inside):
+        // m < dark ⇔ S < n·dark;  s² > edgeVar ⇔ n·Q − S² > n²·edgeVar;  m < B ⇔ S < n·B
+        double[] darkN = new double[10];
+        double[] varN = new double[10];
+        for (int n = 1; n <= 9; n++) {
+            darkN[n] = n * dark;
+            varN[n] = (double) n * n * edgeVar;
+        }
         boolean[] out = new boolean[w * h];
         int[] cs = new int[w];
         int[] cs2 = new int[w];
-        int[] cn = new int[w];
         for (int y = 0; y < h; y++) {
             int y0 = Math.max(0, y - 1);
             int y1 = Math.min(h - 1, y + 1);
+            int rowsN = y1 - y0 + 1;
             for (int x = 0; x < w; x++) {
                 int s = 0;
                 int s2 = 0;
-                for (int yy = y0; yy <= y1; yy++) {
-                    int v = p[yy * w + x] & 0xFF;
+                for (int i = y0 * w + x; i <= y1 * w + x; i += w) {
+                    int v = p[i] & 0xFF;
                     s += v;
                     s2 += v * v;
                 }
                 cs[x] = s;
                 cs2[x] = s2;
-                cn[x] = y1 - y0 + 1;
             }
+            int row = y * w;
             for (int x = 0; x < w; x++) {
-                int x0 = Math.max(0, x - 1);
-                int x1 = Math.min(w - 1, x + 1);
+                int x0 = x > 0 ? x - 1 : 0;
+                int x1 = x < w - 1 ? x + 1 : w - 1;
                 int s = 0;
-                int s2 = 0;
-                int n = 0;
+                long s2 = 0;
                 for (int xx = x0; xx <= x1; xx++) {
                     s += cs[xx];
                     s2 += cs2[xx];
-                    n += cn[xx];
                 }
-                double m = (double) s / n;
-                double var = (double) s2 / n - m * m;
-                out[y * w + x] = m < dark || (var > edgeVar && m < median);
+                int n = rowsN * (x1 - x0 + 1);
+                out[row + x] = s < darkN[n] || ((double) n * s2 - (double) s * s > varN[n] && s < n * median);
             }
         }
         return BinaryImage.wrap(w, h, out);
-    }
-
-    /** The value at rank {@code k} (0-based) of a histogram. */
-    private static int quantile(int[] hist, int k) {
-        int acc = 0;
-        for (int v = 0; v < hist.length; v++) {
-            acc += hist[v];
-            if (acc > k) {
-                return v;
-            }
-        }
-        return hist.length - 1;
     }
 
     static void positive(String field, double v) {
