@@ -74,6 +74,14 @@ public final class PlanarWorm implements WormPhysics {
     }
 
     public PlanarWorm(WormConfig config, PlanarOptions options) {
+        this(config, options, null);
+    }
+
+    /**
+     * Measurement hook: segment i's corners carry {@code loadFactor[i]}·m_i g/4 instead of m_i g/4
+     * (null = the flat support). Used only to test how sensitive the gait is to the support loads.
+     */
+    PlanarWorm(WormConfig config, PlanarOptions options, double[] loadFactor) {
         Body body = config.body();
         n = body.segmentCount();
         h = config.numerics().stepS();
@@ -94,7 +102,7 @@ public final class PlanarWorm implements WormPhysics {
             radius[i] = r;
             mass[i] = body.segmentMassKg(i);
             inertia[i] = mass[i] * (l * l + 4 * r * r) / 12;
-            normal[i] = mass[i] * g / 4;
+            normal[i] = mass[i] * g / 4 * (loadFactor == null ? 1 : loadFactor[i]);
         }
         torques = new JointTorqueModel(config.muscles());
         PlanarJointLaw law = new PlanarJointLaw(torques);
