@@ -1,0 +1,41 @@
+package org.wormsim.physics;
+
+import java.util.Locale;
+import org.wormsim.io.ConfigLoader;
+import org.wormsim.model.Engine;
+import org.wormsim.model.Friction;
+import org.wormsim.model.Numerics;
+import org.wormsim.model.WormConfig;
+
+/**
+ * Measurement probe (not a unit test): one run of either engine under the CPG, measured by the
+ * same {@link GaitMeasurement} as {@link PlanarProbe}, for the fidelity table of
+ * docs/PHYSICS-PLANAR.md. The control interval is the smallest multiple of the step ≥ 10 ms.
+ *
+ * <pre>
+ *   nice java -cp target/classes:target/test-classes:$(cat cp.txt) org.wormsim.physics.EngineComparison \
+ *       ode|planar STEP_MS SECONDS WARMUP_S [MU_AX MU_LAT]
+ * </pre>
+ */
+public final class EngineComparison {
+    private EngineComparison() {
+    }
+
+    public static void main(String[] a) {
+        boolean ode = a[0].equals("ode");
+        double stepMs = Double.parseDouble(a[1]);
+        double seconds = Double.parseDouble(a[2]);
+        double warmup = Double.parseDouble(a[3]);
+        double control = stepMs * Math.ceil(10.0 / stepMs - 1e-9);
+        WormConfig c = ConfigLoader.model().defaults()
+                .withNumerics(new Numerics(ode ? Engine.ODE_3D : Engine.PLANAR, stepMs, control));
+        if (a.length > 5) {
+            c = c.withFriction(new Friction(Double.parseDouble(a[4]), Double.parseDouble(a[5])));
+        }
+        GaitMeasurement.Gait g = GaitMeasurement.run(c, cfg -> ode ? new OdeWorm(cfg) : new PlanarWorm(cfg),
+                seconds, warmup, 0.05);
+        System.out.printf(Locale.ROOT, "%s h=%.3g ms control=%.3g ms %s%n", a[0], stepMs, control,
+                c.environment().friction());
+        System.out.println("  " + g.summary());
+    }
+}
