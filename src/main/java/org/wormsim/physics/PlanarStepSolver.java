@@ -6,12 +6,13 @@ package org.wormsim.physics;
  *
  * <pre>
  *   Φ(u) = Σ_i ½ (t_i − t_i⁻)ᵀ M_i (t_i − t_i⁻)                       inertia (momentum of the last step)
- *        + h Σ_k [ E_k(θ_k + h x_k) + ½ b'_k x_k² ]                  joint energy at the END of the step + damping
+ *        + Σ_k [ E_k(θ_k + h x_k) + ½ h b'_k x_k² ]                  joint energy at the END of the step + damping
  *        + h Σ_rows w_r ψ_ε(a_rᵀ t_i)                                Coulomb dissipation N(μ_ax|v_ax| + μ_lat|v_lat|)
  * </pre>
  *
  * over u = (t_0, x_1 … x_{n−1}): the base twist and the joint rates (reduced coordinates; the pin
- * joints hold exactly). E_k is the convex, piecewise-quadratic energy of {@link PlanarJointLaw}
+ * joints hold exactly). Its stationarity condition is the backward-Euler equation
+ * M(v − v⁻) = h(τ(θ_{n+1}) − b'ω − f), f in the Coulomb set. E_k is the convex, piecewise-quadratic energy of {@link PlanarJointLaw}
  * (so the elastic torque is fully implicit, not linearised). The friction rows are the contact
  * corners merged exactly: a box's two corners at the same axial position share one lateral
  * velocity, and the two at the same side share one axial velocity, so 4 corners with N = mg/4 give
