@@ -123,4 +123,21 @@ class SimulateCommandTest {
         assertEquals(0, CliRun.of("simulate", "--seconds", "2", "--seed", "2", "--out", b.toString()).exit());
         assertTrue(Files.mismatch(a.resolve("worm.skeleton.csv"), b.resolve("worm.skeleton.csv")) >= 0);
     }
+
+    /** The 3D engine at a 20 ms step pulls its head joints apart (docs/PHYSICS.md §5.3): a real failure. */
+    @Test
+    void numericalFailureStopsWithTimeAndPlaceAndKeepsEarlierFrames() throws Exception {
+        Path out = dir.resolve("run");
+        CliRun r = CliRun.of("simulate", "--seconds", "4", "--fps", "10", "--set", "numerics.engine=ODE_3D",
+                "--set", "numerics.stepMs=20", "--set", "numerics.controlIntervalMs=20", "--out", out.toString());
+        assertEquals(1, r.exit(), r.err());
+        assertTrue(r.err().matches("(?s).*simulation failed at t = [0-9.]+ s: joint J[0-9]+ pulled apart.*"), r.err());
+        assertFalse(r.err().contains("\tat "), r.err());
+        String run = Files.readString(out.resolve("run.json"));
+        assertTrue(run.contains("\"complete\" : false"), run);
+        String skeleton = Files.readString(out.resolve("worm.skeleton.csv"));
+        assertTrue(skeleton.contains("# failure: simulation failed at t = "), "the file says it is incomplete");
+        long rows = skeleton.lines().filter(l -> l.matches("^[0-9]+,.*")).count();
+        assertTrue(rows >= 1 && rows < 41, rows + " frames kept");
+    }
 }
