@@ -35,7 +35,7 @@ public final class WormsimCommand implements Runnable {
         cl.setParameterExceptionHandler((ex, args) -> {
             PrintWriter err = ex.getCommandLine().getErr();
             err.println("wormsim: " + ex.getMessage());
-            err.println("Try 'wormsim " + ex.getCommandLine().getCommandName() + " --help' for usage.");
+            err.println("Try '" + ex.getCommandLine().getCommandSpec().qualifiedName() + " --help' for usage.");
             err.flush();
             return EXIT_USAGE;
         });
