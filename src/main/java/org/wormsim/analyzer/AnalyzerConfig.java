@@ -10,16 +10,18 @@ import org.wormsim.model.ConfigException;
  * @param threshold binarization
  * @param region worm region size limits
  * @param thinning thinning algorithm of passes 1 and 2
+ * @param ends extension of the pruned centre line to the body tips
  * @param shape loop and too-short verdicts
  * @param tracking search window around the previous frame's worm
  */
 public record AnalyzerConfig(Input input, Threshold threshold, Region region, Thinning.Settings thinning,
-        Shape shape, Tracking tracking) {
+        EndExtension.Settings ends, Shape shape, Tracking tracking) {
     public AnalyzerConfig {
         present("input", input);
         present("threshold", threshold);
         present("region", region);
         present("thinning", thinning);
+        present("ends", ends);
         present("shape", shape);
         present("tracking", tracking);
     }

@@ -5,7 +5,8 @@ import org.wormsim.skeleton.Spine;
 
 /**
  * The WormAnalyzer pipeline for one clip (SPEC §6): threshold → opening → largest dark region →
- * hole filling → loop check → triple-pass thinning → endpoint pruning → length check. It works on a
+ * hole filling → loop check → triple-pass thinning → endpoint pruning → length check → extension
+ * of both ends to the body tips (after the length check, so verdicts do not depend on it). It works on a
  * search window, the previous frame's worm box grown by a margin, and falls back to the whole ROI
  * when the window holds no worm or the worm reaches the window's edge; the background level and
  * noise that the threshold compares with are estimated on the whole ROI every frame, so the
@@ -27,6 +28,7 @@ public final class FrameAnalyzer {
     private final LoopDetection loops;
     private final Thinning thinning;
     private final EndpointPruning pruning = new EndpointPruning();
+    private final EndExtension ends;
     private final Box roi;
     private Box previous;
     private final double[] recent = new double[RECENT];
@@ -43,6 +45,7 @@ public final class FrameAnalyzer {
         this.threshold = threshold;
         this.loops = new LoopDetection(new LoopDetection.Settings(config.shape().minHoleRadiusPx()));
         this.thinning = new Thinning(config.thinning());
+        this.ends = new EndExtension(config.ends());
         this.opening = new Opening(config.region().openingRadiusPx());
         this.roi = roi;
         String pol = config.threshold().polarity();
@@ -135,7 +138,7 @@ public final class FrameAnalyzer {
         if (shortCut) {
             return new FrameAnalysis(FrameStatus.TOO_SHORT, null, inRoi, mask, skel);
         }
-        double[] xy = local.toArray();
+        double[] xy = ends.apply(local, mask).toArray();
         for (int i = 0; i < xy.length; i += 2) {
             xy[i] += inRoi.x() + roi.x();
             xy[i + 1] += inRoi.y() + roi.y();

@@ -7,7 +7,8 @@ package org.wormsim.skeleton;
  * @param index frame index in the source, ≥ 0
  * @param timeS timestamp, s
  * @param status verdict
- * @param pathPx pixel centres of the path in full-frame pixel coordinates, or null unless ok
+ * @param pathPx the path in full-frame pixel coordinates (pixel centres of the thinned line, then
+ *     sub-pixel points out to the body's tips), or null unless ok
  */
 public record BodyFrame(int index, double timeS, FrameStatus status, Spine pathPx) {
     public BodyFrame {

@@ -92,6 +92,9 @@ class RealClipsTest {
     /**
      * On frames where skeletons.csv has points: {frames where the median distance from their
      * points to our path ≤ maxMedianPx and our length is within relLength of theirs, such frames}.
+     * Tierpsy's centre lines stop short of the tips (its width at their end points is 6.5 px
+     * against 10.6 px mid-body) while ours reach them (EndExtension), so "our length" is that of
+     * the stretch of our path between the points nearest their two ends.
      */
     private static int[] agreement(List<Result> ours, double maxMedianPx, double relLength) throws Exception {
         List<String> lines = Files.readAllLines(WORMPOSE.resolve("skeletons.csv"));
@@ -117,19 +120,25 @@ class RealClipsTest {
                 if (k > 0) {
                     theirs += Math.hypot(x - Double.parseDouble(c[2 * k - 1]), y - Double.parseDouble(c[2 * k]));
                 }
-                d[k] = distanceToPolyline(x, y, p);
+                d[k] = nearest(x, y, p)[0];
             }
+            double oursLen = Math.abs(nearest(Double.parseDouble(c[1]), Double.parseDouble(c[2]), p)[1]
+                    - nearest(Double.parseDouble(c[2 * n - 1]), Double.parseDouble(c[2 * n]), p)[1]);
             Arrays.sort(d);
-            if (d[n / 2] <= maxMedianPx && Math.abs(p.length() / theirs - 1) <= relLength) {
+            if (d[n / 2] <= maxMedianPx && Math.abs(oursLen / theirs - 1) <= relLength) {
                 good++;
             }
         }
         assertEquals(272, have, "skeletons.csv has points on 272 frames");
+        System.out.println("wormpose agreement: " + good + " of " + have);
         return new int[] {good, have};
     }
 
-    private static double distanceToPolyline(double px, double py, Spine s) {
+    /** {distance from (px, py) to the polyline, arc length along it of the nearest point}. */
+    private static double[] nearest(double px, double py, Spine s) {
         double best = Double.POSITIVE_INFINITY;
+        double at = 0;
+        double arc = 0;
         for (int j = 0; j + 1 < s.size(); j++) {
             double ax = s.x(j);
             double ay = s.y(j);
@@ -137,8 +146,13 @@ class RealClipsTest {
             double dy = s.y(j + 1) - ay;
             double l2 = dx * dx + dy * dy;
             double t = l2 == 0 ? 0 : Math.max(0, Math.min(1, ((px - ax) * dx + (py - ay) * dy) / l2));
-            best = Math.min(best, Math.hypot(px - ax - t * dx, py - ay - t * dy));
+            double dist = Math.hypot(px - ax - t * dx, py - ay - t * dy);
+            if (dist < best) {
+                best = dist;
+                at = arc + t * Math.sqrt(l2);
+            }
+            arc += Math.sqrt(l2);
         }
-        return best;
+        return new double[] {best, at};
     }
 }

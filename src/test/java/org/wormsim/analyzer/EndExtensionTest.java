@@ -1,0 +1,103 @@
+package org.wormsim.analyzer;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.skeleton.Spine;
+
+class EndExtensionTest {
+    private static final EndExtension EXTEND = new EndExtension(new EndExtension.Settings(true, 1.0, 3.0));
+    private static final Thinning THIN = new Thinning(new Thinning.Settings("guo_hall"));
+
+    private static final String[] BAR = {
+        "..............................",
+        ".############################.",
+        ".############################.",
+        ".############################.",
+        ".############################.",
+        ".############################.",
+        "..............................",
+    };
+
+    private static final String[] BENT = {
+        "........................",
+        ".#####..................",
+        ".#####..................",
+        ".#####..................",
+        ".#####..................",
+        ".#####..................",
+        ".#####..................",
+        ".#####..................",
+        ".###################....",
+        ".###################....",
+        ".###################....",
+        ".###################....",
+        ".###################....",
+        "........................",
+    };
+
+    private static Spine centreLine(BinaryImage mask) {
+        EndpointPruning.Result r = new EndpointPruning().apply(THIN.apply(mask));
+        assertEquals(FrameStatus.OK, r.status());
+        return r.path();
+    }
+
+    @Test
+    void thickBarPathReachesBothEndsOfTheBar() {
+        BinaryImage bar = BinaryImage.fromAscii(BAR);
+        Spine thin = centreLine(bar);
+        double minX = Math.min(thin.x(0), thin.x(thin.size() - 1));
+        assertTrue(minX >= 2, "thinning alone stops short of the end: " + minX);
+        Spine p = EXTEND.apply(thin, bar);
+        double x0 = Math.min(p.x(0), p.x(p.size() - 1));
+        double x1 = Math.max(p.x(0), p.x(p.size() - 1));
+        // the bar's pixels span x = 1 … 28, so its edges are at 0.5 and 28.5
+        assertEquals(0.5, x0, 0.2, "left tip on the bar's edge");
+        assertEquals(28.5, x1, 0.2, "right tip on the bar's edge");
+        assertEquals(3, p.y(0), 0.01, "the tips stay on the axis");
+        assertEquals(3, p.y(p.size() - 1), 0.01, "the tips stay on the axis");
+        for (int i = 1; i < p.size(); i++) {
+            double step = Math.hypot(p.x(i) - p.x(i - 1), p.y(i) - p.y(i - 1));
+            assertTrue(step > 0 && step <= Math.sqrt(2) + 1e-9, "points at most one diagonal step apart: " + step);
+        }
+    }
+
+    @Test
+    void bentWormShapeIsExtendedAlongEachEndsOwnDirection() {
+        BinaryImage l = BinaryImage.fromAscii(BENT);
+        Spine thin = centreLine(l);
+        Spine p = EXTEND.apply(thin, l);
+        // one end points up (x ≈ 3, tip on y = 0.5), the other right (y ≈ 10, tip on x = 19.5)
+        Spine up = p.y(0) < p.y(p.size() - 1) ? p : p.reversed();
+        assertEquals(0.5, up.y(0), 0.3, "upper tip on the mask's top edge");
+        assertEquals(3, up.x(0), 0.6, "upper tip on the vertical arm's axis");
+        int last = up.size() - 1;
+        assertEquals(19.5, up.x(last), 0.3, "right tip on the mask's right edge");
+        assertEquals(10, up.y(last), 0.6, "right tip on the horizontal arm's axis");
+        assertTrue(p.length() > thin.length() + 4, "both ends grew: " + thin.length() + " -> " + p.length());
+    }
+
+    @Test
+    void extensionLeavesItsInputsUntouchedAndCanBeSwitchedOff() {
+        BinaryImage bar = BinaryImage.fromAscii(BAR);
+        Spine thin = centreLine(bar);
+        Spine copy = Spine.of(thin.toArray());
+        EXTEND.apply(thin, bar);
+        assertEquals(copy, thin, "path unchanged");
+        assertEquals(BinaryImage.fromAscii(BAR), bar, "mask unchanged");
+        Spine off = new EndExtension(new EndExtension.Settings(false, 1.0, 3.0)).apply(thin, bar);
+        assertEquals(thin, off);
+    }
+
+    @Test
+    void extensionIsCappedAtTheConfiguredNumberOfHalfWidths() {
+        BinaryImage bar = BinaryImage.fromAscii(BAR);
+        Spine thin = Spine.of(new double[] {12, 3, 13, 3, 14, 3, 15, 3, 16, 3});
+        Spine p = new EndExtension(new EndExtension.Settings(true, 1.0, 0.5)).apply(thin, bar);
+        double halfWidth = bar.count() / (2 * thin.length());
+        assertEquals(12 - 0.5 * halfWidth, Math.min(p.x(0), p.x(p.size() - 1)), 1e-9);
+        assertEquals(16 + 0.5 * halfWidth, Math.max(p.x(0), p.x(p.size() - 1)), 1e-9);
+    }
+}
