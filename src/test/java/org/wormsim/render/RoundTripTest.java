@@ -11,7 +11,6 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
-import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.cli.WormsimCommand;
@@ -39,7 +38,8 @@ import picocli.CommandLine;
  * Round trip: a clip of the planar engine's worm, rendered to H.264, analysed by
  * {@code wormsim analyze}, head-tagged where the truth's head is in the first frame (as a user
  * would click) and cut into Table 1 points, recovers the ground truth written beside the clip:
- * median point error ≤ 1.5 px, centroid speed within 5%, mean |bend| of every joint within 3°.
+ * median point error ≤ 1.5 px, centroid speed within 5%, mean |bend| of every joint within 3°
+ * (measured: 0.62 px, +0.1%, 2.2° at J1; docs/RENDER.md).
  */
 class RoundTripTest {
     private final Body body = ConfigLoader.model().defaults().body();
@@ -124,12 +124,6 @@ class RoundTripTest {
     }
 
     @Test
-    @Disabled("fails until the analyzer extends its centre line to the body tips: thinning stops about one body "
-            + "radius (~5 px at 4 um/px) short of each end, so points cut by arc length drift toward the middle. "
-            + "Measured with the default planar engine (2.5 ms), 8 s, 640x480 H.264, 4 um/px: median point error "
-            + "2.61 px (1.0 px mid-body, 5.3/5.4 px at the tips), centroid speed +0.3%, mean |bend| within 3 deg "
-            + "except J1 (8.4) and J23 (4.4). Run it anyway with "
-            + "-Djunit.jupiter.conditions.deactivate=org.junit.*DisabledCondition")
     void analyzerRecoversTheGroundTruthOfARenderedClip(@TempDir Path dir) throws Exception {
         GlAssumptions.assumeOffscreenGl();
         var s = new MicroscopeClip.Settings(8.0, 5, 640, 480, 4.0, false, 11);
