@@ -27,31 +27,28 @@ import org.wormsim.skeleton.Spine;
  */
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
 class RealFootageTest {
-    private static final Path DATA = Path.of("..", "shared", "data");
+    /** The project's copies of the reference clips and their reference data (data/README.md). */
+    private static final Path DATA = Path.of("data");
 
     /** Outputs shared by the tests of this class (the Broekmans analysis). */
     private Path shared;
-
-
     private SkeletonSeries broekmans;
     private Path broekmansSkeletons;
 
-    /**
-     * Broekmans left panel, frames 0–180, analysed, auto-tagged and cut into 25 equal pieces, once.
-     * The local threshold is made stricter (12 noise sigmas below background instead of 5): at the
-     * default the worm's track, a dark groove behind its tail, joins the worm in a quarter of the
-     * frames and the centre line runs on into it.
-     */
     @BeforeAll
     void classFolder(@TempDir Path dir) {
         shared = dir;
     }
 
+    /**
+     * Broekmans left panel, frames 0–180, analysed with the default settings, auto-tagged and cut
+     * into 25 equal pieces, once.
+     */
     private SkeletonSeries broekmans() {
         if (broekmans == null) {
             Path video = DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi");
             broekmans = pipeline(shared.resolve("broekmans"), video.toString(), "--roi", "25,61,691,515", "--frames",
-                    "0:180", "--dark-sigmas", "12");
+                    "0:180");
             broekmansSkeletons = shared.resolve("broekmans/sk");
         }
         return broekmans;
@@ -100,10 +97,9 @@ class RealFootageTest {
     }
 
     /**
-     * r ≥ 0.8 over all joints × frames (measured 0.92). At the analyzer's default threshold it is
-     * 0.75, because the centre line then runs from the tail into the track in a quarter of the
-     * frames (docs/FEATURES.md). The head end, and with it {@code --auto}, agrees: reversed, r is
-     * about 0.
+     * r ≥ 0.8 over all joints × frames, at the analyzer's default settings (measured 0.937; the 3×3
+     * opening keeps the worm's track, a dark groove behind its tail, out of the mask). The head
+     * end, and with it {@code --auto}, agrees: reversed, r is about 0.
      */
     @Test
     void broekmansJointAnglesFollowTheElegansBotKymogramWithTheAutoHead() throws Exception {
