@@ -2,7 +2,6 @@ package org.wormsim.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -103,7 +102,6 @@ class RealFootageTest {
      */
     @Test
     void broekmansJointAnglesFollowTheElegansBotKymogramWithTheAutoHead() throws Exception {
-        assumeTrue(Files.exists(DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi")), "real clip not available");
         SkeletonSeries s = broekmans();
         Map<Integer, double[]> ref = new HashMap<>();
         for (String line : Files.readAllLines(DATA.resolve("broekmans-omega-turn/kymogram_omega-turn.csv")).subList(1, 601)) {
@@ -140,7 +138,6 @@ class RealFootageTest {
     @Test
     void autoHeadOnWormposeAgreesWithTierpsyHeads(@TempDir Path dir) throws Exception {
         Path frames = DATA.resolve("wormpose-sample/frames");
-        assumeTrue(Files.isDirectory(frames), "real clip not available");
         SkeletonSeries s = pipeline(dir, frames.toString(), "--fps", "15");
         Map<Integer, double[]> tierpsy = new HashMap<>();
         for (String line : Files.readAllLines(DATA.resolve("wormpose-sample/skeletons.csv")).subList(1, 501)) {
@@ -175,7 +172,6 @@ class RealFootageTest {
 
     @Test
     void compareOfA30SecondSimulationWithTheBroekmansClipWritesPlotsWithData(@TempDir Path dir) throws Exception {
-        assumeTrue(Files.exists(DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi")), "real clip not available");
         broekmans();
         CliRun sim = CliRun.of("simulate", "--seconds", "30", "--set", "numerics.engine=PLANAR", "--quiet", "--out",
                 dir.resolve("run").toString());

@@ -43,7 +43,7 @@ class RenderCommandTest {
 
     @Test
     void renderWritesClipFramesAndPixelGroundTruth(@TempDir Path dir) throws Exception {
-        org.junit.jupiter.api.Assumptions.assumeTrue(glAvailable(), "skipped: no OpenGL for offscreen rendering");
+        org.wormsim.TestEnvironment.require(glAvailable(), "no OpenGL for offscreen rendering (apt-get install libosmesa6)");
         Path clip = dir.resolve("worm.mkv");
         CliRun r = CliRun.of("render", "--seconds", "1", "--fps", "5", "--size", "320x240", "--um-per-px", "6",
                 "--out", clip.toString(), "--frames-dir", dir.resolve("frames").toString(), "--drift",

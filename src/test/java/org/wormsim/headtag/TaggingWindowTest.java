@@ -3,7 +3,6 @@ package org.wormsim.headtag;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
@@ -15,6 +14,7 @@ import java.util.Map;
 import java.util.Set;
 import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
+import org.wormsim.TestEnvironment;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.io.BodyFile;
@@ -59,7 +59,7 @@ class TaggingWindowTest {
     @Test
     void windowTagsSkipsAndUndoesUnderSyntheticEventsAndIsScreenshot() throws Exception {
         Path xvfb = xvfb();
-        assumeTrue(xvfb != null, "Xvfb not installed");
+        TestEnvironment.require(xvfb != null, "Xvfb not installed (apt-get install xvfb)");
         clips();
         Process server = new ProcessBuilder(xvfb.toString(), "-displayfd", "1", "-screen", "0", "1280x1024x24",
                 "-nolisten", "tcp").redirectError(dir.resolve("xvfb.log").toFile()).start();

@@ -1,7 +1,5 @@
 package org.wormsim.render;
 
-import org.junit.jupiter.api.Assertions;
-import org.junit.jupiter.api.Assumptions;
 
 /**
  * Skips a rendering test, saying why, when this machine has no usable OpenGL (or no Xvfb). In CI
@@ -22,10 +20,6 @@ final class GlAssumptions {
 
     /** Skips (or, in CI, fails) with {@code why}. */
     static void unavailable(String why) {
-        String ci = System.getenv("CI");
-        if (ci != null && !ci.isBlank() && !ci.equalsIgnoreCase("false")) {
-            Assertions.fail("CI must provide rendering: " + why);
-        }
-        Assumptions.abort("skipped, " + why);
+        org.wormsim.TestEnvironment.require(false, why);
     }
 }
