@@ -13,9 +13,10 @@ import org.wormsim.model.ConfigException;
  * @param ends extension of the pruned centre line to the body tips
  * @param shape loop and too-short verdicts
  * @param tracking search window around the previous frame's worm
+ * @param stage measurement of the background's (camera's) motion
  */
 public record AnalyzerConfig(Input input, Threshold threshold, Region region, Thinning.Settings thinning,
-        EndExtension.Settings ends, Shape shape, Tracking tracking) {
+        EndExtension.Settings ends, Shape shape, Tracking tracking, Stage stage) {
     public AnalyzerConfig {
         present("input", input);
         present("threshold", threshold);
@@ -24,6 +25,7 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
         present("ends", ends);
         present("shape", shape);
         present("tracking", tracking);
+        present("stage", stage);
     }
 
     /**
@@ -136,6 +138,19 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
         public Tracking {
             if (searchMarginPx < 1) {
                 throw new ConfigException("searchMarginPx", "must be >= 1, got " + searchMarginPx);
+            }
+        }
+    }
+
+    /**
+     * @param estimate whether to measure the background's motion between frames
+     *     ({@code video.StageMotion}) and record the plate position of every frame
+     * @param marginPx margin around the worm's boxes left out of that measurement, px, ≥ 0
+     */
+    public record Stage(boolean estimate, int marginPx) {
+        public Stage {
+            if (marginPx < 0) {
+                throw new ConfigException("marginPx", "must be >= 0, got " + marginPx);
             }
         }
     }

@@ -26,6 +26,7 @@ import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.video.AdaptiveThreshold;
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.OverlayWriter;
+import org.wormsim.video.StageMotion;
 
 /**
  * Analyses one clip into its outputs in the output folder: {@code NAME.body.txt}, {@code NAME.wcon}
@@ -87,7 +88,8 @@ final class AnalyzeClip {
             int[] sizeSeen = {src.width(), src.height(), 0};
             List<BodyFrame> frames;
             try (OverlayWriter ow = overlay ? new OverlayWriter(over, Files.isDirectory(input), usedFps, src.roi()) : null) {
-                frames = AnalyzeRunner.run(src, analyzer, (f, a) -> {
+                StageMotion stage = config.stage().estimate() ? new StageMotion(config.stage().marginPx()) : null;
+                frames = AnalyzeRunner.run(src, analyzer, stage, (f, a) -> {
                     if (f.frameWidth() > 0 && (f.frameWidth() != sizeSeen[0] || f.frameHeight() != sizeSeen[1])) {
                         sizeSeen[2] = 1;
                     }
@@ -105,6 +107,9 @@ final class AnalyzeClip {
                 if (sizeSeen[2] != 0) {
                     prov.put("frame_size_note", "images differ in size; frame_size is the first one's and each path"
                             + " is in its own image's pixels");
+                }
+                if (stage != null) {
+                    prov.put("stage_motion", "phase correlation of consecutive frames, worm masked; plate = image + stage");
                 }
                 prov.put("settings", settingsJson);
                 BodyRecording rec = new BodyRecording(input.toAbsolutePath().normalize().toString(), src.width(),

@@ -168,14 +168,14 @@ public final class HeadTracker {
         double near = Math.min(dFirst, dLast);
         double far = Math.max(dFirst, dLast);
         if (near > maxJump * p.length() || near > ratio * far) {
-            out[i] = new BodyFrame(f.index(), f.timeS(), FrameStatus.HEAD_UNKNOWN, null);
+            out[i] = f.with(FrameStatus.HEAD_UNKNOWN, null);
             dec[i] = Decision.UNDECIDED;
             return false;
         }
         Spine oriented = dFirst <= dLast ? p : p.reversed();
         head[0] = oriented.x(0);
         head[1] = oriented.y(0);
-        out[i] = new BodyFrame(f.index(), f.timeS(), FrameStatus.OK, oriented);
+        out[i] = f.with(FrameStatus.OK, oriented);
         dec[i] = prevClear ? Decision.TRACKED : Decision.REACQUIRED;
         return true;
     }

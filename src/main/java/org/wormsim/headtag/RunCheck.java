@@ -33,7 +33,7 @@ public final class RunCheck {
                 for (int i = run.from(); i <= run.to(); i++) {
                     BodyFrame f = frames.get(i);
                     if (f.ok()) {
-                        frames.set(i, new BodyFrame(f.index(), f.timeS(), f.status(), f.pathPx().reversed()));
+                        frames.set(i, f.with(f.status(), f.pathPx().reversed()));
                         dec.set(i, Decision.REORIENTED);
                     }
                 }

@@ -22,13 +22,18 @@ import org.wormsim.skeleton.Spine;
  * lines of {@code key: value} (source, frame size, ROI, fps, pixel size, head tag, then the
  * provenance: analyzer version and resolved settings), a column line {@code frame t status path},
  * and one line per input frame: index, timestamp, status and, when {@code ok}, the ordered pixel
- * path as space-separated {@code x,y} pairs in full-frame pixels. Writes are atomic.
+ * path as space-separated {@code x,y} pairs in full-frame pixels. When stage motion was measured
+ * the column line is {@code frame t status stage path} and each line carries, after the status,
+ * the frame's plate position {@code x,y} (or {@code -} when unknown); files without it still read.
+ * Writes are atomic.
  */
 public final class BodyFile {
     /** First line of every body file. */
     public static final String MAGIC = "# wormsim body v1";
     public static final String SUFFIX = ".body.txt";
     static final String COLUMNS = "frame t status path";
+    /** Column line of files with a stage position per frame (stage motion measured). */
+    static final String COLUMNS_STAGE = "frame t status stage path";
     private static final Set<String> RESERVED = Set.of("source", "frame_size", "roi", "fps", "um_per_px", "unit",
             "head_tag");
 
@@ -58,10 +63,18 @@ public final class BodyFile {
             }
             header(b, k, e.getValue());
         }
-        b.append(COLUMNS).append('\n');
+        boolean stage = r.frames().stream().anyMatch(BodyFrame::hasStage);
+        b.append(stage ? COLUMNS_STAGE : COLUMNS).append('\n');
         for (BodyFrame f : r.frames()) {
             b.append(f.index()).append(' ');
             Decimal.append(b, f.timeS(), 6).append(' ').append(f.status().token());
+            if (stage && f.hasStage()) {
+                b.append(' ');
+                Decimal.append(b, f.stageXPx(), 3).append(',');
+                Decimal.append(b, f.stageYPx(), 3);
+            } else if (stage) {
+                b.append(" -");
+            }
             if (f.ok()) {
                 Spine p = f.pathPx();
                 for (int i = 0; i < p.size(); i++) {
@@ -127,7 +140,7 @@ public final class BodyFile {
                     meta.put(line.substring(1, c).trim(), line.substring(c + 1).trim());
                 }
             }
-            return COLUMNS.equals(line) ? meta : new LinkedHashMap<>();
+            return COLUMNS.equals(line) || COLUMNS_STAGE.equals(line) ? meta : new LinkedHashMap<>();
         } catch (IOException e) {
             return new LinkedHashMap<>();
         }
@@ -151,7 +164,8 @@ public final class BodyFile {
                 meta.put(line.substring(1, c).trim(), line.substring(c + 1).trim());
             }
             lineNo++;
-            if (!COLUMNS.equals(line)) {
+            boolean stage = COLUMNS_STAGE.equals(line);
+            if (!COLUMNS.equals(line) && !stage) {
                 throw new InputException(file + ": line " + lineNo + ": missing column line '" + COLUMNS + "'");
             }
             String source = require(file, meta, "source");
@@ -173,7 +187,7 @@ public final class BodyFile {
             while ((line = r.readLine()) != null) {
                 lineNo++;
                 if (!line.isEmpty()) {
-                    frames.add(parseFrame(file, lineNo, line));
+                    frames.add(parseFrame(file, lineNo, line, stage));
                 }
             }
             return new BodyRecording(source, Integer.parseInt(size[0]), Integer.parseInt(size[1]), roi, fps,
@@ -188,37 +202,45 @@ public final class BodyFile {
         }
     }
 
-    private static BodyFrame parseFrame(Path file, int lineNo, String line) {
+    private static BodyFrame parseFrame(Path file, int lineNo, String line, boolean stage) {
         String[] c = line.split(" ");
-        if (c.length < 3) {
-            throw new InputException(file + ": line " + lineNo + ": expected 'frame t status [x,y …]'");
+        int first = stage ? 4 : 3;
+        if (c.length < first) {
+            throw new InputException(file + ": line " + lineNo + ": expected 'frame t status " + (stage ? "stage " : "")
+                    + "[x,y …]'");
         }
         try {
             int index = Integer.parseInt(c[0]);
             double t = Double.parseDouble(c[1]);
             FrameStatus st = FrameStatus.fromToken(c[2]);
+            double[] at = stage && !c[3].equals("-") ? point(c[3]) : new double[] {Double.NaN, Double.NaN};
             if (st != FrameStatus.OK) {
-                if (c.length != 3) {
+                if (c.length != first) {
                     throw new IllegalArgumentException("a frame with status " + c[2] + " carries no path");
                 }
-                return new BodyFrame(index, t, st, null);
+                return new BodyFrame(index, t, st, null, at[0], at[1]);
             }
-            if (c.length == 3) {
+            if (c.length == first) {
                 throw new IllegalArgumentException("an ok frame needs a path");
             }
-            double[] xy = new double[2 * (c.length - 3)];
-            for (int i = 3; i < c.length; i++) {
-                int comma = c[i].indexOf(',');
-                if (comma < 0) {
-                    throw new IllegalArgumentException("point '" + c[i] + "' is not x,y");
-                }
-                xy[2 * (i - 3)] = Double.parseDouble(c[i].substring(0, comma));
-                xy[2 * (i - 3) + 1] = Double.parseDouble(c[i].substring(comma + 1));
+            double[] xy = new double[2 * (c.length - first)];
+            for (int i = first; i < c.length; i++) {
+                double[] p = point(c[i]);
+                xy[2 * (i - first)] = p[0];
+                xy[2 * (i - first) + 1] = p[1];
             }
-            return new BodyFrame(index, t, st, Spine.of(xy));
+            return new BodyFrame(index, t, st, Spine.of(xy), at[0], at[1]);
         } catch (IllegalArgumentException e) {
             throw new InputException(file + ": line " + lineNo + ": " + e.getMessage());
         }
+    }
+
+    private static double[] point(String s) {
+        int comma = s.indexOf(',');
+        if (comma < 0) {
+            throw new IllegalArgumentException("point '" + s + "' is not x,y");
+        }
+        return new double[] {Double.parseDouble(s.substring(0, comma)), Double.parseDouble(s.substring(comma + 1))};
     }
 
     private static String require(Path file, Map<String, String> meta, String key) {

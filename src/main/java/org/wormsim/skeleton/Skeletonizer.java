@@ -10,7 +10,9 @@ import java.util.Map;
  * (SPEC §8): each path is smoothed ({@link Segmentation#smooth}, half-window
  * {@value #SMOOTH_HALF_WINDOW}) so that stair steps do not count as length, cut by arc length into
  * the segmentation's points, and scaled to µm when the pixel size is known (else left in px, and
- * the series says so). Frames without a path keep their status; a path too short to cut becomes
+ * the series says so). When the recording has stage positions (stage motion measured), each path is
+ * first moved onto the plate (image + stage), so positions and velocities are in plate coordinates.
+ * Frames without a path keep their status; a path too short to cut becomes
  * {@link FrameStatus#TOO_SHORT}.
  */
 public final class Skeletonizer {
@@ -27,6 +29,7 @@ public final class Skeletonizer {
      */
     public static SkeletonSeries of(BodyRecording rec, Segmentation seg, Map<String, String> provenance) {
         boolean um = rec.hasPixelSize();
+        boolean plate = rec.frames().stream().anyMatch(BodyFrame::hasStage);
         List<SkeletonFrame> frames = new ArrayList<>();
         for (BodyFrame f : rec.frames()) {
             if (!f.ok()) {
@@ -38,6 +41,9 @@ public final class Skeletonizer {
                 frames.add(new SkeletonFrame(f.index(), f.timeS(), FrameStatus.TOO_SHORT, null));
                 continue;
             }
+            if (f.hasStage()) {
+                path = path.translated(f.stageXPx(), f.stageYPx());
+            }
             Spine cut = seg.cut(Segmentation.smooth(path, SMOOTH_HALF_WINDOW));
             frames.add(SkeletonFrame.ok(f.index(), f.timeS(), um ? cut.scaled(rec.umPerPx()) : cut));
         }
@@ -45,6 +51,7 @@ public final class Skeletonizer {
         prov.put("source", rec.source());
         prov.put("um_per_px", um ? Double.toString(rec.umPerPx()) : "unknown");
         prov.put("pieces", Integer.toString(seg.points() - 1));
+        prov.put("frame_of_reference", plate ? "plate (image + stage position from stage motion)" : "image");
         prov.putAll(rec.provenance());
         prov.putAll(provenance);
         prov.remove("unit");

@@ -60,6 +60,16 @@ public final class Spine {
         return new Spine(r);
     }
 
+    /** Every point moved by (dx, dy). */
+    public Spine translated(double dx, double dy) {
+        double[] r = xy.clone();
+        for (int i = 0; i < r.length; i += 2) {
+            r[i] += dx;
+            r[i + 1] += dy;
+        }
+        return new Spine(r);
+    }
+
     /** Every coordinate multiplied by {@code factor} (e.g. µm per pixel). */
     public Spine scaled(double factor) {
         double[] r = new double[xy.length];

@@ -137,6 +137,41 @@ class RealFootageTest {
         System.out.printf("broekmans: r = %.3f (head and tail swapped: %.3f), %d frames%n", r, rFlipped, s.okCount());
     }
 
+    /**
+     * The camera follows the Broekmans worm, so in image coordinates its centroid barely moves; with
+     * stage motion measured (phase correlation of the background) the skeletons are on the plate and
+     * the worm crawls (measured: net 8 px in the image, 236 px on the plate over 5.6 s).
+     */
+    @Test
+    void stageMotionPutsTheBroekmansWormOnThePlate(@TempDir Path dir) throws Exception {
+        SkeletonSeries image = broekmans();
+        SkeletonSeries plate = pipeline(dir, DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi").toString(),
+                "--roi", "25,61,691,515", "--frames", "0:180", "--set", "stage.estimate=true");
+
+        assertTrue(plate.provenance().get("frame_of_reference").startsWith("plate"));
+        double inImage = netDisplacement(image);
+        double onPlate = netDisplacement(plate);
+        assertTrue(inImage < 30, "camera follows the worm: " + inImage + " px in the image");
+        assertTrue(onPlate > 150, "on the plate the worm crawls: " + onPlate + " px");
+        System.out.printf("broekmans net centroid displacement: image %.1f px, plate %.1f px%n", inImage, onPlate);
+    }
+
+    private static double netDisplacement(SkeletonSeries s) {
+        List<double[]> c = new ArrayList<>();
+        for (SkeletonFrame f : s.frames()) {
+            if (f.ok()) {
+                double x = 0;
+                double y = 0;
+                for (int i = 0; i < f.spine().size(); i++) {
+                    x += f.spine().x(i) / f.spine().size();
+                    y += f.spine().y(i) / f.spine().size();
+                }
+                c.add(new double[] {x, y});
+            }
+        }
+        return Math.hypot(c.get(c.size() - 1)[0] - c.get(0)[0], c.get(c.size() - 1)[1] - c.get(0)[1]);
+    }
+
     @Test
     void autoHeadOnWormposeAgreesWithTierpsyHeads(@TempDir Path dir) throws Exception {
         Path frames = DATA.resolve("wormpose-sample/frames");

@@ -33,6 +33,28 @@ class BodyFileTest {
     }
 
     @Test
+    void stagePositionsRoundTripAndFilesWithoutThemStillRead(@TempDir Path dir) throws Exception {
+        List<BodyFrame> frames = List.of(
+                new BodyFrame(0, 0, FrameStatus.OK, Spine.of(new double[] {10, 20, 11, 21}), 0, 0),
+                new BodyFrame(1, 0.03125, FrameStatus.LOOP, null, -4.25, 1.5),
+                new BodyFrame(2, 0.0625, FrameStatus.DECODE_ERROR, null));
+        BodyRecording r = new BodyRecording("/clips/a.avi", 640, 480, new int[] {0, 0, 640, 480}, 32, Double.NaN,
+                Map.of("analyzer", "wormsim test"), frames, null);
+        Path f = dir.resolve("s.body.txt");
+        BodyFile.write(f, r);
+        String text = Files.readString(f);
+        assertTrue(text.contains("\nframe t status stage path\n"), text);
+        assertTrue(text.contains("\n1 0.031250 loop -4.250,1.500\n"), text);
+        assertTrue(text.contains("\n2 0.062500 decode_error -\n"), text);
+        assertEquals(frames, BodyFile.read(f).frames());
+
+        Path old = dir.resolve("old.body.txt");
+        BodyFile.write(old, sample(null, Double.NaN));
+        assertTrue(Files.readString(old).contains("\nframe t status path\n"), "no stage column without stage positions");
+        assertTrue(BodyFile.read(old).frames().stream().noneMatch(BodyFrame::hasStage));
+    }
+
+    @Test
     void writtenBodyFileReadsBackIdentically(@TempDir Path dir) throws Exception {
         Path f = dir.resolve("a.body.txt");
         BodyRecording r = sample(null, Double.NaN);

@@ -48,4 +48,21 @@ class SkeletonizerTest {
         assertEquals(300 - 8, s.frames().get(0).spine().x(1), 1e-9);
         assertEquals("unknown", s.provenance().get("um_per_px"));
     }
+
+    @Test
+    void pathsMoveOntoThePlateWhenStagePositionsAreKnown() {
+        BodyRecording r = rec(Double.NaN);
+        List<BodyFrame> moved = r.frames().stream()
+                .map(f -> new BodyFrame(f.index(), f.timeS(), f.status(), f.pathPx(), 100 + f.index(), -20)).toList();
+        BodyRecording plate = new BodyRecording(r.source(), 640, 480, r.roi(), r.fps(), r.umPerPx(), r.provenance(),
+                moved, null);
+
+        SkeletonSeries s = Skeletonizer.of(plate, Segmentation.uniform(25), Map.of());
+
+        assertEquals(300 + 100, s.frames().get(0).spine().x(0), 1e-9);
+        assertEquals(50 - 20, s.frames().get(0).spine().y(0), 1e-9);
+        assertEquals("image", Skeletonizer.of(r, Segmentation.uniform(25), Map.of()).provenance()
+                .get("frame_of_reference"));
+        assertEquals(true, s.provenance().get("frame_of_reference").startsWith("plate"));
+    }
 }
