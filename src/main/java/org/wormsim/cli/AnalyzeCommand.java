@@ -50,6 +50,10 @@ public final class AnalyzeCommand implements Callable<Integer> {
     @Option(names = "--invert", description = "Light worm on a dark field (default: decided on the first frame).")
     private boolean invert;
 
+    @Option(names = "--stage-motion", description = "Measure the background's (camera's) motion and record plate"
+            + " positions, so skeletons and features are in plate coordinates (slower).")
+    private boolean stageMotion;
+
     @Option(names = "--threshold", paramLabel = "METHOD", description = "local (3x3 rule, default) or adaptive (OpenCV).")
     private String threshold;
 
@@ -173,6 +177,9 @@ public final class AnalyzeCommand implements Callable<Integer> {
                 throw new ConfigException("--um-per-px", "must be > 0, got " + umPerPx);
             }
             s.add("input.umPerPx=" + umPerPx);
+        }
+        if (stageMotion) {
+            s.add("stage.estimate=true");
         }
         if (invert) {
             s.add("threshold.polarity=\"light\"");

@@ -146,7 +146,7 @@ class RealFootageTest {
     void stageMotionPutsTheBroekmansWormOnThePlate(@TempDir Path dir) throws Exception {
         SkeletonSeries image = broekmans();
         SkeletonSeries plate = pipeline(dir, DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi").toString(),
-                "--roi", "25,61,691,515", "--frames", "0:180", "--set", "stage.estimate=true");
+                "--roi", "25,61,691,515", "--frames", "0:180", "--stage-motion");
 
         assertTrue(plate.provenance().get("frame_of_reference").startsWith("plate"));
         double inImage = netDisplacement(image);
