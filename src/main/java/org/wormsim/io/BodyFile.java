@@ -147,33 +147,19 @@ public final class BodyFile {
     }
 
     public static BodyRecording read(Path file) {
-        try (BufferedReader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
-            String first = r.readLine();
-            if (!MAGIC.equals(first)) {
-                throw new InputException(file + ": not a wormsim body file (first line must be '" + MAGIC + "')");
-            }
-            Map<String, String> meta = new LinkedHashMap<>();
-            String line;
-            int lineNo = 1;
-            while ((line = r.readLine()) != null && line.startsWith("#")) {
-                lineNo++;
-                int c = line.indexOf(':');
-                if (c < 0) {
-                    throw new InputException(file + ": line " + lineNo + ": header line without 'key: value'");
-                }
-                meta.put(line.substring(1, c).trim(), line.substring(c + 1).trim());
-            }
-            lineNo++;
+        try (HeaderedText t = HeaderedText.open(file, MAGIC, "body")) {
+            Map<String, String> meta = t.meta();
+            String line = t.columns();
             boolean stage = COLUMNS_STAGE.equals(line);
             if (!COLUMNS.equals(line) && !stage) {
-                throw new InputException(file + ": line " + lineNo + ": missing column line '" + COLUMNS + "'");
+                throw new InputException(file + ": line " + t.lineNo() + ": missing column line '" + COLUMNS + "'");
             }
-            String source = require(file, meta, "source");
-            String[] size = require(file, meta, "frame_size").split("x");
-            String[] roiS = require(file, meta, "roi").split(",");
-            double fps = Double.parseDouble(require(file, meta, "fps"));
-            String ump = require(file, meta, "um_per_px");
-            String tag = require(file, meta, "head_tag");
+            String source = t.require("source");
+            String[] size = t.require("frame_size").split("x");
+            String[] roiS = t.require("roi").split(",");
+            double fps = Double.parseDouble(t.require("fps"));
+            String ump = t.require("um_per_px");
+            String tag = t.require("head_tag");
             if (size.length != 2 || roiS.length != 4) {
                 throw new InputException(file + ": frame_size must be WxH and roi x,y,w,h");
             }
@@ -184,10 +170,9 @@ public final class BodyFile {
             Map<String, String> prov = new LinkedHashMap<>(meta);
             prov.keySet().removeAll(RESERVED);
             List<BodyFrame> frames = new ArrayList<>();
-            while ((line = r.readLine()) != null) {
-                lineNo++;
+            while ((line = t.nextLine()) != null) {
                 if (!line.isEmpty()) {
-                    frames.add(parseFrame(file, lineNo, line, stage));
+                    frames.add(parseFrame(file, t.lineNo(), line, stage));
                 }
             }
             return new BodyRecording(source, Integer.parseInt(size[0]), Integer.parseInt(size[1]), roi, fps,
@@ -243,11 +228,4 @@ public final class BodyFile {
         return new double[] {Double.parseDouble(s.substring(0, comma)), Double.parseDouble(s.substring(comma + 1))};
     }
 
-    private static String require(Path file, Map<String, String> meta, String key) {
-        String v = meta.get(key);
-        if (v == null) {
-            throw new InputException(file + ": header lacks '# " + key + ": …'");
-        }
-        return v;
-    }
 }

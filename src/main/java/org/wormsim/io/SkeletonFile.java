@@ -1,6 +1,5 @@
 package org.wormsim.io;
 
-import java.io.BufferedReader;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -69,38 +68,23 @@ public final class SkeletonFile {
     }
 
     public static SkeletonSeries read(Path file) {
-        try (BufferedReader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
-            String first = r.readLine();
-            if (!MAGIC.equals(first)) {
-                throw new InputException(file + ": not a wormsim skeleton file (first line must be '" + MAGIC + "')");
-            }
-            Map<String, String> meta = new LinkedHashMap<>();
-            String line;
-            int lineNo = 1;
-            while ((line = r.readLine()) != null && line.startsWith("#")) {
-                lineNo++;
-                int c = line.indexOf(':');
-                if (c < 0) {
-                    throw new InputException(file + ": line " + lineNo + ": header line without 'key: value'");
-                }
-                meta.put(line.substring(1, c).trim(), line.substring(c + 1).trim());
-            }
-            lineNo++;
-            LengthUnit unit = LengthUnit.fromToken(require(file, meta, "unit"));
-            int points = Integer.parseInt(require(file, meta, "points"));
-            double fps = Double.parseDouble(require(file, meta, "fps"));
-            String seg = require(file, meta, "segmentation");
+        try (HeaderedText t = HeaderedText.open(file, MAGIC, "skeleton")) {
+            Map<String, String> meta = t.meta();
+            String line = t.columns();
+            int lineNo = t.lineNo();
+            LengthUnit unit = LengthUnit.fromToken(t.require("unit"));
+            int points = Integer.parseInt(t.require("points"));
+            double fps = Double.parseDouble(t.require("fps"));
+            String seg = t.require("segmentation");
             meta.keySet().removeAll(List.of("unit", "points", "fps", "segmentation"));
             if (line == null || !line.startsWith("frame,t,status")) {
                 throw new InputException(file + ": line " + lineNo + ": missing column header 'frame,t,status,…'");
             }
             List<SkeletonFrame> frames = new ArrayList<>();
-            while ((line = r.readLine()) != null) {
-                lineNo++;
-                if (line.isEmpty()) {
-                    continue;
+            while ((line = t.nextLine()) != null) {
+                if (!line.isEmpty()) {
+                    frames.add(parseRow(file, t.lineNo(), line, points));
                 }
-                frames.add(parseRow(file, lineNo, line, points));
             }
             return new SkeletonSeries(unit, points, fps, seg, meta, frames);
         } catch (NoSuchFileException e) {
@@ -135,11 +119,4 @@ public final class SkeletonFile {
         }
     }
 
-    private static String require(Path file, Map<String, String> meta, String key) {
-        String v = meta.get(key);
-        if (v == null) {
-            throw new InputException(file + ": header lacks '# " + key + ": …'");
-        }
-        return v;
-    }
 }

@@ -1,0 +1,90 @@
+package org.wormsim.io;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Map;
+
+/**
+ * Reader of the project's text tables (body and skeleton files): a magic first line, then
+ * {@code # key: value} header lines, then a column line, then one row per line. Keeps the line
+ * number so every error can name it.
+ */
+final class HeaderedText implements AutoCloseable {
+    private final Path file;
+    private final BufferedReader reader;
+    private final Map<String, String> meta = new LinkedHashMap<>();
+    private final String columns;
+    private int lineNo;
+
+    private HeaderedText(Path file, String magic, String kind) throws IOException {
+        this.file = file;
+        this.reader = Files.newBufferedReader(file, StandardCharsets.UTF_8);
+        try {
+            if (!magic.equals(reader.readLine())) {
+                throw new InputException(file + ": not a wormsim " + kind + " file (first line must be '" + magic + "')");
+            }
+            lineNo = 1;
+            String line;
+            while ((line = reader.readLine()) != null && line.startsWith("#")) {
+                lineNo++;
+                int c = line.indexOf(':');
+                if (c < 0) {
+                    throw new InputException(file + ": line " + lineNo + ": header line without 'key: value'");
+                }
+                meta.put(line.substring(1, c).trim(), line.substring(c + 1).trim());
+            }
+            lineNo++;
+            columns = line;
+        } catch (IOException | RuntimeException e) {
+            reader.close();
+            throw e;
+        }
+    }
+
+    /** Opens {@code file} and reads its header; throws {@link InputException} when the magic line differs. */
+    static HeaderedText open(Path file, String magic, String kind) throws IOException {
+        return new HeaderedText(file, magic, kind);
+    }
+
+    /** The header's key/value pairs, in file order (mutable copy for the caller to pick from). */
+    Map<String, String> meta() {
+        return new LinkedHashMap<>(meta);
+    }
+
+    /** The column line (null when the file ends after the header). */
+    String columns() {
+        return columns;
+    }
+
+    /** Line number of the last line read. */
+    int lineNo() {
+        return lineNo;
+    }
+
+    /** A header value that must be present. */
+    String require(String key) {
+        String v = meta.get(key);
+        if (v == null) {
+            throw new InputException(file + ": header lacks '# " + key + ": …'");
+        }
+        return v;
+    }
+
+    /** The next row, or null at the end. */
+    String nextLine() throws IOException {
+        String line = reader.readLine();
+        if (line != null) {
+            lineNo++;
+        }
+        return line;
+    }
+
+    @Override
+    public void close() throws IOException {
+        reader.close();
+    }
+}
