@@ -44,6 +44,7 @@ final class AgarContacts implements AutoCloseable {
     private final double erp;
     private final double cfm;
     private final double hInternal;
+    private final double frictionHeight;
     private final DJointGroup group = OdeHelper.createJointGroup();
     private final DSpace space;
     private final DPlane plane;
@@ -60,6 +61,7 @@ final class AgarContacts implements AutoCloseable {
         this.mu2 = friction.lateral();
         this.erp = options.contactErp();
         this.cfm = options.contactCfm();
+        this.frictionHeight = options.frictionHeight();
         if (model == ContactModel.COLLIDER) {
             space = OdeHelper.createSimpleSpace();
             plane = OdeHelper.createPlane(space, 0, 0, 1, 0);
@@ -115,9 +117,11 @@ final class AgarContacts implements AutoCloseable {
         double bz = -worm.radius[i];
         double z = c.get2() + r.get(2, 0) * bx + r.get(2, 1) * by + r.get(2, 2) * bz;
         if (z < MARGIN * worm.radius[i]) {
-            double x = c.get0() + r.get(0, 0) * bx + r.get(0, 1) * by + r.get(0, 2) * bz;
-            double y = c.get1() + r.get(1, 0) * bx + r.get(1, 1) * by + r.get(1, 2) * bz;
-            add(b, x, y, z, Math.max(0, -z), Math.max(0, z), fx, fy);
+            double pz = bz + frictionHeight * worm.radius[i];
+            double x = c.get0() + r.get(0, 0) * bx + r.get(0, 1) * by + r.get(0, 2) * pz;
+            double y = c.get1() + r.get(1, 0) * bx + r.get(1, 1) * by + r.get(1, 2) * pz;
+            double zp = c.get2() + r.get(2, 0) * bx + r.get(2, 1) * by + r.get(2, 2) * pz;
+            add(b, x, y, zp, Math.max(0, -z), Math.max(0, z), fx, fy);
         }
     }
 

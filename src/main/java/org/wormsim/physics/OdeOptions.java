@@ -14,9 +14,14 @@ package org.wormsim.physics;
  *     adjacent segment fails the run (SPEC/brief: 0.01; measurements may relax it to see the error)
  * @param quickStepIterations 0 for ODE's exact solver {@code step}; otherwise the iteration count of
  *     the iterative {@code quickStep} (measured: see docs/PHYSICS.md)
+ * @param frictionHeight height above the box's bottom face at which the contact points (and so the
+ *     friction forces) are placed, as a fraction of r: 0 = on the bottom face (the physical contact,
+ *     default), 1 = at the centre height (an experiment: friction then has no tipping moment about the
+ *     box's long axis; the normal rows are unchanged, since a vertical force's moment and a point's
+ *     vertical velocity do not depend on its height). docs/PHYSICS.md "Fidelity: planar vs 3D".
  */
 public record OdeOptions(ContactModel contacts, boolean fittedDamping, double stiffnessFloor, double contactErp,
-        double contactCfm, double gapFraction, int quickStepIterations) {
+        double contactCfm, double gapFraction, int quickStepIterations, double frictionHeight) {
     public OdeOptions {
         if (contacts == null) {
             throw new IllegalArgumentException("contacts must be given");
@@ -36,6 +41,15 @@ public record OdeOptions(ContactModel contacts, boolean fittedDamping, double st
         if (!(contactCfm >= 0)) {
             throw new IllegalArgumentException("contactCfm must be >= 0, got " + contactCfm);
         }
+        if (!(frictionHeight >= 0 && frictionHeight <= 1)) {
+            throw new IllegalArgumentException("frictionHeight must be in [0, 1], got " + frictionHeight);
+        }
+    }
+
+    /** Contacts on the bottom face ({@code frictionHeight} 0). */
+    public OdeOptions(ContactModel contacts, boolean fittedDamping, double stiffnessFloor, double contactErp,
+            double contactCfm, double gapFraction, int quickStepIterations) {
+        this(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction, quickStepIterations, 0);
     }
 
     /** The measured default. */
@@ -44,22 +58,32 @@ public record OdeOptions(ContactModel contacts, boolean fittedDamping, double st
     }
 
     public OdeOptions withContacts(ContactModel c) {
-        return new OdeOptions(c, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction, quickStepIterations);
+        return new OdeOptions(c, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction, quickStepIterations, frictionHeight);
     }
 
     public OdeOptions withFittedDamping(boolean f) {
-        return new OdeOptions(contacts, f, stiffnessFloor, contactErp, contactCfm, gapFraction, quickStepIterations);
+        return new OdeOptions(contacts, f, stiffnessFloor, contactErp, contactCfm, gapFraction, quickStepIterations, frictionHeight);
     }
 
     public OdeOptions withGapFraction(double g) {
-        return new OdeOptions(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, g, quickStepIterations);
+        return new OdeOptions(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, g, quickStepIterations, frictionHeight);
     }
 
     public OdeOptions withQuickStep(int iterations) {
-        return new OdeOptions(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction, iterations);
+        return new OdeOptions(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction, iterations, frictionHeight);
+    }
+
+    public OdeOptions withFrictionHeight(double f) {
+        return new OdeOptions(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction,
+                quickStepIterations, f);
+    }
+
+    public OdeOptions withContactSoftness(double erp, double cfm) {
+        return new OdeOptions(contacts, fittedDamping, stiffnessFloor, erp, cfm, gapFraction, quickStepIterations,
+                frictionHeight);
     }
 
     public OdeOptions withStiffnessFloor(double f) {
-        return new OdeOptions(contacts, fittedDamping, f, contactErp, contactCfm, gapFraction, quickStepIterations);
+        return new OdeOptions(contacts, fittedDamping, f, contactErp, contactCfm, gapFraction, quickStepIterations, frictionHeight);
     }
 }

@@ -14,8 +14,10 @@ import org.wormsim.model.WormConfig;
  *
  * <pre>
  *   nice java -cp target/classes:target/test-classes:$(cat cp.txt) org.wormsim.physics.EngineComparison \
- *       ode|planar STEP_MS SECONDS WARMUP_S [MU_AX MU_LAT]
+ *       ode|planar STEP_MS SECONDS WARMUP_S [MU_AX MU_LAT] [lift=F] [erp=E cfm=C]
  * </pre>
+ * ODE options (docs/PHYSICS.md "Fidelity: planar vs 3D"): {@code lift} = {@link OdeOptions#frictionHeight()},
+ * {@code erp}/{@code cfm} = the contact softness (internal units).
  */
 public final class EngineComparison {
     private EngineComparison() {
@@ -29,13 +31,26 @@ public final class EngineComparison {
         double control = stepMs * Math.ceil(10.0 / stepMs - 1e-9);
         WormConfig c = ConfigLoader.model().defaults()
                 .withNumerics(new Numerics(ode ? Engine.ODE_3D : Engine.PLANAR, stepMs, control));
-        if (a.length > 5) {
-            c = c.withFriction(new Friction(Double.parseDouble(a[4]), Double.parseDouble(a[5])));
+        OdeOptions o = OdeOptions.defaults();
+        double erp = o.contactErp();
+        double cfm = o.contactCfm();
+        for (int i = 4; i < a.length; i++) {
+            if (a[i].startsWith("lift=")) {
+                o = o.withFrictionHeight(Double.parseDouble(a[i].substring(5)));
+            } else if (a[i].startsWith("erp=")) {
+                erp = Double.parseDouble(a[i].substring(4));
+            } else if (a[i].startsWith("cfm=")) {
+                cfm = Double.parseDouble(a[i].substring(4));
+            } else {
+                c = c.withFriction(new Friction(Double.parseDouble(a[i]), Double.parseDouble(a[i + 1])));
+                i++;
+            }
         }
-        GaitMeasurement.Gait g = GaitMeasurement.run(c, cfg -> ode ? new OdeWorm(cfg) : new PlanarWorm(cfg),
+        OdeOptions options = o.withContactSoftness(erp, cfm);
+        GaitMeasurement.Gait g = GaitMeasurement.run(c, cfg -> ode ? new OdeWorm(cfg, options) : new PlanarWorm(cfg),
                 seconds, warmup, 0.05);
-        System.out.printf(Locale.ROOT, "%s h=%.3g ms control=%.3g ms %s%n", a[0], stepMs, control,
-                c.environment().friction());
+        System.out.printf(Locale.ROOT, "%s h=%.3g ms control=%.3g ms %s%s%n", a[0], stepMs, control,
+                c.environment().friction(), ode ? " " + options : "");
         System.out.println("  " + g.summary());
     }
 }
