@@ -59,8 +59,15 @@ final class AgarContacts implements AutoCloseable {
         this.model = options.contacts();
         this.mu = friction.axial();
         this.mu2 = friction.lateral();
-        this.erp = options.contactErp();
-        this.cfm = options.contactCfm();
+        if (options.contactStiffness() > 0) {
+            double hk = hInternal * OdeUnits.stiffness(options.contactStiffness());
+            double c = OdeUnits.linearDamping(options.contactDamping());
+            this.erp = hk / (hk + c);
+            this.cfm = 1 / (hk + c);
+        } else {
+            this.erp = options.contactErp();
+            this.cfm = options.contactCfm();
+        }
         this.frictionHeight = options.frictionHeight();
         if (model == ContactModel.COLLIDER) {
             space = OdeHelper.createSimpleSpace();

@@ -19,9 +19,16 @@ package org.wormsim.physics;
  *     default), 1 = at the centre height (an experiment: friction then has no tipping moment about the
  *     box's long axis; the normal rows are unchanged, since a vertical force's moment and a point's
  *     vertical velocity do not depend on its height). docs/PHYSICS.md "Fidelity: planar vs 3D".
+ * @param contactStiffness 0: contact normal rows use {@code contactErp}/{@code contactCfm} as given (near
+ *     rigid, the default). &gt; 0: every contact point is a spring of this stiffness, N/m, with damper
+ *     {@code contactDamping}, N·s/m, converted each step to ERP = hk/(hk + c), CFM = 1/(hk + c) (ODE's
+ *     spring–damper, backward Euler; step independent). Compliant enough, it makes each segment's load
+ *     determinate (shared by depth) instead of set by the solver's regularisation.
+ * @param contactDamping the contact damper, N·s/m (used when {@code contactStiffness} &gt; 0)
  */
 public record OdeOptions(ContactModel contacts, boolean fittedDamping, double stiffnessFloor, double contactErp,
-        double contactCfm, double gapFraction, int quickStepIterations, double frictionHeight) {
+        double contactCfm, double gapFraction, int quickStepIterations, double frictionHeight,
+        double contactStiffness, double contactDamping) {
     public OdeOptions {
         if (contacts == null) {
             throw new IllegalArgumentException("contacts must be given");
@@ -44,12 +51,16 @@ public record OdeOptions(ContactModel contacts, boolean fittedDamping, double st
         if (!(frictionHeight >= 0 && frictionHeight <= 1)) {
             throw new IllegalArgumentException("frictionHeight must be in [0, 1], got " + frictionHeight);
         }
+        if (!(contactStiffness >= 0) || !(contactDamping >= 0) || (contactStiffness > 0 && contactDamping == 0)) {
+            throw new IllegalArgumentException("contactStiffness must be >= 0 and contactDamping > 0 with it, got "
+                    + contactStiffness + ", " + contactDamping);
+        }
     }
 
     /** Contacts on the bottom face ({@code frictionHeight} 0). */
     public OdeOptions(ContactModel contacts, boolean fittedDamping, double stiffnessFloor, double contactErp,
             double contactCfm, double gapFraction, int quickStepIterations) {
-        this(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction, quickStepIterations, 0);
+        this(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction, quickStepIterations, 0, 0, 0);
     }
 
     /** The measured default. */
@@ -58,32 +69,38 @@ public record OdeOptions(ContactModel contacts, boolean fittedDamping, double st
     }
 
     public OdeOptions withContacts(ContactModel c) {
-        return new OdeOptions(c, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction, quickStepIterations, frictionHeight);
+        return new OdeOptions(c, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction, quickStepIterations, frictionHeight, contactStiffness, contactDamping);
     }
 
     public OdeOptions withFittedDamping(boolean f) {
-        return new OdeOptions(contacts, f, stiffnessFloor, contactErp, contactCfm, gapFraction, quickStepIterations, frictionHeight);
+        return new OdeOptions(contacts, f, stiffnessFloor, contactErp, contactCfm, gapFraction, quickStepIterations, frictionHeight, contactStiffness, contactDamping);
     }
 
     public OdeOptions withGapFraction(double g) {
-        return new OdeOptions(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, g, quickStepIterations, frictionHeight);
+        return new OdeOptions(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, g, quickStepIterations, frictionHeight, contactStiffness, contactDamping);
     }
 
     public OdeOptions withQuickStep(int iterations) {
-        return new OdeOptions(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction, iterations, frictionHeight);
+        return new OdeOptions(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction, iterations, frictionHeight, contactStiffness, contactDamping);
     }
 
     public OdeOptions withFrictionHeight(double f) {
         return new OdeOptions(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction,
-                quickStepIterations, f);
+                quickStepIterations, f, contactStiffness, contactDamping);
+    }
+
+    /** Compliant contacts: a spring {@code nPerM} and damper {@code nsPerM} at every contact point. */
+    public OdeOptions withCompliantContacts(double nPerM, double nsPerM) {
+        return new OdeOptions(contacts, fittedDamping, stiffnessFloor, contactErp, contactCfm, gapFraction,
+                quickStepIterations, frictionHeight, nPerM, nsPerM);
     }
 
     public OdeOptions withContactSoftness(double erp, double cfm) {
         return new OdeOptions(contacts, fittedDamping, stiffnessFloor, erp, cfm, gapFraction, quickStepIterations,
-                frictionHeight);
+                frictionHeight, contactStiffness, contactDamping);
     }
 
     public OdeOptions withStiffnessFloor(double f) {
-        return new OdeOptions(contacts, fittedDamping, f, contactErp, contactCfm, gapFraction, quickStepIterations, frictionHeight);
+        return new OdeOptions(contacts, fittedDamping, f, contactErp, contactCfm, gapFraction, quickStepIterations, frictionHeight, contactStiffness, contactDamping);
     }
 }

@@ -57,6 +57,16 @@ final class OdeUnits {
         return nms / DAMPING_NMS;
     }
 
+    /** Linear stiffness N/m → internal force per internal length (1e-3 N/m). */
+    static double stiffness(double nPerM) {
+        return nPerM / (MASS_KG / (TIME_S * TIME_S));
+    }
+
+    /** Linear damping N·s/m → internal force per internal velocity (1e-6 N·s/m). */
+    static double linearDamping(double nsPerM) {
+        return nsPerM / (MASS_KG / TIME_S);
+    }
+
     static double accel(double mps2) {
         return mps2 / ACCEL_MPS2;
     }

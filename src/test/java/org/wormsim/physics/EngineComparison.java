@@ -14,10 +14,11 @@ import org.wormsim.model.WormConfig;
  *
  * <pre>
  *   nice java -cp target/classes:target/test-classes:$(cat cp.txt) org.wormsim.physics.EngineComparison \
- *       ode|planar STEP_MS SECONDS WARMUP_S [MU_AX MU_LAT] [lift=F] [erp=E cfm=C]
+ *       ode|planar STEP_MS SECONDS WARMUP_S [MU_AX MU_LAT] [lift=F] [erp=E cfm=C] [k=N_PER_M,NS_PER_M]
  * </pre>
  * ODE options (docs/PHYSICS.md "Fidelity: planar vs 3D"): {@code lift} = {@link OdeOptions#frictionHeight()},
- * {@code erp}/{@code cfm} = the contact softness (internal units).
+ * {@code erp}/{@code cfm} = the contact softness (internal units), {@code k} = compliant contacts
+ * ({@link OdeOptions#contactStiffness()}, {@link OdeOptions#contactDamping()}).
  */
 public final class EngineComparison {
     private EngineComparison() {
@@ -39,6 +40,9 @@ public final class EngineComparison {
                 o = o.withFrictionHeight(Double.parseDouble(a[i].substring(5)));
             } else if (a[i].startsWith("erp=")) {
                 erp = Double.parseDouble(a[i].substring(4));
+            } else if (a[i].startsWith("k=")) {
+                String[] kc = a[i].substring(2).split(",");
+                o = o.withCompliantContacts(Double.parseDouble(kc[0]), Double.parseDouble(kc[1]));
             } else if (a[i].startsWith("cfm=")) {
                 cfm = Double.parseDouble(a[i].substring(4));
             } else {
