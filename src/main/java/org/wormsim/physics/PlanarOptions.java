@@ -20,7 +20,7 @@ public record PlanarOptions(double frictionSmoothingUmPerS, boolean fittedDampin
         BDF2
     }
 
-    /** The validated defaults (see docs/PHYSICS-PLANAR.md). */
+    /** The validated defaults (see docs/PHYSICS.md §9). */
     public static final PlanarOptions DEFAULT = new PlanarOptions(1e-3, true, 200, Integrator.BACKWARD_EULER);
 
     public PlanarOptions {

@@ -10,7 +10,7 @@ import org.wormsim.model.WormConfig;
 /**
  * Measurement probe (not a unit test): one run of either engine under the CPG, measured by the
  * same {@link GaitMeasurement} as {@link PlanarProbe}, for the fidelity table of
- * docs/PHYSICS-PLANAR.md. The control interval is the smallest multiple of the step ≥ 10 ms.
+ * docs/PHYSICS.md §9. The control interval is the smallest multiple of the step ≥ 10 ms.
  *
  * <pre>
  *   nice java -cp target/classes:target/test-classes:$(cat cp.txt) org.wormsim.physics.EngineComparison \

@@ -35,7 +35,7 @@ import org.wormsim.model.WormConfig;
  * <p>
  * It fails for real defects: a sign error in either engine's joint or friction direction reverses
  * or stalls the crawl (head first, speed), isotropic or missing friction stops it (&lt; 5 % of the
- * anisotropic speed, docs/PHYSICS-PLANAR.md), a wrong CPG wiring changes the frequency or moves the
+ * anisotropic speed, docs/PHYSICS.md §9), a wrong CPG wiring changes the frequency or moves the
  * bend peak.
  */
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
