@@ -2,8 +2,8 @@ package org.wormsim.analyzer;
 
 /**
  * Decides whether the worm is darker or lighter than its field: counts the pixels more than
- * {@value #SIGMAS} robust standard deviations (1.4826 × median absolute deviation, floored at 2
- * gray levels) below and above the median; the worm is on the side with more such outliers.
+ * {@value #SIGMAS} robust standard deviations ({@link Background}, floored at 2 gray levels) below
+ * and above the median; the worm is on the side with more such outliers.
  */
 public final class PolarityDetection {
     static final double SIGMAS = 5;
@@ -16,13 +16,9 @@ public final class PolarityDetection {
                 hist[img.get(x, y)]++;
             }
         }
-        int n = img.width() * img.height();
-        int median = rank(hist, n / 2);
-        int[] dev = new int[256];
-        for (int v = 0; v < 256; v++) {
-            dev[Math.abs(v - median)] += hist[v];
-        }
-        double sigma = Math.max(2, 1.4826 * rank(dev, n / 2));
+        Background field = Background.of(img, 1);
+        int median = field.median();
+        double sigma = Math.max(2, field.sigma());
         long dark = 0;
         long light = 0;
         for (int v = 0; v < 256; v++) {
@@ -33,16 +29,5 @@ public final class PolarityDetection {
             }
         }
         return light > dark;
-    }
-
-    private static int rank(int[] hist, int k) {
-        int acc = 0;
-        for (int v = 0; v < hist.length; v++) {
-            acc += hist[v];
-            if (acc > k) {
-                return v;
-            }
-        }
-        return hist.length - 1;
     }
 }
