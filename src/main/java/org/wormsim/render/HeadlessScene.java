@@ -1,5 +1,7 @@
 package org.wormsim.render;
 
+import org.wormsim.sim.FrameSampler;
+
 import com.jme3.app.Application;
 import com.jme3.app.SimpleApplication;
 import com.jme3.app.state.AppState;

@@ -12,6 +12,7 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.Semaphore;
+import org.wormsim.sim.FrameSampler;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.io.Version;
 import org.wormsim.io.Wcon;

@@ -9,8 +9,9 @@ import org.wormsim.skeleton.Spine;
 
 /**
  * Runs a simulation for a duration and records, at a fixed frame rate, the skeleton the analyzer
- * would see: head tip, the joints and tail tip projected on the agar (SPEC §8). Frame i is taken
- * at the physics step nearest to i / fps; its time stamp is that step's exact time.
+ * would see: head tip, the joints and tail tip projected on the agar (SPEC §8). Frames are taken
+ * by {@link FrameSampler} (frame i at the physics step nearest to i / fps, stamped with that step's
+ * exact time), as in the headless and offscreen scenes.
  */
 public final class SkeletonRecorder {
     private final double seconds;
@@ -30,18 +31,18 @@ public final class SkeletonRecorder {
 
     /** Number of frames a full run records: frames at 0, 1/fps, … up to {@code seconds}. */
     public int frameCount() {
-        return (int) Math.floor(seconds * fps + 1e-9) + 1;
+        return FrameSampler.frameCount(seconds, fps);
     }
 
     public Recording run(Simulation sim, ProgressListener progress) {
         int n = frameCount();
         List<SkeletonFrame> frames = new ArrayList<>(n);
+        FrameSampler sampler = new FrameSampler(sim, fps, n, (i, state) -> {
+            frames.add(frame(i, state));
+            progress.progress((i + 1) / (double) n);
+        });
         try {
-            for (int i = 0; i < n; i++) {
-                sim.advanceTo(i / fps);
-                frames.add(frame(i, sim.state()));
-                progress.progress((i + 1) / (double) n);
-            }
+            sampler.runToEnd();
             return new Recording(frames, null);
         } catch (SimulationFailure f) {
             return new Recording(frames, f);

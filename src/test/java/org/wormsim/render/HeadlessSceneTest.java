@@ -13,6 +13,7 @@ import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.sim.FrameSampler;
 import org.wormsim.cli.WormsimCommand;
 import picocli.CommandLine;
 import org.wormsim.control.CpgController;

@@ -1,7 +1,6 @@
-package org.wormsim.render;
+package org.wormsim.sim;
 
 import org.wormsim.model.BodyState;
-import org.wormsim.sim.Simulation;
 
 /**
  * Samples a simulation at a fixed frame rate: frame k is the state after
