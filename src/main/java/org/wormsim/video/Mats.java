@@ -17,18 +17,7 @@ final class Mats {
         }
         int w = m.cols();
         int h = m.rows();
-        byte[] p = new byte[w * h];
-        if (m.isContinuous()) {
-            m.data().get(p);
-        } else {
-            try (UByteIndexer ix = m.createIndexer()) {
-                for (int y = 0; y < h; y++) {
-                    for (int x = 0; x < w; x++) {
-                        p[y * w + x] = (byte) ix.get(y, x);
-                    }
-                }
-            }
-        }
+        byte[] p = bytes(m);
         return GrayImage.wrap(w, h, p);
     }
 
@@ -42,22 +31,30 @@ final class Mats {
     static BinaryImage toBinary(Mat m) {
         int w = m.cols();
         int h = m.rows();
-        byte[] p = new byte[w * h];
-        if (m.isContinuous()) {
-            m.data().get(p);
-        } else {
-            try (UByteIndexer ix = m.createIndexer()) {
-                for (int y = 0; y < h; y++) {
-                    for (int x = 0; x < w; x++) {
-                        p[y * w + x] = (byte) ix.get(y, x);
-                    }
-                }
-            }
-        }
+        byte[] p = bytes(m);
         boolean[] s = new boolean[w * h];
         for (int i = 0; i < s.length; i++) {
             s[i] = p[i] != 0;
         }
         return BinaryImage.wrap(w, h, s);
+    }
+
+    /** The pixels of an 8-bit single-channel Mat, row by row (copied; the Mat may be a ROI view). */
+    private static byte[] bytes(Mat m) {
+        int w = m.cols();
+        int h = m.rows();
+        byte[] p = new byte[w * h];
+        if (m.isContinuous()) {
+            m.data().get(p);
+            return p;
+        }
+        try (UByteIndexer ix = m.createIndexer()) {
+            for (int y = 0; y < h; y++) {
+                for (int x = 0; x < w; x++) {
+                    p[y * w + x] = (byte) ix.get(y, x);
+                }
+            }
+        }
+        return p;
     }
 }
