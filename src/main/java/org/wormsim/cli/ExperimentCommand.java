@@ -17,7 +17,8 @@ import picocli.CommandLine.Parameters;
 
 /** {@code wormsim experiment NAME --out DIR}: runs one of the experiments of docs/VALIDATION.md. */
 @Command(name = "experiment", mixinStandardHelpOptions = true, sortOptions = false,
-        description = "Run an experiment testing one of the paper's claims: tail-whip, cpg-timing, friction-ratio.")
+        description = "Run an experiment testing one of the paper's claims: tail-whip, cpg-timing, friction-ratio "
+                + "(on the paper's model unless --preset says otherwise).")
 public final class ExperimentCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "NAME", description = "tail-whip, cpg-timing or friction-ratio")
     private String name;
@@ -53,7 +54,7 @@ public final class ExperimentCommand implements Callable<Integer> {
             throw new InputException("--seconds/--warmup: need 0 <= warmup < seconds <= 3600");
         }
         MeasuredRun.Plan plan = new MeasuredRun.Plan(seconds, warmup, 25, 0);
-        var cfg = model.load();
+        var cfg = model.withDefaultPreset("paper").load();
         RunOutput.prepare(out, force);
         PrintWriter err = spec.commandLine().getErr();
         Map<String, Double> f;

@@ -27,6 +27,7 @@ import org.wormsim.fit.Target;
 import org.wormsim.fit.Targets;
 import org.wormsim.io.AtomicFile;
 import org.wormsim.io.ConfigLoader;
+import org.wormsim.model.AgarLaw;
 import org.wormsim.io.InputException;
 import org.wormsim.io.Json;
 import org.wormsim.sim.RunOutput;
@@ -195,7 +196,8 @@ public final class FitCommand implements Callable<Integer> {
     private List<FreeParameter> freeParameters() {
         Map<String, FreeParameter> m = new LinkedHashMap<>();
         if (!noDefaults) {
-            for (FreeParameter p : ParameterSpace.defaults(ConfigLoader.model().defaults())) {
+            AgarLaw law = model.load().environment().law();
+            for (FreeParameter p : ParameterSpace.defaults(ConfigLoader.model().defaults(), law)) {
                 m.put(p.key(), p);
             }
         }

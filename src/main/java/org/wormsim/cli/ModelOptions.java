@@ -9,13 +9,25 @@ import org.wormsim.model.WormConfig;
 import picocli.CommandLine.Option;
 
 /**
- * The model options every command that builds a worm shares: the embedded defaults (the paper's
- * parameters), then {@code --preset}, then {@code --config}, then each {@code --set}.
+ * The model options every command that builds a worm shares: the embedded defaults
+ * ({@code resources/model.json}), then {@code --preset}, then {@code --engine} (its engine, step and
+ * control interval), then {@code --config}, then each {@code --set}.
  */
 final class ModelOptions {
+    /** The engines a user picks by name; each brings its measured numerics ({@code resources/engines/}). */
+    enum EngineChoice {
+        planar, ode
+    }
+
     @Option(names = "--preset", paramLabel = "NAME",
-            description = "Start from a shipped preset: paper (the default) or n2-agar (fitted to real N2 worms).")
+            description = "Start from a shipped preset: paper (the original model: Coulomb friction) or n2-agar "
+                    + "(the paper's worm fitted to real N2 worms).")
     private String preset;
+
+    @Option(names = "--engine", paramLabel = "ENGINE",
+            description = "planar (default: fast, in the agar plane) or ode (full 3D on ode4j: lifting, rolling), "
+                    + "each with its measured step; --set numerics.stepMs=... still overrides it.")
+    private EngineChoice engine;
 
     @Option(names = "--config", paramLabel = "FILE", description = "JSON file overriding any subset of the model.")
     private Path config;
@@ -24,12 +36,23 @@ final class ModelOptions {
     private List<String> sets = new ArrayList<>();
 
     WormConfig load() {
-        return ConfigLoader.model().load(preset, config, sets);
+        return ConfigLoader.model().bind(tree());
     }
 
     /** The merged model tree before binding (a fit's base). */
     ObjectNode tree() {
-        return ConfigLoader.model().tree(preset, config, sets);
+        return ConfigLoader.model().tree(preset, engine == null ? null : engine.name(), config, sets);
+    }
+
+    /**
+     * These options with {@code name} as the preset when the user gave none (an experiment on the
+     * paper's claims starts from the paper's model).
+     */
+    ModelOptions withDefaultPreset(String name) {
+        if (preset == null) {
+            preset = name;
+        }
+        return this;
     }
 
     /** Adds one {@code key=value} after the user's (e.g. an engine chosen by its own option). */
@@ -43,12 +66,15 @@ final class ModelOptions {
         if (preset != null) {
             b.append("--preset ").append(preset);
         }
+        if (engine != null) {
+            b.append(b.length() > 0 ? " " : "").append("--engine ").append(engine);
+        }
         if (config != null) {
             b.append(b.length() > 0 ? " " : "").append("--config ").append(config);
         }
         for (String s : sets) {
             b.append(b.length() > 0 ? " " : "").append("--set ").append(s);
         }
-        return b.length() == 0 ? "paper defaults" : b.toString();
+        return b.length() == 0 ? "defaults" : b.toString();
     }
 }

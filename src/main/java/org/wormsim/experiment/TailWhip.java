@@ -62,7 +62,7 @@ final class TailWhip implements Experiment {
     /** Mass ×100 and gravity ÷100: inertia ×100, every weight (normal force) unchanged. */
     private static WormConfig heavier(WormConfig c) {
         Body b = new Body(c.body().massKg() * INERTIA_FACTOR, c.body().segments());
-        Environment e = new Environment(c.environment().gravityMPerS2() / INERTIA_FACTOR, c.environment().friction());
+        Environment e = c.environment().withGravity(c.environment().gravityMPerS2() / INERTIA_FACTOR);
         return new WormConfig(b, c.muscles(), e, c.cpg(), c.numerics());
     }
 

@@ -16,7 +16,7 @@ import org.wormsim.report.FitReport;
 import org.wormsim.report.HtmlReport;
 
 /**
- * What a finished fit shows: the target vs the paper defaults vs the fitted model, feature by
+ * What a finished fit shows: the target vs the paper's model (preset {@code paper}) vs the fitted model, feature by
  * feature, as the report folder ({@link FitReport} with {@link HtmlReport} comparisons against
  * every clip target) and as the text printed at the end.
  */
@@ -30,7 +30,7 @@ public final class FitReportData {
     private FitReportData(Evaluator evaluator, FitRun.Result result) {
         this.evaluator = evaluator;
         this.result = result;
-        this.paperClips = clipsOrNull(ConfigLoader.model().defaults());
+        this.paperClips = clipsOrNull(ConfigLoader.model().load("paper", null, List.of()));
         this.fittedClips = clipsOrNull(evaluator.space().config(result.best().point()));
         List<Map<Feature, double[]>> pm = new ArrayList<>();
         if (paperClips != null) {
@@ -42,7 +42,7 @@ public final class FitReportData {
                 : evaluator.objective().score(evaluator.targets(), pm).value();
     }
 
-    /** Measures the paper defaults and the fitted model against every target. */
+    /** Measures the paper's model and the fitted model against every target. */
     public static FitReportData of(Evaluator evaluator, FitRun.Result result) {
         return new FitReportData(evaluator, result);
     }
@@ -138,7 +138,7 @@ public final class FitReportData {
     }
 
     private List<FitReport.Parameter> parameters() {
-        ParameterSpace paper = new ParameterSpace(ConfigLoader.model().defaultsTree(), evaluator.space().parameters());
+        ParameterSpace paper = new ParameterSpace(ConfigLoader.model().tree("paper", null, List.of()), evaluator.space().parameters());
         Map<String, Double> pv = paper.baseValues();
         List<FitReport.Parameter> out = new ArrayList<>();
         for (FreeParameter p : evaluator.space().parameters()) {

@@ -11,6 +11,7 @@ import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.InputException;
 import org.wormsim.io.Json;
 import org.wormsim.model.ConfigException;
+import org.wormsim.model.AgarLaw;
 import org.wormsim.model.WormConfig;
 
 /**
@@ -77,13 +78,14 @@ public final class ParameterSpace {
     }
 
     /**
-     * The documented default free set (docs/FIT.md) around the paper's parameters {@code paper}: CPG
-     * period and wavelength (and so the interval), the five weight knots, cuticle stiffness, damping and both friction
-     * coefficients. Muscle strength is held: the motion is overdamped, so scaling every force and
-     * friction together leaves the gait unchanged and one of them must set the scale; the paper's
-     * F_max does ({@link #muscleStrength} frees it).
+     * The documented default free set (docs/FIT.md) around the parameters {@code paper}: CPG
+     * period and wavelength (and so the interval), the five weight knots, cuticle stiffness, damping and the
+     * agar's two coefficients of the law {@code law} (Coulomb friction or film drag). Muscle strength
+     * is held: the motion is overdamped, so scaling every force and friction together leaves the gait
+     * unchanged and one of them must set the scale; the paper's F_max does ({@link #muscleStrength}
+     * frees it).
      */
-    public static List<FreeParameter> defaults(WormConfig paper) {
+    public static List<FreeParameter> defaults(WormConfig paper, AgarLaw law) {
         List<FreeParameter> p = new ArrayList<>();
         p.add(new FreeParameter(PERIOD, 1000, 5000, true, false));
         p.add(new FreeParameter(WAVELENGTH, 12, 32, false, true));
@@ -92,8 +94,13 @@ public final class ParameterSpace {
         }
         p.add(relative(STIFFNESS, paper.muscles().cuticleStiffnessNmPerRad(), 0.3, 3));
         p.add(relative("muscles.dampingNmsPerRad", paper.muscles().dampingNmsPerRad(), 0.3, 3));
-        p.add(new FreeParameter("environment.friction.lateral", 1, 20, true, false));
-        p.add(new FreeParameter("environment.friction.axial", 0.02, 1, true, false));
+        if (law == AgarLaw.COULOMB) {
+            p.add(new FreeParameter("environment.friction.lateral", 1, 20, true, false));
+            p.add(new FreeParameter("environment.friction.axial", 0.02, 1, true, false));
+        } else {
+            p.add(relative("environment.film.lateralDragNsPerM2", paper.environment().film().lateralDragNsPerM2(), 0.1, 10));
+            p.add(relative("environment.film.axialDragNsPerM2", paper.environment().film().axialDragNsPerM2(), 0.1, 10));
+        }
         return p;
     }
 

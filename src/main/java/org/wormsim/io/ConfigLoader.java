@@ -26,12 +26,14 @@ import org.wormsim.model.ConfigException;
 public final class ConfigLoader<T> {
     /** Resource folder of the presets. */
     public static final String PRESETS = "/presets/";
+    /** Resource folder of the engines' numerics. */
+    public static final String ENGINES = "/engines/";
     private final Class<T> type;
     private final String resource;
 
-    /** Loader of the worm model and run parameters; defaults: the paper preset, {@code resources/presets/paper.json}. */
+    /** Loader of the worm model and run parameters; defaults: {@code resources/model.json}. */
     public static ConfigLoader<org.wormsim.model.WormConfig> model() {
-        return new ConfigLoader<>(org.wormsim.model.WormConfig.class, PRESETS + "paper.json");
+        return new ConfigLoader<>(org.wormsim.model.WormConfig.class, "/model.json");
     }
 
     /** Loader of the WormAnalyzer settings, defaults from {@code resources/analyzer.json}. */
@@ -58,6 +60,11 @@ public final class ConfigLoader<T> {
         return bind(tree(preset, overrideFile, sets));
     }
 
+    /** Defaults, the named preset, the named engine's numerics, {@code overrideFile}, {@code sets}, bound. */
+    public T load(String preset, String engine, Path overrideFile, List<String> sets) {
+        return bind(tree(preset, engine, overrideFile, sets));
+    }
+
     /**
      * The merged tree of {@link #load(String, Path, List)} before binding: the embedded defaults,
      * deep-merged with preset {@code preset} (a resource {@code presets/NAME.json}; null for none),
@@ -66,9 +73,21 @@ public final class ConfigLoader<T> {
      * provenance (what produced the file) and are skipped.
      */
     public ObjectNode tree(String preset, Path overrideFile, List<String> sets) {
+        return tree(preset, null, overrideFile, sets);
+    }
+
+    /**
+     * As {@link #tree(String, Path, List)} with an engine's numerics (resource
+     * {@code engines/ENGINE.json}: its engine, step and control interval; null for none) merged after
+     * the preset, so that a file or {@code --set} can still change the step.
+     */
+    public ObjectNode tree(String preset, String engine, Path overrideFile, List<String> sets) {
         ObjectNode tree = defaultsTree();
         if (preset != null) {
             merge(tree, presetTree(preset), "");
+        }
+        if (engine != null) {
+            merge(tree, resourceTree(ENGINES + engine + ".json", "engine " + engine), "");
         }
         if (overrideFile != null) {
             merge(tree, readFile(overrideFile), "");
@@ -88,13 +107,17 @@ public final class ConfigLoader<T> {
         if (!presets().contains(name)) {
             throw new InputException("--preset " + name + ": no such preset (known: " + String.join(", ", presets()) + ")");
         }
-        try (InputStream in = ConfigLoader.class.getResourceAsStream(PRESETS + name + ".json")) {
+        return resourceTree(PRESETS + name + ".json", "preset " + name);
+    }
+
+    private static JsonNode resourceTree(String resource, String what) {
+        try (InputStream in = ConfigLoader.class.getResourceAsStream(resource)) {
             if (in == null) {
-                throw new IllegalStateException("preset " + name + " missing from the build");
+                throw new IllegalStateException(what + " missing from the build");
             }
             return Json.mapper().readTree(in);
         } catch (IOException e) {
-            throw new IllegalStateException("preset " + name + " unreadable", e);
+            throw new IllegalStateException(what + " unreadable", e);
         }
     }
 

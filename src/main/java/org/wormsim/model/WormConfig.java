@@ -22,6 +22,10 @@ public record WormConfig(Body body, Muscles muscles, Environment environment, Cp
     }
 
     public WormConfig withFriction(Friction f) {
-        return new WormConfig(body, muscles, new Environment(environment.gravityMPerS2(), f), cpg, numerics);
+        return withEnvironment(environment.withFriction(f));
+    }
+
+    public WormConfig withEnvironment(Environment e) {
+        return new WormConfig(body, muscles, e, cpg, numerics);
     }
 }

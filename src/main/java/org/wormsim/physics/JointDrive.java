@@ -32,7 +32,6 @@ final class JointDrive {
 
     private final JointTorqueModel model;
     private final DUniversalJoint[] joints;
-    private final double hInternal;
     private final double dampingInternal;
     private final double floorSi;
     private final boolean fitted;
@@ -40,10 +39,9 @@ final class JointDrive {
     private final double pressureSi;
     private final double epsilon;
 
-    JointDrive(Muscles muscles, DUniversalJoint[] joints, double hInternal, OdeOptions options) {
+    JointDrive(Muscles muscles, DUniversalJoint[] joints, OdeOptions options) {
         this.model = new JointTorqueModel(muscles);
         this.joints = joints;
-        this.hInternal = hInternal;
         this.dampingInternal = OdeUnits.damping(muscles.dampingNmsPerRad());
         this.floorSi = options.stiffnessFloor() * muscles.cuticleStiffnessNmPerRad();
         this.fitted = options.fittedDamping();
@@ -52,8 +50,11 @@ final class JointDrive {
         this.epsilon = muscles.pressureSmoothingRad();
     }
 
-    /** Sets every joint's stops for the coming step from the activations and the current angles. */
-    void apply(MuscleActivations a) {
+    /**
+     * Sets every joint's stops for a coming step of length h (internal units) from the activations and
+     * the current angles.
+     */
+    void apply(MuscleActivations a, double h) {
         for (int k = 0; k < joints.length; k++) {
             DUniversalJoint j = joints[k];
             double dv = SIGN_DV * j.getAngle1();
@@ -77,18 +78,18 @@ final class JointDrive {
                 klr += pressureSi * dv * dv / m3;
             }
             setStop(j, PARAM_N.dParamLoStop1, PARAM_N.dParamHiStop1, PARAM_N.dParamStopERP1,
-                    PARAM_N.dParamStopCFM1, SIGN_DV, dv, tau.dv(), kdv);
+                    PARAM_N.dParamStopCFM1, SIGN_DV, dv, tau.dv(), kdv, h);
             setStop(j, PARAM_N.dParamLoStop2, PARAM_N.dParamHiStop2, PARAM_N.dParamStopERP2,
-                    PARAM_N.dParamStopCFM2, SIGN_LR, lr, tau.lr(), klr);
+                    PARAM_N.dParamStopCFM2, SIGN_LR, lr, tau.lr(), klr, h);
         }
     }
 
     private void setStop(DUniversalJoint j, PARAM_N lo, PARAM_N hi, PARAM_N erpParam, PARAM_N cfmParam,
-            double sign, double theta, double tauSi, double kSi) {
+            double sign, double theta, double tauSi, double kSi, double h) {
         double k = OdeUnits.torque(Math.max(kSi, floorSi));
         double eq = theta + OdeUnits.torque(tauSi) / k;
         eq = Math.max(-MAX_STOP, Math.min(MAX_STOP, eq));
-        double hk = hInternal * k;
+        double hk = h * k;
         double b = fitted ? fittedDamping(hk, dampingInternal) : dampingInternal;
         j.setParam(lo, sign * eq);
         j.setParam(hi, sign * eq);

@@ -57,6 +57,11 @@ final class OdeUnits {
         return nms / DAMPING_NMS;
     }
 
+    /** Force N → internal force (1e-7 N). */
+    static double force(double n) {
+        return n / (MASS_KG * LENGTH_M / (TIME_S * TIME_S));
+    }
+
     /** Linear stiffness N/m → internal force per internal length (1e-3 N/m). */
     static double stiffness(double nPerM) {
         return nPerM / (MASS_KG / (TIME_S * TIME_S));

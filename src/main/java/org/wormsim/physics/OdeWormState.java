@@ -18,25 +18,30 @@ import org.wormsim.model.BodyState;
  * <p>
  * Validation (cheap, every step), failing with a {@link SimulationFailure} naming the part: any
  * non-finite position, orientation or velocity; anything outside {@link StateBounds} (speed, distance
- * from the start, bends within ±π); a joint whose two anchor points are more than 1%
- * (by default) of the shorter adjacent segment apart; a segment centre off its resting height by more than r
- * (|z − r| &gt; r) or a segment tilted more than {@value #MAX_TILT_DEG}° off lying flat.
+ * from the start, bends within ±π); a joint whose two anchor points are more than 5%
+ * (by default) of the shorter adjacent segment apart; a segment centre below the agar surface (sunk
+ * through it) or more than a body length above it. Lifting, pitching and rolling are not failures:
+ * whatever the muscles can do to the body is simulated.
  */
 final class OdeWormState {
-    static final double MAX_TILT_DEG = 45;
-    private static final double COS_MAX_TILT = Math.cos(Math.toRadians(MAX_TILT_DEG));
 
     private final OdeWormBody worm;
     private final DVector3 a1 = new DVector3();
     private final DVector3 a2 = new DVector3();
     private final double[] shorter;
     private final double gapFraction;
+    private final double bodyLength;
     private double worstGap;
 
     OdeWormState(OdeWormBody worm, double gapFraction) {
         this.worm = worm;
         this.gapFraction = gapFraction;
         int n = worm.segmentCount();
+        double length = 0;
+        for (int i = 0; i < n; i++) {
+            length += 2 * worm.halfLength[i];
+        }
+        bodyLength = length;
         shorter = new double[n - 1];
         for (int k = 0; k < n - 1; k++) {
             shorter[k] = 2 * Math.min(worm.halfLength[k], worm.halfLength[k + 1]);
@@ -46,6 +51,17 @@ final class OdeWormState {
     /** Largest joint gap seen so far, as a fraction of the shorter adjacent segment. */
     double worstGapFraction() {
         return worstGap;
+    }
+
+    /** Largest joint gap now, as a fraction of the shorter adjacent segment. */
+    double gapFractionNow() {
+        double worst = 0;
+        for (int k = 0; k < worm.joints.length; k++) {
+            worm.joints[k].getAnchor(a1);
+            worm.joints[k].getAnchor2(a2);
+            worst = Math.max(worst, a1.distance(a2) / shorter[k]);
+        }
+        return worst;
     }
 
     BodyState snapshot(double timeS) {
@@ -107,17 +123,15 @@ final class OdeWormState {
             double toMps = OdeUnits.toUm(1) * 1e-6 / OdeUnits.toSeconds(1);
             StateBounds.checkPoint(timeS, "segment S" + (i + 1), OdeUnits.toUm(c.get0()) * 1e-6,
                     OdeUnits.toUm(c.get1()) * 1e-6, v.get0() * toMps, v.get1() * toMps);
-            double r = worm.radius[i];
-            if (Math.abs(c.get2() - r) > r) {
+            if (c.get2() < 0) {
                 throw new SimulationFailure(timeS, String.format(Locale.ROOT,
-                        "segment S%d left the agar plane: centre at z = %.2f µm (resting height %.2f µm)", i + 1,
-                        OdeUnits.toUm(c.get2()), OdeUnits.toUm(r)));
+                        "segment S%d sank into the agar: centre at z = %.2f µm (resting height %.2f µm)", i + 1,
+                        OdeUnits.toUm(c.get2()), OdeUnits.toUm(worm.radius[i])));
             }
-            double up = b.getRotation().get(2, 2);
-            if (up < COS_MAX_TILT) {
+            if (c.get2() > bodyLength) {
                 throw new SimulationFailure(timeS, String.format(Locale.ROOT,
-                        "segment S%d tipped over: tilted %.1f° from lying flat (limit %.0f°)", i + 1,
-                        Math.toDegrees(Math.acos(Math.max(-1, Math.min(1, up)))), MAX_TILT_DEG));
+                        "segment S%d left the agar: centre at z = %.0f µm, more than a body length up", i + 1,
+                        OdeUnits.toUm(c.get2())));
             }
         }
         for (int k = 0; k < n - 1; k++) {

@@ -8,25 +8,12 @@ package org.wormsim.physics;
  * @param fittedDamping use the exponentially fitted joint damping b' = hk/(e^{hk/b} − 1) instead of b
  *     (backward Euler only; it makes an isolated joint's relaxation exact in the step)
  * @param maxNewtonIterations cap on Newton iterations per step, ≥ 1
- * @param integrator time discretisation
  */
-public record PlanarOptions(double frictionSmoothingUmPerS, boolean fittedDamping, int maxNewtonIterations,
-        Integrator integrator) {
-    /** Time discretisations; both are one convex minimisation per step. */
-    public enum Integrator {
-        /** First order, L-stable, monotone. */
-        BACKWARD_EULER,
-        /** Second-order backward differentiation (first step backward Euler), L-stable. */
-        BDF2
-    }
-
-    /** The validated defaults (see docs/PHYSICS.md §9). */
-    public static final PlanarOptions DEFAULT = new PlanarOptions(1e-3, true, 200, Integrator.BACKWARD_EULER);
+public record PlanarOptions(double frictionSmoothingUmPerS, boolean fittedDamping, int maxNewtonIterations) {
+    /** The validated defaults (see docs/PHYSICS.md). */
+    public static final PlanarOptions DEFAULT = new PlanarOptions(1e-3, true, 200);
 
     public PlanarOptions {
-        if (integrator == null) {
-            throw new IllegalArgumentException("integrator must be given");
-        }
         if (!(frictionSmoothingUmPerS > 0) || Double.isInfinite(frictionSmoothingUmPerS)) {
             throw new IllegalArgumentException("frictionSmoothingUmPerS must be > 0, got " + frictionSmoothingUmPerS);
         }
@@ -36,14 +23,10 @@ public record PlanarOptions(double frictionSmoothingUmPerS, boolean fittedDampin
     }
 
     public PlanarOptions withFrictionSmoothing(double umPerS) {
-        return new PlanarOptions(umPerS, fittedDamping, maxNewtonIterations, integrator);
-    }
-
-    public PlanarOptions withIntegrator(Integrator i) {
-        return new PlanarOptions(frictionSmoothingUmPerS, fittedDamping, maxNewtonIterations, i);
+        return new PlanarOptions(umPerS, fittedDamping, maxNewtonIterations);
     }
 
     public PlanarOptions withFittedDamping(boolean fitted) {
-        return new PlanarOptions(frictionSmoothingUmPerS, fitted, maxNewtonIterations, integrator);
+        return new PlanarOptions(frictionSmoothingUmPerS, fitted, maxNewtonIterations);
     }
 }

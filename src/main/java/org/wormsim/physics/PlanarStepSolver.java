@@ -37,6 +37,7 @@ final class PlanarStepSolver {
     private final ChainSolver chain;
     private final double[] rowA;
     private final double[] rowW;
+    private final double[] rowC;
     private final double[] mass;
     private final double[] tPrev;
     private final double[] theta0;
@@ -70,6 +71,7 @@ final class PlanarStepSolver {
         this.lineSearch = new BreakpointLineSearch(2 * ROWS * bodies + law.breakpointCount() * (bodies - 1));
         rowA = new double[3 * ROWS * bodies];
         rowW = new double[ROWS * bodies];
+        rowC = new double[ROWS * bodies];
         mass = new double[6 * bodies];
         tPrev = new double[3 * bodies];
         theta0 = new double[bodies - 1];
@@ -81,9 +83,42 @@ final class PlanarStepSolver {
         trialPattern = new byte[pattern.length];
     }
 
-    /** Sets body {@code i}'s mass block and friction rows from its pose relative to the reference point. */
+    /** Sets body {@code i}'s mass block and Coulomb friction rows from its pose relative to the reference point. */
     void setBody(int i, double cx, double cy, double ex, double ey, double halfLength, double radius,
             double m, double inertia, double normalPerCorner, double muAx, double muLat) {
+        massBlock(i, cx, cy, m, inertia);
+        double nx = -ey;
+        double ny = ex;
+        int r = ROWS * i;
+        // axial rows: direction e, through the corners at ±r across the body
+        row(r, cx + radius * nx, cy + radius * ny, ex, ey, 2 * muAx * normalPerCorner, 0);
+        row(r + 1, cx - radius * nx, cy - radius * ny, ex, ey, 2 * muAx * normalPerCorner, 0);
+        // lateral rows: direction n, through the corners at ±l/2 along the body
+        row(r + 2, cx + halfLength * ex, cy + halfLength * ey, nx, ny, 2 * muLat * normalPerCorner, 0);
+        row(r + 3, cx - halfLength * ex, cy - halfLength * ey, nx, ny, 2 * muLat * normalPerCorner, 0);
+    }
+
+    /**
+     * Sets body {@code i}'s mass block and viscous drag rows: the drag of its length 2·halfLength
+     * distributed uniformly along the axis, integrated exactly by one axial row at the centre
+     * (coefficient c_ax·l) and two lateral rows at the Gauss points ±l/(2√3) (c_lat·l/2 each: the
+     * same force and the same yaw torque c_lat l³ω/12 as the distributed drag).
+     */
+    void setBodyViscous(int i, double cx, double cy, double ex, double ey, double halfLength, double m,
+            double inertia, double cAxPerLength, double cLatPerLength) {
+        massBlock(i, cx, cy, m, inertia);
+        double nx = -ey;
+        double ny = ex;
+        double l = 2 * halfLength;
+        double g = halfLength / Math.sqrt(3);
+        int r = ROWS * i;
+        row(r, cx, cy, ex, ey, 0, cAxPerLength * l);
+        row(r + 1, cx, cy, ex, ey, 0, 0);
+        row(r + 2, cx + g * ex, cy + g * ey, nx, ny, 0, cLatPerLength * l / 2);
+        row(r + 3, cx - g * ex, cy - g * ey, nx, ny, 0, cLatPerLength * l / 2);
+    }
+
+    private void massBlock(int i, double cx, double cy, double m, double inertia) {
         int o = 6 * i;
         mass[o] = inertia + m * (cx * cx + cy * cy);
         mass[o + 1] = -m * cy;
@@ -91,22 +126,15 @@ final class PlanarStepSolver {
         mass[o + 3] = m;
         mass[o + 4] = 0;
         mass[o + 5] = m;
-        double nx = -ey;
-        double ny = ex;
-        int r = ROWS * i;
-        // axial rows: direction e, through the corners at ±r across the body
-        row(r, cx + radius * nx, cy + radius * ny, ex, ey, 2 * muAx * normalPerCorner);
-        row(r + 1, cx - radius * nx, cy - radius * ny, ex, ey, 2 * muAx * normalPerCorner);
-        // lateral rows: direction n, through the corners at ±l/2 along the body
-        row(r + 2, cx + halfLength * ex, cy + halfLength * ey, nx, ny, 2 * muLat * normalPerCorner);
-        row(r + 3, cx - halfLength * ex, cy - halfLength * ey, nx, ny, 2 * muLat * normalPerCorner);
     }
 
-    private void row(int r, double px, double py, double dx, double dy, double w) {
+    /** Row r through point p in direction d: Coulomb bound w (0 for none) and viscous coefficient c. */
+    private void row(int r, double px, double py, double dx, double dy, double w, double c) {
         rowA[3 * r] = px * dy - py * dx;
         rowA[3 * r + 1] = dx;
         rowA[3 * r + 2] = dy;
         rowW[r] = w;
+        rowC[r] = c;
     }
 
     /** Step length of the coming solve, s (set before {@link #setJoint}). */
@@ -234,7 +262,13 @@ final class PlanarStepSolver {
                 double a2 = rowA[3 * r + 2];
                 double v = a0 * tw[q] + a1 * tw[q + 1] + a2 * tw[q + 2];
                 double dv = a0 * d0 + a1 * d1 + a2 * d2;
+                double hc = h * rowC[r];
+                f += hc * v * dv;
+                s += hc * dv * dv;
                 double hw = h * rowW[r];
+                if (hw == 0) {
+                    continue;
+                }
                 f += hw * Math.max(-1, Math.min(1, v / eps)) * dv;
                 double curv = hw / eps * dv * dv;
                 boolean inBand = Math.abs(v) < eps || (v == eps && dv < 0) || (v == -eps && dv > 0);
@@ -319,22 +353,18 @@ final class PlanarStepSolver {
                 double a2 = rowA[3 * r + 2];
                 double v = a0 * t0 + a1 * t1 + a2 * t2;
                 double hw = h * rowW[r];
-                double force;
-                int piece = keepPattern ? pattern[r] : v >= eps ? 2 : v <= -eps ? 0 : 1;
+                double hc = h * rowC[r];
+                double force = hc * v;
+                addCurvature(d, o, hc, a0, a1, a2);
+                int piece = hw == 0 ? 1 : keepPattern ? pattern[r] : v >= eps ? 2 : v <= -eps ? 0 : 1;
                 pattern[r] = (byte) piece;
-                if (piece == 2) {
-                    force = hw;
+                if (piece == 2 && hw > 0) {
+                    force += hw;
                 } else if (piece == 0) {
-                    force = -hw;
-                } else {
-                    force = hw * v / eps;
-                    double k = hw / eps;
-                    d[o] += k * a0 * a0;
-                    d[o + 1] += k * a0 * a1;
-                    d[o + 2] += k * a0 * a2;
-                    d[o + 3] += k * a1 * a1;
-                    d[o + 4] += k * a1 * a2;
-                    d[o + 5] += k * a2 * a2;
+                    force -= hw;
+                } else if (hw > 0) {
+                    force += hw * v / eps;
+                    addCurvature(d, o, hw / eps, a0, a1, a2);
                 }
                 g0 += force * a0;
                 g1 += force * a1;
@@ -356,6 +386,18 @@ final class PlanarStepSolver {
         }
     }
 
+    private static void addCurvature(double[] d, int o, double k, double a0, double a1, double a2) {
+        if (k == 0) {
+            return;
+        }
+        d[o] += k * a0 * a0;
+        d[o + 1] += k * a0 * a1;
+        d[o + 2] += k * a0 * a2;
+        d[o + 3] += k * a1 * a1;
+        d[o + 4] += k * a1 * a2;
+        d[o + 5] += k * a2 * a2;
+    }
+
     /** Records in {@link #trialPattern} the pattern (row bands, joint pieces) at u + Δ. */
     private void classify(double[] dT, double[] dX) {
         for (int i = 0; i < n; i++) {
@@ -365,7 +407,7 @@ final class PlanarStepSolver {
             double t2 = tw[q + 2] + dT[q + 2];
             for (int r = ROWS * i; r < ROWS * i + ROWS; r++) {
                 double v = rowA[3 * r] * t0 + rowA[3 * r + 1] * t1 + rowA[3 * r + 2] * t2;
-                trialPattern[r] = (byte) (v >= eps ? 2 : v <= -eps ? 0 : 1);
+                trialPattern[r] = (byte) (rowW[r] == 0 || Math.abs(v) < eps ? 1 : v > 0 ? 2 : 0);
             }
         }
         int base = ROWS * n;

@@ -1,5 +1,6 @@
 package org.wormsim.physics;
 
+import org.wormsim.model.AgarLaw;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Friction;
@@ -46,19 +47,19 @@ public final class PlanarWorm implements WormPhysics {
     private final double[] normal;
     private final double muAx;
     private final double muLat;
+    /** Viscous law: drag coefficients per unit length, N·s/m²; Coulomb law: {@code viscous} false. */
+    private final boolean viscous;
+    private final double cAx;
+    private final double cLat;
     private final boolean fitted;
     private final JointTorqueModel torques;
     private final PlanarStepSolver solver;
 
-    private final boolean bdf2;
     /** Reduced coordinates q = (x, y of S1's centre, φ_1, θ_1 … θ_{N−1}), m and rad; the last step's, and a work copy. */
     private final double[] q;
-    private final double[] qPrev;
-    private final double[] qHat;
     private final double[] rate;
     /** Per segment (ω, v_x, v_y of the centre) at the end of the last step, and of the one before. */
     private final double[] vel;
-    private final double[] velPrev;
     private final double[] phi;
     private final double[] ex;
     private final double[] ey;
@@ -93,6 +94,9 @@ public final class PlanarWorm implements WormPhysics {
         Friction fr = config.environment().friction();
         muAx = fr.axial();
         muLat = fr.lateral();
+        viscous = config.environment().law() == AgarLaw.VISCOUS;
+        cAx = config.environment().film().axialDragNsPerM2();
+        cLat = config.environment().film().lateralDragNsPerM2();
         fitted = options.fittedDamping();
         double g = config.environment().gravityMPerS2();
         halfLen = new double[n];
@@ -115,14 +119,10 @@ public final class PlanarWorm implements WormPhysics {
         hSub = h / subSteps;
         solver = new PlanarStepSolver(n, hSub, options.frictionSmoothingUmPerS() * UM,
                 options.maxNewtonIterations(), law);
-        bdf2 = options.integrator() == PlanarOptions.Integrator.BDF2;
         q = new double[n + 2];
-        qPrev = new double[n + 2];
-        qHat = new double[n + 2];
         rate = new double[n - 1];
         drive = new double[n - 1];
         vel = new double[3 * n];
-        velPrev = new double[3 * n];
         phi = new double[n];
         ex = new double[n];
         ey = new double[n];
@@ -136,9 +136,7 @@ public final class PlanarWorm implements WormPhysics {
     }
 
     /**
-     * One step. Backward Euler: q_{n+1} = q_n + h u. BDF2 (after the first step): the same convex
-     * minimisation with step h' = 2h/3 from the predictor q̂ = (4q_n − q_{n−1})/3 (and momentum
-     * (4v_n − v_{n−1})/3), i.e. (3q_{n+1} − 4q_n + q_{n−1})/(2h) = u; contact geometry at q̂.
+     * One step, backward Euler: q_{n+1} = q_n + h u, u the minimiser of the step's convex problem.
      */
     @Override
     public void step(MuscleActivations activations) {
@@ -186,19 +184,12 @@ public final class PlanarWorm implements WormPhysics {
 
     /**
      * Advances by {@code hBase} from time {@code t0}. A solve that does not converge within the
-     * Newton cap is never accepted: the sub-step is split into two halves (backward Euler only), at
+     * Newton cap is never accepted: the sub-step is split into two halves, at
      * most {@value #MAX_SPLITS} times, and the run stops with a {@link SimulationFailure} if even
      * that does not converge.
      */
     private void subStep(double t0, double hBase, int depth) {
-        boolean second = bdf2 && t0 > 0;
-        double hs = second ? 2 * hBase / 3 : hBase;
-        for (int j = 0; j < q.length; j++) {
-            qHat[j] = second ? (4 * q[j] - qPrev[j]) / 3 : q[j];
-        }
-        if (second) {
-            kinematics(qHat);
-        }
+        double hs = hBase;
         int ref = n / 2;
         double rx = cx[ref];
         double ry = cy[ref];
@@ -206,13 +197,17 @@ public final class PlanarWorm implements WormPhysics {
         for (int i = 0; i < n; i++) {
             double x = cx[i] - rx;
             double y = cy[i] - ry;
-            solver.setBody(i, x, y, ex[i], ey[i], halfLen[i], radius[i], mass[i],
-                    inertia[i], normal[i], muAx, muLat);
-            double w = predict(3 * i, second);
-            solver.setPreviousTwist(i, w, predict(3 * i + 1, second) + w * y, predict(3 * i + 2, second) - w * x);
+            if (viscous) {
+                solver.setBodyViscous(i, x, y, ex[i], ey[i], halfLen[i], mass[i], inertia[i], cAx, cLat);
+            } else {
+                solver.setBody(i, x, y, ex[i], ey[i], halfLen[i], radius[i], mass[i],
+                        inertia[i], normal[i], muAx, muLat);
+            }
+            double w = vel[3 * i];
+            solver.setPreviousTwist(i, w, vel[3 * i + 1] + w * y, vel[3 * i + 2] - w * x);
         }
         for (int k = 0; k < n - 1; k++) {
-            solver.setJoint(k, jx[k] - rx, jy[k] - ry, SIGMA, qHat[3 + k], drive[k], fitted && !second);
+            solver.setJoint(k, jx[k] - rx, jy[k] - ry, SIGMA, q[3 + k], drive[k], fitted);
         }
         double x0 = cx[0] - rx;
         double y0 = cy[0] - ry;
@@ -221,7 +216,7 @@ public final class PlanarWorm implements WormPhysics {
         }
         newtonIterations += solver.lastIterations();
         if (!solver.lastConverged()) {
-            if (second || depth >= MAX_SPLITS) {
+            if (depth >= MAX_SPLITS) {
                 throw new SimulationFailure(t0, String.format(java.util.Locale.ROOT,
                         "the implicit step did not converge in %d Newton iterations, even split to %.3g ms",
                         solver.lastIterations(), hBase * 1e3));
@@ -231,27 +226,21 @@ public final class PlanarWorm implements WormPhysics {
             subStep(t0 + hBase / 2, hBase / 2, depth + 1);
             return;
         }
-        System.arraycopy(q, 0, qPrev, 0, q.length);
-        System.arraycopy(vel, 0, velPrev, 0, vel.length);
         for (int i = 0; i < n; i++) {
             double w = solver.twist(i, 0);
             vel[3 * i] = w;
             vel[3 * i + 1] = solver.twist(i, 1) - w * (cy[i] - ry);
             vel[3 * i + 2] = solver.twist(i, 2) + w * (cx[i] - rx);
         }
-        q[0] = qHat[0] + hs * vel[1];
-        q[1] = qHat[1] + hs * vel[2];
-        q[2] = qHat[2] + hs * vel[0];
+        q[0] += hs * vel[1];
+        q[1] += hs * vel[2];
+        q[2] += hs * vel[0];
         for (int k = 0; k < n - 1; k++) {
             rate[k] = solver.rate(k);
-            q[3 + k] = qHat[3 + k] + hs * rate[k];
+            q[3 + k] += hs * rate[k];
         }
         kinematics(q);
         validate(t0 + hBase);
-    }
-
-    private double predict(int j, boolean second) {
-        return second ? (4 * vel[j] - velPrev[j]) / 3 : vel[j];
     }
 
     private void setDrive(MuscleActivations a) {

@@ -23,8 +23,8 @@ public interface WormPhysics extends AutoCloseable {
     BodyState snapshot();
 
     /**
-     * Step solves that did not converge on their own and were redone (e.g. as smaller steps); none
-     * is ever accepted unconverged. 0 for engines whose solver is exact.
+     * Step solves that did not converge on their own and were redone as smaller steps (each engine's
+     * class comment says what converging means for it). 0 for engines whose solver is exact.
      */
     default long unconvergedSteps() {
         return 0;

@@ -15,12 +15,18 @@ import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.Json;
 
 /**
- * A fit finds known parameters: a simulated worm made with Δt 120 ms, lateral friction 3 and a
- * different weight profile is the target, and a fit from the paper's defaults recovers them. The
- * default free set holds muscle strength (only force ratios are determined by a gait,
- * ForceScaleDegeneracyTest); the CPG wavelength λ is held at the target's (the paper's 22) because
- * with it free a λ of 21 with other damping and weights reproduces this target's features within
- * 0.5 % (measured, docs/FIT.md), so the interval Δt = period/λ is then not determined.
+ * A fit finds what a gait determines: a simulated worm made with Δt 120 ms, a lateral film drag of
+ * 0.5 N·s/m² (2.3× the default, so the anisotropy c_lat/c_ax is 22.7 instead of 10) and a different
+ * weight profile is the target, and a fit from the defaults recovers its features (5 %), its
+ * interval Δt (5 %), and the two dimensionless groups of the overdamped body (10 %, docs/FIT.md,
+ * "What a fit can determine"): the drag anisotropy, which sets how much of the body wave's speed
+ * becomes forward speed (resistive-force theory), and the ratio of the lateral drag to the cuticle's
+ * stiffness, which sets how far the wave bends the body against the drag. The drag alone is not
+ * determined: a softer cuticle with less drag gives the same gait. The default free set holds muscle
+ * strength (only force ratios are determined by a gait, ForceScaleDegeneracyTest); the CPG
+ * wavelength λ is held at the target's (the paper's 22) because with it free a λ of 21 with other
+ * damping and weights reproduces this target's features within 0.5 % (measured, docs/FIT.md), so
+ * the interval Δt = period/λ is then not determined.
  */
 class FitRecoveryTest {
     @TempDir
@@ -38,10 +44,10 @@ class FitRecoveryTest {
     }
 
     @Test
-    void recoversTheIntervalTheFrictionAndTheFeaturesOfAKnownWorm() throws Exception {
+    void recoversTheFeaturesTheIntervalAndTheBodysDimensionlessGroupsOfAKnownWorm() throws Exception {
         Path target = dir.resolve("target");
         assertEquals(0, CliRun.of("simulate", "--seconds", "15", "--out", target.toString(), "--quiet",
-                "--set", "cpg.intervalMs=120", "--set", "environment.friction.lateral=3", "--set", weights()).exit());
+                "--set", "cpg.intervalMs=120", "--set", "environment.film.lateralDragNsPerM2=0.5", "--set", weights()).exit());
         Path out = dir.resolve("fit");
         CliRun r = CliRun.of("fit", "--target", target.resolve("worm.skeleton.csv").toString(), "--frames", "100:375",
                 "--out", out.toString(), "--fix", "cpg.wavelengthJoints", "--evaluations", "1200", "--seed", "1");
@@ -49,9 +55,17 @@ class FitRecoveryTest {
         JsonNode res = Json.mapper().readTree(Files.readString(out.resolve("fit.json"))).get("result");
         var fitted = ConfigLoader.model().load(out.resolve("fitted.json"), List.of());
         double dt = fitted.cpg().intervalMs();
-        double lateral = fitted.environment().friction().lateral();
+        var film = fitted.environment().film();
+        double anisotropy = film.lateralDragNsPerM2() / film.axialDragNsPerM2();
+        double dragPerStiffness = film.lateralDragNsPerM2() / fitted.muscles().cuticleStiffnessNmPerRad();
+        var truth = ConfigLoader.model().defaults();
+        double trueDragPerStiffness = 0.5 / truth.muscles().cuticleStiffnessNmPerRad();
         assertEquals(120, dt, 0.05 * 120, r.out());
-        assertEquals(3, lateral, 0.25 * 3, r.out());
+        double trueAnisotropy = 0.5 / truth.environment().film().axialDragNsPerM2();
+        assertEquals(trueAnisotropy, anisotropy, 0.10 * trueAnisotropy,
+                "drag anisotropy c_lat/c_ax\n" + r.out());
+        assertEquals(trueDragPerStiffness, dragPerStiffness, 0.10 * trueDragPerStiffness,
+                "lateral drag / cuticle stiffness\n" + r.out());
         for (JsonNode f : res.get("features")) {
             double v = f.get("value").asDouble();
             assertEquals(v, f.get("fitted").asDouble(), 0.05 * Math.abs(v), f.get("feature").asText() + "\n" + r.out());

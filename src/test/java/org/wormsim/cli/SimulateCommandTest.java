@@ -128,14 +128,18 @@ class SimulateCommandTest {
         assertFalse(fa.get(fa.size() - 1).spine().equals(fb.get(fb.size() - 1).spine()), "the gaits differ by 2 s");
     }
 
-    /** The 3D engine at a 20 ms step pulls its head joints apart (docs/PHYSICS.md §5.3): a real failure. */
+    /**
+     * Muscles 4000 times stronger than the model's (fMax 2.5 pN·m → 10 nN·m) fling the head
+     * faster than any worm moves, and the state bounds stop the run: a real failure, reported with
+     * its time and place, the frames before it kept.
+     */
     @Test
     void numericalFailureStopsWithTimeAndPlaceAndKeepsEarlierFrames() throws Exception {
         Path out = dir.resolve("run");
-        CliRun r = CliRun.of("simulate", "--seconds", "4", "--fps", "10", "--set", "numerics.engine=ODE_3D",
-                "--set", "numerics.stepMs=20", "--set", "numerics.controlIntervalMs=20", "--out", out.toString());
+        CliRun r = CliRun.of("simulate", "--seconds", "4", "--fps", "10", "--set", "muscles.fMaxNm=1e-8",
+                "--out", out.toString());
         assertEquals(1, r.exit(), r.err());
-        assertTrue(r.err().matches("(?s).*simulation failed at t = [0-9.]+ s: joint J[0-9]+ pulled apart.*"), r.err());
+        assertTrue(r.err().matches("(?s).*simulation failed at t = [0-9.]+ s: segment S[0-9]+ moves at .*"), r.err());
         assertFalse(r.err().contains("\tat "), r.err());
         String run = Files.readString(out.resolve("run.json"));
         assertTrue(run.contains("\"complete\" : false"), run);

@@ -19,7 +19,7 @@ import org.wormsim.sim.ProgressListener;
  * runs them, and checked against what the physics predicts.
  */
 class ExperimentsTest {
-    private static final WormConfig PAPER = ConfigLoader.model().defaults();
+    private static final WormConfig PAPER = ConfigLoader.model().load("paper", null, java.util.List.of());
     private static final MeasuredRun.Plan PLAN = new MeasuredRun.Plan(30, 6.6, 25, 0);
 
     @TempDir

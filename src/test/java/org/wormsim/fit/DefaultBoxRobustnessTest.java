@@ -3,13 +3,17 @@ package org.wormsim.fit;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import com.fasterxml.jackson.databind.node.TextNode;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
 import java.util.stream.IntStream;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
 import org.wormsim.io.ConfigLoader;
-import org.wormsim.model.Engine;
+import org.wormsim.model.AgarLaw;
 import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;
 import org.wormsim.sim.MeasuredRun;
@@ -21,15 +25,17 @@ import org.wormsim.skeleton.SkeletonFrame;
  * the time and the part; no run completes with a diverged state.
  */
 class DefaultBoxRobustnessTest {
-    private static final WormConfig PAPER = ConfigLoader.model().defaults();
+    private static final WormConfig DEFAULTS = ConfigLoader.model().defaults();
     /** A skeleton point may not be farther from the start than the body plus 2 mm/s of travel (10× a fast worm). */
     private static final double MAX_SPEED_UM_PER_S = 2000;
 
-    /** The default free set plus muscle strength 0.5–3×: everywhere a fit may look, and stronger. */
-    private static ParameterSpace space() {
-        List<FreeParameter> p = new ArrayList<>(ParameterSpace.defaults(PAPER));
-        p.add(ParameterSpace.muscleStrength(PAPER));
-        return new ParameterSpace(ConfigLoader.model().defaultsTree(), p);
+    /** The default free set of the agar law {@code law} plus muscle strength 0.5–3×: everywhere a fit may look, and stronger. */
+    private static ParameterSpace space(AgarLaw law) {
+        List<FreeParameter> p = new ArrayList<>(ParameterSpace.defaults(DEFAULTS, law));
+        p.add(ParameterSpace.muscleStrength(DEFAULTS));
+        ObjectNode base = ConfigLoader.model().defaultsTree();
+        ConfigLoader.set(base, "environment.law", TextNode.valueOf(law.name()));
+        return new ParameterSpace(base, p);
     }
 
     /** Checks one run; returns 1 if it completed, 0 if it stopped with a named reason. */
@@ -53,14 +59,16 @@ class DefaultBoxRobustnessTest {
     }
 
     /**
-     * The 2⁷ corners of the seven physical parameters (CPG period and wavelength, muscle strength,
-     * cuticle stiffness, damping, both frictions) with the weight knots all at 1 (full drive at
-     * every joint, the hardest case for the joint law; no drive leaves only passive springs), plus
-     * 64 random points of the whole 12-dimensional box; 30 s each on the planar engine.
+     * For each agar law: the 2⁷ corners of the seven physical parameters (CPG period and wavelength,
+     * muscle strength, cuticle stiffness, damping, the agar's two coefficients) with the weight knots
+     * all at 1 (full drive at every joint, the hardest case for the joint law; no drive leaves only
+     * passive springs), plus 64 random points of the whole 12-dimensional box; 30 s each on the
+     * planar engine.
      */
-    @Test
-    void everyCornerAndRandomPointOfTheDefaultBoxCompletesBoundedOrFailsWithAReason() {
-        ParameterSpace s = space();
+    @ParameterizedTest
+    @EnumSource(AgarLaw.class)
+    void everyCornerAndRandomPointOfTheDefaultBoxCompletesBoundedOrFailsWithAReason(AgarLaw law) {
+        ParameterSpace s = space(law);
         List<double[]> points = new ArrayList<>();
         List<String> keys = s.parameters().stream().map(FreeParameter::key).toList();
         int[] physical = IntStream.range(0, keys.size()).filter(i -> !keys.get(i).contains("@")).toArray();
@@ -82,36 +90,38 @@ class DefaultBoxRobustnessTest {
             points.add(u);
         }
         int completed = points.parallelStream().mapToInt(u -> check(s.values(u).toString(), s.config(u), 30)).sum();
-        System.out.println("default box, planar: " + completed + " of " + points.size() + " runs completed");
+        System.out.println("default box, planar, " + law + ": " + completed + " of " + points.size() + " runs completed");
     }
 
     /**
-     * The 2⁴ corners of the joint law and the lateral friction (muscle strength, cuticle stiffness,
-     * damping, lateral friction; full drive at every joint, the rest as the paper) on the 3D engine,
-     * 1 s each at its 5 ms reference step (it runs at about 0.1× real time).
+     * The 2⁵ corners of the joint law and the film (muscle strength, cuticle stiffness, damping,
+     * lateral and axial drag; full drive at every joint, the rest as the defaults) on the 3D engine
+     * at its default step, 5 s each.
      */
     @Test
-    void theJointLawCornersOnTheThreeDimensionalEngineCompleteBoundedOrFailWithAReason() {
-        ParameterSpace s = space();
+    void theJointLawAndFilmCornersOnTheThreeDimensionalEngineCompleteBoundedOrFailWithAReason() {
+        ParameterSpace s = space(AgarLaw.VISCOUS);
         List<String> keys = s.parameters().stream().map(FreeParameter::key).toList();
         int[] dims = {keys.indexOf("muscles.fMaxNm"), keys.indexOf("muscles.cuticleStiffnessNmPerRad"),
-            keys.indexOf("muscles.dampingNmsPerRad"), keys.indexOf("environment.friction.lateral")};
+            keys.indexOf("muscles.dampingNmsPerRad"), keys.indexOf("environment.film.lateralDragNsPerM2"),
+            keys.indexOf("environment.film.axialDragNsPerM2")};
         double[] start = s.start();
         List<double[]> points = new ArrayList<>();
-        for (int corner = 0; corner < 16; corner++) {
+        for (int corner = 0; corner < 1 << dims.length; corner++) {
             double[] u = start.clone();
             for (int i = 0; i < keys.size(); i++) {
                 if (keys.get(i).contains("@")) {
                     u[i] = 1;
                 }
             }
-            for (int b = 0; b < 4; b++) {
+            for (int b = 0; b < dims.length; b++) {
                 u[dims[b]] = (corner >> b) & 1;
             }
             points.add(u);
         }
+        Numerics ode = ConfigLoader.model().load(null, "ode", null, List.of()).numerics();
         int completed = points.parallelStream().mapToInt(u -> check(s.values(u).toString(),
-                s.config(u).withNumerics(new Numerics(Engine.ODE_3D, 5, 10)), 1)).sum();
-        System.out.println("joint-law corners, 3D: " + completed + " of 16 runs completed");
+                s.config(u).withNumerics(ode), 5)).sum();
+        System.out.println("joint-law and film corners, 3D: " + completed + " of " + points.size() + " runs completed");
     }
 }

@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
+import org.wormsim.model.AgarLaw;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Friction;
 import org.wormsim.model.Muscle;
@@ -34,7 +35,8 @@ class OdeWormJointTest {
     }
 
     private static WormConfig frictionless() {
-        return OdeReference.config().withFriction(new Friction(0, 0));
+        WormConfig c = OdeReference.config();
+        return c.withEnvironment(c.environment().withLaw(AgarLaw.COULOMB).withFriction(new Friction(0, 0)));
     }
 
     @Test

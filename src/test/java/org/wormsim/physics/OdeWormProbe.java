@@ -6,31 +6,30 @@ import java.util.Locale;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Engine;
-import org.wormsim.model.Environment;
 import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;
 
 /**
- * Measurement harness for {@link OdeWorm} (not a unit test): runs the CPG for a number of simulated
- * seconds per configuration and prints cost and gait measures (those of the feature extractor,
- * through {@link EngineGait}; net speed = net displacement / measured time), then each run's
- * deviation from the first (the reference). Reproduce the tables of docs/PHYSICS.md with
+ * Measurement harness for both engines (not a unit test): runs the CPG for a number of simulated
+ * seconds per configuration and prints cost and gait (the feature extractor's, through
+ * {@link EngineGait}), then each run's deviation from the first (the reference). Reproduces the
+ * tables of docs/PHYSICS.md:
  *
  * <pre>
  * mvn -q -B -o test-compile
- * nice java -cp target/classes:target/test-classes:$(cat cp.txt) org.wormsim.physics.OdeWormProbe \
- *     seconds=20 warmup=5 CORNERS4:2.5:fit:0.1 CORNERS4:10:fit:0.1 ...
+ * mvn -q -B -o dependency:build-classpath -Dmdep.outputFile=cp.txt
+ * java -cp target/classes:target/test-classes:$(cat cp.txt) org.wormsim.physics.OdeWormProbe \
+ *     seconds=20 warmup=5 bends ode:2.5 ode:10 ode:10:cfm=1e-4 planar:2.5
  * </pre>
  *
- * where cp.txt comes from {@code mvn -q -o dependency:build-classpath -Dmdep.outputFile=cp.txt}.
- * A run is {@code contacts:stepMs:fit|plain:floor[:quickStepIterations]}; the control interval is the smallest multiple
- * of the step ≥ 10 ms. {@code gap=0.05} relaxes the joint-gap failure threshold (default 0.01 of the
- * shorter segment) so that coarse steps can be measured; the table reports the worst gap seen.
- * {@code perturb=1e-9} scales gravity by 1 + 1e-9: the gait is chaotic (stick–slip friction), so
- * such a run shows how far two practically identical runs drift apart — the noise floor of the
- * comparisons.
- * Cost is reported as wall and thread-CPU time per step (the machine is shared; CPU time is the
- * fairer figure), real-time factor from CPU time.
+ * A run is {@code engine:stepMs[:key=value…]} with engine {@code ode} or {@code planar}; keys:
+ * {@code cfm} and {@code erp} (the support rows' compliance, {@link OdeOptions}), {@code gap} (the
+ * joint-gap failure threshold, a fraction of the shorter segment), {@code plain} (backward-Euler
+ * joint damping instead of the fitted one), and any model key of {@code --set} form written with
+ * {@code set.} in front ({@code set.environment.law=COULOMB}). Global arguments: {@code seconds=},
+ * {@code warmup=}, {@code preset=}, {@code bends} (per-joint figures). The control interval is the
+ * smallest multiple of the step ≥ 10 ms. Cost: thread-CPU time per step and the real-time factor
+ * from it; ODE solves per step (more than one when the contact set was corrected) and agar rows.
  */
 public final class OdeWormProbe {
     /**
@@ -38,71 +37,63 @@ public final class OdeWormProbe {
      *
      * @param label the run's spec
      * @param gait the run, measured by the feature extractor
-     * @param gapPercent worst joint gap seen, % of the shorter adjacent segment (the default limit is 1 %)
-     * @param contacts mean contact joints per step
-     * @param msPerStep wall time per physics step, ms
      * @param cpuMsPerStep thread CPU time per physics step, ms
+     * @param gapPercent worst joint gap seen, % of the shorter adjacent segment (ODE only)
+     * @param solvesPerStep ODE solves per step (ODE only)
+     * @param rows mean agar rows per solve (ODE only)
      */
-    record Result(String label, EngineGait gait, double msPerStep, double cpuMsPerStep, double gapPercent,
-            double contacts) {
+    record Result(String label, EngineGait gait, double cpuMsPerStep, double gapPercent, double solvesPerStep,
+            double rows) {
     }
 
     private OdeWormProbe() {
     }
 
-    /** The default config with the given step and the matching control interval. */
-    static WormConfig config(double stepMs) {
-        WormConfig base = ConfigLoader.model().defaults();
-        double control = stepMs * Math.ceil(10.0 / stepMs - 1e-9);
-        return base.withNumerics(new Numerics(Engine.ODE_3D, stepMs, control));
-    }
-
-    /**
-     * Runs the CPG on {@code config} for {@code seconds}, measuring after {@code warmup} with
-     * {@link EngineGait} (the feature extractor); throws the run's {@link SimulationFailure}.
-     */
-    static Result run(String label, WormConfig config, OdeOptions options, double seconds, double warmup) {
-        long[] contactSum = new long[1];
+    /** Runs one spec (see the class comment); throws the run's {@link SimulationFailure}. */
+    static Result run(String spec, String preset, double seconds, double warmup) {
+        String[] p = spec.split(":");
+        boolean ode = p[0].equals("ode");
+        double step = Double.parseDouble(p[1]);
+        OdeOptions o = OdeOptions.defaults();
+        List<String> sets = new ArrayList<>();
+        for (int i = 2; i < p.length; i++) {
+            String[] kv = p[i].split("=", 2);
+            switch (kv[0]) {
+                case "cfm" -> o = o.withContactSoftness(o.contactErp(), Double.parseDouble(kv[1]));
+                case "erp" -> o = o.withContactSoftness(Double.parseDouble(kv[1]), o.contactCfm());
+                case "gap" -> o = o.withGapFraction(Double.parseDouble(kv[1]));
+                case "plain" -> o = o.withFittedDamping(false);
+                default -> {
+                    if (!kv[0].startsWith("set.")) {
+                        throw new IllegalArgumentException("unknown run key " + kv[0]);
+                    }
+                    sets.add(kv[0].substring(4) + "=" + kv[1]);
+                }
+            }
+        }
+        double control = step * Math.ceil(10.0 / step - 1e-9);
+        WormConfig config = ConfigLoader.model().load(preset, null, sets)
+                .withNumerics(new Numerics(ode ? Engine.ODE_3D : Engine.PLANAR, step, control));
+        long total = Math.round(seconds / (step / 1000));
+        if (!ode) {
+            EngineGait g = EngineGait.of(config, PlanarWorm::new, seconds, warmup);
+            g.features();
+            return new Result(spec, g, 1000 * g.run().cpuS() / total, 0, 0, 0);
+        }
+        OdeOptions options = o;
+        long[] rows = new long[1];
         OdeWorm[] worm = new OdeWorm[1];
         EngineGait g = EngineGait.of(config, c -> new WatchedEngine<>(worm[0] = new OdeWorm(c, options),
-                w -> contactSum[0] += w.lastContactCount(), s -> { }), seconds, warmup);
+                w -> rows[0] += w.lastAgarRows(), s -> { }), seconds, warmup);
         g.features();
-        long total = Math.round(seconds / config.numerics().stepS());
-        return new Result(label, g, 1000 * g.run().wallS() / total, 1000 * g.run().cpuS() / total,
-                100 * worm[0].worstGapFraction(), (double) contactSum[0] / total);
-    }
-
-    /**
-     * @param spec {@code contacts:stepMs:fit|plain[:floor[:quickStepIterations]][@perturb]}
-     * @param gapLimit joint-gap failure threshold (fraction of the shorter segment)
-     * @param perturb relative change of gravity: a run that differs only by round-off, to see the
-     *     spread (a {@code @perturb} suffix of the spec overrides it for that run)
-     */
-    static Result run(String spec, double seconds, double warmup, double gapLimit, double perturb) {
-        String[] at = spec.split("@");
-        double dg = at.length > 1 ? Double.parseDouble(at[1]) : perturb;
-        String[] p = at[0].split(":");
-        ContactModel c = ContactModel.valueOf(p[0]);
-        double step = Double.parseDouble(p[1]);
-        boolean fit = p.length < 3 || p[2].equals("fit");
-        double floor = p.length < 4 ? 0.1 : Double.parseDouble(p[3]);
-        int quick = p.length < 5 ? 0 : Integer.parseInt(p[4]);
-        OdeOptions o = OdeOptions.defaults().withContacts(c).withFittedDamping(fit).withStiffnessFloor(floor)
-                .withGapFraction(gapLimit).withQuickStep(quick);
-        WormConfig cfg = config(step);
-        if (dg != 0) {
-            Environment e = cfg.environment();
-            cfg = new WormConfig(cfg.body(), cfg.muscles(), new Environment(e.gravityMPerS2() * (1 + dg), e.friction()),
-                    cfg.cpg(), cfg.numerics());
-        }
-        return run(at[0] + (dg != 0 ? " (g×(1+" + dg + "))" : ""), cfg, o, seconds, warmup);
+        return new Result(spec, g, 1000 * g.run().cpuS() / total, 100 * worm[0].worstGapFraction(),
+                (double) worm[0].solves() / total, (double) rows[0] / total);
     }
 
     public static void main(String[] args) {
         double seconds = 20;
         double warmup = 5;
-        double gapLimit = 0.01;
-        double perturb = 0;
+        String preset = null;
         boolean showBends = false;
         List<String> specs = new ArrayList<>();
         for (String a : args) {
@@ -110,25 +101,24 @@ public final class OdeWormProbe {
                 seconds = Double.parseDouble(a.substring(8));
             } else if (a.startsWith("warmup=")) {
                 warmup = Double.parseDouble(a.substring(7));
-            } else if (a.startsWith("gap=")) {
-                gapLimit = Double.parseDouble(a.substring(4));
-            } else if (a.startsWith("perturb=")) {
-                perturb = Double.parseDouble(a.substring(8));
+            } else if (a.startsWith("preset=")) {
+                preset = a.substring(7);
             } else if (a.equals("bends")) {
                 showBends = true;
             } else {
                 specs.add(a);
             }
         }
-        System.out.printf(Locale.ROOT, "# %g s simulated, measured after %g s%n", seconds, warmup);
-        System.out.println("| run | wall ms/step | CPU ms/step | × real time (CPU) | max gap % | contacts | fwd speed µm/s | net µm/s | amplitude % | freq Hz"
-                + " | max bend dev % | Δspeed % | Δamp % | Δ mean bend % |");
-        System.out.println("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+        System.out.printf(Locale.ROOT, "# %g s simulated, measured after %g s%s%n", seconds, warmup,
+                preset == null ? "" : ", preset " + preset);
+        System.out.println("| run | CPU ms/step | × real time (CPU) | solves/step | agar rows | max gap % | fwd speed µm/s"
+                + " | amplitude % | freq Hz | Δspeed % | Δamp % | max Δbend % (joint) |");
+        System.out.println("|---|---|---|---|---|---|---|---|---|---|---|---|");
         Result ref = null;
         for (String spec : specs) {
             Result r;
             try {
-                r = run(spec, seconds, warmup, gapLimit, perturb);
+                r = run(spec, preset, seconds, warmup);
             } catch (SimulationFailure e) {
                 System.out.println("| " + spec + " | FAILED: " + e.getMessage() + " |");
                 continue;
@@ -138,10 +128,10 @@ public final class OdeWormProbe {
             }
             ClipFeatures f = r.gait().features();
             GaitDeviation d = new GaitDeviation(ref.gait(), r.gait());
-            System.out.printf(Locale.ROOT, "| %s | %.2f | %.2f | %.2f | %.2f | %.1f | %.1f | %.1f | %.2f | %.3f | %.1f | %+.1f | %+.1f | %+.1f |%n",
-                    r.label(), r.msPerStep(), r.cpuMsPerStep(), r.gait().cpuRealTimeFactor(), r.gapPercent(), r.contacts(),
-                    f.meanForwardSpeedUmPerS(), f.netDisplacementUm() / f.durationS(), f.amplitudePercent(), f.frequencyHz(),
-                    100 * Math.abs(d.bend(d.worstJoint())), 100 * d.speed(), 100 * d.amplitude(), 100 * d.meanBend());
+            System.out.printf(Locale.ROOT, "| %s | %.3f | %.2f | %.2f | %.0f | %.1f | %.2f | %.2f | %.3f | %+.2f | %+.2f | %.1f (J%d) |%n",
+                    r.label(), r.cpuMsPerStep(), r.gait().cpuRealTimeFactor(), r.solvesPerStep(), r.rows(),
+                    r.gapPercent(), f.meanForwardSpeedUmPerS(), f.amplitudePercent(), f.frequencyHz(),
+                    100 * d.speed(), 100 * d.amplitude(), 100 * Math.abs(d.bend(d.worstJoint())), d.worstJoint());
             if (showBends) {
                 StringBuilder b = new StringBuilder("  bends:");
                 for (double x : r.gait().meanAbsBendRad()) {

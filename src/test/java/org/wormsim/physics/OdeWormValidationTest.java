@@ -1,5 +1,6 @@
 package org.wormsim.physics;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -16,9 +17,9 @@ class OdeWormValidationTest {
         // an absurdly tight limit makes round-off in the first step a "gap"
         try (OdeWorm w = new OdeWorm(config, OdeOptions.defaults().withGapFraction(1e-15))) {
             SimulationFailure f = assertThrows(SimulationFailure.class, () -> w.step(MuscleActivations.relaxed(24)));
-            assertTrue(f.getMessage().matches("simulation failed at t = 0\\.0050 s: joint J\\d+ pulled apart by .* µm \\(limit .* µm\\)"),
+            assertTrue(f.getMessage().matches("simulation failed at t = [0-9.]+ s: joint J\\d+ pulled apart by .* µm \\(limit .* µm\\)"),
                     f.getMessage());
-            assertTrue(f.timeS() > 0);
+            assertEquals(config.numerics().stepS(), f.timeS(), 1e-12, "fails at the end of the first step");
         }
     }
 

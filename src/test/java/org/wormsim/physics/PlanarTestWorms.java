@@ -1,5 +1,6 @@
 package org.wormsim.physics;
 
+import java.util.List;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Engine;
 import org.wormsim.model.Friction;
@@ -16,9 +17,12 @@ final class PlanarTestWorms {
     private PlanarTestWorms() {
     }
 
-    /** The default worm on the planar engine at {@code stepMs}, control every 10 ms. */
+    /**
+     * The paper's worm (preset {@code paper}: Coulomb friction, whose solver these tests exercise) on
+     * the planar engine at {@code stepMs}, control every 10 ms.
+     */
     static WormConfig config(double stepMs) {
-        return ConfigLoader.model().defaults().withNumerics(new Numerics(Engine.PLANAR, stepMs, 10));
+        return ConfigLoader.model().load("paper", null, List.of()).withNumerics(new Numerics(Engine.PLANAR, stepMs, 10));
     }
 
     static WormConfig config(double stepMs, double axial, double lateral) {

@@ -35,7 +35,7 @@ import org.wormsim.video.VideoSink;
 import picocli.CommandLine;
 
 /**
- * Round trip: a clip of the planar engine's worm, rendered to H.264, analysed by
+ * Round trip: a clip of the paper's worm (preset {@code paper}) on the planar engine, rendered to H.264, analysed by
  * {@code wormsim analyze}, head-tagged where the truth's head is in the first frame (as a user
  * would click) and cut into Table 1 points, recovers the ground truth written beside the clip:
  * median point error ≤ 1.5 px, centroid speed within 5%, mean |bend| of every joint within 3°
@@ -127,7 +127,7 @@ class RoundTripTest {
     void analyzerRecoversTheGroundTruthOfARenderedClip(@TempDir Path dir) throws Exception {
         GlAssumptions.assumeOffscreenGl();
         var s = new MicroscopeClip.Settings(8.0, 5, 640, 480, 4.0, false, 11);
-        WormConfig cfg = ConfigLoader.model().load(null, List.of("numerics.engine=PLANAR"));
+        WormConfig cfg = ConfigLoader.model().load("paper", null, List.of("numerics.engine=PLANAR"));
         Errors r;
         try (Simulation sim = new Simulation(new PlanarWorm(cfg), new CpgController(cfg.cpg()), cfg.numerics())) {
             r = roundTrip(sim, body, s, dir);

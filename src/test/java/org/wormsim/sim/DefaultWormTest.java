@@ -11,7 +11,7 @@ import org.wormsim.features.FeatureExtractor;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
-import org.wormsim.model.Friction;
+import org.wormsim.model.Film;
 import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.Physics;
@@ -70,13 +70,19 @@ class DefaultWormTest {
         }
     }
 
+    /**
+     * Resistive-force theory: with isotropic drag an undulating body in the overdamped limit has no
+     * net thrust (the drag of every piece opposes its own velocity whatever its direction), so the
+     * worm makes (nearly) no progress; thrust comes from the anisotropy alone.
+     */
     @Test
-    void isotropicFrictionLeavesUnderATenthOfTheProgress() {
+    void isotropicDragLeavesUnderATenthOfTheProgress() {
         ClipFeatures aniso = run(DEFAULTS, 20);
-        double mu = DEFAULTS.environment().friction().lateral();
-        ClipFeatures iso = run(DEFAULTS.withFriction(new Friction(mu, mu)), 20);
-        assertTrue(Math.abs(iso.netDisplacementUm()) < 0.1 * aniso.netDisplacementUm(),
-                "isotropic " + iso.netDisplacementUm() + " µm vs anisotropic " + aniso.netDisplacementUm() + " µm");
+        Film f = DEFAULTS.environment().film();
+        Film iso = new Film(f.lateralDragNsPerM2(), f.lateralDragNsPerM2(), f.adhesionNPerM());
+        ClipFeatures isotropic = run(DEFAULTS.withEnvironment(DEFAULTS.environment().withFilm(iso)), 20);
+        assertTrue(Math.abs(isotropic.netDisplacementUm()) < 0.1 * aniso.netDisplacementUm(),
+                "isotropic " + isotropic.netDisplacementUm() + " µm vs anisotropic " + aniso.netDisplacementUm() + " µm");
     }
 
     @Test
