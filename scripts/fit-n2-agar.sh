@@ -16,5 +16,5 @@ java -jar "$jar" analyze data/broekmans-omega-turn/Video_S1_omega_turn.avi --roi
 java -jar "$jar" tag "$out/body" --auto
 java -jar "$jar" skeletonize "$out/body" --out "$out/skeletons"
 java -jar "$jar" fit --target "$out/skeletons/Video_S1_omega_turn.skeleton.csv" \
-    --target data/targets/n2-forward-speed.json --out "$out/fit" --force "$@"
+    --target data/targets/n2-forward-speed.json --preset paper --out "$out/fit" --force "$@"
 echo "fitted parameters: $out/fit/fitted.json (the preset resources/presets/n2-agar.json is a copy of it)"

@@ -198,7 +198,7 @@ public final class FitRun {
         return out;
     }
 
-    /** Writes {@code fitted.json}: the keys that differ from the paper's defaults, and the {@code @fit} provenance. */
+    /** Writes {@code fitted.json}: the keys that differ from the default model, and the {@code @fit} provenance. */
     private void writeFitted(Evaluator.Evaluation e) throws IOException {
         ObjectNode out = Json.mapper().createObjectNode();
         ObjectNode fit = provenance.deepCopy();

@@ -9,7 +9,7 @@ package org.wormsim.physics;
  * @param stiffnessFloor lower bound of the linearised joint stiffness, as a fraction of k_s
  * @param contactErp error reduction of the rows that hold support points on the agar
  * @param contactCfm constraint force mixing of those rows, internal units (their compliance: a
- *     regularisation of the rigid support, docs/PHYSICS.md §2)
+ *     regularisation of the rigid support, docs/PHYSICS.md §4.1)
  * @param gapFraction a joint whose anchor points separate by more than this fraction of the shorter
  *     adjacent segment fails the run (default 0.05; measurements may relax it to see the error)
  */

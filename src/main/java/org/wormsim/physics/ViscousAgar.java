@@ -11,7 +11,7 @@ import org.ode4j.ode.OdeHelper;
 import org.wormsim.model.Film;
 
 /**
- * The agar of the viscous law (docs/MODEL.md §3, docs/PHYSICS.md §2) as constraint rows of ode4j's
+ * The agar of the viscous law (docs/MODEL.md §3, docs/PHYSICS.md §4.1) as constraint rows of ode4j's
  * public joints, every one of them unbounded, so that ODE's exact solver factorises each step once
  * and never pivots.
  * <p>
@@ -19,7 +19,7 @@ import org.wormsim.model.Film;
  * anchor A on the line through P in a chosen direction e (A = P − D·e, re-placed before every step):
  * its single row acts on the velocity of P along e. With CFM = 1/c and no error reduction it is a
  * damper of coefficient c, solved implicitly (the force is −c·(e·v_P) at the end of the step); with
- * CFM ≈ 0 and error reduction it holds P on the plane z = 0 (docs/PHYSICS.md §2 on why this, not a
+ * CFM ≈ 0 and error reduction it holds P on the plane z = 0 (docs/PHYSICS.md §4.1 on why this, not a
  * contact joint, whose normal row is bounded).
  * <ul>
  * <li><b>Support.</b> Two bottom corners of each box (one diagonal, alternating from segment to

@@ -148,4 +148,18 @@ class SimulateCommandTest {
         long rows = skeleton.lines().filter(l -> l.matches("^[0-9]+,.*")).count();
         assertTrue(rows >= 1 && rows < 41, rows + " frames kept");
     }
+
+    /** {@code --engine ode} runs the ode4j engine at its own numerics, and the run's folder says so. */
+    @Test
+    void engineOdeRunsTheThreeDimensionalEngineAtItsStepAndRecordsIt() throws Exception {
+        Path out = dir.resolve("ode");
+        CliRun r = CliRun.of("simulate", "--engine", "ode", "--seconds", "0.5", "--quiet", "--out", out.toString());
+        assertEquals(0, r.exit(), r.err());
+        var config = org.wormsim.io.Json.mapper().readTree(out.resolve("config.json").toFile());
+        assertEquals("ODE_3D", config.at("/numerics/engine").asText());
+        assertEquals(10, config.at("/numerics/stepMs").asDouble(), 0);
+        var run = org.wormsim.io.Json.mapper().readTree(out.resolve("run.json").toFile());
+        assertEquals("ODE_3D", run.at("/options/engine").asText());
+        assertTrue(run.at("/solver/physicsSteps").asLong() >= 48, run.toString());
+    }
 }

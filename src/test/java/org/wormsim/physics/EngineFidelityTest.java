@@ -13,7 +13,7 @@ import org.wormsim.model.WormConfig;
 
 /**
  * The planar engine against the 3D engine on the default worm (viscous film) under the CPG
- * (docs/PHYSICS.md §4).
+ * (docs/PHYSICS.md §6).
  * <p>
  * The physical argument: the film's drag depends on a segment's velocity and length, not on its
  * load, and its adhesion keeps every support point on the agar (the muscles' and the drag's pull on

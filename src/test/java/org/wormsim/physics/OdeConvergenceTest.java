@@ -13,7 +13,7 @@ import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.WormConfig;
 
 /**
- * The default 3D worm is converged in its numerical settings (docs/PHYSICS.md §3): against a quarter
+ * The default 3D worm is converged in its numerical settings (docs/PHYSICS.md §5): against a quarter
  * of its step (10 ms → 2.5 ms) and against a support compliance (contact CFM) a decade softer and a
  * decade stiffer than the default, its forward speed agrees within 3 %, its amplitude and every
  * joint's mean |bend| within 5 %, on {@value EngineFidelityTest#SECONDS} s runs under the CPG. These are

@@ -21,7 +21,7 @@ import org.wormsim.model.WormConfig;
  *
  * The worm is the paper preset's (Coulomb friction, whose coefficients the arguments set).
  * {@code vs=BASE_STEP_MS} also runs the same worm at that step and prints this run's differences
- * from it ({@link GaitDeviation}), the convergence table of docs/PHYSICS.md §9.3.
+ * from it ({@link GaitDeviation}), the convergence table of docs/PHYSICS.md §8.3.
  */
 public final class PlanarProbe {
     private PlanarProbe() {

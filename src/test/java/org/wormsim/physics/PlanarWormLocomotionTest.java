@@ -15,7 +15,7 @@ import org.wormsim.model.WormConfig;
 /**
  * Whole runs of the planar engine under the CPG, measured by the feature extractor ({@link EngineGait}):
  * head-first crawling with a travelling wave, isotropic friction, step convergence (docs/MODEL.md §5),
- * friction rounding, determinism and long-run integrity (docs/PHYSICS.md §9.3–9.4).
+ * friction rounding, determinism and long-run integrity (docs/PHYSICS.md §8.3–8.4).
  */
 class PlanarWormLocomotionTest {
     /** Runs the CPG for {@code seconds} and measures the frames after the first two CPG periods (6.6 s). */
