@@ -79,9 +79,19 @@ public final class SimulateCommand implements Callable<Integer> {
             o.print(summary.text(out));
             o.flush();
         }
+        if (rec.tooManyUnconverged()) {
+            err.println(String.format(java.util.Locale.ROOT, "wormsim: %d of %d steps (%.1f %%, more than the %.0f %% a"
+                    + " converged run allows) did not converge and were redone as smaller steps, the first at t = %.4f s;"
+                    + " lower numerics.stepMs (run.json: solver)", rec.unconvergedSteps(), rec.physicsSteps(),
+                    100.0 * rec.unconvergedSteps() / rec.physicsSteps(), 100 * Recording.MAX_UNCONVERGED_FRACTION,
+                    rec.firstUnconvergedTimeS()));
+            err.flush();
+            return 1;
+        }
         if (rec.unconvergedSteps() > 0) {
-            err.println("wormsim: warning: " + rec.unconvergedSteps() + " of " + rec.physicsSteps()
-                    + " step solves did not converge and were redone as smaller steps (run.json: solver)");
+            err.println(String.format(java.util.Locale.ROOT, "wormsim: warning: %d of %d step solves did not converge"
+                    + " and were redone as smaller steps, the first at t = %.4f s (run.json: solver)",
+                    rec.unconvergedSteps(), rec.physicsSteps(), rec.firstUnconvergedTimeS()));
             err.flush();
         }
         if (!rec.complete()) {

@@ -104,6 +104,10 @@ public final class RunOutput {
         ObjectNode solver = run.putObject("solver");
         solver.put("physicsSteps", rec.physicsSteps());
         solver.put("unconvergedSteps", rec.unconvergedSteps());
+        if (rec.unconvergedSteps() > 0) {
+            solver.put("firstUnconvergedTimeS", rec.firstUnconvergedTimeS());
+        }
+        solver.put("maxUnconvergedFraction", Recording.MAX_UNCONVERGED_FRACTION);
         if (!rec.complete()) {
             run.put("failure", rec.failure().getMessage());
         }

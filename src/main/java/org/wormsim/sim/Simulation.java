@@ -18,6 +18,7 @@ public final class Simulation implements AutoCloseable {
     private final double stepS;
     private long steps;
     private MuscleActivations activations;
+    private double firstRedoS = Double.NaN;
 
     public Simulation(WormPhysics physics, Controller controller, Numerics numerics) {
         this.physics = physics;
@@ -40,6 +41,11 @@ public final class Simulation implements AutoCloseable {
         return physics.unconvergedSteps();
     }
 
+    /** Time at the end of the first step the engine had to redo, s; NaN if none. */
+    public double firstUnconvergedTimeS() {
+        return firstRedoS;
+    }
+
     public double stepS() {
         return stepS;
     }
@@ -59,8 +65,12 @@ public final class Simulation implements AutoCloseable {
         if (steps % stepsPerControl == 0) {
             activations = controller.update(timeS(), physics.snapshot());
         }
+        long redone = physics.unconvergedSteps();
         physics.step(activations);
         steps++;
+        if (Double.isNaN(firstRedoS) && physics.unconvergedSteps() > redone) {
+            firstRedoS = timeS();
+        }
     }
 
     /** Steps until the time reaches {@code timeS} (to within half a step). */

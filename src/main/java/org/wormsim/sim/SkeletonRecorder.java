@@ -43,9 +43,9 @@ public final class SkeletonRecorder {
         });
         try {
             sampler.runToEnd();
-            return new Recording(frames, null, sim.steps(), sim.unconvergedSteps());
+            return new Recording(frames, null, sim.steps(), sim.unconvergedSteps(), sim.firstUnconvergedTimeS());
         } catch (SimulationFailure f) {
-            return new Recording(frames, f, sim.steps(), sim.unconvergedSteps());
+            return new Recording(frames, f, sim.steps(), sim.unconvergedSteps(), sim.firstUnconvergedTimeS());
         }
     }
 
