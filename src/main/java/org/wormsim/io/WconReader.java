@@ -2,187 +2,256 @@ package org.wormsim.io;
 
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
+import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.time.LocalDate;
+import java.time.LocalDateTime;
+import java.time.OffsetDateTime;
+import java.time.format.DateTimeParseException;
+import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Arrays;
+import java.util.Deque;
+import java.util.Iterator;
 import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
-import org.wormsim.skeleton.FrameStatus;
-import org.wormsim.skeleton.LengthUnit;
-import org.wormsim.skeleton.SkeletonFrame;
+import java.util.Set;
 import org.wormsim.skeleton.SkeletonSeries;
-import org.wormsim.skeleton.Spine;
 
 /**
- * Reads a WCON file (ours, or another tracker's) into a skeleton series: one worm ({@code data}
- * as one record or an array of records with a single {@code id}), {@code t} and {@code x}/{@code y}
- * per time, the same number of points at every time. Units: x, y in um/µm/micrometers, mm (× 1000)
- * or pixels/px (the series is then in px); t in s or ms. {@code head: "R"} reverses the points so
- * that the head comes first; "L" or absent keeps them. The frame rate is {@code metadata.fps} when
- * present, else 1 / the median time step; times without a record become {@code no_worm} frames.
+ * Reads WCON (Worm tracker Commons Object Notation; docs/FORMATS.md lists the rules implemented):
+ * the file given and every chunk its {@code files} names, transitively, from the file's folder,
+ * plain or zipped; all units converted to s and µm (px stays px); every worm id its own skeleton
+ * series ({@link WconFrames}); {@code metadata} checked and carried in each series' provenance
+ * ({@code wcon_metadata}, with {@code wcon_custom} and {@code wcon_record_custom} for the custom
+ * {@code @} fields). Files written by wormsim carry their frame indices, frame rate, segmentation
+ * and provenance in {@code @wormsim} and are read back exactly. A file that breaks a rule gives an
+ * {@link InputException} naming the file, the record and the rule.
  */
 public final class WconReader {
-    private WconReader() {
-    }
+    /** What our own writer puts in {@code @wormsim}. */
+    static final String OURS = "@wormsim";
+    static final Set<String> METADATA = Set.of("lab", "who", "timestamp", "temperature", "humidity", "arena", "food",
+            "media", "sex", "stage", "age", "strain", "image_orientation", "protocol", "interpolate", "software",
+            "settings");
 
-    public static SkeletonSeries read(Path file) {
-        JsonNode root;
-        try {
-            root = Json.mapper().readTree(file.toFile());
-        } catch (NoSuchFileException | java.io.FileNotFoundException e) {
-            throw new InputException(file + ": no such file");
-        } catch (JsonProcessingException e) {
-            throw new InputException(file + ": not valid JSON: " + e.getOriginalMessage());
-        } catch (IOException e) {
-            throw new InputException(file + ": cannot read: " + e.getMessage());
-        }
-        try {
-            return parse(root);
-        } catch (IllegalArgumentException e) {
-            throw new InputException(file + ": " + e.getMessage());
-        }
-    }
-
-    static SkeletonSeries parse(JsonNode root) {
-        JsonNode units = need(root, "units");
-        double scale = lengthScale(need(units, "x").asText());
-        LengthUnit unit = scale < 0 ? LengthUnit.PX : LengthUnit.UM;
-        scale = Math.abs(scale);
-        double tScale = units.path("t").asText("s").equals("ms") ? 1e-3 : 1;
-        JsonNode data = need(root, "data");
-        List<JsonNode> records = new ArrayList<>();
-        if (data.isArray()) {
-            data.forEach(records::add);
-        } else {
-            records.add(data);
-        }
-        String id = null;
-        List<double[]> rows = new ArrayList<>();
-        for (JsonNode rec : records) {
-            String rid = rec.path("id").asText("");
-            if (id != null && !id.equals(rid)) {
-                throw new IllegalArgumentException("holds more than one worm (ids '" + id + "' and '" + rid
-                        + "'); one worm per file is supported");
-            }
-            id = rid;
-            String head = rec.path("head").asText("L");
-            if (head.equals("?")) {
-                throw new IllegalArgumentException("WCON without a head (head \"?\", e.g. the analyzer's paths): "
-                        + "tag and skeletonize the body file first");
-            }
-            boolean reverse = head.equals("R");
-            JsonNode t = need(rec, "t");
-            JsonNode xs = need(rec, "x");
-            JsonNode ys = need(rec, "y");
-            boolean single = !t.isArray();
-            int n = single ? 1 : t.size();
-            for (int i = 0; i < n; i++) {
-                JsonNode x = single ? xs : xs.get(i);
-                JsonNode y = single ? ys : ys.get(i);
-                if (x == null || y == null || !x.isArray() || x.size() != y.size() || x.size() < 2) {
-                    throw new IllegalArgumentException("time " + i + ": x and y must be arrays of equal length >= 2");
-                }
-                double[] row = new double[1 + 2 * x.size()];
-                row[0] = (single ? t : t.get(i)).asDouble() * tScale;
-                for (int k = 0; k < x.size(); k++) {
-                    int src = reverse ? x.size() - 1 - k : k;
-                    row[1 + 2 * k] = x.get(src).asDouble() * scale;
-                    row[2 + 2 * k] = y.get(src).asDouble() * scale;
-                }
-                rows.add(row);
-            }
-        }
-        if (rows.isEmpty()) {
-            throw new IllegalArgumentException("no frames in 'data'");
-        }
-        rows.sort((a, b) -> Double.compare(a[0], b[0]));
-        int points = (rows.get(0).length - 1) / 2;
-        for (double[] row : rows) {
-            if ((row.length - 1) / 2 != points) {
-                throw new IllegalArgumentException("frames have different numbers of points (" + points + " and "
-                        + (row.length - 1) / 2 + ")");
-            }
-        }
-        JsonNode meta = root.path("metadata");
-        double fps = meta.path("fps").asDouble(Double.NaN);
-        if (!(fps > 0)) {
-            fps = 1 / medianStep(rows);
-        }
-        List<SkeletonFrame> frames = frames(rows, fps);
-        Map<String, String> prov = new LinkedHashMap<>();
-        prov.put("source_format", "wcon");
-        if (meta.has("software")) {
-            prov.put("source_software", meta.get("software").asText());
-        }
-        if (meta.path("frame_of_reference").isTextual()) {
-            prov.put("frame_of_reference", meta.get("frame_of_reference").asText());
-        }
-        String seg = meta.path("segmentation").asText("wcon");
-        return new SkeletonSeries(unit, points, Double.isFinite(fps) && fps > 0 ? fps : 1, seg, prov, frames);
+    /**
+     * One worm of a WCON data set.
+     *
+     * @param id its id as text
+     * @param series its frames
+     */
+    public record Worm(String id, SkeletonSeries series) {
     }
 
     /**
-     * Frames at index round((t − t₀)·fps); indices that no record fills become {@code no_worm}
-     * frames, so that gaps stay gaps. Falls back to consecutive indices when two records would
-     * share an index.
+     * A WCON data set.
+     *
+     * @param worms every worm, in order of first appearance
+     * @param files every file read (the one given, then its chunks)
      */
-    private static List<SkeletonFrame> frames(List<double[]> rows, double fps) {
-        double t0 = rows.get(0)[0];
-        long[] idx = new long[rows.size()];
-        boolean regular = true;
-        for (int i = 0; i < rows.size(); i++) {
-            idx[i] = Math.round((rows.get(i)[0] - t0) * fps);
-            regular &= i == 0 || idx[i] > idx[i - 1];
+    public record Contents(List<Worm> worms, List<Path> files) {
+        /** The ids, comma separated. */
+        public String ids() {
+            return String.join(", ", worms.stream().map(Worm::id).toList());
         }
-        regular &= idx[idx.length - 1] < 10L * rows.size() + 1000;
-        List<SkeletonFrame> frames = new ArrayList<>();
-        for (int i = 0; i < rows.size(); i++) {
-            double[] row = rows.get(i);
-            if (regular) {
-                while (frames.size() < idx[i]) {
-                    frames.add(new SkeletonFrame(frames.size(), t0 + frames.size() / fps, FrameStatus.NO_WORM, null));
+    }
+
+    private WconReader() {
+    }
+
+    /** The only worm of {@code file}; a file of several worms is refused with their ids. */
+    public static SkeletonSeries read(Path file) {
+        Contents c = readAll(file);
+        if (c.worms().size() != 1) {
+            throw new InputException(file + ": holds " + c.worms().size() + " worms (ids " + c.ids()
+                    + "); pick one with --id");
+        }
+        return c.worms().get(0).series();
+    }
+
+    /** Every worm of {@code file} and of the chunks it names. */
+    public static Contents readAll(Path file) {
+        Deque<Path> todo = new ArrayDeque<>(List.of(file));
+        Set<Path> seen = new LinkedHashSet<>();
+        WconRecords records = new WconRecords();
+        WconChunk first = null;
+        while (!todo.isEmpty()) {
+            Path p = todo.removeFirst();
+            if (!seen.add(p.toAbsolutePath().normalize())) {
+                continue;
+            }
+            WconChunk c = WconChunk.read(p);
+            if (first == null) {
+                first = c;
+            } else if (c.units().get("x").isPixel() != first.units().get("x").isPixel()) {
+                throw broken(p, "units", "pixels in one chunk, physical lengths in another", "chunks of one data set"
+                        + " use one kind of length");
+            }
+            records.add(c);
+            todo.addAll(c.neighbours());
+        }
+        JsonNode root = first.root();
+        JsonNode meta = metadata(file, root.get("metadata"));
+        boolean legacy = meta.path("software").isTextual();
+        boolean pixels = first.units().get("x").isPixel();
+        List<WconRecords.Worm> worms = records.worms();
+        if (worms.isEmpty()) {
+            throw broken(file, "data", "holds no record", "a WCON file to measure has data records");
+        }
+        JsonNode ours = root.path(OURS);
+        List<Worm> out = new ArrayList<>();
+        for (WconRecords.Worm w : worms) {
+            Map<String, String> prov = provenance(root, meta, legacy, w, worms.size() == 1 ? ours : null);
+            double fps = ours.path("fps").asDouble(legacy ? meta.path("fps").asDouble(Double.NaN) : Double.NaN);
+            String seg = ours.path("segmentation").asText(legacy ? meta.path("segmentation").asText("wcon") : "wcon");
+            try {
+                out.add(new Worm(w.id(), WconFrames.series(w, pixels, fps, seg, prov, worms.size() == 1 ? ours : null)));
+            } catch (IllegalArgumentException e) {
+                throw new InputException(file + ": id '" + w.id() + "': " + e.getMessage());
+            }
+        }
+        return new Contents(out, List.copyOf(seen));
+    }
+
+    /** The failure of a WCON rule, as one line naming file, place and rule. */
+    static InputException broken(Path file, String where, String what, String rule) {
+        return new InputException(file + ": " + where + ": " + what + " (WCON rule: " + rule + ")");
+    }
+
+    private static JsonNode metadata(Path file, JsonNode meta) {
+        if (meta == null || meta.isNull()) {
+            return JsonNodeFactory.instance.objectNode();
+        }
+        if (!meta.isObject()) {
+            throw broken(file, "metadata", "is not an object", "metadata is an object");
+        }
+        JsonNode sw = meta.get("software");
+        boolean legacy = sw != null && sw.isTextual() && sw.asText().startsWith("wormsim ");
+        for (Iterator<String> it = meta.fieldNames(); it.hasNext() && !legacy;) {
+            String k = it.next();
+            if (!METADATA.contains(k) && !k.startsWith("@")) {
+                throw broken(file, "metadata", "unknown field '" + k + "'", "metadata fields are " + String.join(", ",
+                        METADATA.stream().sorted().toList()) + ", or custom ones starting with '@'");
+            }
+        }
+        if (sw != null && !legacy) {
+            List<JsonNode> list = new ArrayList<>();
+            if (sw.isArray()) {
+                sw.forEach(list::add);
+            } else {
+                list.add(sw);
+            }
+            for (JsonNode s : list) {
+                if (!s.isObject() || (s.has("name") && !s.get("name").isTextual())
+                        || (s.has("version") && !(s.get("version").isTextual() || s.get("version").isNumber()))) {
+                    throw broken(file, "metadata.software", "is " + s.getNodeType().name().toLowerCase(java.util.Locale.ROOT)
+                            + " " + s, "software is an object {name, version, …} or an array of them");
                 }
             }
-            frames.add(SkeletonFrame.ok(frames.size(), row[0], Spine.of(Arrays.copyOfRange(row, 1, row.length))));
         }
-        return frames;
+        JsonNode ts = meta.get("timestamp");
+        if (ts != null && !(ts.isTextual() && isoTime(ts.asText()))) {
+            throw broken(file, "metadata.timestamp", ts + " is not a date and time",
+                    "timestamp is ISO 8601, e.g. 2012-04-23T18:25:43.511Z");
+        }
+        return meta;
     }
 
-    /** µm per file unit; negative for pixels (magnitude 1). */
-    private static double lengthScale(String u) {
-        switch (u.toLowerCase(Locale.ROOT)) {
-            case "um", "µm", "micrometer", "micrometers", "micrometre", "micrometres", "microns":
-                return 1;
-            case "mm":
-                return 1000;
-            case "pixels", "pixel", "px":
-                return -1;
-            default:
-                throw new IllegalArgumentException("unsupported length unit '" + u + "' (um, mm or pixels)");
+    private static boolean isoTime(String s) {
+        for (java.util.function.Consumer<String> parse : List.<java.util.function.Consumer<String>>of(OffsetDateTime::parse,
+                LocalDateTime::parse, LocalDate::parse)) {
+            try {
+                parse.accept(s);
+                return true;
+            } catch (DateTimeParseException e) {
+                // try the next form
+            }
+        }
+        return false;
+    }
+
+    private static Map<String, String> provenance(JsonNode root, JsonNode meta, boolean legacy, WconRecords.Worm w,
+            JsonNode ours) {
+        Map<String, String> p = new LinkedHashMap<>();
+        if (ours != null && ours.path("provenance").isObject()) {
+            ours.get("provenance").fields().forEachRemaining(e -> p.put(e.getKey(), e.getValue().asText()));
+            if (ours.has("settings")) {
+                p.put("settings", compact(ours.get("settings")));
+            }
+        } else if (legacy) {
+            meta.fields().forEachRemaining(e -> {
+                if (!List.of("software", "segmentation", "fps").contains(e.getKey())) {
+                    p.put(e.getKey(), e.getValue().asText());
+                }
+            });
+        }
+        p.put("source_format", "wcon");
+        p.put("wcon_id", w.id());
+        if (meta.has("software")) {
+            p.put("source_software", software(meta.get("software")));
+        }
+        if (!legacy && ours == null) {
+            p.putIfAbsent("frame_of_reference", "plate (WCON positions)");
+        }
+        ObjectNode m = meta.deepCopy();
+        if (!legacy && !m.isEmpty()) {
+            p.put("wcon_metadata", compact(m));
+        }
+        ObjectNode custom = JsonNodeFactory.instance.objectNode();
+        root.fields().forEachRemaining(e -> {
+            if (e.getKey().startsWith("@") && !e.getKey().equals(OURS)) {
+                custom.set(e.getKey(), e.getValue());
+            }
+        });
+        if (!custom.isEmpty()) {
+            p.put("wcon_custom", compact(custom));
+        }
+        ArrayNode rec = JsonNodeFactory.instance.arrayNode();
+        for (ObjectNode o : w.customFields()) {
+            ObjectNode c = o.deepCopy();
+            c.remove(OURS);
+            if (!c.isEmpty()) {
+                rec.add(c);
+            }
+        }
+        if (!rec.isEmpty()) {
+            p.put("wcon_record_custom", compact(rec));
+        }
+        return p;
+    }
+
+    /** "name version" of each software entry, joined by "; ". */
+    private static String software(JsonNode sw) {
+        if (sw.isTextual()) {
+            return sw.asText();
+        }
+        List<String> names = new ArrayList<>();
+        for (JsonNode s : sw.isArray() ? sw : JsonNodeFactory.instance.arrayNode().add(sw)) {
+            names.add((s.path("name").asText("?") + " " + s.path("version").asText("")).trim());
+        }
+        return String.join("; ", names);
+    }
+
+    static String compact(JsonNode n) {
+        try {
+            return Json.mapper().writer().without(com.fasterxml.jackson.databind.SerializationFeature.INDENT_OUTPUT)
+                    .writeValueAsString(n);
+        } catch (JsonProcessingException e) {
+            throw new IllegalStateException(e);
         }
     }
 
-    private static double medianStep(List<double[]> rows) {
-        double[] d = new double[Math.max(0, rows.size() - 1)];
-        for (int i = 1; i < rows.size(); i++) {
-            d[i - 1] = rows.get(i)[0] - rows.get(i - 1)[0];
+    /** Parses JSON text kept in a provenance entry. */
+    static JsonNode parse(String json) {
+        try {
+            return Json.mapper().readTree(json);
+        } catch (IOException e) {
+            return JsonNodeFactory.instance.textNode(json);
         }
-        if (d.length == 0) {
-            return 1;
-        }
-        Arrays.sort(d);
-        return d[d.length / 2] > 0 ? d[d.length / 2] : 1;
-    }
-
-    private static JsonNode need(JsonNode n, String key) {
-        JsonNode v = n.get(key);
-        if (v == null || v.isNull()) {
-            throw new IllegalArgumentException("missing '" + key + "'");
-        }
-        return v;
     }
 }

@@ -17,7 +17,9 @@ public enum FrameStatus {
     /** The frame could not be decoded. */
     DECODE_ERROR,
     /** A centre line was found but head tracking could not tell its head end from its tail. */
-    HEAD_UNKNOWN;
+    HEAD_UNKNOWN,
+    /** Only the worm's position (a centroid or single point) is known, no centre line: WCON from centroid trackers. */
+    CENTROID_ONLY;
 
     /** Token used in files, e.g. {@code no_worm}. */
     public String token() {

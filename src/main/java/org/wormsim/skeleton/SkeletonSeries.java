@@ -8,7 +8,8 @@ import java.util.Map;
  * The frames of one skeleton file, head first, with what they mean.
  *
  * @param unit coordinate unit
- * @param points points per frame (N+1 for N segments)
+ * @param points points per frame (N+1 for N segments), or 1 for a centroid-only series (the
+ *     worm's position per frame, e.g. from a centroid tracker)
  * @param fps nominal frame rate, frames/s &gt; 0
  * @param segmentation how the points were placed, e.g. {@code table1} or {@code uniform}
  * @param provenance free key/value provenance (source, program version, settings), in order
@@ -17,8 +18,8 @@ import java.util.Map;
 public record SkeletonSeries(LengthUnit unit, int points, double fps, String segmentation,
         Map<String, String> provenance, List<SkeletonFrame> frames) {
     public SkeletonSeries {
-        if (points < 2) {
-            throw new IllegalArgumentException("a skeleton needs at least 2 points, got " + points);
+        if (points < 1) {
+            throw new IllegalArgumentException("a skeleton needs at least 1 point, got " + points);
         }
         if (!(fps > 0) || !Double.isFinite(fps)) {
             throw new IllegalArgumentException("fps must be > 0, got " + fps);
@@ -31,6 +32,11 @@ public record SkeletonSeries(LengthUnit unit, int points, double fps, String seg
                         + " points, expected " + points);
             }
         }
+    }
+
+    /** Whether frames hold only the worm's position (one point), no centre line. */
+    public boolean centroidOnly() {
+        return points == 1;
     }
 
     /** Number of frames with a skeleton. */

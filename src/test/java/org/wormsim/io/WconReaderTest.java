@@ -1,64 +1,192 @@
 package org.wormsim.io;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
+import java.util.zip.ZipEntry;
+import java.util.zip.ZipOutputStream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvFileSource;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.LengthUnit;
+import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 
+/**
+ * The reader on test files written from the WCON rules (src/test/resources/wcon, one per rule;
+ * broken/expected.csv gives, for each file that breaks a rule, where and what the message names).
+ * Expected coordinates are worked out by hand from each file's units and offsets.
+ */
 class WconReaderTest {
+    static final Path FILES = Path.of("src", "test", "resources", "wcon");
+
     @TempDir
     Path dir;
 
-    private Path file(String json) throws Exception {
-        Path f = dir.resolve("w.wcon");
-        Files.writeString(f, json);
-        return f;
+    private static WconReader.Contents read(String name) {
+        return WconReader.readAll(FILES.resolve(name));
+    }
+
+    private static SkeletonFrame frame(SkeletonSeries s, int i) {
+        return s.frames().get(i);
     }
 
     @Test
-    void readsAnotherTrackersFileInMillimetresWithHeadAtTheEndAndAGap() throws Exception {
-        Path f = file("{\"units\":{\"t\":\"s\",\"x\":\"mm\",\"y\":\"mm\"},\"metadata\":{\"fps\":10},"
-                + "\"data\":[{\"id\":\"w1\",\"t\":[0,0.1,0.4],\"head\":\"R\","
-                + "\"x\":[[0,0.5,1],[0,0.5,1],[0,0.5,1]],\"y\":[[0,0,0],[1,1,1],[2,2,2]]}]}");
+    void everyIdOfAMultiWormFileIsItsOwnWormWithNumericIdsAsText() {
+        WconReader.Contents c = read("multi-worm.wcon");
 
-        SkeletonSeries s = WconReader.read(f);
+        assertEquals(List.of("1", "w2", "3"), c.worms().stream().map(WconReader.Worm::id).toList());
+        SkeletonSeries w1 = c.worms().get(0).series();
+        assertEquals(3, w1.frames().size());
+        assertEquals(30, frame(w1, 2).spine().x(2), 0);
+        assertEquals(52, frame(c.worms().get(1).series(), 1).spine().y(0), 0);
+        assertEquals(-25, frame(c.worms().get(2).series(), 0).spine().x(2), 0, "a record of a single time");
+        assertEquals("w2", c.worms().get(1).series().provenance().get("wcon_id"));
+        InputException one = assertThrows(InputException.class, () -> WconReader.read(FILES.resolve("multi-worm.wcon")));
+        assertTrue(one.getMessage().contains("holds 3 worms (ids 1, w2, 3)"), one.getMessage());
+    }
+
+    @Test
+    void unitsWithPrefixesAndFullNamesConvertToSecondsAndMicrometres() {
+        SkeletonSeries s = read("units.wcon").worms().get(0).series();
 
         assertEquals(LengthUnit.UM, s.unit());
-        assertEquals(3, s.points());
-        assertEquals(5, s.frames().size(), "t = 0, 0.1, (0.2, 0.3 missing), 0.4");
-        assertEquals(FrameStatus.NO_WORM, s.frames().get(2).status());
-        assertEquals(1000, s.frames().get(0).spine().x(0), 1e-9, "head R: last point first");
-        assertEquals(2000, s.frames().get(4).spine().y(0), 1e-9);
+        assertEquals(0.04, frame(s, 1).timeS(), 1e-15, "40 ms");
+        assertEquals(25, s.fps(), 1e-9, "1 / median step");
+        assertEquals(0.1 * 1e4 + 0.11 * 1e3, frame(s, 1).spine().x(1), 1e-9, "x in mm plus ox 0.1 cm");
+        assertEquals(5, frame(s, 1).spine().y(0), 1e-12, "y in micrometres");
     }
 
     @Test
-    void pixelUnitsStayPixelsAndASingleTimeRecordIsAccepted() throws Exception {
-        Path f = file("{\"units\":{\"t\":\"s\",\"x\":\"pixels\",\"y\":\"pixels\"},"
-                + "\"data\":{\"id\":\"1\",\"t\":0.5,\"x\":[1,2],\"y\":[3,4]}}");
+    void offsetsAddToEveryPointOnceOrPerTime() {
+        SkeletonSeries s = read("offsets.wcon").worms().get(0).series();
+
+        assertEquals(1010, frame(s, 0).spine().x(1), 0);
+        assertEquals(2000, frame(s, 0).spine().y(0), 0);
+        assertEquals(1001, frame(s, 1).spine().x(0), 0);
+        assertEquals(3000, frame(s, 1).spine().y(1), 0);
+    }
+
+    @Test
+    void singlePositionsAndCentroidsMakeCentroidOnlyWormsWithOffsetCentroids() {
+        WconReader.Contents c = read("centroids.wcon");
+        SkeletonSeries a = c.worms().get(0).series();
+        SkeletonSeries b = c.worms().get(1).series();
+
+        assertTrue(a.centroidOnly());
+        assertEquals("centroid", a.segmentation());
+        assertEquals(4, a.frames().size());
+        assertEquals(1300, frame(a, 3).spine().x(0), 1e-9);
+        assertEquals(4050, frame(b, 1).spine().x(0), 1e-9, "cx 3.05 mm plus ox 1 mm");
+        assertEquals(4000, frame(b, 1).spine().y(0), 1e-9);
+    }
+
+    @Test
+    void chunksAreFollowedBothWaysFromAnyOneOfThemAndEachKeepsItsUnits() {
+        for (String start : List.of("chunks_0.wcon", "chunks_1.wcon", "chunks_2.wcon")) {
+            WconReader.Contents c = read(start);
+            SkeletonSeries s = c.worms().get(0).series();
+
+            assertEquals(3, c.files().size(), start);
+            assertEquals(List.of(0.0, 1.0, 2.0, 3.0, 4.0), s.frames().stream().map(SkeletonFrame::timeS).toList(), start);
+            assertEquals(5, frame(s, 4).spine().x(1), 1e-9, "0.005 mm");
+        }
+    }
+
+    @Test
+    void aZippedFileReadsLikeThePlainOne() throws Exception {
+        Path zip = dir.resolve("zipped.wcon.zip");
+        try (OutputStream out = Files.newOutputStream(zip); ZipOutputStream z = new ZipOutputStream(out)) {
+            z.putNextEntry(new ZipEntry("zipped.wcon"));
+            z.write(Files.readAllBytes(FILES.resolve("zipped.wcon")));
+            z.closeEntry();
+        }
+
+        SkeletonSeries zipped = WconReader.read(zip);
+        SkeletonSeries plain = WconReader.read(FILES.resolve("zipped.wcon"));
+
+        assertEquals(plain.frames(), zipped.frames());
+        Path notZip = dir.resolve("bad.wcon.zip");
+        Files.writeString(notZip, "{}");
+        InputException e = assertThrows(InputException.class, () -> WconReader.read(notZip));
+        assertTrue(e.getMessage().startsWith(notZip + ": not a zip archive"), e.getMessage());
+    }
+
+    @Test
+    void metadataAndCustomFieldsAreKeptForTheOutputs() {
+        SkeletonSeries s = read("metadata.wcon").worms().get(0).series();
+
+        assertEquals("Tierpsy Tracker 1.5.1", s.provenance().get("source_software"));
+        var meta = WconReader.parse(s.provenance().get("wcon_metadata"));
+        assertEquals("CB4856", meta.get("strain").asText());
+        assertEquals("Behavioural Genomics", meta.get("lab").get("name").asText());
+        assertEquals("2012-04-23T18:25:43.511Z", meta.get("timestamp").asText());
+        assertEquals("plate 7", meta.get("@lab-notes").asText());
+        assertEquals(2, WconReader.parse(s.provenance().get("wcon_custom")).get("@OMG").get("version").asInt());
+        assertEquals(1.6, WconReader.parse(s.provenance().get("wcon_record_custom")).get(0).get("@OMG").get("speed").get(1)
+                .asDouble(), 0);
+    }
+
+    @Test
+    void recordsOfOneIdMergeInTimeOrderAndAgreeingRepeatsCountOnce() {
+        SkeletonSeries s = read("merged-records.wcon").worms().get(0).series();
+
+        assertEquals(List.of(0.0, 0.1, 0.2, 0.3, 0.4), s.frames().stream().map(SkeletonFrame::timeS).toList());
+        assertEquals(4, frame(s, 4).spine().x(0), 0, "head R: the last point comes first");
+        assertEquals(3, frame(s, 3).spine().x(0), 0);
+    }
+
+    @Test
+    void frameRateAndGapsCarryOverAndHeadlessSkeletonsAreRefused() throws Exception {
+        Path f = dir.resolve("gap.wcon");
+        Files.writeString(f, "{\"units\":{\"t\":\"s\",\"x\":\"mm\",\"y\":\"mm\"},\"data\":[{\"id\":\"w1\",\"t\":[0,0.1,0.2,0.5],"
+                + "\"x\":[[0,0.5,1],[0,0.5,1],[0,0.5,1],[0,0.5,1]],\"y\":[[0,0,0],[1,1,1],[2,2,2],[3,3,3]]}]}");
+        SkeletonSeries s = WconReader.read(f);
+        assertEquals(10, s.fps(), 1e-9, "1 / the median time step");
+        assertEquals(6, s.frames().size(), "t = 0, 0.1, 0.2, (0.3, 0.4 missing), 0.5");
+        assertEquals(FrameStatus.NO_WORM, frame(s, 3).status());
+        assertEquals(FrameStatus.OK, frame(s, 5).status());
+
+        Files.writeString(f, "{\"units\":{\"t\":\"s\",\"x\":\"um\",\"y\":\"um\"},\"data\":[{\"id\":\"1\",\"head\":\"?\","
+                + "\"t\":[0],\"x\":[[1,2]],\"y\":[[3,4]]}]}");
+        InputException e = assertThrows(InputException.class, () -> WconReader.read(f));
+        assertTrue(e.getMessage().contains("skeletonize"), e.getMessage());
+    }
+
+    @Test
+    void timesWithOnlyAPositionInASkeletonWormAreCentroidOnlyFrames() throws Exception {
+        Path f = dir.resolve("mixed.wcon");
+        Files.writeString(f, "{\"units\":{\"t\":\"s\",\"x\":\"um\",\"y\":\"um\"},\"data\":[{\"id\":\"1\",\"t\":[0,1,2],"
+                + "\"x\":[[0,1],5,null],\"y\":[[0,0],5,null]}]}");
 
         SkeletonSeries s = WconReader.read(f);
 
-        assertEquals(LengthUnit.PX, s.unit());
-        assertEquals(1, s.frames().size());
+        assertEquals(2, s.points());
+        assertEquals(List.of(FrameStatus.OK, FrameStatus.CENTROID_ONLY, FrameStatus.NO_WORM),
+                s.frames().stream().map(SkeletonFrame::status).toList());
+        assertNull(frame(s, 1).spine());
     }
 
-    @Test
-    void headlessOrMultiWormFilesAreRefusedWithAReason() throws Exception {
-        Path unknown = file("{\"units\":{\"x\":\"um\",\"y\":\"um\"},\"data\":[{\"id\":\"1\",\"head\":\"?\",\"t\":[0],"
-                + "\"x\":[[1,2]],\"y\":[[3,4]]}]}");
-        InputException e = assertThrows(InputException.class, () -> WconReader.read(unknown));
-        assertTrue(e.getMessage().contains("skeletonize"), e.getMessage());
+    @ParameterizedTest(name = "{0}")
+    @CsvFileSource(resources = "/wcon/broken/expected.csv", numLinesToSkip = 1)
+    void aFileBreakingARuleIsOneLineNamingFileRecordAndRule(String file, String where, String what) {
+        Path f = FILES.resolve("broken").resolve(file);
 
-        Path two = file("{\"units\":{\"x\":\"um\",\"y\":\"um\"},\"data\":[{\"id\":\"1\",\"t\":[0],\"x\":[[1,2]],"
-                + "\"y\":[[3,4]]},{\"id\":\"2\",\"t\":[0],\"x\":[[1,2]],\"y\":[[3,4]]}]}");
-        InputException e2 = assertThrows(InputException.class, () -> WconReader.read(two));
-        assertTrue(e2.getMessage().contains("more than one worm"), e2.getMessage());
+        InputException e = assertThrows(InputException.class, () -> WconReader.readAll(f));
+
+        String m = e.getMessage();
+        assertTrue(m.startsWith(f + ": " + where), m);
+        assertTrue(m.contains(what), m);
+        assertTrue(file.equals("not-json.wcon") || m.contains("(WCON rule: "), m);
+        assertFalse(m.contains("\n"), m);
     }
 }

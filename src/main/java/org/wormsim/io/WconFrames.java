@@ -1,0 +1,141 @@
+package org.wormsim.io;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Comparator;
+import java.util.List;
+import java.util.Map;
+import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.skeleton.LengthUnit;
+import org.wormsim.skeleton.SkeletonFrame;
+import org.wormsim.skeleton.SkeletonSeries;
+import org.wormsim.skeleton.Spine;
+
+/**
+ * One WCON worm's time points as a skeleton series. A worm with centre lines (two or more points
+ * per time, one count throughout) is a skeleton series, head first ({@code head: "R"} reversed;
+ * "?" refused); its times with only a single point or a centroid become {@code centroid_only}
+ * frames. A worm with only single points or centroids is a one-point series (the centroid where
+ * given, else the point). Frames sit at index round((t − t₀)·fps), fps the file's or 1 / the
+ * median time step, and indices no time fills are {@code no_worm} frames, so gaps stay gaps (with
+ * consecutive indices instead when two times would share one). Our own files give their frame
+ * indices and the statuses of frames without a centre line in {@code @wormsim}, and are rebuilt
+ * from them exactly.
+ */
+final class WconFrames {
+    private record Row(double t, FrameStatus status, Spine spine) {
+    }
+
+    private WconFrames() {
+    }
+
+    static SkeletonSeries series(WconRecords.Worm w, boolean pixels, double fileFps, String segmentation,
+            Map<String, String> provenance, JsonNode ours) {
+        List<WconRecords.Point> pts = w.points();
+        int points = 0;
+        boolean single = false;
+        for (WconRecords.Point p : pts) {
+            int n = p.xy() == null ? 0 : p.xy().length / 2;
+            if (n >= 2 && p.head().equals("?")) {
+                throw new IllegalArgumentException(p.where() + ": head unknown (\"?\", e.g. the analyzer's paths): "
+                        + "tag and skeletonize the body file first");
+            }
+            if (n >= 2 && points == 0) {
+                points = n;
+            } else if (n >= 2 && n != points) {
+                throw new IllegalArgumentException(p.where() + " has " + n + " points, earlier times " + points
+                        + ": one point count per worm is supported");
+            }
+            single |= n == 1 || (n == 0 && Double.isFinite(p.cx()) && Double.isFinite(p.cy()));
+        }
+        if (points == 0 && !single) {
+            throw new IllegalArgumentException("no positions at any time");
+        }
+        List<Row> rows = new ArrayList<>(pts.size());
+        for (WconRecords.Point p : pts) {
+            rows.add(row(p, points));
+        }
+        double fps = fileFps > 0 ? fileFps : 1 / medianStep(rows);
+        String seg = points == 0 ? "centroid" : segmentation;
+        List<SkeletonFrame> frames = ownFrames(w, rows, ours);
+        if (frames == null) {
+            frames = frames(rows, fps);
+        }
+        return new SkeletonSeries(pixels ? LengthUnit.PX : LengthUnit.UM, Math.max(1, points), fps, seg, provenance,
+                frames);
+    }
+
+    private static Row row(WconRecords.Point p, int points) {
+        double[] xy = p.xy();
+        boolean centroid = Double.isFinite(p.cx()) && Double.isFinite(p.cy());
+        if (points == 0) {
+            return new Row(p.timeS(), FrameStatus.OK, Spine.of(centroid ? new double[] {p.cx(), p.cy()} : xy));
+        }
+        if (xy != null && xy.length >= 4) {
+            Spine s = Spine.of(xy);
+            return new Row(p.timeS(), FrameStatus.OK, p.head().equals("R") ? s.reversed() : s);
+        }
+        return new Row(p.timeS(), xy != null || centroid ? FrameStatus.CENTROID_ONLY : FrameStatus.NO_WORM, null);
+    }
+
+    /**
+     * Frames as wormsim wrote them: the record's {@code @wormsim.frame} indices for its times, and
+     * {@code @wormsim.frames_without_centre_line} for the rest; null when the file does not say.
+     */
+    private static List<SkeletonFrame> ownFrames(WconRecords.Worm w, List<Row> rows, JsonNode ours) {
+        if (ours == null || w.customFields().size() != 1) {
+            return null;
+        }
+        JsonNode idx = w.customFields().get(0).path(WconReader.OURS).path("frame");
+        JsonNode rest = ours.path("frames_without_centre_line");
+        if (!idx.isArray() || idx.size() != rows.size() || !rest.path("frame").isArray()) {
+            return null;
+        }
+        List<SkeletonFrame> frames = new ArrayList<>();
+        for (int i = 0; i < rows.size(); i++) {
+            frames.add(new SkeletonFrame(idx.get(i).asInt(), rows.get(i).t(), rows.get(i).status(), rows.get(i).spine()));
+        }
+        JsonNode f = rest.path("frame");
+        for (int i = 0; i < f.size(); i++) {
+            frames.add(new SkeletonFrame(f.get(i).asInt(), rest.path("t").path(i).asDouble(),
+                    FrameStatus.fromToken(rest.path("status").path(i).asText()), null));
+        }
+        frames.sort(Comparator.comparingInt(SkeletonFrame::index));
+        return frames;
+    }
+
+    private static List<SkeletonFrame> frames(List<Row> rows, double fps) {
+        double t0 = rows.get(0).t();
+        long[] idx = new long[rows.size()];
+        boolean regular = true;
+        for (int i = 0; i < rows.size(); i++) {
+            idx[i] = Math.round((rows.get(i).t() - t0) * fps);
+            regular &= i == 0 || idx[i] > idx[i - 1];
+        }
+        regular &= idx[idx.length - 1] < 10L * rows.size() + 1000;
+        List<SkeletonFrame> frames = new ArrayList<>();
+        for (int i = 0; i < rows.size(); i++) {
+            Row r = rows.get(i);
+            if (regular) {
+                while (frames.size() < idx[i]) {
+                    frames.add(new SkeletonFrame(frames.size(), t0 + frames.size() / fps, FrameStatus.NO_WORM, null));
+                }
+            }
+            frames.add(new SkeletonFrame(frames.size(), r.t(), r.status(), r.spine()));
+        }
+        return frames;
+    }
+
+    private static double medianStep(List<Row> rows) {
+        double[] d = new double[Math.max(0, rows.size() - 1)];
+        for (int i = 1; i < rows.size(); i++) {
+            d[i - 1] = rows.get(i).t() - rows.get(i - 1).t();
+        }
+        if (d.length == 0) {
+            return 1;
+        }
+        Arrays.sort(d);
+        return d[d.length / 2] > 0 ? d[d.length / 2] : 1;
+    }
+}
