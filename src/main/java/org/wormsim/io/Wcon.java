@@ -1,22 +1,33 @@
 package org.wormsim.io;
 
+import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.nio.file.Path;
+import java.time.LocalDateTime;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
+import java.util.zip.ZipEntry;
+import java.util.zip.ZipOutputStream;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
 
 /**
- * Writes WCON (Worm tracker Commons Object Notation, Javer et al. 2018): a JSON object with
- * {@code units} for t, x, y and one {@code data} record of id, t[], x[][], y[][] and {@code head}
- * ("L": the first point is the head; "?": unknown). Frames without a centre line are left out of
- * {@code data}; {@code metadata} carries the provenance.
+ * Writes WCON (Worm tracker Commons Object Notation, Javer et al. 2018; docs/FORMATS.md): units t
+ * in s and x, y in um (or the non-standard px when no pixel size is known), {@code metadata} with
+ * {@code software} {name, version} (after the source's software, and with the source's other
+ * metadata, when the frames came from a WCON file), and one {@code data} record of id, t[], x[][],
+ * y[][] (x[], y[] of single positions for a centroid-only series) and head ("L": first point is
+ * the head; "?": unknown), every value at full double precision. Frames without a centre line are
+ * left out of {@code data}; our frame rate, segmentation, provenance and settings, every frame's
+ * index and the statuses of the frames left out go in custom {@code @wormsim} objects, and the
+ * source's custom fields are written back. A name ending {@code .wcon.zip} gives a zip archive
+ * holding the one WCON file.
  */
 public final class Wcon {
     /** Which end of each point list is the head, in WCON's terms. */
@@ -27,12 +38,20 @@ public final class Wcon {
         UNKNOWN
     }
 
+    /** Provenance keys that the reader adds and the writer puts back where they came from. */
+    private static final Set<String> FROM_SOURCE = Set.of("source_format", "wcon_id", "wcon_metadata", "wcon_custom",
+            "wcon_record_custom", "source_software");
+
     private Wcon() {
     }
 
     public static void write(Path file, SkeletonSeries s, Head head) throws IOException {
-        ObjectNode root = toJson(s, head);
-        AtomicFile.writeJson(file, root);
+        write(file, s, head, null);
+    }
+
+    /** As {@link #write(Path, SkeletonSeries, Head)}, with the resolved settings that made the frames. */
+    public static void write(Path file, SkeletonSeries s, Head head, JsonNode settings) throws IOException {
+        save(file, toJson(s.unit(), s.fps(), s.segmentation(), s.provenance(), s.frames(), head, settings));
     }
 
     /**
@@ -41,54 +60,136 @@ public final class Wcon {
      */
     public static void writeFrames(Path file, LengthUnit unit, double fps, String segmentation,
             Map<String, String> provenance, List<SkeletonFrame> frames, Head head) throws IOException {
-        ObjectNode root = toJson(unit, fps, segmentation, provenance, frames, head);
-        AtomicFile.writeJson(file, root);
+        save(file, toJson(unit, fps, segmentation, provenance, frames, head, null));
+    }
+
+    /** The file name for a WCON output: {@code stem.wcon}, or {@code stem.wcon.zip} when zipped. */
+    public static String fileName(String stem, boolean zip) {
+        return stem + (zip ? WconChunk.ZIP_SUFFIX : ".wcon");
+    }
+
+    private static void save(Path file, ObjectNode root) throws IOException {
+        String name = file.getFileName().toString();
+        if (!name.endsWith(WconChunk.ZIP_SUFFIX)) {
+            AtomicFile.writeJson(file, root);
+            return;
+        }
+        byte[] bytes = Json.mapper().writeValueAsBytes(root);
+        AtomicFile.write(file, out -> {
+            ZipOutputStream zip = new ZipOutputStream(out);
+            ZipEntry e = new ZipEntry(name.substring(0, name.length() - ".zip".length()));
+            e.setTimeLocal(LocalDateTime.of(1980, 1, 1, 0, 0));
+            zip.putNextEntry(e);
+            zip.write(bytes);
+            zip.write('\n');
+            zip.closeEntry();
+            zip.finish();
+        });
     }
 
     static ObjectNode toJson(SkeletonSeries s, Head head) {
-        return toJson(s.unit(), s.fps(), s.segmentation(), s.provenance(), s.frames(), head);
+        return toJson(s.unit(), s.fps(), s.segmentation(), s.provenance(), s.frames(), head, null);
     }
 
     private static ObjectNode toJson(LengthUnit unit, double fps, String segmentation, Map<String, String> provenance,
-            List<SkeletonFrame> frames, Head head) {
+            List<SkeletonFrame> frames, Head head, JsonNode settings) {
         JsonNodeFactory f = JsonNodeFactory.instance;
         ObjectNode root = f.objectNode();
         ObjectNode units = root.putObject("units");
-        String u = unit == LengthUnit.UM ? "um" : "pixels";
+        String u = unit == LengthUnit.UM ? "um" : "px";
         units.put("t", "s");
         units.put("x", u);
         units.put("y", u);
-        ObjectNode meta = root.putObject("metadata");
-        meta.put("software", "wormsim " + Version.get());
-        meta.put("segmentation", segmentation);
-        meta.put("fps", fps);
-        for (Map.Entry<String, String> e : provenance.entrySet()) {
-            meta.put(e.getKey(), e.getValue());
+        root.set("metadata", metadata(provenance));
+        ObjectNode ours = root.putObject(WconReader.OURS);
+        ours.put("fps", fps);
+        ours.put("segmentation", segmentation);
+        ObjectNode prov = ours.putObject("provenance");
+        provenance.forEach((k, v) -> {
+            if (!FROM_SOURCE.contains(k) && !k.equals("settings")) {
+                prov.put(k, v);
+            }
+        });
+        if (settings != null) {
+            ours.set("settings", settings);
+        } else if (provenance.containsKey("settings")) {
+            ours.set("settings", WconReader.parse(provenance.get("settings")));
         }
+        JsonNode custom = source(provenance, "wcon_custom");
+        if (custom != null && custom.isObject()) {
+            custom.fields().forEachRemaining(e -> root.set(e.getKey(), e.getValue()));
+        }
+        ObjectNode missing = ours.putObject("frames_without_centre_line");
+        ArrayNode mFrame = missing.putArray("frame");
+        ArrayNode mT = missing.putArray("t");
+        ArrayNode mStatus = missing.putArray("status");
         ArrayNode data = root.putArray("data");
         ObjectNode rec = data.addObject();
-        rec.put("id", "1");
+        rec.put("id", provenance.getOrDefault("wcon_id", "1"));
         ArrayNode t = rec.putArray("t");
         ArrayNode xs = rec.putArray("x");
         ArrayNode ys = rec.putArray("y");
+        ArrayNode index = f.arrayNode();
         for (SkeletonFrame fr : frames) {
             if (!fr.ok()) {
+                mFrame.add(fr.index());
+                mT.add(fr.timeS());
+                mStatus.add(fr.status().token());
                 continue;
             }
-            t.add(round(fr.timeS(), 6));
+            t.add(fr.timeS());
+            index.add(fr.index());
             Spine sp = fr.spine();
+            if (sp.size() == 1) {
+                xs.add(sp.x(0));
+                ys.add(sp.y(0));
+                continue;
+            }
             ArrayNode x = xs.addArray();
             ArrayNode y = ys.addArray();
             for (int i = 0; i < sp.size(); i++) {
-                x.add(round(sp.x(i), 3));
-                y.add(round(sp.y(i), 3));
+                x.add(sp.x(i));
+                y.add(sp.y(i));
             }
         }
         rec.put("head", head == Head.L ? "L" : "?");
+        JsonNode recCustom = source(provenance, "wcon_record_custom");
+        if (recCustom != null && recCustom.isArray() && recCustom.size() == 1) {
+            recCustom.get(0).fields().forEachRemaining(e -> rec.set(e.getKey(), e.getValue()));
+        } else if (recCustom != null && recCustom.isArray()) {
+            ours.set("source_record_fields", recCustom);
+        }
+        rec.putObject(WconReader.OURS).set("frame", index);
         return root;
     }
 
-    private static double round(double v, int digits) {
-        return Double.parseDouble(Decimal.format(v, digits));
+    /**
+     * The specification's metadata: the source's (when the frames came from WCON) with our
+     * software after the source's.
+     */
+    private static ObjectNode metadata(Map<String, String> provenance) {
+        JsonNode src = source(provenance, "wcon_metadata");
+        ObjectNode meta = src != null && src.isObject() ? ((ObjectNode) src).deepCopy() : JsonNodeFactory.instance.objectNode();
+        JsonNode before = meta.remove("software");
+        ObjectNode ours = JsonNodeFactory.instance.objectNode();
+        ours.put("name", "wormsim");
+        ours.put("version", Version.get());
+        if (before == null) {
+            meta.set("software", ours);
+        } else {
+            ArrayNode list = meta.putArray("software");
+            for (JsonNode sw : before.isArray() ? before : JsonNodeFactory.instance.arrayNode().add(before)) {
+                if (!sw.path("name").asText().equals("wormsim")) {
+                    list.add(sw);
+                }
+            }
+            list.add(ours);
+        }
+        return meta;
+    }
+
+    private static JsonNode source(Map<String, String> provenance, String key) {
+        String v = provenance.get(key);
+        return v == null ? null : WconReader.parse(v);
     }
 }

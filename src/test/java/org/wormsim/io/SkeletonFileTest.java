@@ -75,7 +75,7 @@ class SkeletonFileTest {
         assertEquals("1", rec.get("id").asText());
         assertEquals(2, rec.get("t").size(), "frames without a skeleton are left out");
         assertEquals(3, rec.get("x").get(1).size());
-        assertEquals(8.123, rec.get("x").get(1).get(1).asDouble(), 0.0);
+        assertEquals(8.123456, rec.get("x").get(1).get(1).asDouble(), 0.0, "every digit, for an exact round trip");
         assertEquals("L", rec.get("head").asText());
     }
 
