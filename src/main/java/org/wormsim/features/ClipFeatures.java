@@ -22,10 +22,17 @@ public final class ClipFeatures {
     private final double netDisplacement;
     private final double duration;
     private final double[] jointPositions;
+    private final Motion.Result motion;
+    private final Map<String, Double> motionValues;
+    private final Map<String, String> notComputable;
 
     ClipFeatures(LengthUnit unit, int joints, List<FrameFeatures> frames, BodyWave.Result wave, double distance,
-            double netDisplacement, double duration, double[] jointPositions) {
+            double netDisplacement, double duration, double[] jointPositions, Motion.Result motion,
+            Map<String, Double> motionValues, Map<String, String> notComputable) {
         this.jointPositions = jointPositions.clone();
+        this.motion = motion;
+        this.motionValues = Collections.unmodifiableMap(new LinkedHashMap<>(motionValues));
+        this.notComputable = Collections.unmodifiableMap(new LinkedHashMap<>(notComputable));
         this.unit = unit;
         this.joints = joints;
         this.frames = List.copyOf(frames);
@@ -175,6 +182,20 @@ public final class ClipFeatures {
         return jointPositions.clone();
     }
 
+    /** The motion state of frame {@code i} (position in {@link #frames()}), or null where undecided. */
+    public Motion.State motion(int i) {
+        return motion.states()[i];
+    }
+
+    /**
+     * Features this clip's data cannot give, with the reason (e.g. everything but the position's
+     * for centroid-only data); per-joint features are named {@code bend_jKK_rad} and
+     * {@code angvel_jKK_rad_per_s}.
+     */
+    public Map<String, String> notComputable() {
+        return notComputable;
+    }
+
     /** Number of frames with a skeleton. */
     public int okFrames() {
         return (int) frames.stream().filter(FrameFeatures::ok).count();
@@ -183,7 +204,8 @@ public final class ClipFeatures {
     /**
      * The clip-level features by name, in a fixed order: frames, ok_frames, duration_s,
      * frequency_hz, wavelength_body_lengths, wave_direction, wave_fit, distance_travelled_&lt;u&gt;,
-     * net_displacement_&lt;u&gt;.
+     * net_displacement_&lt;u&gt;, pause_count, paused_fraction, forward_fraction, backward_fraction; NaN
+     * for those {@link #notComputable()} names.
      */
     public Map<String, Double> clipValues() {
         Map<String, Double> m = new LinkedHashMap<>();
@@ -196,6 +218,8 @@ public final class ClipFeatures {
         m.put("wave_fit", waveFit());
         m.put("distance_travelled_" + unit.token(), distance);
         m.put("net_displacement_" + unit.token(), netDisplacement);
+        m.putAll(motionValues);
+        m.replaceAll((k, v) -> notComputable.containsKey(k) ? Double.NaN : v);
         return Collections.unmodifiableMap(m);
     }
 

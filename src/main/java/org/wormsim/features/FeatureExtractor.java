@@ -1,7 +1,10 @@
 package org.wormsim.features;
 
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
+import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
@@ -9,17 +12,26 @@ import org.wormsim.skeleton.Spine;
 /**
  * Measures a skeleton series, simulated or filmed, with one piece of code (docs/FEATURES.md):
  * per-frame {@link Posture} and its time derivatives ({@link TimeDerivative}), summary statistics
- * per clip ({@link Stats}), and the body wave ({@link BodyWave}). Pure computation, no I/O.
+ * per clip ({@link Stats}), the body wave ({@link BodyWave}) and the motion state ({@link Motion}).
+ * A centroid-only series (one point per frame) gives the features of the position alone (centroid,
+ * velocity, speed, path, pauses) and names the others as not computable. Pure computation, no I/O.
  */
 public final class FeatureExtractor {
     private FeatureExtractor() {
     }
 
+    /**
+     * Body length assumed for the motion thresholds of centroid-only data in µm, which has no
+     * length of its own: 1000 µm, the model's body (docs/MODEL.md, Table 1).
+     */
+    public static final double CENTROID_ONLY_LENGTH_UM = 1000;
+
     /** The features of {@code s}; frames without a skeleton give NaN features and are counted out. */
     public static ClipFeatures extract(SkeletonSeries s) {
         List<SkeletonFrame> in = s.frames();
         int n = in.size();
-        int joints = s.points() - 2;
+        boolean centroid = s.centroidOnly();
+        int joints = Math.max(0, s.points() - 2);
         Posture[] post = new Posture[n];
         double[] t = new double[n];
         double[] cx = new double[n];
@@ -31,9 +43,9 @@ public final class FeatureExtractor {
         for (int i = 0; i < n; i++) {
             SkeletonFrame f = in.get(i);
             t[i] = f.timeS();
-            post[i] = f.ok() ? Posture.of(f.spine()) : null;
-            cx[i] = post[i] == null ? Double.NaN : post[i].cx();
-            cy[i] = post[i] == null ? Double.NaN : post[i].cy();
+            post[i] = f.ok() && !centroid ? Posture.of(f.spine()) : null;
+            cx[i] = centroid && f.ok() ? f.spine().x(0) : post[i] == null ? Double.NaN : post[i].cx();
+            cy[i] = centroid && f.ok() ? f.spine().y(0) : post[i] == null ? Double.NaN : post[i].cy();
             bend[i] = post[i] == null ? nan(joints) : post[i].bendRad();
             for (int j = 0; j < joints; j++) {
                 bendByJoint[j][i] = bend[i][j];
@@ -60,6 +72,11 @@ public final class FeatureExtractor {
             for (int j = 0; j < joints; j++) {
                 w[j] = angVel[j][i];
             }
+            if (p == null && centroid && f.ok()) {
+                out.add(new FrameFeatures(f.index(), f.timeS(), f.status(), Double.NaN, cx[i], cy[i], vx[i], vy[i],
+                        Math.hypot(vx[i], vy[i]), Double.NaN, Double.NaN, bend[i], w));
+                continue;
+            }
             if (p == null) {
                 out.add(new FrameFeatures(f.index(), f.timeS(), f.status(), Double.NaN, Double.NaN, Double.NaN,
                         Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN, bend[i], w));
@@ -71,8 +88,35 @@ public final class FeatureExtractor {
                     speed, fwd, p.amplitudePercent(), bend[i], w));
         }
         BodyWave.Result wave = BodyWave.of(t, bend, jointPos);
+        Map<String, String> missing = new LinkedHashMap<>();
+        String u = s.unit().token();
+        double length = centroid ? (s.unit() == LengthUnit.UM ? CENTROID_ONLY_LENGTH_UM : Double.NaN)
+                : Stats.of(out.stream().mapToDouble(FrameFeatures::length).toArray()).median();
+        if (centroid) {
+            String why = "centroid-only data: no centre line";
+            for (String k : List.of("forward_velocity_" + u + "_per_s", "amplitude_pct", "length_" + u, "bend_jKK_rad",
+                    "angvel_jKK_rad_per_s", "frequency_hz", "wavelength_body_lengths", "wave_direction", "wave_fit",
+                    "forward_fraction", "backward_fraction")) {
+                missing.put(k, why);
+            }
+        }
+        if (!Double.isFinite(length)) {
+            for (String k : List.of("motion", "pause_count", "paused_fraction", "forward_fraction", "backward_fraction")) {
+                missing.putIfAbsent(k, centroid ? "centroid-only data in pixels: no body length to scale the motion"
+                        + " thresholds" : "no body length to scale the motion thresholds");
+            }
+        }
+        double[] speed = out.stream().mapToDouble(FrameFeatures::speed).toArray();
+        double[] fwd = out.stream().mapToDouble(FrameFeatures::forwardVelocity).toArray();
+        Motion.Result motion = Double.isFinite(length) ? Motion.of(t, speed, fwd, length, !centroid)
+                : new Motion.Result(new Motion.State[n], 0);
+        Map<String, Double> motionValues = new LinkedHashMap<>();
+        motionValues.put("pause_count", (double) motion.pauses());
+        motionValues.put("paused_fraction", motion.fraction(Motion.State.PAUSED, speed));
+        motionValues.put("forward_fraction", motion.fraction(Motion.State.FORWARD, speed));
+        motionValues.put("backward_fraction", motion.fraction(Motion.State.BACKWARD, speed));
         return new ClipFeatures(s.unit(), joints, out, wave, pathLength(cx, cy), netDisplacement(t, cx, cy),
-                duration(t, cx), jointPos);
+                duration(t, cx), jointPos, motion, motionValues, missing);
     }
 
     /**

@@ -16,7 +16,8 @@ import org.wormsim.features.Stats;
  * CSV tables of features (docs/FEATURES.md) that a statistics package reads directly: one header
  * row, comma separated, '.' decimals, an empty cell for a missing value, no comment lines.
  * <ul>
- * <li>per frame: {@code frame,t_s,status,<feature columns>};</li>
+ * <li>per frame: {@code frame,t_s,status,motion,<feature columns>} (motion: forward, backward,
+ *     paused, moving, or empty where undecided);</li>
  * <li>per clip: {@code feature,kind,n,mean,sd,median,mean_abs}, one row per per-frame feature
  *     ({@code kind=frame}) then one per clip-level feature ({@code kind=clip}: its value in
  *     {@code mean} and {@code median}, n = 1 when known);</li>
@@ -54,14 +55,16 @@ public final class FeatureTables {
 
     static String frames(ClipFeatures f) {
         StringBuilder b = new StringBuilder();
-        b.append("frame,t_s,status");
+        b.append("frame,t_s,status,motion");
         for (String c : f.columnNames()) {
             b.append(',').append(c);
         }
         b.append('\n');
-        for (FrameFeatures fr : f.frames()) {
+        for (int i = 0; i < f.frames().size(); i++) {
+            FrameFeatures fr = f.frames().get(i);
             b.append(fr.index()).append(',');
-            cell(b, fr.timeS()).append(',').append(fr.status().token());
+            cell(b, fr.timeS()).append(',').append(fr.status().token()).append(',');
+            b.append(f.motion(i) == null ? "" : f.motion(i).token());
             for (double v : fr.values()) {
                 cell(b.append(','), v);
             }

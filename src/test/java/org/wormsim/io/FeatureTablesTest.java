@@ -43,13 +43,13 @@ class FeatureTablesTest {
         FeatureTables.writeFrames(f, clip(100));
 
         List<String> lines = Files.readAllLines(f);
-        assertEquals("frame,t_s,status,cx_um,cy_um,vx_um_per_s,vy_um_per_s,speed_um_per_s,forward_velocity_um_per_s,"
+        assertEquals("frame,t_s,status,motion,cx_um,cy_um,vx_um_per_s,vy_um_per_s,speed_um_per_s,forward_velocity_um_per_s,"
                 + "amplitude_pct,length_um,bend_j01_rad,angvel_j01_rad_per_s", lines.get(0));
         assertEquals(13, lines.size());
-        assertEquals("5,1.000000,loop,,,,,,,,,,", lines.get(6));
+        assertEquals("5,1.000000,loop,,,,,,,,,,,", lines.get(6));
         String[] row = lines.get(1).split(",", -1);
-        assertEquals(13, row.length);
-        assertEquals("100.000000", row[5]);
+        assertEquals(14, row.length);
+        assertEquals("100.000000", row[6]);
     }
 
     @Test
