@@ -30,6 +30,7 @@ import org.wormsim.video.StageMotion;
 
 /**
  * Analyses one clip into its outputs in the output folder: {@code NAME.body.txt}, {@code NAME.wcon}
+ * (or {@code NAME.wcon.zip})
  * and, on request, an overlay ({@code NAME.overlay.avi} for videos, {@code NAME.overlay/} of PNGs
  * for image folders). Each output is written atomically and the body file last, so a body file
  * that exists is complete; a clip whose body file is newer than the input and records the same
@@ -43,10 +44,13 @@ final class AnalyzeClip {
     private final AnalyzerConfig config;
     private final String settingsJson;
     private final boolean overlay;
+    private final boolean wconZip;
     private final boolean force;
     private final AnalyzeProgress progress;
 
-    AnalyzeClip(AnalyzerConfig config, String settingsJson, boolean overlay, boolean force, AnalyzeProgress progress) {
+    AnalyzeClip(AnalyzerConfig config, String settingsJson, boolean overlay, boolean wconZip, boolean force,
+            AnalyzeProgress progress) {
+        this.wconZip = wconZip;
         this.config = config;
         this.settingsJson = settingsJson;
         this.overlay = overlay;
@@ -70,7 +74,7 @@ final class AnalyzeClip {
     Outcome run(Path input, Path outDir) throws IOException {
         String name = baseName(input);
         Path body = outDir.resolve(name + BodyFile.SUFFIX);
-        Path wcon = outDir.resolve(name + ".wcon");
+        Path wcon = outDir.resolve(Wcon.fileName(name, wconZip));
         Path over = outDir.resolve(name + (Files.isDirectory(input) ? ".overlay" : ".overlay.avi"));
         if (!force && upToDate(input, body, wcon, over)) {
             return new Outcome(input, true, 0, Map.of(), body);

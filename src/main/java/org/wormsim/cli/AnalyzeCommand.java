@@ -72,6 +72,9 @@ public final class AnalyzeCommand implements Callable<Integer> {
     @Option(names = "--overlay", description = "Also write the frames with mask outline, centre line and ends drawn.")
     private boolean overlay;
 
+    @Option(names = "--wcon-zip", description = "Write the WCON output zipped (NAME.wcon.zip), for large outputs.")
+    private boolean wconZip;
+
     @Option(names = "--force", description = "Redo clips whose outputs are up to date.")
     private boolean force;
 
@@ -98,7 +101,7 @@ public final class AnalyzeCommand implements Callable<Integer> {
             }
         }
         AnalyzeProgress progress = new AnalyzeProgress(stderr, System.console() != null);
-        AnalyzeClip clip = new AnalyzeClip(cfg, settings, overlay, force, progress);
+        AnalyzeClip clip = new AnalyzeClip(cfg, settings, overlay, wconZip, force, progress);
         if (java.nio.file.Files.exists(out) && !java.nio.file.Files.isDirectory(out)) {
             throw new InputException(out + ": --out must be a folder, this is a file");
         }

@@ -1,6 +1,7 @@
 package org.wormsim.cli;
 
 import java.io.IOException;
+import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -8,7 +9,9 @@ import java.util.Set;
 import java.util.TreeSet;
 import java.util.concurrent.Callable;
 import org.wormsim.features.FeatureExtractor;
+import org.wormsim.io.ClipLoader;
 import org.wormsim.io.FeatureTables;
+import org.wormsim.io.InputException;
 import org.wormsim.io.SkeletonInputs;
 import org.wormsim.report.Comparison;
 import org.wormsim.report.HtmlReport;
@@ -18,9 +21,11 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /**
- * {@code wormsim compare --sim RUN... --video CLIP... --out REPORT}: measures simulated and filmed
- * skeletons with one extractor and writes an HTML report with plots and a feature table
- * ({@link HtmlReport}).
+ * {@code wormsim compare --sim RUN... --video CLIP... [--id ID,...] --out REPORT}: measures simulated
+ * and filmed skeletons with one extractor, every worm of a WCON file its own clip
+ * ({@link ClipLoader}), and writes an HTML report with plots and a feature table
+ * ({@link HtmlReport}). An input that cannot be read is reported in one line and left out; the
+ * report is written while each side keeps a clip (exit 1 then), else exit 2.
  */
 @Command(name = "compare", mixinStandardHelpOptions = true,
         description = "Compare simulations with videos: HTML report with plots and a feature table.")
@@ -36,14 +41,25 @@ public final class CompareCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, paramLabel = "REPORT", description = "report folder")
     private Path out;
 
+    @Option(names = "--id", split = ",", paramLabel = "ID", description = "only these worm ids of WCON inputs (default: every worm)")
+    private List<String> ids = new ArrayList<>();
+
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
 
     @Override
     public Integer call() throws IOException {
         Set<String> segmentations = new TreeSet<>();
-        List<FeatureTables.Named> s = measure(sims, segmentations);
-        List<FeatureTables.Named> v = measure(videos, segmentations);
+        ClipLoader loader = new ClipLoader(ids);
+        List<String> failed = new ArrayList<>();
+        List<FeatureTables.Named> s = measure(loader, sims, segmentations, failed);
+        List<FeatureTables.Named> v = measure(loader, videos, segmentations, failed);
+        PrintWriter err = spec.commandLine().getErr();
+        failed.forEach(m -> err.println("wormsim: " + m));
+        err.flush();
+        if (s.isEmpty() || v.isEmpty()) {
+            throw new InputException((s.isEmpty() ? "--sim" : "--video") + ": no input could be measured");
+        }
         Comparison c = new Comparison(s, v);
         List<String> notes = new ArrayList<>();
         if (segmentations.size() > 1) {
@@ -54,17 +70,27 @@ public final class CompareCommand implements Callable<Integer> {
         List<String> files = HtmlReport.write(c, notes, out);
         spec.commandLine().getOut().println("report: " + out.resolve("index.html") + " (" + files.size() + " files, "
                 + s.size() + " simulation and " + v.size() + " video clips)");
-        return 0;
+        return failed.isEmpty() ? 0 : WormsimCommand.EXIT_PARTIAL;
     }
 
-    private static List<FeatureTables.Named> measure(List<Path> inputs, Set<String> segmentations) {
+    private static List<FeatureTables.Named> measure(ClipLoader loader, List<Path> inputs, Set<String> segmentations,
+            List<String> failed) {
         List<FeatureTables.Named> out = new ArrayList<>();
         for (SkeletonInputs.Input in : SkeletonInputs.resolve(inputs)) {
-            SkeletonSeries series = SkeletonInputs.load(in.file());
-            // the simulator's points are its joints, which sit at the body's (Table 1) proportions
-            String seg = series.segmentation().equals("simulated joints") ? "table1" : series.segmentation();
-            segmentations.add(seg + " " + (series.points() - 1) + " pieces");
-            out.add(new FeatureTables.Named(in.name(), FeatureExtractor.extract(series)));
+            List<ClipLoader.Clip> clips;
+            try {
+                clips = loader.load(in);
+            } catch (InputException e) {
+                failed.add(e.getMessage());
+                continue;
+            }
+            for (ClipLoader.Clip clip : clips) {
+                SkeletonSeries series = clip.series();
+                // the simulator's points are its joints, which sit at the body's (Table 1) proportions
+                String seg = series.segmentation().equals("simulated joints") ? "table1" : series.segmentation();
+                segmentations.add(seg + " " + (series.points() - 1) + " pieces");
+                out.add(new FeatureTables.Named(clip.name(), FeatureExtractor.extract(series)));
+            }
         }
         return out;
     }

@@ -12,7 +12,11 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
+import java.util.Map;
 import org.wormsim.io.AtomicFile;
+import org.wormsim.io.ClipLoader;
+import org.wormsim.io.Json;
+import org.wormsim.io.WconReader;
 import org.wormsim.io.FeatureTables;
 import org.wormsim.io.InputException;
 import org.wormsim.io.SkeletonInputs;
@@ -24,17 +28,22 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /**
- * {@code wormsim features INPUT... --out DIR}: measures skeleton files, WCON files or folders of
- * them (docs/FEATURES.md) and writes, per clip, {@code <clip>.frames.csv} and
- * {@code <clip>.summary.csv}, and across clips {@code clips.csv}, {@code across_clips.csv} and
- * {@code features.json} (version, inputs, headline figures).
+ * {@code wormsim features INPUT... [--id ID,...] --out DIR}: measures skeleton files, WCON files or
+ * folders of them (docs/FEATURES.md), every worm of a WCON file its own clip ({@link ClipLoader}),
+ * and writes, per clip, {@code <clip>.frames.csv} and {@code <clip>.summary.csv}, and across clips
+ * {@code clips.csv}, {@code across_clips.csv} and {@code features.json} (version, inputs, WCON
+ * ids, metadata and custom fields, features not computable, headline figures). An input that
+ * cannot be read is reported in one line and the others go on.
  */
 @Command(name = "features", mixinStandardHelpOptions = true,
         description = "Compute locomotion features from skeleton files, WCON files or folders of them.")
 public final class FeaturesCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "INPUT",
-            description = "*.skeleton.csv, skeleton.csv, *.wcon, or a folder holding them (e.g. a simulate output)")
+            description = "*.skeleton.csv, skeleton.csv, *.wcon, *.wcon.zip, or a folder holding them (e.g. a simulate output)")
     private List<Path> inputs;
+
+    @Option(names = "--id", split = ",", paramLabel = "ID", description = "only these worm ids of WCON inputs (default: every worm)")
+    private List<String> ids = new ArrayList<>();
 
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "output folder")
     private Path out;
@@ -51,21 +60,24 @@ public final class FeaturesCommand implements Callable<Integer> {
         JsonNodeFactory jf = JsonNodeFactory.instance;
         ArrayNode clipsJson = jf.arrayNode();
         int failed = 0;
+        ClipLoader loader = new ClipLoader(ids);
         for (SkeletonInputs.Input in : found) {
-            SkeletonSeries s;
+            List<ClipLoader.Clip> clips;
             try {
-                s = SkeletonInputs.load(in.file());
+                clips = loader.load(in);
             } catch (InputException e) {
                 err.println("wormsim: " + e.getMessage());
                 failed++;
                 continue;
             }
-            ClipFeatures f = FeatureExtractor.extract(s);
-            FeatureTables.writeFrames(out.resolve(in.name() + ".frames.csv"), f);
-            FeatureTables.writeSummary(out.resolve(in.name() + ".summary.csv"), f);
-            done.add(new FeatureTables.Named(in.name(), f));
-            clipsJson.add(clipJson(jf, in, s, f));
-            stdout.println(headline(in.name(), f));
+            for (ClipLoader.Clip c : clips) {
+                ClipFeatures f = FeatureExtractor.extract(c.series());
+                FeatureTables.writeFrames(out.resolve(c.name() + ".frames.csv"), f);
+                FeatureTables.writeSummary(out.resolve(c.name() + ".summary.csv"), f);
+                done.add(new FeatureTables.Named(c.name(), f));
+                clipsJson.add(clipJson(jf, c, f));
+                stdout.println(headline(c.name(), f));
+            }
         }
         if (!done.isEmpty()) {
             FeatureTables.writeClips(out.resolve("clips.csv"), done);
@@ -85,10 +97,14 @@ public final class FeaturesCommand implements Callable<Integer> {
         return 0;
     }
 
-    private static ObjectNode clipJson(JsonNodeFactory jf, SkeletonInputs.Input in, SkeletonSeries s, ClipFeatures f) {
+    private static ObjectNode clipJson(JsonNodeFactory jf, ClipLoader.Clip clip, ClipFeatures f) {
+        SkeletonSeries s = clip.series();
         ObjectNode c = jf.objectNode();
-        c.put("name", in.name());
-        c.put("input", in.file().toString());
+        c.put("name", clip.name());
+        c.put("input", clip.file().toString());
+        if (clip.wormId() != null) {
+            c.set("wcon", WconReader.describe(clip.wormId(), s.provenance()));
+        }
         c.put("unit", s.unit().token());
         c.put("points", s.points());
         c.put("segmentation", s.segmentation());
@@ -103,6 +119,9 @@ public final class FeaturesCommand implements Callable<Integer> {
         putFinite(c, "mean_forward_velocity", f.meanForwardSpeedUmPerS());
         putFinite(c, "mean_amplitude_pct", f.amplitudePercent());
         putFinite(c, "mean_length", f.meanLengthUm());
+        if (!f.notComputable().isEmpty()) {
+            c.set("not_computable", Json.mapper().valueToTree(f.notComputable()));
+        }
         return c;
     }
 
@@ -116,6 +135,14 @@ public final class FeaturesCommand implements Callable<Integer> {
 
     static String headline(String name, ClipFeatures f) {
         String u = f.unit().token();
+        if (f.jointCount() == 0 && !f.notComputable().isEmpty()) {
+            Map<String, Double> v = f.clipValues();
+            return String.format(Locale.ROOT, "%s: %d/%d frames, centroid only: speed %.1f %s/s, path %.1f %s, %s pauses"
+                    + " (paused %.0f %% of the time); not computable: %s", name, f.okFrames(), f.frames().size(),
+                    f.meanSpeedUmPerS(), u, v.get("distance_travelled_" + u), u,
+                    Double.isNaN(v.get("pause_count")) ? "?" : String.valueOf(v.get("pause_count").intValue()),
+                    100 * v.get("paused_fraction"), String.join(", ", f.notComputable().keySet()));
+        }
         String line = String.format(Locale.ROOT,
                 "%s: %d/%d frames, forward velocity %.1f %s/s, amplitude %.1f %%, frequency %.3f Hz, wavelength %.2f L",
                 name, f.okFrames(), f.frames().size(), f.meanForwardSpeedUmPerS(), u, f.amplitudePercent(),

@@ -50,6 +50,10 @@ public final class FitCommand implements Callable<Integer> {
 
         @Option(names = "--frames", paramLabel = "FROM:TO", description = "Frames of the preceding skeleton/WCON target (inclusive).")
         String frames;
+
+        @Option(names = "--id", split = ",", paramLabel = "ID",
+                description = "Worm ids of the preceding WCON target (default: every worm, each its own target).")
+        List<String> ids = new ArrayList<>();
     }
 
     @ArgGroup(exclusive = false, multiplicity = "1..*")
@@ -114,7 +118,7 @@ public final class FitCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         List<Target> ts = new ArrayList<>();
         for (TargetArg a : targets) {
-            ts.add(Targets.load(Targets.Spec.of(a.file, a.frames)));
+            ts.addAll(Targets.loadAll(Targets.Spec.of(a.file, a.frames, a.ids)));
         }
         ObjectNode base = model.tree();
         ConfigLoader.model().bind(base);

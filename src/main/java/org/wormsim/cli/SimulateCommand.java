@@ -55,6 +55,9 @@ public final class SimulateCommand implements Callable<Integer> {
     @Option(names = "--quiet", description = "Print no summary.")
     private boolean quiet;
 
+    @Option(names = "--wcon-zip", description = "Write the WCON output zipped (NAME.wcon.zip), for large outputs.")
+    private boolean wconZip;
+
     @Override
     public Integer call() throws IOException {
         WormConfig cfg = model.load();
@@ -73,7 +76,7 @@ public final class SimulateCommand implements Callable<Integer> {
             rec = new SkeletonRecorder(seconds, fps).run(sim, seconds > 3 ? bar : f -> { });
         }
         RunSummary summary = RunSummary.of(cfg, rec, fps);
-        output.write(cfg, options, rec, fps, summary);
+        output.write(cfg, options, rec, fps, summary, wconZip);
         PrintWriter o = spec.commandLine().getOut();
         if (!quiet) {
             o.print(summary.text(out));

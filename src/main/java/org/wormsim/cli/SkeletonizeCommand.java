@@ -29,7 +29,7 @@ import picocli.CommandLine.Spec;
 /**
  * {@code wormsim skeletonize BODYFILE|FOLDER... [--uniform N] --out DIR}: orients each head-tagged
  * body file head → tail ({@link HeadTracker}, runs after long gaps checked by {@link RunCheck}) and cuts every path into Table 1 pieces (or N equal
- * ones), writing {@code <clip>.skeleton.csv} and {@code <clip>.wcon} (head "L"). Untagged body
+ * ones), writing {@code <clip>.skeleton.csv} and {@code <clip>.wcon} (head "L"; {@code .wcon.zip} with {@code --wcon-zip}). Untagged body
  * files are refused with a message saying how to tag them.
  */
 @Command(name = "skeletonize", mixinStandardHelpOptions = true,
@@ -43,6 +43,9 @@ public final class SkeletonizeCommand implements Callable<Integer> {
 
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "output folder")
     private Path out;
+
+    @Option(names = "--wcon-zip", description = "Write the WCON output zipped (NAME.wcon.zip), for large outputs.")
+    private boolean wconZip;
 
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
@@ -99,7 +102,7 @@ public final class SkeletonizeCommand implements Callable<Integer> {
         String name = BodyInputs.stem(file);
         Path csv = out.resolve(name + SkeletonFile.SUFFIX);
         SkeletonFile.write(csv, s);
-        Wcon.write(out.resolve(name + ".wcon"), s, Wcon.Head.L);
+        Wcon.write(out.resolve(Wcon.fileName(name, wconZip)), s, Wcon.Head.L);
         return String.format(Locale.ROOT, "%s: %d frames, %d skeletons (%s, %s), head unknown in %d -> %s", file,
                 s.frames().size(), s.okCount(), seg, s.unit().token(), tracked.count(HeadTracker.Decision.UNDECIDED),
                 csv);

@@ -13,6 +13,7 @@ import java.util.Locale;
 import java.util.Map;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
+import org.wormsim.io.ClipLoader;
 import org.wormsim.io.FeatureTables;
 import org.wormsim.io.InputException;
 import org.wormsim.io.Json;
@@ -24,8 +25,9 @@ import org.wormsim.skeleton.SkeletonSeries;
 /**
  * Reads fit targets (docs/FIT.md, "Targets"):
  * <ul>
- * <li>skeleton files and WCON ({@code *.skeleton.csv}, {@code *.wcon}), optionally restricted to
- * frames {@code from:to} (inclusive frame indices), measured here by the feature code;</li>
+ * <li>skeleton files and WCON ({@code *.skeleton.csv}, {@code *.wcon}, {@code *.wcon.zip}), optionally
+ * restricted to frames {@code from:to} (inclusive frame indices), measured here by the feature code;
+ * every worm of a WCON file is its own target, or only those of the ids given;</li>
  * <li>features summaries ({@code *.summary.csv} from {@code features} or {@code simulate});</li>
  * <li>literature values: a JSON object {@code {"name": …, "source": …, "features": {"frequency_hz":
  * {"mean": 0.36, "sd": 0.08}, …}}} with any of the scalar features' column names.</li>
@@ -59,12 +61,22 @@ public final class Targets {
      * @param file the file
      * @param fromFrame first frame index to use, or −1 for all
      * @param toFrame last frame index to use (inclusive), or −1 for all
+     * @param ids the worm ids to take from a WCON target; empty for every worm
      */
-    public record Spec(Path file, int fromFrame, int toFrame) {
+    public record Spec(Path file, int fromFrame, int toFrame, List<String> ids) {
+        public Spec {
+            ids = List.copyOf(ids);
+        }
+
         /** {@code from:to} as a frame range; null or empty for the whole file. */
         public static Spec of(Path file, String frames) {
+            return of(file, frames, List.of());
+        }
+
+        /** As {@link #of(Path, String)}, with the worm ids to take from a WCON target. */
+        public static Spec of(Path file, String frames, List<String> ids) {
             if (frames == null || frames.isBlank()) {
-                return new Spec(file, -1, -1);
+                return new Spec(file, -1, -1, ids);
             }
             String[] p = frames.split(":");
             try {
@@ -73,7 +85,7 @@ public final class Targets {
                 if (p.length != 2 || a < 0 || b < a) {
                     throw new NumberFormatException();
                 }
-                return new Spec(file, a, b);
+                return new Spec(file, a, b, ids);
             } catch (RuntimeException e) {
                 throw new InputException("--frames " + frames + " (target " + file + "): expected from:to, 0 <= from <= to");
             }
@@ -85,6 +97,19 @@ public final class Targets {
     }
 
     private Targets() {
+    }
+
+    /** The targets of {@code spec}: one per worm of a WCON file, else the one target of the file. */
+    public static List<Target> loadAll(Spec spec) {
+        if (!SkeletonInputs.isWcon(spec.file()) || !Files.isRegularFile(spec.file())) {
+            return List.of(load(spec));
+        }
+        List<Target> out = new java.util.ArrayList<>();
+        ClipLoader loader = new ClipLoader(spec.ids());
+        for (ClipLoader.Clip c : loader.load(SkeletonInputs.resolve(List.of(spec.file())).get(0))) {
+            out.add(clip(spec, c.name(), c.series()));
+        }
+        return out;
     }
 
     public static Target load(Spec spec) {
@@ -101,8 +126,8 @@ public final class Targets {
             rejectRange(spec, "a features summary");
             return summary(f);
         }
-        if (name.endsWith(".skeleton.csv") || name.equals("skeleton.csv") || name.endsWith(".wcon")) {
-            return clip(spec);
+        if (name.endsWith(".skeleton.csv") || name.equals("skeleton.csv") || SkeletonInputs.isWcon(f)) {
+            return clip(spec, stem(f), SkeletonInputs.load(f));
         }
         throw new InputException(f + ": target must be a skeleton file (*.skeleton.csv), WCON (*.wcon), a features"
                 + " summary (*.summary.csv) or literature values (*.json)");
@@ -114,8 +139,7 @@ public final class Targets {
         }
     }
 
-    private static Target clip(Spec spec) {
-        SkeletonSeries all = SkeletonInputs.load(spec.file());
+    private static Target clip(Spec spec, String name, SkeletonSeries all) {
         List<SkeletonFrame> frames = spec.ranged()
                 ? all.frames().stream().filter(fr -> fr.index() >= spec.fromFrame() && fr.index() <= spec.toFrame()).toList()
                 : all.frames();
@@ -146,7 +170,7 @@ public final class Targets {
         }
         String desc = String.format(Locale.ROOT, "%s, %d with a skeleton, %s, %s, %.4g frames/s", range, ok,
                 all.unit().token(), plate ? "plate frame" : "camera frame", all.fps());
-        return fromSummary(stem(spec.file()), desc, Measures.Summary.of(cf), new Sampling(all.fps(), uniform), unusable, cf);
+        return fromSummary(name, desc, Measures.Summary.of(cf), new Sampling(all.fps(), uniform), unusable, cf);
     }
 
     private static Target summary(Path f) {

@@ -12,7 +12,7 @@ import org.wormsim.skeleton.SkeletonSeries;
 
 /**
  * Finds skeleton inputs given on a command line: skeleton files ({@code *.skeleton.csv} or
- * {@code skeleton.csv}), WCON files ({@code *.wcon}) and folders holding them (such as a
+ * {@code skeleton.csv}), WCON files ({@code *.wcon}, {@code *.wcon.zip}) and folders holding them (such as a
  * {@code simulate} output folder; not searched recursively). Where a folder holds a skeleton file
  * and a WCON file of the same name, only the skeleton file is taken (they hold the same frames).
  * Each input gets a clip name: its file name without the suffix, prefixed by its folder's name
@@ -32,12 +32,13 @@ public final class SkeletonInputs {
             if (Files.isDirectory(a)) {
                 List<Path> found = inFolder(a);
                 if (found.isEmpty()) {
-                    throw new InputException(a + ": folder holds no *.skeleton.csv, skeleton.csv or *.wcon file");
+                    throw new InputException(a + ": folder holds no *.skeleton.csv, skeleton.csv, *.wcon or *.wcon.zip file");
                 }
                 files.addAll(found);
             } else if (Files.isRegularFile(a)) {
                 if (stem(a) == null) {
-                    throw new InputException(a + ": not a skeleton file (*.skeleton.csv, skeleton.csv) or WCON (*.wcon)");
+                    throw new InputException(a + ": not a skeleton file (*.skeleton.csv, skeleton.csv) or WCON (*.wcon,"
+                            + " *.wcon.zip)");
                 }
                 files.add(a);
             } else {
@@ -62,9 +63,15 @@ public final class SkeletonInputs {
         return out;
     }
 
-    /** Reads a skeleton file or WCON file, by its name. */
+    /** Reads a skeleton file or a WCON file of one worm, by its name. */
     public static SkeletonSeries load(Path file) {
-        return file.getFileName().toString().endsWith(".wcon") ? WconReader.read(file) : SkeletonFile.read(file);
+        return isWcon(file) ? WconReader.read(file) : SkeletonFile.read(file);
+    }
+
+    /** Whether {@code file} is named as WCON ({@code *.wcon} or {@code *.wcon.zip}). */
+    public static boolean isWcon(Path file) {
+        String n = file.getFileName().toString();
+        return n.endsWith(".wcon") || n.endsWith(WconChunk.ZIP_SUFFIX);
     }
 
     private static List<Path> inFolder(Path dir) {
@@ -72,11 +79,11 @@ public final class SkeletonInputs {
             List<Path> all = s.filter(Files::isRegularFile).filter(p -> stem(p) != null).sorted().toList();
             Set<String> csvStems = new HashSet<>();
             for (Path p : all) {
-                if (!p.toString().endsWith(".wcon")) {
+                if (!isWcon(p)) {
                     csvStems.add(stem(p));
                 }
             }
-            return all.stream().filter(p -> !p.toString().endsWith(".wcon") || !csvStems.contains(stem(p))).toList();
+            return all.stream().filter(p -> !isWcon(p) || !csvStems.contains(stem(p))).toList();
         } catch (IOException e) {
             throw new InputException(dir + ": cannot list folder: " + e.getMessage());
         }
@@ -91,8 +98,10 @@ public final class SkeletonInputs {
         if (n.endsWith(SkeletonFile.SUFFIX) && n.length() > SkeletonFile.SUFFIX.length()) {
             return n.substring(0, n.length() - SkeletonFile.SUFFIX.length());
         }
-        if (n.endsWith(".wcon") && n.length() > 5) {
-            return n.substring(0, n.length() - 5);
+        for (String suffix : new String[] {".wcon", WconChunk.ZIP_SUFFIX}) {
+            if (n.endsWith(suffix) && n.length() > suffix.length()) {
+                return n.substring(0, n.length() - suffix.length());
+            }
         }
         return null;
     }

@@ -118,6 +118,26 @@ public final class WconReader {
         return new Contents(out, List.copyOf(seen));
     }
 
+    /**
+     * What a series read from WCON says of its source, for output files: {@code id}, and
+     * {@code software}, {@code metadata}, {@code custom} (top-level {@code @} fields) and
+     * {@code record_custom} (the worm's records' {@code @} fields) where the file had them.
+     */
+    public static ObjectNode describe(String id, Map<String, String> provenance) {
+        ObjectNode o = JsonNodeFactory.instance.objectNode();
+        o.put("id", id);
+        if (provenance.containsKey("source_software")) {
+            o.put("software", provenance.get("source_software"));
+        }
+        for (String[] k : new String[][] {{"wcon_metadata", "metadata"}, {"wcon_custom", "custom"},
+            {"wcon_record_custom", "record_custom"}}) {
+            if (provenance.containsKey(k[0])) {
+                o.set(k[1], parse(provenance.get(k[0])));
+            }
+        }
+        return o;
+    }
+
     /** The failure of a WCON rule, as one line naming file, place and rule. */
     static InputException broken(Path file, String where, String what, String rule) {
         return new InputException(file + ": " + where + ": " + what + " (WCON rule: " + rule + ")");

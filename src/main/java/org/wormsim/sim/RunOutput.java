@@ -21,7 +21,7 @@ import org.wormsim.skeleton.SkeletonSeries;
 /**
  * The output folder of one {@code simulate} run: {@code config.json} (the resolved config),
  * {@code run.json} (program version, run options, outcome, summary), {@code worm.skeleton.csv},
- * {@code worm.wcon}, and the features of docs/FEATURES.md per frame ({@code worm.frames.csv}) and
+ * {@code worm.wcon} (or {@code worm.wcon.zip}; the resolved config in its {@code @wormsim} settings), and the features of docs/FEATURES.md per frame ({@code worm.frames.csv}) and
  * per run ({@code worm.summary.csv}). Each file is written atomically; nothing here depends on the wall clock, so the
  * same config and options give byte-identical files.
  */
@@ -85,6 +85,12 @@ public final class RunOutput {
 
     public void write(WormConfig config, Map<String, Object> options, Recording rec, double fps, RunSummary summary)
             throws IOException {
+        write(config, options, rec, fps, summary, false);
+    }
+
+    /** As {@link #write(WormConfig, Map, Recording, double, RunSummary)}; {@code zipWcon} writes {@code worm.wcon.zip}. */
+    public void write(WormConfig config, Map<String, Object> options, Recording rec, double fps, RunSummary summary,
+            boolean zipWcon) throws IOException {
         AtomicFile.writeJson(dir.resolve(CONFIG), config);
         Map<String, Object> opts = new LinkedHashMap<>(options);
         if (!rec.complete()) {
@@ -93,7 +99,7 @@ public final class RunOutput {
         SkeletonSeries series = new SkeletonSeries(LengthUnit.UM, config.body().segmentCount() + 1, fps,
                 "simulated joints", provenance(opts), rec.frames());
         SkeletonFile.write(dir.resolve(SKELETON), series);
-        Wcon.write(dir.resolve(WCON), series, Wcon.Head.L);
+        Wcon.write(dir.resolve(Wcon.fileName("worm", zipWcon)), series, Wcon.Head.L, Json.mapper().valueToTree(config));
         ObjectNode run = Json.mapper().createObjectNode();
         run.put("program", "wormsim");
         run.put("version", Version.get());
