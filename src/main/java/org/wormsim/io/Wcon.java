@@ -19,7 +19,7 @@ import org.wormsim.skeleton.Spine;
 
 /**
  * Writes WCON (Worm tracker Commons Object Notation, Javer et al. 2018; docs/FORMATS.md): units t
- * in s and x, y in um (or the non-standard px when no pixel size is known), {@code metadata} with
+ * in s and x, y in um (or the non-standard "pixels" when no pixel size is known), {@code metadata} with
  * {@code software} {name, version} (after the source's software, and with the source's other
  * metadata, when the frames came from a WCON file), and one {@code data} record of id, t[], x[][],
  * y[][] (x[], y[] of single positions for a centroid-only series) and head ("L": first point is
@@ -96,7 +96,7 @@ public final class Wcon {
         JsonNodeFactory f = JsonNodeFactory.instance;
         ObjectNode root = f.objectNode();
         ObjectNode units = root.putObject("units");
-        String u = unit == LengthUnit.UM ? "um" : "px";
+        String u = unit == LengthUnit.UM ? "um" : "pixels";
         units.put("t", "s");
         units.put("x", u);
         units.put("y", u);

@@ -36,6 +36,13 @@ class WconReaderTest {
         return WconReader.readAll(FILES.resolve(name));
     }
 
+    /** A file in µm and s with one record of {@code id} "1" whose other fields are {@code record}. */
+    private Path micrometres(String name, String record) throws Exception {
+        Path f = dir.resolve(name);
+        Files.writeString(f, "{\"units\":{\"t\":\"s\",\"x\":\"um\",\"y\":\"um\"},\"data\":[{\"id\":\"1\"," + record + "}]}");
+        return f;
+    }
+
     private static SkeletonFrame frame(SkeletonSeries s, int i) {
         return s.frames().get(i);
     }
@@ -156,17 +163,14 @@ class WconReaderTest {
         assertEquals(FrameStatus.NO_WORM, frame(s, 3).status());
         assertEquals(FrameStatus.OK, frame(s, 5).status());
 
-        Files.writeString(f, "{\"units\":{\"t\":\"s\",\"x\":\"um\",\"y\":\"um\"},\"data\":[{\"id\":\"1\",\"head\":\"?\","
-                + "\"t\":[0],\"x\":[[1,2]],\"y\":[[3,4]]}]}");
-        InputException e = assertThrows(InputException.class, () -> WconReader.read(f));
+        Path headless = micrometres("headless.wcon", "\"head\":\"?\",\"t\":[0],\"x\":[[1,2]],\"y\":[[3,4]]");
+        InputException e = assertThrows(InputException.class, () -> WconReader.read(headless));
         assertTrue(e.getMessage().contains("skeletonize"), e.getMessage());
     }
 
     @Test
     void timesWithOnlyAPositionInASkeletonWormAreCentroidOnlyFrames() throws Exception {
-        Path f = dir.resolve("mixed.wcon");
-        Files.writeString(f, "{\"units\":{\"t\":\"s\",\"x\":\"um\",\"y\":\"um\"},\"data\":[{\"id\":\"1\",\"t\":[0,1,2],"
-                + "\"x\":[[0,1],5,null],\"y\":[[0,0],5,null]}]}");
+        Path f = micrometres("mixed.wcon", "\"t\":[0,1,2],\"x\":[[0,1],5,null],\"y\":[[0,0],5,null]");
 
         SkeletonSeries s = WconReader.read(f);
 
