@@ -9,14 +9,18 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.concurrent.Callable;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.io.AtomicFile;
+import org.wormsim.io.ClipLoader;
 import org.wormsim.io.FeatureTables;
 import org.wormsim.io.InputException;
+import org.wormsim.io.Json;
 import org.wormsim.io.SkeletonInputs;
 import org.wormsim.io.Version;
+import org.wormsim.io.WconReader;
 import org.wormsim.skeleton.SkeletonSeries;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -24,18 +28,24 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /**
- * {@code wormsim features INPUT... --out DIR}: measures skeleton files, WCON files or folders of
- * them (docs/FEATURES.md) and writes, per clip, {@code <clip>.frames.csv} (with each frame's motion
- * state), {@code <clip>.events.csv} (its motion events) and {@code <clip>.summary.csv} (over the
- * whole clip, or with {@code --motion forward} over its forward stretches), and across clips {@code clips.csv}, {@code across_clips.csv} and
- * {@code features.json} (version, inputs, headline figures).
+ * {@code wormsim features INPUT... [--id ID,...] --out DIR}: measures skeleton files, WCON files or
+ * folders of them (docs/FEATURES.md), every worm of a WCON file its own clip ({@link ClipLoader}),
+ * and writes, per clip, {@code <clip>.frames.csv} (with each frame's motion state),
+ * {@code <clip>.events.csv} (its motion events) and {@code <clip>.summary.csv} (over the whole clip,
+ * or with {@code --motion forward} over its forward stretches), and across clips {@code clips.csv},
+ * {@code across_clips.csv} and {@code features.json} (version, inputs, WCON ids, metadata and custom
+ * fields, features not computable, headline figures). An input that cannot be read is reported in
+ * one line and the others go on.
  */
 @Command(name = "features", mixinStandardHelpOptions = true,
         description = "Compute locomotion features from skeleton files, WCON files or folders of them.")
 public final class FeaturesCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "INPUT",
-            description = "*.skeleton.csv, skeleton.csv, *.wcon, or a folder holding them (e.g. a simulate output)")
+            description = "*.skeleton.csv, skeleton.csv, *.wcon, *.wcon.zip, or a folder holding them (e.g. a simulate output)")
     private List<Path> inputs;
+
+    @Option(names = "--id", split = ",", paramLabel = "ID", description = "only these worm ids of WCON inputs (default: every worm)")
+    private List<String> ids = new ArrayList<>();
 
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "output folder")
     private Path out;
@@ -55,38 +65,42 @@ public final class FeaturesCommand implements Callable<Integer> {
         JsonNodeFactory jf = JsonNodeFactory.instance;
         ArrayNode clipsJson = jf.arrayNode();
         int failed = 0;
+        ClipLoader loader = new ClipLoader(ids);
         for (SkeletonInputs.Input in : found) {
-            SkeletonSeries s;
+            List<ClipLoader.Clip> clips;
             try {
-                s = SkeletonInputs.load(in.file());
+                clips = loader.load(in);
             } catch (InputException e) {
                 err.println("wormsim: " + e.getMessage());
                 failed++;
                 continue;
             }
-            ClipFeatures whole = FeatureExtractor.extract(s, motion.thresholds());
-            FeatureTables.writeFrames(out.resolve(in.name() + ".frames.csv"), whole);
-            FeatureTables.writeEvents(out.resolve(in.name() + ".events.csv"), whole);
-            FeatureExtractor.Stretches m = motion.measure(s);
-            if (m.features() == null) {
-                err.println("wormsim: " + in.file() + ": no forward stretch of at least " + motion.minSeconds()
-                        + " s (--motion forward); its frames and events are written, no summary");
-                failed++;
-                continue;
+            for (ClipLoader.Clip c : clips) {
+                SkeletonSeries s = c.series();
+                ClipFeatures whole = FeatureExtractor.extract(s, motion.thresholds());
+                FeatureTables.writeFrames(out.resolve(c.name() + ".frames.csv"), whole);
+                FeatureTables.writeEvents(out.resolve(c.name() + ".events.csv"), whole);
+                FeatureExtractor.Stretches m = motion.measure(s);
+                if (m.features() == null) {
+                    err.println("wormsim: " + c.name() + " (" + c.file() + "): no forward stretch of at least "
+                            + motion.minSeconds() + " s (--motion forward); its frames and events are written, no summary");
+                    failed++;
+                    continue;
+                }
+                ClipFeatures f = m.features();
+                FeatureTables.writeSummary(out.resolve(c.name() + ".summary.csv"), f);
+                done.add(new FeatureTables.Named(c.name(), f));
+                ObjectNode cj = clipJson(jf, c, f);
+                if (motion.forwardOnly()) {
+                    cj.put("measured_over", "forward stretches");
+                    cj.put("forward_stretches", m.stretches().size());
+                    cj.put("forward_seconds", m.seconds());
+                }
+                clipsJson.add(cj);
+                stdout.println(headline(c.name(), f) + (motion.forwardOnly() ? String.format(Locale.ROOT,
+                        " (over %d forward stretch%s, %.1f s)", m.stretches().size(),
+                        m.stretches().size() == 1 ? "" : "es", m.seconds()) : ""));
             }
-            ClipFeatures f = m.features();
-            FeatureTables.writeSummary(out.resolve(in.name() + ".summary.csv"), f);
-            done.add(new FeatureTables.Named(in.name(), f));
-            ObjectNode cj = clipJson(jf, in, s, f);
-            if (motion.forwardOnly()) {
-                cj.put("measured_over", "forward stretches");
-                cj.put("forward_stretches", m.stretches().size());
-                cj.put("forward_seconds", m.seconds());
-            }
-            clipsJson.add(cj);
-            stdout.println(headline(in.name(), f) + (motion.forwardOnly() ? String.format(Locale.ROOT,
-                    " (over %d forward stretch%s, %.1f s)", m.stretches().size(), m.stretches().size() == 1 ? "" : "es",
-                    m.seconds()) : ""));
         }
         if (!done.isEmpty()) {
             FeatureTables.writeClips(out.resolve("clips.csv"), done);
@@ -106,10 +120,14 @@ public final class FeaturesCommand implements Callable<Integer> {
         return 0;
     }
 
-    private static ObjectNode clipJson(JsonNodeFactory jf, SkeletonInputs.Input in, SkeletonSeries s, ClipFeatures f) {
+    private static ObjectNode clipJson(JsonNodeFactory jf, ClipLoader.Clip clip, ClipFeatures f) {
+        SkeletonSeries s = clip.series();
         ObjectNode c = jf.objectNode();
-        c.put("name", in.name());
-        c.put("input", in.file().toString());
+        c.put("name", clip.name());
+        c.put("input", clip.file().toString());
+        if (clip.wormId() != null) {
+            c.set("wcon", WconReader.describe(clip.wormId(), s.provenance()));
+        }
         c.put("unit", s.unit().token());
         c.put("points", s.points());
         c.put("segmentation", s.segmentation());
@@ -124,6 +142,9 @@ public final class FeaturesCommand implements Callable<Integer> {
         putFinite(c, "mean_forward_velocity", f.meanForwardSpeedUmPerS());
         putFinite(c, "mean_amplitude_pct", f.amplitudePercent());
         putFinite(c, "mean_length", f.meanLengthUm());
+        if (!f.notComputable().isEmpty()) {
+            c.set("not_computable", Json.mapper().valueToTree(f.notComputable()));
+        }
         return c;
     }
 
@@ -137,6 +158,15 @@ public final class FeaturesCommand implements Callable<Integer> {
 
     static String headline(String name, ClipFeatures f) {
         String u = f.unit().token();
+        if (f.jointCount() == 0 && !f.notComputable().isEmpty()) {
+            Map<String, Double> v = f.clipValues();
+            double pauses = v.get("motion_paused_events");
+            return String.format(Locale.ROOT, "%s: %d/%d frames, centroid only: speed %.1f %s/s, path %.1f %s, %s pauses"
+                    + " (paused %.0f %% of the time); not computable: %s", name, f.okFrames(), f.frames().size(),
+                    f.meanSpeedUmPerS(), u, v.get("distance_travelled_" + u), u,
+                    Double.isNaN(pauses) ? "?" : String.valueOf((int) pauses),
+                    100 * v.get("motion_paused_fraction"), String.join(", ", f.notComputable().keySet()));
+        }
         String line = String.format(Locale.ROOT,
                 "%s: %d/%d frames, forward velocity %.1f %s/s, amplitude %.1f %%, frequency %.3f Hz, wavelength %.2f L",
                 name, f.okFrames(), f.frames().size(), f.meanForwardSpeedUmPerS(), u, f.amplitudePercent(),

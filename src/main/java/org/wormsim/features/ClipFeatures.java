@@ -24,12 +24,15 @@ public final class ClipFeatures {
     private final double[] jointPositions;
     private final List<Motion> motion;
     private final List<MotionEvent> events;
+    private final Map<String, String> notComputable;
 
     ClipFeatures(LengthUnit unit, int joints, List<FrameFeatures> frames, BodyWave.Result wave, double distance,
-            double netDisplacement, double duration, double[] jointPositions, Motion[] motion, List<MotionEvent> events) {
+            double netDisplacement, double duration, double[] jointPositions, Motion[] motion, List<MotionEvent> events,
+            Map<String, String> notComputable) {
         this.jointPositions = jointPositions.clone();
         this.motion = List.of(motion);
         this.events = List.copyOf(events);
+        this.notComputable = Collections.unmodifiableMap(new LinkedHashMap<>(notComputable));
         this.unit = unit;
         this.joints = joints;
         this.frames = List.copyOf(frames);
@@ -58,7 +61,7 @@ public final class ClipFeatures {
      */
     ClipFeatures withWave(BodyWave.Result w, double durationS) {
         return new ClipFeatures(unit, joints, frames, w, distance, netDisplacement, durationS, jointPositions,
-                motion.toArray(Motion[]::new), events);
+                motion.toArray(Motion[]::new), events, notComputable);
     }
 
     public LengthUnit unit() {
@@ -208,6 +211,15 @@ public final class ClipFeatures {
         return (int) events.stream().filter(e -> e.state() == m).count();
     }
 
+    /**
+     * Features this clip's data cannot give, with the reason (e.g. everything but the position's
+     * for centroid-only data); per-joint features are named {@code bend_jKK_rad} and
+     * {@code angvel_jKK_rad_per_s}.
+     */
+    public Map<String, String> notComputable() {
+        return notComputable;
+    }
+
     /** Number of frames with a skeleton. */
     public int okFrames() {
         return (int) frames.stream().filter(FrameFeatures::ok).count();
@@ -217,7 +229,8 @@ public final class ClipFeatures {
      * The clip-level features by name, in a fixed order: frames, ok_frames, duration_s,
      * frequency_hz, wavelength_body_lengths, wave_direction, wave_fit, distance_travelled_&lt;u&gt;,
      * net_displacement_&lt;u&gt;, then per motion state the fraction of frames in it
-     * ({@code motion_forward_fraction} …) and the number of its events ({@code motion_forward_events} …).
+     * ({@code motion_forward_fraction} …) and the number of its events ({@code motion_forward_events} …,
+     * {@code motion_paused_events} counting the pauses); NaN for those {@link #notComputable()} names.
      */
     public Map<String, Double> clipValues() {
         Map<String, Double> m = new LinkedHashMap<>();
@@ -238,6 +251,7 @@ public final class ClipFeatures {
                 m.put("motion_" + state.token() + "_events", (double) eventCount(state));
             }
         }
+        m.replaceAll((k, v) -> notComputable.containsKey(k) ? Double.NaN : v);
         return Collections.unmodifiableMap(m);
     }
 

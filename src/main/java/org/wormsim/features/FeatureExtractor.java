@@ -1,8 +1,11 @@
 package org.wormsim.features;
 
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
@@ -10,11 +13,19 @@ import org.wormsim.skeleton.Spine;
 /**
  * Measures a skeleton series, simulated or filmed, with one piece of code (docs/FEATURES.md):
  * per-frame {@link Posture} and its time derivatives ({@link TimeDerivative}), summary statistics
- * per clip ({@link Stats}), and the body wave ({@link BodyWave}). Pure computation, no I/O.
+ * per clip ({@link Stats}), the body wave ({@link BodyWave}) and the motion state ({@link Motion}).
+ * A centroid-only series (one point per frame) gives the features of the position alone (centroid,
+ * velocity, speed, path, pauses) and names the others as not computable. Pure computation, no I/O.
  */
 public final class FeatureExtractor {
     private FeatureExtractor() {
     }
+
+    /**
+     * Body length assumed for the motion thresholds of centroid-only data in µm, which has no
+     * length of its own: 1000 µm, the model's body (docs/MODEL.md, Table 1).
+     */
+    public static final double CENTROID_ONLY_LENGTH_UM = 1000;
 
     /** The features of {@code s}; frames without a skeleton give NaN features and are counted out. */
     public static ClipFeatures extract(SkeletonSeries s) {
@@ -84,7 +95,8 @@ public final class FeatureExtractor {
     static ClipFeatures extract(SkeletonSeries s, MotionThresholds motion, java.util.function.IntPredicate include) {
         List<SkeletonFrame> in = s.frames();
         int n = in.size();
-        int joints = s.points() - 2;
+        boolean centroid = s.centroidOnly();
+        int joints = Math.max(0, s.points() - 2);
         Posture[] post = new Posture[n];
         double[] t = new double[n];
         double[] cx = new double[n];
@@ -97,12 +109,13 @@ public final class FeatureExtractor {
         for (int i = 0; i < n; i++) {
             SkeletonFrame f = in.get(i);
             t[i] = f.timeS();
-            post[i] = f.ok() && include.test(i) ? Posture.of(f.spine()) : null;
+            boolean position = f.ok() && include.test(i);
+            post[i] = position && !centroid ? Posture.of(f.spine()) : null;
             endToEnd[i] = post[i] == null ? Double.NaN
                     : Math.hypot(f.spine().x(f.spine().size() - 1) - f.spine().x(0),
                             f.spine().y(f.spine().size() - 1) - f.spine().y(0)) / post[i].length();
-            cx[i] = post[i] == null ? Double.NaN : post[i].cx();
-            cy[i] = post[i] == null ? Double.NaN : post[i].cy();
+            cx[i] = centroid && position ? f.spine().x(0) : post[i] == null ? Double.NaN : post[i].cx();
+            cy[i] = centroid && position ? f.spine().y(0) : post[i] == null ? Double.NaN : post[i].cy();
             bend[i] = post[i] == null ? nan(joints) : post[i].bendRad();
             for (int j = 0; j < joints; j++) {
                 bendByJoint[j][i] = bend[i][j];
@@ -129,6 +142,11 @@ public final class FeatureExtractor {
             for (int j = 0; j < joints; j++) {
                 w[j] = angVel[j][i];
             }
+            if (p == null && centroid && Double.isFinite(cx[i])) {
+                out.add(new FrameFeatures(f.index(), f.timeS(), f.status(), Double.NaN, cx[i], cy[i], vx[i], vy[i],
+                        Math.hypot(vx[i], vy[i]), Double.NaN, Double.NaN, bend[i], w));
+                continue;
+            }
             if (p == null) {
                 out.add(new FrameFeatures(f.index(), f.timeS(), f.status(), Double.NaN, Double.NaN, Double.NaN,
                         Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN, bend[i], w));
@@ -145,17 +163,43 @@ public final class FeatureExtractor {
         double[] ux = new double[n];
         double[] uy = new double[n];
         double[] len = new double[n];
+        double centroidLength = s.unit() == LengthUnit.UM ? CENTROID_ONLY_LENGTH_UM : Double.NaN;
         for (int i = 0; i < n; i++) {
             index[i] = in.get(i).index();
             status[i] = include.test(i) ? in.get(i).status() : FrameStatus.NO_WORM;
             ux[i] = post[i] == null ? Double.NaN : post[i].ux();
             uy[i] = post[i] == null ? Double.NaN : post[i].uy();
-            len[i] = post[i] == null ? Double.NaN : post[i].length();
+            len[i] = centroid ? centroidLength : post[i] == null ? Double.NaN : post[i].length();
         }
         MotionStates.Result states = MotionStates.classify(index, t, status, cx, cy, ux, uy, len, endToEnd, bendByJoint,
                 angVel, BodyWave.selectJoints(jointPos), motion);
         return new ClipFeatures(s.unit(), joints, out, wave, pathLength(cx, cy), netDisplacement(t, cx, cy),
-                duration(t, cx), jointPos, states.states(), states.events());
+                duration(t, cx), jointPos, states.states(), states.events(),
+                centroid ? centroidNotComputable(s.unit()) : Map.of());
+    }
+
+    /**
+     * What centroid-only data cannot give: everything of the centre line, and the motion states
+     * that need a head (forward, backward) or a body (turn); in pixels, with no body length to
+     * scale the thresholds, no motion state at all.
+     */
+    private static Map<String, String> centroidNotComputable(LengthUnit unit) {
+        Map<String, String> missing = new LinkedHashMap<>();
+        String u = unit.token();
+        for (String k : List.of("forward_velocity_" + u + "_per_s", "amplitude_pct", "length_" + u, "bend_jKK_rad",
+                "angvel_jKK_rad_per_s", "frequency_hz", "wavelength_body_lengths", "wave_direction", "wave_fit")) {
+            missing.put(k, "centroid-only data: no centre line");
+        }
+        for (Motion m : List.of(Motion.FORWARD, Motion.BACKWARD, Motion.TURN)) {
+            missing.put("motion_" + m.token() + "_fraction", "centroid-only data: no head or body to tell it");
+            missing.put("motion_" + m.token() + "_events", "centroid-only data: no head or body to tell it");
+        }
+        if (unit != LengthUnit.UM) {
+            for (String k : List.of("motion", "motion_paused_fraction", "motion_paused_events")) {
+                missing.put(k, "centroid-only data in pixels: no body length to scale the motion thresholds");
+            }
+        }
+        return missing;
     }
 
     /**

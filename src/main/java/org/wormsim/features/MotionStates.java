@@ -13,7 +13,8 @@ import org.wormsim.skeleton.FrameStatus;
  * <li>velocity: the centroid's displacement over {@code velocityWindowS} centred on the frame
  * (never bridging a frame without a skeleton; where the window is cut short by a gap or the clip's
  * end, at least 0.4 of it), projected on the frame's head direction, over the clip's median length:
- * &gt; 0 moving toward the head;</li>
+ * &gt; 0 moving toward the head; where a frame has a position but no head direction (centroid-only
+ * data) its speed instead, and it can be paused or unknown only;</li>
  * <li>wave direction: for neighbouring mid-body joints, θ_j ω_{j+1} − θ_{j+1} ω_j is
  * ω sin(kΔs) &gt; 0 for a wave θ = cos(ωt − ks) running head → tail; its sum over the joint pairs,
  * averaged over {@code waveWindowS} and divided by the sum of the magnitudes of its terms, is a
@@ -57,6 +58,8 @@ final class MotionStates {
                 s[i] = Motion.UNKNOWN;
             } else if (Math.abs(v[i]) <= th.pauseBodyLengthsPerS()) {
                 s[i] = Motion.PAUSED;
+            } else if (!Double.isFinite(ux[i])) {
+                s[i] = Motion.UNKNOWN;
             } else if (v[i] >= th.moveBodyLengthsPerS() && !(wave[i] < -th.waveAgreement())) {
                 s[i] = Motion.FORWARD;
             } else if (v[i] <= -th.moveBodyLengthsPerS() && !(wave[i] > th.waveAgreement())) {
@@ -138,7 +141,10 @@ final class MotionStates {
         return out;
     }
 
-    /** Forward velocity over a centred window, body lengths/s; NaN where the window has no span. */
+    /**
+     * Forward velocity over a centred window, body lengths/s (the speed where the frame has no head
+     * direction); NaN where the window has no span.
+     */
     static double[] velocity(double[] t, double[] cx, double[] cy, double[] ux, double[] uy, double len, double window) {
         int n = t.length;
         double[] v = new double[n];
@@ -157,7 +163,9 @@ final class MotionStates {
             }
             double span = t[b] - t[a];
             if (b > a && span >= 0.4 * window - 1e-9) {
-                v[i] = ((cx[b] - cx[a]) * ux[i] + (cy[b] - cy[a]) * uy[i]) / span / len;
+                double dx = cx[b] - cx[a];
+                double dy = cy[b] - cy[a];
+                v[i] = (Double.isFinite(ux[i]) ? dx * ux[i] + dy * uy[i] : Math.hypot(dx, dy)) / span / len;
             }
         }
         return v;
