@@ -43,7 +43,7 @@ record WconChunk(Path file, JsonNode root, Map<String, WconUnits.Unit> units, Li
         for (Iterator<String> it = root.fieldNames(); it.hasNext();) {
             String k = it.next();
             if (!TOP_LEVEL.contains(k) && !k.startsWith("@")) {
-                throw WconReader.broken(file, "top level", "unknown field '" + k + "'",
+                throw WconReader.unknownField(file, "top level", k,
                         "top-level fields are units, metadata, data, files, or custom ones starting with '@'");
             }
         }

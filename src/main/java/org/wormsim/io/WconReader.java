@@ -35,7 +35,7 @@ import org.wormsim.skeleton.SkeletonSeries;
 public final class WconReader {
     /** What our own writer puts in {@code @wormsim}. */
     static final String OURS = "@wormsim";
-    static final Set<String> METADATA = Set.of("lab", "who", "timestamp", "temperature", "humidity", "arena", "food",
+    static final Set<String> METADATA = Set.of("id", "lab", "who", "timestamp", "temperature", "humidity", "arena", "food",
             "media", "sex", "stage", "age", "strain", "image_orientation", "protocol", "interpolate", "software",
             "settings");
 
@@ -143,6 +143,15 @@ public final class WconReader {
         return new InputException(file + ": " + where + ": " + what + " (WCON rule: " + rule + ")");
     }
 
+    /**
+     * A field neither WCON's nor custom ({@code @…}): WCON lets a reader ignore it, we refuse it
+     * (docs/FORMATS.md, "Reading").
+     */
+    static InputException unknownField(Path file, String where, String field, String known) {
+        return new InputException(file + ": " + where + ": unknown field '" + field + "' (" + known
+                + "; stricter than WCON, which lets readers ignore other fields)");
+    }
+
     private static JsonNode metadata(Path file, JsonNode meta) {
         if (meta == null || meta.isNull()) {
             return JsonNodeFactory.instance.objectNode();
@@ -155,7 +164,7 @@ public final class WconReader {
         for (Iterator<String> it = meta.fieldNames(); it.hasNext() && !legacy;) {
             String k = it.next();
             if (!METADATA.contains(k) && !k.startsWith("@")) {
-                throw broken(file, "metadata", "unknown field '" + k + "'", "metadata fields are " + String.join(", ",
+                throw unknownField(file, "metadata", k, "metadata fields are " + String.join(", ",
                         METADATA.stream().sorted().toList()) + ", or custom ones starting with '@'");
             }
         }

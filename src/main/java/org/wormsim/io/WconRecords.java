@@ -102,7 +102,7 @@ final class WconRecords {
             if (e.getKey().startsWith("@")) {
                 own.set(e.getKey(), e.getValue());
             } else if (!FIELDS.contains(e.getKey())) {
-                throw WconReader.broken(f, at, "unknown field '" + e.getKey() + "'", "record fields are id, t, x, y, ox,"
+                throw WconReader.unknownField(f, at, e.getKey(), "record fields are id, t, x, y, ox,"
                         + " oy, cx, cy, head, ventral, px, py, ptail, walk, or custom ones starting with '@'");
             }
         }

@@ -6,11 +6,12 @@ import java.util.Map;
 
 /**
  * Parses WCON unit strings (docs/FORMATS.md, "WCON"): base units by abbreviation or full name
- * (s, min, h, d; m, in, micron; rad, deg; K, C, F; g; Hz; %), SI prefixes from pico to tera, the
- * abbreviated prefix only with the abbreviated unit and the full one with the full name ({@code
- * ms}, {@code millisecond}; micro as {@code u}, {@code µ} or {@code μ}), and compound units joined
- * by {@code *} and {@code /} with integer powers {@code ^} and parentheses ({@code mm/s},
- * {@code um^2}, {@code 1/s}). Written by hand: no maintained Java library parses this grammar.
+ * (s/sec, min, h, d; m, in, micron; r/rad, deg; K, C, F; g; Hz; %), SI prefixes from pico to tera,
+ * the abbreviated prefix only with the abbreviated unit and the full one with the full name ({@code
+ * ms}, {@code millisecond}; micro as {@code u}, {@code µ} or {@code μ}), positive scalar factors
+ * ({@code 0.04*s}, {@code in/72}), and compound units joined by {@code *} and {@code /} with
+ * integer powers {@code ^} and parentheses ({@code mm/s}, {@code um^2}, {@code 1/s}). Written by
+ * hand: no maintained Java library parses this grammar.
  * {@code px}/{@code pixel(s)} is accepted as a non-standard length for files in image pixels.
  */
 public final class WconUnits {
@@ -63,10 +64,12 @@ public final class WconUnits {
     }
 
     private static final Map<String, Base> ABBREVIATED = Map.ofEntries(
-            Map.entry("s", new Base(TIME, 1, 0, true)), Map.entry("min", new Base(TIME, 60, 0, false)),
+            Map.entry("s", new Base(TIME, 1, 0, true)), Map.entry("sec", new Base(TIME, 1, 0, true)),
+            Map.entry("min", new Base(TIME, 60, 0, false)),
             Map.entry("h", new Base(TIME, 3600, 0, false)), Map.entry("d", new Base(TIME, 86400, 0, false)),
             Map.entry("m", new Base(LENGTH, 1, 0, true)), Map.entry("in", new Base(LENGTH, 0.0254, 0, false)),
-            Map.entry("rad", new Base(ANGLE, 1, 0, true)), Map.entry("deg", new Base(ANGLE, Math.PI / 180, 0, false)),
+            Map.entry("rad", new Base(ANGLE, 1, 0, true)), Map.entry("r", new Base(ANGLE, 1, 0, true)),
+            Map.entry("deg", new Base(ANGLE, Math.PI / 180, 0, false)),
             Map.entry("K", new Base(TEMPERATURE, 1, 0, true)), Map.entry("C", new Base(TEMPERATURE, 1, 273.15, false)),
             Map.entry("F", new Base(TEMPERATURE, 5.0 / 9, 273.15 - 32 * 5.0 / 9, false)),
             Map.entry("g", new Base(MASS, 1e-3, 0, true)), Map.entry("Hz", new Base(-1 - TIME, 1, 0, true)),
@@ -78,6 +81,7 @@ public final class WconUnits {
             Map.entry("inch", ABBREVIATED.get("in")), Map.entry("micron", new Base(LENGTH, 1e-6, 0, false)),
             Map.entry("radian", ABBREVIATED.get("rad")), Map.entry("degree", ABBREVIATED.get("deg")),
             Map.entry("kelvin", ABBREVIATED.get("K")), Map.entry("celsius", ABBREVIATED.get("C")),
+            Map.entry("centigrade", ABBREVIATED.get("C")),
             Map.entry("fahrenheit", ABBREVIATED.get("F")), Map.entry("gram", ABBREVIATED.get("g")),
             Map.entry("hertz", ABBREVIATED.get("Hz")), Map.entry("percent", ABBREVIATED.get("%")),
             Map.entry("pixel", ABBREVIATED.get("px")));
@@ -138,7 +142,7 @@ public final class WconUnits {
             }
         }
         throw new IllegalArgumentException("'" + name + "' is not a unit (s, min, h, d, m, in, micron, rad, deg, K, C, F, g,"
-                + " Hz, %, with SI prefixes p … T, abbreviated or in full)");
+                + " Hz, %, with SI prefixes p … T, abbreviated or in full, or a number)");
     }
 
     private static Base lookup(String name) {
@@ -170,7 +174,13 @@ public final class WconUnits {
         return new Unit(a.text(), d, sign > 0 ? a.factor() * b.factor() : a.factor() / b.factor(), 0);
     }
 
-    /** Recursive descent: expression := term (('*' | '/') term)*; term := atom ('^' integer)?. */
+    /** A scalar factor: a decimal number, e.g. {@code 1}, {@code 0.04}, {@code 72}, {@code 2.5e-3}. */
+    private static final java.util.regex.Pattern SCALAR = java.util.regex.Pattern.compile("[0-9]*\\.?[0-9]+([eE][-+]?[0-9]+)?");
+
+    /**
+     * Recursive descent: expression := term (('*' | '/') term)*; term := atom ('^' integer)?; atom
+     * := a unit name, a scalar factor, or a parenthesised expression.
+     */
     private static final class Parser {
         private final String s;
         private int pos;
@@ -245,8 +255,12 @@ public final class WconUnits {
                 }
                 throw new IllegalArgumentException("a unit is missing before '" + s.substring(pos) + "'");
             }
-            if (name.equals("1")) {
-                return new Unit(name, new int[6], 1, 0);
+            if (SCALAR.matcher(name).matches()) {
+                double factor = Double.parseDouble(name);
+                if (!(factor > 0) || Double.isInfinite(factor)) {
+                    throw new IllegalArgumentException("the scalar factor '" + name + "' must be a positive number");
+                }
+                return new Unit(name, new int[6], factor, 0);
             }
             return named(name);
         }

@@ -73,6 +73,17 @@ class WconReaderTest {
         assertEquals(5, frame(s, 1).spine().y(0), 1e-12, "y in micrometres");
     }
 
+    /** Times as frame indices at 25 frames/s, x in half micrometres, y in points (1/72 inch). */
+    @Test
+    void unitsWithScalarFactorsScaleTheirValues() {
+        SkeletonSeries s = read("scalar-units.wcon").worms().get(0).series();
+
+        assertEquals(0.08, frame(s, 2).timeS(), 1e-15, "frame 2 at 0.04 s per unit");
+        assertEquals(25, s.fps(), 1e-9);
+        assertEquals(6, frame(s, 1).spine().x(1), 1e-12, "12 half-micrometres");
+        assertEquals(25400, frame(s, 1).spine().y(0), 1e-9, "72 points, one inch");
+    }
+
     @Test
     void offsetsAddToEveryPointOnceOrPerTime() {
         SkeletonSeries s = read("offsets.wcon").worms().get(0).series();
@@ -135,6 +146,7 @@ class WconReaderTest {
         assertEquals("Tierpsy Tracker 1.5.1", s.provenance().get("source_software"));
         var meta = WconReader.parse(s.provenance().get("wcon_metadata"));
         assertEquals("CB4856", meta.get("strain").asText());
+        assertEquals("f1c3a7e2-5b0d-4e8a-9c61-2d7b8e4f0a93", meta.get("id").asText(), "the experiment's id");
         assertEquals("Behavioural Genomics", meta.get("lab").get("name").asText());
         assertEquals("2012-04-23T18:25:43.511Z", meta.get("timestamp").asText());
         assertEquals("plate 7", meta.get("@lab-notes").asText());
@@ -190,7 +202,8 @@ class WconReaderTest {
         String m = e.getMessage();
         assertTrue(m.startsWith(f + ": " + where), m);
         assertTrue(m.contains(what), m);
-        assertTrue(file.equals("not-json.wcon") || m.contains("(WCON rule: "), m);
+        boolean unknownField = what.startsWith("unknown field");
+        assertTrue(file.equals("not-json.wcon") || m.contains(unknownField ? "stricter than WCON" : "(WCON rule: "), m);
         assertFalse(m.contains("\n"), m);
     }
 }

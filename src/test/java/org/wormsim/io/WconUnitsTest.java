@@ -53,9 +53,26 @@ class WconUnitsTest {
         assertTrue(WconUnits.parse("pixels").isPixel());
     }
 
+    /** The specification's abbreviations sec and r, the name centigrade, and scalar factors. */
+    @Test
+    void specificationAbbreviationsAndScalarFactors() {
+        assertEquals(1, WconUnits.parse("sec").toSi(1), 0);
+        assertEquals(1e-3, WconUnits.parse("msec").toSi(1), 1e-18);
+        assertEquals(1, WconUnits.parse("r").toSi(1), 0);
+        assertEquals(293.15, WconUnits.parse("centigrade").toSi(20), 1e-12);
+        WconUnits.Unit frames = WconUnits.parse("0.04*s");
+        assertTrue(frames.isTime());
+        assertEquals(1.0, frames.toSi(25), 1e-15, "25 frames at 25 frames/s");
+        assertEquals(7 * 86400, WconUnits.parse("7*day").toSi(1), 0, "a week");
+        assertEquals(0.0254 / 72, WconUnits.parse("in/72").toSi(1), 1e-18, "a point");
+        assertEquals(12 * 0.0254, WconUnits.parse("12*in").toSi(1), 1e-15, "a foot");
+        assertEquals(2.5e-3, WconUnits.parse("2.5e-3 * m").toSi(1), 1e-18);
+    }
+
     @Test
     void mixedPrefixFormsUnknownNamesAndOffsetsInCompoundsAreRefused() {
-        for (String bad : new String[] {"msecond", "millis", "furlong", "mmin", "C/s", "mm/", "(mm", "mm^x", "S"}) {
+        for (String bad : new String[] {"msecond", "millis", "furlong", "mmin", "C/s", "mm/", "(mm", "mm^x", "S", "0*s",
+            "-2*s"}) {
             assertThrows(IllegalArgumentException.class, () -> WconUnits.parse(bad), bad);
         }
     }
