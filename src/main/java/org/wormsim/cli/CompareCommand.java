@@ -95,13 +95,11 @@ public final class CompareCommand implements Callable<Integer> {
                 segmentations.add(seg + " " + (series.points() - 1) + " pieces");
                 FeatureExtractor.Stretches m = motion.measure(series);
                 if (m.features() == null) {
-                    failed.add(clip.name() + " (" + clip.file() + "): no forward stretch of at least "
-                            + motion.minSeconds() + " s (--motion forward)");
+                    failed.add(motion.noForwardStretch(clip));
                     continue;
                 }
                 if (motion.forwardOnly()) {
-                    notes.add(String.format(java.util.Locale.ROOT, "%s measured over %d forward stretch%s, %.1f s",
-                            clip.name(), m.stretches().size(), m.stretches().size() == 1 ? "" : "es", m.seconds()));
+                    notes.add(clip.name() + " measured over " + MotionOptions.describe(m));
                 }
                 out.add(new FeatureTables.Named(clip.name(), m.features()));
             }

@@ -82,8 +82,8 @@ public final class FeaturesCommand implements Callable<Integer> {
                 FeatureTables.writeEvents(out.resolve(c.name() + ".events.csv"), whole);
                 FeatureExtractor.Stretches m = motion.measure(s);
                 if (m.features() == null) {
-                    err.println("wormsim: " + c.name() + " (" + c.file() + "): no forward stretch of at least "
-                            + motion.minSeconds() + " s (--motion forward); its frames and events are written, no summary");
+                    err.println("wormsim: " + motion.noForwardStretch(c)
+                            + "; its frames and events are written, no summary");
                     failed++;
                     continue;
                 }
@@ -97,9 +97,8 @@ public final class FeaturesCommand implements Callable<Integer> {
                     cj.put("forward_seconds", m.seconds());
                 }
                 clipsJson.add(cj);
-                stdout.println(headline(c.name(), f) + (motion.forwardOnly() ? String.format(Locale.ROOT,
-                        " (over %d forward stretch%s, %.1f s)", m.stretches().size(),
-                        m.stretches().size() == 1 ? "" : "es", m.seconds()) : ""));
+                stdout.println(headline(c.name(), f)
+                        + (motion.forwardOnly() ? " (over " + MotionOptions.describe(m) + ")" : ""));
             }
         }
         if (!done.isEmpty()) {

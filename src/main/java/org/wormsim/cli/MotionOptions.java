@@ -8,6 +8,7 @@ import java.util.List;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.features.MotionThresholds;
+import org.wormsim.io.ClipLoader;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.InputException;
 import org.wormsim.io.Json;
@@ -74,6 +75,18 @@ final class MotionOptions {
 
     double minSeconds() {
         return minSeconds;
+    }
+
+    /** Why {@code clip} has no features with {@code --motion forward}: one line naming it and its file. */
+    String noForwardStretch(ClipLoader.Clip clip) {
+        return clip.name() + " (" + clip.file() + "): no forward stretch of at least " + minSeconds
+                + " s (--motion forward)";
+    }
+
+    /** What {@code --motion forward} measured, e.g. {@code 2 forward stretches, 9.5 s}. */
+    static String describe(FeatureExtractor.Stretches m) {
+        int n = m.stretches().size();
+        return String.format(java.util.Locale.ROOT, "%d forward stretch%s, %.1f s", n, n == 1 ? "" : "es", m.seconds());
     }
 
     /**

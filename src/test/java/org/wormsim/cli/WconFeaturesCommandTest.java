@@ -85,6 +85,21 @@ class WconFeaturesCommandTest {
                 .substring(0, 29));
     }
 
+    /** Centroid-only worms cannot be forward (no head): with --motion forward each is one line, its frames still written. */
+    @Test
+    void centroidOnlyWormsHaveNoForwardStretchAndEachSaysSo() throws Exception {
+        Path f = FILES.resolve("centroids.wcon");
+
+        CliRun r = CliRun.of("features", f.toString(), "--motion", "forward", "--out", dir.toString());
+
+        assertEquals(WormsimCommand.EXIT_USAGE, r.exit(), "no clip could be measured");
+        assertEquals(2, r.errLines(), r.err());
+        assertTrue(r.err().contains("centroids-a (" + f + "): no forward stretch of at least 3.0 s (--motion forward)"),
+                r.err());
+        assertTrue(Files.readAllLines(dir.resolve("centroids-b.frames.csv")).get(1).contains(",unknown,"));
+        assertFalse(Files.exists(dir.resolve("centroids-a.summary.csv")));
+    }
+
     @Test
     void metadataAndCustomFieldsReachFeaturesJsonAndChunksInAFolderAreOneClip() throws Exception {
         Path folder = dir.resolve("chunks");
