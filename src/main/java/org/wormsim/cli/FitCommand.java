@@ -55,6 +55,10 @@ public final class FitCommand implements Callable<Integer> {
         @Option(names = "--motion", paramLabel = "all|forward",
                 description = "Measure the preceding skeleton/WCON target over its forward stretches only (docs/FEATURES.md).")
         String motion;
+
+        @Option(names = "--id", split = ",", paramLabel = "ID",
+                description = "Worm ids of the preceding WCON target (default: every worm, each its own target).")
+        List<String> ids = new ArrayList<>();
     }
 
     @ArgGroup(exclusive = false, multiplicity = "1..*")
@@ -119,7 +123,7 @@ public final class FitCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         List<Target> ts = new ArrayList<>();
         for (TargetArg a : targets) {
-            ts.add(Targets.load(Targets.Spec.of(a.file, a.frames, a.motion)));
+            ts.addAll(Targets.loadAll(Targets.Spec.of(a.file, a.frames, a.motion, a.ids)));
         }
         ObjectNode base = model.tree();
         ConfigLoader.model().bind(base);

@@ -48,6 +48,28 @@ class MotionStatesTest {
         assertEquals(1.0, f.fractionIn(Motion.BACKWARD), 0.0);
     }
 
+    /**
+     * The worm head first and the same frames with head and tail swapped: its centroid now moves
+     * toward the tail and the wave runs tail → head, a reversal.
+     */
+    @Test
+    void aWormWithHeadAndTailSwappedCrawlsBackward() {
+        SyntheticWorm worm = new SyntheticWorm(1000, 20, 0.6, 0.4);
+        SkeletonSeries ahead = worm.series(10, 51, SyntheticWorm.table1());
+        List<SkeletonFrame> rev = ahead.frames().stream()
+                .map(fr -> SkeletonFrame.ok(fr.index(), fr.timeS(), fr.spine().reversed())).toList();
+        SkeletonSeries back = new SkeletonSeries(LengthUnit.UM, ahead.points(), 10, "test", Map.of(), rev);
+
+        ClipFeatures f = FeatureExtractor.extract(ahead);
+        ClipFeatures b = FeatureExtractor.extract(back);
+
+        assertTrue(worm.forwardSpeed() > MotionThresholds.DEFAULT.moveBodyLengthsPerS() * 1000,
+                "168 µm/s is above 5 % of 1000 µm per s");
+        assertEquals(1.0, f.fractionIn(Motion.FORWARD), 0.0);
+        assertEquals(0, f.eventCount(Motion.PAUSED));
+        assertEquals(1.0, b.fractionIn(Motion.BACKWARD), 0.0);
+    }
+
     @Test
     void aStillWormIsPaused() {
         assertEquals(1.0, worm(0, 5).fractionIn(Motion.PAUSED), 0.0);
