@@ -13,7 +13,6 @@ import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
 import java.util.zip.ZipEntry;
 import java.util.zip.ZipException;
 import java.util.zip.ZipFile;
@@ -32,20 +31,12 @@ import java.util.zip.ZipFile;
  * @param neighbours the chunks its {@code files} names
  */
 record WconChunk(Path file, JsonNode root, Map<String, WconUnits.Unit> units, List<Path> neighbours) {
-    static final Set<String> TOP_LEVEL = Set.of("units", "metadata", "data", "files");
     static final String ZIP_SUFFIX = ".wcon.zip";
 
     static WconChunk read(Path file) {
         JsonNode root = parseJson(file);
         if (!root.isObject()) {
             throw WconReader.broken(file, "top level", "is not a JSON object", "a WCON file is one JSON object");
-        }
-        for (Iterator<String> it = root.fieldNames(); it.hasNext();) {
-            String k = it.next();
-            if (!TOP_LEVEL.contains(k) && !k.startsWith("@")) {
-                throw WconReader.unknownField(file, "top level", k,
-                        "top-level fields are units, metadata, data, files, or custom ones starting with '@'");
-            }
         }
         return new WconChunk(file, root, units(file, root), neighbours(file, root));
     }

@@ -14,7 +14,6 @@ import java.time.format.DateTimeParseException;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
-import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
@@ -35,9 +34,6 @@ import org.wormsim.skeleton.SkeletonSeries;
 public final class WconReader {
     /** What our own writer puts in {@code @wormsim}. */
     static final String OURS = "@wormsim";
-    static final Set<String> METADATA = Set.of("id", "lab", "who", "timestamp", "temperature", "humidity", "arena", "food",
-            "media", "sex", "stage", "age", "strain", "image_orientation", "protocol", "interpolate", "software",
-            "settings");
 
     /**
      * One worm of a WCON data set.
@@ -143,15 +139,6 @@ public final class WconReader {
         return new InputException(file + ": " + where + ": " + what + " (WCON rule: " + rule + ")");
     }
 
-    /**
-     * A field neither WCON's nor custom ({@code @…}): WCON lets a reader ignore it, we refuse it
-     * (docs/FORMATS.md, "Reading").
-     */
-    static InputException unknownField(Path file, String where, String field, String known) {
-        return new InputException(file + ": " + where + ": unknown field '" + field + "' (" + known
-                + "; stricter than WCON, which lets readers ignore other fields)");
-    }
-
     private static JsonNode metadata(Path file, JsonNode meta) {
         if (meta == null || meta.isNull()) {
             return JsonNodeFactory.instance.objectNode();
@@ -161,13 +148,6 @@ public final class WconReader {
         }
         JsonNode sw = meta.get("software");
         boolean legacy = sw != null && sw.isTextual() && sw.asText().startsWith("wormsim ");
-        for (Iterator<String> it = meta.fieldNames(); it.hasNext() && !legacy;) {
-            String k = it.next();
-            if (!METADATA.contains(k) && !k.startsWith("@")) {
-                throw unknownField(file, "metadata", k, "metadata fields are " + String.join(", ",
-                        METADATA.stream().sorted().toList()) + ", or custom ones starting with '@'");
-            }
-        }
         if (sw != null && !legacy) {
             List<JsonNode> list = new ArrayList<>();
             if (sw.isArray()) {

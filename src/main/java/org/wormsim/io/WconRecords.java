@@ -9,7 +9,6 @@ import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
 
 /**
  * The {@code data} records of WCON chunks as time points per worm: each record's id (a string, or
@@ -20,8 +19,6 @@ import java.util.Set;
  * conflict.
  */
 final class WconRecords {
-    static final Set<String> FIELDS = Set.of("id", "t", "x", "y", "ox", "oy", "cx", "cy", "head", "ventral",
-            "px", "py", "ptail", "walk");
     /** Two times closer than this, relative to the larger (and in s at least this), are the same. */
     private static final double SAME_TIME = 1e-9;
 
@@ -101,9 +98,6 @@ final class WconRecords {
             Map.Entry<String, JsonNode> e = it.next();
             if (e.getKey().startsWith("@")) {
                 own.set(e.getKey(), e.getValue());
-            } else if (!FIELDS.contains(e.getKey())) {
-                throw WconReader.unknownField(f, at, e.getKey(), "record fields are id, t, x, y, ox,"
-                        + " oy, cx, cy, head, ventral, px, py, ptail, walk, or custom ones starting with '@'");
             }
         }
         JsonNode idNode = rec.get("id");

@@ -16,6 +16,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvFileSource;
+import org.junit.jupiter.params.provider.ValueSource;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
@@ -192,6 +193,23 @@ class WconReaderTest {
         assertNull(frame(s, 1).spine());
     }
 
+    /**
+     * WCON: "any software that reads WCON should ignore any unrecognised key-value pair". A field
+     * neither WCON's nor custom, at the top level, in a record or in the metadata, is skipped and
+     * the data read as without it.
+     */
+    @ParameterizedTest(name = "{0}")
+    @ValueSource(strings = {"unrecognised-top-level-field.wcon", "unrecognised-record-field.wcon",
+        "unrecognised-metadata-field.wcon"})
+    void unrecognisedFieldsAreIgnored(String file) {
+        SkeletonSeries s = WconReader.read(FILES.resolve(file));
+
+        assertTrue(s.frames().size() >= 1, file);
+        assertEquals(2, s.points(), file);
+        assertEquals(0.0, s.frames().get(0).spine().x(0), 1e-12);
+        assertEquals(1.0, s.frames().get(0).spine().x(1), 1e-12);
+    }
+
     @ParameterizedTest(name = "{0}")
     @CsvFileSource(resources = "/wcon/broken/expected.csv", numLinesToSkip = 1)
     void aFileBreakingARuleIsOneLineNamingFileRecordAndRule(String file, String where, String what) {
@@ -202,8 +220,7 @@ class WconReaderTest {
         String m = e.getMessage();
         assertTrue(m.startsWith(f + ": " + where), m);
         assertTrue(m.contains(what), m);
-        boolean unknownField = what.startsWith("unknown field");
-        assertTrue(file.equals("not-json.wcon") || m.contains(unknownField ? "stricter than WCON" : "(WCON rule: "), m);
+        assertTrue(file.equals("not-json.wcon") || m.contains("(WCON rule: "), m);
         assertFalse(m.contains("\n"), m);
     }
 }
