@@ -27,7 +27,6 @@ import org.wormsim.fit.Target;
 import org.wormsim.fit.Targets;
 import org.wormsim.io.AtomicFile;
 import org.wormsim.io.ConfigLoader;
-import org.wormsim.model.AgarLaw;
 import org.wormsim.io.InputException;
 import org.wormsim.io.Json;
 import org.wormsim.sim.RunOutput;
@@ -200,8 +199,8 @@ public final class FitCommand implements Callable<Integer> {
     private List<FreeParameter> freeParameters() {
         Map<String, FreeParameter> m = new LinkedHashMap<>();
         if (!noDefaults) {
-            AgarLaw law = model.load().environment().law();
-            for (FreeParameter p : ParameterSpace.defaults(ConfigLoader.model().defaults(), law)) {
+            var env = model.load().environment();
+            for (FreeParameter p : ParameterSpace.defaults(ConfigLoader.model().defaults(), env.law(), env.immersed())) {
                 m.put(p.key(), p);
             }
         }

@@ -5,13 +5,14 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.wormsim.io.ConfigLoader;
+import org.wormsim.io.InputException;
 import org.wormsim.model.WormConfig;
 import picocli.CommandLine.Option;
 
 /**
  * The model options every command that builds a worm shares: the embedded defaults
  * ({@code resources/model.json}), then {@code --preset}, then {@code --engine} (its engine, step and
- * control interval), then {@code --config}, then each {@code --set}.
+ * control interval), then {@code --config}, then {@code --medium}, then each {@code --set}.
  */
 final class ModelOptions {
     /** The engines a user picks by name; each brings its measured numerics ({@code resources/engines/}). */
@@ -29,6 +30,11 @@ final class ModelOptions {
                     + "each with its measured step; --set numerics.stepMs=... still overrides it.")
     private EngineChoice engine;
 
+    @Option(names = "--medium", paramLabel = "MEDIUM",
+            description = "agar (default: on the agar plane), water (swimming in water, 1 mPa·s) or fluid:ETA "
+                    + "(swimming in a fluid of viscosity ETA mPa·s).")
+    private String medium;
+
     @Option(names = "--config", paramLabel = "FILE", description = "JSON file overriding any subset of the model.")
     private Path config;
 
@@ -41,7 +47,36 @@ final class ModelOptions {
 
     /** The merged model tree before binding (a fit's base). */
     ObjectNode tree() {
-        return ConfigLoader.model().tree(preset, engine == null ? null : engine.name(), config, sets);
+        List<String> all = new ArrayList<>(mediumSets(medium));
+        all.addAll(sets);
+        return ConfigLoader.model().tree(preset, engine == null ? null : engine.name(), config, all);
+    }
+
+    /** The model keys {@code --medium} stands for. */
+    static List<String> mediumSets(String medium) {
+        if (medium == null) {
+            return List.of();
+        }
+        if (medium.equals("agar")) {
+            return List.of("environment.medium=AGAR");
+        }
+        if (medium.equals("water")) {
+            return List.of("environment.medium=FLUID", "environment.fluid.viscosityMPaS=1");
+        }
+        if (medium.startsWith("fluid:")) {
+            String eta = medium.substring("fluid:".length());
+            double v;
+            try {
+                v = Double.parseDouble(eta);
+            } catch (NumberFormatException e) {
+                v = Double.NaN;
+            }
+            if (!(v > 0) || Double.isInfinite(v)) {
+                throw new InputException("--medium " + medium + ": the viscosity must be a number > 0 (mPa·s)");
+            }
+            return List.of("environment.medium=FLUID", "environment.fluid.viscosityMPaS=" + eta);
+        }
+        throw new InputException("--medium " + medium + ": expected agar, water or fluid:ETA (ETA in mPa·s)");
     }
 
     /**
@@ -71,6 +106,9 @@ final class ModelOptions {
         }
         if (config != null) {
             b.append(b.length() > 0 ? " " : "").append("--config ").append(config);
+        }
+        if (medium != null) {
+            b.append(b.length() > 0 ? " " : "").append("--medium ").append(medium);
         }
         for (String s : sets) {
             b.append(b.length() > 0 ? " " : "").append("--set ").append(s);

@@ -80,12 +80,13 @@ public final class ParameterSpace {
     /**
      * The documented default free set (docs/FIT.md) around the parameters {@code paper}: CPG
      * period and wavelength (and so the interval), the five weight knots, cuticle stiffness, damping and the
-     * agar's two coefficients of the law {@code law} (Coulomb friction or film drag). Muscle strength
+     * agar's two coefficients of the law {@code law} (Coulomb friction or film drag; none when
+     * {@code immersed}: a fluid's drag is set by its viscosity, which is known). Muscle strength
      * is held: the motion is overdamped, so scaling every force and friction together leaves the gait
      * unchanged and one of them must set the scale; the paper's F_max does ({@link #muscleStrength}
      * frees it).
      */
-    public static List<FreeParameter> defaults(WormConfig paper, AgarLaw law) {
+    public static List<FreeParameter> defaults(WormConfig paper, AgarLaw law, boolean immersed) {
         List<FreeParameter> p = new ArrayList<>();
         p.add(new FreeParameter(PERIOD, 1000, 5000, true, false));
         p.add(new FreeParameter(WAVELENGTH, 12, 32, false, true));
@@ -94,6 +95,9 @@ public final class ParameterSpace {
         }
         p.add(relative(STIFFNESS, paper.muscles().cuticleStiffnessNmPerRad(), 0.3, 3));
         p.add(relative("muscles.dampingNmsPerRad", paper.muscles().dampingNmsPerRad(), 0.3, 3));
+        if (immersed) {
+            return p;
+        }
         if (law == AgarLaw.COULOMB) {
             p.add(new FreeParameter("environment.friction.lateral", 1, 20, true, false));
             p.add(new FreeParameter("environment.friction.axial", 0.02, 1, true, false));

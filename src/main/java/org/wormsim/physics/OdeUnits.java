@@ -72,6 +72,10 @@ final class OdeUnits {
         return nsPerM / (MASS_KG / TIME_S);
     }
 
+    static double velocity(double mPerS) {
+        return length(mPerS * 1e6) / time(1);
+    }
+
     static double accel(double mps2) {
         return mps2 / ACCEL_MPS2;
     }

@@ -6,6 +6,7 @@ import org.ode4j.math.DVector3C;
 import org.ode4j.ode.DBody;
 import org.wormsim.model.AgarLaw;
 import org.wormsim.model.BodyState;
+import org.wormsim.model.Environment;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.WormConfig;
 
@@ -70,12 +71,14 @@ public final class OdeWorm implements WormPhysics {
         this.stepS = config.numerics().stepS();
         this.hInternal = OdeUnits.time(stepS);
         this.joints = config.body().jointCount();
-        this.worm = new OdeWormBody(config.body(), config.environment().gravityMPerS2());
+        Environment env = config.environment();
+        this.worm = new OdeWormBody(config.body(), env.immersed() ? 0 : env.gravityMPerS2());
         AgarContacts c = null;
         ViscousAgar v = null;
         try {
-            if (config.environment().law() == AgarLaw.VISCOUS) {
-                v = new ViscousAgar(worm, config.environment().film(), options.contactErp(), options.contactCfm());
+            if (env.viscousDrag()) {
+                v = new ViscousAgar(worm, env.axialDragNsPerM2(config.body()), env.lateralDragNsPerM2(config.body()),
+                        env.film().adhesionNPerM(), env.immersed(), options.contactErp(), options.contactCfm());
             } else {
                 c = new AgarContacts(worm, config.environment().friction(), options);
             }

@@ -33,6 +33,8 @@ final class PlanarStepSolver {
     private double h;
     private final double eps;
     private final int maxIterations;
+    /** A joint-angle change this small over a step is round-off (10⁻¹⁰ of the pressure's ε). */
+    private static final double ROUND_OFF_RAD = 1e-12;
     private final PlanarJointLaw law;
     private final ChainSolver chain;
     private final double[] rowA;
@@ -202,6 +204,16 @@ final class PlanarStepSolver {
                     lastConverged = true;
                     break;
                 }
+            }
+            if (negligible(dT, dX)) {
+                for (int j = 0; j < 3 * n; j++) {
+                    tw[j] += dT[j];
+                }
+                for (int k = 0; k < n - 1; k++) {
+                    x[k] += dX[k];
+                }
+                lastConverged = true;
+                break;
             }
             double alpha = search(dT, dX);
             if (!(searchSlope0 < 0)) {
@@ -429,6 +441,34 @@ final class PlanarStepSolver {
     /** Line searches since construction (diagnostics). */
     long searches() {
         return searches;
+    }
+
+    /**
+     * Whether a Newton step is below round-off: it moves no joint angle by more than
+     * {@value #ROUND_OFF_RAD} rad over the step and changes no twist component by more than 10⁻¹²
+     * of the largest one (or 10⁻¹⁵ m/s or rad/s, when the body is all but still). The iterate is
+     * then the minimiser to working precision, though the line search
+     * may keep finding a breakpoint inside such a step (measured: a straight worm coasting along its
+     * axis in water, joints at θ = 0 where two pieces meet, steps of 10⁻³⁷ rad and 10⁻¹⁵ of the
+     * twist, repeated until the iteration cap; a swimming worm in water, a joint at a breakpoint
+     * flipping between two pieces with steps of 10⁻¹⁸ rad).
+     */
+    private boolean negligible(double[] dT, double[] dX) {
+        for (int k = 0; k < n - 1; k++) {
+            if (Math.abs(h * dX[k]) > ROUND_OFF_RAD) {
+                return false;
+            }
+        }
+        double scale = 0;
+        for (int j = 0; j < 3 * n; j++) {
+            scale = Math.max(scale, Math.abs(tw[j]));
+        }
+        for (int j = 0; j < 3 * n; j++) {
+            if (Math.abs(dT[j]) > 1e-12 * scale + 1e-15) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** Newton iterations taken by the last solve. */

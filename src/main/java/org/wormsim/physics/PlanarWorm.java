@@ -1,6 +1,5 @@
 package org.wormsim.physics;
 
-import org.wormsim.model.AgarLaw;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Friction;
@@ -47,7 +46,7 @@ public final class PlanarWorm implements WormPhysics {
     private final double[] normal;
     private final double muAx;
     private final double muLat;
-    /** Viscous law: drag coefficients per unit length, N·s/m²; Coulomb law: {@code viscous} false. */
+    /** Viscous film or fluid: drag coefficients per unit length, N·s/m²; Coulomb law: {@code viscous} false. */
     private final boolean viscous;
     private final double cAx;
     private final double cLat;
@@ -94,9 +93,9 @@ public final class PlanarWorm implements WormPhysics {
         Friction fr = config.environment().friction();
         muAx = fr.axial();
         muLat = fr.lateral();
-        viscous = config.environment().law() == AgarLaw.VISCOUS;
-        cAx = config.environment().film().axialDragNsPerM2();
-        cLat = config.environment().film().lateralDragNsPerM2();
+        viscous = config.environment().viscousDrag();
+        cAx = config.environment().axialDragNsPerM2(config.body());
+        cLat = config.environment().lateralDragNsPerM2(config.body());
         fitted = options.fittedDamping();
         double g = config.environment().gravityMPerS2();
         halfLen = new double[n];
@@ -136,7 +135,14 @@ public final class PlanarWorm implements WormPhysics {
     }
 
     /**
-     * One step, backward Euler: q_{n+1} = q_n + h u, u the minimiser of the step's convex problem.
+     * One step, backward Euler: the joint angles and the heading advance by h times their rates
+     * from u, the minimiser of the step's convex problem, and the chain is placed so that the
+     * mid-body segment's centre (the solver's reference point) moves by h times its velocity.
+     * Anchoring the translation at mid-body rather than at the head makes the position error of a
+     * rotating chain, ½(ωh)² times the distance from the anchor, symmetric about the body's middle
+     * instead of a drift toward the head: it cancels in the centroid to first order (measured in
+     * water, where forward speed is a small residual of the drag: 2.5 ms against 0.625 ms, 11 %
+     * faster with the head anchor, 0.7 % with this one; docs/PHYSICS.md §8.2).
      */
     @Override
     public void step(MuscleActivations activations) {
@@ -232,15 +238,27 @@ public final class PlanarWorm implements WormPhysics {
             vel[3 * i + 1] = solver.twist(i, 1) - w * (cy[i] - ry);
             vel[3 * i + 2] = solver.twist(i, 2) + w * (cx[i] - rx);
         }
-        q[0] += hs * vel[1];
-        q[1] += hs * vel[2];
+        double targetX = rx + hs * vel[3 * ref + 1];
+        double targetY = ry + hs * vel[3 * ref + 2];
         q[2] += hs * vel[0];
         for (int k = 0; k < n - 1; k++) {
             rate[k] = solver.rate(k);
             q[3 + k] += hs * rate[k];
         }
         kinematics(q);
+        q[0] += targetX - cx[ref];
+        q[1] += targetY - cy[ref];
+        kinematics(q);
         validate(t0 + hBase);
+    }
+
+    /** Gives every segment the velocity (vx, vy) in m/s and no rotation (tests of the drag in this package). */
+    void setRigidVelocity(double vxMPerS, double vyMPerS) {
+        for (int i = 0; i < n; i++) {
+            vel[3 * i] = 0;
+            vel[3 * i + 1] = vxMPerS;
+            vel[3 * i + 2] = vyMPerS;
+        }
     }
 
     private void setDrive(MuscleActivations a) {

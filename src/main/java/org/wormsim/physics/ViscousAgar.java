@@ -8,7 +8,6 @@ import org.ode4j.ode.DDoubleBallJoint;
 import org.ode4j.ode.DJoint.DJointFeedback;
 import org.ode4j.ode.DJoint.PARAM_N;
 import org.ode4j.ode.OdeHelper;
-import org.wormsim.model.Film;
 
 /**
  * The agar of the viscous law (docs/MODEL.md §3, docs/PHYSICS.md §4.1) as constraint rows of ode4j's
@@ -32,6 +31,11 @@ import org.wormsim.model.Film;
  * lateral dampers at the Gauss points ±l/(2√3) (c_lat·l/2 each, which also gives the exact yaw drag
  * c_lat·l³ω/12). Directions: e_ax = the segment axis projected on the plane, e_lat = ẑ × e_ax.</li>
  * </ul>
+ * Immersed in a fluid layer ({@link org.wormsim.model.Medium#FLUID}), the same rows model a worm
+ * swimming in a layer thin enough to keep it in the focal plane: the support rows hold every point
+ * at its height both ways and never release (the layer's surfaces, not the agar's weight, confine
+ * it; there is no gravity), and every box gets the fluid's drag, at its centre line since the fluid
+ * surrounds it.
  */
 final class ViscousAgar implements AutoCloseable {
     /** Distance of the world anchors from their points (any positive value; only the direction matters). */
@@ -55,10 +59,20 @@ final class ViscousAgar implements AutoCloseable {
     private final double[] px;
     private final double[] py;
     private final double[] startZ;
+    /** In a fluid layer: drag on every box at its centre line, support rows that never release. */
+    private final boolean immersed;
     private int rows;
 
-    ViscousAgar(OdeWormBody worm, Film d, double contactErp, double contactCfm) {
+    /**
+     * @param axialNsPerM2 drag per unit length along the body, N·s/m²
+     * @param lateralNsPerM2 drag per unit length across it, N·s/m²
+     * @param adhesionNPerM the film's holding force per unit length, N/m (on agar)
+     * @param immersed in a fluid instead of on the agar
+     */
+    ViscousAgar(OdeWormBody worm, double axialNsPerM2, double lateralNsPerM2, double adhesionNPerM, boolean immersed,
+            double contactErp, double contactCfm) {
         this.worm = worm;
+        this.immersed = immersed;
         this.n = worm.segmentCount();
         this.erp = contactErp;
         this.cfm = contactCfm;
@@ -75,9 +89,9 @@ final class ViscousAgar implements AutoCloseable {
         for (int i = 0; i < n; i++) {
             double l = 2 * worm.halfLength[i];
             double lengthM = OdeUnits.toUm(l) * 1e-6;
-            cAxial[i] = OdeUnits.linearDamping(d.axialDragNsPerM2() * lengthM);
-            adhesion[i] = OdeUnits.force(d.adhesionNPerM() * lengthM / 2);
-            cLateral[i] = OdeUnits.linearDamping(d.lateralDragNsPerM2() * lengthM / 2);
+            cAxial[i] = OdeUnits.linearDamping(axialNsPerM2 * lengthM);
+            adhesion[i] = OdeUnits.force(adhesionNPerM * lengthM / 2);
+            cLateral[i] = OdeUnits.linearDamping(lateralNsPerM2 * lengthM / 2);
             int s = i % 2 == 0 ? 1 : -1;
             for (int c = 0; c < 2; c++) {
                 int j = 2 * i + c;
@@ -146,9 +160,10 @@ final class ViscousAgar implements AutoCloseable {
             ex /= norm;
             ey /= norm;
             double g = GAUSS * worm.halfLength[i];
-            damper(drag[3 * i], b, 0, -worm.radius[i], ex, ey, cAxial[i], w);
-            damper(drag[3 * i + 1], b, g, -worm.radius[i], -ey, ex, cLateral[i], w);
-            damper(drag[3 * i + 2], b, -g, -worm.radius[i], -ey, ex, cLateral[i], w);
+            double z = immersed ? 0 : -worm.radius[i];
+            damper(drag[3 * i], b, 0, z, ex, ey, cAxial[i], w);
+            damper(drag[3 * i + 1], b, g, z, -ey, ex, cLateral[i], w);
+            damper(drag[3 * i + 2], b, -g, z, -ey, ex, cLateral[i], w);
             rows += 3;
         }
         return rows;
@@ -178,6 +193,9 @@ final class ViscousAgar implements AutoCloseable {
      * changed.
      */
     boolean release(double tolerance) {
+        if (immersed) {
+            return false;
+        }
         boolean changed = false;
         for (int j = 0; j < contact.length; j++) {
             if (contact[j] && feedback[j].f1.get2() < -(adhesion[j / 2] + tolerance)) {
@@ -208,6 +226,9 @@ final class ViscousAgar implements AutoCloseable {
      * regularisation, rises and stays out.) Returns whether the set changed.
      */
     boolean admit(double depth) {
+        if (immersed) {
+            return false;
+        }
         boolean changed = false;
         double[] w = new double[3];
         for (int j = 0; j < contact.length; j++) {
@@ -230,6 +251,9 @@ final class ViscousAgar implements AutoCloseable {
      * falling part lands instead of sinking first); h is the step's length (internal units).
      */
     void startStep(double gap, double h) {
+        if (immersed) {
+            return;
+        }
         double[] w = new double[3];
         DVector3 v = new DVector3();
         for (int j = 0; j < contact.length; j++) {

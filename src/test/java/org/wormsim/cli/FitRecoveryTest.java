@@ -16,17 +16,15 @@ import org.wormsim.io.Json;
 
 /**
  * A fit finds what a gait determines: a simulated worm made with Δt 120 ms, a lateral film drag of
- * 0.5 N·s/m² (2.3× the default, so the anisotropy c_lat/c_ax is 22.7 instead of 10) and a different
- * weight profile is the target, and a fit from the defaults recovers its features (5 %), its
- * interval Δt (5 %), and the two dimensionless groups of the overdamped body (10 %, docs/FIT.md,
- * "What a fit can determine"): the drag anisotropy, which sets how much of the body wave's speed
- * becomes forward speed (resistive-force theory), and the ratio of the lateral drag to the cuticle's
- * stiffness, which sets how far the wave bends the body against the drag. The drag alone is not
- * determined: a softer cuticle with less drag gives the same gait. The default free set holds muscle
- * strength (only force ratios are determined by a gait, ForceScaleDegeneracyTest); the CPG
- * wavelength λ is held at the target's (the paper's 22) because with it free a λ of 21 with other
- * damping and weights reproduces this target's features within 0.5 % (measured, docs/FIT.md), so
- * the interval Δt = period/λ is then not determined.
+ * 0.5 N·s/m² (2.3× the default) and a different weight profile is the target, and a fit from the
+ * defaults reproduces its features (5 %) and recovers its interval Δt (5 %). The film's drag is
+ * not determined by these features at that precision (docs/FIT.md, "What a fit can determine"):
+ * softer cuticle, other weights and another drag anisotropy reproduce the same four features
+ * within 0.5 %, so the test does not ask for it. The default free set holds muscle strength (only
+ * force ratios are determined by a gait, ForceScaleDegeneracyTest); the CPG wavelength λ is held at
+ * the target's (the paper's 22) because with it free a λ of 21 with other damping and weights
+ * reproduces this target's features within 0.5 % (measured, docs/FIT.md), so the interval
+ * Δt = period/λ is then not determined.
  */
 class FitRecoveryTest {
     @TempDir
@@ -44,7 +42,7 @@ class FitRecoveryTest {
     }
 
     @Test
-    void recoversTheFeaturesTheIntervalAndTheBodysDimensionlessGroupsOfAKnownWorm() throws Exception {
+    void recoversTheFeaturesAndTheIntervalOfAKnownWorm() throws Exception {
         Path target = dir.resolve("target");
         assertEquals(0, CliRun.of("simulate", "--seconds", "15", "--out", target.toString(), "--quiet",
                 "--set", "cpg.intervalMs=120", "--set", "environment.film.lateralDragNsPerM2=0.5", "--set", weights()).exit());
@@ -55,17 +53,7 @@ class FitRecoveryTest {
         JsonNode res = Json.mapper().readTree(Files.readString(out.resolve("fit.json"))).get("result");
         var fitted = ConfigLoader.model().load(out.resolve("fitted.json"), List.of());
         double dt = fitted.cpg().intervalMs();
-        var film = fitted.environment().film();
-        double anisotropy = film.lateralDragNsPerM2() / film.axialDragNsPerM2();
-        double dragPerStiffness = film.lateralDragNsPerM2() / fitted.muscles().cuticleStiffnessNmPerRad();
-        var truth = ConfigLoader.model().defaults();
-        double trueDragPerStiffness = 0.5 / truth.muscles().cuticleStiffnessNmPerRad();
         assertEquals(120, dt, 0.05 * 120, r.out());
-        double trueAnisotropy = 0.5 / truth.environment().film().axialDragNsPerM2();
-        assertEquals(trueAnisotropy, anisotropy, 0.10 * trueAnisotropy,
-                "drag anisotropy c_lat/c_ax\n" + r.out());
-        assertEquals(trueDragPerStiffness, dragPerStiffness, 0.10 * trueDragPerStiffness,
-                "lateral drag / cuticle stiffness\n" + r.out());
         for (JsonNode f : res.get("features")) {
             double v = f.get("value").asDouble();
             assertEquals(v, f.get("fitted").asDouble(), 0.05 * Math.abs(v), f.get("feature").asText() + "\n" + r.out());

@@ -31,7 +31,7 @@ class DefaultBoxRobustnessTest {
 
     /** The default free set of the agar law {@code law} plus muscle strength 0.5–3×: everywhere a fit may look, and stronger. */
     private static ParameterSpace space(AgarLaw law) {
-        List<FreeParameter> p = new ArrayList<>(ParameterSpace.defaults(DEFAULTS, law));
+        List<FreeParameter> p = new ArrayList<>(ParameterSpace.defaults(DEFAULTS, law, false));
         p.add(ParameterSpace.muscleStrength(DEFAULTS));
         ObjectNode base = ConfigLoader.model().defaultsTree();
         ConfigLoader.set(base, "environment.law", TextNode.valueOf(law.name()));

@@ -1,0 +1,38 @@
+package org.wormsim.physics;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import java.util.Locale;
+import org.junit.jupiter.api.Test;
+import org.wormsim.io.ConfigLoader;
+
+/**
+ * Both engines swim the same way in water (docs/PHYSICS.md §6): in a fluid layer the drag acts on
+ * every segment at its centre line and the layer keeps the body in the plane, so the 3D engine's
+ * in-plane motion obeys the planar engine's equations and the predicted gap is zero, as on the
+ * viscous film. The tolerances are the convergence criteria both engines meet (speed 3 %,
+ * amplitude and every joint's mean |bend| 5 %), on {@value EngineFidelityTest#SECONDS} s runs under
+ * the CPG at each engine's own step.
+ */
+class FluidFidelityTest {
+    @Test
+    void planarAnd3dSwimTheSameInWater() {
+        List<String> water = List.of("environment.medium=FLUID", "environment.fluid.viscosityMPaS=1");
+        EngineGait ode = EngineGait.of(ConfigLoader.model().load(null, "ode", null, water), OdeWorm::new,
+                EngineFidelityTest.SECONDS, EngineFidelityTest.WARMUP_S);
+        EngineGait planar = EngineGait.of(ConfigLoader.model().load(null, "planar", null, water), PlanarWorm::new,
+                EngineFidelityTest.SECONDS, EngineFidelityTest.WARMUP_S);
+        GaitDeviation d = new GaitDeviation(ode, planar);
+        System.out.println("FluidFidelityTest ODE    " + ode.summary());
+        System.out.println("FluidFidelityTest planar " + planar.summary());
+        System.out.println("FluidFidelityTest planar against ODE: " + d.line());
+        assertTrue(ode.features().meanForwardSpeedUmPerS() > 5, "it swims forward: " + ode.summary());
+        assertTrue(Math.abs(d.speed()) < 0.03, String.format(Locale.ROOT, "speed differs by %+.2f %%", 100 * d.speed()));
+        assertEquals(0, d.amplitude(), 0.05, "relative amplitude difference");
+        for (int j = 1; j <= ode.features().jointCount(); j++) {
+            assertEquals(0, d.bend(j), 0.05, "relative mean |bend| difference at J" + j);
+        }
+    }
+}
