@@ -1,8 +1,15 @@
 package org.wormsim.analyzer;
 
 import java.util.Arrays;
+import org.bytedeco.opencv.global.opencv_core;
+import org.bytedeco.opencv.opencv_core.Mat;
 
-/** An immutable binary image, row-major; {@code true} (set) is worm / foreground. */
+/**
+ * An immutable binary image on the Java heap, row-major; {@code true} (set) is worm / foreground.
+ * A copy of a stage's result (the worm mask, the thinned line) that outlives the frame's native
+ * memory, for overlays and tests; the stages themselves work on 8-bit {@link Mat}s (0 unset, 255
+ * set), which {@link #toMat()} and {@link #of(Mat)} convert from and to.
+ */
 public final class BinaryImage {
     private final int width;
     private final int height;
@@ -23,9 +30,17 @@ public final class BinaryImage {
         return new BinaryImage(width, height, set.clone());
     }
 
-    /** Takes ownership of {@code set}: the caller must not touch the array afterwards. */
-    public static BinaryImage wrap(int width, int height, boolean[] set) {
-        return new BinaryImage(width, height, set);
+    /** A copy of an 8-bit single-channel Mat: nonzero is set. */
+    public static BinaryImage of(Mat m) {
+        if (m.type() != opencv_core.CV_8UC1) {
+            throw new IllegalArgumentException("expected an 8-bit binary Mat, got type " + m.type());
+        }
+        byte[] p = GrayImage.bytes(m);
+        boolean[] s = new boolean[p.length];
+        for (int i = 0; i < p.length; i++) {
+            s[i] = p[i] != 0;
+        }
+        return new BinaryImage(m.cols(), m.rows(), s);
     }
 
     /** From rows where {@code #} (or any char but {@code .} and space) is set; for tests. */
@@ -58,6 +73,15 @@ public final class BinaryImage {
         return b.toString();
     }
 
+    /** A new 8-bit Mat, 255 where set and 0 elsewhere; the caller closes it. */
+    public Mat toMat() {
+        byte[] p = new byte[set.length];
+        for (int i = 0; i < p.length; i++) {
+            p[i] = set[i] ? (byte) 255 : 0;
+        }
+        return GrayImage.wrap(width, height, p).toMat();
+    }
+
     public int width() {
         return width;
     }
@@ -69,28 +93,6 @@ public final class BinaryImage {
     /** Whether (x, y) is set; false outside the image. */
     public boolean get(int x, int y) {
         return x >= 0 && y >= 0 && x < width && y < height && set[y * width + x];
-    }
-
-    /** The flags themselves, for read-only use by the stages of this package (no copy). */
-    boolean[] raw() {
-        return set;
-    }
-
-    /** A copy of the flags. */
-    public boolean[] toArray() {
-        return set.clone();
-    }
-
-    /** The pixels of {@code box} (inside the image) as a new image. */
-    public BinaryImage crop(Box box) {
-        if (box.x() < 0 || box.y() < 0 || box.right() > width || box.bottom() > height) {
-            throw new IllegalArgumentException("crop " + box + " is outside the " + width + "x" + height + " image");
-        }
-        boolean[] s = new boolean[box.w() * box.h()];
-        for (int y = 0; y < box.h(); y++) {
-            System.arraycopy(set, (box.y() + y) * width + box.x(), s, y * box.w(), box.w());
-        }
-        return new BinaryImage(box.w(), box.h(), s);
     }
 
     /** Number of set pixels. */
@@ -121,21 +123,6 @@ public final class BinaryImage {
             }
         }
         return x1 < 0 ? null : new Box(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
-    }
-
-    /** True when a set pixel lies on the outermost row or column. */
-    public boolean touchesEdge() {
-        for (int x = 0; x < width; x++) {
-            if (set[x] || set[(height - 1) * width + x]) {
-                return true;
-            }
-        }
-        for (int y = 0; y < height; y++) {
-            if (set[y * width] || set[y * width + width - 1]) {
-                return true;
-            }
-        }
-        return false;
     }
 
     @Override

@@ -1,6 +1,7 @@
 package org.wormsim.analyzer;
 
 import java.util.Arrays;
+import org.bytedeco.opencv.opencv_core.Mat;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
@@ -9,6 +10,7 @@ import org.wormsim.skeleton.Spine;
  * lie farthest apart along the skeleton (geodesic distance, steps of 1 and √2 px, by Dijkstra's
  * algorithm from every endpoint); side branches are dropped. An endpoint is a pixel with one
  * 8-neighbour, or with two that touch each other. A skeleton without endpoints is a closed loop.
+ * Written here: OpenCV has no geodesic pruning of a skeleton.
  */
 public final class EndpointPruning {
     /** Endpoints beyond this many are searched by a double sweep instead of from every one. */
@@ -24,6 +26,12 @@ public final class EndpointPruning {
     public record Result(FrameStatus status, Spine path) {
     }
 
+    /** The pruned path of the one-pixel skeleton {@code skel} (8-bit, nonzero set). */
+    public Result apply(Mat skel) {
+        return apply(BinaryImage.of(skel));
+    }
+
+    /** The pruned path of the one-pixel skeleton {@code skel}. */
     public Result apply(BinaryImage skel) {
         int w = skel.width();
         int h = skel.height();

@@ -1,5 +1,9 @@
 package org.wormsim.analyzer;
 
+import org.bytedeco.javacpp.PointerScope;
+import org.bytedeco.opencv.global.opencv_core;
+import org.bytedeco.opencv.opencv_core.Mat;
+import org.bytedeco.opencv.opencv_core.Rect;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
@@ -57,28 +61,33 @@ public final class FrameAnalyzer {
         return Boolean.TRUE.equals(light);
     }
 
-    /** Analyses the next frame: {@code image} is the ROI's pixels. */
+    /**
+     * Analyses the next frame: {@code image} is the ROI's pixels. All native memory the stages use
+     * for it is released before this returns (one {@link PointerScope} per frame).
+     */
     public FrameAnalysis analyze(GrayImage image) {
-        if (light == null) {
-            light = new PolarityDetection().apply(image);
-        }
-        Box full = new Box(0, 0, image.width(), image.height());
-        Background bg = Background.of(image, BACKGROUND_STEP);
-        if (light) {
-            bg = bg.inverted();
-        }
-        FrameAnalysis r = null;
-        if (previous != null) {
-            Box window = previous.grown(config.tracking().searchMarginPx(), full);
-            if (window != null && !window.equals(full)) {
-                r = inWindow(image, bg, window, full, true);
+        try (PointerScope scope = new PointerScope(); Mat roiMat = image.toMat()) {
+            if (light == null) {
+                light = new PolarityDetection().apply(roiMat);
             }
+            if (light) {
+                opencv_core.bitwise_not(roiMat, roiMat);
+            }
+            Box full = new Box(0, 0, image.width(), image.height());
+            Background bg = Background.of(roiMat, BACKGROUND_STEP);
+            FrameAnalysis r = null;
+            if (previous != null) {
+                Box window = previous.grown(config.tracking().searchMarginPx(), full);
+                if (window != null && !window.equals(full)) {
+                    r = inWindow(roiMat, bg, window, full, true);
+                }
+            }
+            if (r == null) {
+                r = inWindow(roiMat, bg, full, full, false);
+            }
+            previous = r.maskBox();
+            return r;
         }
-        if (r == null) {
-            r = inWindow(image, bg, full, full, false);
-        }
-        previous = r.maskBox();
-        return r;
     }
 
     /** Median of the recent lengths (every frame that got this far counts, so it follows real change); 0 until enough. */
@@ -93,37 +102,40 @@ public final class FrameAnalyzer {
     }
 
     /** The analysis within {@code window}, or null when it must be redone on the whole ROI. */
-    private FrameAnalysis inWindow(GrayImage image, Background bg, Box window, Box full, boolean mayRetry) {
-        GrayImage g = window.equals(full) ? image : image.crop(window);
-        if (light) {
-            g = g.inverted();
+    private FrameAnalysis inWindow(Mat image, Background bg, Box window, Box full, boolean mayRetry) {
+        Mat g = window.equals(full) ? image : new Mat(image, rect(window));
+        LargestRegion.Region worm;
+        try (Mat bin = threshold.apply(g, bg); Mat open = opening.apply(bin)) {
+            worm = largest.apply(open);
         }
-        BinaryImage worm = largest.apply(opening.apply(threshold.apply(g, bg)));
-        int area = worm.count();
-        if (area < config.region().minAreaPx()) {
+        if (worm == null || worm.area() < config.region().minAreaPx()) {
             return mayRetry ? null : FrameAnalysis.none(FrameStatus.NO_WORM);
         }
-        BinaryImage filled = holes.apply(worm);
-        Box b = filled.bounds();
+        Box b = worm.box();
         Box inRoi = b.shifted(window.x(), window.y());
         boolean atRoiEdge = inRoi.x() == 0 || inRoi.y() == 0 || inRoi.right() == full.w() || inRoi.bottom() == full.h();
         boolean atWindowEdge = b.x() == 0 || b.y() == 0 || b.right() == window.w() || b.bottom() == window.h();
         if (mayRetry && atWindowEdge && !atRoiEdge) {
             return null;
         }
-        BinaryImage mask = filled.crop(b);
-        int filledArea = filled.count();
+        Mat filled = holes.apply(worm.mask());
+        int filledArea = opencv_core.countNonZero(filled);
         if (filledArea > config.region().maxAreaFraction() * full.w() * full.h()) {
-            return new FrameAnalysis(FrameStatus.NO_WORM, null, null, null, null);
+            return FrameAnalysis.none(FrameStatus.NO_WORM);
         }
+        BinaryImage mask = BinaryImage.of(filled);
         if (atRoiEdge) {
             return new FrameAnalysis(FrameStatus.TOUCHES_BORDER, null, inRoi, mask, null);
         }
-        if (filledArea != area && loops.apply(worm, filled)) {
+        if (filledArea != worm.area() && loops.apply(worm.mask(), filled)) {
             return new FrameAnalysis(FrameStatus.LOOP, null, inRoi, mask, null);
         }
-        BinaryImage skel = thinning.apply(mask);
-        EndpointPruning.Result p = pruning.apply(skel);
+        BinaryImage skel;
+        EndpointPruning.Result p;
+        try (Mat thin = thinning.apply(filled)) {
+            skel = BinaryImage.of(thin);
+            p = pruning.apply(skel);
+        }
         if (p.status() != FrameStatus.OK) {
             return new FrameAnalysis(p.status(), null, inRoi, mask, skel);
         }
@@ -144,5 +156,9 @@ public final class FrameAnalyzer {
             xy[i + 1] += inRoi.y() + roi.y();
         }
         return new FrameAnalysis(FrameStatus.OK, Spine.of(xy), inRoi, mask, skel);
+    }
+
+    private static Rect rect(Box b) {
+        return new Rect(b.x(), b.y(), b.w(), b.h());
     }
 }

@@ -1,8 +1,14 @@
 package org.wormsim.analyzer;
 
 import java.util.Arrays;
+import org.bytedeco.opencv.global.opencv_core;
+import org.bytedeco.opencv.opencv_core.Mat;
 
-/** An immutable 8-bit gray image, row-major, values 0 (black) … 255 (white). */
+/**
+ * An immutable 8-bit gray image on the Java heap, row-major, values 0 (black) … 255 (white): how a
+ * decoded frame travels from the decoder thread to the pipeline, and what overlays and stage-motion
+ * measurement read. The pipeline's stages work on OpenCV {@link Mat}s made by {@link #toMat()}.
+ */
 public final class GrayImage {
     private final int width;
     private final int height;
@@ -26,6 +32,14 @@ public final class GrayImage {
     /** Takes ownership of {@code pixels}: the caller must not touch the array afterwards. */
     public static GrayImage wrap(int width, int height, byte[] pixels) {
         return new GrayImage(width, height, pixels);
+    }
+
+    /** A copy of an 8-bit single-channel Mat (which may be a view into a larger one). */
+    public static GrayImage of(Mat m) {
+        if (m.type() != opencv_core.CV_8UC1) {
+            throw new IllegalArgumentException("expected an 8-bit gray Mat, got type " + m.type());
+        }
+        return new GrayImage(m.cols(), m.rows(), bytes(m));
     }
 
     /**
@@ -58,14 +72,16 @@ public final class GrayImage {
         return pixels[y * width + x] & 0xFF;
     }
 
-    /** The pixels themselves, for read-only use by the stages of this package (no copy). */
-    byte[] raw() {
-        return pixels;
-    }
-
     /** A copy of the pixels. */
     public byte[] toArray() {
         return pixels.clone();
+    }
+
+    /** A new 8-bit single-channel Mat holding these pixels; the caller closes it. */
+    public Mat toMat() {
+        Mat m = new Mat(height, width, opencv_core.CV_8UC1);
+        m.data().put(pixels);
+        return m;
     }
 
     /** The pixels of {@code box} (which must lie inside the image) as a new image. */
@@ -80,13 +96,19 @@ public final class GrayImage {
         return new GrayImage(box.w(), box.h(), p);
     }
 
-    /** Light and dark swapped (255 − v). */
-    public GrayImage inverted() {
-        byte[] p = new byte[pixels.length];
-        for (int i = 0; i < p.length; i++) {
-            p[i] = (byte) (255 - (pixels[i] & 0xFF));
+    /** The bytes of an 8-bit single-channel Mat, row by row (copied; the Mat may be a view). */
+    static byte[] bytes(Mat m) {
+        int w = m.cols();
+        int h = m.rows();
+        byte[] p = new byte[w * h];
+        if (m.isContinuous()) {
+            m.data().get(p);
+            return p;
         }
-        return new GrayImage(width, height, p);
+        for (int y = 0; y < h; y++) {
+            m.ptr(y).get(p, y * w, w);
+        }
+        return p;
     }
 
     @Override

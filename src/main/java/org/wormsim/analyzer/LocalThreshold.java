@@ -1,5 +1,11 @@
 package org.wormsim.analyzer;
 
+import org.bytedeco.opencv.global.opencv_core;
+import org.bytedeco.opencv.global.opencv_imgproc;
+import org.bytedeco.opencv.opencv_core.Mat;
+import org.bytedeco.opencv.opencv_core.MatExpr;
+import org.bytedeco.opencv.opencv_core.Point;
+import org.bytedeco.opencv.opencv_core.Size;
 import org.wormsim.model.ConfigException;
 
 /**
@@ -10,6 +16,9 @@ import org.wormsim.model.ConfigException;
  * (median and 1.4826 × median absolute deviation), σ floored at {@code minNoise}.
  * Formally, with m, s the mean and standard deviation of the 3×3 neighbourhood:
  * worm ⇔ m &lt; B − darkSigmas·σ ∨ (s &gt; edgeSigmas·σ ∧ m &lt; B).
+ * On OpenCV: m and the mean of v² by {@code boxFilter} / {@code sqrBoxFilter} (32-bit float; pixels
+ * beyond the image's edge repeat the edge, a view into a larger image sees its true neighbours),
+ * s² = mean(v²) − m², the three comparisons by {@code compare} and combined bitwise.
  */
 public final class LocalThreshold implements Thresholder {
     /**
@@ -32,55 +41,25 @@ public final class LocalThreshold implements Thresholder {
     }
 
     @Override
-    public BinaryImage apply(GrayImage img, Background bg) {
-        int w = img.width();
-        int h = img.height();
-        byte[] p = img.raw();
-        int median = bg.median();
+    public Mat apply(Mat img, Background bg) {
         double sigma = Math.max(settings.minNoise(), bg.sigma());
-        double dark = median - settings.darkSigmas() * sigma;
+        double dark = bg.median() - settings.darkSigmas() * sigma;
         double edgeVar = Math.pow(settings.edgeSigmas() * sigma, 2);
-        // with S, Q the sum of v and v² over the n pixels of the neighbourhood (n = 9 inside):
-        // m < dark ⇔ S < n·dark;  s² > edgeVar ⇔ n·Q − S² > n²·edgeVar;  m < B ⇔ S < n·B
-        double[] darkN = new double[10];
-        double[] varN = new double[10];
-        for (int n = 1; n <= 9; n++) {
-            darkN[n] = n * dark;
-            varN[n] = (double) n * n * edgeVar;
-        }
-        boolean[] out = new boolean[w * h];
-        int[] cs = new int[w];
-        int[] cs2 = new int[w];
-        for (int y = 0; y < h; y++) {
-            int y0 = Math.max(0, y - 1);
-            int y1 = Math.min(h - 1, y + 1);
-            int rowsN = y1 - y0 + 1;
-            for (int x = 0; x < w; x++) {
-                int s = 0;
-                int s2 = 0;
-                for (int i = y0 * w + x; i <= y1 * w + x; i += w) {
-                    int v = p[i] & 0xFF;
-                    s += v;
-                    s2 += v * v;
-                }
-                cs[x] = s;
-                cs2[x] = s2;
-            }
-            int row = y * w;
-            for (int x = 0; x < w; x++) {
-                int x0 = x > 0 ? x - 1 : 0;
-                int x1 = x < w - 1 ? x + 1 : w - 1;
-                int s = 0;
-                long s2 = 0;
-                for (int xx = x0; xx <= x1; xx++) {
-                    s += cs[xx];
-                    s2 += cs2[xx];
-                }
-                int n = rowsN * (x1 - x0 + 1);
-                out[row + x] = s < darkN[n] || ((double) n * s2 - (double) s * s > varN[n] && s < n * median);
+        Mat out = new Mat();
+        try (Mat mean = new Mat(); Mat sq = new Mat(); Mat m2 = new Mat(); Size k = new Size(3, 3);
+                Point anchor = new Point(-1, -1)) {
+            opencv_imgproc.boxFilter(img, mean, opencv_core.CV_32F, k, anchor, true, opencv_core.BORDER_REPLICATE);
+            opencv_imgproc.sqrBoxFilter(img, sq, opencv_core.CV_32F, k, anchor, true, opencv_core.BORDER_REPLICATE);
+            opencv_core.multiply(mean, mean, m2);
+            opencv_core.subtract(sq, m2, sq);
+            try (MatExpr darkE = opencv_core.lessThan(mean, dark); MatExpr edgeE = opencv_core.greaterThan(sq, edgeVar);
+                    MatExpr belowE = opencv_core.lessThan(mean, bg.median()); Mat isDark = darkE.asMat();
+                    Mat isEdge = edgeE.asMat(); Mat isBelow = belowE.asMat()) {
+                opencv_core.bitwise_and(isEdge, isBelow, isEdge);
+                opencv_core.bitwise_or(isDark, isEdge, out);
             }
         }
-        return BinaryImage.wrap(w, h, out);
+        return out;
     }
 
     static void positive(String field, double v) {

@@ -1,11 +1,18 @@
 package org.wormsim.analyzer;
 
+import org.bytedeco.opencv.global.opencv_core;
+import org.bytedeco.opencv.global.opencv_imgproc;
+import org.bytedeco.opencv.opencv_core.Mat;
+import org.bytedeco.opencv.opencv_core.Point;
+import org.bytedeco.opencv.opencv_core.Scalar;
+import org.bytedeco.opencv.opencv_core.Size;
+
 /**
- * Morphological opening (erosion then dilation, Serra 1982) with a (2r+1) × (2r+1) square: removes
- * set structures narrower than 2r+1 pixels, such as the faint track an agar groove leaves behind
- * the tail or speckle touching the worm, while bodies wider than that keep their shape (corners
- * and a tapering tail tip lose up to r pixels). Radius 0 returns the image unchanged. Both steps
- * are separable: a row pass and a column pass each.
+ * Morphological opening (erosion then dilation, Serra 1982) with a (2r+1) × (2r+1) square, OpenCV
+ * {@code morphologyEx(MORPH_OPEN)}, pixels beyond the image counting as unset: removes set
+ * structures narrower than 2r+1 pixels, such as the faint track an agar groove leaves behind the
+ * tail or speckle touching the worm, while bodies wider than that keep their shape (corners and a
+ * tapering tail tip lose up to r pixels). Radius 0 returns a copy.
  */
 public final class Opening {
     private final int r;
@@ -18,69 +25,18 @@ public final class Opening {
         this.r = radiusPx;
     }
 
-    public BinaryImage apply(BinaryImage in) {
+    /** A new 8-bit Mat: {@code in} opened; the caller closes it. */
+    public Mat apply(Mat in) {
+        Mat out = new Mat();
         if (r == 0) {
-            return in;
+            in.copyTo(out);
+            return out;
         }
-        int w = in.width();
-        int h = in.height();
-        boolean[] eroded = pass(pass(in.raw(), w, h, true, true), w, h, false, true);
-        boolean[] opened = pass(pass(eroded, w, h, true, false), w, h, false, false);
-        return BinaryImage.wrap(w, h, opened);
-    }
-
-    /** One 1-D pass of width 2r+1 along rows (or columns): all set (erode) or any set (dilate). */
-    private boolean[] pass(boolean[] src, int w, int h, boolean rows, boolean erode) {
-        return rows ? rowPass(src, w, h, erode) : columnPass(src, w, h, erode);
-    }
-
-    private boolean[] rowPass(boolean[] src, int w, int h, boolean erode) {
-        boolean[] out = new boolean[src.length];
-        int full = 2 * r + 1;
-        for (int y = 0; y < h; y++) {
-            int base = y * w;
-            // running count of set pixels in [x-r, x+r]; outside the image counts as unset
-            int count = 0;
-            for (int i = 0; i < Math.min(r, w); i++) {
-                count += src[base + i] ? 1 : 0;
-            }
-            for (int x = 0; x < w; x++) {
-                if (x + r < w && src[base + x + r]) {
-                    count++;
-                }
-                if (x - r - 1 >= 0 && src[base + x - r - 1]) {
-                    count--;
-                }
-                out[base + x] = erode ? count == full : count > 0;
-            }
-        }
-        return out;
-    }
-
-    /** The column pass, in row-major order with one running count per column (cache friendly). */
-    private boolean[] columnPass(boolean[] src, int w, int h, boolean erode) {
-        boolean[] out = new boolean[src.length];
-        int full = 2 * r + 1;
-        int[] count = new int[w];
-        for (int y = 0; y < Math.min(r, h); y++) {
-            for (int x = 0; x < w; x++) {
-                count[x] += src[y * w + x] ? 1 : 0;
-            }
-        }
-        for (int y = 0; y < h; y++) {
-            int add = (y + r) * w;
-            int drop = (y - r - 1) * w;
-            boolean hasAdd = y + r < h;
-            boolean hasDrop = y - r - 1 >= 0;
-            for (int x = 0; x < w; x++) {
-                if (hasAdd && src[add + x]) {
-                    count[x]++;
-                }
-                if (hasDrop && src[drop + x]) {
-                    count[x]--;
-                }
-                out[y * w + x] = erode ? count[x] == full : count[x] > 0;
-            }
+        try (Size s = new Size(2 * r + 1, 2 * r + 1); Point anchor = new Point(-1, -1);
+                Mat kernel = opencv_imgproc.getStructuringElement(opencv_imgproc.MORPH_RECT, s, anchor);
+                Scalar unset = new Scalar(0.0)) {
+            opencv_imgproc.morphologyEx(in, out, opencv_imgproc.MORPH_OPEN, kernel, anchor, 1,
+                    opencv_core.BORDER_CONSTANT, unset);
         }
         return out;
     }

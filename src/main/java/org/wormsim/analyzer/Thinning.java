@@ -1,26 +1,51 @@
 package org.wormsim.analyzer;
 
 import java.util.Locale;
+import org.bytedeco.javacpp.indexer.IntIndexer;
+import org.bytedeco.opencv.global.opencv_core;
+import org.bytedeco.opencv.global.opencv_imgproc;
+import org.bytedeco.opencv.global.opencv_ximgproc;
+import org.bytedeco.opencv.opencv_core.Mat;
+import org.bytedeco.opencv.opencv_core.Rect;
+import org.bytedeco.opencv.opencv_core.Scalar;
 import org.wormsim.model.ConfigException;
 
 /**
  * Triple-pass thinning to a one-pixel-wide, 8-connected centre line that keeps the topology.
  * <ol>
- * <li>Pass 1, sub-iteration A, and pass 2, sub-iteration B, of a parallel thinning algorithm,
- * alternated until neither deletes a pixel: Guo &amp; Hall (1989, "Parallel thinning with
- * two-subiteration algorithms", CACM 32(3), algorithm A1) by default, or Zhang &amp; Suen (1984, "A
- * fast parallel algorithm for thinning digital patterns", CACM 27(3)). Both delete only simple,
- * non-end border pixels, so connectivity and holes are kept.</li>
+ * <li>Passes 1 and 2: the two sub-iterations of a parallel thinning algorithm, alternated until
+ * neither deletes a pixel, by OpenCV's {@code ximgproc.thinning}: Guo &amp; Hall (1989,
+ * "Parallel thinning with two-subiteration algorithms", CACM 32(3), algorithm A1) by default, or
+ * Zhang &amp; Suen (1984, "A fast parallel algorithm for thinning digital patterns", CACM 27(3)).
+ * Both delete only simple, non-end border pixels, so connectivity and holes are kept.</li>
  * <li>Pass 3, stair-step removal: a pixel whose two set 4-neighbours form an L (N and E, E and S,
  * S and W, or W and N) while the three pixels on the opposite side are clear is redundant for
- * 8-connectivity (its two neighbours touch diagonally) and is deleted, in raster order so two
- * adjacent corners are never removed together. This leaves no 4-connected staircase.</li>
+ * 8-connectivity (its two neighbours touch diagonally) and is deleted. One OpenCV hit-or-miss
+ * transform ({@code morphologyEx(MORPH_HITMISS)}) per orientation, the four applied one after
+ * the other: within one orientation the two neighbours that keep a deleted pixel's surroundings
+ * connected can never match the same pattern, so deleting all matches at once is safe. This
+ * leaves no 4-connected staircase.</li>
  * </ol>
+ * The image is padded by one clear pixel first ({@code ximgproc.thinning} never visits the edge).
  */
 public final class Thinning {
+    /** The L-corners of pass 3 as 3×3 hit-or-miss kernels: 1 set, −1 clear, 0 either. */
+    private static final int[][] STAIRS = {
+        {0, 1, 0, -1, 1, 1, -1, -1, 0},
+        {-1, -1, 0, -1, 1, 1, 0, 1, 0},
+        {0, -1, -1, 1, 1, -1, 0, 1, 0},
+        {0, 1, 0, 1, 1, -1, 0, -1, -1},
+    };
+
     /** Which two-sub-iteration algorithm runs in passes 1 and 2. */
     public enum Algorithm {
-        GUO_HALL, ZHANG_SUEN;
+        GUO_HALL(opencv_ximgproc.THINNING_GUOHALL), ZHANG_SUEN(opencv_ximgproc.THINNING_ZHANGSUEN);
+
+        private final int opencv;
+
+        Algorithm(int opencv) {
+            this.opencv = opencv;
+        }
 
         static Algorithm parse(String s) {
             for (Algorithm a : values()) {
@@ -44,134 +69,38 @@ public final class Thinning {
     }
 
     private final Algorithm algorithm;
-    /** Deletion verdict per sub-iteration and 8-neighbour pattern (bit k−2 = P_k, P2 north, clockwise). */
-    private final boolean[][] deletable = new boolean[2][256];
 
     public Thinning(Settings settings) {
         this.algorithm = settings.parsed();
-        for (int iter = 0; iter < 2; iter++) {
-            for (int m = 0; m < 256; m++) {
-                boolean p2 = (m & 1) != 0;
-                boolean p3 = (m & 2) != 0;
-                boolean p4 = (m & 4) != 0;
-                boolean p5 = (m & 8) != 0;
-                boolean p6 = (m & 16) != 0;
-                boolean p7 = (m & 32) != 0;
-                boolean p8 = (m & 64) != 0;
-                boolean p9 = (m & 128) != 0;
-                deletable[iter][m] = algorithm == Algorithm.GUO_HALL
-                        ? guoHall(iter, p2, p3, p4, p5, p6, p7, p8, p9)
-                        : zhangSuen(iter, p2, p3, p4, p5, p6, p7, p8, p9);
-            }
-        }
     }
 
-    public BinaryImage apply(BinaryImage in) {
-        int w = in.width() + 2;
-        int h = in.height() + 2;
-        boolean[] p = new boolean[w * h];
-        boolean[] src = in.raw();
-        for (int y = 0; y < in.height(); y++) {
-            System.arraycopy(src, y * in.width(), p, (y + 1) * w + 1, in.width());
-        }
-        int[] live = new int[in.count()];
-        int n = 0;
-        for (int i = 0; i < p.length; i++) {
-            if (p[i]) {
-                live[n++] = i;
+    /** A new 8-bit Mat of {@code in}'s size (nonzero set) holding its one-pixel centre line; the caller closes it. */
+    public Mat apply(Mat in) {
+        Mat out = new Mat();
+        try (Mat padded = new Mat(); Mat thin = new Mat(); Mat hits = new Mat(); Scalar zero = new Scalar(0.0);
+                Rect inner = new Rect(1, 1, in.cols(), in.rows())) {
+            opencv_core.copyMakeBorder(in, padded, 1, 1, 1, 1, opencv_core.BORDER_CONSTANT, zero);
+            opencv_ximgproc.thinning(padded, thin, algorithm.opencv);
+            for (int[] k : STAIRS) {
+                try (Mat kernel = kernel(k)) {
+                    opencv_imgproc.morphologyEx(thin, hits, opencv_imgproc.MORPH_HITMISS, kernel);
+                    opencv_core.subtract(thin, hits, thin);
+                }
+            }
+            try (Mat view = new Mat(thin, inner)) {
+                view.copyTo(out);
             }
         }
-        int[] del = new int[n];
-        boolean changed = true;
-        while (changed) {
-            int before = n;
-            n = subIteration(p, live, n, del, w, 0);
-            n = subIteration(p, live, n, del, w, 1);
-            changed = n < before;
-        }
-        removeStairs(p, w, h);
-        boolean[] out = new boolean[in.width() * in.height()];
-        for (int y = 0; y < in.height(); y++) {
-            System.arraycopy(p, (y + 1) * w + 1, out, y * in.width(), in.width());
-        }
-        return BinaryImage.wrap(in.width(), in.height(), out);
+        return out;
     }
 
-    /**
-     * One parallel sub-iteration over the {@code n} live pixels: marks the deletable ones against
-     * the unchanged image, then deletes them and compacts {@code live}; returns the new count.
-     */
-    private int subIteration(boolean[] p, int[] live, int n, int[] del, int w, int iter) {
-        int d = 0;
-        boolean[] table = deletable[iter];
-        for (int k = 0; k < n; k++) {
-            int i = live[k];
-            int m = (p[i - w] ? 1 : 0) | (p[i - w + 1] ? 2 : 0) | (p[i + 1] ? 4 : 0) | (p[i + w + 1] ? 8 : 0)
-                    | (p[i + w] ? 16 : 0) | (p[i + w - 1] ? 32 : 0) | (p[i - 1] ? 64 : 0) | (p[i - w - 1] ? 128 : 0);
-            if (table[m]) {
-                del[d++] = k;
-            }
-        }
-        if (d == 0) {
-            return n;
-        }
-        for (int j = 0; j < d; j++) {
-            p[live[del[j]]] = false;
-        }
-        int m = 0;
-        for (int k = 0; k < n; k++) {
-            if (p[live[k]]) {
-                live[m++] = live[k];
+    private static Mat kernel(int[] k) {
+        Mat m = new Mat(3, 3, opencv_core.CV_32S);
+        try (IntIndexer ix = m.createIndexer()) {
+            for (int i = 0; i < 9; i++) {
+                ix.put(i / 3, i % 3, k[i]);
             }
         }
         return m;
-    }
-
-    private static int b(boolean v) {
-        return v ? 1 : 0;
-    }
-
-    private static boolean guoHall(int iter, boolean p2, boolean p3, boolean p4, boolean p5, boolean p6,
-            boolean p7, boolean p8, boolean p9) {
-        int c = b(!p2 && (p3 || p4)) + b(!p4 && (p5 || p6)) + b(!p6 && (p7 || p8)) + b(!p8 && (p9 || p2));
-        int n1 = b(p9 || p2) + b(p3 || p4) + b(p5 || p6) + b(p7 || p8);
-        int n2 = b(p2 || p3) + b(p4 || p5) + b(p6 || p7) + b(p8 || p9);
-        int n = Math.min(n1, n2);
-        boolean m = iter == 0 ? ((p2 || p3 || !p5) && p4) : ((p6 || p7 || !p9) && p8);
-        return c == 1 && n >= 2 && n <= 3 && !m;
-    }
-
-    private static boolean zhangSuen(int iter, boolean p2, boolean p3, boolean p4, boolean p5, boolean p6,
-            boolean p7, boolean p8, boolean p9) {
-        int bn = b(p2) + b(p3) + b(p4) + b(p5) + b(p6) + b(p7) + b(p8) + b(p9);
-        int a = b(!p2 && p3) + b(!p3 && p4) + b(!p4 && p5) + b(!p5 && p6) + b(!p6 && p7) + b(!p7 && p8)
-                + b(!p8 && p9) + b(!p9 && p2);
-        boolean m1 = iter == 0 ? (p2 && p4 && p6) : (p2 && p4 && p8);
-        boolean m2 = iter == 0 ? (p4 && p6 && p8) : (p2 && p6 && p8);
-        return bn >= 2 && bn <= 6 && a == 1 && !m1 && !m2;
-    }
-
-    /** Pass 3: deletes L-corner pixels of 4-connected staircases (see the class comment). */
-    private static void removeStairs(boolean[] p, int w, int h) {
-        for (int y = 1; y < h - 1; y++) {
-            for (int x = 1; x < w - 1; x++) {
-                int i = y * w + x;
-                if (!p[i]) {
-                    continue;
-                }
-                boolean n = p[i - w];
-                boolean e = p[i + 1];
-                boolean s = p[i + w];
-                boolean wv = p[i - 1];
-                boolean ne = p[i - w + 1];
-                boolean se = p[i + w + 1];
-                boolean sw = p[i + w - 1];
-                boolean nw = p[i - w - 1];
-                if ((n && e && !s && !wv && !sw) || (e && s && !n && !wv && !nw)
-                        || (s && wv && !n && !e && !ne) || (wv && n && !s && !e && !se)) {
-                    p[i] = false;
-                }
-            }
-        }
     }
 }

@@ -1,2 +1,2 @@
-/** WormAnalyzer pipeline stages (threshold, regions, holes, thinning, pruning) that turn frames into body-file paths. */
+/** WormAnalyzer pipeline stages on OpenCV Mats (threshold, regions, holes, thinning, pruning, tips) that turn frames into body-file paths. */
 package org.wormsim.analyzer;

@@ -23,7 +23,7 @@ import org.wormsim.skeleton.BodyRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
-import org.wormsim.video.AdaptiveThreshold;
+import org.wormsim.analyzer.AdaptiveThreshold;
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.OverlayWriter;
 import org.wormsim.video.StageMotion;

@@ -116,7 +116,7 @@ final class ImageFolderSource implements FrameSource {
             if (m == null || m.empty()) {
                 return null;
             }
-            return Mats.toGray(m);
+            return GrayImage.of(m);
         } finally {
             if (m != null) {
                 m.close();

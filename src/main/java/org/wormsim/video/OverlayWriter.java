@@ -60,7 +60,7 @@ public final class OverlayWriter implements AutoCloseable {
     public void write(int index, GrayImage image, FrameAnalysis a, String status) throws IOException {
         int w = image != null ? image.width() : roi.w();
         int h = image != null ? image.height() : roi.h();
-        try (Mat gray = image != null ? Mats.fromGray(image) : new Mat(h, w, org.bytedeco.opencv.global.opencv_core.CV_8UC1,
+        try (Mat gray = image != null ? image.toMat() : new Mat(h, w, org.bytedeco.opencv.global.opencv_core.CV_8UC1,
                 new Scalar(0)); Mat bgr = new Mat()) {
             opencv_imgproc.cvtColor(gray, bgr, opencv_imgproc.COLOR_GRAY2BGR);
             if (a != null) {

@@ -63,7 +63,7 @@ public final class StageMotion {
 
     private Mat prepared(GrayImage g, Box[] worms) {
         Mat f = new Mat();
-        try (Mat m = Mats.fromGray(g); Mat mean = new Mat(); Size k = new Size(BLUR, BLUR)) {
+        try (Mat m = g.toMat(); Mat mean = new Mat(); Size k = new Size(BLUR, BLUR)) {
             m.convertTo(f, opencv_core.CV_32F);
             opencv_imgproc.blur(f, mean, k);
             opencv_core.subtract(f, mean, f);

@@ -1,2 +1,2 @@
-/** The only package that touches JavaCV/OpenCV: frame sources and sinks and Mat to image conversion. */
+/** Video and image input and output through JavaCV (FFmpeg, OpenCV): frame sources, video sinks, overlays and stage motion. */
 package org.wormsim.video;

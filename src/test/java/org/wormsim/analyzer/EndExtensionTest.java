@@ -3,6 +3,7 @@ package org.wormsim.analyzer;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.bytedeco.opencv.opencv_core.Mat;
 import org.junit.jupiter.api.Test;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
@@ -39,7 +40,10 @@ class EndExtensionTest {
     };
 
     private static Spine centreLine(BinaryImage mask) {
-        EndpointPruning.Result r = new EndpointPruning().apply(THIN.apply(mask));
+        EndpointPruning.Result r;
+        try (Mat m = mask.toMat(); Mat thin = THIN.apply(m)) {
+            r = new EndpointPruning().apply(thin);
+        }
         assertEquals(FrameStatus.OK, r.status());
         return r.path();
     }

@@ -12,7 +12,7 @@ import org.junit.jupiter.api.Test;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
-import org.wormsim.video.AdaptiveThreshold;
+
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.SourceFrame;
 

@@ -4,6 +4,10 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.bytedeco.opencv.global.opencv_core;
+import org.bytedeco.opencv.global.opencv_imgproc;
+import org.bytedeco.opencv.opencv_core.Mat;
+import org.bytedeco.opencv.opencv_core.Rect;
 import org.junit.jupiter.api.Test;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
@@ -37,7 +41,7 @@ class StagesTest {
     @Test
     void thickLineThinsToOnePixelWideAndKeepsItsEnds() {
         for (Thinning t : new Thinning[] {GUO_HALL, ZHANG_SUEN}) {
-            BinaryImage s = t.apply(BinaryImage.fromAscii(THICK_LINE));
+            BinaryImage s = thin(t, BinaryImage.fromAscii(THICK_LINE));
             assertOnePixelWide(s);
             Box b = s.bounds();
             assertTrue(b.x() <= 3 && b.right() >= 23, "ends kept within the half-width + 1 px:\n" + s);
@@ -47,7 +51,7 @@ class StagesTest {
 
     @Test
     void twoPixelLineThinsToOnePixelWideAndKeepsItsEnds() {
-        BinaryImage s = GUO_HALL.apply(BinaryImage.fromAscii(
+        BinaryImage s = thin(GUO_HALL, BinaryImage.fromAscii(
                 "....................",
                 ".##################.",
                 ".##################.",
@@ -66,7 +70,7 @@ class StagesTest {
             r.setCharAt(y + 2, '#');
             rows[y] = r.toString();
         }
-        BinaryImage s = GUO_HALL.apply(BinaryImage.fromAscii(rows));
+        BinaryImage s = thin(GUO_HALL, BinaryImage.fromAscii(rows));
         assertOnePixelWide(s);
         EndpointPruning.Result p = new EndpointPruning().apply(s);
         assertEquals(FrameStatus.OK, p.status());
@@ -83,7 +87,7 @@ class StagesTest {
                 "...##...",
                 "....##..",
                 "........");
-        BinaryImage s = GUO_HALL.apply(staircase);
+        BinaryImage s = thin(GUO_HALL, staircase);
         assertOnePixelWide(s);
         for (int y = 0; y < s.height(); y++) {
             for (int x = 0; x < s.width(); x++) {
@@ -98,29 +102,28 @@ class StagesTest {
     @Test
     void ringStaysARingUntilHolesAreFilledThenBecomesADisc() {
         BinaryImage ring = BinaryImage.fromAscii(RING);
-        BinaryImage kept = new LargestRegion().apply(ring);
+        BinaryImage kept = largest(ring);
         assertEquals(ring, kept, "the ring is one region");
-        BinaryImage skel = GUO_HALL.apply(kept);
+        BinaryImage skel = thin(GUO_HALL, kept);
         assertEquals(FrameStatus.LOOP, new EndpointPruning().apply(skel).status(), "a ring thins to a loop:\n" + skel);
-        BinaryImage disc = new HoleFilling().apply(kept);
+        BinaryImage disc = filled(kept);
         assertTrue(disc.get(5, 5) && disc.get(3, 4), "centre filled:\n" + disc);
         assertEquals(ring.count() + 37, disc.count(), "exactly the hole was filled:\n" + disc);
-        EndpointPruning.Result after = new EndpointPruning().apply(GUO_HALL.apply(disc));
+        EndpointPruning.Result after = new EndpointPruning().apply(thin(GUO_HALL, disc));
         assertEquals(FrameStatus.OK, after.status(), "a disc thins to a dot or a short line");
     }
 
     @Test
     void loopDetectionTellsEnclosedAgarFromASmallCoreHole() {
         BinaryImage ring = BinaryImage.fromAscii(RING);
-        BinaryImage disc = new HoleFilling().apply(ring);
-        assertTrue(new LoopDetection(new LoopDetection.Settings(3)).apply(ring, disc));
+        assertTrue(loop(3, ring));
         BinaryImage thinCore = BinaryImage.fromAscii(
                 "............",
                 ".##########.",
                 ".#........#.",
                 ".##########.",
                 "............");
-        assertFalse(new LoopDetection(new LoopDetection.Settings(2)).apply(thinCore, new HoleFilling().apply(thinCore)));
+        assertFalse(loop(2, thinCore));
     }
 
     @Test
@@ -133,7 +136,7 @@ class StagesTest {
                 ".#####........",
                 ".#####........",
                 "..............");
-        BinaryImage out = new Opening(1).apply(in);
+        BinaryImage out = opened(1, in);
         assertEquals(BinaryImage.fromAscii(
                 "..............",
                 ".#####........",
@@ -142,7 +145,7 @@ class StagesTest {
                 ".#####........",
                 ".#####........",
                 ".............."), out);
-        assertEquals(in, new Opening(0).apply(in));
+        assertEquals(in, opened(0, in));
     }
 
     @Test
@@ -154,7 +157,7 @@ class StagesTest {
                 "...#.......",
                 "..###......",
                 "...#.......");
-        BinaryImage out = new LargestRegion().apply(in);
+        BinaryImage out = largest(in);
         assertEquals(9, out.count());
         assertTrue(out.get(9, 1) && !out.get(0, 0) && !out.get(3, 4));
     }
@@ -166,7 +169,7 @@ class StagesTest {
                 ".#...",
                 "..#..",
                 "....#");
-        assertEquals(3, new LargestRegion().apply(in).count());
+        assertEquals(3, largest(in).count());
     }
 
     @Test
@@ -214,21 +217,22 @@ class StagesTest {
     @Test
     void stagesDoNotMutateTheirInput() {
         BinaryImage ring = BinaryImage.fromAscii(RING);
-        BinaryImage copy = BinaryImage.of(ring.width(), ring.height(), ring.toArray());
-        new LargestRegion().apply(ring);
-        new HoleFilling().apply(ring);
-        GUO_HALL.apply(ring);
-        ZHANG_SUEN.apply(ring);
-        new EndpointPruning().apply(ring);
-        new LoopDetection(new LoopDetection.Settings(2)).apply(ring, new HoleFilling().apply(ring));
-        new Opening(1).apply(ring);
-        assertEquals(copy, ring);
         GrayImage g = GrayImage.fromAscii("99999", "90009", "99999");
-        GrayImage gc = GrayImage.of(5, 3, g.toArray());
-        new LocalThreshold(new LocalThreshold.Settings(3, 6, 2)).apply(g);
-        new PolarityDetection().apply(g);
-        g.inverted();
-        assertEquals(gc, g);
+        try (Mat m = ring.toMat(); Mat gm = g.toMat()) {
+            new LargestRegion().apply(m).close();
+            new HoleFilling().apply(m).close();
+            GUO_HALL.apply(m).close();
+            ZHANG_SUEN.apply(m).close();
+            new EndpointPruning().apply(m);
+            try (Mat f = new HoleFilling().apply(m)) {
+                new LoopDetection(new LoopDetection.Settings(2)).apply(m, f);
+            }
+            new Opening(1).apply(m).close();
+            assertEquals(ring, BinaryImage.of(m));
+            new LocalThreshold(new LocalThreshold.Settings(3, 6, 2)).apply(gm).close();
+            new PolarityDetection().apply(gm);
+            assertEquals(g, GrayImage.of(gm));
+        }
     }
 
     @Test
@@ -237,7 +241,7 @@ class StagesTest {
         for (int y = 0; y < rows.length; y++) {
             rows[y] = y >= 3 && y <= 5 ? "888822222222222288888" : "888888888898888888888";
         }
-        BinaryImage b = new LocalThreshold(new LocalThreshold.Settings(5, 6, 2)).apply(GrayImage.fromAscii(rows));
+        BinaryImage b = local(new LocalThreshold.Settings(5, 6, 2), GrayImage.fromAscii(rows));
         assertTrue(b.get(10, 4) && b.get(5, 3) && b.get(15, 5), "stripe is worm:\n" + b);
         assertFalse(b.get(10, 0) || b.get(10, 8) || b.get(1, 4), "field is not:\n" + b);
     }
@@ -248,8 +252,56 @@ class StagesTest {
         for (int y = 0; y < rows.length; y++) {
             rows[y] = y >= 3 && y <= 5 ? "000066666666666600000" : "000000000000000000000";
         }
-        assertTrue(new PolarityDetection().apply(GrayImage.fromAscii(rows)));
-        assertFalse(new PolarityDetection().apply(GrayImage.fromAscii(rows).inverted()));
+        assertTrue(light(GrayImage.fromAscii(rows)));
+        for (int y = 0; y < rows.length; y++) {
+            rows[y] = rows[y].replace('0', '9').replace('6', '3');
+        }
+        assertFalse(light(GrayImage.fromAscii(rows)), "a dark worm on white");
+    }
+
+    private static BinaryImage thin(Thinning t, BinaryImage in) {
+        try (Mat m = in.toMat(); Mat out = t.apply(m)) {
+            return BinaryImage.of(out);
+        }
+    }
+
+    private static BinaryImage largest(BinaryImage in) {
+        try (Mat m = in.toMat(); LargestRegion.Region r = new LargestRegion().apply(m); Mat full = Mat.zeros(m.size(),
+                opencv_core.CV_8UC1).asMat(); Rect box = new Rect(r.box().x(), r.box().y(), r.box().w(), r.box().h());
+                Mat view = new Mat(full, box)) {
+            r.mask().copyTo(view);
+            return BinaryImage.of(full);
+        }
+    }
+
+    private static BinaryImage filled(BinaryImage in) {
+        try (Mat m = in.toMat(); Mat out = new HoleFilling().apply(m)) {
+            return BinaryImage.of(out);
+        }
+    }
+
+    private static BinaryImage opened(int r, BinaryImage in) {
+        try (Mat m = in.toMat(); Mat out = new Opening(r).apply(m)) {
+            return BinaryImage.of(out);
+        }
+    }
+
+    private static boolean loop(int radius, BinaryImage worm) {
+        try (Mat w = worm.toMat(); Mat f = new HoleFilling().apply(w)) {
+            return new LoopDetection(new LoopDetection.Settings(radius)).apply(w, f);
+        }
+    }
+
+    private static BinaryImage local(LocalThreshold.Settings s, GrayImage g) {
+        try (Mat m = g.toMat(); Mat out = new LocalThreshold(s).apply(m)) {
+            return BinaryImage.of(out);
+        }
+    }
+
+    private static boolean light(GrayImage g) {
+        try (Mat m = g.toMat()) {
+            return new PolarityDetection().apply(m);
+        }
     }
 
     /** Every pixel has at most two 8-neighbours except at junctions, and no 2×2 block is full. */
@@ -279,6 +331,8 @@ class StagesTest {
     }
 
     private static int componentCount(BinaryImage s) {
-        return ComponentLabeling.label(s.toArray(), s.width(), s.height(), true, true).count();
+        try (Mat m = s.toMat(); Mat labels = new Mat()) {
+            return opencv_imgproc.connectedComponents(m, labels, 8, opencv_core.CV_32S) - 1;
+        }
     }
 }

@@ -16,15 +16,17 @@ import org.junit.jupiter.api.Test;
 
 /**
  * Keeps dependencies pointing inward, by reading the constant pool of every compiled class (JVM
- * spec §4.4): each engine library is referenced from its one package only, and the domain
- * packages reference no engine, no video library and no GUI toolkit.
+ * spec §4.4): each engine library is referenced from its own packages only (JavaCV/OpenCV from
+ * {@code video} and {@code analyzer}), and the domain packages reference no engine, no video
+ * library and no GUI toolkit (so {@code model}, {@code control}, {@code skeleton}, {@code features},
+ * {@code sim} and {@code headtag}, among all others, never touch JavaCV).
  */
 class PackageDependencyTest {
     private static final Path CLASSES = Path.of("target", "classes", "org", "wormsim");
-    private static final Map<String, String> OWNER = Map.of(
-            "org/ode4j/", "physics",
-            "com/jme3/", "render",
-            "org/bytedeco/", "video");
+    private static final Map<String, List<String>> OWNERS = Map.of(
+            "org/ode4j/", List.of("physics"),
+            "com/jme3/", List.of("render"),
+            "org/bytedeco/", List.of("video", "analyzer"));
     private static final List<String> INWARD = List.of("model", "control", "skeleton", "features");
     private static final List<String> FORBIDDEN_INWARD = List.of("org/ode4j/", "com/jme3/", "org/bytedeco/",
             "javax/swing/", "java/awt/", "org/jfree/", "picocli/");
@@ -35,9 +37,9 @@ class PackageDependencyTest {
         for (Path cls : classFiles()) {
             String pkg = packageOf(cls);
             for (String ref : referencedNames(cls)) {
-                OWNER.forEach((prefix, owner) -> {
-                    if (ref.contains(prefix) && !pkg.equals(owner)) {
-                        violations.add(CLASSES.relativize(cls) + " uses " + prefix + " (only " + owner + " may)");
+                OWNERS.forEach((prefix, owners) -> {
+                    if (ref.contains(prefix) && !owners.contains(pkg)) {
+                        violations.add(CLASSES.relativize(cls) + " uses " + prefix + " (only " + owners + " may)");
                     }
                 });
             }
