@@ -6,7 +6,7 @@ import org.bytedeco.opencv.opencv_core.Mat;
 /**
  * OpenCV's {@code adaptiveThreshold} (mean of a blockSize × blockSize neighbourhood, inverted
  * binary): a pixel is worm when it is more than {@code offset} gray levels darker than that mean.
- * The background estimate is not used: the block mean is its local background.
+ * The background map is not used: the block mean is its local background.
  */
 public final class AdaptiveThreshold implements Thresholder {
     private final AnalyzerConfig.Adaptive settings;
@@ -16,7 +16,7 @@ public final class AdaptiveThreshold implements Thresholder {
     }
 
     @Override
-    public Mat apply(Mat image, Background background) {
+    public Mat apply(Mat image, Mat levels, double sigma) {
         Mat dst = new Mat();
         opencv_imgproc.adaptiveThreshold(image, dst, 255, opencv_imgproc.ADAPTIVE_THRESH_MEAN_C,
                 opencv_imgproc.THRESH_BINARY_INV, settings.blockSize(), settings.offset());

@@ -6,15 +6,14 @@ import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Size;
 
 /**
- * The field's gray level and noise: the median and 1.4826 × the median absolute deviation (a
- * robust standard deviation, Hampel 1974) of an image, estimated on a {@code step}-fold nearest
- * neighbour subsample (OpenCV {@code resize}) from its histogram (OpenCV {@code calcHist}); the
- * median and the MAD are read off the 256-bin histogram here, OpenCV having no median of an
- * image. The analyzer estimates it on the whole ROI, so the threshold on a small search window
- * does not drift with the window's contents.
+ * A robust level and spread of gray values: the median and 1.4826 × the median absolute deviation
+ * (a robust standard deviation, Hampel 1974), read off a 256-bin histogram (OpenCV {@code calcHist}
+ * of a {@code step}-fold nearest-neighbour subsample, OpenCV {@code resize}); OpenCV has no median
+ * of an image, so the two ranks are taken here. {@link PolarityDetection} uses it on a whole frame,
+ * {@link BackgroundMap} on the residuals around its map.
  *
- * @param median background gray level, 0 … 255
- * @param sigma robust noise standard deviation, gray levels, ≥ 0
+ * @param median gray level, 0 … 255
+ * @param sigma robust standard deviation, gray levels, ≥ 0
  */
 public record Background(int median, double sigma) {
     /** Estimates the background of the 8-bit image {@code img} from a {@code step} × {@code step} subsample. */
@@ -54,11 +53,6 @@ public record Background(int median, double sigma) {
             }
         }
         return hist;
-    }
-
-    /** The same field with light and dark swapped (255 − v). */
-    public Background inverted() {
-        return new Background(255 - median, sigma);
     }
 
     private static int rank(float[] hist, long k) {

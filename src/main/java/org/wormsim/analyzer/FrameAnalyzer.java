@@ -4,6 +4,7 @@ import org.bytedeco.javacpp.PointerScope;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Rect;
+import org.bytedeco.opencv.opencv_core.Scalar;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
@@ -20,6 +21,8 @@ import org.wormsim.skeleton.Spine;
 public final class FrameAnalyzer {
     /** Background statistics are taken on every 3rd pixel of every 3rd row of the ROI. */
     private static final int BACKGROUND_STEP = 3;
+    /** Background pixels kept around the worm's box for the stages that step along the body, px. */
+    private static final int PATCH_MARGIN = 3;
     /** How many recent centre-line lengths the relative length check looks at. */
     public static final int RECENT = 25;
     /** The relative length check starts once this many lengths are known. */
@@ -74,7 +77,7 @@ public final class FrameAnalyzer {
                 opencv_core.bitwise_not(roiMat, roiMat);
             }
             Box full = new Box(0, 0, image.width(), image.height());
-            Background bg = Background.of(roiMat, BACKGROUND_STEP);
+            BackgroundMap bg = BackgroundMap.of(roiMat, BACKGROUND_STEP);
             FrameAnalysis r = null;
             if (previous != null) {
                 Box window = previous.grown(config.tracking().searchMarginPx(), full);
@@ -102,10 +105,11 @@ public final class FrameAnalyzer {
     }
 
     /** The analysis within {@code window}, or null when it must be redone on the whole ROI. */
-    private FrameAnalysis inWindow(Mat image, Background bg, Box window, Box full, boolean mayRetry) {
+    private FrameAnalysis inWindow(Mat image, BackgroundMap bg, Box window, Box full, boolean mayRetry) {
         Mat g = window.equals(full) ? image : new Mat(image, rect(window));
         LargestRegion.Region worm;
-        try (Mat bin = threshold.apply(g, bg); Mat open = opening.apply(bin)) {
+        Mat levels = bg.levels(window);
+        try (Mat bin = threshold.apply(g, levels, bg.sigma()); Mat open = opening.apply(bin)) {
             worm = largest.apply(open);
         }
         if (worm == null || worm.area() < config.region().minAreaPx()) {
@@ -150,10 +154,20 @@ public final class FrameAnalyzer {
         if (shortCut) {
             return new FrameAnalysis(FrameStatus.TOO_SHORT, null, inRoi, mask, skel);
         }
-        double[] xy = ends.apply(local, mask).toArray();
+        Box patchBox = b.grown(PATCH_MARGIN, new Box(0, 0, window.w(), window.h()));
+        int ox = b.x() - patchBox.x();
+        int oy = b.y() - patchBox.y();
+        WormPatch patch;
+        try (Mat padded = new Mat(patchBox.h(), patchBox.w(), opencv_core.CV_8UC1, new Scalar(0.0));
+                Mat inner = new Mat(padded, new Rect(ox, oy, b.w(), b.h())); Mat grayBox = new Mat(g, rect(patchBox));
+                Mat levelBox = new Mat(levels, rect(patchBox))) {
+            filled.copyTo(inner);
+            patch = WormPatch.of(padded, grayBox, levelBox);
+        }
+        double[] xy = ends.apply(local.translated(ox, oy), patch).toArray();
         for (int i = 0; i < xy.length; i += 2) {
-            xy[i] += inRoi.x() + roi.x();
-            xy[i + 1] += inRoi.y() + roi.y();
+            xy[i] += patchBox.x() + window.x() + roi.x();
+            xy[i + 1] += patchBox.y() + window.y() + roi.y();
         }
         return new FrameAnalysis(FrameStatus.OK, Spine.of(xy), inRoi, mask, skel);
     }

@@ -12,8 +12,8 @@ import org.wormsim.model.ConfigException;
  * The 3×3 local rule of docs/ANALYZER.md, after the original WormAnalyzer: a pixel is worm when its 3×3
  * neighbourhood is darker than the estimated background, or when the neighbourhood's intensity
  * standard deviation is high compared with the image's noise level while its mean lies below the
- * background (an edge on the dark side). Background B and noise σ come from {@link Background}
- * (median and 1.4826 × median absolute deviation), σ floored at {@code minNoise}.
+ * background (an edge on the dark side). The background level B at each pixel and the noise σ come
+ * from {@link BackgroundMap}, σ floored at {@code minNoise}.
  * Formally, with m, s the mean and standard deviation of the 3×3 neighbourhood:
  * worm ⇔ m &lt; B − darkSigmas·σ ∨ (s &gt; edgeSigmas·σ ∧ m &lt; B).
  * On OpenCV: m and the mean of v² by {@code boxFilter} / {@code sqrBoxFilter} (32-bit float; pixels
@@ -41,19 +41,19 @@ public final class LocalThreshold implements Thresholder {
     }
 
     @Override
-    public Mat apply(Mat img, Background bg) {
-        double sigma = Math.max(settings.minNoise(), bg.sigma());
-        double dark = bg.median() - settings.darkSigmas() * sigma;
+    public Mat apply(Mat img, Mat levels, double noise) {
+        double sigma = Math.max(settings.minNoise(), noise);
         double edgeVar = Math.pow(settings.edgeSigmas() * sigma, 2);
         Mat out = new Mat();
-        try (Mat mean = new Mat(); Mat sq = new Mat(); Mat m2 = new Mat(); Size k = new Size(3, 3);
+        try (Mat mean = new Mat(); Mat sq = new Mat(); Mat m2 = new Mat(); Mat dark = new Mat(); Size k = new Size(3, 3);
                 Point anchor = new Point(-1, -1)) {
+            levels.convertTo(dark, -1, 1, -settings.darkSigmas() * sigma);
             opencv_imgproc.boxFilter(img, mean, opencv_core.CV_32F, k, anchor, true, opencv_core.BORDER_REPLICATE);
             opencv_imgproc.sqrBoxFilter(img, sq, opencv_core.CV_32F, k, anchor, true, opencv_core.BORDER_REPLICATE);
             opencv_core.multiply(mean, mean, m2);
             opencv_core.subtract(sq, m2, sq);
             try (MatExpr darkE = opencv_core.lessThan(mean, dark); MatExpr edgeE = opencv_core.greaterThan(sq, edgeVar);
-                    MatExpr belowE = opencv_core.lessThan(mean, bg.median()); Mat isDark = darkE.asMat();
+                    MatExpr belowE = opencv_core.lessThan(mean, levels); Mat isDark = darkE.asMat();
                     Mat isEdge = edgeE.asMat(); Mat isBelow = belowE.asMat()) {
                 opencv_core.bitwise_and(isEdge, isBelow, isEdge);
                 opencv_core.bitwise_or(isDark, isEdge, out);

@@ -6,13 +6,18 @@ import org.bytedeco.opencv.opencv_core.Mat;
 public interface Thresholder {
     /**
      * @param image the 8-bit pixels to classify (may be a view into a larger Mat)
-     * @param background the field's level and noise, estimated on a larger area than {@code image}
+     * @param levels the field's local gray level at each pixel of {@code image} (32-bit float, same size),
+     *     estimated on a larger area than {@code image} ({@link BackgroundMap})
+     * @param sigma the field's noise around those levels, gray levels
      * @return a new 8-bit Mat of the same size, 255 for worm and 0 elsewhere; the caller closes it
      */
-    Mat apply(Mat image, Background background);
+    Mat apply(Mat image, Mat levels, double sigma);
 
-    /** Classifies {@code image} with its own background estimate. */
+    /** Classifies {@code image} against its own background map. */
     default Mat apply(Mat image) {
-        return apply(image, Background.of(image, 1));
+        try (BackgroundMap bg = BackgroundMap.of(image, 1); Mat levels = bg.levels(new Box(0, 0, image.cols(),
+                image.rows()))) {
+            return apply(image, levels, bg.sigma());
+        }
     }
 }

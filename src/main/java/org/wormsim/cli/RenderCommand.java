@@ -11,6 +11,8 @@ import org.wormsim.control.CpgController;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.InputException;
 import org.wormsim.model.WormConfig;
+import org.wormsim.render.Appearance;
+import org.wormsim.render.Camera;
 import org.wormsim.render.FrameSink;
 import org.wormsim.render.GlUnavailableException;
 import org.wormsim.render.GrayFrame;
@@ -26,7 +28,8 @@ import picocli.CommandLine.Option;
 /** {@code wormsim render}: a synthetic microscope clip of the simulated worm, with its ground truth. */
 @Command(name = "render", mixinStandardHelpOptions = true,
         description = {"Render a top-down microscope clip of the simulated worm (dark worm on light agar, blur,",
-            "noise, uneven illumination, optional plate drift) and write beside it the ground-truth",
+            "noise, uneven illumination, optional body core and halo, plate drift or a tracking camera)",
+            "and write beside it the ground-truth",
             "skeleton file (<clip>.skeleton.csv) and WCON (<clip>.wcon) of the same frames, in pixels."})
 public final class RenderCommand implements Callable<Integer> {
     @CommandLine.Spec
@@ -54,6 +57,33 @@ public final class RenderCommand implements Callable<Integer> {
     @Option(names = "--drift", description = "Let the plate drift slowly under the camera.")
     private boolean drift;
 
+    @Option(names = "--follow", description = "A tracking microscope: the view follows the worm, which stays centred"
+            + " while the plate slides under it.")
+    private boolean follow;
+
+    @Option(names = "--core-width", defaultValue = "0", paramLabel = "F", description = "A lighter body core inside a"
+            + " dark rim, its width a fraction F of the body's (0: none, default; e.g. 0.6).")
+    private double coreWidth;
+
+    @Option(names = "--core-grey", defaultValue = "0.75", paramLabel = "G", description = "Grey of the body core,"
+            + " 0 black .. 1 white (default ${DEFAULT-VALUE}; the agar is about 0.80, the rim 0.22).")
+    private double coreGrey;
+
+    @Option(names = "--halo", defaultValue = "0", paramLabel = "UM", description = "A light halo this many µm wide"
+            + " around the body (default 0: none).")
+    private double haloUm;
+
+    @Option(names = "--halo-grey", defaultValue = "0.92", paramLabel = "G", description = "Grey of the halo (default ${DEFAULT-VALUE}).")
+    private double haloGrey;
+
+    @Option(names = "--vignette", defaultValue = "0.18", paramLabel = "V", description = "Illumination falling by this"
+            + " fraction toward the corners (default ${DEFAULT-VALUE}).")
+    private double vignette;
+
+    @Option(names = "--tilt", defaultValue = "0.10", paramLabel = "T", description = "Illumination changing by this"
+            + " fraction from one side to the other (default ${DEFAULT-VALUE}).")
+    private double tilt;
+
     @Option(names = "--seed", defaultValue = "1", description = "Seed of texture, illumination, noise and drift (default ${DEFAULT-VALUE}).")
     private long seed;
 
@@ -75,8 +105,19 @@ public final class RenderCommand implements Callable<Integer> {
         } catch (IOException e) {
             throw new InputException(e.getMessage());
         }
+        if (drift && follow) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "choose either --drift or --follow");
+        }
+        Appearance look;
+        try {
+            look = new Appearance(coreWidth, coreGrey, haloUm, haloGrey, vignette, tilt);
+        } catch (IllegalArgumentException e) {
+            throw new InputException("render: " + e.getMessage() + " (core width 0..0.9, greys in (0, 1),"
+                    + " halo >= 0 µm, vignette and tilt in [0, 1))");
+        }
         WormConfig cfg = model.load();
-        var settings = new MicroscopeClip.Settings(seconds, fps, size.width(), size.height(), umPerPx, drift, seed);
+        Camera camera = follow ? Camera.FOLLOW : drift ? Camera.DRIFT : Camera.FIXED;
+        var settings = new MicroscopeClip.Settings(seconds, fps, size.width(), size.height(), umPerPx, camera, seed, look);
         MicroscopeClip.Result r;
         try (Simulation sim = new Simulation(Physics.create(cfg), new CpgController(cfg.cpg()), cfg.numerics())) {
             VideoSink video = new VideoSink(out, size.width(), size.height(), fps);

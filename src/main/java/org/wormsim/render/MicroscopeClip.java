@@ -24,8 +24,9 @@ import org.wormsim.skeleton.LengthUnit;
 
 /**
  * A synthetic microscope clip with its ground truth ({@code wormsim render}). The simulation is
- * sampled first at the clip's frame rate; the fixed field of view is then centred on the box the
- * worm's path covers (moving with the plate drift, if any); each frame is rendered offscreen, top
+ * sampled first at the clip's frame rate; the field of view is then centred on the box the worm's
+ * path covers, and moves as the {@link Camera} says (fixed, drifting plate, or following the
+ * worm); each frame is rendered offscreen, top
  * down, and handed to an encoder thread that applies the optics and writes it, while the render
  * thread draws the next. Beside the clip go the skeleton file and the WCON of the same frames, in
  * the clip's pixel frame, with the pixel size in their provenance.
@@ -40,14 +41,24 @@ public final class MicroscopeClip {
      * @param width image width, px
      * @param height image height, px
      * @param umPerPx pixel size, µm &gt; 0
-     * @param drift whether the plate drifts slowly under the camera
+     * @param camera how the field of view moves: fixed, drifting plate, or following the worm
      * @param seed seeds texture, illumination, noise and drift
+     * @param appearance body core, halo and illumination
      */
-    public record Settings(double seconds, double fps, int width, int height, double umPerPx, boolean drift, long seed) {
+    public record Settings(double seconds, double fps, int width, int height, double umPerPx, Camera camera, long seed,
+            Appearance appearance) {
         public Settings {
             if (!(seconds > 0) || !(fps > 0) || !(umPerPx > 0) || width < 16 || height < 16) {
                 throw new IllegalArgumentException("need seconds, fps, pixel size > 0 and at least 16×16 px");
             }
+            if (camera == null || appearance == null) {
+                throw new IllegalArgumentException("need a camera and an appearance");
+            }
+        }
+
+        /** The standard appearance, with a fixed or drifting camera. */
+        public Settings(double seconds, double fps, int width, int height, double umPerPx, boolean drift, long seed) {
+            this(seconds, fps, width, height, umPerPx, drift ? Camera.DRIFT : Camera.FIXED, seed, Appearance.standard());
         }
     }
 
@@ -103,8 +114,8 @@ public final class MicroscopeClip {
             simulating.progress((i + 1) / (double) n);
         }).runToEnd();
         TopDownView base = fieldOfView(states, s);
-        PlateDrift drift = s.drift() ? PlateDrift.of(8, 15, s.seed()) : PlateDrift.none();
-        MicroscopeOptics optics = MicroscopeOptics.standard(s.seed());
+        List<TopDownView> views = s.camera().views(states, base, s.seed());
+        MicroscopeOptics optics = MicroscopeOptics.of(s.appearance(), s.seed());
         double maxR = body.segments().stream().mapToDouble(g -> g.radiusUm()).max().orElse(0);
         double margin = maxR / s.umPerPx() + 2;
         GroundTruth truth = new GroundTruth();
@@ -116,11 +127,10 @@ public final class MicroscopeClip {
         });
         Semaphore slots = new Semaphore(IN_FLIGHT);
         List<Future<?>> pending = new ArrayList<>();
-        try (OffscreenRenderer gl = OffscreenRenderer.open(body, s.width(), s.height(), s.seed())) {
+        try (OffscreenRenderer gl = OffscreenRenderer.open(body, s.width(), s.height(), s.seed(), s.appearance())) {
             for (int k = 0; k < n; k++) {
                 BodyState st = states.get(k);
-                TopDownView v = base.centredAt(base.centreXUm() + drift.dxUm(st.timeS()),
-                        base.centreYUm() + drift.dyUm(st.timeS()));
+                TopDownView v = views.get(k);
                 GrayFrame raw = gl.render(st, v);
                 truth.addPixels(k, st, v, margin);
                 slots.acquireUninterruptibly();
@@ -178,10 +188,14 @@ public final class MicroscopeClip {
         p.put("image_size", s.width() + "x" + s.height());
         p.put("pixel_frame", "x right, y down, pixel centres at integers, origin at the top-left pixel");
         p.put("view_centre_um", fmt(v.centreXUm()) + "," + fmt(v.centreYUm()));
-        p.put("drift", String.valueOf(s.drift()));
+        p.put("drift", String.valueOf(s.camera() == Camera.DRIFT));
+        p.put("camera", s.camera().name().toLowerCase(Locale.ROOT));
         p.put("seed", String.valueOf(s.seed()));
         p.put("optics", "blur_sigma_px=" + fmt(o.blurSigmaPx()) + " noise_sigma=" + fmt(o.noiseSigma())
                 + " vignette=" + fmt(o.vignette()) + " tilt=" + fmt(o.tilt()));
+        Appearance a = s.appearance();
+        p.put("appearance", "core_width_fraction=" + fmt(a.coreWidthFraction()) + " core_grey=" + fmt(a.coreGrey())
+                + " halo_um=" + fmt(a.haloUm()) + " halo_grey=" + fmt(a.haloGrey()));
         return p;
     }
 

@@ -50,7 +50,12 @@ public final class MicroscopeOptics {
 
     /** The defaults of {@code wormsim render}: a slightly soft, slightly noisy, unevenly lit field. */
     public static MicroscopeOptics standard(long seed) {
-        return new MicroscopeOptics(1.2, 4.0, 0.18, 0.10, seed);
+        return of(Appearance.standard(), seed);
+    }
+
+    /** The standard blur and noise with the illumination of {@code a}. */
+    public static MicroscopeOptics of(Appearance a, long seed) {
+        return new MicroscopeOptics(1.2, 4.0, a.vignette(), a.tilt(), seed);
     }
 
     public double blurSigmaPx() {

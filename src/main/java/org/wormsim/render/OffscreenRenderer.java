@@ -48,7 +48,7 @@ public final class OffscreenRenderer implements AutoCloseable {
     private record Request(BodyState state, TopDownView view, CompletableFuture<GrayFrame> result) {
     }
 
-    private OffscreenRenderer(Body body, int width, int height, long seed) {
+    private OffscreenRenderer(Body body, int width, int height, long seed, Appearance appearance) {
         this.width = width;
         this.height = height;
         backend = GlBackend.forOffscreen();
@@ -60,7 +60,7 @@ public final class OffscreenRenderer implements AutoCloseable {
         s.setSamples(0);
         s.setGammaCorrection(false);
         s.setUseInput(false);
-        app = new App(body, seed);
+        app = new App(body, seed, appearance);
         app.setSettings(s);
         app.setShowSettings(false);
         app.setPauseOnLostFocus(false);
@@ -73,7 +73,16 @@ public final class OffscreenRenderer implements AutoCloseable {
      * @throws GlUnavailableException when no GL context can be made here, naming what to install
      */
     public static OffscreenRenderer open(Body body, int width, int height, long seed) {
-        OffscreenRenderer r = new OffscreenRenderer(body, width, height, seed);
+        return open(body, width, height, seed, Appearance.standard());
+    }
+
+    /**
+     * Starts a GL context and the scene, the worm drawn as {@code appearance} says (body core, halo).
+     *
+     * @throws GlUnavailableException when no GL context can be made here, naming what to install
+     */
+    public static OffscreenRenderer open(Body body, int width, int height, long seed, Appearance appearance) {
+        OffscreenRenderer r = new OffscreenRenderer(body, width, height, seed, appearance);
         r.app.start(JmeContext.Type.OffscreenSurface, false);
         try {
             r.started.get(START_TIMEOUT_S, TimeUnit.SECONDS);
@@ -128,6 +137,7 @@ public final class OffscreenRenderer implements AutoCloseable {
     private final class App extends SimpleApplication implements SceneProcessor {
         private final Body body;
         private final long seed;
+        private final Appearance appearance;
         private WormScene scene;
         private FrameBuffer fb;
         private ByteBuffer rgba;
@@ -135,10 +145,11 @@ public final class OffscreenRenderer implements AutoCloseable {
         private Request current;
         private boolean ready;
 
-        App(Body body, long seed) {
+        App(Body body, long seed, Appearance appearance) {
             super(new AppState[0]);
             this.body = body;
             this.seed = seed;
+            this.appearance = appearance;
         }
 
         @Override
@@ -151,7 +162,7 @@ public final class OffscreenRenderer implements AutoCloseable {
             viewPort.setOutputFrameBuffer(fb);
             viewPort.setBackgroundColor(new ColorRGBA(0.8f, 0.8f, 0.8f, 1f));
             viewPort.addProcessor(this);
-            scene = new WormScene(assetManager, body, WormScene.Style.MICROSCOPE, seed);
+            scene = new WormScene(assetManager, body, WormScene.Style.MICROSCOPE, seed, appearance);
             rootNode.attachChild(scene.node());
             started.complete(null);
         }

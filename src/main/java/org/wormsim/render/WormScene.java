@@ -48,14 +48,30 @@ final class WormScene {
     private final Geometry[] segments;
     /** Microscope style only: a vertical disc at each joint filling the wedge between two boxes. */
     private final Geometry[] joints;
+    /** Microscope style with a body core: a lighter flat box (and disc) on top of each inner segment (joint). */
+    private final Geometry[] cores;
+    private final Geometry[] coreJoints;
+    /** Microscope style with a halo: a light flat box (and disc) under each segment (joint), wider than the body. */
+    private final Geometry[] halos;
+    private final Geometry[] haloJoints;
+    private final float coreLift;
 
     /**
      * @param seed seeds the agar texture, so that renders are reproducible
      */
     WormScene(AssetManager assets, Body body, Style style, long seed) {
+        this(assets, body, style, seed, Appearance.standard());
+    }
+
+    /**
+     * @param seed seeds the agar texture, so that renders are reproducible
+     * @param look body core and halo (microscope style only)
+     */
+    WormScene(AssetManager assets, Body body, Style style, long seed, Appearance look) {
         segments = new Geometry[body.segmentCount()];
+        float body0 = (float) Appearance.WORM_GREY;
         Material wormMat = material(assets, style, style == Style.MICROSCOPE
-                ? new ColorRGBA(0.22f, 0.22f, 0.22f, 1f) : new ColorRGBA(0.85f, 0.62f, 0.45f, 1f));
+                ? new ColorRGBA(body0, body0, body0, 1f) : new ColorRGBA(0.85f, 0.62f, 0.45f, 1f));
         Material headMat = style == Style.MICROSCOPE ? wormMat
                 : material(assets, style, new ColorRGBA(0.95f, 0.35f, 0.25f, 1f));
         for (int i = 0; i < segments.length; i++) {
@@ -73,6 +89,44 @@ final class WormScene {
             g.setMaterial(wormMat);
             joints[k] = g;
             worm.attachChild(g);
+        }
+        boolean micro = style == Style.MICROSCOPE;
+        int n = body.segmentCount();
+        float maxR = 0;
+        for (int i = 0; i < n; i++) {
+            maxR = Math.max(maxR, (float) body.segment(i).radiusUm());
+        }
+        coreLift = 2 * maxR + 1;
+        cores = new Geometry[micro && look.hasCore() ? n : 0];
+        coreJoints = new Geometry[cores.length > 0 ? body.jointCount() : 0];
+        Material coreMat = material(assets, style, grey(look.coreGrey()));
+        float f = (float) look.coreWidthFraction();
+        for (int i = 1; i < cores.length - 1; i++) {
+            float r = f * (float) body.segment(i).radiusUm();
+            cores[i] = flat("C" + (i + 1), (float) body.segment(i).lengthUm() / 2f, r, coreMat);
+        }
+        for (int k = 1; k < coreJoints.length - 1; k++) {
+            float r = f * (float) Math.min(body.segment(k).radiusUm(), body.segment(k + 1).radiusUm());
+            coreJoints[k] = disc("CJ" + (k + 1), r, coreMat);
+        }
+        halos = new Geometry[micro && look.hasHalo() ? n : 0];
+        haloJoints = new Geometry[halos.length > 0 ? body.jointCount() : 0];
+        Material haloMat = material(assets, style, grey(look.haloGrey()));
+        float h = (float) look.haloUm();
+        for (int i = 0; i < halos.length; i++) {
+            halos[i] = flat("H" + (i + 1), (float) body.segment(i).lengthUm() / 2f + h,
+                    (float) body.segment(i).radiusUm() + h, haloMat);
+        }
+        for (int k = 0; k < haloJoints.length; k++) {
+            float r = (float) Math.min(body.segment(k).radiusUm(), body.segment(k + 1).radiusUm()) + h;
+            haloJoints[k] = disc("HJ" + (k + 1), r, haloMat);
+        }
+        for (Geometry[] gs : new Geometry[][] {cores, coreJoints, halos, haloJoints}) {
+            for (Geometry g : gs) {
+                if (g != null) {
+                    worm.attachChild(g);
+                }
+            }
         }
         root.attachChild(worm);
         root.attachChild(agar(assets, style, seed));
@@ -103,6 +157,47 @@ final class WormScene {
             float r = ((Cylinder) joints[k].getMesh()).getRadius();
             joints[k].setLocalTranslation((float) s.point(k + 1, 0), (float) s.point(k + 1, 1), r);
         }
+        placeFlat(cores, s, coreLift);
+        placeFlat(halos, s, HALO_LIFT);
+        for (int k = 0; k < coreJoints.length; k++) {
+            if (coreJoints[k] != null) {
+                coreJoints[k].setLocalTranslation((float) s.point(k + 1, 0), (float) s.point(k + 1, 1), coreLift);
+            }
+        }
+        for (int k = 0; k < haloJoints.length; k++) {
+            haloJoints[k].setLocalTranslation((float) s.point(k + 1, 0), (float) s.point(k + 1, 1), HALO_LIFT);
+        }
+    }
+
+    /** Height of the halo above the agar, µm: below the body, above the plate. */
+    private static final float HALO_LIFT = 0.3f;
+
+    /** Lays flat boxes over (or under) their segments: the segment's position and heading, at height {@code z}. */
+    private static void placeFlat(Geometry[] flat, BodyState s, float z) {
+        for (int i = 0; i < flat.length; i++) {
+            if (flat[i] != null) {
+                flat[i].setLocalTranslation((float) s.pose(i, 0), (float) s.pose(i, 1), z);
+                flat[i].setLocalRotation(new Quaternion((float) s.pose(i, 4), (float) s.pose(i, 5),
+                        (float) s.pose(i, 6), (float) s.pose(i, 3)));
+            }
+        }
+    }
+
+    private static Geometry flat(String name, float halfLength, float halfWidth, Material m) {
+        Geometry g = new Geometry(name, new Box(halfLength, halfWidth, 0.1f));
+        g.setMaterial(m);
+        return g;
+    }
+
+    /** A flat disc (a short vertical cylinder: jME's cylinder axis is z). */
+    private static Geometry disc(String name, float r, Material m) {
+        Geometry g = new Geometry(name, new Cylinder(2, 24, r, 0.2f, true));
+        g.setMaterial(m);
+        return g;
+    }
+
+    private static ColorRGBA grey(double v) {
+        return new ColorRGBA((float) v, (float) v, (float) v, 1f);
     }
 
     private static Material material(AssetManager assets, Style style, ColorRGBA colour) {

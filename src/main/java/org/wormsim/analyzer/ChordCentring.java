@@ -1,0 +1,65 @@
+package org.wormsim.analyzer;
+
+import org.wormsim.skeleton.Spine;
+
+/**
+ * Moves a pruned centre line from pixel centres onto the body's middle, to sub-pixel precision
+ * (written here: OpenCV has no such step). A thinned line is a chain of whole pixels, up to half a
+ * pixel off the true centre and staircased; its direction at the short segments near the head
+ * (Table 1's first segments are a few pixels long) then jitters by several degrees. Each point is
+ * moved to the midpoint of the chord across the body through it, perpendicular to the line's local
+ * direction (the principal axis of the path within ±h, h the median half-width along the path),
+ * the chord's ends being the body's two edges ({@link WormPatch#chord}); done twice, the second
+ * time with directions measured on the line the first pass centred. Across a
+ * circular bend that chord runs through the centre of curvature, so its midpoint lies on the axis
+ * whatever the curvature. A point whose chord is shorter than h or longer than 2.6 h (it crossed
+ * into another part of the body, or left it) stays where it is. Bodies at most
+ * {@value EndExtension#NARROW_PX} px wide are left alone: their chords are too short to beat the
+ * pixel grid.
+ */
+public final class ChordCentring {
+    /** Passes: the second measures directions on the line the first centred, free of the staircase. */
+    static final int PASSES = 2;
+
+    /** The centred path; the same path for narrow bodies or paths of fewer than three points. */
+    public Spine apply(Spine path, WormPatch patch) {
+        double h = EndExtension.medianHalfWidth(path, patch);
+        if (2 * h <= EndExtension.NARROW_PX || path.size() < 3) {
+            return path;
+        }
+        Spine p = path;
+        for (int pass = 0; pass < PASSES; pass++) {
+            p = pass(p, patch, h);
+        }
+        return p;
+    }
+
+    private static Spine pass(Spine path, WormPatch patch, double h) {
+        int n = path.size();
+        double[] out = path.toArray();
+        for (int i = 0; i < n; i++) {
+            int a = i;
+            int b = i;
+            double sa = 0;
+            double sb = 0;
+            while (a > 0 && sa < h) {
+                sa += EndExtension.seg(path, a);
+                a--;
+            }
+            while (b < n - 1 && sb < h) {
+                b++;
+                sb += EndExtension.seg(path, b);
+            }
+            double[] u = EndExtension.axis(path, a, b);
+            if (u == null) {
+                continue;
+            }
+            double[] c = patch.chord(path.x(i), path.y(i), -u[1], u[0], 2 * h + 2);
+            if (c != null && c[2] >= h && c[2] <= 2.6 * h) {
+                out[2 * i] = c[0];
+                out[2 * i + 1] = c[1];
+            }
+        }
+        return Spine.of(out);
+    }
+}
