@@ -115,15 +115,17 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
 
     /**
      * @param minHoleRadiusPx inscribed radius of an enclosed hole that makes the frame a loop, px
+     * @param minRingOfBody thickness of the dark ring round such a hole, as a fraction of the dark
+     *     region's widest part, from which it is agar enclosed by a coil rather than a light body core
      * @param minLengthPx shortest acceptable centre line, px
      * @param minLengthPerWidth shortest acceptable centre line in body widths (area / length)
      * @param minLengthOfRecent shortest acceptable centre line as a fraction of the median length of
      *     the clip's last {@value FrameAnalyzer#RECENT} measured frames (a body touching itself
      *     gives a short cut), 0 for no such check
      */
-    public record Shape(int minHoleRadiusPx, double minLengthPx, double minLengthPerWidth, double minLengthOfRecent) {
+    public record Shape(int minHoleRadiusPx, double minRingOfBody, double minLengthPx, double minLengthPerWidth, double minLengthOfRecent) {
         public Shape {
-            new LoopDetection.Settings(minHoleRadiusPx);
+            new LoopDetection.Settings(minHoleRadiusPx, minRingOfBody);
             if (!(minLengthPx >= 0) || !(minLengthPerWidth >= 0)) {
                 throw new ConfigException("minLengthPx", "lengths must be >= 0");
             }

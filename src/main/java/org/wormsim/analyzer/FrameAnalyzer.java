@@ -50,7 +50,8 @@ public final class FrameAnalyzer {
     public FrameAnalyzer(AnalyzerConfig config, Thresholder threshold, Box roi) {
         this.config = config;
         this.threshold = threshold;
-        this.loops = new LoopDetection(new LoopDetection.Settings(config.shape().minHoleRadiusPx()));
+        this.loops = new LoopDetection(new LoopDetection.Settings(config.shape().minHoleRadiusPx(),
+                config.shape().minRingOfBody()));
         this.thinning = new Thinning(config.thinning());
         this.ends = new EndExtension(config.ends());
         this.opening = new Opening(config.region().openingRadiusPx());

@@ -1,21 +1,39 @@
 package org.wormsim.analyzer;
 
+import org.bytedeco.javacpp.FloatPointer;
+import org.bytedeco.javacpp.IntPointer;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
 
 /**
- * Tells a coiled worm (its body encloses a patch of agar) from a worm whose bright core or noise
- * left small holes: a hole counts as enclosed agar when some hole pixel lies at least
- * {@code minHoleRadiusPx} steps (chessboard distance, OpenCV {@code distanceTransform(DIST_C)})
- * from every worm pixel.
+ * Tells a coiled worm (its body encloses a patch of agar) from a worm whose light core, inside a
+ * dark rim, or noise left holes in the dark region. Each hole (4-connected, OpenCV
+ * {@code connectedComponentsWithStats}) is measured at its deepest pixel p: its inscribed radius
+ * r (chessboard distance to the dark region, {@code distanceTransform(DIST_C)}) and the thickness
+ * of the dark ring around it, t = D(p) − r_E(p), with D the Euclidean distance from p to the
+ * outside of the filled worm and r_E the Euclidean distance to the dark region. A hole is enclosed
+ * agar, and the frame a loop, when r ≥ {@code minHoleRadiusPx} (thin holes are a bright core or
+ * noise) and t ≥ {@code minRingOfBody} · T, T the thickness of the dark region's widest part
+ * (2 d − 1 px, d its largest Euclidean distance to the background, both
+ * measured between pixel centres): the ring round a coil's hole is a whole
+ * body, as thick as the body anywhere, while the rim round a light core is a fraction of the body
+ * (the darker head and tail, where the core does not reach, are the widest dark parts). Written
+ * here: the decision from the distance maps; the maps and labels are OpenCV's.
  */
 public final class LoopDetection {
-    /** @param minHoleRadiusPx inscribed radius of a hole that makes a loop, px, ≥ 1 */
-    public record Settings(int minHoleRadiusPx) {
+    /**
+     * @param minHoleRadiusPx inscribed radius of a hole that makes a loop, px, ≥ 1
+     * @param minRingOfBody thickness of the dark ring round a hole, as a fraction of the dark
+     *     region's widest part, from which the hole is agar enclosed by the body, in (0, 2]
+     */
+    public record Settings(int minHoleRadiusPx, double minRingOfBody) {
         public Settings {
             if (minHoleRadiusPx < 1) {
                 throw new org.wormsim.model.ConfigException("minHoleRadiusPx", "must be >= 1, got " + minHoleRadiusPx);
+            }
+            if (!(minRingOfBody > 0 && minRingOfBody <= 2)) {
+                throw new org.wormsim.model.ConfigException("minRingOfBody", "must be in (0, 2], got " + minRingOfBody);
             }
         }
     }
@@ -28,12 +46,48 @@ public final class LoopDetection {
 
     /** True when {@code filled} (the worm with holes filled) has a hole in {@code worm} that is a loop. */
     public boolean apply(Mat worm, Mat filled) {
-        try (Mat holes = new Mat(); Mat dist = new Mat()) {
+        try (Mat holes = new Mat(); Mat radius = new Mat(); Mat radiusE = new Mat(); Mat depth = new Mat();
+                Mat body = new Mat(); Mat labels = new Mat(); Mat stats = new Mat(); Mat centroids = new Mat()) {
             opencv_core.subtract(filled, worm, holes);
-            opencv_imgproc.distanceTransform(holes, dist, opencv_imgproc.DIST_C, 3);
+            opencv_imgproc.distanceTransform(holes, radius, opencv_imgproc.DIST_C, 3);
             double[] max = new double[1];
-            opencv_core.minMaxLoc(dist, null, max, null, null, null);
-            return max[0] >= settings.minHoleRadiusPx();
+            opencv_core.minMaxLoc(radius, null, max, null, null, null);
+            if (max[0] < settings.minHoleRadiusPx()) {
+                return false;
+            }
+            opencv_imgproc.distanceTransform(holes, radiusE, opencv_imgproc.DIST_L2, opencv_imgproc.DIST_MASK_PRECISE);
+            opencv_imgproc.distanceTransform(filled, depth, opencv_imgproc.DIST_L2, opencv_imgproc.DIST_MASK_PRECISE);
+            opencv_imgproc.distanceTransform(worm, body, opencv_imgproc.DIST_L2, opencv_imgproc.DIST_MASK_PRECISE);
+            double[] bodyMax = new double[1];
+            opencv_core.minMaxLoc(body, null, bodyMax, null, null, null);
+            double minRing = settings.minRingOfBody() * (2 * bodyMax[0] - 1);
+            int n = opencv_imgproc.connectedComponentsWithStats(holes, labels, stats, centroids, 4, opencv_core.CV_32S);
+            float[] deepest = new float[n];
+            float[] ring = new float[n];
+            int w = holes.cols();
+            int[] lab = new int[w];
+            float[] r = new float[w];
+            float[] re = new float[w];
+            float[] d = new float[w];
+            for (int y = 0; y < holes.rows(); y++) {
+                new IntPointer(labels.ptr(y)).get(lab, 0, w);
+                new FloatPointer(radius.ptr(y)).get(r, 0, w);
+                new FloatPointer(radiusE.ptr(y)).get(re, 0, w);
+                new FloatPointer(depth.ptr(y)).get(d, 0, w);
+                for (int x = 0; x < w; x++) {
+                    int l = lab[x];
+                    if (l > 0 && r[x] > deepest[l]) {
+                        deepest[l] = r[x];
+                        ring[l] = d[x] - re[x];
+                    }
+                }
+            }
+            for (int l = 1; l < n; l++) {
+                if (deepest[l] >= settings.minHoleRadiusPx() && ring[l] >= minRing) {
+                    return true;
+                }
+            }
+            return false;
         }
     }
 }

@@ -48,23 +48,23 @@ class RealClipsTest {
         List<Result> ours = analyze(WORMPOSE.resolve("frames"), null, 15, 0, -1, "local");
         assertEquals(500, ours.size(), "every frame gives a result");
         int[] agree = agreement(ours, 2.0, 0.15);
-        assertTrue(agree[0] >= 0.9 * agree[1], agree[0] + " of " + agree[1] + " frames agree");
+        assertEquals(agree[1], agree[0], "frames that agree");
     }
 
     @Test
     void adaptiveThresholdAlsoFollowsTheWormposeCentreLines() throws Exception {
         List<Result> ours = analyze(WORMPOSE.resolve("frames"), null, 15, 0, -1, "adaptive");
         int[] agree = agreement(ours, 2.0, 0.15);
-        assertTrue(agree[0] >= 0.9 * agree[1], agree[0] + " of " + agree[1] + " frames agree");
+        assertEquals(agree[1], agree[0], "frames that agree");
     }
 
     @Test
-    void broekmansForwardCrawlInTheLeftPanelIsOkOnAtLeast95PercentOfFrames() {
+    void broekmansForwardCrawlInTheLeftPanelIsOkOnEveryFrame() {
         for (String method : new String[] {"local", "adaptive"}) {
             List<Result> r = analyze(BROEKMANS, LEFT_PANEL, Double.NaN, 0, 180, method);
             assertEquals(181, r.size());
             long ok = r.stream().filter(x -> x.status() == FrameStatus.OK).count();
-            assertTrue(ok >= 0.95 * 181, method + ": " + ok + " of 181 ok");
+            assertEquals(181, ok, method + ": frames ok of 181");
             for (Result x : r) {
                 if (x.path() != null) {
                     for (int i = 0; i < x.path().size(); i++) {
@@ -120,10 +120,10 @@ class RealClipsTest {
                 if (k > 0) {
                     theirs += Math.hypot(x - Double.parseDouble(c[2 * k - 1]), y - Double.parseDouble(c[2 * k]));
                 }
-                d[k] = nearest(x, y, p)[0];
+                d[k] = PathDistance.nearest(x, y, p)[0];
             }
-            double oursLen = Math.abs(nearest(Double.parseDouble(c[1]), Double.parseDouble(c[2]), p)[1]
-                    - nearest(Double.parseDouble(c[2 * n - 1]), Double.parseDouble(c[2 * n]), p)[1]);
+            double oursLen = Math.abs(PathDistance.nearest(Double.parseDouble(c[1]), Double.parseDouble(c[2]), p)[1]
+                    - PathDistance.nearest(Double.parseDouble(c[2 * n - 1]), Double.parseDouble(c[2 * n]), p)[1]);
             Arrays.sort(d);
             if (d[n / 2] <= maxMedianPx && Math.abs(oursLen / theirs - 1) <= relLength) {
                 good++;
@@ -132,27 +132,5 @@ class RealClipsTest {
         assertEquals(272, have, "skeletons.csv has points on 272 frames");
         System.out.println("wormpose agreement: " + good + " of " + have);
         return new int[] {good, have};
-    }
-
-    /** {distance from (px, py) to the polyline, arc length along it of the nearest point}. */
-    private static double[] nearest(double px, double py, Spine s) {
-        double best = Double.POSITIVE_INFINITY;
-        double at = 0;
-        double arc = 0;
-        for (int j = 0; j + 1 < s.size(); j++) {
-            double ax = s.x(j);
-            double ay = s.y(j);
-            double dx = s.x(j + 1) - ax;
-            double dy = s.y(j + 1) - ay;
-            double l2 = dx * dx + dy * dy;
-            double t = l2 == 0 ? 0 : Math.max(0, Math.min(1, ((px - ax) * dx + (py - ay) * dy) / l2));
-            double dist = Math.hypot(px - ax - t * dx, py - ay - t * dy);
-            if (dist < best) {
-                best = dist;
-                at = arc + t * Math.sqrt(l2);
-            }
-            arc += Math.sqrt(l2);
-        }
-        return new double[] {best, at};
     }
 }

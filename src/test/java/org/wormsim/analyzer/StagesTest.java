@@ -127,6 +127,36 @@ class StagesTest {
     }
 
     @Test
+    void loopDetectionTellsALightCoreInsideADarkRimFromAgarInsideACoil() {
+        BinaryImage lightCore = BinaryImage.fromAscii(
+                "........................",
+                ".######################.",
+                ".#####............#####.",
+                ".#####............#####.",
+                ".#####............#####.",
+                ".#####............#####.",
+                ".#####............#####.",
+                ".######################.",
+                "........................");
+        assertFalse(loop(3, lightCore), "a 1-px rim round a core, beside 7-px solid ends, is one body");
+        BinaryImage coil = BinaryImage.fromAscii(
+                "...............",
+                "...#########...",
+                "..###########..",
+                ".#####...#####.",
+                ".####.....####.",
+                ".###.......###.",
+                ".###.......###.",
+                ".###.......###.",
+                ".####.....####.",
+                ".#####...#####.",
+                "..###########..",
+                "...#########...",
+                "...............");
+        assertTrue(loop(3, coil), "a body 3 px thick all round a hole encloses agar");
+    }
+
+    @Test
     void openingCutsAThinTrackOffABodyAndKeepsTheBody() {
         BinaryImage in = BinaryImage.fromAscii(
                 "..............",
@@ -225,7 +255,7 @@ class StagesTest {
             ZHANG_SUEN.apply(m).close();
             new EndpointPruning().apply(m);
             try (Mat f = new HoleFilling().apply(m)) {
-                new LoopDetection(new LoopDetection.Settings(2)).apply(m, f);
+                new LoopDetection(new LoopDetection.Settings(2, 0.6)).apply(m, f);
             }
             new Opening(1).apply(m).close();
             assertEquals(ring, BinaryImage.of(m));
@@ -288,7 +318,7 @@ class StagesTest {
 
     private static boolean loop(int radius, BinaryImage worm) {
         try (Mat w = worm.toMat(); Mat f = new HoleFilling().apply(w)) {
-            return new LoopDetection(new LoopDetection.Settings(radius)).apply(w, f);
+            return new LoopDetection(new LoopDetection.Settings(radius, 0.6)).apply(w, f);
         }
     }
 

@@ -3,8 +3,6 @@ package org.wormsim.render;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -13,26 +11,17 @@ import java.util.Locale;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.cli.WormsimCommand;
-import org.wormsim.control.CpgController;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.headtag.HeadTracker;
-import org.wormsim.io.BodyFile;
 import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.Body;
-import org.wormsim.model.WormConfig;
-import org.wormsim.physics.PlanarWorm;
-import org.wormsim.sim.Simulation;
 import org.wormsim.skeleton.BodyRecording;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Segmentation;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Skeletonizer;
-import org.wormsim.video.VideoSink;
-import picocli.CommandLine;
 
 /**
  * Round trip: a clip of the planar engine's worm, rendered at {@code wormsim render}'s defaults
@@ -61,30 +50,10 @@ class RoundTripTest {
         return Math.max(3, Math.toDegrees(DELTA_PX / l1 + DELTA_PX / l2));
     }
 
-    static Errors roundTrip(Simulation sim, Body body, MicroscopeClip.Settings s, Path dir) throws Exception {
+    static Errors roundTrip(Body body, MicroscopeClip.Settings s, Path dir) throws Exception {
         Path clip = dir.resolve("clip.mp4");
-        try (VideoSink video = new VideoSink(clip, s.width(), s.height(), s.fps())) {
-            MicroscopeClip.render(sim, body, s, clip, new FrameSink() {
-                @Override
-                public void write(int index, GrayFrame frame) throws java.io.IOException {
-                    video.write(frame.toBytes());
-                }
-
-                @Override
-                public void close() throws java.io.IOException {
-                    video.close();
-                }
-            });
-        }
-        SkeletonSeries truth = SkeletonFile.read(MicroscopeClip.skeletonPath(clip));
-        StringWriter err = new StringWriter();
-        CommandLine cl = WormsimCommand.commandLine();
-        cl.setErr(new PrintWriter(err, true));
-        cl.setOut(new PrintWriter(new StringWriter(), true));
-        Path out = dir.resolve("analysis");
-        int code = cl.execute("analyze", clip.toString(), "--out", out.toString(), "--fps", String.valueOf(s.fps()));
-        assertEquals(0, code, "analyze failed: " + err);
-        BodyRecording rec = BodyFile.read(out.resolve("clip" + BodyFile.SUFFIX));
+        SkeletonSeries truth = SyntheticClips.render(s, clip);
+        BodyRecording rec = SyntheticClips.analyze(clip, dir.resolve("analysis"), s.fps());
         SkeletonFrame first = truth.frames().get(0);
         HeadTag tag = new HeadTag(0, first.spine().x(0), first.spine().y(0), HeadTag.Source.MANUAL, 1);
         HeadTracker.Result tracked = new HeadTracker().track(rec.frames(), tag);
@@ -136,11 +105,7 @@ class RoundTripTest {
     void analyzerRecoversTheGroundTruthOfAClipRenderedAtTheDefaults(@TempDir Path dir) throws Exception {
         GlAssumptions.assumeOffscreenGl();
         var s = new MicroscopeClip.Settings(8.0, 5, 1024, 768, 4.0, Camera.FIXED, 11, Appearance.standard());
-        WormConfig cfg = ConfigLoader.model().load(null, List.of("numerics.engine=PLANAR"));
-        Errors r;
-        try (Simulation sim = new Simulation(new PlanarWorm(cfg), new CpgController(cfg.cpg()), cfg.numerics())) {
-            r = roundTrip(sim, body, s, dir);
-        }
+        Errors r = roundTrip(body, s, dir);
         System.out.println(String.format(Locale.ROOT, "round trip: median %.2f px, speed %.2f vs %.2f, %d frames",
                 r.medianPointErrorPx(), r.truthSpeed(), r.analyzedSpeed(), r.frames()));
         assertTrue(r.frames() >= 28, "frames analysed in both: " + r.frames());

@@ -1,0 +1,64 @@
+package org.wormsim.render;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.wormsim.cli.WormsimCommand;
+import org.wormsim.control.CpgController;
+import org.wormsim.io.BodyFile;
+import org.wormsim.io.ConfigLoader;
+import org.wormsim.io.SkeletonFile;
+import org.wormsim.model.Body;
+import org.wormsim.model.WormConfig;
+import org.wormsim.physics.PlanarWorm;
+import org.wormsim.sim.Simulation;
+import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.SkeletonSeries;
+import org.wormsim.skeleton.Spine;
+import org.wormsim.video.VideoSink;
+import picocli.CommandLine;
+
+/** Rendered clips of the planar engine's default worm, analysed by {@code wormsim analyze}, for the end-to-end tests. */
+final class SyntheticClips {
+    private SyntheticClips() {
+    }
+
+    /** Simulates the default worm from rest and renders it with {@code s} into {@code clip} (H.264 .mp4, MJPEG .avi); returns the truth. */
+    static SkeletonSeries render(MicroscopeClip.Settings s, Path clip) throws Exception {
+        WormConfig cfg = ConfigLoader.model().load(null, List.of("numerics.engine=PLANAR"));
+        Body body = cfg.body();
+        try (Simulation sim = new Simulation(new PlanarWorm(cfg), new CpgController(cfg.cpg()), cfg.numerics());
+                VideoSink video = new VideoSink(clip, s.width(), s.height(), s.fps())) {
+            MicroscopeClip.render(sim, body, s, clip, new FrameSink() {
+                @Override
+                public void write(int index, GrayFrame frame) throws java.io.IOException {
+                    video.write(frame.toBytes());
+                }
+
+                @Override
+                public void close() throws java.io.IOException {
+                    video.close();
+                }
+            });
+        }
+        return SkeletonFile.read(MicroscopeClip.skeletonPath(clip));
+    }
+
+    /** {@code wormsim analyze CLIP --out DIR --fps F [more]}; asserts it succeeds and returns the body file. */
+    static BodyRecording analyze(Path clip, Path out, double fps, String... more) throws Exception {
+        StringWriter err = new StringWriter();
+        CommandLine cl = WormsimCommand.commandLine();
+        cl.setErr(new PrintWriter(err, true));
+        cl.setOut(new PrintWriter(new StringWriter(), true));
+        List<String> args = new ArrayList<>(List.of("analyze", clip.toString(), "--out", out.toString(), "--fps",
+                String.valueOf(fps)));
+        args.addAll(List.of(more));
+        assertEquals(0, cl.execute(args.toArray(String[]::new)), "analyze failed: " + err);
+        String name = clip.getFileName().toString();
+        return BodyFile.read(out.resolve(name.substring(0, name.lastIndexOf('.')) + BodyFile.SUFFIX));
+    }
+}
