@@ -1,5 +1,7 @@
 package org.wormsim.analyzer;
 
+import java.util.List;
+
 import org.wormsim.model.ConfigException;
 
 /**
@@ -145,14 +147,29 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
     }
 
     /**
-     * @param estimate whether to measure the background's motion between frames
-     *     ({@code video.StageMotion}) and record the plate position of every frame
+     * @param mode {@code off}, {@code on} (measure the background's motion between frames,
+     *     {@code video.StageMotion}, and record the plate position of every frame) or {@code auto}
+     *     (measure it over the first {@code autoProbeS} s and keep measuring only when the
+     *     background moved at least {@code autoMinPx} there)
      * @param marginPx margin around the worm's boxes left out of that measurement, px, ≥ 0
+     * @param minResponse phase-correlation peak below which a frame's shift is unreliable and taken
+     *     as 0, in [0, 1)
+     * @param autoProbeS length of the auto mode's probe, s &gt; 0
+     * @param autoMinPx background path length over the probe from which the camera moves, px &gt; 0
      */
-    public record Stage(boolean estimate, int marginPx) {
+    public record Stage(String mode, int marginPx, double minResponse, double autoProbeS, double autoMinPx) {
         public Stage {
+            if (!List.of("off", "on", "auto").contains(mode)) {
+                throw new ConfigException("mode", "must be off, on or auto, got '" + mode + "'");
+            }
             if (marginPx < 0) {
                 throw new ConfigException("marginPx", "must be >= 0, got " + marginPx);
+            }
+            if (!(minResponse >= 0 && minResponse < 1)) {
+                throw new ConfigException("minResponse", "must be in [0, 1), got " + minResponse);
+            }
+            if (!(autoProbeS > 0) || !(autoMinPx > 0)) {
+                throw new ConfigException("autoProbeS", "autoProbeS and autoMinPx must be > 0");
             }
         }
     }

@@ -130,10 +130,10 @@ public final class FrameAnalyzer {
         }
         BinaryImage mask = BinaryImage.of(filled);
         if (atRoiEdge) {
-            return new FrameAnalysis(FrameStatus.TOUCHES_BORDER, null, inRoi, mask, null);
+            return new FrameAnalysis(FrameStatus.TOUCHES_BORDER, inRoi, mask, null);
         }
         if (filledArea != worm.area() && loops.apply(worm.mask(), filled)) {
-            return new FrameAnalysis(FrameStatus.LOOP, null, inRoi, mask, null);
+            return new FrameAnalysis(FrameStatus.LOOP, inRoi, mask, null);
         }
         BinaryImage skel;
         EndpointPruning.Result p;
@@ -142,18 +142,18 @@ public final class FrameAnalyzer {
             p = pruning.apply(skel);
         }
         if (p.status() != FrameStatus.OK) {
-            return new FrameAnalysis(p.status(), null, inRoi, mask, skel);
+            return new FrameAnalysis(p.status(), inRoi, mask, skel);
         }
         Spine local = p.path();
         double len = local.length();
         double width = filledArea / Math.max(1, len);
         if (len < config.shape().minLengthPx() || len < config.shape().minLengthPerWidth() * width) {
-            return new FrameAnalysis(FrameStatus.TOO_SHORT, null, inRoi, mask, skel);
+            return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, skel);
         }
         boolean shortCut = len < config.shape().minLengthOfRecent() * recentMedian();
         recent[recentCount++ % RECENT] = len;
         if (shortCut) {
-            return new FrameAnalysis(FrameStatus.TOO_SHORT, null, inRoi, mask, skel);
+            return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, skel);
         }
         Box patchBox = b.grown(PATCH_MARGIN, new Box(0, 0, window.w(), window.h()));
         int ox = b.x() - patchBox.x();
@@ -165,12 +165,14 @@ public final class FrameAnalyzer {
             filled.copyTo(inner);
             patch = WormPatch.of(padded, grayBox, levelBox);
         }
-        double[] xy = ends.apply(local.translated(ox, oy), patch).toArray();
+        Spine extended = ends.apply(local.translated(ox, oy), patch);
+        double[] widths = EndWidths.of(extended, patch);
+        double[] xy = extended.toArray();
         for (int i = 0; i < xy.length; i += 2) {
             xy[i] += patchBox.x() + window.x() + roi.x();
             xy[i + 1] += patchBox.y() + window.y() + roi.y();
         }
-        return new FrameAnalysis(FrameStatus.OK, Spine.of(xy), inRoi, mask, skel);
+        return new FrameAnalysis(FrameStatus.OK, Spine.of(xy), inRoi, mask, skel, widths);
     }
 
     private static Rect rect(Box b) {

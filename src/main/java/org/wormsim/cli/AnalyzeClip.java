@@ -26,7 +26,6 @@ import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.analyzer.AdaptiveThreshold;
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.OverlayWriter;
-import org.wormsim.video.StageMotion;
 
 /**
  * Analyses one clip into its outputs in the output folder: {@code NAME.body.txt}, {@code NAME.wcon}
@@ -37,7 +36,8 @@ import org.wormsim.video.StageMotion;
  */
 final class AnalyzeClip {
     /** What became of one clip. */
-    record Outcome(Path input, boolean skipped, int frames, Map<FrameStatus, Integer> counts, Path bodyFile) {
+    record Outcome(Path input, boolean skipped, int frames, Map<FrameStatus, Integer> counts, Path bodyFile,
+            String stageNote) {
     }
 
     private final AnalyzerConfig config;
@@ -73,7 +73,7 @@ final class AnalyzeClip {
         Path wcon = outDir.resolve(name + ".wcon");
         Path over = outDir.resolve(name + (Files.isDirectory(input) ? ".overlay" : ".overlay.avi"));
         if (!force && upToDate(input, body, wcon, over)) {
-            return new Outcome(input, true, 0, Map.of(), body);
+            return new Outcome(input, true, 0, Map.of(), body, "");
         }
         removeLeftovers(outDir, name);
         AnalyzerConfig.Input in = config.input();
@@ -87,8 +87,8 @@ final class AnalyzeClip {
             progress.start(name, expected);
             int[] sizeSeen = {src.width(), src.height(), 0};
             List<BodyFrame> frames;
+            StageTracking stage = new StageTracking(config.stage());
             try (OverlayWriter ow = overlay ? new OverlayWriter(over, Files.isDirectory(input), usedFps, src.roi()) : null) {
-                StageMotion stage = config.stage().estimate() ? new StageMotion(config.stage().marginPx()) : null;
                 frames = AnalyzeRunner.run(src, analyzer, stage, (f, a) -> {
                     if (f.frameWidth() > 0 && (f.frameWidth() != sizeSeen[0] || f.frameHeight() != sizeSeen[1])) {
                         sizeSeen[2] = 1;
@@ -108,8 +108,13 @@ final class AnalyzeClip {
                     prov.put("frame_size_note", "images differ in size; frame_size is the first one's and each path"
                             + " is in its own image's pixels");
                 }
-                if (stage != null) {
-                    prov.put("stage_motion", "phase correlation of consecutive frames, worm masked; plate = image + stage");
+                if (!stage.measured()) {
+                    frames = frames.stream().map(f -> new BodyFrame(f.index(), f.timeS(), f.status(), f.pathPx(),
+                            Double.NaN, Double.NaN, f.firstWidthPx(), f.lastWidthPx())).toList();
+                }
+                if (!stage.note().isEmpty()) {
+                    prov.put("stage_motion", stage.note() + (stage.measured()
+                            ? "; phase correlation of consecutive frames, worm masked; plate = image + stage" : ""));
                 }
                 prov.put("settings", settingsJson);
                 BodyRecording rec = new BodyRecording(input.toAbsolutePath().normalize().toString(), src.width(),
@@ -125,7 +130,7 @@ final class AnalyzeClip {
             for (BodyFrame f : frames) {
                 counts.merge(f.status(), 1, Integer::sum);
             }
-            return new Outcome(input, false, frames.size(), counts, body);
+            return new Outcome(input, false, frames.size(), counts, body, stage.note());
         }
     }
 

@@ -50,9 +50,11 @@ public final class AnalyzeCommand implements Callable<Integer> {
     @Option(names = "--invert", description = "Light worm on a dark field (default: decided on the first frame).")
     private boolean invert;
 
-    @Option(names = "--stage-motion", description = "Measure the background's (camera's) motion and record plate"
-            + " positions, so skeletons and features are in plate coordinates (slower).")
-    private boolean stageMotion;
+    @Option(names = "--stage-motion", arity = "0..1", fallbackValue = "on", paramLabel = "off|on|auto",
+            description = "Measure the background's (camera's) motion and record plate positions, so skeletons and"
+            + " features are in plate coordinates: on (alone: on), off, or auto (default: measured when the"
+            + " background moves in the first 2 s, and the summary says so).")
+    private String stageMotion;
 
     @Option(names = "--threshold", paramLabel = "METHOD", description = "local (3x3 rule, default) or adaptive (OpenCV).")
     private String threshold;
@@ -150,7 +152,7 @@ public final class AnalyzeCommand implements Callable<Integer> {
                     sep = ", ";
                 }
             }
-            out.println(b.append(" -> ").append(o.bodyFile()));
+            out.println(b.append(" -> ").append(o.bodyFile()).append(o.stageNote().isEmpty() ? "" : "; " + o.stageNote()));
         }
         out.flush();
     }
@@ -178,8 +180,8 @@ public final class AnalyzeCommand implements Callable<Integer> {
             }
             s.add("input.umPerPx=" + umPerPx);
         }
-        if (stageMotion) {
-            s.add("stage.estimate=true");
+        if (stageMotion != null) {
+            s.add("stage.mode=" + quote(stageMotion));
         }
         if (invert) {
             s.add("threshold.polarity=\"light\"");

@@ -6,16 +6,13 @@ import java.util.List;
 import java.util.concurrent.ArrayBlockingQueue;
 import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.TimeUnit;
-import org.wormsim.analyzer.Box;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.FrameAnalyzer;
-import org.wormsim.analyzer.GrayImage;
 import org.wormsim.io.InputException;
 import org.wormsim.skeleton.BodyFrame;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.SourceFrame;
-import org.wormsim.video.StageMotion;
 
 /**
  * Runs one clip on both cores: a decode thread reads frames from the source into a bounded queue
@@ -43,16 +40,11 @@ final class AnalyzeRunner {
 
     /**
      * Every frame of the source as a body-file frame, in order; with {@code stage} non-null each
-     * decoded frame also gets its plate position: the first decoded frame is at (0, 0), and each
-     * later one at the previous decoded frame's position minus the background's shift between them
-     * (plate = image + stage). Frames that fail to decode have none.
+     * decoded frame also gets the plate position it gives ({@link StageTracking}). Frames that fail
+     * to decode have none.
      */
-    static List<BodyFrame> run(FrameSource src, FrameAnalyzer analyzer, StageMotion stage, Sink sink,
+    static List<BodyFrame> run(FrameSource src, FrameAnalyzer analyzer, StageTracking stage, Sink sink,
             AnalyzeProgress progress) throws IOException {
-        GrayImage prevImage = null;
-        Box prevBox = null;
-        double sx = 0;
-        double sy = 0;
         BlockingQueue<Object> q = new ArrayBlockingQueue<>(QUEUE);
         Decoder decoder = new Decoder(src, q);
         Thread t = new Thread(decoder, "wormsim-decode");
@@ -77,18 +69,10 @@ final class AnalyzeRunner {
                     sink.accept(f, null);
                 } else {
                     FrameAnalysis a = analyzer.analyze(f.image());
-                    if (stage == null) {
-                        out.add(new BodyFrame(f.index(), f.timeS(), a.status(), a.pathPx()));
-                    } else {
-                        if (prevImage != null) {
-                            StageMotion.Shift d = stage.apply(prevImage, f.image(), prevBox, a.maskBox());
-                            sx -= d.dx();
-                            sy -= d.dy();
-                        }
-                        prevImage = f.image();
-                        prevBox = a.maskBox();
-                        out.add(new BodyFrame(f.index(), f.timeS(), a.status(), a.pathPx(), sx, sy));
-                    }
+                    double[] w = a.ok() ? a.endWidthsPx() : new double[] {Double.NaN, Double.NaN};
+                    double[] at = stage == null ? null : stage.next(f.timeS(), f.image(), a.maskBox());
+                    at = at == null ? new double[] {Double.NaN, Double.NaN} : at;
+                    out.add(new BodyFrame(f.index(), f.timeS(), a.status(), a.pathPx(), at[0], at[1], w[0], w[1]));
                     sink.accept(f, a);
                 }
                 progress.advance();

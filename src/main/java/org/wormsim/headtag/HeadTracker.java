@@ -172,10 +172,9 @@ public final class HeadTracker {
             dec[i] = Decision.UNDECIDED;
             return false;
         }
-        Spine oriented = dFirst <= dLast ? p : p.reversed();
-        head[0] = oriented.x(0);
-        head[1] = oriented.y(0);
-        out[i] = f.with(FrameStatus.OK, oriented);
+        out[i] = dFirst <= dLast ? f : f.reversed();
+        head[0] = out[i].pathPx().x(0);
+        head[1] = out[i].pathPx().y(0);
         dec[i] = prevClear ? Decision.TRACKED : Decision.REACQUIRED;
         return true;
     }

@@ -25,7 +25,8 @@ import org.wormsim.skeleton.Spine;
  * path as space-separated {@code x,y} pairs in full-frame pixels. When stage motion was measured
  * the column line is {@code frame t status stage path} and each line carries, after the status,
  * the frame's plate position {@code x,y} (or {@code -} when unknown); files without it still read.
- * Writes are atomic.
+ * When the analyzer measured the body's width near each end, a {@code widths} column (before
+ * {@code path}) carries {@code first,last} in px on ok frames ({@code -} on others). Writes are atomic.
  */
 public final class BodyFile {
     /** First line of every body file. */
@@ -34,6 +35,9 @@ public final class BodyFile {
     static final String COLUMNS = "frame t status path";
     /** Column line of files with a stage position per frame (stage motion measured). */
     static final String COLUMNS_STAGE = "frame t status stage path";
+    /** The column lines a body file may have: with or without stage and end widths. */
+    private static final List<String> COLUMN_LINES = List.of(COLUMNS, COLUMNS_STAGE, "frame t status widths path",
+            "frame t status stage widths path");
     private static final Set<String> RESERVED = Set.of("source", "frame_size", "roi", "fps", "um_per_px", "unit",
             "head_tag");
 
@@ -64,7 +68,8 @@ public final class BodyFile {
             header(b, k, e.getValue());
         }
         boolean stage = r.frames().stream().anyMatch(BodyFrame::hasStage);
-        b.append(stage ? COLUMNS_STAGE : COLUMNS).append('\n');
+        boolean widths = r.frames().stream().anyMatch(BodyFrame::hasEndWidths);
+        b.append(COLUMN_LINES.get((stage ? 1 : 0) + (widths ? 2 : 0))).append('\n');
         for (BodyFrame f : r.frames()) {
             b.append(f.index()).append(' ');
             Decimal.append(b, f.timeS(), 6).append(' ').append(f.status().token());
@@ -73,6 +78,13 @@ public final class BodyFile {
                 Decimal.append(b, f.stageXPx(), 3).append(',');
                 Decimal.append(b, f.stageYPx(), 3);
             } else if (stage) {
+                b.append(" -");
+            }
+            if (widths && f.hasEndWidths()) {
+                b.append(' ');
+                Decimal.append(b, f.firstWidthPx(), 2).append(',');
+                Decimal.append(b, f.lastWidthPx(), 2);
+            } else if (widths) {
                 b.append(" -");
             }
             if (f.ok()) {
@@ -140,7 +152,7 @@ public final class BodyFile {
                     meta.put(line.substring(1, c).trim(), line.substring(c + 1).trim());
                 }
             }
-            return COLUMNS.equals(line) || COLUMNS_STAGE.equals(line) ? meta : new LinkedHashMap<>();
+            return COLUMN_LINES.contains(line) ? meta : new LinkedHashMap<>();
         } catch (IOException e) {
             return new LinkedHashMap<>();
         }
@@ -150,8 +162,9 @@ public final class BodyFile {
         try (HeaderedText t = HeaderedText.open(file, MAGIC, "body")) {
             Map<String, String> meta = t.meta();
             String line = t.columns();
-            boolean stage = COLUMNS_STAGE.equals(line);
-            if (!COLUMNS.equals(line) && !stage) {
+            boolean stage = line.contains(" stage ");
+            boolean widths = line.contains(" widths ");
+            if (!COLUMN_LINES.contains(line)) {
                 throw new InputException(file + ": line " + t.lineNo() + ": missing column line '" + COLUMNS + "'");
             }
             String source = t.require("source");
@@ -172,7 +185,7 @@ public final class BodyFile {
             List<BodyFrame> frames = new ArrayList<>();
             while ((line = t.nextLine()) != null) {
                 if (!line.isEmpty()) {
-                    frames.add(parseFrame(file, t.lineNo(), line, stage));
+                    frames.add(parseFrame(file, t.lineNo(), line, stage, widths));
                 }
             }
             return new BodyRecording(source, Integer.parseInt(size[0]), Integer.parseInt(size[1]), roi, fps,
@@ -187,18 +200,20 @@ public final class BodyFile {
         }
     }
 
-    private static BodyFrame parseFrame(Path file, int lineNo, String line, boolean stage) {
+    private static BodyFrame parseFrame(Path file, int lineNo, String line, boolean stage, boolean widths) {
         String[] c = line.split(" ");
-        int first = stage ? 4 : 3;
+        int first = 3 + (stage ? 1 : 0) + (widths ? 1 : 0);
         if (c.length < first) {
             throw new InputException(file + ": line " + lineNo + ": expected 'frame t status " + (stage ? "stage " : "")
-                    + "[x,y …]'");
+                    + (widths ? "widths " : "") + "[x,y …]'");
         }
         try {
             int index = Integer.parseInt(c[0]);
             double t = Double.parseDouble(c[1]);
             FrameStatus st = FrameStatus.fromToken(c[2]);
             double[] at = stage && !c[3].equals("-") ? point(c[3]) : new double[] {Double.NaN, Double.NaN};
+            String wt = widths ? c[first - 1] : "-";
+            double[] w = wt.equals("-") ? new double[] {Double.NaN, Double.NaN} : point(wt);
             if (st != FrameStatus.OK) {
                 if (c.length != first) {
                     throw new IllegalArgumentException("a frame with status " + c[2] + " carries no path");
@@ -214,7 +229,7 @@ public final class BodyFile {
                 xy[2 * (i - first)] = p[0];
                 xy[2 * (i - first) + 1] = p[1];
             }
-            return new BodyFrame(index, t, st, Spine.of(xy), at[0], at[1]);
+            return new BodyFrame(index, t, st, Spine.of(xy), at[0], at[1], w[0], w[1]);
         } catch (IllegalArgumentException e) {
             throw new InputException(file + ": line " + lineNo + ": " + e.getMessage());
         }

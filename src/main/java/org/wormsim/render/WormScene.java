@@ -42,6 +42,8 @@ final class WormScene {
     /** Side of one repeat of the agar texture, µm. */
     private static final float TILE_UM = 2_000f;
     private static final int TEXTURE_PX = 512;
+    /** Specks in one tile of the agar texture. */
+    static final int SPECKS = 3000;
 
     private final Node root = new Node("worm-scene");
     private final Node worm = new Node("worm");
@@ -242,8 +244,10 @@ final class WormScene {
     }
 
     /**
-     * Light agar with faint smooth blotches and fine grain, tileable: the slow plate drift shows in
-     * it, and it gives the thresholding something realistic to ignore.
+     * Light agar with faint smooth blotches, fine grain and small specks (particles and pits of the
+     * gel, {@value #SPECKS} per tile, 4–8 µm across, up to ±4 % of white), tileable: the specks give
+     * phase correlation the texture a real plate has, so a drifting or tracked plate's motion can be
+     * measured ({@code analyze --stage-motion}), and the thresholding something realistic to ignore.
      */
     private static Texture2D agarTexture(long seed) {
         int n = TEXTURE_PX;
@@ -266,6 +270,21 @@ final class WormScene {
                     s += Math.sin(kx[w] * x + ky[w] * y + ph[w]);
                 }
                 v[y * n + x] = (float) (0.80 + 0.012 * s + 0.02 * (rnd.nextDouble() - 0.5));
+            }
+        }
+        for (int k = 0; k < SPECKS; k++) {
+            double cx = rnd.nextDouble(n);
+            double cy = rnd.nextDouble(n);
+            double r = 0.5 + rnd.nextDouble();
+            double amp = (rnd.nextBoolean() ? -0.04 : 0.025) * (0.5 + 0.5 * rnd.nextDouble());
+            for (int dy = -3; dy <= 3; dy++) {
+                for (int dx = -3; dx <= 3; dx++) {
+                    int x = Math.floorMod((int) Math.floor(cx) + dx, n);
+                    int y = Math.floorMod((int) Math.floor(cy) + dy, n);
+                    double ex = Math.floor(cx) + dx - cx;
+                    double ey = Math.floor(cy) + dy - cy;
+                    v[y * n + x] += (float) (amp * Math.exp(-(ex * ex + ey * ey) / (2 * r * r)));
+                }
             }
         }
         ByteBuffer buf = BufferUtils.createByteBuffer(n * n * 4);

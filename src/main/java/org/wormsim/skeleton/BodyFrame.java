@@ -12,8 +12,17 @@ package org.wormsim.skeleton;
  *     sub-pixel points out to the body's tips), or null unless ok
  * @param stageXPx plate x of the frame's pixel (0, 0), px: plate = image + stage; NaN when unknown
  * @param stageYPx plate y likewise, NaN exactly when {@code stageXPx} is
+ * @param firstWidthPx the body's width near the path's first end (mean over {@value #WIDTH_FROM} …
+ *     {@value #WIDTH_TO} of its length from that end), px; NaN when not measured (only ok frames have it)
+ * @param lastWidthPx the same near the last end, NaN exactly when {@code firstWidthPx} is
  */
-public record BodyFrame(int index, double timeS, FrameStatus status, Spine pathPx, double stageXPx, double stageYPx) {
+public record BodyFrame(int index, double timeS, FrameStatus status, Spine pathPx, double stageXPx, double stageYPx,
+        double firstWidthPx, double lastWidthPx) {
+    /** Start of the stretch near each end where the end widths are measured, fraction of the length. */
+    public static final double WIDTH_FROM = 0.05;
+    /** End of that stretch. */
+    public static final double WIDTH_TO = 0.15;
+
     public BodyFrame {
         if (index < 0) {
             throw new IllegalArgumentException("frame index must be >= 0, got " + index);
@@ -25,6 +34,15 @@ public record BodyFrame(int index, double timeS, FrameStatus status, Spine pathP
                 || Double.isInfinite(stageYPx)) {
             throw new IllegalArgumentException("frame " + index + ": stage position must be both finite or both NaN");
         }
+        if (Double.isNaN(firstWidthPx) != Double.isNaN(lastWidthPx) || !(Double.isNaN(firstWidthPx) || pathPx != null
+                && firstWidthPx >= 0 && lastWidthPx >= 0 && Double.isFinite(firstWidthPx + lastWidthPx))) {
+            throw new IllegalArgumentException("frame " + index + ": end widths must be both NaN, or both >= 0 on a path");
+        }
+    }
+
+    /** A frame without end widths. */
+    public BodyFrame(int index, double timeS, FrameStatus status, Spine pathPx, double stageXPx, double stageYPx) {
+        this(index, timeS, status, pathPx, stageXPx, stageYPx, Double.NaN, Double.NaN);
     }
 
     /** A frame without a stage position. */
@@ -41,8 +59,25 @@ public record BodyFrame(int index, double timeS, FrameStatus status, Spine pathP
         return !Double.isNaN(stageXPx);
     }
 
-    /** The same frame with another verdict and path, keeping the stage position. */
+    /** Whether the body's width near each end is known. */
+    public boolean hasEndWidths() {
+        return !Double.isNaN(firstWidthPx);
+    }
+
+    /**
+     * The same frame with another verdict and path, keeping the stage position, and the end widths
+     * when the new path has the same ends in the same order.
+     */
     public BodyFrame with(FrameStatus newStatus, Spine newPath) {
-        return new BodyFrame(index, timeS, newStatus, newPath, stageXPx, stageYPx);
+        boolean same = newPath != null && pathPx != null && newPath.size() == pathPx.size()
+                && newPath.x(0) == pathPx.x(0) && newPath.y(0) == pathPx.y(0);
+        return same ? new BodyFrame(index, timeS, newStatus, newPath, stageXPx, stageYPx, firstWidthPx, lastWidthPx)
+                : new BodyFrame(index, timeS, newStatus, newPath, stageXPx, stageYPx);
+    }
+
+    /** This frame with its path in the other order (and its end widths swapped). */
+    public BodyFrame reversed() {
+        return new BodyFrame(index, timeS, status, pathPx == null ? null : pathPx.reversed(), stageXPx, stageYPx,
+                lastWidthPx, firstWidthPx);
     }
 }

@@ -259,7 +259,7 @@ class StagesTest {
             }
             new Opening(1).apply(m).close();
             assertEquals(ring, BinaryImage.of(m));
-            new LocalThreshold(new LocalThreshold.Settings(3, 6, 2)).apply(gm).close();
+            new LocalThreshold(new LocalThreshold.Settings(3, 6, 2, 0.3)).apply(gm).close();
             new PolarityDetection().apply(gm);
             assertEquals(g, GrayImage.of(gm));
         }
@@ -271,9 +271,22 @@ class StagesTest {
         for (int y = 0; y < rows.length; y++) {
             rows[y] = y >= 3 && y <= 5 ? "888822222222222288888" : "888888888898888888888";
         }
-        BinaryImage b = local(new LocalThreshold.Settings(5, 6, 2), GrayImage.fromAscii(rows));
+        BinaryImage b = local(new LocalThreshold.Settings(5, 6, 2, 0.3), GrayImage.fromAscii(rows));
         assertTrue(b.get(10, 4) && b.get(5, 3) && b.get(15, 5), "stripe is worm:\n" + b);
         assertFalse(b.get(10, 0) || b.get(10, 8) || b.get(1, 4), "field is not:\n" + b);
+    }
+
+    @Test
+    void localRuleLeavesOutAFaintTrackAttachedToTheWorm() {
+        String[] rows = new String[21];
+        for (int y = 0; y < rows.length; y++) {
+            rows[y] = y >= 9 && y <= 11 ? "888111111111117777777888888" : "888888888888888888888888888";
+        }
+        BinaryImage with = local(new LocalThreshold.Settings(5, 6, 2, 0.3), GrayImage.fromAscii(rows));
+        BinaryImage without = local(new LocalThreshold.Settings(5, 6, 2, 0), GrayImage.fromAscii(rows));
+        assertTrue(with.get(7, 10) && without.get(7, 10), "the worm is worm:\n" + with);
+        assertTrue(without.get(17, 10), "28 levels below a noiseless field pass the noise rule alone:\n" + without);
+        assertFalse(with.get(17, 10) || with.get(16, 10), "a track at 1/7 of the worm's contrast is not worm:\n" + with);
     }
 
     @Test

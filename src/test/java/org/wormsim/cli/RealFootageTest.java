@@ -40,8 +40,8 @@ class RealFootageTest {
     }
 
     /**
-     * Broekmans left panel, frames 0–180, analysed with the default settings, auto-tagged and cut
-     * into 25 equal pieces, once.
+     * Broekmans left panel, frames 0–180, analysed with the default settings (stage motion: auto),
+     * auto-tagged and cut into 25 equal pieces, once.
      */
     private SkeletonSeries broekmans() {
         if (broekmans == null) {
@@ -138,17 +138,21 @@ class RealFootageTest {
     }
 
     /**
-     * The camera follows the Broekmans worm, so in image coordinates its centroid barely moves; with
-     * stage motion measured (phase correlation of the background) the skeletons are on the plate and
-     * the worm crawls (measured: net 8 px in the image, 236 px on the plate over 5.6 s).
+     * The camera follows the Broekmans worm, so in image coordinates its centroid barely moves;
+     * {@code analyze} sees the background move in the first 2 s and measures the stage motion
+     * without being asked (phase correlation of the background), so the skeletons are on the plate
+     * and the worm crawls (measured: net 8 px in the image, 236 px on the plate over 5.6 s).
      */
     @Test
-    void stageMotionPutsTheBroekmansWormOnThePlate(@TempDir Path dir) throws Exception {
-        SkeletonSeries image = broekmans();
-        SkeletonSeries plate = pipeline(dir, DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi").toString(),
-                "--roi", "25,61,691,515", "--frames", "0:180", "--stage-motion");
+    void stageMotionIsMeasuredUnaskedAndPutsTheBroekmansWormOnThePlate(@TempDir Path dir) throws Exception {
+        SkeletonSeries plate = broekmans();
+        SkeletonSeries image = pipeline(dir, DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi").toString(),
+                "--roi", "25,61,691,515", "--frames", "0:180", "--stage-motion", "off");
 
         assertTrue(plate.provenance().get("frame_of_reference").startsWith("plate"));
+        assertTrue(BodyFile.readHeader(shared.resolve("broekmans/body/Video_S1_omega_turn.body.txt")).get("stage_motion")
+                .startsWith("stage motion measured (auto"), "the body file says why");
+        assertTrue(image.provenance().get("frame_of_reference").startsWith("image"));
         double inImage = netDisplacement(image);
         double onPlate = netDisplacement(plate);
         assertTrue(inImage < 30, "camera follows the worm: " + inImage + " px in the image");

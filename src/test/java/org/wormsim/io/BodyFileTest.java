@@ -55,6 +55,28 @@ class BodyFileTest {
     }
 
     @Test
+    void endWidthsRoundTripBesideStagePositionsAndSwapWhenThePathIsReversed(@TempDir Path dir) throws Exception {
+        BodyFrame ok = new BodyFrame(0, 0, FrameStatus.OK, Spine.of(new double[] {10, 20, 11, 21, 12, 22}), 1, 2, 7.5,
+                3.25);
+        List<BodyFrame> frames = List.of(ok, new BodyFrame(1, 0.5, FrameStatus.LOOP, null, 3, 4));
+        BodyRecording r = new BodyRecording("/clips/a.avi", 640, 480, new int[] {0, 0, 640, 480}, 2, Double.NaN,
+                Map.of("analyzer", "wormsim test"), frames, null);
+        Path f = dir.resolve("w.body.txt");
+        BodyFile.write(f, r);
+        String text = Files.readString(f);
+        assertTrue(text.contains("\nframe t status stage widths path\n"), text);
+        assertTrue(text.contains("\n0 0.000000 ok 1.000,2.000 7.50,3.25 10,20 11,21 12,22\n"), text);
+        assertTrue(text.contains("\n1 0.500000 loop 3.000,4.000 -\n"), text);
+        assertEquals(frames, BodyFile.read(f).frames());
+
+        BodyFrame back = ok.reversed();
+        assertEquals(12, back.pathPx().x(0));
+        assertEquals(3.25, back.firstWidthPx());
+        assertEquals(7.5, back.lastWidthPx());
+        assertEquals(ok, back.reversed());
+    }
+
+    @Test
     void writtenBodyFileReadsBackIdentically(@TempDir Path dir) throws Exception {
         Path f = dir.resolve("a.body.txt");
         BodyRecording r = sample(null, Double.NaN);

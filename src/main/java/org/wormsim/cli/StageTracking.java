@@ -1,0 +1,111 @@
+package org.wormsim.cli;
+
+import java.util.Locale;
+import org.wormsim.analyzer.AnalyzerConfig;
+import org.wormsim.analyzer.Box;
+import org.wormsim.analyzer.GrayImage;
+import org.wormsim.video.StageMotion;
+
+/**
+ * The plate position of each decoded frame under {@code analyze --stage-motion off|on|auto}
+ * (docs/ANALYZER.md, "Stage motion"). The first decoded frame is at (0, 0); each later one at the
+ * previous one's position minus the background's shift between them ({@link StageMotion}; plate =
+ * image + stage), a shift whose correlation peak is below {@code minResponse} counting as 0. In
+ * {@code auto} it measures the first {@code autoProbeS} s and then goes on only when the
+ * background's net displacement over them was at least {@code autoMinPx} and at least half its path
+ * (a tracking camera or a moving plate moves the background one way; shifts of a background with
+ * no texture, e.g. masked to black, are noise that wanders to and fro); otherwise, and when the
+ * images differ in size, the clip gets no stage positions. Use one instance per clip, in frame order.
+ */
+final class StageTracking {
+    private final AnalyzerConfig.Stage settings;
+    private final StageMotion motion;
+    private GrayImage prevImage;
+    private Box prevBox;
+    private double sx;
+    private double sy;
+    private double t0 = Double.NaN;
+    private double probePathPx;
+    private double probeNetPx;
+    private int probeFrames;
+    private String refused = "";
+    private int unreliable;
+    /** Null while undecided (auto, probing); then whether positions are measured. */
+    private Boolean measured;
+
+    StageTracking(AnalyzerConfig.Stage settings) {
+        this.settings = settings;
+        this.motion = new StageMotion(settings.marginPx());
+        this.measured = switch (settings.mode()) {
+            case "on" -> Boolean.TRUE;
+            case "off" -> Boolean.FALSE;
+            default -> null;
+        };
+    }
+
+    /** The plate position {x, y} of the next decoded frame, or null when not measured (any more). */
+    double[] next(double timeS, GrayImage image, Box wormBox) {
+        if (Boolean.FALSE.equals(measured)) {
+            return null;
+        }
+        if (Double.isNaN(t0)) {
+            t0 = timeS;
+        }
+        if (measured == null && timeS - t0 >= settings.autoProbeS()) {
+            measured = cameraMoved();
+            if (!measured) {
+                return null;
+            }
+        }
+        if (prevImage != null && (prevImage.width() != image.width() || prevImage.height() != image.height())) {
+            if (settings.mode().equals("on")) {
+                throw new org.wormsim.io.InputException("--stage-motion on needs frames of one size; frame at "
+                        + timeS + " s differs (use --stage-motion off)");
+            }
+            measured = false;
+            refused = "images differ in size";
+            return null;
+        }
+        if (prevImage != null) {
+            StageMotion.Shift d = motion.apply(prevImage, image, prevBox, wormBox);
+            if (d.response() >= settings.minResponse()) {
+                sx -= d.dx();
+                sy -= d.dy();
+                if (measured == null) {
+                    probePathPx += Math.hypot(d.dx(), d.dy());
+                    probeNetPx = Math.hypot(sx, sy);
+                }
+            } else {
+                unreliable++;
+            }
+        }
+        if (measured == null) {
+            probeFrames++;
+        }
+        prevImage = image;
+        prevBox = wormBox;
+        return new double[] {sx, sy};
+    }
+
+    /** Whether the clip's frames keep their plate positions (in auto: the probe saw the camera move). */
+    boolean measured() {
+        return measured == null ? refused.isEmpty() && cameraMoved() : measured;
+    }
+
+    private boolean cameraMoved() {
+        return probeNetPx >= settings.autoMinPx() && probeNetPx >= 0.5 * probePathPx;
+    }
+
+    /** What was done, for the summary line and the body file; empty when the mode is off. */
+    String note() {
+        if (settings.mode().equals("off")) {
+            return "";
+        }
+        String how = settings.mode().equals("on") ? "on" : !refused.isEmpty() ? "auto: " + refused
+                : String.format(Locale.ROOT, "auto: over the first %d frames the background moved %.1f px net, %.1f px"
+                        + " along its path", probeFrames, probeNetPx, probePathPx);
+        String bad = unreliable == 0 ? "" : String.format(Locale.ROOT, ", %d frame shifts unreliable (peak < %.2f) taken as 0",
+                unreliable, settings.minResponse());
+        return (measured() ? "stage motion measured (" : "stage motion not measured (") + how + bad + ")";
+    }
+}
