@@ -21,8 +21,9 @@ import picocli.CommandLine.Spec;
 /**
  * {@code wormsim tag}: writes head tags into body files (docs/TAGGING.md). {@code --head x,y} tags one
  * clip at the end nearest that pixel; {@code --auto} chooses the head of every clip from motion
- * ({@link AutoHead}) and records that the tag is automatic and how confident it is; with neither,
- * the tagging window opens. Files are rewritten atomically.
+ * ({@link AutoHead}), records that the tag is automatic and how confident it is, prints the cues,
+ * and ends with the clips a person must tag; with neither, the tagging window opens on the clips
+ * that are untagged or auto-tagged with low confidence. Files are rewritten atomically.
  */
 @Command(name = "tag", mixinStandardHelpOptions = true,
         description = "Tag the head end of analysed clips (window, --head x,y, or --auto).")
@@ -36,7 +37,7 @@ public final class TagCommand implements Callable<Integer> {
     @Option(names = "--frame", paramLabel = "N", description = "frame the --head position refers to (default: first with a centre line)")
     private Integer frame;
 
-    @Option(names = "--auto", description = "choose the head from motion (forward crawling: the head leads)")
+    @Option(names = "--auto", description = "choose the head from the body wave, motion, head swing and taper; lists the clips a person must tag")
     private boolean auto;
 
     @Option(names = "--force", description = "with --auto: also replace manual tags")
@@ -44,6 +45,8 @@ public final class TagCommand implements Callable<Integer> {
 
     @Spec
     private picocli.CommandLine.Model.CommandSpec spec;
+
+    private final List<Path> needPerson = new java.util.ArrayList<>();
 
     @Override
     public Integer call() throws IOException {
@@ -62,6 +65,15 @@ public final class TagCommand implements Callable<Integer> {
         if (auto) {
             for (Path f : files) {
                 out.println(auto(f));
+            }
+            if (needPerson.isEmpty()) {
+                out.println(String.format(Locale.ROOT, "every clip tagged with confidence >= %.2f", AutoHead.PERSON_BELOW));
+            } else {
+                out.println(String.format(Locale.ROOT, "%d of %d clips need a person (confidence < %.2f; 'wormsim tag"
+                        + " FOLDER' opens just those):", needPerson.size(), files.size(), AutoHead.PERSON_BELOW));
+                for (Path f : needPerson) {
+                    out.println("  " + f);
+                }
             }
             return 0;
         }
@@ -106,8 +118,10 @@ public final class TagCommand implements Callable<Integer> {
             return file + ": no frame has a centre line, not tagged";
         }
         BodyFile.write(file, rec.withHeadTag(c.tag()));
-        return describe(file, c.tag()) + String.format(Locale.ROOT, " (wave cue %.2f, motion cue %.2f)",
-                c.waveCue(), c.motionCue());
+        if (c.needsPerson()) {
+            needPerson.add(file);
+        }
+        return describe(file, c.tag()) + " (cues: " + c.cues().describe() + ")";
     }
 
     static String describe(Path file, HeadTag t) {

@@ -12,13 +12,17 @@ import java.util.Set;
 import java.util.concurrent.CountDownLatch;
 import javax.swing.SwingUtilities;
 import org.wormsim.analyzer.GrayImage;
+import org.wormsim.headtag.AutoHead;
 import org.wormsim.headtag.TaggingSession;
 import org.wormsim.headtag.TaggingWindow;
 import org.wormsim.io.InputException;
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.SourceFrame;
 
-/** Opens the tagging window on a folder of body files and waits until it is closed. */
+/**
+ * Opens the tagging window on a folder's body files that a person must tag (untagged, or auto-tagged with
+ * low confidence; all of them when there are none such) and waits until it is closed.
+ */
 final class TagWindowLauncher {
     private TagWindowLauncher() {
     }
@@ -35,7 +39,7 @@ final class TagWindowLauncher {
         if (folders.size() != 1) {
             throw new InputException("the tagging window works on one folder at a time, got " + folders);
         }
-        TaggingSession session = TaggingSession.open(folders.iterator().next());
+        TaggingSession session = TaggingSession.open(folders.iterator().next(), AutoHead::needsPerson);
         CountDownLatch closed = new CountDownLatch(1);
         try {
             SwingUtilities.invokeAndWait(() -> {

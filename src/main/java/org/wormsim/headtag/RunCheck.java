@@ -7,15 +7,20 @@ import org.wormsim.headtag.HeadTracker.Run;
 import org.wormsim.skeleton.BodyFrame;
 
 /**
- * Tests each run that proximity linked to the tag only across a long gap ({@link HeadTracker}):
- * a run lasting at least {@value #MIN_RUN_S} s whose {@link MotionCue} says, with confidence
- * ≥ {@value #MIN_CONFIDENCE}, that its first points are the tail is turned round, its frames
- * marked {@link Decision#REORIENTED}. The tagged run is never changed. Worms also crawl backward,
- * which reverses both cues; reversals rarely last {@value #MIN_RUN_S} s, hence the minimum.
+ * Finds head/tail swaps: runs that proximity linked to the tag only across a long gap
+ * ({@link HeadTracker}) and came out tail first. A run lasting at least {@value #MIN_RUN_S} s is
+ * judged by its {@link HeadCues}: when the cues that do not depend on the direction of crawling
+ * (swing, taper: {@link HeadCues#shapeScore()}) are decisive (|score| ≥ {@value #SHAPE_DECISIVE}),
+ * they alone say whether it is swapped, so a run of backward crawling (wave and motion reversed,
+ * the blunt, swinging end still first) is a reversal and stays as it is; otherwise the direction
+ * cues decide, as for forward crawling: a {@link MotionCue} saying tail first with confidence
+ * ≥ {@value #MIN_CONFIDENCE}. A swapped run is turned round, its frames marked
+ * {@link Decision#REORIENTED}. The tagged run is never changed.
  */
 public final class RunCheck {
     static final double MIN_RUN_S = 3;
     static final double MIN_CONFIDENCE = 0.3;
+    static final double SHAPE_DECISIVE = 0.3;
 
     private RunCheck() {
     }
@@ -28,17 +33,26 @@ public final class RunCheck {
             if (run.tagged() || duration < MIN_RUN_S) {
                 continue;
             }
-            MotionCue cue = MotionCue.of(frames.subList(run.from(), run.to() + 1), fps);
-            if (cue.score() < 0 && cue.confidence() >= MIN_CONFIDENCE) {
+            if (swapped(frames.subList(run.from(), run.to() + 1), fps)) {
                 for (int i = run.from(); i <= run.to(); i++) {
                     BodyFrame f = frames.get(i);
                     if (f.ok()) {
-                        frames.set(i, f.with(f.status(), f.pathPx().reversed()));
+                        frames.set(i, f.reversed());
                         dec.set(i, Decision.REORIENTED);
                     }
                 }
             }
         }
         return new HeadTracker.Result(frames, dec, r.runs());
+    }
+
+    /** Whether oriented {@code frames} of one run have the tail first (see the class comment). */
+    static boolean swapped(List<BodyFrame> frames, double fps) {
+        HeadCues cues = HeadCues.of(frames, fps);
+        if (Math.abs(cues.shapeScore()) >= SHAPE_DECISIVE) {
+            return cues.shapeScore() < 0;
+        }
+        MotionCue direction = new MotionCue(cues.wave(), cues.motion());
+        return direction.score() < 0 && direction.confidence() >= MIN_CONFIDENCE;
     }
 }

@@ -59,11 +59,25 @@ public final class TaggingSession {
 
     /** Opens the body files of {@code folder}; throws {@link InputException} when there are none. */
     public static TaggingSession open(Path folder) {
+        return open(folder, r -> true);
+    }
+
+    /**
+     * Opens the body files of {@code folder} that {@code include} accepts (e.g.
+     * {@link AutoHead#needsPerson}), or all of them when it accepts none; throws
+     * {@link InputException} when there are none.
+     */
+    public static TaggingSession open(Path folder, java.util.function.Predicate<BodyRecording> include) {
         TaggingSession s = new TaggingSession(folder);
         try (Stream<Path> files = Files.list(folder)) {
+            List<Clip> all = new ArrayList<>();
             for (Path f : files.filter(p -> p.getFileName().toString().endsWith(BodyFile.SUFFIX)).sorted().toList()) {
                 BodyRecording r = BodyFile.read(f);
-                s.clips.add(new Clip(f, r, ManualHead.firstWithPath(r)));
+                all.add(new Clip(f, r, ManualHead.firstWithPath(r)));
+            }
+            all.stream().filter(c -> include.test(c.recording())).forEach(s.clips::add);
+            if (s.clips.isEmpty()) {
+                s.clips.addAll(all);
             }
         } catch (IOException e) {
             throw new InputException(folder + ": cannot list folder: " + e.getMessage());

@@ -39,6 +39,37 @@ class TagAndSkeletonizeCommandTest {
         return f;
     }
 
+    /** A worm lying still: no cue says which end is the head. */
+    private Path stillBodyFile(String name) throws Exception {
+        Spine s = new SyntheticWorm(300, 20, 0.6, 0.4).at(0, SyntheticWorm.uniform(150));
+        List<BodyFrame> frames = new ArrayList<>();
+        for (int i = 0; i < 60; i++) {
+            frames.add(new BodyFrame(i, i / 10.0, FrameStatus.OK, s));
+        }
+        Path f = dir.resolve("clips").resolve(name + BodyFile.SUFFIX);
+        BodyFile.write(f, new BodyRecording("video.avi", 3000, 1000, new int[] {0, 0, 3000, 1000}, 10, Double.NaN,
+                Map.of("analyzer", "test"), frames, null));
+        return f;
+    }
+
+    @Test
+    void autoListsTheClipsAPersonMustTagAndTheWindowOpensJustThose() throws Exception {
+        Path crawling = bodyFile("a", Double.NaN);
+        Path still = stillBodyFile("b");
+
+        CliRun r = CliRun.of("tag", dir.resolve("clips").toString(), "--auto");
+
+        assertEquals(0, r.exit(), r.err());
+        assertTrue(r.out().contains("cues: wave "), r.out());
+        assertTrue(r.out().contains("1 of 2 clips need a person"), r.out());
+        assertTrue(r.out().contains("\n  " + still + "\n"), r.out());
+        assertTrue(BodyFile.read(crawling).headTag().confidence() >= org.wormsim.headtag.AutoHead.PERSON_BELOW);
+        var session = org.wormsim.headtag.TaggingSession.open(dir.resolve("clips"),
+                org.wormsim.headtag.AutoHead::needsPerson);
+        assertEquals(1, session.size());
+        assertEquals(still.getFileName().toString(), session.clip(0).name());
+    }
+
     private static double[] ends(Path body) {
         Spine p = BodyFile.read(body).frames().get(0).pathPx();
         return new double[] {p.x(0), p.y(0), p.x(p.size() - 1), p.y(p.size() - 1)};
