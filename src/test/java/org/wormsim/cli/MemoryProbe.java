@@ -1,0 +1,43 @@
+package org.wormsim.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.wormsim.analyzer.AnalyzerConfig;
+import org.wormsim.analyzer.FrameAnalyzer;
+import org.wormsim.io.ConfigLoader;
+import org.wormsim.video.FrameSource;
+
+/**
+ * Run in a child JVM by {@link LongClipMemoryTest}: analyses CLIP with the default pipeline (decode
+ * thread, analysis thread, as {@code analyze}) and prints the process's resident memory (VmRSS, kB)
+ * after every 500th frame, one "frame kB" line each.
+ */
+public final class MemoryProbe {
+    private MemoryProbe() {
+    }
+
+    public static void main(String[] args) throws Exception {
+        AnalyzerConfig cfg = ConfigLoader.analyzer().load(null, List.of());
+        PrintWriter out = new PrintWriter(System.out, true);
+        int[] n = {0};
+        try (FrameSource src = FrameSource.open(Path.of(args[0]), null, 25, 0, -1)) {
+            FrameAnalyzer a = new FrameAnalyzer(cfg, AnalyzeClip.thresholder(cfg), src.roi());
+            AnalyzeRunner.run(src, a, (f, r) -> {
+                if (++n[0] % 500 == 0) {
+                    out.println(n[0] + " " + rssKb());
+                }
+            }, new AnalyzeProgress(new PrintWriter(PrintWriter.nullWriter()), false));
+        }
+    }
+
+    private static long rssKb() throws java.io.IOException {
+        for (String line : Files.readAllLines(Path.of("/proc/self/status"))) {
+            if (line.startsWith("VmRSS:")) {
+                return Long.parseLong(line.replaceAll("[^0-9]", ""));
+            }
+        }
+        throw new IllegalStateException("no VmRSS in /proc/self/status");
+    }
+}
