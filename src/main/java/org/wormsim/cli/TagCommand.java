@@ -121,7 +121,7 @@ public final class TagCommand implements Callable<Integer> {
         if (c.needsPerson()) {
             needPerson.add(file);
         }
-        return describe(file, c.tag()) + " (cues: " + c.cues().describe() + ")";
+        return describe(file, c.tag()) + " (cues for this head: " + c.cues().forChosenHead().describe() + ")";
     }
 
     static String describe(Path file, HeadTag t) {

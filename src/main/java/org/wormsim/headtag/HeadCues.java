@@ -78,6 +78,12 @@ public record HeadCues(double wave, double motion, boolean plate, double swing, 
         return sum / w;
     }
 
+    /** The cues as evidence for the end the score chooses: all signs turned when the score is negative. */
+    public HeadCues forChosenHead() {
+        double k = score() < 0 ? -1 : 1;
+        return new HeadCues(k * wave, k * motion, plate, k * swing, k * taper);
+    }
+
     /** E.g. "wave +0.66, motion +1.00 (plate), swing +0.31, taper +0.95". */
     public String describe() {
         return String.format(Locale.ROOT, "wave %+.2f, motion %+.2f (%s), swing %+.2f, taper %s", wave, motion,

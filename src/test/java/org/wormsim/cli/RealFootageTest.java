@@ -15,6 +15,7 @@ import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.io.BodyFile;
 import org.wormsim.io.SkeletonFile;
+import org.wormsim.skeleton.Bends;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
@@ -51,29 +52,6 @@ class RealFootageTest {
             broekmansSkeletons = shared.resolve("broekmans/sk");
         }
         return broekmans;
-    }
-
-    private static double pearson(List<Double> a, List<Double> b) {
-        int n = a.size();
-        double ma = a.stream().mapToDouble(Double::doubleValue).sum() / n;
-        double mb = b.stream().mapToDouble(Double::doubleValue).sum() / n;
-        double sab = 0;
-        double saa = 0;
-        double sbb = 0;
-        for (int i = 0; i < n; i++) {
-            sab += (a.get(i) - ma) * (b.get(i) - mb);
-            saa += (a.get(i) - ma) * (a.get(i) - ma);
-            sbb += (b.get(i) - mb) * (b.get(i) - mb);
-        }
-        return sab / Math.sqrt(saa * sbb);
-    }
-
-    private static double bend(Spine s, int k) {
-        double ax = s.x(k) - s.x(k - 1);
-        double ay = s.y(k) - s.y(k - 1);
-        double bx = s.x(k + 1) - s.x(k);
-        double by = s.y(k + 1) - s.y(k);
-        return Math.atan2(ax * by - ay * bx, ax * bx + ay * by);
     }
 
     private static SkeletonSeries pipeline(Path dir, String... analyzeArgs) {
@@ -120,16 +98,16 @@ class RealFootageTest {
                 continue;
             }
             for (int j = 1; j <= 24; j++) {
-                ours.add(bend(f.spine(), j));
-                reversed.add(-bend(f.spine().reversed(), j));
+                ours.add(Bends.bend(f.spine(), j));
+                reversed.add(-Bends.bend(f.spine().reversed(), j));
                 theirs.add(ref.get(f.index())[j - 1]);
             }
         }
 
         // ElegansBot's angles have our sign (both from image coordinates, same turning sense): a
         // mirrored bend would correlate near −0.9 and must fail
-        double r = pearson(ours, theirs);
-        double rFlipped = Math.abs(pearson(reversed, theirs));
+        double r = Bends.pearson(ours, theirs);
+        double rFlipped = Math.abs(Bends.pearson(reversed, theirs));
 
         assertTrue(s.okCount() >= 170, "skeletons in " + s.okCount() + " of 181 frames");
         assertTrue(r >= 0.8, "joint-angle correlation " + r);

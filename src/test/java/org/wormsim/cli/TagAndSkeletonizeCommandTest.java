@@ -60,7 +60,7 @@ class TagAndSkeletonizeCommandTest {
         CliRun r = CliRun.of("tag", dir.resolve("clips").toString(), "--auto");
 
         assertEquals(0, r.exit(), r.err());
-        assertTrue(r.out().contains("cues: wave "), r.out());
+        assertTrue(r.out().contains("cues for this head: wave +"), r.out());
         assertTrue(r.out().contains("1 of 2 clips need a person"), r.out());
         assertTrue(r.out().contains("\n  " + still + "\n"), r.out());
         assertTrue(BodyFile.read(crawling).headTag().confidence() >= org.wormsim.headtag.AutoHead.PERSON_BELOW);

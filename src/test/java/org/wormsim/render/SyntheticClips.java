@@ -48,17 +48,31 @@ final class SyntheticClips {
         return SkeletonFile.read(MicroscopeClip.skeletonPath(clip));
     }
 
-    /** {@code wormsim analyze CLIP --out DIR --fps F [more]}; asserts it succeeds and returns the body file. */
+    /** {@code wormsim analyze CLIP --out DIR [--fps F] [more]} (no --fps when F is NaN); asserts it succeeds and returns the body file. */
     static BodyRecording analyze(Path clip, Path out, double fps, String... more) throws Exception {
+        List<String> args = new ArrayList<>(List.of("analyze", clip.toString(), "--out", out.toString()));
+        if (!Double.isNaN(fps)) {
+            args.addAll(List.of("--fps", String.valueOf(fps)));
+        }
+        args.addAll(List.of(more));
+        run(args.toArray(String[]::new));
+        String name = clip.getFileName().toString();
+        int dot = name.lastIndexOf('.');
+        return BodyFile.read(out.resolve((dot > 0 ? name.substring(0, dot) : name) + BodyFile.SUFFIX));
+    }
+
+    /** {@code wormsim tag FOLDER --auto}; asserts it succeeds and returns what it printed. */
+    static String tagAuto(Path folder) {
+        return run("tag", folder.toString(), "--auto");
+    }
+
+    private static String run(String... args) {
         StringWriter err = new StringWriter();
+        StringWriter out = new StringWriter();
         CommandLine cl = WormsimCommand.commandLine();
         cl.setErr(new PrintWriter(err, true));
-        cl.setOut(new PrintWriter(new StringWriter(), true));
-        List<String> args = new ArrayList<>(List.of("analyze", clip.toString(), "--out", out.toString(), "--fps",
-                String.valueOf(fps)));
-        args.addAll(List.of(more));
-        assertEquals(0, cl.execute(args.toArray(String[]::new)), "analyze failed: " + err);
-        String name = clip.getFileName().toString();
-        return BodyFile.read(out.resolve(name.substring(0, name.lastIndexOf('.')) + BodyFile.SUFFIX));
+        cl.setOut(new PrintWriter(out, true));
+        assertEquals(0, cl.execute(args), String.join(" ", args) + " failed: " + err);
+        return out.toString();
     }
 }

@@ -25,6 +25,7 @@ import org.wormsim.skeleton.Spine;
  * whose two ends are each ≤ 2 px from the true tips (the limits of docs/ANALYZER.md, "Unseen setups":
  * 2 px is the round trip's tip limit, 15 % the reference clips' length limit).
  */
+@org.junit.jupiter.api.TestInstance(org.junit.jupiter.api.TestInstance.Lifecycle.PER_CLASS)
 class UnseenSetupsTest {
     static final double MAX_MEDIAN_PX = 2;
     static final double MAX_LENGTH_ERROR = 0.15;
@@ -99,30 +100,148 @@ class UnseenSetupsTest {
         return a.length == 0 ? Double.NaN : a[a.length / 2];
     }
 
-    private static Agreement run(MicroscopeClip.Settings s, Path dir, String name) throws Exception {
-        GlAssumptions.assumeOffscreenGl();
-        Path clip = dir.resolve(name + ".avi");
-        SkeletonSeries truth = SyntheticClips.render(s, clip);
-        Agreement r = agreement(truth, SyntheticClips.analyze(clip, dir.resolve("out"), s.fps()));
+    /** A rendered clip, analysed at the defaults: its truth and body file. */
+    record Clip(String name, String setup, MicroscopeClip.Settings settings, SkeletonSeries truth, Path bodyFile) {
+    }
+
+    private static final java.util.Map<String, MicroscopeClip.Settings> CLIPS = new java.util.LinkedHashMap<>();
+
+    static {
+        CLIPS.put("fixed", new MicroscopeClip.Settings(8, 5, 640, 480, 4, Camera.FIXED, 11, Appearance.standard()));
+        CLIPS.put("follow", new MicroscopeClip.Settings(8, 5, 640, 480, 4, Camera.FOLLOW, 7, Appearance.standard()));
+        CLIPS.put("light-core", new MicroscopeClip.Settings(6, 5, 640, 480, 4, Camera.FIXED, 3,
+                new Appearance(0.6, 0.75, 8, 0.92, 0.35, 0.3)));
+        CLIPS.put("five-px", new MicroscopeClip.Settings(8, 5, 192, 144, 16, Camera.FIXED, 5, Appearance.standard()));
+    }
+
+    private static final java.util.Map<String, String> SETUPS = java.util.Map.of(
+            "fixed", "rendered: fixed camera, 640×480, 4 µm/px, 8 s",
+            "follow", "rendered: tracking camera (worm centred), 640×480, 4 µm/px, 8 s",
+            "light-core", "rendered: light core in a dark rim, halo, uneven light, 6 s",
+            "five-px", "rendered: worm 5 px wide (16 µm/px), 8 s");
+
+    /** One folder for the whole class, so each clip is rendered and analysed once. */
+    @TempDir
+    static Path dir;
+    private final java.util.Map<String, Clip> rendered = new java.util.HashMap<>();
+
+    /** The clip {@code name}, rendered and analysed once for this class. */
+    private Clip clip(String name) throws Exception {
+        if (!rendered.containsKey(name)) {
+            GlAssumptions.assumeOffscreenGl();
+            MicroscopeClip.Settings s = CLIPS.get(name);
+            Path clip = dir.resolve(name + ".avi");
+            SkeletonSeries truth = SyntheticClips.render(s, clip);
+            Path out = dir.resolve("bodies");
+            SyntheticClips.analyze(clip, out, s.fps());
+            rendered.put(name, new Clip(name, SETUPS.get(name), s, truth, out.resolve(name + org.wormsim.io.BodyFile.SUFFIX)));
+        }
+        return rendered.get(name);
+    }
+
+    private Agreement check(String name) throws Exception {
+        Clip c = clip(name);
+        Agreement r = agreement(c.truth(), org.wormsim.io.BodyFile.read(c.bodyFile()));
         System.out.println(name + ": " + r);
-        assertTrue(r.frames() >= 0.9 * truth.frames().size(), name + ": too few frames with the whole worm: " + r);
+        assertTrue(r.frames() >= 0.9 * c.truth().frames().size(), name + ": too few frames with the whole worm: " + r);
         assertTrue(r.fraction() >= MIN_GOOD_FRACTION, name + ": " + r);
         return r;
     }
 
     @Test
-    void aWormWithALightCoreInsideADarkRimIsFilledNotTakenForALoop(@TempDir Path dir) throws Exception {
-        run(new MicroscopeClip.Settings(6, 5, 640, 480, 4, Camera.FIXED, 3, new Appearance(0.6, 0.75, 8, 0.92, 0.35, 0.3)),
-                dir, "light-core");
+    void aWormWithALightCoreInsideADarkRimIsFilledNotTakenForALoop() throws Exception {
+        check("light-core");
     }
 
     @Test
-    void aWormFivePixelsWideKeepsItsTipsOnTheBodyAxis(@TempDir Path dir) throws Exception {
-        run(new MicroscopeClip.Settings(8, 5, 192, 144, 16, Camera.FIXED, 5, Appearance.standard()), dir, "five-px");
+    void aWormFivePixelsWideKeepsItsTipsOnTheBodyAxis() throws Exception {
+        check("five-px");
     }
 
     @Test
-    void aTrackingCameraWithTheWormCentredGivesTheSameCentreLines(@TempDir Path dir) throws Exception {
-        run(new MicroscopeClip.Settings(8, 5, 640, 480, 4, Camera.FOLLOW, 7, Appearance.standard()), dir, "follow");
+    void aTrackingCameraWithTheWormCentredGivesTheSameCentreLines() throws Exception {
+        check("follow");
+    }
+
+    /** The real clips of data/ in the head-choice table: name → {setup, analyze arguments}. */
+    private static final String[][] REAL = {
+        {"wormpose-sample", "real: wormpose crops, 500 frames at 15/s (Tierpsy heads)", "data/wormpose-sample/frames", "--fps", "15"},
+        {"broekmans-s1", "real: Broekmans S1 left panel, frames 0–180, tracking camera (ElegansBot kymogram)",
+            "data/broekmans-omega-turn/Video_S1_omega_turn.avi", "--roi", "25,61,691,515", "--frames", "0:180"},
+        {"tierpsy-lowres", "real: Tierpsy test clip, light worm on black, 128×96 (no reference)", "data/tierpsy-lowres/test.avi"},
+    };
+
+    /** Allowed difference from the table's figures: software GL and the video encoders may differ in the last bits between machines. */
+    static final double TABLE_TOLERANCE = 0.10;
+
+    /**
+     * docs/TAGGING.md's table of every clip the project has: {@code tag --auto}'s head (right or
+     * wrong by the clip's reference), its confidence and cues; no clip at confidence ≥ 0.7 has the
+     * wrong head, and every clip below it is in the summary's list for a person.
+     */
+    @Test
+    void headChoiceOfEveryClipIsTheOneDocumentedAndNeverConfidentlyWrong() throws Exception {
+        Path bodies = dir.resolve("bodies");
+        for (String n : CLIPS.keySet()) {
+            clip(n);
+        }
+        for (String[] r : REAL) {
+            java.util.List<String> args = new ArrayList<>(List.of(r).subList(3, r.length));
+            Path out = dir.resolve("real-" + r[0]);
+            SyntheticClips.analyze(Path.of(r[2]), out, Double.NaN, args.toArray(String[]::new));
+            try (var files = java.nio.file.Files.list(out)) {
+                for (Path f : files.filter(x -> x.toString().endsWith(org.wormsim.io.BodyFile.SUFFIX)).toList()) {
+                    java.nio.file.Files.copy(f, bodies.resolve(r[0] + org.wormsim.io.BodyFile.SUFFIX));
+                }
+            }
+        }
+        String said = SyntheticClips.tagAuto(bodies);
+        String doc = java.nio.file.Files.readString(Path.of("docs/TAGGING.md"));
+        StringBuilder table = new StringBuilder();
+        List<String> names = new ArrayList<>(CLIPS.keySet());
+        for (String[] r : REAL) {
+            names.add(r[0]);
+        }
+        for (String name : names) {
+            Path f = bodies.resolve(name + org.wormsim.io.BodyFile.SUFFIX);
+            BodyRecording rec = org.wormsim.io.BodyFile.read(f);
+            org.wormsim.headtag.AutoHead.Choice c = org.wormsim.headtag.AutoHead.choose(rec);
+            String head = HeadReference.verdict(name, rec, rendered.containsKey(name) ? rendered.get(name).truth() : null);
+            String setup = rendered.containsKey(name) ? SETUPS.get(name)
+                    : java.util.Arrays.stream(REAL).filter(r -> r[0].equals(name)).findFirst().orElseThrow()[1];
+            String row = String.format(Locale.ROOT, "| `%s` | %s | %s | %.2f | %s |", name, setup, head,
+                    rec.headTag().confidence(), c.cues().forChosenHead().describe());
+            table.append(row).append('\n');
+            assertTrue(!(rec.headTag().confidence() >= org.wormsim.headtag.AutoHead.PERSON_BELOW) || !head.equals("wrong"),
+                    "confidently wrong: " + row);
+            assertTrue(rec.headTag().confidence() >= org.wormsim.headtag.AutoHead.PERSON_BELOW || said.contains("  " + f + "\n"),
+                    "a low-confidence clip is listed for a person: " + said);
+        }
+        System.out.print("head-choice table:\n" + table);
+        for (String row : table.toString().split("\n")) {
+            String key = row.substring(0, row.indexOf(" |", 2) + 2);
+            int at = doc.indexOf("\n" + key);
+            assertTrue(at >= 0, "docs/TAGGING.md has no row " + key + "; measured:\n" + table);
+            String documented = doc.substring(at + 1, doc.indexOf('\n', at + 1));
+            assertTrue(sameRow(documented, row), "docs/TAGGING.md says\n" + documented + "\nmeasured\n" + row);
+        }
+    }
+
+    /** Same words, and every number within {@link #TABLE_TOLERANCE}. */
+    static boolean sameRow(String documented, String measured) {
+        java.util.regex.Pattern num = java.util.regex.Pattern.compile("[+−-]?\\d+\\.\\d+");
+        if (!num.matcher(documented).replaceAll("#").equals(num.matcher(measured).replaceAll("#"))) {
+            return false;
+        }
+        java.util.regex.Matcher a = num.matcher(documented);
+        java.util.regex.Matcher b = num.matcher(measured);
+        while (a.find() && b.find()) {
+            double x = Double.parseDouble(a.group().replace('−', '-'));
+            double y = Double.parseDouble(b.group().replace('−', '-'));
+            if (Math.abs(x - y) > TABLE_TOLERANCE + 1e-9) {
+                return false;
+            }
+        }
+        return true;
     }
 }
