@@ -73,19 +73,11 @@ public final class BodyFile {
         for (BodyFrame f : r.frames()) {
             b.append(f.index()).append(' ');
             Decimal.append(b, f.timeS(), 6).append(' ').append(f.status().token());
-            if (stage && f.hasStage()) {
-                b.append(' ');
-                Decimal.append(b, f.stageXPx(), 3).append(',');
-                Decimal.append(b, f.stageYPx(), 3);
-            } else if (stage) {
-                b.append(" -");
+            if (stage) {
+                pairOrDash(b, f.hasStage(), f.stageXPx(), f.stageYPx(), 3);
             }
-            if (widths && f.hasEndWidths()) {
-                b.append(' ');
-                Decimal.append(b, f.firstWidthPx(), 2).append(',');
-                Decimal.append(b, f.lastWidthPx(), 2);
-            } else if (widths) {
-                b.append(" -");
+            if (widths) {
+                pairOrDash(b, f.hasEndWidths(), f.firstWidthPx(), f.lastWidthPx(), 2);
             }
             if (f.ok()) {
                 Spine p = f.pathPx();
@@ -98,6 +90,17 @@ public final class BodyFile {
             b.append('\n');
         }
         return b.toString();
+    }
+
+    /** " x,y" with {@code decimals} decimals when {@code known}, else " -". */
+    private static void pairOrDash(StringBuilder b, boolean known, double x, double y, int decimals) {
+        if (known) {
+            b.append(' ');
+            Decimal.append(b, x, decimals).append(',');
+            Decimal.append(b, y, decimals);
+        } else {
+            b.append(" -");
+        }
     }
 
     private static void header(StringBuilder b, String key, String value) {

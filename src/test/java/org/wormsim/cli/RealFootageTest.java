@@ -81,15 +81,7 @@ class RealFootageTest {
     @Test
     void broekmansJointAnglesFollowTheElegansBotKymogramWithTheAutoHead() throws Exception {
         SkeletonSeries s = broekmans();
-        Map<Integer, double[]> ref = new HashMap<>();
-        for (String line : Files.readAllLines(DATA.resolve("broekmans-omega-turn/kymogram_omega-turn.csv")).subList(1, 601)) {
-            String[] c = line.split(",");
-            double[] v = new double[24];
-            for (int j = 0; j < 24; j++) {
-                v[j] = Double.parseDouble(c[j + 1]);
-            }
-            ref.put(Integer.parseInt(c[0]), v);
-        }
+        Map<Integer, double[]> ref = Bends.elegansBotKymogram();
         List<Double> ours = new ArrayList<>();
         List<Double> reversed = new ArrayList<>();
         List<Double> theirs = new ArrayList<>();

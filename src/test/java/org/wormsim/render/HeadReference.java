@@ -69,15 +69,7 @@ final class HeadReference {
     }
 
     private static boolean broekmans(BodyRecording rec, List<BodyFrame> oriented) throws Exception {
-        Map<Integer, double[]> ref = new HashMap<>();
-        for (String line : Files.readAllLines(Path.of("data/broekmans-omega-turn/kymogram_omega-turn.csv")).subList(1, 601)) {
-            String[] c = line.split(",");
-            double[] v = new double[24];
-            for (int j = 0; j < 24; j++) {
-                v[j] = Double.parseDouble(c[j + 1]);
-            }
-            ref.put(Integer.parseInt(c[0]), v);
-        }
+        Map<Integer, double[]> ref = Bends.elegansBotKymogram();
         BodyRecording o = new BodyRecording(rec.source(), rec.frameWidthPx(), rec.frameHeightPx(), rec.roi(), rec.fps(),
                 rec.umPerPx(), rec.provenance(), oriented, rec.headTag());
         List<Double> ours = new ArrayList<>();

@@ -1,8 +1,13 @@
 package org.wormsim.skeleton;
 
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 
-/** Bend angles of centre lines and their correlation, for the tests that compare kymograms with a reference. */
+/** Bend angles of centre lines, their correlation, and a reference kymogram, for the tests that compare kymograms. */
 public final class Bends {
     private Bends() {
     }
@@ -14,6 +19,20 @@ public final class Bends {
         double bx = s.x(k + 1) - s.x(k);
         double by = s.y(k + 1) - s.y(k);
         return Math.atan2(ax * by - ay * bx, ax * bx + ay * by);
+    }
+
+    /** ElegansBot's kymogram of the Broekmans clip (data/README.md): frame → its 24 joint angles, head first, rad. */
+    public static Map<Integer, double[]> elegansBotKymogram() throws IOException {
+        Map<Integer, double[]> ref = new HashMap<>();
+        for (String line : Files.readAllLines(Path.of("data/broekmans-omega-turn/kymogram_omega-turn.csv")).subList(1, 601)) {
+            String[] c = line.split(",");
+            double[] v = new double[24];
+            for (int j = 0; j < 24; j++) {
+                v[j] = Double.parseDouble(c[j + 1]);
+            }
+            ref.put(Integer.parseInt(c[0]), v);
+        }
+        return ref;
     }
 
     /** Pearson's r of paired samples. */
