@@ -1,5 +1,10 @@
 package org.wormsim.analyzer;
 
+import org.bytedeco.javacpp.PointerScope;
+import org.bytedeco.opencv.global.opencv_core;
+import org.bytedeco.opencv.opencv_core.Mat;
+import org.bytedeco.opencv.opencv_core.Rect;
+import org.bytedeco.opencv.opencv_core.Scalar;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
@@ -16,6 +21,8 @@ import org.wormsim.skeleton.Spine;
 public final class FrameAnalyzer {
     /** Background statistics are taken on every 3rd pixel of every 3rd row of the ROI. */
     private static final int BACKGROUND_STEP = 3;
+    /** Background pixels kept around the worm's box for the stages that step along the body, px. */
+    private static final int PATCH_MARGIN = 3;
     /** How many recent centre-line lengths the relative length check looks at. */
     public static final int RECENT = 25;
     /** The relative length check starts once this many lengths are known. */
@@ -43,7 +50,8 @@ public final class FrameAnalyzer {
     public FrameAnalyzer(AnalyzerConfig config, Thresholder threshold, Box roi) {
         this.config = config;
         this.threshold = threshold;
-        this.loops = new LoopDetection(new LoopDetection.Settings(config.shape().minHoleRadiusPx()));
+        this.loops = new LoopDetection(new LoopDetection.Settings(config.shape().minHoleRadiusPx(),
+                config.shape().minRingOfBody()));
         this.thinning = new Thinning(config.thinning());
         this.ends = new EndExtension(config.ends());
         this.opening = new Opening(config.region().openingRadiusPx());
@@ -57,28 +65,33 @@ public final class FrameAnalyzer {
         return Boolean.TRUE.equals(light);
     }
 
-    /** Analyses the next frame: {@code image} is the ROI's pixels. */
+    /**
+     * Analyses the next frame: {@code image} is the ROI's pixels. All native memory the stages use
+     * for it is released before this returns (one {@link PointerScope} per frame).
+     */
     public FrameAnalysis analyze(GrayImage image) {
-        if (light == null) {
-            light = new PolarityDetection().apply(image);
-        }
-        Box full = new Box(0, 0, image.width(), image.height());
-        Background bg = Background.of(image, BACKGROUND_STEP);
-        if (light) {
-            bg = bg.inverted();
-        }
-        FrameAnalysis r = null;
-        if (previous != null) {
-            Box window = previous.grown(config.tracking().searchMarginPx(), full);
-            if (window != null && !window.equals(full)) {
-                r = inWindow(image, bg, window, full, true);
+        try (PointerScope scope = new PointerScope(); Mat roiMat = image.toMat()) {
+            if (light == null) {
+                light = new PolarityDetection().apply(roiMat);
             }
+            if (light) {
+                opencv_core.bitwise_not(roiMat, roiMat);
+            }
+            Box full = new Box(0, 0, image.width(), image.height());
+            BackgroundMap bg = BackgroundMap.of(roiMat, BACKGROUND_STEP);
+            FrameAnalysis r = null;
+            if (previous != null) {
+                Box window = previous.grown(config.tracking().searchMarginPx(), full);
+                if (window != null && !window.equals(full)) {
+                    r = inWindow(roiMat, bg, window, full, true);
+                }
+            }
+            if (r == null) {
+                r = inWindow(roiMat, bg, full, full, false);
+            }
+            previous = r.maskBox();
+            return r;
         }
-        if (r == null) {
-            r = inWindow(image, bg, full, full, false);
-        }
-        previous = r.maskBox();
-        return r;
     }
 
     /** Median of the recent lengths (every frame that got this far counts, so it follows real change); 0 until enough. */
@@ -93,56 +106,76 @@ public final class FrameAnalyzer {
     }
 
     /** The analysis within {@code window}, or null when it must be redone on the whole ROI. */
-    private FrameAnalysis inWindow(GrayImage image, Background bg, Box window, Box full, boolean mayRetry) {
-        GrayImage g = window.equals(full) ? image : image.crop(window);
-        if (light) {
-            g = g.inverted();
+    private FrameAnalysis inWindow(Mat image, BackgroundMap bg, Box window, Box full, boolean mayRetry) {
+        Mat g = window.equals(full) ? image : new Mat(image, rect(window));
+        LargestRegion.Region worm;
+        Mat levels = bg.levels(window);
+        try (Mat bin = threshold.apply(g, levels, bg.sigma()); Mat open = opening.apply(bin)) {
+            worm = largest.apply(open);
         }
-        BinaryImage worm = largest.apply(opening.apply(threshold.apply(g, bg)));
-        int area = worm.count();
-        if (area < config.region().minAreaPx()) {
+        if (worm == null || worm.area() < config.region().minAreaPx()) {
             return mayRetry ? null : FrameAnalysis.none(FrameStatus.NO_WORM);
         }
-        BinaryImage filled = holes.apply(worm);
-        Box b = filled.bounds();
+        Box b = worm.box();
         Box inRoi = b.shifted(window.x(), window.y());
         boolean atRoiEdge = inRoi.x() == 0 || inRoi.y() == 0 || inRoi.right() == full.w() || inRoi.bottom() == full.h();
         boolean atWindowEdge = b.x() == 0 || b.y() == 0 || b.right() == window.w() || b.bottom() == window.h();
         if (mayRetry && atWindowEdge && !atRoiEdge) {
             return null;
         }
-        BinaryImage mask = filled.crop(b);
-        int filledArea = filled.count();
+        Mat filled = holes.apply(worm.mask());
+        int filledArea = opencv_core.countNonZero(filled);
         if (filledArea > config.region().maxAreaFraction() * full.w() * full.h()) {
-            return new FrameAnalysis(FrameStatus.NO_WORM, null, null, null, null);
+            return FrameAnalysis.none(FrameStatus.NO_WORM);
         }
+        BinaryImage mask = BinaryImage.of(filled);
         if (atRoiEdge) {
-            return new FrameAnalysis(FrameStatus.TOUCHES_BORDER, null, inRoi, mask, null);
+            return new FrameAnalysis(FrameStatus.TOUCHES_BORDER, inRoi, mask, null);
         }
-        if (filledArea != area && loops.apply(worm, filled)) {
-            return new FrameAnalysis(FrameStatus.LOOP, null, inRoi, mask, null);
+        if (filledArea != worm.area() && loops.apply(worm.mask(), filled)) {
+            return new FrameAnalysis(FrameStatus.LOOP, inRoi, mask, null);
         }
-        BinaryImage skel = thinning.apply(mask);
-        EndpointPruning.Result p = pruning.apply(skel);
+        BinaryImage skel;
+        EndpointPruning.Result p;
+        try (Mat thin = thinning.apply(filled)) {
+            skel = BinaryImage.of(thin);
+            p = pruning.apply(skel);
+        }
         if (p.status() != FrameStatus.OK) {
-            return new FrameAnalysis(p.status(), null, inRoi, mask, skel);
+            return new FrameAnalysis(p.status(), inRoi, mask, skel);
         }
         Spine local = p.path();
         double len = local.length();
         double width = filledArea / Math.max(1, len);
         if (len < config.shape().minLengthPx() || len < config.shape().minLengthPerWidth() * width) {
-            return new FrameAnalysis(FrameStatus.TOO_SHORT, null, inRoi, mask, skel);
+            return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, skel);
         }
         boolean shortCut = len < config.shape().minLengthOfRecent() * recentMedian();
         recent[recentCount++ % RECENT] = len;
         if (shortCut) {
-            return new FrameAnalysis(FrameStatus.TOO_SHORT, null, inRoi, mask, skel);
+            return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, skel);
         }
-        double[] xy = ends.apply(local, mask).toArray();
+        Box patchBox = b.grown(PATCH_MARGIN, new Box(0, 0, window.w(), window.h()));
+        int ox = b.x() - patchBox.x();
+        int oy = b.y() - patchBox.y();
+        WormPatch patch;
+        try (Mat padded = new Mat(patchBox.h(), patchBox.w(), opencv_core.CV_8UC1, new Scalar(0.0));
+                Mat inner = new Mat(padded, new Rect(ox, oy, b.w(), b.h())); Mat grayBox = new Mat(g, rect(patchBox));
+                Mat levelBox = new Mat(levels, rect(patchBox))) {
+            filled.copyTo(inner);
+            patch = WormPatch.of(padded, grayBox, levelBox);
+        }
+        Spine extended = ends.apply(local.translated(ox, oy), patch);
+        double[] widths = EndWidths.of(extended, patch);
+        double[] xy = extended.toArray();
         for (int i = 0; i < xy.length; i += 2) {
-            xy[i] += inRoi.x() + roi.x();
-            xy[i + 1] += inRoi.y() + roi.y();
+            xy[i] += patchBox.x() + window.x() + roi.x();
+            xy[i + 1] += patchBox.y() + window.y() + roi.y();
         }
-        return new FrameAnalysis(FrameStatus.OK, Spine.of(xy), inRoi, mask, skel);
+        return new FrameAnalysis(FrameStatus.OK, Spine.of(xy), inRoi, mask, skel, widths);
+    }
+
+    private static Rect rect(Box b) {
+        return new Rect(b.x(), b.y(), b.w(), b.h());
     }
 }

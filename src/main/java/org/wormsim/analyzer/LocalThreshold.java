@@ -1,27 +1,46 @@
 package org.wormsim.analyzer;
 
+import org.bytedeco.opencv.global.opencv_core;
+import org.bytedeco.opencv.global.opencv_imgproc;
+import org.bytedeco.opencv.opencv_core.Mat;
+import org.bytedeco.opencv.opencv_core.MatExpr;
+import org.bytedeco.opencv.opencv_core.Point;
+import org.bytedeco.opencv.opencv_core.Size;
 import org.wormsim.model.ConfigException;
 
 /**
  * The 3×3 local rule of docs/ANALYZER.md, after the original WormAnalyzer: a pixel is worm when its 3×3
  * neighbourhood is darker than the estimated background, or when the neighbourhood's intensity
  * standard deviation is high compared with the image's noise level while its mean lies below the
- * background (an edge on the dark side). Background B and noise σ come from {@link Background}
- * (median and 1.4826 × median absolute deviation), σ floored at {@code minNoise}.
+ * background (an edge on the dark side). The background level B at each pixel and the noise σ come
+ * from {@link BackgroundMap}, σ floored at {@code minNoise}.
  * Formally, with m, s the mean and standard deviation of the 3×3 neighbourhood:
- * worm ⇔ m &lt; B − darkSigmas·σ ∨ (s &gt; edgeSigmas·σ ∧ m &lt; B).
+ * worm ⇔ m &lt; B − max(darkSigmas·σ, minDarkContrast·C) ∨ (s &gt; edgeSigmas·σ ∧ m &lt; B), where C is
+ * the window's contrast, the mean of B minus the darkest m (the worm's body when there is one): a
+ * faint dark structure of the agar, such as the track a worm leaves (Broekmans clip: 60–100 gray
+ * levels below a field of 218, the body 180 below), passes a noise-based limit once the noise is
+ * measured without the illumination's unevenness, and would join the tail; a fraction of the
+ * worm's own contrast keeps it out.
+ * On OpenCV: m and the mean of v² by {@code boxFilter} / {@code sqrBoxFilter} (32-bit float; pixels
+ * beyond the image's edge repeat the edge, a view into a larger image sees its true neighbours),
+ * s² = mean(v²) − m², the three comparisons by {@code compare} and combined bitwise.
  */
 public final class LocalThreshold implements Thresholder {
     /**
      * @param darkSigmas how many noise σ below the background a neighbourhood mean must lie, &gt; 0
      * @param edgeSigmas neighbourhood standard deviation, in noise σ, that marks an edge, &gt; 0
      * @param minNoise floor of the noise estimate, gray levels, &gt; 0
+     * @param minDarkContrast fraction of the window's contrast a neighbourhood mean must lie below
+     *     the background for the dark term, in [0, 1)
      */
-    public record Settings(double darkSigmas, double edgeSigmas, double minNoise) {
+    public record Settings(double darkSigmas, double edgeSigmas, double minNoise, double minDarkContrast) {
         public Settings {
             positive("darkSigmas", darkSigmas);
             positive("edgeSigmas", edgeSigmas);
             positive("minNoise", minNoise);
+            if (!(minDarkContrast >= 0 && minDarkContrast < 1)) {
+                throw new ConfigException("minDarkContrast", "must be in [0, 1), got " + minDarkContrast);
+            }
         }
     }
 
@@ -32,55 +51,28 @@ public final class LocalThreshold implements Thresholder {
     }
 
     @Override
-    public BinaryImage apply(GrayImage img, Background bg) {
-        int w = img.width();
-        int h = img.height();
-        byte[] p = img.raw();
-        int median = bg.median();
-        double sigma = Math.max(settings.minNoise(), bg.sigma());
-        double dark = median - settings.darkSigmas() * sigma;
+    public Mat apply(Mat img, Mat levels, double noise) {
+        double sigma = Math.max(settings.minNoise(), noise);
         double edgeVar = Math.pow(settings.edgeSigmas() * sigma, 2);
-        // with S, Q the sum of v and v² over the n pixels of the neighbourhood (n = 9 inside):
-        // m < dark ⇔ S < n·dark;  s² > edgeVar ⇔ n·Q − S² > n²·edgeVar;  m < B ⇔ S < n·B
-        double[] darkN = new double[10];
-        double[] varN = new double[10];
-        for (int n = 1; n <= 9; n++) {
-            darkN[n] = n * dark;
-            varN[n] = (double) n * n * edgeVar;
-        }
-        boolean[] out = new boolean[w * h];
-        int[] cs = new int[w];
-        int[] cs2 = new int[w];
-        for (int y = 0; y < h; y++) {
-            int y0 = Math.max(0, y - 1);
-            int y1 = Math.min(h - 1, y + 1);
-            int rowsN = y1 - y0 + 1;
-            for (int x = 0; x < w; x++) {
-                int s = 0;
-                int s2 = 0;
-                for (int i = y0 * w + x; i <= y1 * w + x; i += w) {
-                    int v = p[i] & 0xFF;
-                    s += v;
-                    s2 += v * v;
-                }
-                cs[x] = s;
-                cs2[x] = s2;
-            }
-            int row = y * w;
-            for (int x = 0; x < w; x++) {
-                int x0 = x > 0 ? x - 1 : 0;
-                int x1 = x < w - 1 ? x + 1 : w - 1;
-                int s = 0;
-                long s2 = 0;
-                for (int xx = x0; xx <= x1; xx++) {
-                    s += cs[xx];
-                    s2 += cs2[xx];
-                }
-                int n = rowsN * (x1 - x0 + 1);
-                out[row + x] = s < darkN[n] || ((double) n * s2 - (double) s * s > varN[n] && s < n * median);
+        Mat out = new Mat();
+        try (Mat mean = new Mat(); Mat sq = new Mat(); Mat m2 = new Mat(); Mat dark = new Mat(); Size k = new Size(3, 3);
+                Point anchor = new Point(-1, -1)) {
+            opencv_imgproc.boxFilter(img, mean, opencv_core.CV_32F, k, anchor, true, opencv_core.BORDER_REPLICATE);
+            double[] darkest = new double[1];
+            opencv_core.minMaxLoc(mean, darkest, null, null, null, null);
+            double contrast = opencv_core.mean(levels).get(0) - darkest[0];
+            levels.convertTo(dark, -1, 1, -Math.max(settings.darkSigmas() * sigma, settings.minDarkContrast() * contrast));
+            opencv_imgproc.sqrBoxFilter(img, sq, opencv_core.CV_32F, k, anchor, true, opencv_core.BORDER_REPLICATE);
+            opencv_core.multiply(mean, mean, m2);
+            opencv_core.subtract(sq, m2, sq);
+            try (MatExpr darkE = opencv_core.lessThan(mean, dark); MatExpr edgeE = opencv_core.greaterThan(sq, edgeVar);
+                    MatExpr belowE = opencv_core.lessThan(mean, levels); Mat isDark = darkE.asMat();
+                    Mat isEdge = edgeE.asMat(); Mat isBelow = belowE.asMat()) {
+                opencv_core.bitwise_and(isEdge, isBelow, isEdge);
+                opencv_core.bitwise_or(isDark, isEdge, out);
             }
         }
-        return BinaryImage.wrap(w, h, out);
+        return out;
     }
 
     static void positive(String field, double v) {

@@ -1,15 +1,23 @@
 package org.wormsim.analyzer;
 
-/** Binarizes a gray image with a dark worm on a lighter field: set pixels are worm candidates. */
+import org.bytedeco.opencv.opencv_core.Mat;
+
+/** Binarizes a gray image with a dark worm on a lighter field: set pixels (255) are worm candidates. */
 public interface Thresholder {
     /**
-     * @param image the pixels to classify
-     * @param background the field's level and noise, estimated on a larger area than {@code image}
+     * @param image the 8-bit pixels to classify (may be a view into a larger Mat)
+     * @param levels the field's local gray level at each pixel of {@code image} (32-bit float, same size),
+     *     estimated on a larger area than {@code image} ({@link BackgroundMap})
+     * @param sigma the field's noise around those levels, gray levels
+     * @return a new 8-bit Mat of the same size, 255 for worm and 0 elsewhere; the caller closes it
      */
-    BinaryImage apply(GrayImage image, Background background);
+    Mat apply(Mat image, Mat levels, double sigma);
 
-    /** Classifies {@code image} with its own background estimate. */
-    default BinaryImage apply(GrayImage image) {
-        return apply(image, Background.of(image, 1));
+    /** Classifies {@code image} against its own background map. */
+    default Mat apply(Mat image) {
+        try (BackgroundMap bg = BackgroundMap.of(image, 1); Mat levels = bg.levels(new Box(0, 0, image.cols(),
+                image.rows()))) {
+            return apply(image, levels, bg.sigma());
+        }
     }
 }

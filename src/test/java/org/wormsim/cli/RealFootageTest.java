@@ -15,6 +15,7 @@ import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.io.BodyFile;
 import org.wormsim.io.SkeletonFile;
+import org.wormsim.skeleton.Bends;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
@@ -40,8 +41,8 @@ class RealFootageTest {
     }
 
     /**
-     * Broekmans left panel, frames 0–180, analysed with the default settings, auto-tagged and cut
-     * into 25 equal pieces, once.
+     * Broekmans left panel, frames 0–180, analysed with the default settings (stage motion: auto),
+     * auto-tagged and cut into 25 equal pieces, once.
      */
     private SkeletonSeries broekmans() {
         if (broekmans == null) {
@@ -51,29 +52,6 @@ class RealFootageTest {
             broekmansSkeletons = shared.resolve("broekmans/sk");
         }
         return broekmans;
-    }
-
-    private static double pearson(List<Double> a, List<Double> b) {
-        int n = a.size();
-        double ma = a.stream().mapToDouble(Double::doubleValue).sum() / n;
-        double mb = b.stream().mapToDouble(Double::doubleValue).sum() / n;
-        double sab = 0;
-        double saa = 0;
-        double sbb = 0;
-        for (int i = 0; i < n; i++) {
-            sab += (a.get(i) - ma) * (b.get(i) - mb);
-            saa += (a.get(i) - ma) * (a.get(i) - ma);
-            sbb += (b.get(i) - mb) * (b.get(i) - mb);
-        }
-        return sab / Math.sqrt(saa * sbb);
-    }
-
-    private static double bend(Spine s, int k) {
-        double ax = s.x(k) - s.x(k - 1);
-        double ay = s.y(k) - s.y(k - 1);
-        double bx = s.x(k + 1) - s.x(k);
-        double by = s.y(k + 1) - s.y(k);
-        return Math.atan2(ax * by - ay * bx, ax * bx + ay * by);
     }
 
     private static SkeletonSeries pipeline(Path dir, String... analyzeArgs) {
@@ -103,15 +81,7 @@ class RealFootageTest {
     @Test
     void broekmansJointAnglesFollowTheElegansBotKymogramWithTheAutoHead() throws Exception {
         SkeletonSeries s = broekmans();
-        Map<Integer, double[]> ref = new HashMap<>();
-        for (String line : Files.readAllLines(DATA.resolve("broekmans-omega-turn/kymogram_omega-turn.csv")).subList(1, 601)) {
-            String[] c = line.split(",");
-            double[] v = new double[24];
-            for (int j = 0; j < 24; j++) {
-                v[j] = Double.parseDouble(c[j + 1]);
-            }
-            ref.put(Integer.parseInt(c[0]), v);
-        }
+        Map<Integer, double[]> ref = Bends.elegansBotKymogram();
         List<Double> ours = new ArrayList<>();
         List<Double> reversed = new ArrayList<>();
         List<Double> theirs = new ArrayList<>();
@@ -120,16 +90,16 @@ class RealFootageTest {
                 continue;
             }
             for (int j = 1; j <= 24; j++) {
-                ours.add(bend(f.spine(), j));
-                reversed.add(-bend(f.spine().reversed(), j));
+                ours.add(Bends.bend(f.spine(), j));
+                reversed.add(-Bends.bend(f.spine().reversed(), j));
                 theirs.add(ref.get(f.index())[j - 1]);
             }
         }
 
         // ElegansBot's angles have our sign (both from image coordinates, same turning sense): a
         // mirrored bend would correlate near −0.9 and must fail
-        double r = pearson(ours, theirs);
-        double rFlipped = Math.abs(pearson(reversed, theirs));
+        double r = Bends.pearson(ours, theirs);
+        double rFlipped = Math.abs(Bends.pearson(reversed, theirs));
 
         assertTrue(s.okCount() >= 170, "skeletons in " + s.okCount() + " of 181 frames");
         assertTrue(r >= 0.8, "joint-angle correlation " + r);
@@ -138,17 +108,21 @@ class RealFootageTest {
     }
 
     /**
-     * The camera follows the Broekmans worm, so in image coordinates its centroid barely moves; with
-     * stage motion measured (phase correlation of the background) the skeletons are on the plate and
-     * the worm crawls (measured: net 8 px in the image, 236 px on the plate over 5.6 s).
+     * The camera follows the Broekmans worm, so in image coordinates its centroid barely moves;
+     * {@code analyze} sees the background move in the first 2 s and measures the stage motion
+     * without being asked (phase correlation of the background), so the skeletons are on the plate
+     * and the worm crawls (measured: net 8 px in the image, 236 px on the plate over 5.6 s).
      */
     @Test
-    void stageMotionPutsTheBroekmansWormOnThePlate(@TempDir Path dir) throws Exception {
-        SkeletonSeries image = broekmans();
-        SkeletonSeries plate = pipeline(dir, DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi").toString(),
-                "--roi", "25,61,691,515", "--frames", "0:180", "--stage-motion");
+    void stageMotionIsMeasuredUnaskedAndPutsTheBroekmansWormOnThePlate(@TempDir Path dir) throws Exception {
+        SkeletonSeries plate = broekmans();
+        SkeletonSeries image = pipeline(dir, DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi").toString(),
+                "--roi", "25,61,691,515", "--frames", "0:180", "--stage-motion", "off");
 
         assertTrue(plate.provenance().get("frame_of_reference").startsWith("plate"));
+        assertTrue(BodyFile.readHeader(shared.resolve("broekmans/body/Video_S1_omega_turn.body.txt")).get("stage_motion")
+                .startsWith("stage motion measured (auto"), "the body file says why");
+        assertTrue(image.provenance().get("frame_of_reference").startsWith("image"));
         double inImage = netDisplacement(image);
         double onPlate = netDisplacement(plate);
         assertTrue(inImage < 30, "camera follows the worm: " + inImage + " px in the image");
