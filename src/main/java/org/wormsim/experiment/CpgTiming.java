@@ -40,7 +40,7 @@ final class CpgTiming implements Experiment {
                 s.put("clock_frequency_hz", 1000 / (lambda * dt));
                 Cpg cpg = new Cpg(lambda, dt, base.cpg().weights(), base.cpg().direction(), base.cpg().reversals());
                 v.add(new Variant("λ " + (int) lambda + ", Δt " + (int) dt + " ms", s,
-                        new WormConfig(base.body(), base.muscles(), base.environment(), cpg, base.numerics())));
+                        base.withCpg(cpg)));
             }
         }
         return v;

@@ -56,14 +56,14 @@ final class TailWhip implements Experiment {
     }
 
     private static WormConfig withWeights(WormConfig c, List<Double> w) {
-        return new WormConfig(c.body(), c.muscles(), c.environment(), c.cpg().withWeights(w), c.numerics());
+        return c.withCpg(c.cpg().withWeights(w));
     }
 
     /** Mass ×100 and gravity ÷100: inertia ×100, every weight (normal force) unchanged. */
     private static WormConfig heavier(WormConfig c) {
         Body b = new Body(c.body().massKg() * INERTIA_FACTOR, c.body().segments());
         Environment e = c.environment().withGravity(c.environment().gravityMPerS2() / INERTIA_FACTOR);
-        return new WormConfig(b, c.muscles(), e, c.cpg(), c.numerics());
+        return new WormConfig(b, c.muscles(), e, c.cpg(), c.controller(), c.numerics());
     }
 
     @Override

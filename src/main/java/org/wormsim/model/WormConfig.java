@@ -1,24 +1,32 @@
 package org.wormsim.model;
 
 /**
- * Everything that defines a simulated worm and its run: body, muscles, environment, controller and
- * numerics. Cross-field rules are checked here (one CPG weight per joint).
+ * Everything that defines a simulated worm and its run: body, muscles, environment, CPG, controller
+ * choice and numerics. Cross-field rules are checked here (one CPG weight per joint; the
+ * proprioceptive head leaves body units).
  */
-public record WormConfig(Body body, Muscles muscles, Environment environment, Cpg cpg, Numerics numerics) {
+public record WormConfig(Body body, Muscles muscles, Environment environment, Cpg cpg, ControllerChoice controller,
+        Numerics numerics) {
     public WormConfig {
         Check.present("body", body);
         Check.present("muscles", muscles);
         Check.present("environment", environment);
         Check.present("cpg", cpg);
+        Check.present("controller", controller);
         Check.present("numerics", numerics);
         if (cpg.weights().size() != body.jointCount()) {
             throw new ConfigException("cpg.weights", "needs one weight per joint (" + body.jointCount()
                     + "), got " + cpg.weights().size());
         }
+        Proprioception p = controller.proprioceptive();
+        if (p.headJoints() >= body.jointCount()) {
+            throw new ConfigException("controller.proprioceptive.headJoints",
+                    "must be fewer than the joints (" + body.jointCount() + "), got " + p.headJoints());
+        }
     }
 
     public WormConfig withNumerics(Numerics n) {
-        return new WormConfig(body, muscles, environment, cpg, n);
+        return new WormConfig(body, muscles, environment, cpg, controller, n);
     }
 
     public WormConfig withFriction(Friction f) {
@@ -26,6 +34,14 @@ public record WormConfig(Body body, Muscles muscles, Environment environment, Cp
     }
 
     public WormConfig withEnvironment(Environment e) {
-        return new WormConfig(body, muscles, e, cpg, numerics);
+        return new WormConfig(body, muscles, e, cpg, controller, numerics);
+    }
+
+    public WormConfig withCpg(Cpg c) {
+        return new WormConfig(body, muscles, environment, c, controller, numerics);
+    }
+
+    public WormConfig withController(ControllerChoice c) {
+        return new WormConfig(body, muscles, environment, cpg, c, numerics);
     }
 }

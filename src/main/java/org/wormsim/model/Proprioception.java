@@ -1,0 +1,25 @@
+package org.wormsim.model;
+
+/**
+ * Parameters of the proprioceptive controller (docs/MODEL.md §4.1, after Boyle, Berri &amp; Cohen
+ * 2012). Motor weights are the CPG's ({@code cpg.weights}, Table 3).
+ *
+ * @param headJoints H, the head joints (1 … H) whose summed D/V bend the head oscillator senses
+ *     and which it drives, ≥ 1
+ * @param headThresholdRad θ_h, summed head bend at which the head switches side, rad, &gt; 0
+ * @param receptiveJoints R, how many joints just anterior to a body unit it senses (mean bend), ≥ 1
+ * @param bodyThresholdRad θ_b, mean anterior bend at which a body unit switches side, rad, &gt; 0
+ * @param muscleTimeConstantMs τ_m, first-order lag of each muscle's activation behind its motor
+ *     neuron, ms, &gt; 0
+ */
+public record Proprioception(int headJoints, int headSensedJoints, double headThresholdRad, int receptiveJoints,
+        double bodyThresholdRad, double muscleTimeConstantMs) {
+    public Proprioception {
+        Check.positive("headJoints", headJoints);
+        Check.positive("headSensedJoints", headSensedJoints);
+        Check.positive("headThresholdRad", headThresholdRad);
+        Check.positive("receptiveJoints", receptiveJoints);
+        Check.positive("bodyThresholdRad", bodyThresholdRad);
+        Check.positive("muscleTimeConstantMs", muscleTimeConstantMs);
+    }
+}
