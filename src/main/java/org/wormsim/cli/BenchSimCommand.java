@@ -8,7 +8,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import org.wormsim.control.CpgController;
+import org.wormsim.control.Controller;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.InputException;
 import org.wormsim.model.WormConfig;
@@ -66,7 +66,7 @@ public final class BenchSimCommand implements Callable<Integer> {
         ThreadMXBean mx = ManagementFactory.getThreadMXBean();
         long cpu0 = mx.getCurrentThreadCpuTime();
         long wall0 = System.nanoTime();
-        try (Simulation sim = new Simulation(Physics.create(cfg), new CpgController(cfg.cpg()), cfg.numerics())) {
+        try (Simulation sim = new Simulation(Physics.create(cfg), Controller.of(cfg, 0), cfg.numerics())) {
             sim.advanceTo(s);
         }
         return new double[] {(System.nanoTime() - wall0) / 1e9, (mx.getCurrentThreadCpuTime() - cpu0) / 1e9};

@@ -7,7 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import org.wormsim.control.CpgController;
+import org.wormsim.control.Controller;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.InputException;
 import org.wormsim.model.WormConfig;
@@ -78,7 +78,7 @@ public final class RenderCommand implements Callable<Integer> {
         WormConfig cfg = model.load();
         var settings = new MicroscopeClip.Settings(seconds, fps, size.width(), size.height(), umPerPx, drift, seed);
         MicroscopeClip.Result r;
-        try (Simulation sim = new Simulation(Physics.create(cfg), new CpgController(cfg.cpg()), cfg.numerics())) {
+        try (Simulation sim = new Simulation(Physics.create(cfg), Controller.of(cfg, 0), cfg.numerics())) {
             VideoSink video = new VideoSink(out, size.width(), size.height(), fps);
             try {
                 PrintWriter err = spec.commandLine().getErr();

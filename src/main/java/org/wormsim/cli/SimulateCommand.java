@@ -9,7 +9,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Random;
 import java.util.concurrent.Callable;
-import org.wormsim.control.CpgController;
+import org.wormsim.control.Controller;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.InputException;
 import org.wormsim.model.WormConfig;
@@ -71,7 +71,7 @@ public final class SimulateCommand implements Callable<Integer> {
         double phase = seed == null ? 0.0 : 2 * Math.PI * new Random(seed).nextDouble();
         PrintWriter err = spec.commandLine().getErr();
         Recording rec;
-        try (Simulation sim = new Simulation(Physics.create(cfg), new CpgController(cfg.cpg(), phase), cfg.numerics());
+        try (Simulation sim = new Simulation(Physics.create(cfg), Controller.of(cfg, phase), cfg.numerics());
              ProgressBar bar = ProgressBar.onTerminal(err, "simulate")) {
             rec = new SkeletonRecorder(seconds, fps).run(sim, seconds > 3 ? bar : f -> { });
         }

@@ -4,7 +4,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
-import org.wormsim.control.CpgController;
+import org.wormsim.control.Controller;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.InputException;
 import org.wormsim.model.WormConfig;
@@ -33,7 +33,7 @@ public final class ViewCommand implements Callable<Integer> {
     @Override
     public Integer call() throws InterruptedException {
         WormConfig cfg = model.load();
-        try (Simulation sim = new Simulation(Physics.create(cfg), new CpgController(cfg.cpg()), cfg.numerics());
+        try (Simulation sim = new Simulation(Physics.create(cfg), Controller.of(cfg, 0), cfg.numerics());
                 WormViewer v = WormViewer.open(sim, cfg.body(), size.width(), size.height())) {
             v.awaitClosed();
         } catch (GlUnavailableException e) {

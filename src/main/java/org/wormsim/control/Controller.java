@@ -2,6 +2,7 @@ package org.wormsim.control;
 
 import org.wormsim.model.BodyState;
 import org.wormsim.model.MuscleActivations;
+import org.wormsim.model.WormConfig;
 
 /**
  * Turns time and body state into muscle activations. Called at the control rate with
@@ -15,4 +16,18 @@ public interface Controller {
      * @return activation of every muscle cell
      */
     MuscleActivations update(double timeS, BodyState state);
+
+    /**
+     * A fresh controller of the kind {@code config.controller()} names.
+     *
+     * @param phaseRad the CPG's head phase at the start, rad (a seeded run's); the proprioceptive
+     *     controller has no clock and ignores it
+     */
+    static Controller of(WormConfig config, double phaseRad) {
+        return switch (config.controller().kind()) {
+            case CPG -> new CpgController(config.cpg(), phaseRad);
+            case PROPRIOCEPTIVE -> new ProprioceptiveController(config.controller().proprioceptive(),
+                    config.cpg().weights());
+        };
+    }
 }

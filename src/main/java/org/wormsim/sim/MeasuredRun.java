@@ -5,7 +5,7 @@ import java.lang.management.ThreadMXBean;
 import java.util.List;
 import java.util.Map;
 import java.util.function.Function;
-import org.wormsim.control.CpgController;
+import org.wormsim.control.Controller;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.model.WormConfig;
@@ -16,7 +16,7 @@ import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 
 /**
- * Runs a worm headless under its CPG and measures it the way a filmed worm is measured: the
+ * Runs a worm headless under its controller and measures it the way a filmed worm is measured: the
  * skeletons recorded at a fixed frame rate ({@link SkeletonRecorder}) after a warm-up go through
  * {@link FeatureExtractor}, the one implementation of every feature. Used by the fit, the
  * experiments and the tests, so that every figure of a gait comes from the same code.
@@ -74,7 +74,7 @@ public final class MeasuredRun {
         long cpu0 = mx.getCurrentThreadCpuTime();
         long wall0 = System.nanoTime();
         Recording rec;
-        try (Simulation sim = new Simulation(engine.apply(config), new CpgController(config.cpg(), plan.phaseRad()),
+        try (Simulation sim = new Simulation(engine.apply(config), Controller.of(config, plan.phaseRad()),
                 config.numerics())) {
             rec = new SkeletonRecorder(plan.seconds(), plan.fps()).run(sim, f -> { });
         }
