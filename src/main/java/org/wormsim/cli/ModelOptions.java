@@ -11,12 +11,17 @@ import picocli.CommandLine.Option;
 /**
  * The model options every command that builds a worm shares: the embedded defaults
  * ({@code resources/model.json}), then {@code --preset}, then {@code --engine} (its engine, step and
- * control interval), then {@code --config}, then each {@code --set}.
+ * control interval), then {@code --config}, then {@code --controller}, then each {@code --set}.
  */
 final class ModelOptions {
     /** The engines a user picks by name; each brings its measured numerics ({@code resources/engines/}). */
     enum EngineChoice {
         planar, ode
+    }
+
+    /** The controllers a user picks by name (config key {@code controller.kind}). */
+    enum ControllerName {
+        cpg, proprioceptive
     }
 
     @Option(names = "--preset", paramLabel = "NAME",
@@ -28,6 +33,11 @@ final class ModelOptions {
             description = "planar (default: fast, in the agar plane) or ode (full 3D on ode4j: lifting, rolling), "
                     + "each with its measured step; --set numerics.stepMs=... still overrides it.")
     private EngineChoice engine;
+
+    @Option(names = "--controller", paramLabel = "KIND",
+            description = "cpg (default: the clock-driven pattern generator) or proprioceptive (the rhythm from "
+                    + "the body's own bending); sets controller.kind.")
+    private ControllerName controller;
 
     @Option(names = "--config", paramLabel = "FILE", description = "JSON file overriding any subset of the model.")
     private Path config;
@@ -41,7 +51,12 @@ final class ModelOptions {
 
     /** The merged model tree before binding (a fit's base). */
     ObjectNode tree() {
-        return ConfigLoader.model().tree(preset, engine == null ? null : engine.name(), config, sets);
+        List<String> all = new ArrayList<>();
+        if (controller != null) {
+            all.add("controller.kind=" + controller.name());
+        }
+        all.addAll(sets);
+        return ConfigLoader.model().tree(preset, engine == null ? null : engine.name(), config, all);
     }
 
     /**
@@ -71,6 +86,9 @@ final class ModelOptions {
         }
         if (config != null) {
             b.append(b.length() > 0 ? " " : "").append("--config ").append(config);
+        }
+        if (controller != null) {
+            b.append(b.length() > 0 ? " " : "").append("--controller ").append(controller);
         }
         for (String s : sets) {
             b.append(b.length() > 0 ? " " : "").append("--set ").append(s);
