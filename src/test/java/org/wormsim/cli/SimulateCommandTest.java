@@ -162,4 +162,25 @@ class SimulateCommandTest {
         assertEquals("ODE_3D", run.at("/options/engine").asText());
         assertTrue(run.at("/solver/physicsSteps").asLong() >= 48, run.toString());
     }
+
+    /** {@code --controller proprioceptive} is recorded in the run's config and drives the worm. */
+    @Test
+    void controllerOptionSelectsTheProprioceptiveControllerAndRecordsIt() throws Exception {
+        Path prop = dir.resolve("prop");
+        Path cpg = dir.resolve("cpg");
+        CliRun r = CliRun.of("simulate", "--controller", "proprioceptive", "--seconds", "2", "--quiet", "--out",
+                prop.toString());
+        assertEquals(0, r.exit(), r.err());
+        assertEquals(0, CliRun.of("simulate", "--seconds", "2", "--quiet", "--out", cpg.toString()).exit());
+        var config = org.wormsim.io.Json.mapper().readTree(prop.resolve("config.json").toFile());
+        assertEquals("PROPRIOCEPTIVE", config.at("/controller/kind").asText());
+        assertFalse(Files.readString(prop.resolve("worm.skeleton.csv")).equals(Files.readString(cpg.resolve("worm.skeleton.csv"))),
+                "the proprioceptive worm moves differently from the CPG's");
+    }
+
+    @Test
+    void unknownControllerIsAUsageError() {
+        assertUsageError(CliRun.of("simulate", "--controller", "clockwork", "--out", dir.resolve("r").toString()),
+                "--controller");
+    }
 }

@@ -1,0 +1,76 @@
+package org.wormsim.sim;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.wormsim.features.ClipFeatures;
+import org.wormsim.io.ConfigLoader;
+import org.wormsim.model.WormConfig;
+
+/**
+ * Gait adaptation from water to stiffer media (docs/MODEL.md §4.1), measured as a filmed worm is
+ * (MeasuredRun: planar engine, 25 fps, the feature extractor) over 10 s after a 3 s start. The
+ * proprioceptive worm's frequency and wavelength fall as the medium's viscosity grows, as real
+ * worms' do (Fang-Yen et al. 2010: ≈ 1.7–2 Hz and ≈ 1.5 body lengths in buffer); the clock-driven
+ * CPG keeps its frequency 1/(λΔt) in every medium, so the adaptation comes from the feedback.
+ */
+class GaitAdaptationTest {
+    /** Viscosities, mPa·s: water, then glycerol–water-like fluids a decade or half a decade apart. */
+    private static final double[] VISCOSITIES_MPAS = {1, 10, 30, 100, 300};
+    /** The extractor's frequency resolution on such runs (docs: "within the extractor's 1 %"). */
+    private static final double EXTRACTOR_TOLERANCE = 0.01;
+    private static final MeasuredRun.Plan PLAN = new MeasuredRun.Plan(13, 3, 25, 0);
+
+    private static ClipFeatures measure(WormConfig c) {
+        MeasuredRun.Result r = MeasuredRun.run(c, PLAN);
+        assertTrue(r.complete(), () -> String.valueOf(r.recording().failure()));
+        return r.features();
+    }
+
+    private static List<ClipFeatures> series(String controller) {
+        List<ClipFeatures> out = new ArrayList<>();
+        for (double eta : VISCOSITIES_MPAS) {
+            out.add(measure(FluidDragForTests.inFluid(eta, "controller.kind=" + controller)));
+        }
+        return out;
+    }
+
+    private static String table(List<ClipFeatures> s) {
+        StringBuilder b = new StringBuilder();
+        for (int i = 0; i < s.size(); i++) {
+            String medium = i < VISCOSITIES_MPAS.length ? String.format("%.0f mPa·s", VISCOSITIES_MPAS[i]) : "agar";
+            b.append(String.format(" %s: %.3f Hz, %.3f L;", medium, s.get(i).frequencyHz(),
+                    s.get(i).wavelengthBodyLengths()));
+        }
+        return b.toString();
+    }
+
+    @Test
+    void proprioceptiveWormSwimsFastWithALongWaveInWaterAndBothFallWithViscosity() {
+        List<ClipFeatures> s = series("PROPRIOCEPTIVE");
+        String all = table(s);
+        assertTrue(s.get(0).frequencyHz() >= 1.2, "water frequency: " + all);
+        assertTrue(s.get(0).wavelengthBodyLengths() >= 1.2, "water wavelength: " + all);
+        for (int i = 1; i < s.size(); i++) {
+            assertTrue(s.get(i).frequencyHz() < s.get(i - 1).frequencyHz() * (1 - EXTRACTOR_TOLERANCE),
+                    "frequency must fall at " + VISCOSITIES_MPAS[i] + " mPa·s:" + all);
+            assertTrue(s.get(i).wavelengthBodyLengths() < s.get(i - 1).wavelengthBodyLengths(),
+                    "wavelength must fall at " + VISCOSITIES_MPAS[i] + " mPa·s:" + all);
+            assertTrue(s.get(i).waveDirection() > 0, "wave runs head to tail:" + all);
+        }
+    }
+
+    @Test
+    void cpgKeepsItsClockFrequencyInEveryFluidAndOnAgar() {
+        WormConfig agar = ConfigLoader.model().defaults();
+        double clock = 1 / agar.cpg().periodS();
+        List<ClipFeatures> s = series("CPG");
+        s.add(measure(agar));
+        for (ClipFeatures f : s) {
+            assertEquals(clock, f.frequencyHz(), EXTRACTOR_TOLERANCE * clock, table(s));
+        }
+    }
+}
