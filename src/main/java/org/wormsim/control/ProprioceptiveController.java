@@ -15,16 +15,16 @@ import org.wormsim.model.Proprioception;
  * Each joint k is a neural unit whose motor neurons drive one side: ventral, dorsal or (body units
  * at the start) neither; the two sides inhibit each other, so at most one is on.
  * <ul>
- * <li><b>Head</b> (joints 1 … H): a relaxation oscillator on the summed head bend
- * Θ = Σ_{j≤H} θ_j. Driving ventral, it switches to dorsal once Θ &gt; θ_h; driving dorsal, to ventral
+ * <li><b>Head</b> (joints 1 … H): a relaxation oscillator on the summed bend of the head and neck,
+ * Θ = Σ_{j≤S} θ_j (S ≥ H joints). Driving ventral, it switches to dorsal once Θ &gt; θ_h; driving dorsal, to ventral
  * once Θ &lt; −θ_h (hysteresis: between the thresholds it keeps its side).</li>
  * <li><b>Body</b> (joints k &gt; H): the unit senses the mean bend u_k of the R joints just anterior
  * to it (fewer next to the head) and switches to ventral once u_k &gt; θ_b, to dorsal once u_k &lt; −θ_b, else keeps its side;
  * so a bend made at the head is copied backwards unit by unit, a travelling wave.</li>
  * </ul>
  * The neuron output (1 on the active side, 0 on the other) drives the muscles through a first-order
- * lag: a ← a + (w_k·out − a)(1 − e^{−Δt/τ_m}) at every update Δt apart, w_k the CPG weight of the
- * joint. Left and right cells of a side get the same activation (the planar body bends only D/V).
+ * lag: all muscles are relaxed at t = 0 and at each update, Δt after the previous one (or after
+ * t = 0), a ← a + (w_k·out − a)(1 − e^{−Δt/τ_m}), w_k the CPG weight of the joint. Left and right cells of a side get the same activation (the planar body bends only D/V).
  * The units switch in head-to-tail order at each update, each reading the bends of that instant.
  */
 public final class ProprioceptiveController implements Controller {
@@ -38,7 +38,7 @@ public final class ProprioceptiveController implements Controller {
     private final Side[] sides;
     private final double[] ventral;
     private final double[] dorsal;
-    private double lastTimeS = Double.NaN;
+    private double lastTimeS;
 
     /**
      * @param p the controller's parameters
@@ -67,7 +67,7 @@ public final class ProprioceptiveController implements Controller {
         for (int k = p.headJoints(); k < sides.length; k++) {
             sides[k] = switched(sides[k], anteriorBend(state, k), p.bodyThresholdRad());
         }
-        double keep = Double.isNaN(lastTimeS) ? 0 : Math.exp(-(timeS - lastTimeS) * 1000.0 / p.muscleTimeConstantMs());
+        double keep = Math.exp(-(timeS - lastTimeS) * 1000.0 / p.muscleTimeConstantMs());
         lastTimeS = timeS;
         for (int k = 0; k < sides.length; k++) {
             ventral[k] = weights[k] * (sides[k] == Side.VENTRAL ? 1 : 0) * (1 - keep) + ventral[k] * keep;

@@ -4,10 +4,12 @@ package org.wormsim.model;
  * Parameters of the proprioceptive controller (docs/MODEL.md §4.1, after Boyle, Berri &amp; Cohen
  * 2012). Motor weights are the CPG's ({@code cpg.weights}, Table 3).
  *
- * @param headJoints H, the head joints (1 … H) whose summed D/V bend the head oscillator senses
- *     and which it drives, ≥ 1
+ * @param headJoints H, the head joints (1 … H) the head oscillator drives, ≥ 1, fewer than the joints
+ * @param headSensedJoints S, the head and neck joints (1 … S) whose summed D/V bend the head
+ *     oscillator senses, ≥ 1, at most the joints
  * @param headThresholdRad θ_h, summed head bend at which the head switches side, rad, &gt; 0
- * @param receptiveJoints R, how many joints just anterior to a body unit it senses (mean bend), ≥ 1
+ * @param receptiveJoints R, how many joints just anterior to a body unit it senses (mean bend), ≥ 1,
+ *     fewer than the joints
  * @param bodyThresholdRad θ_b, mean anterior bend at which a body unit switches side, rad, &gt; 0
  * @param muscleTimeConstantMs τ_m, first-order lag of each muscle's activation behind its motor
  *     neuron, ms, &gt; 0

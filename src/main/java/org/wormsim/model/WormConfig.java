@@ -3,7 +3,7 @@ package org.wormsim.model;
 /**
  * Everything that defines a simulated worm and its run: body, muscles, environment, CPG, controller
  * choice and numerics. Cross-field rules are checked here (one CPG weight per joint; the
- * proprioceptive head leaves body units).
+ * proprioceptive controller's fields fit in the body).
  */
 public record WormConfig(Body body, Muscles muscles, Environment environment, Cpg cpg, ControllerChoice controller,
         Numerics numerics) {
@@ -22,6 +22,14 @@ public record WormConfig(Body body, Muscles muscles, Environment environment, Cp
         if (p.headJoints() >= body.jointCount()) {
             throw new ConfigException("controller.proprioceptive.headJoints",
                     "must be fewer than the joints (" + body.jointCount() + "), got " + p.headJoints());
+        }
+        if (p.headSensedJoints() > body.jointCount()) {
+            throw new ConfigException("controller.proprioceptive.headSensedJoints",
+                    "must be at most the joints (" + body.jointCount() + "), got " + p.headSensedJoints());
+        }
+        if (p.receptiveJoints() >= body.jointCount()) {
+            throw new ConfigException("controller.proprioceptive.receptiveJoints",
+                    "must be fewer than the joints (" + body.jointCount() + "), got " + p.receptiveJoints());
         }
     }
 
