@@ -16,7 +16,7 @@ import org.wormsim.model.Proprioception;
  * at the start) neither; the two sides inhibit each other, so at most one is on.
  * <ul>
  * <li><b>Head</b> (joints 1 … H): a relaxation oscillator on the summed bend of the head and neck,
- * Θ = Σ_{j≤S} θ_j (S ≥ H joints). Driving ventral, it switches to dorsal once Θ &gt; θ_h; driving dorsal, to ventral
+ * Θ = Σ_{j≤S} θ_j. Driving ventral, it switches to dorsal once Θ &gt; θ_h; driving dorsal, to ventral
  * once Θ &lt; −θ_h (hysteresis: between the thresholds it keeps its side).</li>
  * <li><b>Body</b> (joints k &gt; H): the unit senses the mean bend u_k of the R joints just anterior
  * to it (fewer next to the head) and switches to ventral once u_k &gt; θ_b, to dorsal once u_k &lt; −θ_b, else keeps its side;

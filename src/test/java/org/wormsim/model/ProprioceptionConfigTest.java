@@ -5,6 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
 import org.wormsim.io.ConfigLoader;
 
 class ProprioceptionConfigTest {
@@ -20,21 +22,17 @@ class ProprioceptionConfigTest {
                 ConfigLoader.model().load(null, List.of("controller.kind=proprioceptive")).controller().kind());
     }
 
-    @Test
-    void outOfRangeParametersNameTheirField() {
-        String p = "controller.proprioceptive.";
-        assertEquals(p + "headThresholdRad", fieldOf(p + "headThresholdRad=0"));
-        assertEquals(p + "bodyThresholdRad", fieldOf(p + "bodyThresholdRad=-0.1"));
-        assertEquals(p + "muscleTimeConstantMs", fieldOf(p + "muscleTimeConstantMs=0"));
-        assertEquals(p + "receptiveJoints", fieldOf(p + "receptiveJoints=0"));
-        assertEquals("controller.kind", fieldOf("controller.kind=clockwork"));
+    /** Out of range, or a field larger than the 24-joint body: the error names the key. */
+    @ParameterizedTest
+    @CsvSource({"headThresholdRad, 0", "bodyThresholdRad, -0.1", "muscleTimeConstantMs, 0", "receptiveJoints, 0",
+        "headJoints, 24", "headSensedJoints, 25", "receptiveJoints, 24"})
+    void badParameterNamesItsField(String key, String value) {
+        String field = "controller.proprioceptive." + key;
+        assertEquals(field, fieldOf(field + "=" + value));
     }
 
     @Test
-    void fieldsLargerThanTheBodyAreRefused() {
-        String p = "controller.proprioceptive.";
-        assertEquals(p + "headJoints", fieldOf(p + "headJoints=24"));
-        assertEquals(p + "headSensedJoints", fieldOf(p + "headSensedJoints=25"));
-        assertEquals(p + "receptiveJoints", fieldOf(p + "receptiveJoints=24"));
+    void unknownControllerKindNamesItsField() {
+        assertEquals("controller.kind", fieldOf("controller.kind=clockwork"));
     }
 }
