@@ -19,13 +19,15 @@ import org.wormsim.model.Proprioception;
  * Θ = Σ_{j≤S} θ_j. Driving ventral, it switches to dorsal once Θ &gt; θ_h; driving dorsal, to ventral
  * once Θ &lt; −θ_h (hysteresis: between the thresholds it keeps its side).</li>
  * <li><b>Body</b> (joints k &gt; H): the unit senses the mean bend u_k of the R joints just anterior
- * to it (fewer next to the head) and switches to ventral once u_k &gt; θ_b, to dorsal once u_k &lt; −θ_b, else keeps its side;
- * so a bend made at the head is copied backwards unit by unit, a travelling wave.</li>
+ * to it (fewer next to the head) and switches to ventral once u_k &gt; θ_b, to dorsal once
+ * u_k &lt; −θ_b, else keeps its side; so a bend made at the head is copied backwards unit by unit,
+ * a travelling wave.</li>
  * </ul>
  * The neuron output (1 on the active side, 0 on the other) drives the muscles through a first-order
  * lag: all muscles are relaxed at t = 0 and at each update, Δt after the previous one (or after
- * t = 0), a ← a + (w_k·out − a)(1 − e^{−Δt/τ_m}), w_k the CPG weight of the joint. Left and right cells of a side get the same activation (the planar body bends only D/V).
- * The units switch in head-to-tail order at each update, each reading the bends of that instant.
+ * t = 0), a ← a + (w_k·out − a)(1 − e^{−Δt/τ_m}), w_k the CPG weight of the joint. Left and right
+ * cells of a side get the same activation (the planar body bends only D/V). The units switch in
+ * head-to-tail order at each update, each reading the bends of that instant.
  */
 public final class ProprioceptiveController implements Controller {
     /** Which side a unit's motor neurons drive; the other side is inhibited. */
@@ -61,7 +63,8 @@ public final class ProprioceptiveController implements Controller {
     @Override
     public MuscleActivations update(double timeS, BodyState state) {
         if (state.jointCount() != sides.length) {
-            throw new IllegalArgumentException("body has " + state.jointCount() + " joints, controller " + sides.length);
+            throw new IllegalArgumentException(
+                    "body has " + state.jointCount() + " joints, controller " + sides.length);
         }
         switchHead(state);
         for (int k = p.headJoints(); k < sides.length; k++) {

@@ -1,2 +1,2 @@
-/** Controllers that turn time and body state into muscle activations: the clock-driven CPG and the proprioceptive controller. */
+/** Controllers that turn time and body state into muscle activations: the CPG and the proprioceptive controller. */
 package org.wormsim.control;

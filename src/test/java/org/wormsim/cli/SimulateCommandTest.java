@@ -174,7 +174,8 @@ class SimulateCommandTest {
         assertEquals(0, CliRun.of("simulate", "--seconds", "2", "--quiet", "--out", cpg.toString()).exit());
         var config = org.wormsim.io.Json.mapper().readTree(prop.resolve("config.json").toFile());
         assertEquals("PROPRIOCEPTIVE", config.at("/controller/kind").asText());
-        assertFalse(Files.readString(prop.resolve("worm.skeleton.csv")).equals(Files.readString(cpg.resolve("worm.skeleton.csv"))),
+        String propSkeletons = Files.readString(prop.resolve("worm.skeleton.csv"));
+        assertFalse(propSkeletons.equals(Files.readString(cpg.resolve("worm.skeleton.csv"))),
                 "the proprioceptive worm moves differently from the CPG's");
     }
 
