@@ -12,12 +12,18 @@ import picocli.CommandLine.Option;
 /**
  * The model options every command that builds a worm shares: the embedded defaults
  * ({@code resources/model.json}), then {@code --preset}, then {@code --engine} (its engine, step and
- * control interval), then {@code --config}, then {@code --medium}, then each {@code --set}.
+ * control interval), then {@code --config}, then {@code --medium} and {@code --controller}, then each
+ * {@code --set}.
  */
 final class ModelOptions {
     /** The engines a user picks by name; each brings its measured numerics ({@code resources/engines/}). */
     enum EngineChoice {
         planar, ode
+    }
+
+    /** The controllers a user picks by name (config key {@code controller.kind}). */
+    enum ControllerName {
+        cpg, proprioceptive
     }
 
     @Option(names = "--preset", paramLabel = "NAME",
@@ -35,6 +41,11 @@ final class ModelOptions {
                     + "(swimming in a fluid of viscosity ETA mPa·s).")
     private String medium;
 
+    @Option(names = "--controller", paramLabel = "KIND",
+            description = "cpg (default: the clock-driven pattern generator) or proprioceptive (the rhythm from "
+                    + "the body's own bending); sets controller.kind.")
+    private ControllerName controller;
+
     @Option(names = "--config", paramLabel = "FILE", description = "JSON file overriding any subset of the model.")
     private Path config;
 
@@ -48,6 +59,9 @@ final class ModelOptions {
     /** The merged model tree before binding (a fit's base). */
     ObjectNode tree() {
         List<String> all = new ArrayList<>(mediumSets(medium));
+        if (controller != null) {
+            all.add("controller.kind=" + controller.name());
+        }
         all.addAll(sets);
         return ConfigLoader.model().tree(preset, engine == null ? null : engine.name(), config, all);
     }
@@ -109,6 +123,9 @@ final class ModelOptions {
         }
         if (medium != null) {
             b.append(b.length() > 0 ? " " : "").append("--medium ").append(medium);
+        }
+        if (controller != null) {
+            b.append(b.length() > 0 ? " " : "").append("--controller ").append(controller);
         }
         for (String s : sets) {
             b.append(b.length() > 0 ? " " : "").append("--set ").append(s);
