@@ -14,6 +14,7 @@ import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.analyzer.LocalThreshold;
 import org.wormsim.analyzer.Thresholder;
+import org.wormsim.batch.BatchItem;
 import org.wormsim.io.BodyFile;
 import org.wormsim.io.InputException;
 import org.wormsim.io.Version;
@@ -38,23 +39,65 @@ import org.wormsim.video.StageMotion;
  */
 final class AnalyzeClip {
     /** What became of one clip. */
-    record Outcome(Path input, boolean skipped, int frames, Map<FrameStatus, Integer> counts, Path bodyFile) {
+    record Outcome(Path input, int frames, Map<FrameStatus, Integer> counts, Path bodyFile) {
+        /** {@code INPUT: N frames: ok n, ... -> BODYFILE}. */
+        String line() {
+            StringBuilder b = new StringBuilder().append(input).append(": ").append(frames).append(" frames:");
+            String sep = " ";
+            for (FrameStatus s : FrameStatus.values()) {
+                Integer n = counts.get(s);
+                if (n != null) {
+                    b.append(sep).append(s.token()).append(' ').append(n);
+                    sep = ", ";
+                }
+            }
+            return b.append(" -> ").append(bodyFile).toString();
+        }
+    }
+
+    /** One clip of a batch: up to date when its outputs are current, run by {@link #run}. */
+    final class Item implements BatchItem {
+        private final Path input;
+        private final Path outDir;
+
+        private Item(Path input, Path outDir) {
+            this.input = input;
+            this.outDir = outDir;
+        }
+
+        @Override
+        public String id() {
+            return input.toString();
+        }
+
+        @Override
+        public boolean upToDate() throws IOException {
+            return AnalyzeClip.this.upToDate(input, outDir);
+        }
+
+        @Override
+        public String skippedLine() {
+            return input + ": up to date, skipped (" + outDir.resolve(baseName(input) + BodyFile.SUFFIX)
+                    + "; --force redoes it)";
+        }
+
+        @Override
+        public String run() throws IOException {
+            return AnalyzeClip.this.run(input, outDir).line();
+        }
     }
 
     private final AnalyzerConfig config;
     private final String settingsJson;
     private final boolean overlay;
     private final boolean wconZip;
-    private final boolean force;
     private final AnalyzeProgress progress;
 
-    AnalyzeClip(AnalyzerConfig config, String settingsJson, boolean overlay, boolean wconZip, boolean force,
-            AnalyzeProgress progress) {
+    AnalyzeClip(AnalyzerConfig config, String settingsJson, boolean overlay, boolean wconZip, AnalyzeProgress progress) {
         this.wconZip = wconZip;
         this.config = config;
         this.settingsJson = settingsJson;
         this.overlay = overlay;
-        this.force = force;
         this.progress = progress;
     }
 
@@ -71,14 +114,16 @@ final class AnalyzeClip {
                 : new LocalThreshold(c.threshold().local());
     }
 
+    /** This clip as a batch item writing into {@code outDir}. */
+    Item item(Path input, Path outDir) {
+        return new Item(input, outDir);
+    }
+
     Outcome run(Path input, Path outDir) throws IOException {
         String name = baseName(input);
         Path body = outDir.resolve(name + BodyFile.SUFFIX);
         Path wcon = outDir.resolve(Wcon.fileName(name, wconZip));
-        Path over = outDir.resolve(name + (Files.isDirectory(input) ? ".overlay" : ".overlay.avi"));
-        if (!force && upToDate(input, body, wcon, over)) {
-            return new Outcome(input, true, 0, Map.of(), body);
-        }
+        Path over = overlayPath(input, outDir);
         removeLeftovers(outDir, name);
         AnalyzerConfig.Input in = config.input();
         int[] range = in.frameRange();
@@ -129,7 +174,7 @@ final class AnalyzeClip {
             for (BodyFrame f : frames) {
                 counts.merge(f.status(), 1, Integer::sum);
             }
-            return new Outcome(input, false, frames.size(), counts, body);
+            return new Outcome(input, frames.size(), counts, body);
         }
     }
 
@@ -167,7 +212,19 @@ final class AnalyzeClip {
         Wcon.writeFrames(wcon, um ? LengthUnit.UM : LengthUnit.PX, rec.fps(), "pixel_path", prov, sf, Wcon.Head.UNKNOWN);
     }
 
-    private boolean upToDate(Path input, Path body, Path wcon, Path over) throws IOException {
+    private static Path overlayPath(Path input, Path outDir) {
+        return outDir.resolve(baseName(input) + (Files.isDirectory(input) ? ".overlay" : ".overlay.avi"));
+    }
+
+    /**
+     * True when the clip's body file is newer than the input and records the same settings and
+     * analyzer version, and its WCON (and overlay, if asked for) exist.
+     */
+    private boolean upToDate(Path input, Path outDir) throws IOException {
+        String name = baseName(input);
+        Path body = outDir.resolve(name + BodyFile.SUFFIX);
+        Path wcon = outDir.resolve(Wcon.fileName(name, wconZip));
+        Path over = overlayPath(input, outDir);
         if (!Files.isRegularFile(body) || !Files.exists(wcon) || (overlay && !Files.exists(over)) || !Files.exists(input)) {
             return false;
         }

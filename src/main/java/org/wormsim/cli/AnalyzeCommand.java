@@ -10,11 +10,13 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import org.wormsim.analyzer.AnalyzerConfig;
+import org.wormsim.batch.BatchRunner;
+import org.wormsim.batch.BatchSummary;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.InputException;
 import org.wormsim.io.Json;
 import org.wormsim.model.ConfigException;
-import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.sim.ProgressListener;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -101,61 +103,27 @@ public final class AnalyzeCommand implements Callable<Integer> {
             }
         }
         AnalyzeProgress progress = new AnalyzeProgress(stderr, System.console() != null);
-        AnalyzeClip clip = new AnalyzeClip(cfg, settings, overlay, wconZip, force, progress);
+        AnalyzeClip clip = new AnalyzeClip(cfg, settings, overlay, wconZip, progress);
         if (java.nio.file.Files.exists(out) && !java.nio.file.Files.isDirectory(out)) {
             throw new InputException(out + ": --out must be a folder, this is a file");
         }
-        if (inputs.size() == 1) {
+        List<AnalyzeClip.Item> items = new ArrayList<>();
+        for (Path in : inputs) {
+            items.add(clip.item(in, out));
+        }
+        BatchRunner runner = new BatchRunner(stdout, stderr, ProgressListener.NONE);
+        BatchRunner.Mode mode = force ? BatchRunner.Mode.FORCE : BatchRunner.Mode.SKIP_DONE;
+        if (items.size() == 1) {
             try {
-                report(stdout, clip.run(inputs.get(0), out));
+                runner.runSingle(items.get(0), mode);
             } catch (java.io.IOException e) {
                 throw new InputException(inputs.get(0) + ": cannot write outputs to " + out + ": " + e.getMessage(), e);
             }
             return 0;
         }
-        List<String> failures = new ArrayList<>();
-        for (Path in : inputs) {
-            try {
-                report(stdout, clip.run(in, out));
-            } catch (InputException | ConfigException e) {
-                failures.add(e.getMessage());
-                stderr.println("wormsim: " + e.getMessage());
-                stderr.flush();
-            } catch (java.io.IOException e) {
-                failures.add(in + ": cannot write outputs: " + e.getMessage());
-                stderr.println("wormsim: " + in + ": cannot write outputs: " + e.getMessage());
-                stderr.flush();
-            } catch (RuntimeException e) {
-                failures.add(in + ": internal error: " + e);
-                stderr.println("wormsim: " + in + ": internal error: " + e);
-                stderr.flush();
-            }
-        }
-        stdout.println((inputs.size() - failures.size()) + " of " + inputs.size() + " clips done, "
-                + failures.size() + " failed" + (failures.isEmpty() ? "" : ":"));
-        for (String f : failures) {
-            stdout.println("  FAILED " + f);
-        }
-        stdout.flush();
-        return failures.isEmpty() ? 0 : WormsimCommand.EXIT_PARTIAL;
-    }
-
-    private static void report(PrintWriter out, AnalyzeClip.Outcome o) {
-        if (o.skipped()) {
-            out.println(o.input() + ": up to date, skipped (" + o.bodyFile() + "; --force redoes it)");
-        } else {
-            StringBuilder b = new StringBuilder().append(o.input()).append(": ").append(o.frames()).append(" frames:");
-            String sep = " ";
-            for (FrameStatus s : FrameStatus.values()) {
-                Integer n = o.counts().get(s);
-                if (n != null) {
-                    b.append(sep).append(s.token()).append(' ').append(n);
-                    sep = ", ";
-                }
-            }
-            out.println(b.append(" -> ").append(o.bodyFile()));
-        }
-        out.flush();
+        BatchSummary summary = runner.run(items, mode, 1);
+        summary.print(stdout, "clips");
+        return summary.exitCode();
     }
 
     /** The user's --set list followed by the explicit options, which therefore win. */
