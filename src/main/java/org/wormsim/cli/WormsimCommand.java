@@ -12,6 +12,7 @@ import picocli.CommandLine.Command;
         description = "C. elegans crawling simulator and worm video analyzer.",
         subcommands = {SimulateCommand.class, AnalyzeCommand.class,
             TagCommand.class, SkeletonizeCommand.class, FeaturesCommand.class, CompareCommand.class, FitCommand.class, ExperimentCommand.class,
+            SweepCommand.class, JobsCommand.class, TaskCommand.class,
             ViewCommand.class, RenderCommand.class,
             BenchCommand.class, CommandLine.HelpCommand.class})
 public final class WormsimCommand implements Runnable {
@@ -40,6 +41,14 @@ public final class WormsimCommand implements Runnable {
             return EXIT_USAGE;
         });
         return cl;
+    }
+
+    /** Runs one wormsim command line in this process, with its own output and error writers. */
+    static int runInProcess(java.util.List<String> args, PrintWriter out, PrintWriter err) {
+        CommandLine cl = commandLine();
+        cl.setOut(out);
+        cl.setErr(err);
+        return cl.execute(args.toArray(String[]::new));
     }
 
     private static int handle(Exception ex, CommandLine cl, CommandLine.ParseResult parsed) {

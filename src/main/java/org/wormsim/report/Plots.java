@@ -39,6 +39,18 @@ public final class Plots {
         Charts.write(png, linesChart(title, xLabel, yLabel, series, logX));
     }
 
+    /** Writes the points of each series as markers only, unjoined (a scatter plot). */
+    public static void points(String title, String xLabel, String yLabel, List<Series> series, Path png)
+            throws IOException {
+        JFreeChart chart = linesChart(title, xLabel, yLabel, series, false);
+        XYLineAndShapeRenderer r = (XYLineAndShapeRenderer) chart.getXYPlot().getRenderer();
+        for (int i = 0; i < series.size(); i++) {
+            r.setSeriesLinesVisible(i, false);
+        }
+        ((NumberAxis) chart.getXYPlot().getDomainAxis()).setAutoRangeIncludesZero(false);
+        Charts.write(png, chart);
+    }
+
     static JFreeChart linesChart(String title, String xLabel, String yLabel, List<Series> series, boolean logX) {
         XYSeriesCollection data = new XYSeriesCollection();
         for (Series s : series) {

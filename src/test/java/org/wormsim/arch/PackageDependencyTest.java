@@ -59,9 +59,36 @@ class PackageDependencyTest {
                         violations.add(CLASSES.relativize(cls) + " uses " + bad);
                     }
                 }
-                for (String outer : List.of("physics", "render", "video", "analyzer", "headtag", "report", "cli", "sim")) {
+                for (String outer : List.of("physics", "render", "video", "analyzer", "headtag", "report", "cli", "sim", "batch")) {
                     if (ref.contains("org/wormsim/" + outer + "/")) {
                         violations.add(CLASSES.relativize(cls) + " depends on outer package " + outer);
+                    }
+                }
+            }
+        }
+        assertEquals(List.of(), violations.stream().distinct().toList());
+    }
+
+    /**
+     * The batch layer runs items through interfaces and command lines: it may use sim, model, io,
+     * features and report, but no engine, video or analysis internals, and not the command line.
+     */
+    @Test
+    void batchReachesNoEngineVideoAnalyzerOrCli() throws IOException {
+        List<String> violations = new ArrayList<>();
+        for (Path cls : classFiles()) {
+            if (!packageOf(cls).equals("batch")) {
+                continue;
+            }
+            for (String ref : referencedNames(cls)) {
+                for (String bad : List.of("org/ode4j/", "com/jme3/", "org/bytedeco/", "javax/swing/", "picocli/")) {
+                    if (ref.contains(bad)) {
+                        violations.add(CLASSES.relativize(cls) + " uses " + bad);
+                    }
+                }
+                for (String outer : List.of("physics", "render", "video", "analyzer", "headtag", "cli", "fit", "experiment")) {
+                    if (ref.contains("org/wormsim/" + outer + "/")) {
+                        violations.add(CLASSES.relativize(cls) + " depends on " + outer);
                     }
                 }
             }

@@ -1,0 +1,188 @@
+package org.wormsim.batch;
+
+import java.io.File;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.TimeUnit;
+import org.wormsim.io.AtomicFile;
+import org.wormsim.io.InputException;
+
+/**
+ * The batch's items on a SLURM cluster through its own commands: one {@code sbatch --array} job
+ * per submission (array index = item index in the plan), whose tasks each run
+ * {@code wormsim task DIR INDEX}; {@code squeue} for what is pending or running. The job ids of a
+ * batch folder are kept in {@code batch/jobs.txt}.
+ */
+public final class Slurm {
+    private static final String JOBS = "jobs.txt";
+    private static final long COMMAND_TIMEOUT_S = 60;
+
+    private Slurm() {
+    }
+
+    /** Fails with one line when SLURM's {@code sbatch} is not on the PATH. */
+    public static void requireInstalled() {
+        if (onPath("sbatch") == null || onPath("squeue") == null) {
+            throw new InputException("--slurm: sbatch/squeue not found on PATH (SLURM is not installed here;"
+                    + " scripts/slurm-localhost.sh sets up a one-node cluster)");
+        }
+    }
+
+    static Path onPath(String name) {
+        String path = System.getenv("PATH");
+        for (String d : path == null ? new String[0] : path.split(File.pathSeparator)) {
+            Path p = Path.of(d.isEmpty() ? "." : d, name);
+            if (Files.isExecutable(p)) {
+                return p;
+            }
+        }
+        return null;
+    }
+
+    /**
+     * Submits the items {@code indices} of the plan in {@code dir} as one array job; {@code launcher}
+     * is the command that starts wormsim (java and its class path). Returns the job id.
+     */
+    public static String submit(Path dir, BatchPlan plan, SlurmOptions options, List<Integer> indices,
+            List<String> launcher) throws IOException {
+        requireInstalled();
+        if (indices.isEmpty()) {
+            throw new IllegalArgumentException("nothing to submit");
+        }
+        Path batch = dir.toAbsolutePath().resolve(BatchPlan.FOLDER);
+        Files.createDirectories(batch.resolve("logs"));
+        List<String> exec = new ArrayList<>(launcher);
+        exec.add("task");
+        exec.add(dir.toAbsolutePath().toString());
+        StringBuilder sh = new StringBuilder("#!/bin/sh\n# written by wormsim: one array task per batch item\nexec");
+        for (String a : exec) {
+            sh.append(' ').append(quote(a));
+        }
+        sh.append(" \"$SLURM_ARRAY_TASK_ID\"\n");
+        Path script = batch.resolve("task.sh");
+        AtomicFile.writeString(script, sh.toString());
+        List<String> cmd = new ArrayList<>(List.of("sbatch", "--parsable", "--job-name=wormsim-" + plan.command(),
+                "--array=" + arraySpec(indices), "--output=" + batch.resolve("logs").resolve("slurm-%A_%a.out"),
+                "--chdir=" + dir.toAbsolutePath()));
+        cmd.addAll(options.sbatchArgs());
+        cmd.add(script.toString());
+        String out = run(cmd).strip();
+        String job = out.contains(";") ? out.substring(0, out.indexOf(';')) : out;
+        if (!job.matches("\\d+")) {
+            throw new InputException("sbatch: unexpected answer '" + out + "'");
+        }
+        List<String> jobs = new ArrayList<>(jobIds(dir));
+        jobs.add(job);
+        AtomicFile.writeString(batch.resolve(JOBS), String.join("\n", jobs) + "\n");
+        options.write(dir);
+        return job;
+    }
+
+    /** The batch folder's job ids, oldest first. */
+    static List<String> jobIds(Path dir) throws IOException {
+        Path f = dir.resolve(BatchPlan.FOLDER).resolve(JOBS);
+        return Files.isRegularFile(f) ? Files.readAllLines(f).stream().filter(l -> !l.isBlank()).toList() : List.of();
+    }
+
+    /**
+     * Items of this batch folder's jobs that {@code squeue} lists, by item index, with their state
+     * (PENDING, RUNNING, …). Empty when the batch never went to SLURM.
+     */
+    public static Map<Integer, String> queued(Path dir) throws IOException {
+        List<String> jobs = jobIds(dir);
+        Map<Integer, String> q = new LinkedHashMap<>();
+        if (jobs.isEmpty()) {
+            return q;
+        }
+        requireInstalled();
+        for (String line : run(List.of("squeue", "-h", "-r", "-o", "%i %T")).split("\n")) {
+            String[] f = line.strip().split("\\s+");
+            int us = f[0].indexOf('_');
+            if (f.length == 2 && us > 0 && jobs.contains(f[0].substring(0, us))) {
+                String idx = f[0].substring(us + 1);
+                if (idx.matches("\\d+")) {
+                    q.put(Integer.parseInt(idx), f[1]);
+                } else {
+                    for (int i : parseArraySpec(idx.replace("[", "").replace("]", "").replaceAll("%\\d+", ""))) {
+                        q.put(i, f[1]);
+                    }
+                }
+            }
+        }
+        return q;
+    }
+
+    /** Blocks until none of the batch folder's jobs is pending or running, polling {@code squeue}. */
+    public static void await(Path dir, long pollMs) throws IOException {
+        while (!queued(dir).isEmpty()) {
+            try {
+                Thread.sleep(pollMs);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new InputException("interrupted while waiting for the SLURM jobs of " + dir);
+            }
+        }
+    }
+
+    /** Indices as SLURM's array syntax, runs of consecutive indices as ranges: {@code 0-3,5,7-8}. */
+    static String arraySpec(List<Integer> indices) {
+        List<Integer> s = indices.stream().sorted().distinct().toList();
+        StringBuilder b = new StringBuilder();
+        for (int i = 0; i < s.size(); i++) {
+            int j = i;
+            while (j + 1 < s.size() && s.get(j + 1) == s.get(j) + 1) {
+                j++;
+            }
+            b.append(b.length() > 0 ? "," : "").append(s.get(i));
+            if (j > i) {
+                b.append('-').append(s.get(j));
+            }
+            i = j;
+        }
+        return b.toString();
+    }
+
+    static List<Integer> parseArraySpec(String spec) {
+        List<Integer> out = new ArrayList<>();
+        for (String part : spec.split(",")) {
+            String[] r = part.split("-");
+            int lo = Integer.parseInt(r[0].strip());
+            int hi = r.length > 1 ? Integer.parseInt(r[1].strip()) : lo;
+            for (int i = lo; i <= hi; i++) {
+                out.add(i);
+            }
+        }
+        return out;
+    }
+
+    private static String quote(String s) {
+        return "'" + s.replace("'", "'\\''") + "'";
+    }
+
+    private static String run(List<String> cmd) throws IOException {
+        Process p = new ProcessBuilder(cmd).redirectErrorStream(false).start();
+        p.getOutputStream().close();
+        byte[] out = p.getInputStream().readAllBytes();
+        byte[] err = p.getErrorStream().readAllBytes();
+        try {
+            if (!p.waitFor(COMMAND_TIMEOUT_S, TimeUnit.SECONDS)) {
+                p.destroyForcibly();
+                throw new InputException(cmd.get(0) + ": no answer in " + COMMAND_TIMEOUT_S + " s");
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new InputException(cmd.get(0) + ": interrupted");
+        }
+        if (p.exitValue() != 0) {
+            String e = new String(err, StandardCharsets.UTF_8).strip().replace('\n', ' ');
+            throw new InputException(cmd.get(0) + " failed (exit " + p.exitValue() + "): " + e);
+        }
+        return new String(out, StandardCharsets.UTF_8);
+    }
+}

@@ -1,0 +1,97 @@
+package org.wormsim.cli;
+
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.Callable;
+import org.wormsim.batch.BatchFolder;
+import org.wormsim.batch.BatchMerge;
+import org.wormsim.batch.BatchPlan;
+import org.wormsim.batch.BatchSummary;
+import org.wormsim.batch.Slurm;
+import org.wormsim.batch.Sweep;
+import org.wormsim.batch.SweepSpec;
+import org.wormsim.io.ConfigLoader;
+import org.wormsim.io.InputException;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/**
+ * {@code wormsim sweep SPEC.json --out DIR}: simulations over a grid, random or Latin hypercube
+ * design of model values, here on all cores or as a SLURM array; {@code sweep.csv} and plots
+ * (docs/BATCH.md).
+ */
+@Command(name = "sweep", mixinStandardHelpOptions = true, sortOptions = false,
+        description = "Run simulations over parameter values (grid, random, lhs); sweep.csv and plots of each feature.")
+public final class SweepCommand implements Callable<Integer> {
+    /** How often a waiting command asks squeue, ms. */
+    static final long POLL_MS = 1000;
+
+    @Parameters(paramLabel = "SPEC", description = "Sweep JSON: seconds, design (grid|random|lhs), parameters, samples, seed.")
+    private Path specFile;
+
+    @Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder: runs/, sweep.csv, plots/.")
+    private Path out;
+
+    @Option(names = "--threads", paramLabel = "N", description = "Runs in parallel here (default: all cores). Outputs do not depend on it.")
+    private Integer threads;
+
+    @Option(names = "--resume", description = "Run only the runs of the sweep in --out that are missing or failed.")
+    private boolean resume;
+
+    @Option(names = "--force", description = "Redo every run, replacing what --out holds.")
+    private boolean force;
+
+    @CommandLine.Mixin
+    private ModelOptions model = new ModelOptions();
+
+    @CommandLine.Mixin
+    private SlurmCliOptions slurm = new SlurmCliOptions();
+
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() throws IOException {
+        if (resume && force) {
+            throw new InputException("--resume and --force: choose one");
+        }
+        int n = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
+        if (n < 1) {
+            throw new InputException("--threads: must be >= 1, got " + n);
+        }
+        SweepSpec sweep = SweepSpec.read(specFile);
+        ObjectNode base = model.tree();
+        ConfigLoader.model().bind(base);
+        Sweep.Planned planned = Sweep.plan(specFile, sweep, base, model.describe(), out);
+        BatchPlan plan = planned.plan();
+        org.wormsim.batch.SlurmOptions slurmOptions = slurm.slurm ? slurm.options() : null;
+        if (slurm.slurm) {
+            Slurm.requireInstalled();
+        }
+        BatchFolder.prepare(out, plan, force ? BatchFolder.Start.FORCE
+                : resume ? BatchFolder.Start.RESUME : BatchFolder.Start.FRESH);
+        planned.writeInputs(out);
+        PrintWriter o = spec.commandLine().getOut();
+        if (slurm.slurm) {
+            List<Integer> todo = force ? BatchFolder.pending(out, plan, true) : BatchFolder.toResubmit(out, plan);
+            return BatchFolder.submitAndReport(out, plan, slurmOptions, todo, SlurmCliOptions.launcher(), slurm.await, POLL_MS, o);
+        }
+        BatchSummary s;
+        try (ProgressBar bar = ProgressBar.onTerminal(spec.commandLine().getErr(), "sweep")) {
+            s = BatchFolder.runHere(out, plan, BatchFolder.pending(out, plan, force), WormsimCommand::runInProcess, n,
+                    "runs", o, spec.commandLine().getErr(), f -> {
+                        synchronized (bar) {
+                            bar.progress(f);
+                        }
+                    });
+        }
+        o.println(BatchMerge.write(out));
+        o.flush();
+        return s.exitCode();
+    }
+}

@@ -1,0 +1,97 @@
+package org.wormsim.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class SweepCommandTest {
+    /** The example: two CPG intervals by two lateral Coulomb coefficients, on the paper's (Coulomb) model. */
+    static final String GRID = "{\"seconds\": 1.5, \"design\": \"grid\", \"parameters\": {\"cpg.intervalMs\": [120, 150],"
+            + " \"environment.friction.lateral\": [3, 10]}}";
+
+    @TempDir
+    Path dir;
+
+    private Path spec(String json) throws Exception {
+        Path f = dir.resolve("spec-" + Integer.toHexString(json.hashCode()) + ".json");
+        Files.writeString(f, json);
+        return f;
+    }
+
+    @Test
+    void aGridSweepWritesARunFolderPerPointTheTableAndPlotsWhateverTheThreads() throws Exception {
+        Path spec = spec(GRID);
+        CliRun one = CliRun.of("sweep", spec.toString(), "--preset", "paper", "--out", dir.resolve("one").toString(),
+                "--threads", "1");
+        assertEquals(0, one.exit(), one.err());
+        CliRun two = CliRun.of("sweep", spec.toString(), "--preset", "paper", "--out", dir.resolve("two").toString(),
+                "--threads", "2");
+        assertEquals(0, two.exit(), two.err());
+        assertTrue(one.out().contains("4 of 4 runs done, 0 failed"), one.out());
+        byte[] csv = Files.readAllBytes(dir.resolve("one/sweep.csv"));
+        assertEquals(new String(csv), Files.readString(dir.resolve("two/sweep.csv")));
+        List<String> lines = Files.readAllLines(dir.resolve("one/sweep.csv"));
+        assertEquals(5, lines.size());
+        assertTrue(lines.get(0).startsWith("run,status,cpg.intervalMs,environment.friction.lateral,"), lines.get(0));
+        assertTrue(lines.get(3).startsWith("run-0002,done,150.0,3.0,"), lines.get(3));
+        assertTrue(Files.isRegularFile(dir.resolve("one/plots/frequency_hz-vs-cpg.intervalMs.png")));
+        // each run is the simulation simulate makes of the same model and values
+        Path single = dir.resolve("single");
+        CliRun s = CliRun.of("simulate", "--preset", "paper", "--set", "cpg.intervalMs=150", "--set",
+                "environment.friction.lateral=3", "--seconds", "1.5", "--quiet", "--out", single.toString());
+        assertEquals(0, s.exit(), s.err());
+        for (String f : List.of("config.json", "worm.skeleton.csv", "worm.summary.csv")) {
+            assertEquals(Files.readString(single.resolve(f)), Files.readString(dir.resolve("one/runs/run-0002/" + f)), f);
+        }
+    }
+
+    @Test
+    void resumeRunsOnlyWhatIsMissingAndAFolderHoldingTheSweepNeedsResumeOrForce() throws Exception {
+        Path spec = spec("{\"seconds\": 1, \"design\": \"lhs\", \"samples\": 3, \"seed\": 2,"
+                + " \"parameters\": {\"cpg.intervalMs\": {\"lo\": 110, \"hi\": 160}}}");
+        Path out = dir.resolve("s");
+        assertEquals(0, CliRun.of("sweep", spec.toString(), "--out", out.toString()).exit());
+        CliRun again = CliRun.of("sweep", spec.toString(), "--out", out.toString());
+        assertEquals(2, again.exit());
+        assertTrue(again.err().contains("--resume"), again.err());
+        assertEquals(1, again.errLines());
+        long kept = Files.getLastModifiedTime(out.resolve("runs/run-0000/run.json")).toMillis();
+        org.wormsim.batch.TestTrees.delete(out.resolve("runs/run-0001"));
+        Files.delete(out.resolve("batch/status/run-0001.json"));
+        CliRun resumed = CliRun.of("sweep", spec.toString(), "--out", out.toString(), "--resume");
+        assertEquals(0, resumed.exit(), resumed.err());
+        assertTrue(resumed.out().contains("run-0001: done"), resumed.out());
+        assertFalse(resumed.out().contains("run-0000: done"), resumed.out());
+        assertEquals(kept, Files.getLastModifiedTime(out.resolve("runs/run-0000/run.json")).toMillis());
+        assertTrue(Files.isRegularFile(out.resolve("runs/run-0001/run.json")));
+    }
+
+    @Test
+    void aBadSpecIsOneLineNamingTheFieldAndExitTwo() throws Exception {
+        String[][] cases = {
+            {"{\"seconds\": 1, \"design\": \"grid\", \"parameters\": {\"cpg.intervalMs\": [120, \"x\"]}}", "parameters.cpg.intervalMs"},
+            {"{\"seconds\": 1, \"design\": \"lhs\", \"parameters\": {\"cpg.intervalMs\": {\"lo\": 1, \"hi\": 2}}}", "samples"},
+            {"{\"seconds\": 1, \"design\": \"lhs\", \"samples\": 2, \"parameters\": {\"cpg.intervalMs\": {\"lo\": 3, \"hi\": 2}}}",
+                "parameters.cpg.intervalMs"},
+            {"{\"seconds\": -1, \"parameters\": {\"cpg.intervalMs\": [1]}}", "seconds"},
+            {"{\"seconds\": 1, \"design\": \"sobol\", \"parameters\": {\"cpg.intervalMs\": [1]}}", "design"},
+            {"{\"seconds\": 1, \"parameters\": {\"cpg.noSuchKey\": [1]}}", "parameters.cpg.noSuchKey"},
+            {"{\"seconds\": 1, \"parameters\": {\"cpg.intervalMs\": [-5]}}", "cpg.intervalMs"},
+            {"{\"seconds\": 1, \"paramters\": {}}", "paramters"},
+        };
+        for (String[] c : cases) {
+            Path out = dir.resolve("bad");
+            CliRun r = CliRun.of("sweep", spec(c[0]).toString(), "--out", out.toString());
+            assertEquals(2, r.exit(), c[0] + ": " + r.out() + r.err());
+            assertEquals(1, r.errLines(), r.err());
+            assertTrue(r.err().contains(c[1]), c[1] + " named in: " + r.err());
+            assertFalse(Files.exists(out.resolve("batch")), "nothing planned for " + c[0]);
+        }
+    }
+}
