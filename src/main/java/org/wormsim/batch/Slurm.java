@@ -16,8 +16,9 @@ import org.wormsim.io.InputException;
 /**
  * The batch's items on a SLURM cluster through its own commands: one {@code sbatch --array} job
  * per submission (array index = item index in the plan), whose tasks each run
- * {@code wormsim task DIR INDEX}; {@code squeue} for what is pending or running. The job ids of a
- * batch folder are kept in {@code batch/jobs.txt}.
+ * {@code wormsim task DIR INDEX} in the submitting folder (relative paths in the items' command
+ * lines mean what they meant to the user); {@code squeue} for what is pending or running. The
+ * job ids of a batch folder are kept in {@code batch/jobs.txt}.
  */
 public final class Slurm {
     private static final String JOBS = "jobs.txt";
@@ -69,7 +70,7 @@ public final class Slurm {
         AtomicFile.writeString(script, sh.toString());
         List<String> cmd = new ArrayList<>(List.of("sbatch", "--parsable", "--job-name=wormsim-" + plan.command(),
                 "--array=" + arraySpec(indices), "--output=" + batch.resolve("logs").resolve("slurm-%A_%a.out"),
-                "--chdir=" + dir.toAbsolutePath()));
+                "--chdir=" + Path.of("").toAbsolutePath()));
         cmd.addAll(options.sbatchArgs());
         cmd.add(script.toString());
         String out = run(cmd).strip();

@@ -86,6 +86,9 @@ public final class AnalyzeCommand implements Callable<Integer> {
     @Option(names = "--set", paramLabel = "key=value", description = "Override one setting, e.g. threshold.local.darkSigmas=4.")
     private List<String> sets = new ArrayList<>();
 
+    @CommandLine.Mixin
+    private SlurmCliOptions slurm = new SlurmCliOptions();
+
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
@@ -101,6 +104,9 @@ public final class AnalyzeCommand implements Callable<Integer> {
             if (prev != null && !prev.toAbsolutePath().normalize().equals(in.toAbsolutePath().normalize())) {
                 throw new InputException(in + ": its outputs would overwrite those of " + prev + " (same name)");
             }
+        }
+        if (slurm.slurm) {
+            return submitToSlurm(stdout);
         }
         AnalyzeProgress progress = new AnalyzeProgress(stderr, System.console() != null);
         AnalyzeClip clip = new AnalyzeClip(cfg, settings, overlay, wconZip, progress);
@@ -124,6 +130,21 @@ public final class AnalyzeCommand implements Callable<Integer> {
         BatchSummary summary = runner.run(items, mode, 1);
         summary.print(stdout, "clips");
         return summary.exitCode();
+    }
+
+    /** One item per clip, each {@code analyze CLIP --out DIR} with the options given, as one SLURM array. */
+    private int submitToSlurm(PrintWriter stdout) throws java.io.IOException {
+        java.util.Set<String> ids = SlurmSubmission.ids();
+        List<org.wormsim.batch.BatchPlan.PlanItem> items = new ArrayList<>();
+        for (Path in : inputs) {
+            List<String> args = new ArrayList<>(List.of("analyze", in.toString(), "--out", out.toString()));
+            args.addAll(CommandArgs.given(spec, CommandArgs.BATCH));
+            if (force) {
+                args.add("--force");
+            }
+            items.add(new org.wormsim.batch.BatchPlan.PlanItem(SlurmSubmission.itemId(AnalyzeClip.baseName(in), ids), args, ""));
+        }
+        return SlurmSubmission.submit(out, "analyze", items, org.wormsim.batch.BatchFolder.Start.FORCE, slurm, stdout);
     }
 
     /** The user's --set list followed by the explicit options, which therefore win. */

@@ -114,6 +114,9 @@ public final class FitCommand implements Callable<Integer> {
     @CommandLine.Mixin
     private ModelOptions model = new ModelOptions();
 
+    @CommandLine.Mixin
+    private SlurmCliOptions slurm = new SlurmCliOptions();
+
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
@@ -121,6 +124,9 @@ public final class FitCommand implements Callable<Integer> {
     public Integer call() throws IOException {
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
+        if (slurm.slurm) {
+            return submitToSlurm(o);
+        }
         List<Target> ts = new ArrayList<>();
         for (TargetArg a : targets) {
             ts.addAll(Targets.loadAll(Targets.Spec.of(a.file, a.frames, a.motion, a.ids)));
@@ -195,6 +201,39 @@ public final class FitCommand implements Callable<Integer> {
                 // the JVM is exiting: the hook is running and now returns
             }
         }
+    }
+
+    /**
+     * With {@code --slurm}: one independent fit per {@code --target} (with its own --frames,
+     * --motion, --id), each {@code DIR/NAME/} a fit folder, as one array job; {@code fits.csv} merges.
+     */
+    private int submitToSlurm(PrintWriter o) throws IOException {
+        if (resume && force) {
+            throw new InputException("--resume and --force: choose one");
+        }
+        java.util.Set<String> ids = SlurmSubmission.ids();
+        List<org.wormsim.batch.BatchPlan.PlanItem> items = new ArrayList<>();
+        for (TargetArg a : targets) {
+            String id = SlurmSubmission.itemId(a.file.getFileName().toString().replaceFirst("\\.[^.]*$", ""), ids);
+            List<String> args = new ArrayList<>(List.of("fit", "--target", a.file.toString()));
+            if (a.frames != null) {
+                args.addAll(List.of("--frames", a.frames));
+            }
+            if (a.motion != null) {
+                args.addAll(List.of("--motion", a.motion));
+            }
+            if (!a.ids.isEmpty()) {
+                args.addAll(List.of("--id", String.join(",", a.ids)));
+            }
+            args.addAll(CommandArgs.given(spec, CommandArgs.BATCH));
+            if (threads == null) {
+                args.addAll(List.of("--threads", String.valueOf(slurm.cpus())));
+            }
+            args.addAll(List.of("--out", org.wormsim.batch.CommandItem.staging(out, id).toString()));
+            items.add(new org.wormsim.batch.BatchPlan.PlanItem(id, args, id));
+        }
+        return SlurmSubmission.submit(out, "fit", items, force ? org.wormsim.batch.BatchFolder.Start.FORCE
+                : resume ? org.wormsim.batch.BatchFolder.Start.RESUME : org.wormsim.batch.BatchFolder.Start.FRESH, slurm, o);
     }
 
     private List<FreeParameter> freeParameters() {

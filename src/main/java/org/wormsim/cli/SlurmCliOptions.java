@@ -48,6 +48,18 @@ final class SlurmCliOptions {
             throw new IllegalStateException(e);
         }
         return self.endsWith(".jar") ? List.of(java, "-Djava.awt.headless=true", "-jar", self)
-                : List.of(java, "-Djava.awt.headless=true", "-cp", System.getProperty("java.class.path"), Main.class.getName());
+                : List.of(java, "-Djava.awt.headless=true", "-cp", absolute(System.getProperty("java.class.path")),
+                        Main.class.getName());
+    }
+
+    /** A class path with every entry absolute (a task starts in the batch folder). */
+    private static String absolute(String classPath) {
+        StringBuilder b = new StringBuilder();
+        for (String e : classPath.split(java.io.File.pathSeparator)) {
+            if (!e.isEmpty()) {
+                b.append(b.length() > 0 ? java.io.File.pathSeparator : "").append(Path.of(e).toAbsolutePath());
+            }
+        }
+        return b.toString();
     }
 }

@@ -4,7 +4,6 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
-import java.util.List;
 import java.util.concurrent.Callable;
 import org.wormsim.batch.BatchFolder;
 import org.wormsim.batch.BatchMerge;
@@ -78,8 +77,7 @@ public final class SweepCommand implements Callable<Integer> {
         planned.writeInputs(out);
         PrintWriter o = spec.commandLine().getOut();
         if (slurm.slurm) {
-            List<Integer> todo = force ? BatchFolder.pending(out, plan, true) : BatchFolder.toResubmit(out, plan);
-            return BatchFolder.submitAndReport(out, plan, slurmOptions, todo, SlurmCliOptions.launcher(), slurm.await, POLL_MS, o);
+            return SlurmSubmission.run(out, plan, force, slurm, slurmOptions, o);
         }
         BatchSummary s;
         try (ProgressBar bar = ProgressBar.onTerminal(spec.commandLine().getErr(), "sweep")) {

@@ -1,0 +1,52 @@
+package org.wormsim.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import org.wormsim.batch.BatchFolder;
+import org.wormsim.batch.BatchPlan;
+import org.wormsim.io.Version;
+
+/** The {@code --slurm} path of analyze and fit: their items as a plan, submitted as one array job. */
+final class SlurmSubmission {
+    private SlurmSubmission() {
+    }
+
+    /**
+     * Writes the plan of {@code items} into {@code dir} and submits every item ({@code start}
+     * FORCE) or those neither done nor queued; with {@code --wait}, waits and merges.
+     */
+    static int submit(Path dir, String command, List<BatchPlan.PlanItem> items, BatchFolder.Start start,
+            SlurmCliOptions slurm, PrintWriter out) throws IOException {
+        org.wormsim.batch.SlurmOptions options = slurm.options();
+        org.wormsim.batch.Slurm.requireInstalled();
+        BatchPlan plan = new BatchPlan(command, Version.get(), items);
+        BatchFolder.prepare(dir, plan, start);
+        return run(dir, plan, start == BatchFolder.Start.FORCE, slurm, options, out);
+    }
+
+    /** Submits the items of a prepared plan: all when forced, else those neither done nor queued. */
+    static int run(Path dir, BatchPlan plan, boolean all, SlurmCliOptions slurm, org.wormsim.batch.SlurmOptions options,
+            PrintWriter out) throws IOException {
+        List<Integer> todo = all ? BatchFolder.pending(dir, plan, true) : BatchFolder.toResubmit(dir, plan);
+        return BatchFolder.submitAndReport(dir, plan, options, todo, SlurmCliOptions.launcher(), slurm.await,
+                SweepCommand.POLL_MS, out);
+    }
+
+    /** {@code name} as an item id (letters, digits, {@code ._-}), made unique among {@code taken}. */
+    static String itemId(String name, Set<String> taken) {
+        String base = name.replaceAll("[^A-Za-z0-9._-]", "_").replaceAll("^\\.+", "_");
+        String id = base.isEmpty() ? "item" : base;
+        for (int k = 2; !taken.add(id); k++) {
+            id = base + "-" + k;
+        }
+        return id;
+    }
+
+    static Set<String> ids() {
+        return new HashSet<>();
+    }
+}
