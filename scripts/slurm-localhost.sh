@@ -61,6 +61,8 @@ JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 ReturnToService=2
 MpiDefault=none
+# backfill every second (default 30 s), so short arrays do not wait between waves of tasks
+SchedulerParameters=bf_interval=1,sched_min_interval=0,batch_sched_delay=0
 NodeName=$host CPUs=$cpus RealMemory=$mem_mb State=UNKNOWN
 PartitionName=main Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF

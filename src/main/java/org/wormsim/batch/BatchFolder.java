@@ -82,20 +82,27 @@ public final class BatchFolder {
         return all;
     }
 
-    /** Runs one item of the folder's plan: the body of a SLURM array task. */
-    public static int runTask(Path dir, int index, CommandRunner runner, PrintWriter out, PrintWriter err) {
+    /** Runs the items of shard {@code task} of {@code shardFile}, one after the other: the body of a SLURM array task. */
+    public static int runTask(Path dir, Path shardFile, int task, CommandRunner runner, PrintWriter out, PrintWriter err) {
         BatchPlan plan = BatchPlan.read(dir);
-        if (index < 0 || index >= plan.items().size()) {
-            throw new InputException("task " + index + ": the plan in " + dir + " has items 0-" + (plan.items().size() - 1));
+        List<List<Integer>> shards = Slurm.readShards(shardFile);
+        if (task < 0 || task >= shards.size()) {
+            throw new InputException("task " + task + ": " + shardFile + " has shards 0-" + (shards.size() - 1));
         }
-        String note = "job " + System.getenv().getOrDefault("SLURM_ARRAY_JOB_ID", "local") + "_" + index + " on "
+        String note = "job " + System.getenv().getOrDefault("SLURM_ARRAY_JOB_ID", "?") + "_" + task + " on "
                 + System.getenv().getOrDefault("SLURMD_NODENAME", "this machine");
-        BatchItem item = new CommandItem(dir, plan.items().get(index), runner, note);
-        return new BatchRunner(out, err, ProgressListener.NONE).run(List.of(item), BatchRunner.Mode.FORCE, 1).exitCode();
+        List<BatchItem> items = new ArrayList<>();
+        for (int i : shards.get(task)) {
+            if (i < 0 || i >= plan.items().size()) {
+                throw new InputException(shardFile + ": item " + i + " is not in the plan of " + dir);
+            }
+            items.add(new CommandItem(dir, plan.items().get(i), runner, note));
+        }
+        return new BatchRunner(out, err, ProgressListener.NONE).run(items, BatchRunner.Mode.FORCE, 1).exitCode();
     }
 
-    /** Submits items {@code indices} as one array job with {@code options}; returns the job id. */
-    public static String submit(Path dir, BatchPlan plan, SlurmOptions options, List<Integer> indices,
+    /** Submits items {@code indices} as one array job with {@code options}. */
+    public static Slurm.Submission submit(Path dir, BatchPlan plan, SlurmOptions options, List<Integer> indices,
             List<String> launcher) throws IOException {
         for (int i : indices) {
             new Ledger(dir).clear(plan.items().get(i).id());
@@ -116,9 +123,10 @@ public final class BatchFolder {
             out.flush();
             return wait ? collect(dir, out) : 0;
         }
-        String job = submit(dir, plan, options, indices, launcher);
-        out.println("submitted SLURM job " + job + ": " + indices.size() + " of " + plan.items().size() + " items (array "
-                + Slurm.arraySpec(indices) + ") -> " + dir + (wait ? "" : "; 'wormsim jobs " + dir
+        Slurm.Submission job = submit(dir, plan, options, indices, launcher);
+        out.println("submitted SLURM job " + job.job() + ": " + indices.size() + " of " + plan.items().size() + " items ("
+                + Slurm.arraySpec(indices) + ") in " + job.tasks() + " array task" + (job.tasks() == 1 ? "" : "s") + " -> "
+                + dir + (wait ? "" : "; 'wormsim jobs " + dir
                 + "' shows progress, 'wormsim jobs " + dir + " --collect' merges"));
         out.flush();
         if (!wait) {

@@ -44,13 +44,14 @@ public final class JobsReport {
             String id = plan.items().get(i).id();
             Optional<Ledger.Status> s = ledger.status(id);
             String q = queue.get(i);
-            if (q != null) {
-                State st = q.equals("PENDING") ? State.PENDING : State.RUNNING;
-                lines.add(new Line(i, id, st, q.toLowerCase(Locale.ROOT) + (ledger.started(id) ? ", " + ledger.startNote(id) : "")));
-            } else if (s.isPresent()) {
+            if (s.isPresent()) {
                 Ledger.Status x = s.get();
                 lines.add(new Line(i, id, x.state() == Ledger.State.DONE ? State.DONE : State.FAILED,
                         x.state() == Ledger.State.DONE ? x.seconds() + " s" : x.message()));
+            } else if (q != null) {
+                boolean started = ledger.started(id);
+                State st = q.equals("PENDING") || !started ? State.PENDING : State.RUNNING;
+                lines.add(new Line(i, id, st, q.toLowerCase(Locale.ROOT) + (started ? ", " + ledger.startNote(id) : "")));
             } else if (ledger.started(id)) {
                 lines.add(new Line(i, id, State.KILLED, "started (" + ledger.startNote(id)
                         + ") and ended without a status: cancelled or killed; --resume redoes it"));

@@ -15,14 +15,16 @@ import org.wormsim.io.InputException;
 
 /**
  * The batch's items on a SLURM cluster through its own commands: one {@code sbatch --array} job
- * per submission (array index = item index in the plan), whose tasks each run
- * {@code wormsim task DIR INDEX} in the submitting folder (relative paths in the items' command
+ * per submission, the items cut into shards ({@code batch/shards/N.json}), whose tasks each run
+ * {@code wormsim task DIR --shards FILE INDEX} (the items of one shard, one after the other) in the submitting folder (relative paths in the items' command
  * lines mean what they meant to the user); {@code squeue} for what is pending or running. The
- * job ids of a batch folder are kept in {@code batch/jobs.txt}.
+ * job ids of a batch folder and their shard files are kept in {@code batch/jobs.txt}.
  */
 public final class Slurm {
     private static final String JOBS = "jobs.txt";
     private static final long COMMAND_TIMEOUT_S = 60;
+    /** Most tasks in one array when the items per task are not given (SLURM's default MaxArraySize is 1001). */
+    static final int MAX_TASKS = 1000;
 
     private Slurm() {
     }
@@ -47,10 +49,11 @@ public final class Slurm {
     }
 
     /**
-     * Submits the items {@code indices} of the plan in {@code dir} as one array job; {@code launcher}
-     * is the command that starts wormsim (java and its class path). Returns the job id.
+     * Submits the items {@code indices} of the plan in {@code dir} as one array job, cut into shards
+     * of {@link SlurmOptions#itemsPerTask()} items, one array task each; {@code launcher} is the
+     * command that starts wormsim (java and its class path).
      */
-    public static String submit(Path dir, BatchPlan plan, SlurmOptions options, List<Integer> indices,
+    public static Submission submit(Path dir, BatchPlan plan, SlurmOptions options, List<Integer> indices,
             List<String> launcher) throws IOException {
         requireInstalled();
         if (indices.isEmpty()) {
@@ -58,10 +61,17 @@ public final class Slurm {
         }
         Path batch = dir.toAbsolutePath().resolve(BatchPlan.FOLDER);
         Files.createDirectories(batch.resolve("logs"));
+        int perTask = options.itemsPerTask() > 0 ? options.itemsPerTask() : (indices.size() + MAX_TASKS - 1) / MAX_TASKS;
+        List<List<Integer>> shards = new ArrayList<>();
+        for (int i = 0; i < indices.size(); i += perTask) {
+            shards.add(List.copyOf(indices.subList(i, Math.min(indices.size(), i + perTask))));
+        }
+        Map<String, Path> before = submissions(dir);
+        Path shardFile = batch.resolve("shards").resolve((before.size() + 1) + ".json");
+        AtomicFile.writeJson(shardFile, shards);
         List<String> exec = new ArrayList<>(launcher);
-        exec.add("task");
-        exec.add(dir.toAbsolutePath().toString());
-        StringBuilder sh = new StringBuilder("#!/bin/sh\n# written by wormsim: one array task per batch item\nexec");
+        exec.addAll(List.of("task", dir.toAbsolutePath().toString(), "--shards", shardFile.toString()));
+        StringBuilder sh = new StringBuilder("#!/bin/sh\n# written by wormsim: one array task per shard of batch items\nexec");
         for (String a : exec) {
             sh.append(' ').append(quote(a));
         }
@@ -69,7 +79,7 @@ public final class Slurm {
         Path script = batch.resolve("task.sh");
         AtomicFile.writeString(script, sh.toString());
         List<String> cmd = new ArrayList<>(List.of("sbatch", "--parsable", "--job-name=wormsim-" + plan.command(),
-                "--array=" + arraySpec(indices), "--output=" + batch.resolve("logs").resolve("slurm-%A_%a.out"),
+                "--array=0-" + (shards.size() - 1), "--output=" + batch.resolve("logs").resolve("slurm-%A_%a.out"),
                 "--chdir=" + Path.of("").toAbsolutePath()));
         cmd.addAll(options.sbatchArgs());
         cmd.add(script.toString());
@@ -78,40 +88,71 @@ public final class Slurm {
         if (!job.matches("\\d+")) {
             throw new InputException("sbatch: unexpected answer '" + out + "'");
         }
-        List<String> jobs = new ArrayList<>(jobIds(dir));
-        jobs.add(job);
-        AtomicFile.writeString(batch.resolve(JOBS), String.join("\n", jobs) + "\n");
+        StringBuilder jobs = new StringBuilder();
+        before.forEach((j, f) -> jobs.append(j).append(' ').append(f.getFileName()).append('\n'));
+        jobs.append(job).append(' ').append(shardFile.getFileName()).append('\n');
+        AtomicFile.writeString(batch.resolve(JOBS), jobs.toString());
         options.write(dir);
-        return job;
+        return new Submission(job, shards.size());
     }
 
-    /** The batch folder's job ids, oldest first. */
-    static List<String> jobIds(Path dir) throws IOException {
-        Path f = dir.resolve(BatchPlan.FOLDER).resolve(JOBS);
-        return Files.isRegularFile(f) ? Files.readAllLines(f).stream().filter(l -> !l.isBlank()).toList() : List.of();
+    /** A submitted array job: its id and number of tasks. */
+    public record Submission(String job, int tasks) {
+    }
+
+    /** The shards of a submission: array index → item indices. */
+    public static List<List<Integer>> readShards(Path shardFile) {
+        try {
+            return org.wormsim.io.Json.mapper().readValue(shardFile.toFile(),
+                    new com.fasterxml.jackson.core.type.TypeReference<List<List<Integer>>>() { });
+        } catch (IOException e) {
+            throw new InputException(shardFile + ": unreadable shard list: " + e.getMessage());
+        }
+    }
+
+    /** The batch folder's submissions, oldest first: job id → its shard file. */
+    static Map<String, Path> submissions(Path dir) throws IOException {
+        Path batch = dir.resolve(BatchPlan.FOLDER);
+        Path f = batch.resolve(JOBS);
+        Map<String, Path> m = new LinkedHashMap<>();
+        if (Files.isRegularFile(f)) {
+            for (String l : Files.readAllLines(f)) {
+                String[] p = l.strip().split(" ");
+                if (p.length == 2) {
+                    m.put(p[0], batch.resolve("shards").resolve(p[1]));
+                }
+            }
+        }
+        return m;
     }
 
     /**
-     * Items of this batch folder's jobs that {@code squeue} lists, by item index, with their state
-     * (PENDING, RUNNING, …). Empty when the batch never went to SLURM.
+     * Items of this batch folder's jobs whose array task {@code squeue} lists, by item index, with
+     * the task's state (PENDING, RUNNING, …). Empty when the batch never went to SLURM.
      */
     public static Map<Integer, String> queued(Path dir) throws IOException {
-        List<String> jobs = jobIds(dir);
+        Map<String, Path> subs = submissions(dir);
         Map<Integer, String> q = new LinkedHashMap<>();
-        if (jobs.isEmpty()) {
+        if (subs.isEmpty()) {
             return q;
         }
         requireInstalled();
+        Map<String, List<List<Integer>>> shards = new LinkedHashMap<>();
         for (String line : run(List.of("squeue", "-h", "-r", "-o", "%i %T")).split("\n")) {
             String[] f = line.strip().split("\\s+");
             int us = f[0].indexOf('_');
-            if (f.length == 2 && us > 0 && jobs.contains(f[0].substring(0, us))) {
-                String idx = f[0].substring(us + 1);
-                if (idx.matches("\\d+")) {
-                    q.put(Integer.parseInt(idx), f[1]);
-                } else {
-                    for (int i : parseArraySpec(idx.replace("[", "").replace("]", "").replaceAll("%\\d+", ""))) {
-                        q.put(i, f[1]);
+            if (f.length != 2 || us <= 0 || !subs.containsKey(f[0].substring(0, us))) {
+                continue;
+            }
+            String jobId = f[0].substring(0, us);
+            List<List<Integer>> sh = shards.computeIfAbsent(jobId, j -> readShards(subs.get(j)));
+            String idx = f[0].substring(us + 1);
+            List<Integer> tasks = idx.matches("\\d+") ? List.of(Integer.parseInt(idx))
+                    : parseArraySpec(idx.replace("[", "").replace("]", "").replaceAll("%\\d+", ""));
+            for (int t : tasks) {
+                if (t < sh.size()) {
+                    for (int item : sh.get(t)) {
+                        q.put(item, f[1]);
                     }
                 }
             }

@@ -14,9 +14,15 @@ import org.wormsim.io.InputException;
  * @param cpusPerTask CPUs per task, ≥ 1
  * @param memPerTask memory per task in SLURM's syntax (e.g. {@code 2G}), or empty
  * @param extraArgs further {@code sbatch} arguments, passed as they are
+ * @param itemsPerTask items one array task runs one after the other; 0: one each, up to
+ *     1000 tasks an array
  */
-public record SlurmOptions(String partition, String timeLimit, int cpusPerTask, String memPerTask, List<String> extraArgs) {
+public record SlurmOptions(String partition, String timeLimit, int cpusPerTask, String memPerTask, List<String> extraArgs,
+        int itemsPerTask) {
     public SlurmOptions {
+        if (itemsPerTask < 0) {
+            throw new InputException("--items-per-task: must be >= 1, got " + itemsPerTask);
+        }
         extraArgs = List.copyOf(extraArgs == null ? List.of() : extraArgs);
         partition = partition == null ? "" : partition;
         timeLimit = timeLimit == null ? "" : timeLimit;

@@ -35,5 +35,5 @@ final class CommandArgs {
 
     /** The options of the SLURM mixin and the batch-level ones, which an item never repeats. */
     static final Set<String> BATCH = Set.of("--slurm", "--partition", "--time-limit", "--cpus-per-task", "--mem-per-task",
-            "--sbatch-arg", "--wait", "--out", "--resume", "--force");
+            "--sbatch-arg", "--items-per-task", "--wait", "--out", "--resume", "--force");
 }

@@ -26,12 +26,16 @@ final class SlurmCliOptions {
     @Option(names = "--sbatch-arg", paramLabel = "ARG", description = "Extra sbatch argument, e.g. --sbatch-arg=--qos=short (repeatable).")
     private List<String> extra = new ArrayList<>();
 
+    @Option(names = "--items-per-task", paramLabel = "N", defaultValue = "0",
+            description = "Items one array task runs in turn (default: one each, up to 1000 tasks an array).")
+    private int itemsPerTask;
+
     @Option(names = "--wait", description = "With --slurm: block until the array has ended, then write the merged outputs.")
     boolean await;
 
     /** The validated settings; an error names the option. */
     SlurmOptions options() {
-        return new SlurmOptions(partition, timeLimit, cpus, mem, extra);
+        return new SlurmOptions(partition, timeLimit, cpus, mem, extra, itemsPerTask);
     }
 
     int cpus() {

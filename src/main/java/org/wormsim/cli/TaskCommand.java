@@ -7,7 +7,7 @@ import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Parameters;
 
-/** {@code wormsim task DIR INDEX}: one SLURM array task, running item INDEX of the batch in DIR (hidden). */
+/** {@code wormsim task DIR --shards FILE INDEX}: one SLURM array task, the items of shard INDEX of the batch in DIR (hidden). */
 @Command(name = "task", hidden = true, description = "Run one item of a batch folder (what a SLURM array task runs).")
 public final class TaskCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "DIR")
@@ -16,12 +16,15 @@ public final class TaskCommand implements Callable<Integer> {
     @Parameters(index = "1", paramLabel = "INDEX")
     private int index;
 
+    @picocli.CommandLine.Option(names = "--shards", required = true, paramLabel = "FILE")
+    private Path shards;
+
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
     @Override
     public Integer call() {
-        return BatchFolder.runTask(dir, index, WormsimCommand::runInProcess, spec.commandLine().getOut(),
+        return BatchFolder.runTask(dir, shards, index, WormsimCommand::runInProcess, spec.commandLine().getOut(),
                 spec.commandLine().getErr());
     }
 }
