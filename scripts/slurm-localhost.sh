@@ -6,7 +6,8 @@
 set -euo pipefail
 
 node_up() {
-    command -v sinfo >/dev/null 2>&1 && sinfo -h -N -o '%t' 2>/dev/null | grep -Eq '^(idle|mix|alloc)'
+    pgrep -x munged >/dev/null && pgrep -x slurmctld >/dev/null && pgrep -x slurmd >/dev/null \
+        && sinfo -h -N -o '%t' 2>/dev/null | grep -Eq '^(idle|mix|alloc)'
 }
 
 if node_up; then

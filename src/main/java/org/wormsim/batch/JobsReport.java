@@ -50,8 +50,8 @@ public final class JobsReport {
                         x.state() == Ledger.State.DONE ? x.seconds() + " s" : x.message()));
             } else if (q != null) {
                 boolean started = ledger.started(id);
-                State st = q.equals("PENDING") || !started ? State.PENDING : State.RUNNING;
-                lines.add(new Line(i, id, st, q.toLowerCase(Locale.ROOT) + (started ? ", " + ledger.startNote(id) : "")));
+                lines.add(started ? new Line(i, id, State.RUNNING, ledger.startNote(id))
+                        : new Line(i, id, State.PENDING, q.equals("PENDING") ? "queued" : "next in a running task"));
             } else if (ledger.started(id)) {
                 lines.add(new Line(i, id, State.KILLED, "started (" + ledger.startNote(id)
                         + ") and ended without a status: cancelled or killed; --resume redoes it"));

@@ -22,7 +22,9 @@ import org.wormsim.TestEnvironment;
  * {@code --slurm} against a real SLURM cluster on this machine ({@code scripts/slurm-localhost.sh},
  * started by {@code .ci/run}): the array's outputs are those of the same batch run here, a task
  * cancelled midway leaves nothing half-written, and a resubmission runs exactly the items missing.
+ * A cluster that stops scheduling fails a test after five minutes instead of hanging the build.
  */
+@org.junit.jupiter.api.Timeout(300)
 class SlurmBatchTest {
     @TempDir
     Path dir;
@@ -51,8 +53,7 @@ class SlurmBatchTest {
 
     @Test
     void aSweepOfEightRunsOnSlurmGivesTheSameTableAsRunHere() throws Exception {
-        Path spec = spec("eight.json", "{\"seconds\": 1, \"design\": \"grid\", \"parameters\": {\"cpg.intervalMs\":"
-                + " [110, 130, 150, 170], \"environment.film.lateralDragNsPerM2\": [0.11, 0.22]}}");
+        Path spec = Path.of("docs/examples/sweep-8.json");
         CliRun here = CliRun.of("sweep", spec.toString(), "--out", dir.resolve("here").toString());
         assertEquals(0, here.exit(), here.err());
         CliRun slurm = CliRun.of("sweep", spec.toString(), "--out", dir.resolve("slurm").toString(), "--slurm",
@@ -61,7 +62,7 @@ class SlurmBatchTest {
         assertTrue(slurm.out().contains("8 of 8 items (0-7) in 2 array tasks"), slurm.out());
         assertTrue(slurm.out().contains("8 items: 8 done"), slurm.out());
         assertEquals(Files.readString(dir.resolve("here/sweep.csv")), Files.readString(dir.resolve("slurm/sweep.csv")));
-        assertEquals(9, Files.readAllLines(dir.resolve("slurm/sweep.csv")).size());
+        assertEquals(9, Files.readAllLines(dir.resolve("slurm/sweep.csv")).size(), "8 runs and the header");
         CliRun jobs = CliRun.of("jobs", dir.resolve("slurm").toString());
         assertEquals(0, jobs.exit(), jobs.err());
         assertTrue(jobs.out().contains("run-0007  done"), jobs.out());
