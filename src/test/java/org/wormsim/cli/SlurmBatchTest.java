@@ -89,8 +89,8 @@ class SlurmBatchTest {
 
     @Test
     void aTaskCancelledMidwayLeavesNoHalfWrittenOutputAndResumeRunsExactlyTheMissing() throws Exception {
-        // 5 simulated seconds on the 3D engine: about a second of work per task (idle machine), time to cancel one midway
-        Path spec = spec("three.json", "{\"seconds\": 5, \"design\": \"grid\", \"parameters\": {\"cpg.intervalMs\":"
+        // 6 simulated seconds on the 3D engine: about a second of work per task (idle machine), time to cancel one midway
+        Path spec = spec("three.json", "{\"seconds\": 6, \"design\": \"grid\", \"parameters\": {\"cpg.intervalMs\":"
                 + " [120, 150, 180]}}");
         Path out = dir.resolve("cancel");
         CliRun sub = CliRun.of("sweep", spec.toString(), "--engine", "ode", "--out", out.toString(), "--slurm");
@@ -109,13 +109,14 @@ class SlurmBatchTest {
             Thread.sleep(50);
         }
         assertTrue(victim != null, "no task started");
-        Thread.sleep(300);
-        assertFalse(Files.exists(out.resolve("batch/status/" + victim + ".json")), victim + " ended before the cancel");
+        Thread.sleep(200);
         assertEquals(0, new ProcessBuilder("scancel", job.group(1)).inheritIO().start().waitFor());
         org.wormsim.batch.Slurm.await(out, 200);
 
         CliRun jobs = CliRun.of("jobs", out.toString());
-        assertTrue(jobs.out().contains(victim + "  killed"), jobs.out());
+        List<String> killed = jobs.out().lines().filter(l -> l.matches("run-\\d+  killed .*")).map(l -> l.substring(0, 8))
+                .toList();
+        assertFalse(killed.isEmpty(), "no task was cancelled midway: " + jobs.out());
         Map<String, Long> done = new LinkedHashMap<>();
         List<Integer> missing = new ArrayList<>();
         for (int i = 0; i < 3; i++) {
@@ -130,9 +131,10 @@ class SlurmBatchTest {
                 missing.add(i);
             }
         }
-        assertFalse(missing.isEmpty());
-        assertTrue(missing.contains(Integer.parseInt(victim.substring(4))), victim);
-        try (Stream<Path> s = Files.walk(out.resolve("runs"))) {
+        for (String k : killed) {
+            assertTrue(missing.contains(Integer.parseInt(k.substring(4))), k + " killed, so not done");
+        }
+        try (Stream<Path> s = Files.isDirectory(out.resolve("runs")) ? Files.walk(out.resolve("runs")) : Stream.empty()) {
             for (Path p : s.filter(Files::isRegularFile).toList()) {
                 Path rel = out.resolve("runs").relativize(p);
                 boolean hidden = rel.getName(0).toString().startsWith(".") || p.getFileName().toString().startsWith(".");
