@@ -29,7 +29,7 @@ public final class BatchFolder {
     private BatchFolder() {
     }
 
-    /** Checks {@code dir} against {@code start} and writes the plan. */
+    /** Checks {@code dir} against {@code start} and writes the plan; FORCE forgets every item's earlier status. */
     public static void prepare(Path dir, BatchPlan plan, Start start) throws IOException {
         if (Files.exists(dir) && !Files.isDirectory(dir)) {
             throw new InputException("--out " + dir + ": exists and is not a directory");
@@ -52,6 +52,10 @@ public final class BatchFolder {
             }
         } else if (start == Start.RESUME) {
             throw new InputException("--resume: " + dir + " holds no batch to resume (" + BatchPlan.file(dir) + ")");
+        }
+        if (start == Start.FORCE) {
+            CommandItem.deleteTree(dir.resolve(BatchPlan.FOLDER).resolve("status"));
+            CommandItem.deleteTree(dir.resolve(BatchPlan.FOLDER).resolve("running"));
         }
         plan.write(dir);
     }

@@ -94,10 +94,18 @@ public final class Sweep {
         return new Planned(new BatchPlan("sweep", Version.get(), items), configs, sweep);
     }
 
-    /** A sweep's plan with the inputs its items read, written by {@link #writeInputs} once the folder is accepted. */
+    /**
+     * A sweep's plan with the inputs its items read, written by {@link #writeInputs} once the
+     * folder is accepted; {@code replace} (a forced sweep) first removes the runs and configs of
+     * the folder's earlier sweep.
+     */
     public record Planned(BatchPlan plan, List<ObjectNode> configs, ObjectNode sweepJson) {
-        public void writeInputs(Path dir) throws IOException {
+        public void writeInputs(Path dir, boolean replace) throws IOException {
             Path abs = dir.toAbsolutePath().normalize();
+            if (replace) {
+                CommandItem.deleteTree(abs.resolve(RUNS));
+                CommandItem.deleteTree(abs.resolve(BatchPlan.FOLDER).resolve("configs"));
+            }
             for (int i = 0; i < plan.items().size(); i++) {
                 AtomicFile.writeJson(abs.resolve(BatchPlan.FOLDER).resolve("configs")
                         .resolve(plan.items().get(i).id() + ".json"), configs.get(i));

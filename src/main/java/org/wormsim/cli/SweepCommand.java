@@ -74,7 +74,7 @@ public final class SweepCommand implements Callable<Integer> {
         }
         BatchFolder.prepare(out, plan, force ? BatchFolder.Start.FORCE
                 : resume ? BatchFolder.Start.RESUME : BatchFolder.Start.FRESH);
-        planned.writeInputs(out);
+        planned.writeInputs(out, force);
         PrintWriter o = spec.commandLine().getOut();
         if (slurm.slurm) {
             return SlurmSubmission.run(out, plan, force, slurm, slurmOptions, o);

@@ -70,6 +70,17 @@ class SweepCommandTest {
         assertFalse(resumed.out().contains("run-0000: done"), resumed.out());
         assertEquals(kept, Files.getLastModifiedTime(out.resolve("runs/run-0000/run.json")).toMillis());
         assertTrue(Files.isRegularFile(out.resolve("runs/run-0001/run.json")));
+
+        Path other = spec("{\"seconds\": 1, \"parameters\": {\"cpg.intervalMs\": [130]}}");
+        CliRun another = CliRun.of("sweep", other.toString(), "--out", out.toString(), "--resume");
+        assertEquals(2, another.exit(), "another sweep is not resumed into this folder");
+        assertTrue(another.err().contains("--force"), another.err());
+        CliRun replaced = CliRun.of("sweep", other.toString(), "--out", out.toString(), "--force");
+        assertEquals(0, replaced.exit(), replaced.err());
+        try (java.util.stream.Stream<Path> runs = Files.list(out.resolve("runs"))) {
+            assertEquals(List.of("run-0000"), runs.map(p -> p.getFileName().toString()).toList(), "the old runs are gone");
+        }
+        assertEquals(2, Files.readAllLines(out.resolve("sweep.csv")).size());
     }
 
     @Test
