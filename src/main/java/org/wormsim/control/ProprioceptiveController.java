@@ -9,7 +9,7 @@ import org.wormsim.model.Proprioception;
 
 /**
  * A proprioceptive controller after Boyle, Berri &amp; Cohen, "Gait modulation in C. elegans: an
- * integrated neuromechanical model" (2012), docs/MODEL.md §4.1: no clock; the rhythm comes from the
+ * integrated neuromechanical model", Front. Comput. Neurosci. 6:10 (2012), docs/MODEL.md §4.1: no clock; the rhythm comes from the
  * body's own bending, so it slows when the medium resists the bending.
  * <p>
  * Each joint k is a neural unit whose motor neurons drive one side: ventral, dorsal or (body units
