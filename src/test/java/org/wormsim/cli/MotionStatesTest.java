@@ -104,11 +104,14 @@ class MotionStatesTest {
         assertEquals(341 * frame, turns.get(0).startS(), 0.25, turns.toString());
         assertEquals(377 * frame, turns.get(0).endS(), 0.25, turns.toString());
 
-        // the clip up to the turn, measured over its forward stretch, against frames 0–180 alone
+        // the clip up to the turn, measured over its forward stretch, against that stretch's frames alone
+        // (the stretch runs a little past frame 180, where the worm slows: docs/FEATURES.md)
+        MotionEvent stretch = f.events().stream().filter(e -> e.state() == Motion.FORWARD).findFirst().orElseThrow();
+        assertTrue(stretch.startFrame() == 0 && stretch.endFrame() >= 180 && stretch.endFrame() < 340, stretch.toString());
         Path pre = dir.resolve("pre.skeleton.csv");
         Path first = dir.resolve("first.skeleton.csv");
         SkeletonFile.write(pre, cut(s, 340));
-        SkeletonFile.write(first, cut(s, 180));
+        SkeletonFile.write(first, cut(s, stretch.endFrame()));
         CliRun fw = CliRun.of("features", pre.toString(), "--motion", "forward", "--out", dir.resolve("fw").toString());
         CliRun alone = CliRun.of("features", first.toString(), "--out", dir.resolve("alone").toString());
         assertEquals(0, fw.exit(), fw.err());
@@ -117,7 +120,7 @@ class MotionStatesTest {
             "forward_velocity_px_per_s_mean"}) {
             double a = value(dir.resolve("fw/clips.csv"), column);
             double b = value(dir.resolve("alone/clips.csv"), column);
-            assertEquals(b, a, 0.02 * Math.abs(b), column + ": forward stretch " + a + " vs frames 0-180 " + b);
+            assertEquals(b, a, 0.02 * Math.abs(b), column + ": forward stretch " + a + " vs its frames alone " + b);
         }
     }
 
