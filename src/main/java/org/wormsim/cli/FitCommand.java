@@ -54,6 +54,10 @@ public final class FitCommand implements Callable<Integer> {
         @Option(names = "--motion", paramLabel = "all|forward",
                 description = "Measure the preceding skeleton/WCON target over its forward stretches only (docs/FEATURES.md).")
         String motion;
+
+        @Option(names = "--id", split = ",", paramLabel = "ID",
+                description = "Worm ids of the preceding WCON target (default: every worm, each its own target).")
+        List<String> ids = new ArrayList<>();
     }
 
     @ArgGroup(exclusive = false, multiplicity = "1..*")
@@ -118,7 +122,7 @@ public final class FitCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         List<Target> ts = new ArrayList<>();
         for (TargetArg a : targets) {
-            ts.add(Targets.load(Targets.Spec.of(a.file, a.frames, a.motion)));
+            ts.addAll(Targets.loadAll(Targets.Spec.of(a.file, a.frames, a.motion, a.ids)));
         }
         ObjectNode base = model.tree();
         ConfigLoader.model().bind(base);
@@ -195,7 +199,8 @@ public final class FitCommand implements Callable<Integer> {
     private List<FreeParameter> freeParameters() {
         Map<String, FreeParameter> m = new LinkedHashMap<>();
         if (!noDefaults) {
-            for (FreeParameter p : ParameterSpace.defaults(ConfigLoader.model().defaults())) {
+            var env = model.load().environment();
+            for (FreeParameter p : ParameterSpace.defaults(ConfigLoader.model().defaults(), env.law(), env.immersed())) {
                 m.put(p.key(), p);
             }
         }

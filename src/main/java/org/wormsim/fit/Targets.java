@@ -14,6 +14,7 @@ import java.util.Map;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.features.MotionThresholds;
+import org.wormsim.io.ClipLoader;
 import org.wormsim.io.FeatureTables;
 import org.wormsim.io.InputException;
 import org.wormsim.io.Json;
@@ -25,8 +26,9 @@ import org.wormsim.skeleton.SkeletonSeries;
 /**
  * Reads fit targets (docs/FIT.md, "Targets"):
  * <ul>
- * <li>skeleton files and WCON ({@code *.skeleton.csv}, {@code *.wcon}), optionally restricted to
- * frames {@code from:to} (inclusive frame indices), measured here by the feature code;</li>
+ * <li>skeleton files and WCON ({@code *.skeleton.csv}, {@code *.wcon}, {@code *.wcon.zip}), optionally
+ * restricted to frames {@code from:to} (inclusive frame indices), measured here by the feature code;
+ * every worm of a WCON file is its own target, or only those of the ids given;</li>
  * <li>features summaries ({@code *.summary.csv} from {@code features} or {@code simulate});</li>
  * <li>literature values: a JSON object {@code {"name": …, "source": …, "features": {"frequency_hz":
  * {"mean": 0.36, "sd": 0.08}, …}}} with any of the scalar features' column names.</li>
@@ -64,25 +66,29 @@ public final class Targets {
      * @param fromFrame first frame index to use, or −1 for all
      * @param toFrame last frame index to use (inclusive), or −1 for all
      * @param forwardOnly measure only its forward stretches of at least {@value #MIN_FORWARD_S} s
+     * @param ids the worm ids to take from a WCON target; empty for every worm
      */
-    public record Spec(Path file, int fromFrame, int toFrame, boolean forwardOnly) {
-        /** {@code from:to} as a frame range; null or empty for the whole file. */
-        public static Spec of(Path file, String frames) {
-            return of(file, frames, null);
+    public record Spec(Path file, int fromFrame, int toFrame, boolean forwardOnly, List<String> ids) {
+        public Spec {
+            ids = List.copyOf(ids);
         }
 
-        /** With {@code motion} {@code forward} (or null / {@code all}). */
-        public static Spec of(Path file, String frames, String motion) {
+        /** {@code from:to} as a frame range; null or empty for the whole file. */
+        public static Spec of(Path file, String frames) {
+            return of(file, frames, null, List.of());
+        }
+
+        /**
+         * As {@link #of(Path, String)}, with {@code motion} {@code forward} (or null / {@code all})
+         * and the worm ids to take from a WCON target.
+         */
+        public static Spec of(Path file, String frames, String motion, List<String> ids) {
             if (motion != null && !motion.equals("all") && !motion.equals("forward")) {
                 throw new InputException("--motion " + motion + " (target " + file + "): expected all or forward");
             }
-            Spec range = range(file, frames);
-            return new Spec(file, range.fromFrame(), range.toFrame(), "forward".equals(motion));
-        }
-
-        private static Spec range(Path file, String frames) {
+            boolean forward = "forward".equals(motion);
             if (frames == null || frames.isBlank()) {
-                return new Spec(file, -1, -1, false);
+                return new Spec(file, -1, -1, forward, ids);
             }
             String[] p = frames.split(":");
             try {
@@ -91,7 +97,7 @@ public final class Targets {
                 if (p.length != 2 || a < 0 || b < a) {
                     throw new NumberFormatException();
                 }
-                return new Spec(file, a, b, false);
+                return new Spec(file, a, b, forward, ids);
             } catch (RuntimeException e) {
                 throw new InputException("--frames " + frames + " (target " + file + "): expected from:to, 0 <= from <= to");
             }
@@ -103,6 +109,19 @@ public final class Targets {
     }
 
     private Targets() {
+    }
+
+    /** The targets of {@code spec}: one per worm of a WCON file, else the one target of the file. */
+    public static List<Target> loadAll(Spec spec) {
+        if (!SkeletonInputs.isWcon(spec.file()) || !Files.isRegularFile(spec.file())) {
+            return List.of(load(spec));
+        }
+        List<Target> out = new java.util.ArrayList<>();
+        ClipLoader loader = new ClipLoader(spec.ids());
+        for (ClipLoader.Clip c : loader.load(SkeletonInputs.resolve(List.of(spec.file())).get(0))) {
+            out.add(clip(spec, c.name(), c.series()));
+        }
+        return out;
     }
 
     public static Target load(Spec spec) {
@@ -119,8 +138,8 @@ public final class Targets {
             rejectRange(spec, "a features summary");
             return summary(f);
         }
-        if (name.endsWith(".skeleton.csv") || name.equals("skeleton.csv") || name.endsWith(".wcon")) {
-            return clip(spec);
+        if (name.endsWith(".skeleton.csv") || name.equals("skeleton.csv") || SkeletonInputs.isWcon(f)) {
+            return clip(spec, stem(f), SkeletonInputs.load(f));
         }
         throw new InputException(f + ": target must be a skeleton file (*.skeleton.csv), WCON (*.wcon), a features"
                 + " summary (*.summary.csv) or literature values (*.json)");
@@ -133,8 +152,7 @@ public final class Targets {
         }
     }
 
-    private static Target clip(Spec spec) {
-        SkeletonSeries all = SkeletonInputs.load(spec.file());
+    private static Target clip(Spec spec, String name, SkeletonSeries all) {
         List<SkeletonFrame> frames = spec.ranged()
                 ? all.frames().stream().filter(fr -> fr.index() >= spec.fromFrame() && fr.index() <= spec.toFrame()).toList()
                 : all.frames();
@@ -149,7 +167,7 @@ public final class Targets {
         if (spec.forwardOnly()) {
             FeatureExtractor.Stretches st = FeatureExtractor.forwardStretches(s, MotionThresholds.DEFAULT, MIN_FORWARD_S);
             if (st.features() == null) {
-                throw new InputException(spec.file() + ": target has no forward stretch of at least " + MIN_FORWARD_S
+                throw new InputException(spec.file() + ": target " + name + " has no forward stretch of at least " + MIN_FORWARD_S
                         + " s (--motion forward)");
             }
             cf = st.features();
@@ -177,7 +195,7 @@ public final class Targets {
         }
         String desc = String.format(Locale.ROOT, "%s, %d with a skeleton, %s, %s, %.4g frames/s", range, ok,
                 all.unit().token(), plate ? "plate frame" : "camera frame", all.fps());
-        return fromSummary(stem(spec.file()), desc, Measures.Summary.of(cf), new Sampling(all.fps(), uniform), unusable, cf);
+        return fromSummary(name, desc, Measures.Summary.of(cf), new Sampling(all.fps(), uniform), unusable, cf);
     }
 
     private static Target summary(Path f) {

@@ -15,12 +15,16 @@ import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.Json;
 
 /**
- * A fit finds known parameters: a simulated worm made with Δt 120 ms, lateral friction 3 and a
- * different weight profile is the target, and a fit from the paper's defaults recovers them. The
- * default free set holds muscle strength (only force ratios are determined by a gait,
- * ForceScaleDegeneracyTest); the CPG wavelength λ is held at the target's (the paper's 22) because
- * with it free a λ of 21 with other damping and weights reproduces this target's features within
- * 0.5 % (measured, docs/FIT.md), so the interval Δt = period/λ is then not determined.
+ * A fit finds what a gait determines: a simulated worm made with Δt 120 ms, a lateral film drag of
+ * 0.5 N·s/m² (2.3× the default) and a different weight profile is the target, and a fit from the
+ * defaults reproduces its features (5 %) and recovers its interval Δt (5 %). The film's drag is
+ * not determined by these features at that precision (docs/FIT.md, "What a fit can determine"):
+ * softer cuticle, other weights and another drag anisotropy reproduce the same four features
+ * within 0.5 %, so the test does not ask for it. The default free set holds muscle strength (only
+ * force ratios are determined by a gait, ForceScaleDegeneracyTest); the CPG wavelength λ is held at
+ * the target's (the paper's 22) because with it free a λ of 21 with other damping and weights
+ * reproduces this target's features within 0.5 % (measured, docs/FIT.md), so the interval
+ * Δt = period/λ is then not determined.
  */
 class FitRecoveryTest {
     @TempDir
@@ -38,10 +42,10 @@ class FitRecoveryTest {
     }
 
     @Test
-    void recoversTheIntervalTheFrictionAndTheFeaturesOfAKnownWorm() throws Exception {
+    void recoversTheFeaturesAndTheIntervalOfAKnownWorm() throws Exception {
         Path target = dir.resolve("target");
         assertEquals(0, CliRun.of("simulate", "--seconds", "15", "--out", target.toString(), "--quiet",
-                "--set", "cpg.intervalMs=120", "--set", "environment.friction.lateral=3", "--set", weights()).exit());
+                "--set", "cpg.intervalMs=120", "--set", "environment.film.lateralDragNsPerM2=0.5", "--set", weights()).exit());
         Path out = dir.resolve("fit");
         CliRun r = CliRun.of("fit", "--target", target.resolve("worm.skeleton.csv").toString(), "--frames", "100:375",
                 "--out", out.toString(), "--fix", "cpg.wavelengthJoints", "--evaluations", "1200", "--seed", "1");
@@ -49,9 +53,7 @@ class FitRecoveryTest {
         JsonNode res = Json.mapper().readTree(Files.readString(out.resolve("fit.json"))).get("result");
         var fitted = ConfigLoader.model().load(out.resolve("fitted.json"), List.of());
         double dt = fitted.cpg().intervalMs();
-        double lateral = fitted.environment().friction().lateral();
         assertEquals(120, dt, 0.05 * 120, r.out());
-        assertEquals(3, lateral, 0.25 * 3, r.out());
         for (JsonNode f : res.get("features")) {
             double v = f.get("value").asDouble();
             assertEquals(v, f.get("fitted").asDouble(), 0.05 * Math.abs(v), f.get("feature").asText() + "\n" + r.out());

@@ -128,14 +128,18 @@ class SimulateCommandTest {
         assertFalse(fa.get(fa.size() - 1).spine().equals(fb.get(fb.size() - 1).spine()), "the gaits differ by 2 s");
     }
 
-    /** The 3D engine at a 20 ms step pulls its head joints apart (docs/PHYSICS.md §5.3): a real failure. */
+    /**
+     * Muscles 4000 times stronger than the model's (fMax 2.5 pN·m → 10 nN·m) fling the head
+     * faster than any worm moves, and the state bounds stop the run: a real failure, reported with
+     * its time and place, the frames before it kept.
+     */
     @Test
     void numericalFailureStopsWithTimeAndPlaceAndKeepsEarlierFrames() throws Exception {
         Path out = dir.resolve("run");
-        CliRun r = CliRun.of("simulate", "--seconds", "4", "--fps", "10", "--set", "numerics.engine=ODE_3D",
-                "--set", "numerics.stepMs=20", "--set", "numerics.controlIntervalMs=20", "--out", out.toString());
+        CliRun r = CliRun.of("simulate", "--seconds", "4", "--fps", "10", "--set", "muscles.fMaxNm=1e-8",
+                "--out", out.toString());
         assertEquals(1, r.exit(), r.err());
-        assertTrue(r.err().matches("(?s).*simulation failed at t = [0-9.]+ s: joint J[0-9]+ pulled apart.*"), r.err());
+        assertTrue(r.err().matches("(?s).*simulation failed at t = [0-9.]+ s: segment S[0-9]+ moves at .*"), r.err());
         assertFalse(r.err().contains("\tat "), r.err());
         String run = Files.readString(out.resolve("run.json"));
         assertTrue(run.contains("\"complete\" : false"), run);
@@ -143,5 +147,19 @@ class SimulateCommandTest {
         assertTrue(skeleton.contains("# failure: simulation failed at t = "), "the file says it is incomplete");
         long rows = skeleton.lines().filter(l -> l.matches("^[0-9]+,.*")).count();
         assertTrue(rows >= 1 && rows < 41, rows + " frames kept");
+    }
+
+    /** {@code --engine ode} runs the ode4j engine at its own numerics, and the run's folder says so. */
+    @Test
+    void engineOdeRunsTheThreeDimensionalEngineAtItsStepAndRecordsIt() throws Exception {
+        Path out = dir.resolve("ode");
+        CliRun r = CliRun.of("simulate", "--engine", "ode", "--seconds", "0.5", "--quiet", "--out", out.toString());
+        assertEquals(0, r.exit(), r.err());
+        var config = org.wormsim.io.Json.mapper().readTree(out.resolve("config.json").toFile());
+        assertEquals("ODE_3D", config.at("/numerics/engine").asText());
+        assertEquals(10, config.at("/numerics/stepMs").asDouble(), 0);
+        var run = org.wormsim.io.Json.mapper().readTree(out.resolve("run.json").toFile());
+        assertEquals("ODE_3D", run.at("/options/engine").asText());
+        assertTrue(run.at("/solver/physicsSteps").asLong() >= 48, run.toString());
     }
 }
