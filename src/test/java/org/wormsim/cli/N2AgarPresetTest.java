@@ -50,8 +50,11 @@ class N2AgarPresetTest {
         assertEquals(target.frequencyHz(), sim.frequencyHz(), 0.10 * target.frequencyHz(), report);
         assertEquals(target.wavelengthBodyLengths(), sim.wavelengthBodyLengths(), 0.10 * target.wavelengthBodyLengths(), report);
         assertEquals(target.amplitudePercent(), sim.amplitudePercent(), 0.15 * target.amplitudePercent(), report);
+        System.out.println("N2AgarPresetTest: " + report);
         for (int[] g : new int[][] {{1, 6}, {7, 12}, {13, 18}, {19, 24}}) {
             double t = groupSd(target, g[0], g[1]);
+            System.out.printf(java.util.Locale.ROOT, "N2AgarPresetTest: bend sd J%d-%d %+.0f %%%n", g[0], g[1],
+                    100 * (groupSd(sim, g[0], g[1]) / t - 1));
             assertEquals(t, groupSd(sim, g[0], g[1]), 0.25 * t, "bend sd of joints " + g[0] + "-" + g[1] + "; " + report);
         }
         assertTrue(sim.meanForwardSpeedUmPerS() >= 104 && sim.meanForwardSpeedUmPerS() <= 180, report);
