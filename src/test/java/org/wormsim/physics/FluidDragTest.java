@@ -38,7 +38,7 @@ class FluidDragTest {
     }
 
     /** Mean velocity of the skeleton points over one step, m/s, along world x (the body axis) or y. */
-    private static double measure(WormPhysics w, double v0, boolean across, double stepS) {
+    private static double measure(WormPhysics w, boolean across, double stepS) {
         BodyState before = w.snapshot();
         w.step(MuscleActivations.relaxed(24));
         BodyState after = w.snapshot();
@@ -72,7 +72,7 @@ class FluidDragTest {
             } else {
                 ((PlanarWorm) w).setRigidVelocity(across ? 0 : v0, across ? v0 : 0);
             }
-            v1 = measure(w, v0, across, h);
+            v1 = measure(w, across, h);
         }
         double dragForce = mass * (v0 - v1) / h;
         double expected = rft(body, eta, across) * body.lengthUm() * 1e-6 * v1;

@@ -1,10 +1,8 @@
 package org.wormsim.physics;
 
-import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
-import java.util.Locale;
 import org.junit.jupiter.api.Test;
 import org.wormsim.io.ConfigLoader;
 
@@ -29,10 +27,6 @@ class FluidFidelityTest {
         System.out.println("FluidFidelityTest planar " + planar.summary());
         System.out.println("FluidFidelityTest planar against ODE: " + d.line());
         assertTrue(ode.features().meanForwardSpeedUmPerS() > 5, "it swims forward: " + ode.summary());
-        assertTrue(Math.abs(d.speed()) < 0.03, String.format(Locale.ROOT, "speed differs by %+.2f %%", 100 * d.speed()));
-        assertEquals(0, d.amplitude(), 0.05, "relative amplitude difference");
-        for (int j = 1; j <= ode.features().jointCount(); j++) {
-            assertEquals(0, d.bend(j), 0.05, "relative mean |bend| difference at J" + j);
-        }
+        d.assertWithin("planar against 3D in water", 0.03, 0.05);
     }
 }

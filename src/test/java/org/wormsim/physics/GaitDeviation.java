@@ -82,6 +82,20 @@ record GaitDeviation(EngineGait base, EngineGait other) {
         return s;
     }
 
+    /**
+     * Asserts the convergence criteria of docs/PHYSICS.md: speed within {@code speedTolerance},
+     * amplitude and every joint's mean |bend| within {@code shapeTolerance} (relative).
+     */
+    void assertWithin(String what, double speedTolerance, double shapeTolerance) {
+        org.junit.jupiter.api.Assertions.assertTrue(Math.abs(speed()) < speedTolerance,
+                String.format(Locale.ROOT, "%s: speed differs by %+.2f %%", what, 100 * speed()));
+        org.junit.jupiter.api.Assertions.assertEquals(0, amplitude(), shapeTolerance, what + ": relative amplitude difference");
+        for (int j = 1; j <= joints(); j++) {
+            org.junit.jupiter.api.Assertions.assertEquals(0, bend(j), shapeTolerance,
+                    what + ": relative mean |bend| difference at J" + j);
+        }
+    }
+
     /** Pearson correlation of two equally long series. */
     static double correlation(double[] a, double[] b) {
         double ma = mean(a);

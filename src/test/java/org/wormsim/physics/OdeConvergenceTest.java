@@ -1,10 +1,6 @@
 package org.wormsim.physics;
 
-import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
-
 import java.util.List;
-import java.util.Locale;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -41,12 +37,7 @@ class OdeConvergenceTest {
     private void assertConverged(EngineGait other, String what) {
         GaitDeviation d = new GaitDeviation(base, other);
         System.out.println("OdeConvergenceTest " + what + ": " + d.line());
-        assertTrue(Math.abs(d.speed()) < SPEED_TOLERANCE,
-                String.format(Locale.ROOT, "%s: speed differs by %+.2f %%", what, 100 * d.speed()));
-        assertEquals(0, d.amplitude(), SHAPE_TOLERANCE, what + ": relative amplitude difference");
-        for (int j = 1; j <= base.features().jointCount(); j++) {
-            assertEquals(0, d.bend(j), SHAPE_TOLERANCE, what + ": relative mean |bend| difference at J" + j);
-        }
+        d.assertWithin(what, SPEED_TOLERANCE, SHAPE_TOLERANCE);
     }
 
     @ParameterizedTest(name = "step {0} ms")
