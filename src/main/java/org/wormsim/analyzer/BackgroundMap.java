@@ -1,12 +1,10 @@
 package org.wormsim.analyzer;
 
-import org.bytedeco.javacpp.indexer.DoubleIndexer;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Point;
 import org.bytedeco.opencv.opencv_core.Rect;
-import org.bytedeco.opencv.opencv_core.Scalar;
 import org.bytedeco.opencv.opencv_core.Size;
 
 /**
@@ -26,26 +24,25 @@ import org.bytedeco.opencv.opencv_core.Size;
  *     than that (the worm; the square is at least 5 px), leaving the upper envelope of the field (Sternberg's "rolling ball",
  *     1983, with a square); a Gaussian of a quarter of that size smooths the plateaus away;</li>
  * <li>on every {@code step}-th pixel of every {@code step}-th row the residual r = image − map is
- *     taken; its median corrects the envelope's upward bias (added to the map), and 1.4826 × its
+ *     taken (the map enlarged to that subsample's size by {@code resize}, {@code INTER_LINEAR}); its median corrects the envelope's upward bias (added to the map), and 1.4826 × its
  *     median absolute deviation is the noise σ (Hampel 1974), which illumination no longer
  *     inflates.</li>
  * </ol>
- * {@link #levels} resamples the map bilinearly ({@code warpAffine}) onto any window of the image.
+ * {@link #levels} resamples the map bilinearly ({@code resize}) onto any window of the image.
  * Holds one small native Mat: close it.
  */
 public final class BackgroundMap implements AutoCloseable {
     /** The reduced map's shorter side is at least this, px. */
     static final int SMALL_SIDE = 48;
     private final Mat small;
-    private final double sx;
-    private final double sy;
+    /** Each map pixel is the mean of f × f image pixels. */
+    private final int f;
     private final double offset;
     private final double sigma;
 
-    private BackgroundMap(Mat small, double sx, double sy, double offset, double sigma) {
+    private BackgroundMap(Mat small, int f, double offset, double sigma) {
         this.small = small;
-        this.sx = sx;
-        this.sy = sy;
+        this.f = f;
         this.offset = offset;
         this.sigma = sigma;
     }
@@ -72,11 +69,9 @@ public final class BackgroundMap implements AutoCloseable {
             closed.convertTo(small, opencv_core.CV_32F);
             opencv_imgproc.GaussianBlur(small, small, none, k / 4.0, k / 4.0, opencv_core.BORDER_REPLICATE, opencv_core.ALGO_HINT_DEFAULT);
         }
-        double sx = f;
-        double sy = f;
-        float[] hist = residualHistogram(img, small, sx, sy, step);
+        float[] hist = residualHistogram(img, small, step);
         Background r = Background.of(hist);
-        return new BackgroundMap(small, sx, sy, (r.median() - RESIDUAL_ZERO) / RESIDUAL_BINS,
+        return new BackgroundMap(small, f, (r.median() - RESIDUAL_ZERO) / RESIDUAL_BINS,
                 r.sigma() / RESIDUAL_BINS);
     }
 
@@ -88,18 +83,35 @@ public final class BackgroundMap implements AutoCloseable {
     private static final int RESIDUAL_ZERO = 128;
     private static final double RESIDUAL_BINS = 4;
 
-    private static float[] residualHistogram(Mat img, Mat small, double sx, double sy, int step) {
+    private static float[] residualHistogram(Mat img, Mat small, int step) {
         int w = (img.cols() + step - 1) / step;
         int h = (img.rows() + step - 1) / step;
         try (Mat sub = new Mat(); Mat subF = new Mat(); Mat level = new Mat(); Mat r = new Mat(); Mat r8 = new Mat();
                 Size size = new Size(w, h)) {
             opencv_imgproc.resize(img, sub, size, 0, 0, opencv_imgproc.INTER_NEAREST);
             sub.convertTo(subF, opencv_core.CV_32F);
-            resample(small, level, w, h, sx / step, sy / step, 0, 0);
+            opencv_imgproc.resize(small, level, size, 0, 0, opencv_imgproc.INTER_LINEAR);
             opencv_core.subtract(subF, level, r);
             r.convertTo(r8, opencv_core.CV_8U, RESIDUAL_BINS, RESIDUAL_ZERO);
             return Background.histogram(r8, 1);
         }
+    }
+
+    /** The reduced map's value at map pixel (i, j), before the median correction; for tests. */
+    double mapAt(int i, int j) {
+        try (org.bytedeco.javacpp.indexer.FloatIndexer ix = small.createIndexer()) {
+            return ix.get(j, i);
+        }
+    }
+
+    /** The reduction factor f. */
+    int factor() {
+        return f;
+    }
+
+    /** The median correction added to the map, gray levels. */
+    double offset() {
+        return offset;
     }
 
     /** Noise σ of the field around the map, gray levels. */
@@ -109,28 +121,41 @@ public final class BackgroundMap implements AutoCloseable {
 
     /**
      * The field's level at every pixel of {@code window} (image coordinates): a new 32-bit float Mat
-     * of the window's size; the caller closes it.
+     * of the window's size; the caller closes it. Bilinear samples of the map at image x ↦ map
+     * (x + ½)/f − ½, clamped to the map's edge: the part of the map under the window, one map pixel
+     * wider on each side, enlarged f times by {@code resize} ({@code INTER_LINEAR}, whose pixel
+     * centres follow that same rule), then cut to the window; its part beyond the map's last
+     * whole block (the last &lt; f columns and rows) repeats the enlarged part's edge, where the
+     * clamped samples are constant already.
      */
     public Mat levels(Box window) {
+        int ax = Math.max(0, window.x() / f - 1);
+        int ay = Math.max(0, window.y() / f - 1);
+        int bx = Math.min(small.cols() - 1, (window.right() - 1) / f + 1);
+        int by = Math.min(small.rows() - 1, (window.bottom() - 1) / f + 1);
+        int ew = (bx - ax + 1) * f;
+        int eh = (by - ay + 1) * f;
+        int cx = Math.min(window.x() - ax * f, ew - 1);
+        int cy = Math.min(window.y() - ay * f, eh - 1);
+        int vw = Math.min(window.w(), ew - cx);
+        int vh = Math.min(window.h(), eh - cy);
         Mat out = new Mat();
-        resample(small, out, window.w(), window.h(), sx, sy, window.x(), window.y());
-        out.convertTo(out, -1, 1, offset);
-        return out;
-    }
-
-    /**
-     * Bilinear samples of {@code src} (pixel centres at integers, each covering sx × sy image px) at the
-     * centres of image pixels x0 … x0+w−1, y0 … y0+h−1: src x = (x + ½)/sx − ½.
-     */
-    private static void resample(Mat src, Mat dst, int w, int h, double sx, double sy, int x0, int y0) {
-        try (Mat m = new Mat(2, 3, opencv_core.CV_64F); Size size = new Size(w, h); Scalar zero = new Scalar(0.0)) {
-            try (DoubleIndexer ix = m.createIndexer()) {
-                ix.put(0, 0, 1 / sx).put(0, 1, 0).put(0, 2, (x0 + 0.5) / sx - 0.5);
-                ix.put(1, 0, 0).put(1, 1, 1 / sy).put(1, 2, (y0 + 0.5) / sy - 0.5);
+        try (Rect part = new Rect(ax, ay, bx - ax + 1, by - ay + 1); Mat under = new Mat(small, part);
+                Mat enlarged = new Mat(); Size size = new Size(ew, eh); Rect cut = new Rect(cx, cy, vw, vh)) {
+            opencv_imgproc.resize(under, enlarged, size, 0, 0, opencv_imgproc.INTER_LINEAR);
+            try (Mat view = new Mat(enlarged, cut)) {
+                if (vw == window.w() && vh == window.h()) {
+                    view.convertTo(out, -1, 1, offset);
+                } else {
+                    try (Mat v = new Mat()) {
+                        view.convertTo(v, -1, 1, offset);
+                        opencv_core.copyMakeBorder(v, out, 0, window.h() - vh, 0, window.w() - vw,
+                                opencv_core.BORDER_REPLICATE);
+                    }
+                }
             }
-            opencv_imgproc.warpAffine(src, dst, m, size, opencv_imgproc.INTER_LINEAR | opencv_imgproc.WARP_INVERSE_MAP,
-                    opencv_core.BORDER_REPLICATE, zero);
         }
+        return out;
     }
 
     @Override
