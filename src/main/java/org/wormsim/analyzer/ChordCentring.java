@@ -41,20 +41,25 @@ public final class ChordCentring {
         for (int k = 1; k < n; k++) {
             seg[k] = EndExtension.seg(path, k);
         }
+        Sums sums = new Sums(path);
+        int a = 0;
+        int b = 0;
+        double sa = 0;
+        double sb = 0;
         for (int i = 0; i < n; i++) {
-            int a = i;
-            int b = i;
-            double sa = 0;
-            double sb = 0;
-            while (a > 0 && sa < h) {
-                sa += seg[a];
-                a--;
+            if (i > 0) {
+                sa += seg[i];
+                sb -= seg[i];
+            }
+            while (a < i && sa - seg[a + 1] >= h) {
+                sa -= seg[a + 1];
+                a++;
             }
             while (b < n - 1 && sb < h) {
                 b++;
                 sb += seg[b];
             }
-            double[] u = EndExtension.axis(path, a, b);
+            double[] u = sums.axis(a, b, path);
             if (u == null) {
                 continue;
             }
@@ -65,5 +70,48 @@ public final class ChordCentring {
             }
         }
         return Spine.of(out);
+    }
+
+    /**
+     * Prefix sums of the path's coordinates, their squares and products (relative to its first
+     * point), so that the principal axis of any run of points costs the same whatever its length.
+     */
+    private static final class Sums {
+        private final double[] x;
+        private final double[] y;
+        private final double[] xx;
+        private final double[] yy;
+        private final double[] xy;
+
+        Sums(Spine p) {
+            int n = p.size();
+            x = new double[n + 1];
+            y = new double[n + 1];
+            xx = new double[n + 1];
+            yy = new double[n + 1];
+            xy = new double[n + 1];
+            double x0 = p.x(0);
+            double y0 = p.y(0);
+            for (int k = 0; k < n; k++) {
+                double dx = p.x(k) - x0;
+                double dy = p.y(k) - y0;
+                x[k + 1] = x[k] + dx;
+                y[k + 1] = y[k] + dy;
+                xx[k + 1] = xx[k] + dx * dx;
+                yy[k + 1] = yy[k] + dy * dy;
+                xy[k + 1] = xy[k] + dx * dy;
+            }
+        }
+
+        /** {@link EndExtension#axis} of points a … b. */
+        double[] axis(int a, int b, Spine p) {
+            int m = b - a + 1;
+            double sx = x[b + 1] - x[a];
+            double sy = y[b + 1] - y[a];
+            double sxx = xx[b + 1] - xx[a] - sx * sx / m;
+            double syy = yy[b + 1] - yy[a] - sy * sy / m;
+            double sxy = xy[b + 1] - xy[a] - sx * sy / m;
+            return EndExtension.principal(sxx, syy, sxy, p.x(b) - p.x(a), p.y(b) - p.y(a));
+        }
     }
 }

@@ -112,12 +112,12 @@ public final class EndExtension {
         double back = 0;
         for (int k = i; k != kept[1 - end] && back <= 2 * h; k += step) {
             hEnd = Math.max(hEnd, patch.halfWidth(p.x(k), p.y(k)));
-            back += Math.hypot(p.x(k + step) - p.x(k), p.y(k + step) - p.y(k));
+            back += dist(p.x(k + step) - p.x(k), p.y(k + step) - p.y(k));
         }
         double want = Math.min(0.25 * p.length(), Math.max(MIN_TRIM_PX, TRIM_HALF_WIDTHS * Math.min(h, hEnd)));
         double s = 0;
         while (i + step != kept[1 - end]) {
-            double d = Math.hypot(p.x(i + step) - p.x(i), p.y(i + step) - p.y(i));
+            double d = dist(p.x(i + step) - p.x(i), p.y(i + step) - p.y(i));
             if (s + d > want) {
                 break;
             }
@@ -149,8 +149,13 @@ public final class EndExtension {
         return out;
     }
 
+    /** √(dx² + dy²): path coordinates are pixels, far from where {@link Math#hypot}'s care for overflow matters. */
+    static double dist(double dx, double dy) {
+        return Math.sqrt(dx * dx + dy * dy);
+    }
+
     static double seg(Spine p, int i) {
-        return Math.hypot(p.x(i) - p.x(i - 1), p.y(i) - p.y(i - 1));
+        return dist(p.x(i) - p.x(i - 1), p.y(i) - p.y(i - 1));
     }
 
     /** Points from (x, y) along the body to its tip, about 1 px apart, the tip last; interleaved. */
@@ -202,11 +207,11 @@ public final class EndExtension {
         double ty = py + t * dy;
         if (!pts.isEmpty()) {
             double[] last = pts.get(pts.size() - 1);
-            if (Math.hypot(tx - last[0], ty - last[1]) < 0.5) {
+            if (dist(tx - last[0], ty - last[1]) < 0.5) {
                 pts.remove(pts.size() - 1);
             }
         }
-        if (Math.hypot(tx - x, ty - y) > 1e-6) {
+        if (dist(tx - x, ty - y) > 1e-6) {
             pts.add(new double[] {tx, ty});
         }
         double[] xy = new double[2 * pts.size()];
@@ -228,7 +233,7 @@ public final class EndExtension {
             double[] then = centres.get(i);
             double bx = now[0] - then[0];
             double by = now[1] - then[1];
-            if (Math.hypot(bx, by) >= baseline) {
+            if (dist(bx, by) >= baseline) {
                 double have = Math.atan2(dy, dx);
                 double turn = Math.IEEEremainder(Math.atan2(by, bx) - have, 2 * Math.PI) / 2;
                 turn = Math.max(-maxTurn, Math.min(maxTurn, turn));
@@ -286,15 +291,30 @@ public final class EndExtension {
             syy += dy * dy;
             sxy += dx * dy;
         }
-        double theta = 0.5 * Math.atan2(2 * sxy, sxx - syy);
-        double ux = Math.cos(theta);
-        double uy = Math.sin(theta);
-        double ox = p.x(b) - p.x(a);
-        double oy = p.y(b) - p.y(a);
-        if (Math.hypot(ox, oy) == 0) {
+        return principal(sxx, syy, sxy, p.x(b) - p.x(a), p.y(b) - p.y(a));
+    }
+
+    /**
+     * The unit eigenvector of the larger eigenvalue of the scatter matrix [[sxx, sxy], [sxy, syy]],
+     * at angle θ = ½ atan2(2 sxy, sxx − syy), taken from cos 2θ and sin 2θ by the half-angle
+     * formulas, and oriented along (ox, oy); null when (ox, oy) is zero.
+     */
+    static double[] principal(double sxx, double syy, double sxy, double ox, double oy) {
+        if (ox == 0 && oy == 0) {
             return null;
         }
-        double dot = ux * ox + uy * oy;
-        return dot < 0 ? new double[] {-ux, -uy} : new double[] {ux, uy};
+        double c2 = sxx - syy;
+        double s2 = 2 * sxy;
+        double r = Math.sqrt(c2 * c2 + s2 * s2);
+        double ux;
+        double uy;
+        if (r == 0) {
+            ux = 1;
+            uy = 0;
+        } else {
+            ux = Math.sqrt(Math.max(0, (1 + c2 / r) / 2));
+            uy = Math.copySign(Math.sqrt(Math.max(0, (1 - c2 / r) / 2)), s2);
+        }
+        return ux * ox + uy * oy < 0 ? new double[] {-ux, -uy} : new double[] {ux, uy};
     }
 }

@@ -105,8 +105,8 @@ public final class GrayImage {
             m.data().get(p);
             return p;
         }
-        for (int y = 0; y < h; y++) {
-            m.ptr(y).get(p, y * w, w);
+        try (Mat c = m.clone()) {
+            c.data().get(p);
         }
         return p;
     }

@@ -25,10 +25,11 @@ final class WormPatch {
     private final boolean[] mask;
     private final float[] coverage;
     private final float[] distance;
-    private final float[] gray;
+    /** Gray levels, 0 … 255 as unsigned bytes. */
+    private final byte[] gray;
     private final float[] level;
 
-    private WormPatch(int w, int h, boolean[] mask, float[] coverage, float[] distance, float[] gray, float[] level) {
+    private WormPatch(int w, int h, boolean[] mask, float[] coverage, float[] distance, byte[] gray, float[] level) {
         this.w = w;
         this.h = h;
         this.mask = mask;
@@ -46,18 +47,17 @@ final class WormPatch {
     static WormPatch of(Mat filled, Mat image, Mat levels) {
         int w = filled.cols();
         int h = filled.rows();
-        try (Mat f = new Mat(); Mat smooth = new Mat(); Mat dt = new Mat(); Mat g = new Mat(); Size none = new Size(0, 0)) {
+        try (Mat f = new Mat(); Mat smooth = new Mat(); Mat dt = new Mat(); Size none = new Size(0, 0)) {
             filled.convertTo(f, opencv_core.CV_32F, 1 / 255.0, 0);
             opencv_imgproc.GaussianBlur(f, smooth, none, SMOOTH_SIGMA, SMOOTH_SIGMA, opencv_core.BORDER_CONSTANT,
                     opencv_core.ALGO_HINT_DEFAULT);
             opencv_imgproc.distanceTransform(filled, dt, opencv_imgproc.DIST_L2, 5);
-            image.convertTo(g, opencv_core.CV_32F);
             byte[] m = GrayImage.bytes(filled);
             boolean[] set = new boolean[m.length];
             for (int i = 0; i < m.length; i++) {
                 set[i] = m[i] != 0;
             }
-            return new WormPatch(w, h, set, floats(smooth), floats(dt), floats(g), floats(levels));
+            return new WormPatch(w, h, set, floats(smooth), floats(dt), GrayImage.bytes(image), floats(levels));
         }
     }
 
@@ -65,16 +65,8 @@ final class WormPatch {
         int rows = m.rows();
         int cols = m.cols();
         float[] out = new float[rows * cols];
-        if (m.isContinuous()) {
-            try (FloatPointer p = new FloatPointer(m.data())) {
-                p.get(out);
-            }
-            return out;
-        }
-        for (int y = 0; y < rows; y++) {
-            try (FloatPointer p = new FloatPointer(m.ptr(y))) {
-                p.get(out, y * cols, cols);
-            }
+        try (Mat c = m.isContinuous() ? null : m.clone(); FloatPointer p = new FloatPointer((c == null ? m : c).data())) {
+            p.get(out);
         }
         return out;
     }
@@ -106,7 +98,17 @@ final class WormPatch {
 
     /** Gray level at (x, y). */
     double gray(double x, double y) {
-        return sample(gray, x, y);
+        double cx = Math.max(0, Math.min(w - 1, x));
+        double cy = Math.max(0, Math.min(h - 1, y));
+        int x0 = (int) cx;
+        int y0 = (int) cy;
+        int x1 = Math.min(w - 1, x0 + 1);
+        int y1 = Math.min(h - 1, y0 + 1);
+        double fx = cx - x0;
+        double fy = cy - y0;
+        double top = (gray[y0 * w + x0] & 0xFF) * (1 - fx) + (gray[y0 * w + x1] & 0xFF) * fx;
+        double bottom = (gray[y1 * w + x0] & 0xFF) * (1 - fx) + (gray[y1 * w + x1] & 0xFF) * fx;
+        return top * (1 - fy) + bottom * fy;
     }
 
     /** The field's level at (x, y). */
@@ -118,7 +120,7 @@ final class WormPatch {
      * The chord across the body through (x, y) along the unit normal (nx, ny): {midpoint x, y, its
      * length}. Each end is first the mask's boundary (the smoothed mask's 0.5 level), then refined
      * to the body's edge: where the gray level, walked inward from 2 px outside, first falls below
-     * halfway between the body's darkest level on the chord and the field's level there
+     * halfway between the body's darkest level on the chord (sampled every pixel) and the field's level there
      * (sub-pixel, by linear interpolation of bilinear samples 0.1 px apart; the mask's boundary
      * when there is no such crossing within 2 px inside). Null when either boundary is not found
      * within {@code reach} px.
@@ -131,7 +133,7 @@ final class WormPatch {
             return null;
         }
         double body = Double.MAX_VALUE;
-        for (double t = -b; t <= a; t += 0.5) {
+        for (double t = -b; t <= a; t += 1) {
             body = Math.min(body, gray(x + t * nx, y + t * ny));
         }
         a = edge(x, y, nx, ny, a, body);
@@ -142,9 +144,12 @@ final class WormPatch {
 
     /**
      * The body's edge along (ux, uy) near the mask's boundary {@code at} px from (x, y): where the
-     * gray level, walked inward from 2 px outside, first falls below halfway between the body's
-     * level {@code body} and the field's; {@code at} itself when there is no such crossing within
-     * 2 px inside. Walking inward finds the outer edge of a dark rim even when the body's core is light.
+     * gray level, walked inward from 2 px outside in steps of 0.1 px, first falls below halfway
+     * between the body's level {@code body} and the field's; {@code at} itself when there is no
+     * such crossing within 2 px inside. Walking inward finds the outer edge of a dark rim even when
+     * the body's core is light. The walk looks at every {@value #COARSE}th sample first and
+     * takes the 0.1 px samples only within the half pixel where the level falls through halfway (a
+     * fall and rise again within half a pixel of bilinear samples is not looked for).
      */
     private double edge(double x, double y, double ux, double uy, double at, double body) {
         double field = level(x + (at + 2) * ux, y + (at + 2) * uy);
@@ -153,15 +158,28 @@ final class WormPatch {
         }
         double half = (body + field) / 2;
         double prev = gray(x + (at + 2) * ux, y + (at + 2) * uy);
-        for (double t = at + 1.9; t >= at - 2 - 1e-9; t -= 0.1) {
+        for (int k = COARSE; k <= EDGE_SAMPLES; k += COARSE) {
+            double t = at + 2 - 0.1 * k;
             double v = gray(x + t * ux, y + t * uy);
             if (prev >= half && v < half) {
-                return t + 0.1 * (prev - half) / (prev - v);
+                for (int j = k - COARSE + 1; j <= k; j++) {
+                    double tj = at + 2 - 0.1 * j;
+                    double vj = j == k ? v : gray(x + tj * ux, y + tj * uy);
+                    if (prev >= half && vj < half) {
+                        return tj + 0.1 * (prev - half) / (prev - vj);
+                    }
+                    prev = vj;
+                }
             }
             prev = v;
         }
         return at;
     }
+
+    /** Fine steps per coarse step of the walks in {@link #edge}. */
+    private static final int COARSE = 5;
+    /** 0.1 px samples of {@link #edge}'s walk, from 1.9 px outside to 2 px inside. */
+    private static final int EDGE_SAMPLES = 40;
 
     /** Distance from (x, y) along (ux, uy) to where the smoothed mask falls below 0.5, or NaN within reach. */
     double boundary(double x, double y, double ux, double uy, double reach) {
@@ -174,14 +192,32 @@ final class WormPatch {
      * 0.5 all the way to {@code start}, which {@link #chord} ensures by starting
      * {@value #CLEAR_MARGIN_PX} px short of the distance to the background (the interpolated
      * distance transform is within 1 px of the true distance; 1.5 px inside the mask's edge the
-     * σ = 0.8 px smoothed mask is still above 0.5).
+     * σ = 0.8 px smoothed mask is still above 0.5). Every second 0.25 px sample is looked at first,
+     * the one between only where the mask has fallen below 0.5 (the σ = 0.8 px smoothed mask does
+     * not dip below 0.5 and rise again within half a pixel).
      */
     private double boundary(double x, double y, double ux, double uy, double reach, double start) {
         double prev = coverage(x + start * ux, y + start * uy);
-        for (double t = start + 0.25; t <= reach; t += 0.25) {
+        int last = (int) Math.floor((reach - start) / 0.25 + 1e-9);
+        while (start + 0.25 * last > reach) {
+            last--;
+        }
+        for (int k = 2; k <= last + 1; k += 2) {
+            int kk = Math.min(k, last);
+            if (kk == k - 1) {
+                double t = start + 0.25 * kk;
+                double v = coverage(x + t * ux, y + t * uy);
+                return v < 0.5 ? t - 0.25 + 0.25 * (prev - 0.5) / (prev - v) : Double.NaN;
+            }
+            double t = start + 0.25 * k;
             double v = coverage(x + t * ux, y + t * uy);
             if (v < 0.5) {
-                return t - 0.25 + 0.25 * (prev - 0.5) / (prev - v);
+                double tm = t - 0.25;
+                double vm = coverage(x + tm * ux, y + tm * uy);
+                if (vm < 0.5) {
+                    return tm - 0.25 + 0.25 * (prev - 0.5) / (prev - vm);
+                }
+                return t - 0.25 + 0.25 * (vm - 0.5) / (vm - v);
             }
             prev = v;
         }
@@ -191,8 +227,8 @@ final class WormPatch {
     private double sample(float[] a, double x, double y) {
         double cx = Math.max(0, Math.min(w - 1, x));
         double cy = Math.max(0, Math.min(h - 1, y));
-        int x0 = (int) Math.floor(cx);
-        int y0 = (int) Math.floor(cy);
+        int x0 = (int) cx;
+        int y0 = (int) cy;
         int x1 = Math.min(w - 1, x0 + 1);
         int y1 = Math.min(h - 1, y0 + 1);
         double fx = cx - x0;
