@@ -1,6 +1,6 @@
 package org.wormsim.analyzer;
 
-import org.bytedeco.javacpp.indexer.IntIndexer;
+import org.bytedeco.javacpp.IntPointer;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
@@ -9,8 +9,11 @@ import org.bytedeco.opencv.opencv_core.Rect;
 
 /**
  * Keeps only the largest 8-connected region of set (dark) pixels: the worm. OpenCV
- * {@code connectedComponentsWithStats} labels the regions; labels come in scan order, so the
- * winner is picked by the area in the statistics, ties going to the region met first.
+ * {@code connectedComponents} labels the regions; each label's area and bounding box are counted
+ * here in one pass over the labels (OpenCV's {@code connectedComponentsWithStats} also computes
+ * every region's centroid, which costs eight times the labelling on a worm's search window).
+ * Labels come in scan order, so the winner is the region with the largest area, ties going to the
+ * region met first.
  */
 public final class LargestRegion {
     /**
@@ -29,28 +32,48 @@ public final class LargestRegion {
 
     /** The largest region of {@code in} (8-bit, nonzero set), or null when nothing is set. */
     public Region apply(Mat in) {
-        try (Mat labels = new Mat(); Mat stats = new Mat(); Mat centroids = new Mat()) {
-            int n = opencv_imgproc.connectedComponentsWithStats(in, labels, stats, centroids, 8, opencv_core.CV_32S);
-            int best = 0;
-            int bestArea = 0;
-            Box box = null;
-            try (IntIndexer s = stats.createIndexer()) {
-                for (int i = 1; i < n; i++) {
-                    int area = s.get(i, opencv_imgproc.CC_STAT_AREA);
-                    if (area > bestArea) {
-                        best = i;
-                        bestArea = area;
-                        box = new Box(s.get(i, opencv_imgproc.CC_STAT_LEFT), s.get(i, opencv_imgproc.CC_STAT_TOP),
-                                s.get(i, opencv_imgproc.CC_STAT_WIDTH), s.get(i, opencv_imgproc.CC_STAT_HEIGHT));
+        try (Mat labels = new Mat()) {
+            int n = opencv_imgproc.connectedComponents(in, labels, 8, opencv_core.CV_32S);
+            if (n <= 1) {
+                return null;
+            }
+            int w = labels.cols();
+            int h = labels.rows();
+            int[] l = new int[w * h];
+            try (IntPointer p = new IntPointer(labels.data())) {
+                p.get(l);
+            }
+            int[] area = new int[n];
+            int[] x0 = new int[n];
+            int[] y0 = new int[n];
+            int[] x1 = new int[n];
+            int[] y1 = new int[n];
+            java.util.Arrays.fill(x0, Integer.MAX_VALUE);
+            java.util.Arrays.fill(y0, Integer.MAX_VALUE);
+            java.util.Arrays.fill(x1, -1);
+            java.util.Arrays.fill(y1, -1);
+            for (int y = 0, i = 0; y < h; y++) {
+                for (int x = 0; x < w; x++, i++) {
+                    int k = l[i];
+                    if (k != 0) {
+                        area[k]++;
+                        x0[k] = Math.min(x0[k], x);
+                        x1[k] = Math.max(x1[k], x);
+                        y0[k] = Math.min(y0[k], y);
+                        y1[k] = y;
                     }
                 }
             }
-            if (best == 0) {
-                return null;
+            int best = 0;
+            for (int k = 1; k < n; k++) {
+                if (area[k] > area[best]) {
+                    best = k;
+                }
             }
+            Box box = new Box(x0[best], y0[best], x1[best] - x0[best] + 1, y1[best] - y0[best] + 1);
             try (Rect r = new Rect(box.x(), box.y(), box.w(), box.h()); Mat view = new Mat(labels, r);
                     MatExpr label = opencv_core.equals(view, best)) {
-                return new Region(box, bestArea, label.asMat());
+                return new Region(box, area[best], label.asMat());
             }
         }
     }
