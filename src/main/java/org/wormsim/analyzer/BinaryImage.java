@@ -30,6 +30,11 @@ public final class BinaryImage {
         return new BinaryImage(width, height, set.clone());
     }
 
+    /** From row-major flags, not copied: the caller gives up {@code set}. */
+    static BinaryImage wrap(int width, int height, boolean[] set) {
+        return new BinaryImage(width, height, set);
+    }
+
     /** A copy of an 8-bit single-channel Mat: nonzero is set. */
     public static BinaryImage of(Mat m) {
         if (m.type() != opencv_core.CV_8UC1) {

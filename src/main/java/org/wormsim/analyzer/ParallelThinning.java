@@ -40,8 +40,10 @@ final class ParallelThinning {
      * @param px the image, row-major, nonzero set; on return 1 on the centre line, 0 elsewhere
      * @param w its width
      * @param h its height
+     * @return the indices of the centre line's pixels, in no particular order: every pixel left
+     *     set was examined last as a border pixel (ThinningTest checks that they are all there)
      */
-    void apply(byte[] px, int w, int h) {
+    int[] apply(byte[] px, int w, int h) {
         for (int i = 0; i < px.length; i++) {
             px[i] = (byte) (px[i] != 0 ? 1 : 0);
         }
@@ -100,6 +102,7 @@ final class ParallelThinning {
                 }
             }
         }
+        return Arrays.copyOf(border, n);
     }
 
     /** Whether pixel {@code i} is off the image's outermost rows and columns (which are never visited). */

@@ -80,6 +80,11 @@ public final class Thinning {
 
     /** A new 8-bit Mat of {@code in}'s size (nonzero set) holding its one-pixel centre line; the caller closes it. */
     public Mat apply(Mat in) {
+        return line(in).toMat();
+    }
+
+    /** The one-pixel centre line of the 8-bit mask {@code in} (nonzero set). */
+    public BinaryImage line(Mat in) {
         int cols = in.cols();
         int rows = in.rows();
         int w = cols + 2;
@@ -89,16 +94,15 @@ public final class Thinning {
         for (int y = 0; y < rows; y++) {
             System.arraycopy(src, y * cols, px, (y + 1) * w + 1, cols);
         }
-        parallel.apply(px, w, h);
-        removeStairs(px, w, h);
-        for (int y = 0; y < rows; y++) {
-            for (int x = 0; x < cols; x++) {
-                src[y * cols + x] = (byte) (px[(y + 1) * w + x + 1] == 0 ? 0 : 255);
+        int[] line = parallel.apply(px, w, h);
+        removeStairs(px, w, line);
+        boolean[] set = new boolean[cols * rows];
+        for (int i : line) {
+            if (px[i] != 0) {
+                set[(i / w - 1) * cols + i % w - 1] = true;
             }
         }
-        Mat out = new Mat(rows, cols, opencv_core.CV_8UC1);
-        out.data().put(src);
-        return out;
+        return BinaryImage.wrap(cols, rows, set);
     }
 
     /**
@@ -118,6 +122,12 @@ public final class Thinning {
                 }
             }
         }
+        removeStairs(px, w, java.util.Arrays.copyOf(set, n));
+    }
+
+    /** {@link #removeStairs(byte[], int, int)} when the set pixels (none on the border) are known: {@code set}. */
+    static void removeStairs(byte[] px, int w, int[] set) {
+        int n = set.length;
         int[] hits = new int[n];
         for (int[] k : STAIRS) {
             int m = 0;

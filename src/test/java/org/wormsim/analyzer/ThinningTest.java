@@ -15,7 +15,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
 
 /**
- * {@link Thinning}'s hand-written passes give OpenCV's results pixel for pixel: passes 1–2
+ * {@link Thinning}'s hand-written passes give OpenCV's results pixel for pixel, each and composed: passes 1–2
  * ({@link ParallelThinning}) those of {@code ximgproc.thinning}, pass 3 ({@link Thinning#removeStairs})
  * those of the four {@code morphologyEx(MORPH_HITMISS)} transforms, on worm-like bands of every width
  * and curvature, coils with holes, touching bodies, blobs and noise.
@@ -146,6 +146,35 @@ class ThinningTest {
                 }
                 Thinning.removeStairs(ours, thin.cols(), thin.rows());
                 assertArrayEquals(expected, ours, "shape " + k);
+            }
+        }
+    }
+
+    @ParameterizedTest
+    @EnumSource(Thinning.Algorithm.class)
+    void triplePassGivesOpenCvsThinningThenHitOrMissPixelForPixel(Thinning.Algorithm a) {
+        SplittableRandom r = new SplittableRandom(13);
+        Thinning thinning = new Thinning(new Thinning.Settings(a.name().toLowerCase(java.util.Locale.ROOT)));
+        for (int k = 0; k < 60; k++) {
+            int w = 20 + r.nextInt(200);
+            int h = 20 + r.nextInt(120);
+            Mat shape = k % 3 == 0 ? blobs(r, w, h) : k % 3 == 1 ? worm(r, w, h) : coil(w, h, 1 + r.nextInt(20));
+            try (shape; Mat thin = new Mat(); Scalar zero = new Scalar(0.0)) {
+                opencv_core.copyMakeBorder(shape, thin, 1, 1, 1, 1, opencv_core.BORDER_CONSTANT, zero);
+                opencv_ximgproc.thinning(thin, thin, a.opencv());
+                byte[] padded = opencvStairs(thin);
+                byte[] expected = new byte[w * h];
+                for (int y = 0; y < h; y++) {
+                    System.arraycopy(padded, (y + 1) * (w + 2) + 1, expected, y * w, w);
+                }
+                BinaryImage line = thinning.line(shape);
+                byte[] ours = new byte[w * h];
+                for (int y = 0; y < h; y++) {
+                    for (int x = 0; x < w; x++) {
+                        ours[y * w + x] = (byte) (line.get(x, y) ? 1 : 0);
+                    }
+                }
+                assertArrayEquals(expected, ours, "shape " + k + " (" + w + "×" + h + ")");
             }
         }
     }
