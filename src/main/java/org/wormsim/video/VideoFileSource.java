@@ -4,9 +4,13 @@ import java.nio.ByteBuffer;
 import java.nio.file.Path;
 import java.util.Set;
 import org.bytedeco.ffmpeg.global.avutil;
+import org.bytedeco.javacpp.BytePointer;
 import org.bytedeco.javacv.FFmpegFrameGrabber;
 import org.bytedeco.javacv.Frame;
 import org.bytedeco.javacv.FrameGrabber;
+import org.bytedeco.opencv.global.opencv_core;
+import org.bytedeco.opencv.opencv_core.Mat;
+import org.bytedeco.opencv.opencv_core.Rect;
 import org.wormsim.analyzer.Box;
 import org.wormsim.analyzer.GrayImage;
 import org.wormsim.io.InputException;
@@ -21,6 +25,8 @@ import org.wormsim.io.InputException;
  */
 final class VideoFileSource implements FrameSource {
     static final int MAX_CONSECUTIVE_ERRORS = 10;
+    /** {@link DecoderThreads#BESIDE_ANALYSIS} decodes frames of at most this many pixels on one thread (half a megapixel). */
+    static final long ONE_THREAD_MAX_PIXELS = 500_000;
     /** Decoder formats whose first plane is the luma: their gray image is read without conversion. */
     private static final Set<Integer> Y_PLANE = Set.of(avutil.AV_PIX_FMT_YUV420P, avutil.AV_PIX_FMT_YUVJ420P,
             avutil.AV_PIX_FMT_YUV422P, avutil.AV_PIX_FMT_YUVJ422P, avutil.AV_PIX_FMT_YUV444P, avutil.AV_PIX_FMT_YUVJ444P,
@@ -30,6 +36,8 @@ final class VideoFileSource implements FrameSource {
     private final FFmpegFrameGrabber grabber;
     /** Maps limited-range luma (16–235) to 0–255, or null when the luma is full range already. */
     private final byte[] lut;
+    /** {@link #lut} as a 256-entry OpenCV table, or null. */
+    private final Mat lutMat;
     private final Box roi;
     private final double fps;
     private final int from;
@@ -41,18 +49,26 @@ final class VideoFileSource implements FrameSource {
     private int consecutiveErrors;
     private int delivered;
 
-    VideoFileSource(Path input, Box roi, double fps, int from, int to) {
+    VideoFileSource(Path input, Box roi, double fps, int from, int to, DecoderThreads threads) {
         this.input = input;
         avutil.av_log_set_level(avutil.AV_LOG_QUIET);
-        FFmpegFrameGrabber g = start(input, true);
-        if (!Y_PLANE.contains(g.getPixelFormat())) {
+        FFmpegFrameGrabber g = start(input, true, false);
+        boolean one = threads.oneThread(g.getImageWidth(), g.getImageHeight());
+        boolean raw = Y_PLANE.contains(g.getPixelFormat());
+        if (!raw || one) {
             close(g);
-            g = start(input, false);
+            g = start(input, raw, one);
+        }
+        if (!raw) {
             lut = null;
         } else {
             lut = fullRange(g) ? null : limitedToFullRange();
         }
         grabber = g;
+        lutMat = lut == null ? null : new Mat(1, 256, opencv_core.CV_8UC1);
+        if (lutMat != null) {
+            lutMat.data().put(lut);
+        }
         if (!grabber.hasVideo() || grabber.getImageWidth() <= 0 || grabber.getImageHeight() <= 0) {
             closeQuietly();
             throw new InputException(input + ": holds no video stream");
@@ -78,9 +94,13 @@ final class VideoFileSource implements FrameSource {
     /**
      * Starts a grabber: {@code raw} keeps the decoder's own pixel format (the luma plane is the gray
      * image, no colour conversion of the full frame); otherwise FFmpeg converts to 8-bit gray.
+     * {@code oneThread} sets FFmpeg's {@code threads} option to 1, else FFmpeg chooses.
      */
-    private static FFmpegFrameGrabber start(Path input, boolean raw) {
+    private static FFmpegFrameGrabber start(Path input, boolean raw, boolean oneThread) {
         FFmpegFrameGrabber g = new FFmpegFrameGrabber(input.toFile());
+        if (oneThread) {
+            g.setVideoOption("threads", "1");
+        }
         if (raw) {
             g.setImageMode(FrameGrabber.ImageMode.RAW);
         } else {
@@ -212,17 +232,27 @@ final class VideoFileSource implements FrameSource {
         }
     }
 
+    /**
+     * The ROI's luma as a gray image: copied as is, or, for limited-range luma, mapped through
+     * {@link #lut} by OpenCV's {@code LUT} straight from the decoder's buffer (vectorised; a Java
+     * loop over the pixels costs a quarter of the decoding at 640×480).
+     */
     private GrayImage crop(Frame f) {
         ByteBuffer buf = (ByteBuffer) f.image[0];
         int stride = f.imageStride;
         byte[] p = new byte[roi.w() * roi.h()];
-        for (int y = 0; y < roi.h(); y++) {
-            buf.get((roi.y() + y) * stride + roi.x(), p, y * roi.w(), roi.w());
-        }
-        if (lut != null) {
-            for (int i = 0; i < p.length; i++) {
-                p[i] = lut[p[i] & 0xFF];
+        if (lut == null) {
+            for (int y = 0; y < roi.h(); y++) {
+                buf.get((roi.y() + y) * stride + roi.x(), p, y * roi.w(), roi.w());
             }
+            return GrayImage.wrap(roi.w(), roi.h(), p);
+        }
+        try (BytePointer data = new BytePointer(buf);
+                Mat whole = new Mat(f.imageHeight, f.imageWidth, opencv_core.CV_8UC1, data, stride);
+                Rect r = new Rect(roi.x(), roi.y(), roi.w(), roi.h()); Mat view = new Mat(whole, r);
+                Mat mapped = new Mat(roi.h(), roi.w(), opencv_core.CV_8UC1)) {
+            opencv_core.LUT(view, lutMat, mapped);
+            mapped.data().get(p);
         }
         return GrayImage.wrap(roi.w(), roi.h(), p);
     }
@@ -234,6 +264,9 @@ final class VideoFileSource implements FrameSource {
 
     private void closeQuietly() {
         close(grabber);
+        if (lutMat != null) {
+            lutMat.close();
+        }
     }
 
     /** FFmpeg's own text for the error code in a grabber message, else the message's first line. */
