@@ -16,7 +16,12 @@ import org.wormsim.skeleton.Spine;
  * when the window holds no worm or the worm reaches the window's edge; the background level and
  * noise that the threshold compares with are estimated on the whole ROI every frame, so the
  * result does not depend on the window. It keeps that box (and the
- * clip's polarity) between frames, so use one instance per clip, from one thread, in frame order.
+ * clip's polarity) between frames, so use one instance per clip, in frame order: {@link #prepare}
+ * (polarity, background map) from one thread and {@link #analyze(Prepared)} from one thread, which
+ * may be another. OpenCV runs single-threaded ({@code setNumThreads(1)}, process-wide, set here): a
+ * clip's frames are decoded and prepared on one side while the other analyses them, and OpenCV's
+ * own worker threads would only compete with both (on the README's 640×480 clip they cost ≈ 10 %
+ * more CPU a frame, their idle workers spinning, for no gain in frames/s).
  */
 public final class FrameAnalyzer {
     /** Background statistics are taken on every 3rd pixel of every 3rd row of the ROI. */
@@ -40,7 +45,8 @@ public final class FrameAnalyzer {
     private Box previous;
     private final double[] recent = new double[RECENT];
     private int recentCount;
-    private Boolean light;
+    /** Written by {@link #prepare} on the first frame, read after it through the queue or the same thread. */
+    private volatile Boolean light;
 
     /**
      * @param config settings
@@ -56,6 +62,7 @@ public final class FrameAnalyzer {
         this.ends = new EndExtension(config.ends());
         this.opening = new Opening(config.region().openingRadiusPx());
         this.roi = roi;
+        opencv_core.setNumThreads(1);
         String pol = config.threshold().polarity();
         this.light = pol.equals("auto") ? null : pol.equals("light");
     }
@@ -66,19 +73,62 @@ public final class FrameAnalyzer {
     }
 
     /**
-     * Analyses the next frame: {@code image} is the ROI's pixels. All native memory the stages use
-     * for it is released before this returns (one {@link PointerScope} per frame).
+     * A frame made ready for {@link #analyze(Prepared)}: the ROI as a Mat (inverted when the worm is
+     * light) and its background map, both native; {@link #analyze(Prepared)} closes it, and so must
+     * whoever drops one unanalysed.
      */
-    public FrameAnalysis analyze(GrayImage image) {
-        try (PointerScope scope = new PointerScope(); Mat roiMat = image.toMat()) {
+    public static final class Prepared implements AutoCloseable {
+        private final Mat image;
+        private final BackgroundMap background;
+
+        private Prepared(Mat image, BackgroundMap background) {
+            this.image = image;
+            this.background = background;
+        }
+
+        @Override
+        public void close() {
+            background.close();
+            image.close();
+        }
+    }
+
+    /**
+     * The per-frame work that needs no other frame: the polarity (decided on the first frame when
+     * auto), the ROI as a Mat, the background map. Call it from one thread in frame order; it may
+     * run on another thread than {@link #analyze(Prepared)} (the decode side of a clip), handing
+     * frames over through a queue.
+     */
+    public Prepared prepare(GrayImage image) {
+        Mat roiMat = image.toMat();
+        try {
             if (light == null) {
                 light = new PolarityDetection().apply(roiMat);
             }
             if (light) {
                 opencv_core.bitwise_not(roiMat, roiMat);
             }
-            Box full = new Box(0, 0, image.width(), image.height());
-            BackgroundMap bg = BackgroundMap.of(roiMat, BACKGROUND_STEP);
+            return new Prepared(roiMat, BackgroundMap.of(roiMat, BACKGROUND_STEP));
+        } catch (RuntimeException e) {
+            roiMat.close();
+            throw e;
+        }
+    }
+
+    /** Analyses the next frame: {@code image} is the ROI's pixels ({@link #prepare} then {@link #analyze(Prepared)}). */
+    public FrameAnalysis analyze(GrayImage image) {
+        return analyze(prepare(image));
+    }
+
+    /**
+     * Analyses the next prepared frame, in frame order, and closes it. All native memory the stages
+     * use for it is released before this returns (one {@link PointerScope} per frame).
+     */
+    public FrameAnalysis analyze(Prepared frame) {
+        try (frame; PointerScope scope = new PointerScope()) {
+            Mat roiMat = frame.image;
+            BackgroundMap bg = frame.background;
+            Box full = new Box(0, 0, roiMat.cols(), roiMat.rows());
             FrameAnalysis r = null;
             if (previous != null) {
                 Box window = previous.grown(config.tracking().searchMarginPx(), full);
@@ -135,12 +185,8 @@ public final class FrameAnalyzer {
         if (filledArea != worm.area() && loops.apply(worm.mask(), filled)) {
             return new FrameAnalysis(FrameStatus.LOOP, inRoi, mask, null);
         }
-        BinaryImage skel;
-        EndpointPruning.Result p;
-        try (Mat thin = thinning.apply(filled)) {
-            skel = BinaryImage.of(thin);
-            p = pruning.apply(skel);
-        }
+        BinaryImage skel = thinning.line(filled);
+        EndpointPruning.Result p = pruning.apply(skel);
         if (p.status() != FrameStatus.OK) {
             return new FrameAnalysis(p.status(), inRoi, mask, skel);
         }

@@ -15,12 +15,13 @@ import org.wormsim.video.FrameSource;
 import org.wormsim.video.SourceFrame;
 
 /**
- * Runs one clip on both cores: a decode thread reads frames from the source into a bounded queue
- * while the calling thread runs the pipeline on them in order. A failure on either side stops both
+ * Runs one clip on the cores in three stages joined by bounded queues: a decode thread reads frames
+ * from the source, a prepare thread prepares each ({@link FrameAnalyzer#prepare}), and the calling
+ * thread runs the rest of the pipeline on them in order. A failure on either side stops both
  * and is rethrown on the calling thread; nothing is left running.
  */
 final class AnalyzeRunner {
-    private static final int QUEUE = 32;
+    private static final int QUEUE = 8;
     private static final Object END = new Object();
 
     /** Receives every frame with its analysis (null when the frame failed to decode). */
@@ -45,11 +46,15 @@ final class AnalyzeRunner {
      */
     static List<BodyFrame> run(FrameSource src, FrameAnalyzer analyzer, StageTracking stage, Sink sink,
             AnalyzeProgress progress) throws IOException {
+        BlockingQueue<Object> decoded = new ArrayBlockingQueue<>(QUEUE);
         BlockingQueue<Object> q = new ArrayBlockingQueue<>(QUEUE);
-        Decoder decoder = new Decoder(src, q);
-        Thread t = new Thread(decoder, "wormsim-decode");
+        Stop stop = new Stop();
+        Thread t = new Thread(new Decoder(src, decoded, stop), "wormsim-decode");
+        Thread tp = new Thread(new Preparer(analyzer, decoded, q, stop), "wormsim-prepare");
         t.setDaemon(true);
+        tp.setDaemon(true);
         t.start();
+        tp.start();
         List<BodyFrame> out = new ArrayList<>();
         try {
             while (true) {
@@ -63,12 +68,13 @@ final class AnalyzeRunner {
                 if (o instanceof Throwable e) {
                     throw new IllegalStateException("decoding failed", e);
                 }
-                SourceFrame f = (SourceFrame) o;
+                Item item = (Item) o;
+                SourceFrame f = item.frame();
                 if (!f.decoded()) {
                     out.add(new BodyFrame(f.index(), f.timeS(), FrameStatus.DECODE_ERROR, null));
                     sink.accept(f, null);
                 } else {
-                    FrameAnalysis a = analyzer.analyze(f.image());
+                    FrameAnalysis a = analyzer.analyze(item.prepared());
                     double[] w = a.ok() ? a.endWidthsPx() : new double[] {Double.NaN, Double.NaN};
                     double[] at = stage == null ? null : stage.next(f.timeS(), f.image(), a.maskBox());
                     at = at == null ? new double[] {Double.NaN, Double.NaN} : at;
@@ -81,52 +87,129 @@ final class AnalyzeRunner {
             Thread.currentThread().interrupt();
             throw new InputException("interrupted");
         } finally {
-            decoder.stop = true;
-            q.clear();
+            stop.set = true;
+            drain(q);
             t.interrupt();
+            tp.interrupt();
             try {
                 t.join();
+                tp.join();
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
             }
+            drain(q);
+            decoded.clear();
         }
         return out;
+    }
+
+    /** Releases the native memory of frames left in the queue when the run stops early. */
+    private static void drain(BlockingQueue<Object> q) {
+        Object o;
+        while ((o = q.poll()) != null) {
+            if (o instanceof Item item && item.prepared() != null) {
+                item.prepared().close();
+            }
+        }
+    }
+
+    /** A decoded frame with its prepared form (null when it failed to decode). */
+    private record Item(SourceFrame frame, FrameAnalyzer.Prepared prepared) {
+    }
+
+    /** Set by the consumer to stop the decode and prepare threads. */
+    private static final class Stop {
+        private volatile boolean set;
+    }
+
+    /** Puts {@code o}, giving up with an InterruptedException once {@code stop} is set. */
+    private static void put(BlockingQueue<Object> q, Object o, Stop stop) throws InterruptedException {
+        while (!q.offer(o, 100, TimeUnit.MILLISECONDS)) {
+            if (stop.set) {
+                throw new InterruptedException();
+            }
+        }
     }
 
     /** The decode side: frames, then END, or the failure. */
     private static final class Decoder implements Runnable {
         private final FrameSource src;
         private final BlockingQueue<Object> q;
-        private volatile boolean stop;
+        private final Stop stop;
 
-        Decoder(FrameSource src, BlockingQueue<Object> q) {
+        Decoder(FrameSource src, BlockingQueue<Object> q, Stop stop) {
             this.src = src;
             this.q = q;
+            this.stop = stop;
         }
 
         @Override
         public void run() {
             try {
                 SourceFrame f;
-                while (!stop && (f = src.next()) != null) {
-                    put(f);
+                while (!stop.set && (f = src.next()) != null) {
+                    put(q, f, stop);
                 }
-                put(END);
+                put(q, END, stop);
             } catch (InterruptedException e) {
                 // stopped by the consumer
             } catch (RuntimeException | Error e) {
                 try {
-                    put(e);
+                    put(q, e, stop);
                 } catch (InterruptedException ie) {
                     // stopped by the consumer
                 }
             }
         }
+    }
 
-        private void put(Object o) throws InterruptedException {
-            while (!q.offer(o, 100, TimeUnit.MILLISECONDS)) {
-                if (stop) {
-                    throw new InterruptedException();
+    /**
+     * Between decoding and analysis: each decoded frame prepared ({@link FrameAnalyzer#prepare}:
+     * polarity, background map) in frame order, on its own thread so that the cores share the work
+     * however decoding and analysis weigh against each other; END and failures are passed on.
+     */
+    private static final class Preparer implements Runnable {
+        private final FrameAnalyzer analyzer;
+        private final BlockingQueue<Object> in;
+        private final BlockingQueue<Object> out;
+        private final Stop stop;
+
+        Preparer(FrameAnalyzer analyzer, BlockingQueue<Object> in, BlockingQueue<Object> out, Stop stop) {
+            this.analyzer = analyzer;
+            this.in = in;
+            this.out = out;
+            this.stop = stop;
+        }
+
+        @Override
+        public void run() {
+            try {
+                while (!stop.set) {
+                    Object o = in.poll(100, TimeUnit.MILLISECONDS);
+                    if (o == null) {
+                        continue;
+                    }
+                    if (!(o instanceof SourceFrame f)) {
+                        put(out, o, stop);
+                        return;
+                    }
+                    FrameAnalyzer.Prepared p = f.decoded() ? analyzer.prepare(f.image()) : null;
+                    try {
+                        put(out, new Item(f, p), stop);
+                    } catch (InterruptedException e) {
+                        if (p != null) {
+                            p.close();
+                        }
+                        throw e;
+                    }
+                }
+            } catch (InterruptedException e) {
+                // stopped by the consumer
+            } catch (RuntimeException | Error e) {
+                try {
+                    put(out, e, stop);
+                } catch (InterruptedException ie) {
+                    // stopped by the consumer
                 }
             }
         }
