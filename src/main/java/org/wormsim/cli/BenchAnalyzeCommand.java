@@ -10,6 +10,7 @@ import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.video.DecoderThreads;
 import org.wormsim.video.FrameSource;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -17,11 +18,16 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /**
- * {@code wormsim bench analyze CLIP}: frames/s of decoding alone, then of the whole pipeline
- * (decode thread + analysis thread, no files written) twice, on the same clip in one run: "cold"
- * includes the JIT compiling the analyzer (what a single-clip {@code analyze} pays), "warm" is the
- * steady state later clips of a batch run at. Timing starts
- * once the source is open (native libraries loaded); the JIT warms up within the run. CPU time is
+ * {@code wormsim bench analyze CLIP}: frames/s of decoding alone and of the whole pipeline (decode
+ * thread + analysis thread, no files written) on the same clip in one run. First one decoding pass
+ * and one pipeline pass, "cold": the latter includes the JIT compiling the analyzer (what a
+ * single-clip {@code analyze} pays). Then {@value #ROUNDS} rounds, each decoding alone and then
+ * running the pipeline; the medians are the steady state later clips of a batch run at, "warm",
+ * and the warm pipeline is compared with the median decode-only pass (both past the JIT's warm-up,
+ * which speeds decoding up too). Decoding alone is timed with FFmpeg's own thread count and, when
+ * the pipeline decodes on one thread ({@link DecoderThreads#BESIDE_ANALYSIS}), that way too; the
+ * percentages compare with the faster of the two. Timing starts once the source is open (native
+ * libraries loaded). CPU time is
  * the whole process's, so it shows the cost per frame whatever else loads the machine.
  */
 @Command(name = "analyze", mixinStandardHelpOptions = true,
@@ -69,6 +75,28 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
         return os instanceof com.sun.management.OperatingSystemMXBean sun ? sun.getProcessCpuTime() : 0;
     }
 
+    /** Measured rounds after the warm-up: each decodes alone, then runs the whole pipeline. */
+    static final int ROUNDS = 3;
+
+    private Pass decodeOnly(AnalyzerConfig cfg, double f, int[] range, DecoderThreads threads) {
+        try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1], threads)) {
+            long t0 = System.nanoTime();
+            long c0 = cpuNs();
+            int decoded = 0;
+            while (src.next() != null) {
+                decoded++;
+            }
+            return new Pass(decoded, decoded, (System.nanoTime() - t0) / 1e9, (cpuNs() - c0) / 1e9);
+        }
+    }
+
+    /** The pass with the median frames/s. */
+    private static Pass median(List<Pass> passes) {
+        List<Pass> sorted = new ArrayList<>(passes);
+        sorted.sort(java.util.Comparator.comparingDouble(p -> p.frames() / p.wallS()));
+        return sorted.get(sorted.size() / 2);
+    }
+
     @Override
     public Integer call() throws Exception {
         List<String> s = new ArrayList<>(sets);
@@ -83,27 +111,41 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
         double f = cfg.input().fps() > 0 ? cfg.input().fps() : Double.NaN;
         int[] range = cfg.input().frameRange();
         PrintWriter out = spec.commandLine().getOut();
-        int decoded = 0;
-        long t0;
-        long c0;
+        boolean oneThread;
         try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1])) {
-            t0 = System.nanoTime();
-            c0 = cpuNs();
-            while (src.next() != null) {
-                decoded++;
-            }
+            oneThread = DecoderThreads.BESIDE_ANALYSIS.oneThread(src.width(), src.height());
         }
-        double decodeS = (System.nanoTime() - t0) / 1e9;
-        double decodeCpu = (cpuNs() - c0) / 1e9;
+        Pass firstDecode = decodeOnly(cfg, f, range, DecoderThreads.AUTO);
         Pass cold = pipeline(cfg, f, range, out);
-        Pass warm = pipeline(cfg, f, range, out);
-        double dFps = decoded / decodeS;
+        List<Pass> decodes = new ArrayList<>();
+        List<Pass> singles = new ArrayList<>();
+        List<Pass> warms = new ArrayList<>();
+        for (int r = 0; r < ROUNDS; r++) {
+            decodes.add(decodeOnly(cfg, f, range, DecoderThreads.AUTO));
+            if (oneThread) {
+                singles.add(decodeOnly(cfg, f, range, DecoderThreads.BESIDE_ANALYSIS));
+            }
+            warms.add(pipeline(cfg, f, range, out));
+        }
+        Pass decode = median(decodes);
+        Pass warm = median(warms);
+        double dFps = decode.frames() / decode.wallS();
         int cores = Runtime.getRuntime().availableProcessors();
         out.println("clip: " + clip + (roi == null ? "" : " (ROI " + roi + ")") + ", threshold " + cfg.threshold().method()
                 + ", " + cores + " cores, load average " + String.format(Locale.ROOT, "%.1f",
                         java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage()));
-        out.println(String.format(Locale.ROOT, "decode only:           %d frames in %.2f s = %.0f frames/s (CPU %.2f ms/frame)",
-                decoded, decodeS, dFps, 1000 * decodeCpu / Math.max(1, decoded)));
+        out.println(String.format(Locale.ROOT, "decode only, first:    %d frames in %.2f s = %.0f frames/s (CPU %.2f ms/frame)",
+                firstDecode.frames(), firstDecode.wallS(), firstDecode.frames() / firstDecode.wallS(),
+                1000 * firstDecode.cpuS() / Math.max(1, firstDecode.frames())));
+        out.println(String.format(Locale.ROOT, "decode only:           %d frames in %.2f s = %.0f frames/s (CPU %.2f ms/frame; median of %d; FFmpeg's own thread count)",
+                decode.frames(), decode.wallS(), dFps, 1000 * decode.cpuS() / Math.max(1, decode.frames()), ROUNDS));
+        if (oneThread) {
+            Pass single = median(singles);
+            double sFps = single.frames() / single.wallS();
+            out.println(String.format(Locale.ROOT, "decode only, 1 thread: %d frames in %.2f s = %.0f frames/s (CPU %.2f ms/frame; median of %d; as the pipeline decodes frames of <= 0.5 MP)",
+                    single.frames(), single.wallS(), sFps, 1000 * single.cpuS() / Math.max(1, single.frames()), ROUNDS));
+            dFps = Math.max(dFps, sFps);
+        }
         print(out, "whole pipeline, cold:", cold, dFps);
         print(out, "whole pipeline, warm:", warm, dFps);
         out.flush();
