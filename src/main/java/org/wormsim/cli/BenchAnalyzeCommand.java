@@ -45,6 +45,12 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
     @Option(names = "--set", paramLabel = "key=value", description = "Override one analyzer setting.")
     private List<String> sets = new ArrayList<>();
 
+    @Option(names = "--decoder-threads", paramLabel = "MODE", defaultValue = "beside-analysis",
+            description = "How the pipeline decodes: beside-analysis (default, as analyze does: one FFmpeg thread for frames of <= 0.5 MP) or auto (FFmpeg's own thread count).")
+    private String decoderThreadsName;
+
+    private DecoderThreads decoderThreads;
+
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
@@ -53,7 +59,7 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
     }
 
     private Pass pipeline(AnalyzerConfig cfg, double f, int[] range, PrintWriter out) throws java.io.IOException {
-        try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1])) {
+        try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1], decoderThreads)) {
             FrameAnalyzer a = new FrameAnalyzer(cfg, AnalyzeClip.thresholder(cfg), src.roi());
             long t = System.nanoTime();
             long c = cpuNs();
@@ -99,6 +105,12 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
+        decoderThreads = switch (decoderThreadsName) {
+            case "auto" -> DecoderThreads.AUTO;
+            case "beside-analysis" -> DecoderThreads.BESIDE_ANALYSIS;
+            default -> throw new CommandLine.ParameterException(spec.commandLine(),
+                    "--decoder-threads: must be auto or beside-analysis, got '" + decoderThreadsName + "'");
+        };
         List<String> s = new ArrayList<>(sets);
         if (roi != null) {
             AnalyzerConfig.parseRoi("--roi", roi);
@@ -113,7 +125,7 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         boolean oneThread;
         try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1])) {
-            oneThread = DecoderThreads.BESIDE_ANALYSIS.oneThread(src.width(), src.height());
+            oneThread = decoderThreads.oneThread(src.width(), src.height());
         }
         Pass firstDecode = decodeOnly(cfg, f, range, DecoderThreads.AUTO);
         Pass cold = pipeline(cfg, f, range, out);

@@ -294,6 +294,13 @@ class AnalyzeCommandTest {
                 r.out());
     }
 
+    @Test
+    void benchAnalyzeRejectsAnUnknownDecoderThreadMode() {
+        Run r = run("bench", "analyze", TIERPSY.toString(), "--decoder-threads", "many");
+        assertEquals(2, r.exit(), r.err());
+        assertTrue(r.err().startsWith("wormsim: --decoder-threads: must be auto or beside-analysis, got 'many'"), r.err());
+    }
+
     private static void assertBadInput(Run r, String message) {
         assertEquals(2, r.exit(), r.err());
         assertTrue(r.err().startsWith("wormsim: " + message), r.err());
