@@ -20,8 +20,7 @@ import org.wormsim.skeleton.Spine;
  * (polarity, background map) from one thread and {@link #analyze(Prepared)} from one thread, which
  * may be another. OpenCV runs single-threaded ({@code setNumThreads(1)}, process-wide, set here): a
  * clip's frames are decoded and prepared on one side while the other analyses them, and OpenCV's
- * own worker threads would only compete with both (on the README's 640×480 clip they cost ≈ 10 %
- * more CPU a frame, their idle workers spinning, for no gain in frames/s).
+ * own worker threads would only compete with both, idle ones spinning.
  */
 public final class FrameAnalyzer {
     /** Background statistics are taken on every 3rd pixel of every 3rd row of the ROI. */

@@ -11,7 +11,7 @@ import org.bytedeco.opencv.opencv_core.Rect;
  * Keeps only the largest 8-connected region of set (dark) pixels: the worm. OpenCV
  * {@code connectedComponents} labels the regions; each label's area and bounding box are counted
  * here in one pass over the labels (OpenCV's {@code connectedComponentsWithStats} also computes
- * every region's centroid, which costs eight times the labelling on a worm's search window).
+ * every region's centroid, which costs several times the labelling on a worm's search window).
  * Labels come in scan order, so the winner is the region with the largest area, ties going to the
  * region met first.
  */

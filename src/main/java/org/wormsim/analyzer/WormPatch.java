@@ -25,11 +25,10 @@ final class WormPatch {
     private final boolean[] mask;
     private final float[] coverage;
     private final float[] distance;
-    /** Gray levels, 0 … 255 as unsigned bytes. */
-    private final byte[] gray;
+    private final float[] gray;
     private final float[] level;
 
-    private WormPatch(int w, int h, boolean[] mask, float[] coverage, float[] distance, byte[] gray, float[] level) {
+    private WormPatch(int w, int h, boolean[] mask, float[] coverage, float[] distance, float[] gray, float[] level) {
         this.w = w;
         this.h = h;
         this.mask = mask;
@@ -47,17 +46,18 @@ final class WormPatch {
     static WormPatch of(Mat filled, Mat image, Mat levels) {
         int w = filled.cols();
         int h = filled.rows();
-        try (Mat f = new Mat(); Mat smooth = new Mat(); Mat dt = new Mat(); Size none = new Size(0, 0)) {
+        try (Mat f = new Mat(); Mat smooth = new Mat(); Mat dt = new Mat(); Mat g = new Mat(); Size none = new Size(0, 0)) {
             filled.convertTo(f, opencv_core.CV_32F, 1 / 255.0, 0);
             opencv_imgproc.GaussianBlur(f, smooth, none, SMOOTH_SIGMA, SMOOTH_SIGMA, opencv_core.BORDER_CONSTANT,
                     opencv_core.ALGO_HINT_DEFAULT);
             opencv_imgproc.distanceTransform(filled, dt, opencv_imgproc.DIST_L2, 5);
+            image.convertTo(g, opencv_core.CV_32F);
             byte[] m = GrayImage.bytes(filled);
             boolean[] set = new boolean[m.length];
             for (int i = 0; i < m.length; i++) {
                 set[i] = m[i] != 0;
             }
-            return new WormPatch(w, h, set, floats(smooth), floats(dt), GrayImage.bytes(image), floats(levels));
+            return new WormPatch(w, h, set, floats(smooth), floats(dt), floats(g), floats(levels));
         }
     }
 
@@ -98,17 +98,7 @@ final class WormPatch {
 
     /** Gray level at (x, y). */
     double gray(double x, double y) {
-        double cx = Math.max(0, Math.min(w - 1, x));
-        double cy = Math.max(0, Math.min(h - 1, y));
-        int x0 = (int) cx;
-        int y0 = (int) cy;
-        int x1 = Math.min(w - 1, x0 + 1);
-        int y1 = Math.min(h - 1, y0 + 1);
-        double fx = cx - x0;
-        double fy = cy - y0;
-        double top = (gray[y0 * w + x0] & 0xFF) * (1 - fx) + (gray[y0 * w + x1] & 0xFF) * fx;
-        double bottom = (gray[y1 * w + x0] & 0xFF) * (1 - fx) + (gray[y1 * w + x1] & 0xFF) * fx;
-        return top * (1 - fy) + bottom * fy;
+        return sample(gray, x, y);
     }
 
     /** The field's level at (x, y). */

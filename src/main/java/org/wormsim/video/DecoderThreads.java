@@ -8,8 +8,8 @@ public enum DecoderThreads {
      * One thread for frames of at most {@value VideoFileSource#ONE_THREAD_MAX_PIXELS} pixels,
      * {@link #AUTO} above: such a frame decodes in less time than the analysis of it takes, so while
      * one core decodes and the other analyses, more decoding threads only take the analysing core's
-     * time (on the README's 640×480 clip, two cores: 20 % more frames/s with one decoding thread,
-     * {@code bench analyze}; at 1024×768 FFmpeg's own choice is faster again).
+     * time (docs/ANALYZER.md: {@code bench analyze} with and without {@code --decoder-threads
+     * auto} on a 640×480 clip; at 1024×768 FFmpeg's own choice is faster again).
      */
     BESIDE_ANALYSIS;
 

@@ -234,8 +234,8 @@ final class VideoFileSource implements FrameSource {
 
     /**
      * The ROI's luma as a gray image: copied as is, or, for limited-range luma, mapped through
-     * {@link #lut} by OpenCV's {@code LUT} straight from the decoder's buffer (vectorised; a Java
-     * loop over the pixels costs a quarter of the decoding at 640×480).
+     * {@link #lut} by OpenCV's {@code LUT} straight from the decoder's buffer (vectorised, unlike a
+     * Java loop over the pixels).
      */
     private GrayImage crop(Frame f) {
         ByteBuffer buf = (ByteBuffer) f.image[0];
