@@ -18,11 +18,15 @@ import org.wormsim.skeleton.Spine;
  * result does not depend on the window. It keeps that box (and the
  * clip's polarity) between frames, so use one instance per clip, in frame order: {@link #prepare}
  * (polarity, background map) from one thread and {@link #analyze(Prepared)} from one thread, which
- * may be another. OpenCV runs single-threaded ({@code setNumThreads(1)}, process-wide, set here): a
- * clip's frames are decoded and prepared on one side while the other analyses them, and OpenCV's
- * own worker threads would only compete with both, idle ones spinning.
+ * may be another. OpenCV runs single-threaded ({@code setNumThreads(1)}, process-wide, set once when
+ * this class loads): a clip's frames are decoded and prepared on other threads while one analyses
+ * them, and OpenCV's own worker threads would only compete with those, idle ones spinning.
  */
 public final class FrameAnalyzer {
+    static {
+        opencv_core.setNumThreads(1);
+    }
+
     /** Background statistics are taken on every 3rd pixel of every 3rd row of the ROI. */
     private static final int BACKGROUND_STEP = 3;
     /** Background pixels kept around the worm's box for the stages that step along the body, px. */
@@ -61,7 +65,6 @@ public final class FrameAnalyzer {
         this.ends = new EndExtension(config.ends());
         this.opening = new Opening(config.region().openingRadiusPx());
         this.roi = roi;
-        opencv_core.setNumThreads(1);
         String pol = config.threshold().polarity();
         this.light = pol.equals("auto") ? null : pol.equals("light");
     }
