@@ -17,8 +17,9 @@ import org.wormsim.video.SourceFrame;
 /**
  * Runs one clip on the cores in three stages joined by bounded queues: a decode thread reads frames
  * from the source, a prepare thread prepares each ({@link FrameAnalyzer#prepare}), and the calling
- * thread runs the rest of the pipeline on them in order. A failure on either side stops both
- * and is rethrown on the calling thread; nothing is left running.
+ * thread runs the rest of the pipeline on them in order. A failure in any of them stops all three
+ * and is rethrown on the calling thread; nothing is left running, and prepared frames still queued
+ * are closed.
  */
 final class AnalyzeRunner {
     private static final int QUEUE = 8;
@@ -66,7 +67,7 @@ final class AnalyzeRunner {
                     throw e;
                 }
                 if (o instanceof Throwable e) {
-                    throw new IllegalStateException("decoding failed", e);
+                    throw new IllegalStateException("decoding or preparing a frame failed", e);
                 }
                 Item item = (Item) o;
                 SourceFrame f = item.frame();

@@ -17,9 +17,10 @@ import org.wormsim.io.InputException;
 
 /**
  * Frames of a video file decoded by FFmpeg (JavaCV's {@link FFmpegFrameGrabber}) as 8-bit gray,
- * cropped to the ROI. For YUV-family decoders the luma plane is read as is (limited-range luma
- * stretched to 0–255 on the ROI only), which spares a colour conversion of every full frame;
- * other formats are converted to gray by FFmpeg. A frame that fails to decode is reported as
+ * cropped to the ROI, on as many decoding threads as {@link DecoderThreads} says. For YUV-family
+ * decoders the luma plane is read as is (limited-range luma stretched to 0–255 on the ROI only, by
+ * OpenCV's {@code LUT}), which spares a colour conversion of every full frame; other formats are
+ * converted to gray by FFmpeg. A frame that fails to decode is reported as
  * such; after {@value #MAX_CONSECUTIVE_ERRORS} failures in a row, or when the stream ends short of
  * the frame count the container announces, the whole input is rejected as corrupt.
  */
