@@ -48,6 +48,14 @@ final class ParallelThinning {
             px[i] = (byte) (px[i] != 0 ? 1 : 0);
         }
         boolean[] queued = new boolean[px.length];
+        for (int x = 0; x < w; x++) {
+            queued[x] = true;
+            queued[(h - 1) * w + x] = true;
+        }
+        for (int y = 0; y < h; y++) {
+            queued[y * w] = true;
+            queued[y * w + w - 1] = true;
+        }
         int[] border = new int[64];
         int n = 0;
         for (int y = 1; y < h - 1; y++) {
@@ -66,10 +74,13 @@ final class ParallelThinning {
         while (changed) {
             changed = false;
             for (int iter = 0; iter < 2; iter++) {
+                boolean[] del = deleted[iter];
+                if (marked.length < n) {
+                    marked = new int[Math.max(n, 2 * marked.length)];
+                }
                 int m = 0;
                 for (int k = 0; k < n; k++) {
-                    if (deleted[iter][code(px, border[k], w)]) {
-                        marked = grow(marked, m);
+                    if (del[code(px, border[k], w)]) {
                         marked[m++] = border[k];
                     }
                 }
@@ -93,7 +104,7 @@ final class ParallelThinning {
                     int c = marked[k];
                     for (int d : around) {
                         int i = c + d;
-                        if (px[i] != 0 && !queued[i] && interior(i, w, h)) {
+                        if (px[i] != 0 && !queued[i]) {
                             border = grow(border, n);
                             border[n++] = i;
                             queued[i] = true;
@@ -103,13 +114,6 @@ final class ParallelThinning {
             }
         }
         return Arrays.copyOf(border, n);
-    }
-
-    /** Whether pixel {@code i} is off the image's outermost rows and columns (which are never visited). */
-    private static boolean interior(int i, int w, int h) {
-        int x = i % w;
-        int y = i / w;
-        return x >= 1 && y >= 1 && x < w - 1 && y < h - 1;
     }
 
     /** {@code a}, or a copy twice as long when {@code n} elements already fill it. */
