@@ -10,7 +10,6 @@ import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.video.DecoderThreads;
 import org.wormsim.video.FrameSource;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -18,16 +17,16 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /**
- * {@code wormsim bench analyze CLIP}: frames/s of decoding alone and of the whole pipeline (decode
- * thread + analysis thread, no files written) on the same clip in one run. First one decoding pass
+ * {@code wormsim bench analyze CLIP}: frames/s of decoding alone and of the whole pipeline (decode,
+ * prepare and analysis threads, no files written) on the same clip in one run. First one decoding pass
  * and one pipeline pass, "cold": the latter includes the JIT compiling the analyzer (what a
- * single-clip {@code analyze} pays). Then {@value #ROUNDS} rounds, each decoding alone and then
- * running the pipeline; the medians are the steady state later clips of a batch run at, "warm",
+ * single-clip {@code analyze} pays). Then unmeasured passes of both until the JIT is quiet (compiles
+ * for less than {@value #QUIET_JIT_MS} ms in one, at most {@value #MAX_WARM_UPS} passes: it goes on
+ * recompiling the stages for several passes), then {@value #ROUNDS} rounds, each decoding alone and
+ * then running the pipeline; the medians are the steady state later clips of a batch run at, "warm",
  * and the warm pipeline is compared with the median decode-only pass (both past the JIT's warm-up,
- * which speeds decoding up too). Decoding alone is timed with FFmpeg's own thread count and, when
- * the pipeline decodes on one thread ({@link DecoderThreads#BESIDE_ANALYSIS}), that way too; the
- * percentages compare with the faster of the two. Timing starts once the source is open (native
- * libraries loaded). CPU time is
+ * which speeds decoding up too). Timing starts once the source is open (native libraries loaded).
+ * CPU time is
  * the whole process's, so it shows the cost per frame whatever else loads the machine.
  */
 @Command(name = "analyze", mixinStandardHelpOptions = true,
@@ -45,12 +44,6 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
     @Option(names = "--set", paramLabel = "key=value", description = "Override one analyzer setting.")
     private List<String> sets = new ArrayList<>();
 
-    @Option(names = "--decoder-threads", paramLabel = "MODE", defaultValue = "beside-analysis",
-            description = "How the pipeline decodes: beside-analysis (default, as analyze does: one FFmpeg thread for frames of <= 0.5 MP) or auto (FFmpeg's own thread count).")
-    private String decoderThreadsName;
-
-    private DecoderThreads decoderThreads;
-
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
@@ -59,7 +52,7 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
     }
 
     private Pass pipeline(AnalyzerConfig cfg, double f, int[] range, PrintWriter out) throws java.io.IOException {
-        try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1], decoderThreads)) {
+        try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1])) {
             FrameAnalyzer a = new FrameAnalyzer(cfg, AnalyzeClip.thresholder(cfg), src.roi());
             long t = System.nanoTime();
             long c = cpuNs();
@@ -84,8 +77,8 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
     /** Measured rounds after the warm-up: each decodes alone, then runs the whole pipeline. */
     static final int ROUNDS = 3;
 
-    private Pass decodeOnly(AnalyzerConfig cfg, double f, int[] range, DecoderThreads threads) {
-        try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1], threads)) {
+    private Pass decodeOnly(AnalyzerConfig cfg, double f, int[] range) {
+        try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1])) {
             long t0 = System.nanoTime();
             long c0 = cpuNs();
             int decoded = 0;
@@ -94,6 +87,17 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
             }
             return new Pass(decoded, decoded, (System.nanoTime() - t0) / 1e9, (cpuNs() - c0) / 1e9);
         }
+    }
+
+    /** Warm-up ends once the JIT compiles for less than this during a decode-and-pipeline pass, ms. */
+    static final double QUIET_JIT_MS = 5;
+    /** At most this many warm-up passes. */
+    static final int MAX_WARM_UPS = 12;
+
+    /** The JIT's total compilation time so far, ms (0 when the JVM does not report it). */
+    private static long jitMs() {
+        java.lang.management.CompilationMXBean c = java.lang.management.ManagementFactory.getCompilationMXBean();
+        return c != null && c.isCompilationTimeMonitoringSupported() ? c.getTotalCompilationTime() : 0;
     }
 
     /** The pass with the median frames/s. */
@@ -105,12 +109,6 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        decoderThreads = switch (decoderThreadsName) {
-            case "auto" -> DecoderThreads.AUTO;
-            case "beside-analysis" -> DecoderThreads.BESIDE_ANALYSIS;
-            default -> throw new CommandLine.ParameterException(spec.commandLine(),
-                    "--decoder-threads: must be auto or beside-analysis, got '" + decoderThreadsName + "'");
-        };
         List<String> s = new ArrayList<>(sets);
         if (roi != null) {
             AnalyzerConfig.parseRoi("--roi", roi);
@@ -123,20 +121,21 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
         double f = cfg.input().fps() > 0 ? cfg.input().fps() : Double.NaN;
         int[] range = cfg.input().frameRange();
         PrintWriter out = spec.commandLine().getOut();
-        boolean oneThread;
-        try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1])) {
-            oneThread = decoderThreads.oneThread(src.width(), src.height());
-        }
-        Pass firstDecode = decodeOnly(cfg, f, range, DecoderThreads.AUTO);
+        Pass firstDecode = decodeOnly(cfg, f, range);
         Pass cold = pipeline(cfg, f, range, out);
+        int warmUps = 0;
+        double jitMs;
+        do {
+            long jit0 = jitMs();
+            decodeOnly(cfg, f, range);
+            pipeline(cfg, f, range, out);
+            warmUps++;
+            jitMs = jitMs() - jit0;
+        } while (jitMs >= QUIET_JIT_MS && warmUps < MAX_WARM_UPS);
         List<Pass> decodes = new ArrayList<>();
-        List<Pass> singles = new ArrayList<>();
         List<Pass> warms = new ArrayList<>();
         for (int r = 0; r < ROUNDS; r++) {
-            decodes.add(decodeOnly(cfg, f, range, DecoderThreads.AUTO));
-            if (oneThread) {
-                singles.add(decodeOnly(cfg, f, range, DecoderThreads.BESIDE_ANALYSIS));
-            }
+            decodes.add(decodeOnly(cfg, f, range));
             warms.add(pipeline(cfg, f, range, out));
         }
         Pass decode = median(decodes);
@@ -149,15 +148,10 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
         out.println(String.format(Locale.ROOT, "decode only, first:    %d frames in %.2f s = %.0f frames/s (CPU %.2f ms/frame)",
                 firstDecode.frames(), firstDecode.wallS(), firstDecode.frames() / firstDecode.wallS(),
                 1000 * firstDecode.cpuS() / Math.max(1, firstDecode.frames())));
-        out.println(String.format(Locale.ROOT, "decode only:           %d frames in %.2f s = %.0f frames/s (CPU %.2f ms/frame; median of %d; FFmpeg's own thread count)",
+        out.println(String.format(Locale.ROOT, "decode only:           %d frames in %.2f s = %.0f frames/s (CPU %.2f ms/frame; median of %d)",
                 decode.frames(), decode.wallS(), dFps, 1000 * decode.cpuS() / Math.max(1, decode.frames()), ROUNDS));
-        if (oneThread) {
-            Pass single = median(singles);
-            double sFps = single.frames() / single.wallS();
-            out.println(String.format(Locale.ROOT, "decode only, 1 thread: %d frames in %.2f s = %.0f frames/s (CPU %.2f ms/frame; median of %d; as the pipeline decodes frames of <= 0.5 MP)",
-                    single.frames(), single.wallS(), sFps, 1000 * single.cpuS() / Math.max(1, single.frames()), ROUNDS));
-            dFps = Math.max(dFps, sFps);
-        }
+        out.println(String.format(Locale.ROOT, "warm-up: %d passes of decode-only and pipeline, until the JIT compiled for %.0f ms in one (< %.0f ms%s)",
+                warmUps, jitMs, QUIET_JIT_MS, jitMs >= QUIET_JIT_MS ? ", not reached: stopped at " + MAX_WARM_UPS : ""));
         print(out, "whole pipeline, cold:", cold, dFps);
         print(out, "whole pipeline, warm:", warm, dFps);
         out.flush();

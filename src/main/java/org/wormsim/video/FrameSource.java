@@ -35,7 +35,7 @@ public interface FrameSource extends AutoCloseable {
     void close();
 
     /**
-     * Opens a video file or an image folder, decoding as {@link DecoderThreads#BESIDE_ANALYSIS}.
+     * Opens a video file or an image folder.
      *
      * @param input file or folder
      * @param roi requested region, or null for the full frame
@@ -44,18 +44,13 @@ public interface FrameSource extends AutoCloseable {
      * @param to last frame index (inclusive), or −1 for the end
      */
     static FrameSource open(Path input, Box roi, double fps, int from, int to) {
-        return open(input, roi, fps, from, to, DecoderThreads.BESIDE_ANALYSIS);
-    }
-
-    /** {@link #open(Path, Box, double, int, int)} with the decoder's threads chosen (video files only). */
-    static FrameSource open(Path input, Box roi, double fps, int from, int to, DecoderThreads threads) {
         if (!Files.exists(input)) {
             throw new InputException(input + ": no such file or folder");
         }
         if (Files.isDirectory(input)) {
             return new ImageFolderSource(input, roi, fps, from, to);
         }
-        return new VideoFileSource(input, roi, fps, from, to, threads);
+        return new VideoFileSource(input, roi, fps, from, to);
     }
 
     /** Checks that {@code roi} lies inside a w × h frame; the full frame when null. */

@@ -17,17 +17,14 @@ import org.wormsim.io.InputException;
 
 /**
  * Frames of a video file decoded by FFmpeg (JavaCV's {@link FFmpegFrameGrabber}) as 8-bit gray,
- * cropped to the ROI, on as many decoding threads as {@link DecoderThreads} says. For YUV-family
- * decoders the luma plane is read as is (limited-range luma stretched to 0–255 on the ROI only, by
- * OpenCV's {@code LUT}), which spares a colour conversion of every full frame; other formats are
- * converted to gray by FFmpeg. A frame that fails to decode is reported as
- * such; after {@value #MAX_CONSECUTIVE_ERRORS} failures in a row, or when the stream ends short of
+ * cropped to the ROI. For YUV-family decoders the luma plane is read as is (limited-range luma
+ * stretched to 0–255 on the ROI only, by OpenCV's {@code LUT}), which spares a colour conversion of
+ * every full frame; other formats are converted to gray by FFmpeg. A frame that fails to decode is
+ * reported as such; after {@value #MAX_CONSECUTIVE_ERRORS} failures in a row, or when the stream ends short of
  * the frame count the container announces, the whole input is rejected as corrupt.
  */
 final class VideoFileSource implements FrameSource {
     static final int MAX_CONSECUTIVE_ERRORS = 10;
-    /** {@link DecoderThreads#BESIDE_ANALYSIS} decodes frames of at most this many pixels on one thread (half a megapixel). */
-    static final long ONE_THREAD_MAX_PIXELS = 500_000;
     /** Decoder formats whose first plane is the luma: their gray image is read without conversion. */
     private static final Set<Integer> Y_PLANE = Set.of(avutil.AV_PIX_FMT_YUV420P, avutil.AV_PIX_FMT_YUVJ420P,
             avutil.AV_PIX_FMT_YUV422P, avutil.AV_PIX_FMT_YUVJ422P, avutil.AV_PIX_FMT_YUV444P, avutil.AV_PIX_FMT_YUVJ444P,
@@ -50,17 +47,13 @@ final class VideoFileSource implements FrameSource {
     private int consecutiveErrors;
     private int delivered;
 
-    VideoFileSource(Path input, Box roi, double fps, int from, int to, DecoderThreads threads) {
+    VideoFileSource(Path input, Box roi, double fps, int from, int to) {
         this.input = input;
         avutil.av_log_set_level(avutil.AV_LOG_QUIET);
-        FFmpegFrameGrabber g = start(input, true, false);
-        boolean one = threads.oneThread(g.getImageWidth(), g.getImageHeight());
-        boolean raw = Y_PLANE.contains(g.getPixelFormat());
-        if (!raw || one) {
+        FFmpegFrameGrabber g = start(input, true);
+        if (!Y_PLANE.contains(g.getPixelFormat())) {
             close(g);
-            g = start(input, raw, one);
-        }
-        if (!raw) {
+            g = start(input, false);
             lut = null;
         } else {
             lut = fullRange(g) ? null : limitedToFullRange();
@@ -95,13 +88,9 @@ final class VideoFileSource implements FrameSource {
     /**
      * Starts a grabber: {@code raw} keeps the decoder's own pixel format (the luma plane is the gray
      * image, no colour conversion of the full frame); otherwise FFmpeg converts to 8-bit gray.
-     * {@code oneThread} sets FFmpeg's {@code threads} option to 1, else FFmpeg chooses.
      */
-    private static FFmpegFrameGrabber start(Path input, boolean raw, boolean oneThread) {
+    private static FFmpegFrameGrabber start(Path input, boolean raw) {
         FFmpegFrameGrabber g = new FFmpegFrameGrabber(input.toFile());
-        if (oneThread) {
-            g.setVideoOption("threads", "1");
-        }
         if (raw) {
             g.setImageMode(FrameGrabber.ImageMode.RAW);
         } else {

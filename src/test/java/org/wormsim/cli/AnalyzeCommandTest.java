@@ -292,13 +292,7 @@ class AnalyzeCommandTest {
         assertTrue(r.out().matches("(?s).*whole pipeline, cold: 563 frames in [0-9.]+ s = [0-9]+ frames/s.*"), r.out());
         assertTrue(r.out().matches("(?s).*whole pipeline, warm: 563 frames in [0-9.]+ s = [0-9]+ frames/s .*% of decode-only.*"),
                 r.out());
-    }
-
-    @Test
-    void benchAnalyzeRejectsAnUnknownDecoderThreadMode() {
-        Run r = run("bench", "analyze", TIERPSY.toString(), "--decoder-threads", "many");
-        assertEquals(2, r.exit(), r.err());
-        assertTrue(r.err().startsWith("wormsim: --decoder-threads: must be auto or beside-analysis, got 'many'"), r.err());
+        assertTrue(r.out().matches("(?s).*warm-up: [0-9]+ passes of decode-only and pipeline.*"), r.out());
     }
 
     private static void assertBadInput(Run r, String message) {
