@@ -192,24 +192,24 @@ final class WormPatch {
         while (start + 0.25 * last > reach) {
             last--;
         }
-        for (int k = 2; k <= last + 1; k += 2) {
-            int kk = Math.min(k, last);
-            if (kk == k - 1) {
-                double t = start + 0.25 * kk;
-                double v = coverage(x + t * ux, y + t * uy);
-                return v < 0.5 ? t - 0.25 + 0.25 * (prev - 0.5) / (prev - v) : Double.NaN;
+        for (int k = 1; k <= last; k += 2) {
+            double far = Double.NaN;
+            if (k < last) {
+                double t = start + 0.25 * (k + 1);
+                far = coverage(x + t * ux, y + t * uy);
+                if (far >= 0.5) {
+                    prev = far;
+                    continue;
+                }
             }
             double t = start + 0.25 * k;
             double v = coverage(x + t * ux, y + t * uy);
             if (v < 0.5) {
-                double tm = t - 0.25;
-                double vm = coverage(x + tm * ux, y + tm * uy);
-                if (vm < 0.5) {
-                    return tm - 0.25 + 0.25 * (prev - 0.5) / (prev - vm);
-                }
-                return t - 0.25 + 0.25 * (vm - 0.5) / (vm - v);
+                return t - 0.25 + 0.25 * (prev - 0.5) / (prev - v);
             }
-            prev = v;
+            if (k < last) {
+                return t + 0.25 * (v - 0.5) / (v - far);
+            }
         }
         return Double.NaN;
     }

@@ -26,8 +26,7 @@ import picocli.CommandLine.Parameters;
  * then running the pipeline; the medians are the steady state later clips of a batch run at, "warm",
  * and the warm pipeline is compared with the median decode-only pass (both past the JIT's warm-up,
  * which speeds decoding up too). Timing starts once the source is open (native libraries loaded).
- * CPU time is
- * the whole process's, so it shows the cost per frame whatever else loads the machine.
+ * CPU time is the whole process's, so it shows the cost per frame whatever else loads the machine.
  */
 @Command(name = "analyze", mixinStandardHelpOptions = true,
         description = "Benchmark the analyzer: decode-only and whole-pipeline frames/s on one clip.")

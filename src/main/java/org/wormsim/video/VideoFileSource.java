@@ -33,9 +33,7 @@ final class VideoFileSource implements FrameSource {
     private final Path input;
     private final FFmpegFrameGrabber grabber;
     /** Maps limited-range luma (16–235) to 0–255, or null when the luma is full range already. */
-    private final byte[] lut;
-    /** {@link #lut} as a 256-entry OpenCV table, or null. */
-    private final Mat lutMat;
+    private final Mat lut;
     private final Box roi;
     private final double fps;
     private final int from;
@@ -59,10 +57,6 @@ final class VideoFileSource implements FrameSource {
             lut = fullRange(g) ? null : limitedToFullRange();
         }
         grabber = g;
-        lutMat = lut == null ? null : new Mat(1, 256, opencv_core.CV_8UC1);
-        if (lutMat != null) {
-            lutMat.data().put(lut);
-        }
         if (!grabber.hasVideo() || grabber.getImageWidth() <= 0 || grabber.getImageHeight() <= 0) {
             closeQuietly();
             throw new InputException(input + ": holds no video stream");
@@ -117,12 +111,15 @@ final class VideoFileSource implements FrameSource {
                 && fc.streams(vs).codecpar().color_range() == avutil.AVCOL_RANGE_JPEG;
     }
 
-    private static byte[] limitedToFullRange() {
+    /** The 256-entry table (a 1×256 8-bit Mat for OpenCV's {@code LUT}) taking luma 16–235 to 0–255. */
+    private static Mat limitedToFullRange() {
         byte[] t = new byte[256];
         for (int v = 0; v < 256; v++) {
             t[v] = (byte) Math.max(0, Math.min(255, Math.round((v - 16) * 255.0 / 219.0)));
         }
-        return t;
+        Mat m = new Mat(1, 256, opencv_core.CV_8UC1);
+        m.data().put(t);
+        return m;
     }
 
     private static void close(FFmpegFrameGrabber g) {
@@ -241,7 +238,7 @@ final class VideoFileSource implements FrameSource {
                 Mat whole = new Mat(f.imageHeight, f.imageWidth, opencv_core.CV_8UC1, data, stride);
                 Rect r = new Rect(roi.x(), roi.y(), roi.w(), roi.h()); Mat view = new Mat(whole, r);
                 Mat mapped = new Mat(roi.h(), roi.w(), opencv_core.CV_8UC1)) {
-            opencv_core.LUT(view, lutMat, mapped);
+            opencv_core.LUT(view, lut, mapped);
             mapped.data().get(p);
         }
         return GrayImage.wrap(roi.w(), roi.h(), p);
@@ -254,8 +251,8 @@ final class VideoFileSource implements FrameSource {
 
     private void closeQuietly() {
         close(grabber);
-        if (lutMat != null) {
-            lutMat.close();
+        if (lut != null) {
+            lut.close();
         }
     }
 
