@@ -6,19 +6,21 @@ import java.nio.file.Path;
 import java.util.List;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalyzer;
+import org.wormsim.analyzer.NativeMemory;
 import org.wormsim.io.ConfigLoader;
 import org.wormsim.video.FrameSource;
 
 /**
  * Run in a child JVM by {@link LongClipMemoryTest}: analyses CLIP with the default pipeline (decode
  * thread, analysis thread, as {@code analyze}) and prints the process's resident memory (VmRSS, kB)
- * after every 500th frame, one "frame kB" line each.
+ * after every 500th frame, one "frame kB" line each. JavaCPP is set up as {@link Main} sets it up.
  */
 public final class MemoryProbe {
     private MemoryProbe() {
     }
 
     public static void main(String[] args) throws Exception {
+        NativeMemory.configure(System.getProperties());
         AnalyzerConfig cfg = ConfigLoader.analyzer().load(null, List.of());
         PrintWriter out = new PrintWriter(System.out, true);
         int[] n = {0};
