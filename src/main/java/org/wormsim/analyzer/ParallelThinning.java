@@ -44,27 +44,27 @@ final class ParallelThinning {
      *     set was examined last as a border pixel (ThinningTest checks that they are all there)
      */
     int[] apply(byte[] px, int w, int h) {
-        for (int i = 0; i < px.length; i++) {
-            px[i] = (byte) (px[i] != 0 ? 1 : 0);
-        }
         boolean[] queued = new boolean[px.length];
         for (int x = 0; x < w; x++) {
-            queued[x] = true;
-            queued[(h - 1) * w + x] = true;
+            edge(px, queued, x);
+            edge(px, queued, (h - 1) * w + x);
         }
         for (int y = 0; y < h; y++) {
-            queued[y * w] = true;
-            queued[y * w + w - 1] = true;
+            edge(px, queued, y * w);
+            edge(px, queued, y * w + w - 1);
         }
         int[] border = new int[64];
         int n = 0;
         for (int y = 1; y < h - 1; y++) {
             for (int x = 1; x < w - 1; x++) {
                 int i = y * w + x;
-                if (px[i] != 0 && exposed(px, i, w)) {
-                    border = grow(border, n);
-                    border[n++] = i;
-                    queued[i] = true;
+                if (px[i] != 0) {
+                    px[i] = 1;
+                    if (exposed(px, i, w)) {
+                        border = grow(border, n);
+                        border[n++] = i;
+                        queued[i] = true;
+                    }
                 }
             }
         }
@@ -79,27 +79,23 @@ final class ParallelThinning {
                     marked = new int[Math.max(n, 2 * marked.length)];
                 }
                 int m = 0;
+                int kept = 0;
                 for (int k = 0; k < n; k++) {
-                    if (del[code(px, border[k], w)]) {
-                        marked[m++] = border[k];
+                    int i = border[k];
+                    if (del[code(px, i, w)]) {
+                        marked[m++] = i;
+                    } else {
+                        border[kept++] = i;
                     }
                 }
                 if (m == 0) {
                     continue;
                 }
                 changed = true;
+                n = kept;
                 for (int k = 0; k < m; k++) {
                     px[marked[k]] = 0;
                 }
-                int kept = 0;
-                for (int k = 0; k < n; k++) {
-                    if (px[border[k]] != 0) {
-                        border[kept++] = border[k];
-                    } else {
-                        queued[border[k]] = false;
-                    }
-                }
-                n = kept;
                 for (int k = 0; k < m; k++) {
                     int c = marked[k];
                     for (int d : around) {
@@ -114,6 +110,12 @@ final class ParallelThinning {
             }
         }
         return Arrays.copyOf(border, n);
+    }
+
+    /** Makes the edge pixel {@code i} 0 or 1 and never to be listed (the thinning does not visit the image's edge). */
+    private static void edge(byte[] px, boolean[] queued, int i) {
+        px[i] = (byte) (px[i] != 0 ? 1 : 0);
+        queued[i] = true;
     }
 
     /** {@code a}, or a copy twice as long when {@code n} elements already fill it. */
