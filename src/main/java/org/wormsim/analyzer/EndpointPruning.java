@@ -38,10 +38,11 @@ public final class EndpointPruning {
         int[] index = new int[w * h];
         Arrays.fill(index, -1);
         int n = 0;
-        int[] pix = new int[skel.count()];
+        int[] pix = new int[64];
         for (int y = 0; y < h; y++) {
             for (int x = 0; x < w; x++) {
                 if (skel.get(x, y)) {
+                    pix = ParallelThinning.grow(pix, n);
                     index[y * w + x] = n;
                     pix[n++] = y * w + x;
                 }
