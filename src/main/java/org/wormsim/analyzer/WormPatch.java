@@ -215,8 +215,8 @@ final class WormPatch {
     }
 
     private double sample(float[] a, double x, double y) {
-        double cx = Math.max(0, Math.min(w - 1, x));
-        double cy = Math.max(0, Math.min(h - 1, y));
+        double cx = x < 0 ? 0 : x > w - 1 ? w - 1 : x;
+        double cy = y < 0 ? 0 : y > h - 1 ? h - 1 : y;
         int x0 = (int) cx;
         int y0 = (int) cy;
         int x1 = Math.min(w - 1, x0 + 1);
