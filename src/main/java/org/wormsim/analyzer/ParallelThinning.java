@@ -14,7 +14,9 @@ import java.util.Arrays;
  * about 20 of them for a 20-px-wide worm, though only border pixels (set, with a clear
  * 8-neighbour) can pass either test; this one examines only those, keeping the set of border
  * pixels up to date as deletions expose new ones, and looks each test up in a table of the 256
- * neighbourhoods built from OpenCV's expressions (docs/ANALYZER.md, Speed).
+ * neighbourhoods built from OpenCV's expressions (docs/ANALYZER.md, Speed). Each listed pixel's
+ * neighbourhood code is read from the image once, when it is listed, and then kept up to date by
+ * clearing one bit for each neighbour deleted.
  */
 final class ParallelThinning {
     private final Thinning.Algorithm algorithm;
@@ -68,6 +70,10 @@ final class ParallelThinning {
                 }
             }
         }
+        byte[] codes = new byte[px.length];
+        for (int k = 0; k < n; k++) {
+            codes[border[k]] = (byte) code(px, border[k], w);
+        }
         int[] marked = new int[64];
         int[] around = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
         boolean changed = true;
@@ -82,7 +88,7 @@ final class ParallelThinning {
                 int kept = 0;
                 for (int k = 0; k < n; k++) {
                     int i = border[k];
-                    if (del[code(px, i, w)]) {
+                    if (del[codes[i] & 0xFF]) {
                         marked[m++] = i;
                     } else {
                         border[kept++] = i;
@@ -98,12 +104,18 @@ final class ParallelThinning {
                 }
                 for (int k = 0; k < m; k++) {
                     int c = marked[k];
-                    for (int d : around) {
-                        int i = c + d;
-                        if (px[i] != 0 && !queued[i]) {
+                    for (int j = 0; j < 8; j++) {
+                        int i = c + around[j];
+                        if (px[i] == 0) {
+                            continue;
+                        }
+                        if (queued[i]) {
+                            codes[i] &= (byte) ~(1 << (BIT_OF_DELETED >>> 4 * j & 7));
+                        } else {
                             border = grow(border, n);
                             border[n++] = i;
                             queued[i] = true;
+                            codes[i] = (byte) code(px, i, w);
                         }
                     }
                 }
@@ -111,6 +123,13 @@ final class ParallelThinning {
         }
         return Arrays.copyOf(border, n);
     }
+
+    /**
+     * Bit j·4 … j·4+3: the bit of {@link #code} that, for the neighbour at {@code around[j]} of a
+     * deleted pixel, is the deleted pixel (at offset −{@code around[j]} from it: SE, S, SW, E, W, NE,
+     * N, NW, bits 3, 4, 5, 2, 6, 1, 0, 7).
+     */
+    private static final int BIT_OF_DELETED = 0x70162543;
 
     /** Makes the edge pixel {@code i} 0 or 1 and never to be listed (the thinning does not visit the image's edge). */
     private static void edge(byte[] px, boolean[] queued, int i) {
