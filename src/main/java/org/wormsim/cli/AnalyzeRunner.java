@@ -132,6 +132,15 @@ final class AnalyzeRunner {
         }
     }
 
+    /** Passes a stage's failure on to the consumer, unless the consumer stops first. */
+    private static void fail(BlockingQueue<Object> q, Throwable e, Stop stop) {
+        try {
+            put(q, e, stop);
+        } catch (InterruptedException ie) {
+            // stopped by the consumer
+        }
+    }
+
     /** The decode side: frames, then END, or the failure. */
     private static final class Decoder implements Runnable {
         private final FrameSource src;
@@ -155,11 +164,7 @@ final class AnalyzeRunner {
             } catch (InterruptedException e) {
                 // stopped by the consumer
             } catch (RuntimeException | Error e) {
-                try {
-                    put(q, e, stop);
-                } catch (InterruptedException ie) {
-                    // stopped by the consumer
-                }
+                fail(q, e, stop);
             }
         }
     }
@@ -207,11 +212,7 @@ final class AnalyzeRunner {
             } catch (InterruptedException e) {
                 // stopped by the consumer
             } catch (RuntimeException | Error e) {
-                try {
-                    put(out, e, stop);
-                } catch (InterruptedException ie) {
-                    // stopped by the consumer
-                }
+                fail(out, e, stop);
             }
         }
     }
