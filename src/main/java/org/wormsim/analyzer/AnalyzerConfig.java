@@ -2,8 +2,10 @@ package org.wormsim.analyzer;
 
 import java.util.List;
 
-import org.wormsim.model.ConfigException;
+import org.wormsim.base.ConfigException;
+import org.wormsim.base.ConfigLoader;
 
+import org.wormsim.base.Box;
 /**
  * Every WormAnalyzer setting, bound strictly from {@code resources/analyzer.json}, a
  * {@code --config} file and {@code --set} overrides; each part checks itself.
@@ -19,6 +21,8 @@ import org.wormsim.model.ConfigException;
  */
 public record AnalyzerConfig(Input input, Threshold threshold, Region region, Thinning.Settings thinning,
         EndExtension.Settings ends, Shape shape, Tracking tracking, Stage stage) {
+    private static final ConfigLoader<AnalyzerConfig> LOADER = new ConfigLoader<>(AnalyzerConfig.class, "/analyzer.json");
+
     public AnalyzerConfig {
         present("input", input);
         present("threshold", threshold);
@@ -28,6 +32,11 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
         present("shape", shape);
         present("tracking", tracking);
         present("stage", stage);
+    }
+
+    /** The loader of these settings: defaults {@code resources/analyzer.json}, then a file, then sets. */
+    public static ConfigLoader<AnalyzerConfig> loader() {
+        return LOADER;
     }
 
     /**

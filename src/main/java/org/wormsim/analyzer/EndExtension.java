@@ -1,6 +1,6 @@
 package org.wormsim.analyzer;
 
-import org.wormsim.model.ConfigException;
+import org.wormsim.base.ConfigException;
 import org.wormsim.skeleton.Spine;
 
 /**

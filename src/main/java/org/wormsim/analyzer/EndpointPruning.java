@@ -1,10 +1,13 @@
 package org.wormsim.analyzer;
 
+import org.wormsim.video.MatImages;
+
 import java.util.Arrays;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
+import org.wormsim.base.BinaryImage;
 /**
  * Endpoint pruning: of a one-pixel skeleton, keeps only the path between the two endpoints that
  * lie farthest apart along the skeleton (geodesic distance, steps of 1 and √2 px, by Dijkstra's
@@ -28,7 +31,7 @@ public final class EndpointPruning {
 
     /** The pruned path of the one-pixel skeleton {@code skel} (8-bit, nonzero set). */
     public Result apply(Mat skel) {
-        return apply(BinaryImage.of(skel));
+        return apply(MatImages.binary(skel));
     }
 
     /** The pruned path of the one-pixel skeleton {@code skel}. */

@@ -1,5 +1,7 @@
 package org.wormsim.analyzer;
 
+import org.wormsim.video.MatImages;
+
 import org.bytedeco.javacpp.PointerScope;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.opencv_core.Mat;
@@ -8,6 +10,9 @@ import org.bytedeco.opencv.opencv_core.Scalar;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
+import org.wormsim.base.Box;
+import org.wormsim.base.GrayImage;
+import org.wormsim.base.BinaryImage;
 /**
  * The WormAnalyzer pipeline for one clip (docs/ANALYZER.md): threshold → opening → largest dark region →
  * hole filling → loop check → triple-pass thinning → endpoint pruning → length check → extension
@@ -102,7 +107,7 @@ public final class FrameAnalyzer {
      * frames over through a queue.
      */
     public Prepared prepare(GrayImage image) {
-        Mat roiMat = image.toMat();
+        Mat roiMat = MatImages.toMat(image);
         try {
             if (light == null) {
                 light = new PolarityDetection().apply(roiMat);
@@ -180,7 +185,7 @@ public final class FrameAnalyzer {
         if (filledArea > config.region().maxAreaFraction() * full.w() * full.h()) {
             return FrameAnalysis.none(FrameStatus.NO_WORM);
         }
-        BinaryImage mask = BinaryImage.of(filled);
+        BinaryImage mask = MatImages.binary(filled);
         if (atRoiEdge) {
             return new FrameAnalysis(FrameStatus.TOUCHES_BORDER, inRoi, mask, null);
         }

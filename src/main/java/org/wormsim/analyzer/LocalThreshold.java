@@ -6,7 +6,7 @@ import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.MatExpr;
 import org.bytedeco.opencv.opencv_core.Point;
 import org.bytedeco.opencv.opencv_core.Size;
-import org.wormsim.model.ConfigException;
+import org.wormsim.base.ConfigException;
 
 /**
  * The 3×3 local rule of docs/ANALYZER.md, after the original WormAnalyzer: a pixel is worm when its 3×3

@@ -30,10 +30,10 @@ public final class LoopDetection {
     public record Settings(int minHoleRadiusPx, double minRingOfBody) {
         public Settings {
             if (minHoleRadiusPx < 1) {
-                throw new org.wormsim.model.ConfigException("minHoleRadiusPx", "must be >= 1, got " + minHoleRadiusPx);
+                throw new org.wormsim.base.ConfigException("minHoleRadiusPx", "must be >= 1, got " + minHoleRadiusPx);
             }
             if (!(minRingOfBody > 0 && minRingOfBody <= 2)) {
-                throw new org.wormsim.model.ConfigException("minRingOfBody", "must be in (0, 2], got " + minRingOfBody);
+                throw new org.wormsim.base.ConfigException("minRingOfBody", "must be in (0, 2], got " + minRingOfBody);
             }
         }
     }

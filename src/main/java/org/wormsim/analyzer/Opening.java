@@ -20,7 +20,7 @@ public final class Opening {
     /** @param radiusPx r, ≥ 0 */
     public Opening(int radiusPx) {
         if (radiusPx < 0) {
-            throw new org.wormsim.model.ConfigException("openingRadiusPx", "must be >= 0, got " + radiusPx);
+            throw new org.wormsim.base.ConfigException("openingRadiusPx", "must be >= 0, got " + radiusPx);
         }
         this.r = radiusPx;
     }

@@ -1,11 +1,13 @@
 package org.wormsim.analyzer;
 
+import org.wormsim.video.MatImages;
+
 import java.util.Locale;
-import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_ximgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
-import org.wormsim.model.ConfigException;
+import org.wormsim.base.ConfigException;
 
+import org.wormsim.base.BinaryImage;
 /**
  * Triple-pass thinning to a one-pixel-wide, 8-connected centre line that keeps the topology.
  * <ol>
@@ -80,7 +82,7 @@ public final class Thinning {
 
     /** A new 8-bit Mat of {@code in}'s size (nonzero set) holding its one-pixel centre line; the caller closes it. */
     public Mat apply(Mat in) {
-        return line(in).toMat();
+        return MatImages.toMat(line(in));
     }
 
     /** The one-pixel centre line of the 8-bit mask {@code in} (nonzero set). */
@@ -89,7 +91,7 @@ public final class Thinning {
         int rows = in.rows();
         int w = cols + 2;
         int h = rows + 2;
-        byte[] src = GrayImage.bytes(in);
+        byte[] src = MatImages.bytes(in);
         byte[] px = new byte[w * h];
         for (int y = 0; y < rows; y++) {
             System.arraycopy(src, y * cols, px, (y + 1) * w + 1, cols);

@@ -1,5 +1,7 @@
 package org.wormsim.analyzer;
 
+import org.wormsim.video.MatImages;
+
 import org.bytedeco.javacpp.FloatPointer;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
@@ -52,7 +54,7 @@ final class WormPatch {
                     opencv_core.ALGO_HINT_DEFAULT);
             opencv_imgproc.distanceTransform(filled, dt, opencv_imgproc.DIST_L2, 5);
             image.convertTo(g, opencv_core.CV_32F);
-            byte[] m = GrayImage.bytes(filled);
+            byte[] m = MatImages.bytes(filled);
             boolean[] set = new boolean[m.length];
             for (int i = 0; i < m.length; i++) {
                 set[i] = m[i] != 0;

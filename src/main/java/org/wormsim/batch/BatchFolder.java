@@ -7,7 +7,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.sim.ProgressListener;
 
 /**

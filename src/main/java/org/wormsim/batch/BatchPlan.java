@@ -7,9 +7,9 @@ import java.nio.file.Path;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
-import org.wormsim.io.AtomicFile;
-import org.wormsim.io.InputException;
-import org.wormsim.io.Json;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.InputException;
+import org.wormsim.base.Json;
 
 /**
  * The items of a batch folder as command lines, {@code DIR/batch/plan.json}: what local runs,

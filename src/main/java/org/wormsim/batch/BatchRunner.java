@@ -9,8 +9,8 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.atomic.AtomicInteger;
-import org.wormsim.io.InputException;
-import org.wormsim.model.ConfigException;
+import org.wormsim.base.InputException;
+import org.wormsim.base.UserException;
 import org.wormsim.sim.ProgressListener;
 
 /**
@@ -102,7 +102,7 @@ public final class BatchRunner {
             } else {
                 report(item.run());
             }
-        } catch (InputException | ConfigException e) {
+        } catch (UserException e) {
             failure = e.getMessage();
         } catch (IOException e) {
             failure = item.id() + ": cannot write outputs: " + e.getMessage();

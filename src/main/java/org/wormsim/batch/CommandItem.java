@@ -9,8 +9,8 @@ import java.nio.file.StandardCopyOption;
 import java.util.Comparator;
 import java.util.List;
 import java.util.stream.Stream;
-import org.wormsim.io.AtomicFile;
-import org.wormsim.io.InputException;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.InputException;
 
 /**
  * A plan item run as a batch item: its command line runs in this process; its log goes to

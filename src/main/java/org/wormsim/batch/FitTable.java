@@ -9,8 +9,8 @@ import java.util.Iterator;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
-import org.wormsim.io.AtomicFile;
-import org.wormsim.io.Json;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.Json;
 
 /**
  * The merged outputs of independent fits, one per target: {@code fits.csv}, one row per fit in

@@ -4,8 +4,8 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Optional;
-import org.wormsim.io.AtomicFile;
-import org.wormsim.io.Json;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.Json;
 
 /**
  * What is known of each item of a batch folder, from files only: {@code batch/status/ID.json}

@@ -10,8 +10,8 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
-import org.wormsim.io.AtomicFile;
-import org.wormsim.io.InputException;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.InputException;
 
 /**
  * The batch's items on a SLURM cluster through its own commands: one {@code sbatch --array} job
@@ -103,7 +103,7 @@ public final class Slurm {
     /** The shards of a submission: array index → item indices. */
     public static List<List<Integer>> readShards(Path shardFile) {
         try {
-            return org.wormsim.io.Json.mapper().readValue(shardFile.toFile(),
+            return org.wormsim.base.Json.mapper().readValue(shardFile.toFile(),
                     new com.fasterxml.jackson.core.type.TypeReference<List<List<Integer>>>() { });
         } catch (IOException e) {
             throw new InputException(shardFile + ": unreadable shard list: " + e.getMessage());

@@ -2,7 +2,7 @@ package org.wormsim.batch;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 
 /**
  * How a batch's array job is submitted: partition (null: the cluster's default), time limit per
@@ -50,14 +50,14 @@ public record SlurmOptions(String partition, String timeLimit, int cpusPerTask, 
             return java.util.Optional.empty();
         }
         try {
-            return java.util.Optional.of(org.wormsim.io.Json.mapper().readValue(f.toFile(), SlurmOptions.class));
+            return java.util.Optional.of(org.wormsim.base.Json.mapper().readValue(f.toFile(), SlurmOptions.class));
         } catch (java.io.IOException e) {
             throw new InputException(f + ": unreadable SLURM settings: " + e.getMessage());
         }
     }
 
     void write(java.nio.file.Path dir) throws java.io.IOException {
-        org.wormsim.io.AtomicFile.writeJson(dir.resolve(BatchPlan.FOLDER).resolve(FILE), this);
+        org.wormsim.base.AtomicFile.writeJson(dir.resolve(BatchPlan.FOLDER).resolve(FILE), this);
     }
 
     /** The {@code sbatch} arguments these options give. */

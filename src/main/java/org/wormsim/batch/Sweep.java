@@ -1,5 +1,7 @@
 package org.wormsim.batch;
 
+import org.wormsim.io.ModelConfigs;
+
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.DoubleNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -7,12 +9,12 @@ import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.wormsim.io.AtomicFile;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
-import org.wormsim.io.Json;
-import org.wormsim.io.Version;
-import org.wormsim.model.ConfigException;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.ConfigLoader;
+import org.wormsim.base.InputException;
+import org.wormsim.base.Json;
+import org.wormsim.base.Version;
+import org.wormsim.base.ConfigException;
 
 /**
  * A sweep turned into a batch plan: one model config per point of the design (the base model
@@ -79,7 +81,7 @@ public final class Sweep {
                 row.put(keys.get(j), points.get(i)[j]);
             }
             try {
-                ConfigLoader.model().bind(tree);
+                ModelConfigs.loader().bind(tree);
             } catch (ConfigException e) {
                 throw new InputException(specFile + ": " + id + " (" + row + "): " + e.getMessage());
             }

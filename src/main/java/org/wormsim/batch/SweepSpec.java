@@ -11,8 +11,8 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
-import org.wormsim.io.InputException;
-import org.wormsim.io.Json;
+import org.wormsim.base.InputException;
+import org.wormsim.base.Json;
 
 /**
  * A parameter sweep as read from its JSON file: simulated seconds and frame rate per run, the

@@ -16,8 +16,8 @@ import org.wormsim.analyzer.LocalThreshold;
 import org.wormsim.analyzer.Thresholder;
 import org.wormsim.batch.BatchItem;
 import org.wormsim.io.BodyFile;
-import org.wormsim.io.InputException;
-import org.wormsim.io.Version;
+import org.wormsim.base.InputException;
+import org.wormsim.base.Version;
 import org.wormsim.io.Wcon;
 import org.wormsim.skeleton.BodyFrame;
 import org.wormsim.skeleton.BodyRecording;
@@ -143,7 +143,11 @@ final class AnalyzeClip {
                         sizeSeen[2] = 1;
                     }
                     if (ow != null) {
-                        ow.write(f.index(), f.image(), a, a == null ? FrameStatus.DECODE_ERROR.token() : a.status().token());
+                        if (a == null) {
+                            ow.write(f.index(), f.image(), null, null, null, FrameStatus.DECODE_ERROR.token());
+                        } else {
+                            ow.write(f.index(), f.image(), a.mask(), a.maskBox(), a.pathPx(), a.status().token());
+                        }
                     }
                 }, progress);
                 if (frames.isEmpty()) {

@@ -12,10 +12,9 @@ import java.util.concurrent.Callable;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.batch.BatchRunner;
 import org.wormsim.batch.BatchSummary;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
-import org.wormsim.io.Json;
-import org.wormsim.model.ConfigException;
+import org.wormsim.base.InputException;
+import org.wormsim.base.Json;
+import org.wormsim.base.ConfigException;
 import org.wormsim.sim.ProgressListener;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -96,7 +95,7 @@ public final class AnalyzeCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        AnalyzerConfig cfg = ConfigLoader.analyzer().load(config, allSets());
+        AnalyzerConfig cfg = AnalyzerConfig.loader().load(config, allSets());
         String settings = Json.mapper().writer().without(SerializationFeature.INDENT_OUTPUT).writeValueAsString(cfg);
         PrintWriter stdout = spec.commandLine().getOut();
         PrintWriter stderr = spec.commandLine().getErr();

@@ -8,7 +8,7 @@ import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.TimeUnit;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.FrameAnalyzer;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.skeleton.BodyFrame;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.video.FrameSource;

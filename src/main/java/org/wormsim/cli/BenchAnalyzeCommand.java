@@ -8,7 +8,6 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalyzer;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.skeleton.BodyFrame;
 import org.wormsim.video.FrameSource;
 import picocli.CommandLine;
@@ -116,7 +115,7 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
         if (fps != null) {
             s.add("input.fps=" + fps);
         }
-        AnalyzerConfig cfg = ConfigLoader.analyzer().load(null, s);
+        AnalyzerConfig cfg = AnalyzerConfig.loader().load(null, s);
         double f = cfg.input().fps() > 0 ? cfg.input().fps() : Double.NaN;
         int[] range = cfg.input().frameRange();
         PrintWriter out = spec.commandLine().getOut();

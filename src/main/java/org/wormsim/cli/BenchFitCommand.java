@@ -10,7 +10,7 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
 import org.wormsim.sim.MeasuredRun;
 import picocli.CommandLine;

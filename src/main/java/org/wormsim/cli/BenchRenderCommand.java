@@ -1,10 +1,11 @@
 package org.wormsim.cli;
 
+import org.wormsim.io.ModelConfigs;
+
 import java.io.PrintWriter;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.model.Body;
 import org.wormsim.render.GlUnavailableException;
 import org.wormsim.render.RenderBench;
@@ -27,7 +28,7 @@ public final class BenchRenderCommand implements Callable<Integer> {
         if (frames < 1) {
             throw new InputException("--frames must be >= 1, got " + frames);
         }
-        Body body = ConfigLoader.model().defaults().body();
+        Body body = ModelConfigs.defaults().body();
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "load average %.2f on %d cores%n",
                 java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage(),

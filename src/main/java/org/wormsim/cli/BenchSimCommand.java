@@ -3,14 +3,10 @@ package org.wormsim.cli;
 import java.io.PrintWriter;
 import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
-import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.wormsim.control.Controller;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.Physics;
 import org.wormsim.sim.Simulation;
@@ -34,7 +30,6 @@ public final class BenchSimCommand implements Callable<Integer> {
 
     @Option(names = "--warmup", defaultValue = "5", description = "Simulated seconds run first, untimed (default ${DEFAULT-VALUE}).")
     private double warmup;
-
 
     @CommandLine.Mixin
     private ModelOptions model = new ModelOptions();

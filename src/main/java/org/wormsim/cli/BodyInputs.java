@@ -7,7 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
 import org.wormsim.io.BodyFile;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 
 /** Body files named on a command line: files, or folders holding {@code *.body.txt} (not recursive). */
 final class BodyInputs {

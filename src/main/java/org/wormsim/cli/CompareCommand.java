@@ -1,5 +1,7 @@
 package org.wormsim.cli;
 
+import org.wormsim.base.ExitCode;
+
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -11,7 +13,7 @@ import java.util.concurrent.Callable;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.io.ClipLoader;
 import org.wormsim.io.FeatureTables;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.io.SkeletonInputs;
 import org.wormsim.report.Comparison;
 import org.wormsim.report.HtmlReport;
@@ -74,7 +76,7 @@ public final class CompareCommand implements Callable<Integer> {
         List<String> files = HtmlReport.write(c, notes, out);
         spec.commandLine().getOut().println("report: " + out.resolve("index.html") + " (" + files.size() + " files, "
                 + s.size() + " simulation and " + v.size() + " video clips)");
-        return failed.isEmpty() ? 0 : WormsimCommand.EXIT_PARTIAL;
+        return failed.isEmpty() ? 0 : ExitCode.PARTIAL.code();
     }
 
     private List<FeatureTables.Named> measure(ClipLoader loader, List<Path> inputs, Set<String> segmentations,

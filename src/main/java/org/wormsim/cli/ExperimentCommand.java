@@ -7,7 +7,7 @@ import java.util.Map;
 import java.util.concurrent.Callable;
 import org.wormsim.experiment.Experiment;
 import org.wormsim.experiment.ExperimentOutput;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.sim.MeasuredRun;
 import org.wormsim.sim.RunOutput;
 import picocli.CommandLine;

@@ -1,5 +1,7 @@
 package org.wormsim.cli;
 
+import org.wormsim.base.ExitCode;
+
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -13,13 +15,13 @@ import java.util.Map;
 import java.util.concurrent.Callable;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
-import org.wormsim.io.AtomicFile;
+import org.wormsim.base.AtomicFile;
 import org.wormsim.io.ClipLoader;
 import org.wormsim.io.FeatureTables;
-import org.wormsim.io.InputException;
-import org.wormsim.io.Json;
+import org.wormsim.base.InputException;
+import org.wormsim.base.Json;
 import org.wormsim.io.SkeletonInputs;
-import org.wormsim.io.Version;
+import org.wormsim.base.Version;
 import org.wormsim.io.WconReader;
 import org.wormsim.skeleton.SkeletonSeries;
 import picocli.CommandLine.Command;
@@ -114,7 +116,7 @@ public final class FeaturesCommand implements Callable<Integer> {
         }
         err.flush();
         if (failed > 0) {
-            return done.isEmpty() ? WormsimCommand.EXIT_USAGE : WormsimCommand.EXIT_PARTIAL;
+            return done.isEmpty() ? ExitCode.USAGE.code() : ExitCode.PARTIAL.code();
         }
         return 0;
     }

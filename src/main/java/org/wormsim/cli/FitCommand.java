@@ -1,5 +1,7 @@
 package org.wormsim.cli;
 
+import org.wormsim.io.ModelConfigs;
+
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -25,10 +27,9 @@ import org.wormsim.fit.Objective;
 import org.wormsim.fit.ParameterSpace;
 import org.wormsim.fit.Target;
 import org.wormsim.fit.Targets;
-import org.wormsim.io.AtomicFile;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
-import org.wormsim.io.Json;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.InputException;
+import org.wormsim.base.Json;
 import org.wormsim.sim.RunOutput;
 import picocli.CommandLine;
 import picocli.CommandLine.ArgGroup;
@@ -131,7 +132,7 @@ public final class FitCommand implements Callable<Integer> {
             ts.addAll(Targets.loadAll(Targets.Spec.of(a.file, a.frames, a.motion, a.ids)));
         }
         ObjectNode base = model.tree();
-        ConfigLoader.model().bind(base);
+        ModelConfigs.loader().bind(base);
         ParameterSpace space = new ParameterSpace(base, freeParameters());
         Objective objective = new Objective(weightMap());
         if (!objective.hasTerms(ts)) {
@@ -239,7 +240,7 @@ public final class FitCommand implements Callable<Integer> {
         Map<String, FreeParameter> m = new LinkedHashMap<>();
         if (!noDefaults) {
             var env = model.load().environment();
-            for (FreeParameter p : ParameterSpace.defaults(ConfigLoader.model().defaults(), env.law(), env.immersed())) {
+            for (FreeParameter p : ParameterSpace.defaults(ModelConfigs.defaults(), env.law(), env.immersed())) {
                 m.put(p.key(), p);
             }
         }

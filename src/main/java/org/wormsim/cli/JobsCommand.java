@@ -8,7 +8,7 @@ import org.wormsim.batch.BatchFolder;
 import org.wormsim.batch.BatchPlan;
 import org.wormsim.batch.JobsReport;
 import org.wormsim.batch.SlurmOptions;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;

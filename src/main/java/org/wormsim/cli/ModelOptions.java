@@ -1,11 +1,12 @@
 package org.wormsim.cli;
 
+import org.wormsim.io.ModelConfigs;
+
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
 import picocli.CommandLine.Option;
 
@@ -54,7 +55,7 @@ final class ModelOptions {
     private List<String> sets = new ArrayList<>();
 
     WormConfig load() {
-        return ConfigLoader.model().bind(tree());
+        return ModelConfigs.loader().bind(tree());
     }
 
     /** The merged model tree before binding (a fit's base). */
@@ -64,7 +65,7 @@ final class ModelOptions {
             all.add("controller.kind=" + controller.name());
         }
         all.addAll(sets);
-        return ConfigLoader.model().tree(preset, engine == null ? null : engine.name(), config, all);
+        return ModelConfigs.loader().tree(preset, engine == null ? null : engine.name(), config, all);
     }
 
     /** The model keys {@code --medium} stands for. */

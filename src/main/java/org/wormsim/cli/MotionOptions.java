@@ -9,10 +9,10 @@ import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.features.MotionThresholds;
 import org.wormsim.io.ClipLoader;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
-import org.wormsim.io.Json;
-import org.wormsim.model.ConfigException;
+import org.wormsim.base.ConfigLoader;
+import org.wormsim.base.InputException;
+import org.wormsim.base.Json;
+import org.wormsim.base.ConfigException;
 import org.wormsim.skeleton.SkeletonSeries;
 import picocli.CommandLine.Option;
 

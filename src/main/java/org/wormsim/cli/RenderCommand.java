@@ -3,19 +3,16 @@ package org.wormsim.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.wormsim.control.Controller;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
 import org.wormsim.render.Appearance;
 import org.wormsim.render.Camera;
 import org.wormsim.render.FrameSink;
 import org.wormsim.render.GlUnavailableException;
-import org.wormsim.render.GrayFrame;
+import org.wormsim.base.GrayImage;
 import org.wormsim.render.MicroscopeClip;
 import org.wormsim.render.PngFrames;
 import org.wormsim.physics.Physics;
@@ -87,7 +84,6 @@ public final class RenderCommand implements Callable<Integer> {
     @Option(names = "--seed", defaultValue = "1", description = "Seed of texture, illumination, noise and drift (default ${DEFAULT-VALUE}).")
     private long seed;
 
-
     @CommandLine.Mixin
     private ModelOptions model = new ModelOptions();
 
@@ -149,8 +145,8 @@ public final class RenderCommand implements Callable<Integer> {
     private FrameSink sink(VideoSink video) throws IOException {
         FrameSink v = new FrameSink() {
             @Override
-            public void write(int index, GrayFrame frame) throws IOException {
-                video.write(frame.toBytes());
+            public void write(int index, GrayImage frame) throws IOException {
+                video.write(frame.toArray());
             }
 
             @Override

@@ -3,15 +3,12 @@ package org.wormsim.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.LinkedHashMap;
-import java.util.List;
 import java.util.Map;
 import java.util.Random;
 import java.util.concurrent.Callable;
 import org.wormsim.control.Controller;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.Physics;
 import org.wormsim.sim.Recording;
@@ -47,7 +44,6 @@ public final class SimulateCommand implements Callable<Integer> {
 
     @Option(names = "--seed", description = "Start the CPG at a random head phase drawn from this seed (default: phase 0).")
     private Long seed;
-
 
     @CommandLine.Mixin
     private ModelOptions model = new ModelOptions();

@@ -1,5 +1,9 @@
 package org.wormsim.cli;
 
+import org.wormsim.base.ExitCode;
+
+import org.wormsim.io.ModelConfigs;
+
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -11,10 +15,9 @@ import java.util.concurrent.Callable;
 import org.wormsim.headtag.HeadTracker;
 import org.wormsim.headtag.RunCheck;
 import org.wormsim.io.BodyFile;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.io.SkeletonFile;
-import org.wormsim.io.Version;
+import org.wormsim.base.Version;
 import org.wormsim.io.Wcon;
 import org.wormsim.skeleton.BodyRecording;
 import org.wormsim.skeleton.HeadTag;
@@ -55,7 +58,7 @@ public final class SkeletonizeCommand implements Callable<Integer> {
         if (uniform != null && uniform < 2) {
             throw new InputException("--uniform needs N >= 2, got " + uniform);
         }
-        Segmentation seg = uniform == null ? Segmentation.table1(ConfigLoader.model().defaults().body())
+        Segmentation seg = uniform == null ? Segmentation.table1(ModelConfigs.defaults().body())
                 : Segmentation.uniform(uniform);
         PrintWriter stdout = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
@@ -73,7 +76,7 @@ public final class SkeletonizeCommand implements Callable<Integer> {
             }
         }
         err.flush();
-        return failed == 0 ? 0 : failed == files.size() ? WormsimCommand.EXIT_USAGE : WormsimCommand.EXIT_PARTIAL;
+        return failed == 0 ? 0 : failed == files.size() ? ExitCode.USAGE.code() : ExitCode.PARTIAL.code();
     }
 
     private String one(Path file, Segmentation seg) throws IOException {

@@ -8,7 +8,7 @@ import java.util.List;
 import java.util.Set;
 import org.wormsim.batch.BatchFolder;
 import org.wormsim.batch.BatchPlan;
-import org.wormsim.io.Version;
+import org.wormsim.base.Version;
 
 /** The {@code --slurm} path of analyze and fit: their items as a plan, submitted as one array job. */
 final class SlurmSubmission {

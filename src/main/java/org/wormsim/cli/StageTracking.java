@@ -2,9 +2,9 @@ package org.wormsim.cli;
 
 import java.util.Locale;
 import org.wormsim.analyzer.AnalyzerConfig;
-import org.wormsim.analyzer.Box;
-import org.wormsim.analyzer.GrayImage;
-import org.wormsim.video.StageMotion;
+import org.wormsim.base.Box;
+import org.wormsim.base.GrayImage;
+import org.wormsim.analyzer.StageMotion;
 
 /**
  * The plate position of each decoded frame under {@code analyze --stage-motion off|on|auto}
@@ -59,7 +59,7 @@ final class StageTracking {
         }
         if (prevImage != null && (prevImage.width() != image.width() || prevImage.height() != image.height())) {
             if (settings.mode().equals("on")) {
-                throw new org.wormsim.io.InputException("--stage-motion on needs frames of one size; frame at "
+                throw new org.wormsim.base.InputException("--stage-motion on needs frames of one size; frame at "
                         + timeS + " s differs (use --stage-motion off)");
             }
             measured = false;

@@ -1,5 +1,7 @@
 package org.wormsim.cli;
 
+import org.wormsim.io.ModelConfigs;
+
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.io.PrintWriter;
@@ -12,8 +14,7 @@ import org.wormsim.batch.BatchSummary;
 import org.wormsim.batch.Slurm;
 import org.wormsim.batch.Sweep;
 import org.wormsim.batch.SweepSpec;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -65,7 +66,7 @@ public final class SweepCommand implements Callable<Integer> {
         }
         SweepSpec sweep = SweepSpec.read(specFile);
         ObjectNode base = model.tree();
-        ConfigLoader.model().bind(base);
+        ModelConfigs.loader().bind(base);
         Sweep.Planned planned = Sweep.plan(specFile, sweep, base, model.describe(), out);
         BatchPlan plan = planned.plan();
         org.wormsim.batch.SlurmOptions slurmOptions = slurm.slurm ? slurm.options() : null;

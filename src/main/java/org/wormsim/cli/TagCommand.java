@@ -9,7 +9,7 @@ import java.util.concurrent.Callable;
 import org.wormsim.headtag.AutoHead;
 import org.wormsim.headtag.ManualHead;
 import org.wormsim.io.BodyFile;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.skeleton.BodyFrame;
 import org.wormsim.skeleton.BodyRecording;
 import org.wormsim.skeleton.HeadTag;

@@ -11,11 +11,10 @@ import java.util.List;
 import java.util.Set;
 import java.util.concurrent.CountDownLatch;
 import javax.swing.SwingUtilities;
-import org.wormsim.analyzer.GrayImage;
 import org.wormsim.headtag.AutoHead;
 import org.wormsim.headtag.TaggingSession;
 import org.wormsim.headtag.TaggingWindow;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.SourceFrame;
 
@@ -71,15 +70,10 @@ final class TagWindowLauncher {
         int idx = c.shown().index();
         try (FrameSource src = FrameSource.open(Path.of(c.recording().source()), null, c.recording().fps(), idx, idx)) {
             SourceFrame f = src.next();
-            return f == null || !f.decoded() ? null : toImage(f.image());
+            return f == null || !f.decoded() ? null : f.image().toBufferedImage();
         } catch (RuntimeException e) {
             return null;
         }
     }
 
-    static BufferedImage toImage(GrayImage g) {
-        BufferedImage img = new BufferedImage(g.width(), g.height(), BufferedImage.TYPE_BYTE_GRAY);
-        img.getRaster().setDataElements(0, 0, g.width(), g.height(), g.toArray());
-        return img;
-    }
 }

@@ -1,12 +1,8 @@
 package org.wormsim.cli;
 
-import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.concurrent.Callable;
 import org.wormsim.control.Controller;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
 import org.wormsim.render.GlUnavailableException;
 import org.wormsim.render.WormViewer;

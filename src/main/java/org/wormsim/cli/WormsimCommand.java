@@ -1,9 +1,9 @@
 package org.wormsim.cli;
 
 import java.io.PrintWriter;
-import org.wormsim.io.InputException;
-import org.wormsim.io.Version;
-import org.wormsim.model.ConfigException;
+import org.wormsim.base.ExitCode;
+import org.wormsim.base.UserException;
+import org.wormsim.base.Version;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 
@@ -16,11 +16,6 @@ import picocli.CommandLine.Command;
             ViewCommand.class, RenderCommand.class,
             BenchCommand.class, CommandLine.HelpCommand.class})
 public final class WormsimCommand implements Runnable {
-    /** Exit code for usage and input errors. */
-    public static final int EXIT_USAGE = 2;
-    /** Exit code when some items of a batch failed. */
-    public static final int EXIT_PARTIAL = 1;
-
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
@@ -38,7 +33,7 @@ public final class WormsimCommand implements Runnable {
             err.println("wormsim: " + ex.getMessage());
             err.println("Try '" + ex.getCommandLine().getCommandSpec().qualifiedName() + " --help' for usage.");
             err.flush();
-            return EXIT_USAGE;
+            return ExitCode.USAGE.code();
         });
         return cl;
     }
@@ -53,15 +48,15 @@ public final class WormsimCommand implements Runnable {
 
     private static int handle(Exception ex, CommandLine cl, CommandLine.ParseResult parsed) {
         PrintWriter err = cl.getErr();
-        if (ex instanceof InputException || ex instanceof ConfigException) {
+        if (ex instanceof UserException u) {
             err.println("wormsim: " + ex.getMessage());
             err.flush();
-            return EXIT_USAGE;
+            return u.exitCode().code();
         }
         err.println("wormsim: internal error: " + ex);
         ex.printStackTrace(err);
         err.flush();
-        return 70;
+        return ExitCode.INTERNAL.code();
     }
 
     /** Reports the build's version. */

@@ -1,6 +1,6 @@
 package org.wormsim.features;
 
-import org.wormsim.model.ConfigException;
+import org.wormsim.base.ConfigException;
 
 /**
  * The thresholds of the motion states (docs/FEATURES.md, "Motion states"). Speeds and distances

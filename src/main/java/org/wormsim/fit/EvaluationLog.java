@@ -10,7 +10,7 @@ import java.nio.file.StandardOpenOption;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 
 /**
  * {@code evaluations.csv}: one row per evaluation, in the order the search made them, appended as

@@ -6,7 +6,7 @@ import java.util.Map;
 import java.util.TreeMap;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
-import org.wormsim.model.ConfigException;
+import org.wormsim.base.ConfigException;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.SimulationFailure;
 import org.wormsim.sim.MeasuredRun;
@@ -33,7 +33,7 @@ public final class Evaluator {
     public record RunLength(double seconds, double warmupS) {
         public RunLength {
             if (!(seconds > 0) || !(warmupS >= 0) || !(warmupS < seconds) || seconds > 3600) {
-                throw new org.wormsim.io.InputException("--seconds/--warmup: need 0 <= warmup < seconds <= 3600, got "
+                throw new org.wormsim.base.InputException("--seconds/--warmup: need 0 <= warmup < seconds <= 3600, got "
                         + warmupS + " and " + seconds);
             }
         }

@@ -1,5 +1,7 @@
 package org.wormsim.fit;
 
+import org.wormsim.io.ModelConfigs;
+
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -7,7 +9,6 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.wormsim.features.ClipFeatures;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.FeatureTables.Named;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.SimulationFailure;
@@ -30,7 +31,7 @@ public final class FitReportData {
     private FitReportData(Evaluator evaluator, FitRun.Result result) {
         this.evaluator = evaluator;
         this.result = result;
-        this.paperClips = clipsOrNull(ConfigLoader.model().load("paper", null, List.of()));
+        this.paperClips = clipsOrNull(ModelConfigs.loader().load("paper", null, List.of()));
         this.fittedClips = clipsOrNull(evaluator.space().config(result.best().point()));
         List<Map<Feature, double[]>> pm = new ArrayList<>();
         if (paperClips != null) {
@@ -97,7 +98,7 @@ public final class FitReportData {
 
     /** Every scalar objective feature: target value and scale, paper and fitted values. */
     public com.fasterxml.jackson.databind.node.ArrayNode featuresJson() {
-        com.fasterxml.jackson.databind.node.ArrayNode a = org.wormsim.io.Json.mapper().createArrayNode();
+        com.fasterxml.jackson.databind.node.ArrayNode a = org.wormsim.base.Json.mapper().createArrayNode();
         for (FitReport.Feature f : features()) {
             com.fasterxml.jackson.databind.node.ObjectNode n = a.addObject();
             n.put("target", f.target());
@@ -138,7 +139,7 @@ public final class FitReportData {
     }
 
     private List<FitReport.Parameter> parameters() {
-        ParameterSpace paper = new ParameterSpace(ConfigLoader.model().tree("paper", null, List.of()), evaluator.space().parameters());
+        ParameterSpace paper = new ParameterSpace(ModelConfigs.loader().tree("paper", null, null, List.of()), evaluator.space().parameters());
         Map<String, Double> pv = paper.baseValues();
         List<FitReport.Parameter> out = new ArrayList<>();
         for (FreeParameter p : evaluator.space().parameters()) {

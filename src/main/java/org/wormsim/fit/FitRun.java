@@ -1,5 +1,7 @@
 package org.wormsim.fit;
 
+import org.wormsim.io.ModelConfigs;
+
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -15,11 +17,10 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.atomic.AtomicBoolean;
-import org.wormsim.io.AtomicFile;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
-import org.wormsim.io.Json;
-import org.wormsim.io.Version;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.InputException;
+import org.wormsim.base.Json;
+import org.wormsim.base.Version;
 
 /**
  * One fit, start to finish: the CMA-ES search ({@link CmaesSearch}) over an {@link Evaluator},
@@ -207,7 +208,7 @@ public final class FitRun {
         ObjectNode values = fit.putObject("values");
         e.values().forEach(values::put);
         out.set("@fit", fit);
-        ObjectNode diff = difference(ConfigLoader.model().defaultsTree(), evaluator.space().tree(e.point()));
+        ObjectNode diff = difference(ModelConfigs.loader().defaultsTree(), evaluator.space().tree(e.point()));
         out.setAll(diff);
         AtomicFile.writeJson(dir.resolve(FITTED), out);
     }

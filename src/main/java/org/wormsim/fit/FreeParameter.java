@@ -1,7 +1,7 @@
 package org.wormsim.fit;
 
 import java.util.Locale;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 
 /**
  * One parameter the fit may change, with its bounds. The optimiser works in the unit interval:

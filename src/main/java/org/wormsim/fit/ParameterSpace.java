@@ -1,5 +1,7 @@
 package org.wormsim.fit;
 
+import org.wormsim.io.ModelConfigs;
+
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -7,10 +9,10 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.InputException;
-import org.wormsim.io.Json;
-import org.wormsim.model.ConfigException;
+import org.wormsim.base.ConfigLoader;
+import org.wormsim.base.InputException;
+import org.wormsim.base.Json;
+import org.wormsim.base.ConfigException;
 import org.wormsim.model.AgarLaw;
 import org.wormsim.model.WormConfig;
 
@@ -188,7 +190,7 @@ public final class ParameterSpace {
 
     /** The configuration at {@code u}. */
     public WormConfig config(double[] u) {
-        return ConfigLoader.model().bind(tree(u));
+        return ModelConfigs.loader().bind(tree(u));
     }
 
     private double baseValue(String key) {

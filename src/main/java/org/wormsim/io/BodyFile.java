@@ -17,6 +17,8 @@ import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
 
+import org.wormsim.base.InputException;
+import org.wormsim.base.AtomicFile;
 /**
  * Reads and writes body files ({@code *.body.txt}, docs/FORMATS.md "Body files"): {@code #} header
  * lines of {@code key: value} (source, frame size, ROI, fps, pixel size, head tag, then the

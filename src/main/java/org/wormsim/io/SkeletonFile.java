@@ -2,11 +2,9 @@ package org.wormsim.io;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import org.wormsim.skeleton.FrameStatus;
@@ -15,6 +13,8 @@ import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
 
+import org.wormsim.base.InputException;
+import org.wormsim.base.AtomicFile;
 /**
  * Reads and writes skeleton files ({@code *.skeleton.csv}, docs/FORMATS.md): {@code #} header
  * lines with {@code key: value} metadata, then a CSV table {@code frame,t,status,x0,y0,…}, one row

@@ -10,6 +10,7 @@ import java.util.Set;
 import java.util.stream.Stream;
 import org.wormsim.skeleton.SkeletonSeries;
 
+import org.wormsim.base.InputException;
 /**
  * Finds skeleton inputs given on a command line: skeleton files ({@code *.skeleton.csv} or
  * {@code skeleton.csv}), WCON files ({@code *.wcon}, {@code *.wcon.zip}) and folders holding them (such as a

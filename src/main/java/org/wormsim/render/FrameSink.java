@@ -1,11 +1,13 @@
 package org.wormsim.render;
 
+import org.wormsim.base.GrayImage;
+
 import java.io.IOException;
 
 /** Receives a clip's finished frames in order, on the encoder thread (a video file, a PNG folder). */
 public interface FrameSink extends AutoCloseable {
     /** Writes frame {@code index}. */
-    void write(int index, GrayFrame frame) throws IOException;
+    void write(int index, GrayImage frame) throws IOException;
 
     /** Finishes the output (e.g. flushes and closes the video file). */
     @Override
@@ -15,7 +17,7 @@ public interface FrameSink extends AutoCloseable {
     static FrameSink both(FrameSink a, FrameSink b) {
         return new FrameSink() {
             @Override
-            public void write(int index, GrayFrame frame) throws IOException {
+            public void write(int index, GrayImage frame) throws IOException {
                 a.write(index, frame);
                 b.write(index, frame);
             }

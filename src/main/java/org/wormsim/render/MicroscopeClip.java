@@ -1,5 +1,7 @@
 package org.wormsim.render;
 
+import org.wormsim.base.GrayImage;
+
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -14,7 +16,7 @@ import java.util.concurrent.Future;
 import java.util.concurrent.Semaphore;
 import org.wormsim.sim.FrameSampler;
 import org.wormsim.io.SkeletonFile;
-import org.wormsim.io.Version;
+import org.wormsim.base.Version;
 import org.wormsim.io.Wcon;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
@@ -131,7 +133,7 @@ public final class MicroscopeClip {
             for (int k = 0; k < n; k++) {
                 BodyState st = states.get(k);
                 TopDownView v = views.get(k);
-                GrayFrame raw = gl.render(st, v);
+                GrayImage raw = gl.render(st, v);
                 truth.addPixels(k, st, v, margin);
                 slots.acquireUninterruptibly();
                 int index = k;

@@ -1,5 +1,7 @@
 package org.wormsim.render;
 
+import org.wormsim.base.GrayImage;
+
 import java.util.SplittableRandom;
 
 /**
@@ -75,10 +77,10 @@ public final class MicroscopeOptics {
     }
 
     /** The microscope image of {@code frame}, the {@code index}-th of its clip. Not thread-safe. */
-    public GrayFrame apply(GrayFrame frame, int index) {
+    public GrayImage apply(GrayImage frame, int index) {
         int w = frame.width();
         int h = frame.height();
-        byte[] src = frame.raw();
+        byte[] src = frame.toArray();
         float[] a = new float[w * h];
         for (int i = 0; i < a.length; i++) {
             a[i] = src[i] & 0xff;
@@ -101,7 +103,7 @@ public final class MicroscopeOptics {
             int g = (int) (v + 0.5f);
             out[i] = (byte) (g < 0 ? 0 : Math.min(255, g));
         }
-        return new GrayFrame(w, h, out);
+        return GrayImage.wrap(w, h, out);
     }
 
     private float[] blur(float[] a, int w, int h) {

@@ -1,5 +1,7 @@
 package org.wormsim.render;
 
+import org.wormsim.base.GrayImage;
+
 import com.jme3.app.SimpleApplication;
 import com.jme3.app.state.AppState;
 import com.jme3.math.ColorRGBA;
@@ -45,7 +47,7 @@ public final class OffscreenRenderer implements AutoCloseable {
     private final GlBackend backend;
     private boolean closed;
 
-    private record Request(BodyState state, TopDownView view, CompletableFuture<GrayFrame> result) {
+    private record Request(BodyState state, TopDownView view, CompletableFuture<GrayImage> result) {
     }
 
     private OffscreenRenderer(Body body, int width, int height, long seed, Appearance appearance) {
@@ -104,7 +106,7 @@ public final class OffscreenRenderer implements AutoCloseable {
     }
 
     /** Renders {@code state} seen through {@code view} (whose size must be the renderer's). */
-    public GrayFrame render(BodyState state, TopDownView view) {
+    public GrayImage render(BodyState state, TopDownView view) {
         if (view.width() != width || view.height() != height) {
             throw new IllegalArgumentException("view is " + view.width() + "×" + view.height()
                     + ", renderer " + width + "×" + height);
@@ -112,7 +114,7 @@ public final class OffscreenRenderer implements AutoCloseable {
         if (closed) {
             throw new IllegalStateException("renderer is closed");
         }
-        CompletableFuture<GrayFrame> f = new CompletableFuture<>();
+        CompletableFuture<GrayImage> f = new CompletableFuture<>();
         requests.add(new Request(state, view, f));
         try {
             return f.get(FRAME_TIMEOUT_S, TimeUnit.SECONDS);
@@ -254,7 +256,7 @@ public final class OffscreenRenderer implements AutoCloseable {
             }
             Request done = current;
             current = null;
-            done.result().complete(new GrayFrame(width, height, grey));
+            done.result().complete(GrayImage.wrap(width, height, grey));
         }
 
         @Override

@@ -1,5 +1,7 @@
 package org.wormsim.render;
 
+import org.wormsim.base.GrayImage;
+
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -20,9 +22,9 @@ public final class PngFrames implements FrameSink {
     }
 
     @Override
-    public void write(int index, GrayFrame frame) throws IOException {
+    public void write(int index, GrayImage frame) throws IOException {
         Path tmp = dir.resolve("." + name(index) + ".part");
-        if (!ImageIO.write(frame.toImage(), "png", tmp.toFile())) {
+        if (!ImageIO.write(frame.toBufferedImage(), "png", tmp.toFile())) {
             throw new IOException("no PNG writer available");
         }
         Files.move(tmp, dir.resolve(name(index)), java.nio.file.StandardCopyOption.REPLACE_EXISTING);

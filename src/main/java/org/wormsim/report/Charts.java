@@ -31,7 +31,7 @@ import org.jfree.data.xy.YIntervalSeriesCollection;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FrameFeatures;
 import org.wormsim.features.Stats;
-import org.wormsim.io.AtomicFile;
+import org.wormsim.base.AtomicFile;
 import org.wormsim.io.FeatureTables.Named;
 
 /**

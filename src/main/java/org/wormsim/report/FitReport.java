@@ -15,8 +15,8 @@ import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
 import org.jfree.data.xy.XYSeries;
 import org.jfree.data.xy.XYSeriesCollection;
-import org.wormsim.io.AtomicFile;
-import org.wormsim.io.Version;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.Version;
 
 /**
  * The fit's report page ({@code index.html}): what was fitted to what, the parameters (bounds,

@@ -7,10 +7,10 @@ import java.util.List;
 import java.util.Locale;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FrameFeatures;
-import org.wormsim.io.AtomicFile;
+import org.wormsim.base.AtomicFile;
 import org.wormsim.io.Decimal;
 import org.wormsim.io.FeatureTables.Named;
-import org.wormsim.io.Version;
+import org.wormsim.base.Version;
 
 /**
  * Writes a comparison report folder: {@code index.html} (inputs, figures, feature table),

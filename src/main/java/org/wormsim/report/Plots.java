@@ -18,7 +18,7 @@ import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
 import org.jfree.data.xy.XYSeries;
 import org.jfree.data.xy.XYSeriesCollection;
-import org.wormsim.io.AtomicFile;
+import org.wormsim.base.AtomicFile;
 
 /** Line plots of named series against a shared x axis, written as PNG with JFreeChart. */
 public final class Plots {

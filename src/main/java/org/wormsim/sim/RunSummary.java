@@ -5,7 +5,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
-import org.wormsim.io.Json;
+import org.wormsim.base.Json;
 import org.wormsim.model.WormConfig;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonSeries;

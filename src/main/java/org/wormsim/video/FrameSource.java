@@ -2,8 +2,8 @@ package org.wormsim.video;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import org.wormsim.analyzer.Box;
-import org.wormsim.io.InputException;
+import org.wormsim.base.Box;
+import org.wormsim.base.InputException;
 
 /**
  * A sequence of gray frames cropped to a region of interest, from a video file or an image folder.

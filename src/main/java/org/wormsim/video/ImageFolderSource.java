@@ -9,9 +9,9 @@ import java.util.Locale;
 import java.util.stream.Stream;
 import org.bytedeco.opencv.global.opencv_imgcodecs;
 import org.bytedeco.opencv.opencv_core.Mat;
-import org.wormsim.analyzer.Box;
-import org.wormsim.analyzer.GrayImage;
-import org.wormsim.io.InputException;
+import org.wormsim.base.Box;
+import org.wormsim.base.GrayImage;
+import org.wormsim.base.InputException;
 
 /**
  * Frames from a folder of PNG, JPEG or TIFF images in natural order ({@code 2.png} before
@@ -116,7 +116,7 @@ final class ImageFolderSource implements FrameSource {
             if (m == null || m.empty()) {
                 return null;
             }
-            return GrayImage.of(m);
+            return MatImages.gray(m);
         } finally {
             if (m != null) {
                 m.close();

@@ -16,10 +16,9 @@ import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Point;
 import org.bytedeco.opencv.opencv_core.Scalar;
-import org.wormsim.analyzer.BinaryImage;
-import org.wormsim.analyzer.Box;
-import org.wormsim.analyzer.FrameAnalysis;
-import org.wormsim.analyzer.GrayImage;
+import org.wormsim.base.BinaryImage;
+import org.wormsim.base.Box;
+import org.wormsim.base.GrayImage;
 import org.wormsim.skeleton.Spine;
 
 /**
@@ -56,16 +55,24 @@ public final class OverlayWriter implements AutoCloseable {
                 : dir.resolve("." + target.getFileName() + "." + ProcessHandle.current().pid() + ".part.avi");
     }
 
-    /** Draws and appends one frame; {@code image} is the ROI (null when it failed to decode). */
-    public void write(int index, GrayImage image, FrameAnalysis a, String status) throws IOException {
+    /**
+     * Draws and appends one frame.
+     *
+     * @param index the frame's index in its source, printed on it
+     * @param image the ROI's pixels, or null when the frame failed to decode
+     * @param mask the worm mask, or null when no worm was found
+     * @param maskBox where {@code mask} lies in the ROI image, or null with it
+     * @param pathPx the centre line in full-frame pixels, or null when there is none
+     * @param status the frame's status, printed beside its index
+     */
+    public void write(int index, GrayImage image, BinaryImage mask, Box maskBox, Spine pathPx, String status)
+            throws IOException {
         int w = image != null ? image.width() : roi.w();
         int h = image != null ? image.height() : roi.h();
-        try (Mat gray = image != null ? image.toMat() : new Mat(h, w, org.bytedeco.opencv.global.opencv_core.CV_8UC1,
+        try (Mat gray = image != null ? MatImages.toMat(image) : new Mat(h, w, org.bytedeco.opencv.global.opencv_core.CV_8UC1,
                 new Scalar(0)); Mat bgr = new Mat()) {
             opencv_imgproc.cvtColor(gray, bgr, opencv_imgproc.COLOR_GRAY2BGR);
-            if (a != null) {
-                draw(bgr, a);
-            }
+            draw(bgr, mask, maskBox, pathPx);
             double scale = Math.max(0.5, Math.min(1.0, w / 400.0));
             try (Point org = new Point(2, (int) Math.round(12 * scale) + 1); Scalar yellow = new Scalar(0, 255, 255, 0)) {
                 opencv_imgproc.putText(bgr, index + " " + status, org, opencv_imgproc.FONT_HERSHEY_PLAIN, scale, yellow);
@@ -110,9 +117,7 @@ public final class OverlayWriter implements AutoCloseable {
         }
     }
 
-    private void draw(Mat bgr, FrameAnalysis a) {
-        BinaryImage m = a.mask();
-        Box b = a.maskBox();
+    private void draw(Mat bgr, BinaryImage m, Box b, Spine p) {
         org.bytedeco.javacpp.indexer.UByteIndexer ix = bgr.createIndexer();
         try {
             if (m != null) {
@@ -124,7 +129,6 @@ public final class OverlayWriter implements AutoCloseable {
                     }
                 }
             }
-            Spine p = a.pathPx();
             if (p != null) {
                 for (int i = 0; i < p.size(); i++) {
                     put(ix, (int) Math.round(p.x(i)) - roi.x(), (int) Math.round(p.y(i)) - roi.y(), 0, 0, 255);
@@ -133,7 +137,6 @@ public final class OverlayWriter implements AutoCloseable {
         } finally {
             ix.close();
         }
-        Spine p = a.pathPx();
         if (p != null) {
             for (int i : new int[] {0, p.size() - 1}) {
                 try (Point c = new Point((int) Math.round(p.x(i)) - roi.x(), (int) Math.round(p.y(i)) - roi.y());

@@ -1,6 +1,6 @@
 package org.wormsim.video;
 
-import org.wormsim.analyzer.GrayImage;
+import org.wormsim.base.GrayImage;
 
 /**
  * One decoded input frame: the region of interest as a gray image, or why it could not be decoded.

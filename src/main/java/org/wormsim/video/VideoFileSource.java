@@ -11,9 +11,9 @@ import org.bytedeco.javacv.FrameGrabber;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Rect;
-import org.wormsim.analyzer.Box;
-import org.wormsim.analyzer.GrayImage;
-import org.wormsim.io.InputException;
+import org.wormsim.base.Box;
+import org.wormsim.base.GrayImage;
+import org.wormsim.base.InputException;
 
 /**
  * Frames of a video file decoded by FFmpeg (JavaCV's {@link FFmpegFrameGrabber}) as 8-bit gray,

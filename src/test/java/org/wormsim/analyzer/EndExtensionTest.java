@@ -1,5 +1,7 @@
 package org.wormsim.analyzer;
 
+import org.wormsim.video.MatImages;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -10,6 +12,7 @@ import org.junit.jupiter.api.Test;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
+import org.wormsim.base.BinaryImage;
 class EndExtensionTest {
     private static final EndExtension EXTEND = new EndExtension(new EndExtension.Settings(true, 1.0, 3.0));
     private static final Thinning THIN = new Thinning(new Thinning.Settings("guo_hall"));
@@ -53,7 +56,7 @@ class EndExtensionTest {
 
     /** The box of a mask drawn black (0) on white (255), the field white. */
     static WormPatch patch(BinaryImage mask) {
-        try (Mat m = mask.toMat(); Mat gray = new Mat(); Mat levels = new Mat(m.rows(), m.cols(), opencv_core.CV_32F,
+        try (Mat m = MatImages.toMat(mask); Mat gray = new Mat(); Mat levels = new Mat(m.rows(), m.cols(), opencv_core.CV_32F,
                 new Scalar(255.0))) {
             opencv_core.bitwise_not(m, gray);
             return WormPatch.of(m, gray, levels);
@@ -62,7 +65,7 @@ class EndExtensionTest {
 
     private static Spine centreLine(BinaryImage mask) {
         EndpointPruning.Result r;
-        try (Mat m = mask.toMat(); Mat thin = THIN.apply(m)) {
+        try (Mat m = MatImages.toMat(mask); Mat thin = THIN.apply(m)) {
             r = new EndpointPruning().apply(thin);
         }
         assertEquals(FrameStatus.OK, r.status());

@@ -9,13 +9,13 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.SourceFrame;
 
+import org.wormsim.base.Box;
 /** The default pipeline (and the OpenCV adaptive threshold) on the three real clips in {@code data/}. */
 class RealClipsTest {
     private static final Path WORMPOSE = Path.of("data/wormpose-sample");
@@ -28,7 +28,7 @@ class RealClipsTest {
     }
 
     private static List<Result> analyze(Path input, Box roi, double fps, int from, int to, String method) {
-        AnalyzerConfig cfg = ConfigLoader.analyzer().load(null, List.of("threshold.method=\"" + method + "\""));
+        AnalyzerConfig cfg = AnalyzerConfig.loader().load(null, List.of("threshold.method=\"" + method + "\""));
         Thresholder t = method.equals("local") ? new LocalThreshold(cfg.threshold().local())
                 : new AdaptiveThreshold(cfg.threshold().adaptive());
         List<Result> out = new ArrayList<>();

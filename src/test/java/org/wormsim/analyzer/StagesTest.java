@@ -1,5 +1,7 @@
 package org.wormsim.analyzer;
 
+import org.wormsim.video.MatImages;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -12,6 +14,9 @@ import org.junit.jupiter.api.Test;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
+import org.wormsim.base.Box;
+import org.wormsim.base.GrayImage;
+import org.wormsim.base.BinaryImage;
 class StagesTest {
     private static final Thinning GUO_HALL = new Thinning(new Thinning.Settings("guo_hall"));
     private static final Thinning ZHANG_SUEN = new Thinning(new Thinning.Settings("zhang_suen"));
@@ -248,7 +253,7 @@ class StagesTest {
     void stagesDoNotMutateTheirInput() {
         BinaryImage ring = BinaryImage.fromAscii(RING);
         GrayImage g = GrayImage.fromAscii("99999", "90009", "99999");
-        try (Mat m = ring.toMat(); Mat gm = g.toMat()) {
+        try (Mat m = MatImages.toMat(ring); Mat gm = MatImages.toMat(g)) {
             new LargestRegion().apply(m).close();
             new HoleFilling().apply(m).close();
             GUO_HALL.apply(m).close();
@@ -258,10 +263,10 @@ class StagesTest {
                 new LoopDetection(new LoopDetection.Settings(2, 0.6)).apply(m, f);
             }
             new Opening(1).apply(m).close();
-            assertEquals(ring, BinaryImage.of(m));
+            assertEquals(ring, MatImages.binary(m));
             new LocalThreshold(new LocalThreshold.Settings(3, 6, 2, 0.3)).apply(gm).close();
             new PolarityDetection().apply(gm);
-            assertEquals(g, GrayImage.of(gm));
+            assertEquals(g, MatImages.gray(gm));
         }
     }
 
@@ -303,46 +308,46 @@ class StagesTest {
     }
 
     private static BinaryImage thin(Thinning t, BinaryImage in) {
-        try (Mat m = in.toMat(); Mat out = t.apply(m)) {
-            return BinaryImage.of(out);
+        try (Mat m = MatImages.toMat(in); Mat out = t.apply(m)) {
+            return MatImages.binary(out);
         }
     }
 
     private static BinaryImage largest(BinaryImage in) {
-        try (Mat m = in.toMat(); LargestRegion.Region r = new LargestRegion().apply(m); Mat full = Mat.zeros(m.size(),
+        try (Mat m = MatImages.toMat(in); LargestRegion.Region r = new LargestRegion().apply(m); Mat full = Mat.zeros(m.size(),
                 opencv_core.CV_8UC1).asMat(); Rect box = new Rect(r.box().x(), r.box().y(), r.box().w(), r.box().h());
                 Mat view = new Mat(full, box)) {
             r.mask().copyTo(view);
-            return BinaryImage.of(full);
+            return MatImages.binary(full);
         }
     }
 
     private static BinaryImage filled(BinaryImage in) {
-        try (Mat m = in.toMat(); Mat out = new HoleFilling().apply(m)) {
-            return BinaryImage.of(out);
+        try (Mat m = MatImages.toMat(in); Mat out = new HoleFilling().apply(m)) {
+            return MatImages.binary(out);
         }
     }
 
     private static BinaryImage opened(int r, BinaryImage in) {
-        try (Mat m = in.toMat(); Mat out = new Opening(r).apply(m)) {
-            return BinaryImage.of(out);
+        try (Mat m = MatImages.toMat(in); Mat out = new Opening(r).apply(m)) {
+            return MatImages.binary(out);
         }
     }
 
     private static boolean loop(int radius, BinaryImage worm) {
-        try (Mat w = worm.toMat(); Mat f = new HoleFilling().apply(w)) {
+        try (Mat w = MatImages.toMat(worm); Mat f = new HoleFilling().apply(w)) {
             return new LoopDetection(new LoopDetection.Settings(radius, 0.6)).apply(w, f);
         }
     }
 
     private static BinaryImage local(LocalThreshold.Settings s, GrayImage g) {
-        try (Mat m = g.toMat(); Mat out = new LocalThreshold(s).apply(m)) {
-            return BinaryImage.of(out);
+        try (Mat m = MatImages.toMat(g); Mat out = new LocalThreshold(s).apply(m)) {
+            return MatImages.binary(out);
         }
     }
 
     private static boolean light(GrayImage g) {
-        try (Mat m = g.toMat()) {
+        try (Mat m = MatImages.toMat(g)) {
             return new PolarityDetection().apply(m);
         }
     }
@@ -374,7 +379,7 @@ class StagesTest {
     }
 
     private static int componentCount(BinaryImage s) {
-        try (Mat m = s.toMat(); Mat labels = new Mat()) {
+        try (Mat m = MatImages.toMat(s); Mat labels = new Mat()) {
             return opencv_imgproc.connectedComponents(m, labels, 8, opencv_core.CV_32S) - 1;
         }
     }

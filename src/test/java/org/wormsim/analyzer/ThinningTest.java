@@ -1,5 +1,7 @@
 package org.wormsim.analyzer;
 
+import org.wormsim.video.MatImages;
+
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -14,6 +16,7 @@ import org.bytedeco.opencv.opencv_core.Size;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
 
+import org.wormsim.base.BinaryImage;
 /**
  * {@link Thinning}'s hand-written passes give OpenCV's results pixel for pixel, each and composed: passes 1–2
  * ({@link ParallelThinning}) those of {@code ximgproc.thinning}, pass 3 ({@link Thinning#removeStairs})
@@ -24,7 +27,7 @@ class ThinningTest {
     private static byte[] opencv(Mat m, Thinning.Algorithm a) {
         try (Mat out = new Mat()) {
             opencv_ximgproc.thinning(m, out, a.opencv());
-            byte[] p = GrayImage.bytes(out);
+            byte[] p = MatImages.bytes(out);
             for (int i = 0; i < p.length; i++) {
                 p[i] = (byte) (p[i] == 0 ? 0 : 1);
             }
@@ -33,7 +36,7 @@ class ThinningTest {
     }
 
     private static byte[] ours(Mat m, Thinning.Algorithm a) {
-        byte[] p = GrayImage.bytes(m);
+        byte[] p = MatImages.bytes(m);
         new ParallelThinning(a).apply(p, m.cols(), m.rows());
         return p;
     }
@@ -112,7 +115,7 @@ class ThinningTest {
                     opencv_core.subtract(t, hits, t);
                 }
             }
-            byte[] p = GrayImage.bytes(t);
+            byte[] p = MatImages.bytes(t);
             for (int i = 0; i < p.length; i++) {
                 p[i] = (byte) (p[i] == 0 ? 0 : 1);
             }
@@ -140,7 +143,7 @@ class ThinningTest {
                 opencv_core.copyMakeBorder(shape, thin, 1, 1, 1, 1, opencv_core.BORDER_CONSTANT, new Scalar(0.0));
                 opencv_ximgproc.thinning(thin, thin, a.opencv());
                 byte[] expected = opencvStairs(thin);
-                byte[] ours = GrayImage.bytes(thin);
+                byte[] ours = MatImages.bytes(thin);
                 for (int i = 0; i < ours.length; i++) {
                     ours[i] = (byte) (ours[i] == 0 ? 0 : 1);
                 }

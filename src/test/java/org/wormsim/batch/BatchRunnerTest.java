@@ -12,7 +12,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.sim.ProgressListener;
 
 class BatchRunnerTest {

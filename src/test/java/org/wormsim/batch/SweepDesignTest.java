@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.Json;
+import org.wormsim.base.Json;
 
 class SweepDesignTest {
     private static SweepSpec spec(String json) throws Exception {

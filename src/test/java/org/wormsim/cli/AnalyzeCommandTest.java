@@ -15,7 +15,7 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.io.BodyFile;
-import org.wormsim.io.Json;
+import org.wormsim.base.Json;
 import org.wormsim.skeleton.BodyRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.video.TestVideos;

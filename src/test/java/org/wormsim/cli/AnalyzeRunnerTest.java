@@ -14,7 +14,6 @@ import org.junit.jupiter.api.Test;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.FrameAnalyzer;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.skeleton.BodyFrame;
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.SourceFrame;
@@ -25,7 +24,7 @@ import org.wormsim.video.SourceFrame;
  */
 class AnalyzeRunnerTest {
     private static final Path CLIP = Path.of("data/tierpsy-lowres/test.avi");
-    private static final AnalyzerConfig CFG = ConfigLoader.analyzer().load(null, List.of());
+    private static final AnalyzerConfig CFG = AnalyzerConfig.loader().load(null, List.of());
 
     private static AnalyzeProgress quiet() {
         return new AnalyzeProgress(new PrintWriter(PrintWriter.nullWriter()), false);

@@ -1,5 +1,7 @@
 package org.wormsim.cli;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -13,7 +15,6 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.fit.FitRun;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.WormConfig;
 
 /** {@code wormsim fit} through the real command line: outputs, determinism, resume and bad input. */
@@ -56,7 +57,7 @@ class FitCommandTest {
         }
         List<String> log = Files.readAllLines(out.resolve(FitRun.EVALUATIONS));
         assertTrue(log.size() > 10 && log.get(0).startsWith("eval,u_cpg.intervalMs,"), log.get(0));
-        WormConfig fitted = ConfigLoader.model().load(out.resolve("fitted.json"), List.of());
+        WormConfig fitted = ModelConfigs.loader().load(out.resolve("fitted.json"), List.of());
         assertTrue(fitted.cpg().intervalMs() >= 80 && fitted.cpg().intervalMs() <= 200);
         String fj = Files.readString(out.resolve("fit.json"));
         assertTrue(fj.contains("\"version\"") && fj.contains("\"evaluationsPerMinute\""), fj);

@@ -1,5 +1,7 @@
 package org.wormsim.cli;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import com.fasterxml.jackson.databind.JsonNode;
@@ -11,8 +13,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.fit.FreeParameter;
 import org.wormsim.fit.ParameterSpace;
 import org.wormsim.fit.WeightProfile;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.Json;
+import org.wormsim.base.Json;
 
 /**
  * A fit finds what a gait determines: a simulated worm made with Δt 120 ms, a lateral film drag of
@@ -37,7 +38,7 @@ class FitRecoveryTest {
         for (int j : WeightProfile.KNOT_JOINTS) {
             p.add(new FreeParameter(WeightProfile.key(j), 0, 1, false, false));
         }
-        JsonNode w = new ParameterSpace(ConfigLoader.model().defaultsTree(), p).tree(knots).get("cpg").get("weights");
+        JsonNode w = new ParameterSpace(ModelConfigs.loader().defaultsTree(), p).tree(knots).get("cpg").get("weights");
         return "cpg.weights=" + w;
     }
 
@@ -51,7 +52,7 @@ class FitRecoveryTest {
                 "--out", out.toString(), "--fix", "cpg.wavelengthJoints", "--evaluations", "1200", "--seed", "1");
         assertEquals(0, r.exit(), r.err());
         JsonNode res = Json.mapper().readTree(Files.readString(out.resolve("fit.json"))).get("result");
-        var fitted = ConfigLoader.model().load(out.resolve("fitted.json"), List.of());
+        var fitted = ModelConfigs.loader().load(out.resolve("fitted.json"), List.of());
         double dt = fitted.cpg().intervalMs();
         assertEquals(120, dt, 0.05 * 120, r.out());
         for (JsonNode f : res.get("features")) {

@@ -1,5 +1,7 @@
 package org.wormsim.cli;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -9,8 +11,7 @@ import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.io.ConfigLoader;
-import org.wormsim.io.Json;
+import org.wormsim.base.Json;
 
 /**
  * {@code wormsim experiment gait-adaptation} (docs/VALIDATION.md, "Gait adaptation"), run as a user
@@ -37,7 +38,7 @@ class GaitAdaptationCommandTest {
         assertTrue(run.hasNonNull("version"));
         JsonNode f = Json.mapper().readTree(out.resolve("findings.json").toFile());
 
-        double clock = 1 / ConfigLoader.model().defaults().cpg().periodS();
+        double clock = 1 / ModelConfigs.defaults().cpg().periodS();
         f.fieldNames().forEachRemaining(k -> {
             if (k.startsWith("cpg_") && k.endsWith("_frequency_hz")) {
                 assertEquals(clock, f.get(k).asDouble(), EXTRACTOR * clock, k);

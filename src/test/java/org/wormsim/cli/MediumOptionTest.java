@@ -9,7 +9,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
-import org.wormsim.io.Json;
+import org.wormsim.base.Json;
 
 /** {@code --medium agar|water|fluid:ETA} puts the worm in that medium, and says so in the run folder. */
 class MediumOptionTest {

@@ -7,7 +7,6 @@ import java.util.List;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.analyzer.NativeMemory;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.video.FrameSource;
 
 /**
@@ -21,7 +20,7 @@ public final class MemoryProbe {
 
     public static void main(String[] args) throws Exception {
         NativeMemory.configure(System.getProperties());
-        AnalyzerConfig cfg = ConfigLoader.analyzer().load(null, List.of());
+        AnalyzerConfig cfg = AnalyzerConfig.loader().load(null, List.of());
         PrintWriter out = new PrintWriter(System.out, true);
         int[] n = {0};
         try (FrameSource src = FrameSource.open(Path.of(args[0]), null, 25, 0, -1)) {

@@ -1,5 +1,7 @@
 package org.wormsim.cli;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -13,7 +15,6 @@ import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.features.Motion;
 import org.wormsim.features.MotionEvent;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
@@ -53,7 +54,7 @@ class MotionStatesTest {
         Path out = dir.resolve("rev");
         assertEquals(0, CliRun.of("simulate", "--preset", "n2-agar", "--seconds", "30", "--set", "cpg.reversals=[10,20]",
                 "--out", out.toString(), "--quiet").exit());
-        var cpg = ConfigLoader.model().load("n2-agar", null, List.of()).cpg();
+        var cpg = ModelConfigs.loader().load("n2-agar", null, List.of()).cpg();
         double period = cpg.periodS();
         List<String> rows = Files.readAllLines(out.resolve("worm.frames.csv"));
         int checked = 0;

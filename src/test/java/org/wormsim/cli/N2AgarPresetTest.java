@@ -1,5 +1,7 @@
 package org.wormsim.cli;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -9,7 +11,6 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.sim.MeasuredRun;
 import org.wormsim.skeleton.SkeletonSeries;
@@ -42,7 +43,7 @@ class N2AgarPresetTest {
         SkeletonSeries real = SkeletonFile.read(sk.resolve("Video_S1_omega_turn.skeleton.csv"));
         ClipFeatures target = FeatureExtractor.extract(real);
 
-        var preset = ConfigLoader.model().load("n2-agar", null, List.of());
+        var preset = ModelConfigs.loader().load("n2-agar", null, List.of());
         ClipFeatures sim = MeasuredRun.run(preset, new MeasuredRun.Plan(30, 5, real.fps(), 0)).features();
         String report = String.format(java.util.Locale.ROOT, "sim %.3f Hz %.3f L %.2f %% %.1f um/s; real %.3f Hz %.3f L %.2f %%",
                 sim.frequencyHz(), sim.wavelengthBodyLengths(), sim.amplitudePercent(), sim.meanForwardSpeedUmPerS(),

@@ -155,10 +155,10 @@ class SimulateCommandTest {
         Path out = dir.resolve("ode");
         CliRun r = CliRun.of("simulate", "--engine", "ode", "--seconds", "0.5", "--quiet", "--out", out.toString());
         assertEquals(0, r.exit(), r.err());
-        var config = org.wormsim.io.Json.mapper().readTree(out.resolve("config.json").toFile());
+        var config = org.wormsim.base.Json.mapper().readTree(out.resolve("config.json").toFile());
         assertEquals("ODE_3D", config.at("/numerics/engine").asText());
         assertEquals(10, config.at("/numerics/stepMs").asDouble(), 0);
-        var run = org.wormsim.io.Json.mapper().readTree(out.resolve("run.json").toFile());
+        var run = org.wormsim.base.Json.mapper().readTree(out.resolve("run.json").toFile());
         assertEquals("ODE_3D", run.at("/options/engine").asText());
         assertTrue(run.at("/solver/physicsSteps").asLong() >= 48, run.toString());
     }
@@ -172,7 +172,7 @@ class SimulateCommandTest {
                 prop.toString());
         assertEquals(0, r.exit(), r.err());
         assertEquals(0, CliRun.of("simulate", "--seconds", "2", "--quiet", "--out", cpg.toString()).exit());
-        var config = org.wormsim.io.Json.mapper().readTree(prop.resolve("config.json").toFile());
+        var config = org.wormsim.base.Json.mapper().readTree(prop.resolve("config.json").toFile());
         assertEquals("PROPRIOCEPTIVE", config.at("/controller/kind").asText());
         String propSkeletons = Files.readString(prop.resolve("worm.skeleton.csv"));
         assertFalse(propSkeletons.equals(Files.readString(cpg.resolve("worm.skeleton.csv"))),

@@ -9,7 +9,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 import org.wormsim.analyzer.AnalyzerConfig;
-import org.wormsim.analyzer.GrayImage;
+import org.wormsim.base.GrayImage;
 
 /** {@code analyze --stage-motion auto}: measured when the background moves one way, not otherwise. */
 class StageTrackingTest {

@@ -12,7 +12,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
-import org.wormsim.io.Json;
+import org.wormsim.base.Json;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.io.WconReader;
 import org.wormsim.skeleton.SkeletonFrame;

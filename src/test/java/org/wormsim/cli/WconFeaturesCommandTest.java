@@ -1,5 +1,7 @@
 package org.wormsim.cli;
 
+import org.wormsim.base.ExitCode;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -10,7 +12,7 @@ import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.io.Json;
+import org.wormsim.base.Json;
 import org.wormsim.io.WconTestFiles;
 import org.wormsim.skeleton.SkeletonSeries;
 
@@ -62,12 +64,12 @@ class WconFeaturesCommandTest {
         CliRun both = CliRun.of("features", bad.toString(), good.toString(), "--out", dir.resolve("b").toString());
         CliRun alone = CliRun.of("features", bad.toString(), "--out", dir.resolve("a").toString());
 
-        assertEquals(WormsimCommand.EXIT_PARTIAL, both.exit(), both.err());
+        assertEquals(ExitCode.PARTIAL.code(), both.exit(), both.err());
         assertEquals(1, both.errLines(), both.err());
         assertTrue(both.err().contains(bad + ": data[0] (id '1'): x and y must be arrays of 3 entries"), both.err());
         assertTrue(both.err().contains("(WCON rule: x and y give one entry per time in t)"), both.err());
         assertTrue(Files.exists(dir.resolve("b/multi-worm-w2.summary.csv")));
-        assertEquals(WormsimCommand.EXIT_USAGE, alone.exit());
+        assertEquals(ExitCode.USAGE.code(), alone.exit());
         assertEquals(1, alone.errLines(), alone.err());
         assertFalse(alone.err().contains("Exception"), alone.err());
     }
@@ -92,7 +94,7 @@ class WconFeaturesCommandTest {
 
         CliRun r = CliRun.of("features", f.toString(), "--motion", "forward", "--out", dir.toString());
 
-        assertEquals(WormsimCommand.EXIT_USAGE, r.exit(), "no clip could be measured");
+        assertEquals(ExitCode.USAGE.code(), r.exit(), "no clip could be measured");
         assertEquals(2, r.errLines(), r.err());
         assertTrue(r.err().contains("centroids-a (" + f + "): no forward stretch of at least 3.0 s (--motion forward)"),
                 r.err());
@@ -130,7 +132,7 @@ class WconFeaturesCommandTest {
         CliRun r = CliRun.of("compare", "--sim", sim.toString(), "--video", plate.toString(),
                 FILES.resolve("broken/no-units.wcon").toString(), "--out", dir.resolve("report").toString());
 
-        assertEquals(WormsimCommand.EXIT_PARTIAL, r.exit(), r.err());
+        assertEquals(ExitCode.PARTIAL.code(), r.exit(), r.err());
         assertTrue(r.out().contains("1 simulation and 3 video clips"), r.out());
         assertTrue(r.err().contains("no-units.wcon: units: missing"), r.err());
     }

@@ -1,16 +1,17 @@
 package org.wormsim.control;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Cpg;
 import org.wormsim.model.Muscle;
 import org.wormsim.model.MuscleActivations;
 
 class CpgControllerTest {
-    private final Cpg cpg = ConfigLoader.model().defaults().cpg();
+    private final Cpg cpg = ModelConfigs.defaults().cpg();
 
     @Test
     void allActivationsAreZeroBeforeTheFirstTick() {
@@ -149,11 +150,11 @@ class CpgControllerTest {
 
     @Test
     void reversalTimesMustIncrease() {
-        org.junit.jupiter.api.Assertions.assertThrows(org.wormsim.model.ConfigException.class,
+        org.junit.jupiter.api.Assertions.assertThrows(org.wormsim.base.ConfigException.class,
                 () -> cpg(org.wormsim.model.Direction.FORWARD, List.of(5.0, 5.0)));
-        org.junit.jupiter.api.Assertions.assertThrows(org.wormsim.model.ConfigException.class,
-                () -> ConfigLoader.model().load(null, List.of("cpg.reversals=[-1]")));
+        org.junit.jupiter.api.Assertions.assertThrows(org.wormsim.base.ConfigException.class,
+                () -> ModelConfigs.loader().load(null, List.of("cpg.reversals=[-1]")));
         assertEquals(org.wormsim.model.Direction.BACKWARD,
-                ConfigLoader.model().load(null, List.of("cpg.direction=backward")).cpg().direction());
+                ModelConfigs.loader().load(null, List.of("cpg.direction=backward")).cpg().direction());
     }
 }

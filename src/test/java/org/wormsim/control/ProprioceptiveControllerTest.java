@@ -1,11 +1,12 @@
 package org.wormsim.control;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Muscle;
 import org.wormsim.model.MuscleActivations;
@@ -123,8 +124,8 @@ class ProprioceptiveControllerTest {
 
     @Test
     void configuredKindPicksTheController() {
-        var cpg = ConfigLoader.model().load(null, List.of("controller.kind=cpg"));
-        var prop = ConfigLoader.model().load(null, List.of("controller.kind=proprioceptive"));
+        var cpg = ModelConfigs.loader().load(null, List.of("controller.kind=cpg"));
+        var prop = ModelConfigs.loader().load(null, List.of("controller.kind=proprioceptive"));
         assertInstanceOf(CpgController.class, Controller.of(cpg, 0));
         assertInstanceOf(ProprioceptiveController.class, Controller.of(prop, 0));
     }

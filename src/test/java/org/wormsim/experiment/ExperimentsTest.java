@@ -1,5 +1,7 @@
 package org.wormsim.experiment;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -9,7 +11,6 @@ import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.WormConfig;
 import org.wormsim.sim.MeasuredRun;
 import org.wormsim.sim.ProgressListener;
@@ -19,7 +20,7 @@ import org.wormsim.sim.ProgressListener;
  * runs them, and checked against what the physics predicts.
  */
 class ExperimentsTest {
-    private static final WormConfig PAPER = ConfigLoader.model().load("paper", null, java.util.List.of());
+    private static final WormConfig PAPER = ModelConfigs.loader().load("paper", null, java.util.List.of());
     private static final MeasuredRun.Plan PLAN = new MeasuredRun.Plan(30, 6.6, 25, 0);
 
     @TempDir

@@ -1,10 +1,11 @@
 package org.wormsim.experiment;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Medium;
 import org.wormsim.model.WormConfig;
 
@@ -12,7 +13,7 @@ import org.wormsim.model.WormConfig;
 class GaitAdaptationVariantsTest {
     @Test
     void agarRowsAreOnAgarAndFluidRowsInTheirFluidEvenFromASwimmingBase() {
-        WormConfig water = ConfigLoader.model().load(null, List.of("environment.medium=FLUID"));
+        WormConfig water = ModelConfigs.loader().load(null, List.of("environment.medium=FLUID"));
         List<Variant> v = new GaitAdaptation().variants(water);
         assertEquals(2 * (GaitAdaptation.VISCOSITIES_MPAS.length + GaitAdaptation.FILM_SCALES.length), v.size());
         for (Variant x : v) {
@@ -27,7 +28,7 @@ class GaitAdaptationVariantsTest {
 
     @Test
     void onCoulombFrictionTheAgarRowIsOneUnstretchedRunNotPlacedOnTheViscosityAxis() {
-        WormConfig paper = ConfigLoader.model().load("paper", null, List.of());
+        WormConfig paper = ModelConfigs.loader().load("paper", null, List.of());
         GaitAdaptation e = new GaitAdaptation();
         List<Variant> agar = e.variants(paper).stream().filter(x -> x.label().contains("agar")).toList();
         assertEquals(2, agar.size(), "one agar row per controller");

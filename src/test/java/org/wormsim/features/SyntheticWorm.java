@@ -1,9 +1,10 @@
 package org.wormsim.features;
 
+import org.wormsim.io.ModelConfigs;
+
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
@@ -62,7 +63,7 @@ public final class SyntheticWorm {
 
     /** The Table 1 arc-length fractions of the 26 points. */
     public static double[] table1() {
-        return ConfigLoader.model().defaults().body().pointFractions();
+        return ModelConfigs.defaults().body().pointFractions();
     }
 
     /** N+1 uniform fractions. */

@@ -1,5 +1,7 @@
 package org.wormsim.fit;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -12,7 +14,7 @@ import java.util.stream.IntStream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
-import org.wormsim.io.ConfigLoader;
+import org.wormsim.base.ConfigLoader;
 import org.wormsim.model.AgarLaw;
 import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;
@@ -25,7 +27,7 @@ import org.wormsim.skeleton.SkeletonFrame;
  * the time and the part; no run completes with a diverged state.
  */
 class DefaultBoxRobustnessTest {
-    private static final WormConfig DEFAULTS = ConfigLoader.model().defaults();
+    private static final WormConfig DEFAULTS = ModelConfigs.defaults();
     /** A skeleton point may not be farther from the start than the body plus 2 mm/s of travel (10× a fast worm). */
     private static final double MAX_SPEED_UM_PER_S = 2000;
 
@@ -33,7 +35,7 @@ class DefaultBoxRobustnessTest {
     private static ParameterSpace space(AgarLaw law) {
         List<FreeParameter> p = new ArrayList<>(ParameterSpace.defaults(DEFAULTS, law, false));
         p.add(ParameterSpace.muscleStrength(DEFAULTS));
-        ObjectNode base = ConfigLoader.model().defaultsTree();
+        ObjectNode base = ModelConfigs.loader().defaultsTree();
         ConfigLoader.set(base, "environment.law", TextNode.valueOf(law.name()));
         return new ParameterSpace(base, p);
     }
@@ -119,7 +121,7 @@ class DefaultBoxRobustnessTest {
             }
             points.add(u);
         }
-        Numerics ode = ConfigLoader.model().load(null, "ode", null, List.of()).numerics();
+        Numerics ode = ModelConfigs.loader().load(null, "ode", null, List.of()).numerics();
         int completed = points.parallelStream().mapToInt(u -> check(s.values(u).toString(),
                 s.config(u).withNumerics(ode), 5)).sum();
         System.out.println("joint-law and film corners, 3D: " + completed + " of " + points.size() + " runs completed");

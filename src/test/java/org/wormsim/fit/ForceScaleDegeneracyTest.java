@@ -1,11 +1,12 @@
 package org.wormsim.fit;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.wormsim.features.ClipFeatures;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.sim.MeasuredRun;
 
 /**
@@ -19,11 +20,11 @@ import org.wormsim.sim.MeasuredRun;
 class ForceScaleDegeneracyTest {
     @Test
     void doublingEveryForceAndFrictionLeavesTheGaitUnchanged() {
-        var defaults = ConfigLoader.model().defaults();
+        var defaults = ModelConfigs.defaults();
         var m = defaults.muscles();
         var f = defaults.environment().friction();
         var film = defaults.environment().film();
-        var doubled = ConfigLoader.model().load(null, List.of(
+        var doubled = ModelConfigs.loader().load(null, List.of(
                 "muscles.fMaxNm=" + 2 * m.fMaxNm(), "muscles.cuticleStiffnessNmPerRad=" + 2 * m.cuticleStiffnessNmPerRad(),
                 "muscles.pressureNm=" + 2 * m.pressureNm(), "muscles.dampingNmsPerRad=" + 2 * m.dampingNmsPerRad(),
                 "environment.friction.lateral=" + 2 * f.lateral(), "environment.friction.axial=" + 2 * f.axial(),

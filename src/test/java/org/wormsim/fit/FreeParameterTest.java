@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 
 class FreeParameterTest {
     @Test

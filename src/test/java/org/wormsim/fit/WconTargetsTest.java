@@ -8,7 +8,7 @@ import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.io.InputException;
+import org.wormsim.base.InputException;
 import org.wormsim.io.WconTestFiles;
 
 /** A multi-worm WCON target is one target per worm, or those of the ids asked for. */

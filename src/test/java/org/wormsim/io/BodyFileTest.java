@@ -19,6 +19,7 @@ import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
 
+import org.wormsim.base.InputException;
 class BodyFileTest {
     private static BodyRecording sample(HeadTag tag, double umPerPx) {
         Map<String, String> prov = new LinkedHashMap<>();

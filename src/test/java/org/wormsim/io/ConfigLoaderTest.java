@@ -9,11 +9,13 @@ import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.model.ConfigException;
+import org.wormsim.base.ConfigException;
 import org.wormsim.model.WormConfig;
 
+import org.wormsim.base.InputException;
+import org.wormsim.base.ConfigLoader;
 class ConfigLoaderTest {
-    private final ConfigLoader<WormConfig> loader = ConfigLoader.model();
+    private final ConfigLoader<WormConfig> loader = ModelConfigs.loader();
 
     @TempDir
     Path dir;

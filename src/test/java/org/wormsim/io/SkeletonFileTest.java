@@ -17,6 +17,8 @@ import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
 
+import org.wormsim.base.InputException;
+import org.wormsim.base.Json;
 class SkeletonFileTest {
     @TempDir
     Path dir;

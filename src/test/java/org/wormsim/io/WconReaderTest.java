@@ -22,6 +22,7 @@ import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 
+import org.wormsim.base.InputException;
 /**
  * The reader on test files written from the WCON rules (src/test/resources/wcon, one per rule;
  * broken/expected.csv gives, for each file that breaks a rule, where and what the message names).

@@ -28,6 +28,8 @@ import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
 
+import org.wormsim.base.Json;
+import org.wormsim.base.Version;
 /**
  * What we write as WCON passes our schema of the specification (src/test/resources/wcon/
  * wcon.schema.json, validated by networknt's validator), carries software and settings in the

@@ -1,12 +1,13 @@
 package org.wormsim.model;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 
 class BodyTest {
-    private final Body body = ConfigLoader.model().defaults().body();
+    private final Body body = ModelConfigs.defaults().body();
 
     @Test
     void defaultBodyHasTwentyFiveSegmentsOneMillimetreLong() {

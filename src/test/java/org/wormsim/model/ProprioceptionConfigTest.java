@@ -1,5 +1,7 @@
 package org.wormsim.model;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
@@ -7,19 +9,19 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
-import org.wormsim.io.ConfigLoader;
 
+import org.wormsim.base.ConfigException;
 class ProprioceptionConfigTest {
     private static String fieldOf(String... sets) {
-        return assertThrows(ConfigException.class, () -> ConfigLoader.model().load(null, List.of(sets))).field();
+        return assertThrows(ConfigException.class, () -> ModelConfigs.loader().load(null, List.of(sets))).field();
     }
 
     @Test
     void defaultsBindWithTheCpgAsController() {
-        WormConfig c = ConfigLoader.model().defaults();
+        WormConfig c = ModelConfigs.defaults();
         assertEquals(ControllerKind.CPG, c.controller().kind());
         assertEquals(ControllerKind.PROPRIOCEPTIVE,
-                ConfigLoader.model().load(null, List.of("controller.kind=proprioceptive")).controller().kind());
+                ModelConfigs.loader().load(null, List.of("controller.kind=proprioceptive")).controller().kind());
     }
 
     /** Out of range, or a field larger than the 24-joint body: the error names the key. */

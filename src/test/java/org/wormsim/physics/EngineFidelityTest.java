@@ -1,5 +1,7 @@
 package org.wormsim.physics;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -8,7 +10,6 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestInstance;
 import org.wormsim.features.ClipFeatures;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.WormConfig;
 
 /**
@@ -49,7 +50,7 @@ class EngineFidelityTest {
     void runBothEngines() {
         EngineGait o = EngineGait.of(OdeReference.config(), c -> new WatchedEngine<>(new OdeWorm(c),
                 w -> fewestContacts = Math.min(fewestContacts, w.contactPoints()), s -> { }), SECONDS, WARMUP_S);
-        WormConfig p = ConfigLoader.model().defaults();
+        WormConfig p = ModelConfigs.defaults();
         EngineGait g = EngineGait.of(p, PlanarWorm::new, SECONDS, WARMUP_S);
         deviation = new GaitDeviation(o, g);
         System.out.println("EngineFidelityTest ODE    " + o.summary());

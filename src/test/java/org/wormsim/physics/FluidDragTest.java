@@ -1,12 +1,13 @@
 package org.wormsim.physics;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
 import java.util.Locale;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.MuscleActivations;
@@ -23,7 +24,7 @@ import org.wormsim.model.WormConfig;
  */
 class FluidDragTest {
     private static WormConfig config(String engine, double viscosityMPaS) {
-        return ConfigLoader.model().load(null, engine, null,
+        return ModelConfigs.loader().load(null, engine, null,
                 List.of("environment.medium=FLUID", "environment.fluid.viscosityMPaS=" + viscosityMPaS));
     }
 

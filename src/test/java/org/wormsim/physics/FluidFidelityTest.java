@@ -1,10 +1,11 @@
 package org.wormsim.physics;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 
 /**
  * Both engines swim the same way in water (docs/PHYSICS.md §6): in a fluid layer the drag acts on
@@ -18,9 +19,9 @@ class FluidFidelityTest {
     @Test
     void planarAnd3dSwimTheSameInWater() {
         List<String> water = List.of("environment.medium=FLUID", "environment.fluid.viscosityMPaS=1");
-        EngineGait ode = EngineGait.of(ConfigLoader.model().load(null, "ode", null, water), OdeWorm::new,
+        EngineGait ode = EngineGait.of(ModelConfigs.loader().load(null, "ode", null, water), OdeWorm::new,
                 EngineFidelityTest.SECONDS, EngineFidelityTest.WARMUP_S);
-        EngineGait planar = EngineGait.of(ConfigLoader.model().load(null, "planar", null, water), PlanarWorm::new,
+        EngineGait planar = EngineGait.of(ModelConfigs.loader().load(null, "planar", null, water), PlanarWorm::new,
                 EngineFidelityTest.SECONDS, EngineFidelityTest.WARMUP_S);
         GaitDeviation d = new GaitDeviation(ode, planar);
         System.out.println("FluidFidelityTest ODE    " + ode.summary());

@@ -1,10 +1,11 @@
 package org.wormsim.physics;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Muscle;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.Muscles;
@@ -13,7 +14,7 @@ class JointTorqueModelTest {
     private static final double KS = 10e-12;
     private static final double FMAX = 2.5e-12;
     private static final double THETA_MAX = Math.PI / 10;
-    private final Muscles params = ConfigLoader.model().defaults().muscles();
+    private final Muscles params = ModelConfigs.defaults().muscles();
     private final JointTorqueModel model = new JointTorqueModel(params);
 
     private static MuscleActivations only(int joints, int joint, double a, Muscle... cells) {

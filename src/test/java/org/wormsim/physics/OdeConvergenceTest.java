@@ -1,11 +1,12 @@
 package org.wormsim.physics;
 
+import org.wormsim.io.ModelConfigs;
+
 import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.WormConfig;
 
 /**
@@ -43,7 +44,7 @@ class OdeConvergenceTest {
     @ParameterizedTest(name = "step {0} ms")
     @ValueSource(doubles = {2.5})
     void aQuarterStepGivesTheSameGait(double stepMs) {
-        WormConfig c = ConfigLoader.model().load(null, "ode", null,
+        WormConfig c = ModelConfigs.loader().load(null, "ode", null,
                 List.of("numerics.stepMs=" + stepMs, "numerics.controlIntervalMs=10"));
         assertConverged(run(c, OdeOptions.defaults()), "step " + stepMs + " ms");
     }

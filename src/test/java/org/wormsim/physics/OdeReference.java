@@ -1,7 +1,8 @@
 package org.wormsim.physics;
 
+import org.wormsim.io.ModelConfigs;
+
 import java.util.List;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.WormConfig;
 
 /** The default worm on the 3D engine with that engine's numerics ({@code --engine ode}: 10 ms steps). */
@@ -10,6 +11,6 @@ final class OdeReference {
     }
 
     static WormConfig config() {
-        return ConfigLoader.model().load(null, "ode", null, List.of());
+        return ModelConfigs.loader().load(null, "ode", null, List.of());
     }
 }

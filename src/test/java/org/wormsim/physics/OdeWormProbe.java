@@ -1,10 +1,11 @@
 package org.wormsim.physics;
 
+import org.wormsim.io.ModelConfigs;
+
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.wormsim.features.ClipFeatures;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Engine;
 import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;
@@ -72,7 +73,7 @@ public final class OdeWormProbe {
             }
         }
         double control = step * Math.ceil(10.0 / step - 1e-9);
-        WormConfig config = ConfigLoader.model().load(preset, null, sets)
+        WormConfig config = ModelConfigs.loader().load(preset, null, sets)
                 .withNumerics(new Numerics(ode ? Engine.ODE_3D : Engine.PLANAR, step, control));
         long total = Math.round(seconds / (step / 1000));
         if (!ode) {

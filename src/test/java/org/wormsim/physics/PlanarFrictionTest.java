@@ -1,10 +1,11 @@
 package org.wormsim.physics;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 
 /**
  * The friction rows of one free box, through {@link PlanarStepSolver}: a box coasting on the agar
@@ -18,7 +19,7 @@ class PlanarFrictionTest {
     private static final double EPS = 1e-9;
 
     private static PlanarStepSolver box(double h, double vx, double vy) {
-        PlanarJointLaw law = new PlanarJointLaw(new JointTorqueModel(ConfigLoader.model().defaults().muscles()));
+        PlanarJointLaw law = new PlanarJointLaw(new JointTorqueModel(ModelConfigs.defaults().muscles()));
         PlanarStepSolver s = new PlanarStepSolver(1, h, EPS, 50, law);
         double m = 1e-10;
         // axis along world x, centre at the reference point; 40 µm long, r = 20 µm

@@ -1,15 +1,16 @@
 package org.wormsim.physics;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.Random;
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Muscle;
 import org.wormsim.model.MuscleActivations;
 
 class PlanarJointLawTest {
-    private final JointTorqueModel model = new JointTorqueModel(ConfigLoader.model().defaults().muscles());
+    private final JointTorqueModel model = new JointTorqueModel(ModelConfigs.defaults().muscles());
     private final PlanarJointLaw law = new PlanarJointLaw(model);
 
     @Test

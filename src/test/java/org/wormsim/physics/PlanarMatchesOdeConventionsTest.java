@@ -1,10 +1,11 @@
 package org.wormsim.physics;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Engine;
 import org.wormsim.model.MuscleActivations;
@@ -22,7 +23,7 @@ class PlanarMatchesOdeConventionsTest {
 
     @Test
     void straightStartAndVentralHeadBendAgreeWithOdeWorm() {
-        WormConfig base = ConfigLoader.model().defaults();
+        WormConfig base = ModelConfigs.defaults();
         WormConfig planarCfg = base.withNumerics(new Numerics(Engine.PLANAR, 2.5, 10));
         WormConfig odeCfg = base.withNumerics(new Numerics(Engine.ODE_3D, 2.5, 10));
         MuscleActivations relaxed = MuscleActivations.relaxed(24);

@@ -1,7 +1,8 @@
 package org.wormsim.physics;
 
+import org.wormsim.io.ModelConfigs;
+
 import java.util.List;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Engine;
 import org.wormsim.model.Friction;
 import org.wormsim.model.Muscle;
@@ -22,7 +23,7 @@ final class PlanarTestWorms {
      * the planar engine at {@code stepMs}, control every 10 ms.
      */
     static WormConfig config(double stepMs) {
-        return ConfigLoader.model().load("paper", null, List.of()).withNumerics(new Numerics(Engine.PLANAR, stepMs, 10));
+        return ModelConfigs.loader().load("paper", null, List.of()).withNumerics(new Numerics(Engine.PLANAR, stepMs, 10));
     }
 
     static WormConfig config(double stepMs, double axial, double lateral) {

@@ -1,12 +1,13 @@
 package org.wormsim.physics;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.wormsim.features.ClipFeatures;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.WormConfig;
 import org.wormsim.sim.MeasuredRun;
 import org.wormsim.skeleton.SkeletonFrame;
@@ -20,7 +21,7 @@ class PlanarWormRobustnessTest {
     private static final String UNIFORM = "cpg.weights=[1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1]";
 
     private static WormConfig config(String... sets) {
-        return ConfigLoader.model().load(null, List.of(sets));
+        return ModelConfigs.loader().load(null, List.of(sets));
     }
 
     /** With the old model the bend of J19 grew to 3.6e6 rad from t ≈ 6.8 s and the body flew off. */

@@ -1,6 +1,5 @@
 package org.wormsim.render;
 
-
 /**
  * Skips a rendering test, saying why, when this machine has no usable OpenGL (or no Xvfb). In CI
  * (environment variable {@code CI} set, as CI services do) the same lack fails the test instead:

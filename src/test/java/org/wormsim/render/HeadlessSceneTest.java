@@ -1,5 +1,7 @@
 package org.wormsim.render;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
@@ -17,7 +19,6 @@ import org.wormsim.sim.FrameSampler;
 import org.wormsim.cli.WormsimCommand;
 import picocli.CommandLine;
 import org.wormsim.control.CpgController;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.WormConfig;
@@ -30,7 +31,7 @@ import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.LengthUnit;
 
 class HeadlessSceneTest {
-    private final WormConfig config = ConfigLoader.model().load(null, List.of("numerics.engine=PLANAR"));
+    private final WormConfig config = ModelConfigs.loader().load(null, List.of("numerics.engine=PLANAR"));
 
     /** The real planar engine driven by the CPG. */
     private Simulation simulation() {

@@ -1,5 +1,9 @@
 package org.wormsim.render;
 
+import org.wormsim.base.GrayImage;
+
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -10,7 +14,6 @@ import java.util.Arrays;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.Body;
 import org.wormsim.model.Engine;
@@ -22,7 +25,7 @@ import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 
 class MicroscopeClipTest {
-    private final Body body = ConfigLoader.model().defaults().body();
+    private final Body body = ModelConfigs.defaults().body();
 
     private static Simulation crawler(Body body) {
         return new Simulation(WavePhysics.wave(body, 0.35, 0.3, 0.65, 160, 0.01),
@@ -31,11 +34,11 @@ class MicroscopeClipTest {
 
     /** Collects the finished frames in memory. */
     private static final class Frames implements FrameSink {
-        final List<GrayFrame> frames = new ArrayList<>();
+        final List<GrayImage> frames = new ArrayList<>();
         boolean closed;
 
         @Override
-        public void write(int index, GrayFrame frame) {
+        public void write(int index, GrayImage frame) {
             assertEquals(frames.size(), index, "frames arrive in order");
             frames.add(frame);
         }
@@ -58,7 +61,7 @@ class MicroscopeClipTest {
         }
         assertTrue(sink.closed);
         Files.createDirectories(Path.of("target", "render-test"));
-        javax.imageio.ImageIO.write(sink.frames.get(5).toImage(), "png",
+        javax.imageio.ImageIO.write(sink.frames.get(5).toBufferedImage(), "png",
                 Path.of("target", "render-test", "clip-frame-5.png").toFile());
         assertEquals(11, r.frames());
         assertEquals(11, sink.frames.size());
@@ -68,7 +71,7 @@ class MicroscopeClipTest {
         assertEquals(11, truth.okCount(), "whole worm in view in every frame");
         assertTrue(Files.readString(r.wcon()).contains("\"pixels\""));
         for (int k = 0; k < sink.frames.size(); k++) {
-            GrayFrame f = sink.frames.get(k);
+            GrayImage f = sink.frames.get(k);
             SkeletonFrame t = truth.frames().get(k);
             Regions.Region worm = Regions.largestDark(f, threshold(f));
             double[] box = {Double.MAX_VALUE, Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};
@@ -110,13 +113,13 @@ class MicroscopeClipTest {
             MicroscopeClip.render(sim, body, settings, dir.resolve("b.mkv"), b);
         }
         for (int k = 0; k < a.frames.size(); k++) {
-            assertTrue(java.util.Arrays.equals(a.frames.get(k).toBytes(), b.frames.get(k).toBytes()), "frame " + k);
+            assertTrue(java.util.Arrays.equals(a.frames.get(k).toArray(), b.frames.get(k).toArray()), "frame " + k);
         }
         assertEquals(Files.readString(dir.resolve("a.skeleton.csv")), Files.readString(dir.resolve("b.skeleton.csv")));
     }
 
     /** Halfway between the worm's and the agar's typical grey. */
-    private static int threshold(GrayFrame f) {
+    private static int threshold(GrayImage f) {
         return 120;
     }
 }

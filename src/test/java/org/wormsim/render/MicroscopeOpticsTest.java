@@ -1,5 +1,7 @@
 package org.wormsim.render;
 
+import org.wormsim.base.GrayImage;
+
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -9,13 +11,13 @@ import java.util.Arrays;
 import org.junit.jupiter.api.Test;
 
 class MicroscopeOpticsTest {
-    private static GrayFrame flat(int w, int h, int grey) {
+    private static GrayImage flat(int w, int h, int grey) {
         byte[] p = new byte[w * h];
         Arrays.fill(p, (byte) grey);
-        return new GrayFrame(w, h, p);
+        return GrayImage.wrap(w, h, p);
     }
 
-    private static double mean(GrayFrame f, int x0, int y0, int x1, int y1) {
+    private static double mean(GrayImage f, int x0, int y0, int x1, int y1) {
         double s = 0;
         for (int y = y0; y < y1; y++) {
             for (int x = x0; x < x1; x++) {
@@ -27,16 +29,16 @@ class MicroscopeOpticsTest {
 
     @Test
     void noiseDependsOnlyOnSeedAndFrameIndex() {
-        GrayFrame in = flat(64, 48, 200);
+        GrayImage in = flat(64, 48, 200);
         MicroscopeOptics a = MicroscopeOptics.standard(5);
         MicroscopeOptics b = MicroscopeOptics.standard(5);
-        assertArrayEquals(a.apply(in, 3).toBytes(), b.apply(in, 3).toBytes());
-        assertFalse(Arrays.equals(a.apply(in, 3).toBytes(), a.apply(in, 4).toBytes()));
+        assertArrayEquals(a.apply(in, 3).toArray(), b.apply(in, 3).toArray());
+        assertFalse(Arrays.equals(a.apply(in, 3).toArray(), a.apply(in, 4).toArray()));
     }
 
     @Test
     void illuminationIsUnevenAndDarkerInTheCorners() {
-        GrayFrame out = new MicroscopeOptics(0, 0, 0.2, 0, 1).apply(flat(200, 150, 200), 0);
+        GrayImage out = new MicroscopeOptics(0, 0, 0.2, 0, 1).apply(flat(200, 150, 200), 0);
         double centre = mean(out, 90, 65, 110, 85);
         double corner = mean(out, 0, 0, 10, 10);
         assertTrue(centre > 190, "centre " + centre);
@@ -45,7 +47,7 @@ class MicroscopeOpticsTest {
 
     @Test
     void sensorNoiseHasTheRequestedSpread() {
-        GrayFrame out = new MicroscopeOptics(0, 4, 0, 0, 2).apply(flat(200, 200, 128), 0);
+        GrayImage out = new MicroscopeOptics(0, 4, 0, 0, 2).apply(flat(200, 200, 128), 0);
         double m = mean(out, 0, 0, 200, 200);
         double v = 0;
         for (int y = 0; y < 200; y++) {
@@ -65,7 +67,7 @@ class MicroscopeOpticsTest {
                 p[y * 40 + x] = (byte) (x < 20 ? 50 : 200);
             }
         }
-        GrayFrame out = new MicroscopeOptics(1.5, 0, 0, 0, 1).apply(new GrayFrame(40, 10, p), 0);
+        GrayImage out = new MicroscopeOptics(1.5, 0, 0, 0, 1).apply(GrayImage.wrap(40, 10, p), 0);
         assertEquals(50, out.get(5, 5));
         assertEquals(200, out.get(35, 5));
         assertTrue(out.get(19, 5) > 60 && out.get(19, 5) < 125, "soft edge " + out.get(19, 5));

@@ -1,5 +1,9 @@
 package org.wormsim.render;
 
+import org.wormsim.base.GrayImage;
+
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -7,25 +11,24 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 
 class OffscreenRendererTest {
-    private final Body body = ConfigLoader.model().defaults().body();
+    private final Body body = ModelConfigs.defaults().body();
 
     @Test
     void wormAtRestIsOneDarkElongatedRegionOfItsLengthInPixels() throws Exception {
         GlAssumptions.assumeOffscreenGl();
         double umPerPx = 2.5;
         BodyState rest = WavePhysics.atRest(body).snapshot();
-        GrayFrame f;
+        GrayImage f;
         try (OffscreenRenderer r = OffscreenRenderer.open(body, 640, 480, 1)) {
             f = r.render(rest, new TopDownView(640, 480, umPerPx, 0, 0));
         }
         Path out = Path.of("target", "render-test");
         Files.createDirectories(out);
-        ImageIO.write(f.toImage(), "png", out.resolve("worm-at-rest.png").toFile());
+        ImageIO.write(f.toBufferedImage(), "png", out.resolve("worm-at-rest.png").toFile());
         Regions.Region worm = Regions.largestDark(f, 128);
         assertEquals(1, Regions.countDark(f, 128, 20), "dark regions of ≥ 20 px");
         double expectedLen = body.lengthUm() / umPerPx;

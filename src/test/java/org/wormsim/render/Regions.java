@@ -1,5 +1,7 @@
 package org.wormsim.render;
 
+import org.wormsim.base.GrayImage;
+
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Comparator;
@@ -15,15 +17,15 @@ final class Regions {
             int maxY) {
     }
 
-    static Region largestDark(GrayFrame f, int threshold) {
+    static Region largestDark(GrayImage f, int threshold) {
         return dark(f, threshold).stream().max(Comparator.comparingInt(Region::area)).orElseThrow();
     }
 
-    static int countDark(GrayFrame f, int threshold, int minArea) {
+    static int countDark(GrayImage f, int threshold, int minArea) {
         return (int) dark(f, threshold).stream().filter(r -> r.area() >= minArea).count();
     }
 
-    static double meanOutside(GrayFrame f, int threshold) {
+    static double meanOutside(GrayImage f, int threshold) {
         double s = 0;
         int n = 0;
         for (int y = 0; y < f.height(); y++) {
@@ -38,7 +40,7 @@ final class Regions {
     }
 
     /** 8-connected regions of pixels darker than {@code threshold}. */
-    static List<Region> dark(GrayFrame f, int threshold) {
+    static List<Region> dark(GrayImage f, int threshold) {
         int w = f.width();
         int h = f.height();
         boolean[] seen = new boolean[w * h];

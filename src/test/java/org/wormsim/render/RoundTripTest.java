@@ -1,11 +1,12 @@
 package org.wormsim.render;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -14,7 +15,6 @@ import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.headtag.HeadTracker;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Body;
 import org.wormsim.skeleton.BodyRecording;
 import org.wormsim.skeleton.HeadTag;
@@ -33,7 +33,7 @@ import org.wormsim.skeleton.Skeletonizer;
  * bend between two 2.5-px segments cannot be measured to 3°). Figures: docs/RENDER.md.
  */
 class RoundTripTest {
-    private final Body body = ConfigLoader.model().defaults().body();
+    private final Body body = ModelConfigs.defaults().body();
 
     /** What a round trip measured. */
     record Errors(double medianPointErrorPx, double truthSpeed, double analyzedSpeed, double[] pointMedianPx,

@@ -1,5 +1,9 @@
 package org.wormsim.render;
 
+import org.wormsim.base.GrayImage;
+
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.io.PrintWriter;
@@ -10,7 +14,6 @@ import java.util.List;
 import org.wormsim.cli.WormsimCommand;
 import org.wormsim.control.CpgController;
 import org.wormsim.io.BodyFile;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.Body;
 import org.wormsim.model.WormConfig;
@@ -18,7 +21,6 @@ import org.wormsim.physics.PlanarWorm;
 import org.wormsim.sim.Simulation;
 import org.wormsim.skeleton.BodyRecording;
 import org.wormsim.skeleton.SkeletonSeries;
-import org.wormsim.skeleton.Spine;
 import org.wormsim.video.VideoSink;
 import picocli.CommandLine;
 
@@ -29,14 +31,14 @@ final class SyntheticClips {
 
     /** Simulates the default worm from rest and renders it with {@code s} into {@code clip} (H.264 .mp4, MJPEG .avi); returns the truth. */
     static SkeletonSeries render(MicroscopeClip.Settings s, Path clip) throws Exception {
-        WormConfig cfg = ConfigLoader.model().load(null, List.of("numerics.engine=PLANAR"));
+        WormConfig cfg = ModelConfigs.loader().load(null, List.of("numerics.engine=PLANAR"));
         Body body = cfg.body();
         try (Simulation sim = new Simulation(new PlanarWorm(cfg), new CpgController(cfg.cpg()), cfg.numerics());
                 VideoSink video = new VideoSink(clip, s.width(), s.height(), s.fps())) {
             MicroscopeClip.render(sim, body, s, clip, new FrameSink() {
                 @Override
-                public void write(int index, GrayFrame frame) throws java.io.IOException {
-                    video.write(frame.toBytes());
+                public void write(int index, GrayImage frame) throws java.io.IOException {
+                    video.write(frame.toArray());
                 }
 
                 @Override

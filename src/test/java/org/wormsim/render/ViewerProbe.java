@@ -1,5 +1,7 @@
 package org.wormsim.render;
 
+import org.wormsim.io.ModelConfigs;
+
 import java.awt.Robot;
 import java.awt.event.KeyEvent;
 import java.nio.file.Path;
@@ -7,7 +9,6 @@ import java.util.List;
 import java.util.function.Predicate;
 import javax.imageio.ImageIO;
 import org.wormsim.control.CpgController;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Body;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.PlanarWorm;
@@ -24,7 +25,7 @@ public final class ViewerProbe {
     }
 
     public static void main(String[] args) throws Exception {
-        WormConfig cfg = ConfigLoader.model().load(null, List.of("numerics.engine=PLANAR"));
+        WormConfig cfg = ModelConfigs.loader().load(null, List.of("numerics.engine=PLANAR"));
         Body body = cfg.body();
         Simulation sim = new Simulation(new PlanarWorm(cfg), new CpgController(cfg.cpg()), cfg.numerics());
         int code = 1;

@@ -1,5 +1,7 @@
 package org.wormsim.sim;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -8,7 +10,6 @@ import org.junit.jupiter.api.Test;
 import org.wormsim.control.CpgController;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Film;
@@ -24,7 +25,7 @@ import org.wormsim.skeleton.SkeletonSeries;
  * filmed worms). The ranges are the issue's, from real-worm data and the paper.
  */
 class DefaultWormTest {
-    private static final WormConfig DEFAULTS = ConfigLoader.model().defaults();
+    private static final WormConfig DEFAULTS = ModelConfigs.defaults();
     private static final double FPS = 25;
 
     private static ClipFeatures run(WormConfig cfg, double seconds) {
@@ -35,7 +36,6 @@ class DefaultWormTest {
                     "simulated joints", Map.of(), rec.frames()));
         }
     }
-
 
     /**
      * The paper's worm crawls head first at a real N2 speed (104–180 µm/s, docs/MODEL.md §6) with the

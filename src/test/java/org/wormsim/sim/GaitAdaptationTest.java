@@ -1,5 +1,7 @@
 package org.wormsim.sim;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -7,7 +9,6 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.wormsim.features.ClipFeatures;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.WormConfig;
 
 /**
@@ -43,7 +44,7 @@ class GaitAdaptationTest {
     private static List<ClipFeatures> series(String preset, String controller, double[] viscosities) {
         List<ClipFeatures> out = new ArrayList<>();
         for (double eta : viscosities) {
-            out.add(measure(ConfigLoader.model().load(preset, null, List.of("environment.medium=FLUID",
+            out.add(measure(ModelConfigs.loader().load(preset, null, List.of("environment.medium=FLUID",
                     "environment.fluid.viscosityMPaS=" + eta, "controller.kind=" + controller))));
         }
         return out;
@@ -91,7 +92,7 @@ class GaitAdaptationTest {
     void theSwimCrawlWormSwimsInWaterAdaptsWithViscosityAndCrawlsOnItsAgar() {
         assertSwimsFastAndAdapts(series("swim-crawl", "PROPRIOCEPTIVE", SWIM_CRAWL_VISCOSITIES_MPAS),
                 SWIM_CRAWL_VISCOSITIES_MPAS);
-        ClipFeatures agar = measure(ConfigLoader.model().load("swim-crawl", null, List.of()));
+        ClipFeatures agar = measure(ModelConfigs.loader().load("swim-crawl", null, List.of()));
         String f = String.format(" agar %.3f Hz, %.3f L, wave fit %.2f", agar.frequencyHz(), agar.wavelengthBodyLengths(),
                 agar.waveFit());
         assertTrue(agar.frequencyHz() <= 0.7, f);
@@ -101,12 +102,12 @@ class GaitAdaptationTest {
 
     @Test
     void cpgKeepsItsClockFrequencyInEveryFluidAndOnAgar() {
-        WormConfig agar = ConfigLoader.model().defaults();
+        WormConfig agar = ModelConfigs.defaults();
         double clock = 1 / agar.cpg().periodS();
         List<ClipFeatures> s = series("CPG");
         s.add(measure(agar));
         s.addAll(series("swim-crawl", "CPG", SWIM_CRAWL_VISCOSITIES_MPAS));
-        s.add(measure(ConfigLoader.model().load("swim-crawl", null, List.of("controller.kind=CPG"))));
+        s.add(measure(ModelConfigs.loader().load("swim-crawl", null, List.of("controller.kind=CPG"))));
         for (ClipFeatures f : s) {
             assertEquals(clock, f.frequencyHz(), EXTRACTOR_TOLERANCE * clock, table(s));
         }
@@ -123,13 +124,13 @@ class GaitAdaptationTest {
      */
     @Test
     void onTheFilmTheProprioceptiveRhythmIsSetByTheAxialDrag() {
-        WormConfig base = ConfigLoader.model().load(null, List.of("controller.kind=PROPRIOCEPTIVE"));
+        WormConfig base = ModelConfigs.loader().load(null, List.of("controller.kind=PROPRIOCEPTIVE"));
         double lat = base.environment().film().lateralDragNsPerM2();
         double ax = base.environment().film().axialDragNsPerM2();
         ClipFeatures film = measure(base);
-        ClipFeatures lateral = measure(ConfigLoader.model().load(null, List.of("controller.kind=PROPRIOCEPTIVE",
+        ClipFeatures lateral = measure(ModelConfigs.loader().load(null, List.of("controller.kind=PROPRIOCEPTIVE",
                 "environment.film.lateralDragNsPerM2=" + 10 * lat)));
-        ClipFeatures both = measure(ConfigLoader.model().load(null, List.of("controller.kind=PROPRIOCEPTIVE",
+        ClipFeatures both = measure(ModelConfigs.loader().load(null, List.of("controller.kind=PROPRIOCEPTIVE",
                 "environment.film.lateralDragNsPerM2=" + 10 * lat, "environment.film.axialDragNsPerM2=" + 10 * ax)));
         String all = String.format(" film %.3f Hz, lateral ×10 %.3f Hz, both ×10 %.3f Hz %.3f L", film.frequencyHz(),
                 lateral.frequencyHz(), both.frequencyHz(), both.wavelengthBodyLengths());

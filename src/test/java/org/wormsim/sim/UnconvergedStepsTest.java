@@ -1,12 +1,13 @@
 package org.wormsim.sim;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 import org.wormsim.control.CpgController;
-import org.wormsim.io.ConfigLoader;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.WormConfig;
@@ -18,7 +19,7 @@ import org.wormsim.physics.WormPhysics;
  * unconverged when more than {@link Recording#MAX_UNCONVERGED_FRACTION} of its steps needed it.
  */
 class UnconvergedStepsTest {
-    private static final WormConfig CONFIG = ConfigLoader.model().defaults();
+    private static final WormConfig CONFIG = ModelConfigs.defaults();
 
     /** The planar worm, reporting one redone step in every {@code every} steps after {@code fromS}. */
     private static final class Redoing implements WormPhysics {

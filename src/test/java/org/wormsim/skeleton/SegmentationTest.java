@@ -1,5 +1,7 @@
 package org.wormsim.skeleton;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -7,7 +9,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 
 class SegmentationTest {
     /** A digitised curve as a thinned skeleton has it: 8-connected pixel centres, no corner pixels. */
@@ -55,7 +56,7 @@ class SegmentationTest {
 
     @Test
     void table1CutOfAPixelPathFollowsSegmentProportionsWithinOnePixelStep() {
-        Segmentation seg = Segmentation.table1(ConfigLoader.model().defaults().body());
+        Segmentation seg = Segmentation.table1(ModelConfigs.defaults().body());
         Spine path = pixels(u -> new double[] {200 + 400 * Math.cos(u * Math.PI / 2), 100 + 400 * Math.sin(u * Math.PI / 2)});
         double len = path.length();
 
@@ -104,12 +105,12 @@ class SegmentationTest {
     }
 
     private static Segmentation table1() {
-        return Segmentation.table1(ConfigLoader.model().defaults().body());
+        return Segmentation.table1(ModelConfigs.defaults().body());
     }
 
     @Test
     void table1FractionsAreTheSpecJointPositions() {
-        double[] f = Segmentation.table1(ConfigLoader.model().defaults().body()).fractions();
+        double[] f = Segmentation.table1(ModelConfigs.defaults().body()).fractions();
 
         assertEquals(0.05, f[1], 1e-12);
         assertEquals(0.06, f[2], 1e-12);

@@ -1,11 +1,12 @@
 package org.wormsim.skeleton;
 
+import org.wormsim.io.ModelConfigs;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
-import org.wormsim.io.ConfigLoader;
 
 class SkeletonizerTest {
     private static BodyRecording rec(double umPerPx) {
@@ -23,7 +24,7 @@ class SkeletonizerTest {
 
     @Test
     void cutsHeadFirstPathsIntoTable1PointsInMicrometres() {
-        Segmentation seg = Segmentation.table1(ConfigLoader.model().defaults().body());
+        Segmentation seg = Segmentation.table1(ModelConfigs.defaults().body());
 
         SkeletonSeries s = Skeletonizer.of(rec(5), seg, Map.of("head_tag", "manual"));
 

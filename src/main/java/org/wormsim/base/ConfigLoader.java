@@ -1,4 +1,4 @@
-package org.wormsim.io;
+package org.wormsim.base;
 
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonMappingException;
@@ -15,32 +15,22 @@ import java.nio.file.Path;
 import java.util.Iterator;
 import java.util.List;
 import java.util.Map;
-import org.wormsim.model.ConfigException;
 
 /**
- * Loads a parameter record from the embedded defaults (a JSON resource), deep-merged with an
- * optional override file holding any subset of the keys, then with {@code key=value} overrides on
- * dotted paths ({@code cpg.intervalMs=120}, {@code cpg.weights[3]=0.5}). The result is bound with
- * the strict mapper; every failure becomes a {@link ConfigException} naming the field.
+ * Loads a settings record from the embedded defaults (a JSON resource), deep-merged with layers
+ * (presets), an optional override file holding any subset of the keys, then {@code key=value}
+ * overrides on dotted paths ({@code cpg.intervalMs=120}, {@code cpg.weights[3]=0.5}). The result is
+ * bound with the strict mapper ({@link Json}); every failure becomes a {@link ConfigException}
+ * naming the field. The model's loader adds presets and engines ({@code io.ModelConfigs}).
  */
-public final class ConfigLoader<T> {
-    /** Resource folder of the presets. */
-    public static final String PRESETS = "/presets/";
-    /** Resource folder of the engines' numerics. */
-    public static final String ENGINES = "/engines/";
+public class ConfigLoader<T> {
     private final Class<T> type;
     private final String resource;
 
-    /** Loader of the worm model and run parameters; defaults: {@code resources/model.json}. */
-    public static ConfigLoader<org.wormsim.model.WormConfig> model() {
-        return new ConfigLoader<>(org.wormsim.model.WormConfig.class, "/model.json");
-    }
-
-    /** Loader of the WormAnalyzer settings, defaults from {@code resources/analyzer.json}. */
-    public static ConfigLoader<org.wormsim.analyzer.AnalyzerConfig> analyzer() {
-        return new ConfigLoader<>(org.wormsim.analyzer.AnalyzerConfig.class, "/analyzer.json");
-    }
-
+    /**
+     * @param type the record the settings bind to
+     * @param resource the class-path resource of the embedded defaults, e.g. {@code /model.json}
+     */
     public ConfigLoader(Class<T> type, String resource) {
         this.type = type;
         this.resource = resource;
@@ -51,43 +41,21 @@ public final class ConfigLoader<T> {
         return load(null, List.of());
     }
 
+    /** Defaults, then {@code overrideFile} (null for none), then {@code sets}, bound. */
     public T load(Path overrideFile, List<String> sets) {
-        return load(null, overrideFile, sets);
-    }
-
-    /** Defaults, then the named preset, then {@code overrideFile}, then {@code sets}, bound. */
-    public T load(String preset, Path overrideFile, List<String> sets) {
-        return bind(tree(preset, overrideFile, sets));
-    }
-
-    /** Defaults, the named preset, the named engine's numerics, {@code overrideFile}, {@code sets}, bound. */
-    public T load(String preset, String engine, Path overrideFile, List<String> sets) {
-        return bind(tree(preset, engine, overrideFile, sets));
+        return bind(tree(List.of(), overrideFile, sets));
     }
 
     /**
-     * The merged tree of {@link #load(String, Path, List)} before binding: the embedded defaults,
-     * deep-merged with preset {@code preset} (a resource {@code presets/NAME.json}; null for none),
-     * then with {@code overrideFile} (null for none), then with each {@code key=value} of
-     * {@code sets}. Top-level keys beginning with {@code @} in a preset or override file are
-     * provenance (what produced the file) and are skipped.
+     * The merged tree before binding: the embedded defaults, deep-merged with each of
+     * {@code layers} in turn (e.g. a preset), then with {@code overrideFile} (null for none), then
+     * with each {@code key=value} of {@code sets}. Top-level keys beginning with {@code @} in a
+     * layer or override file are provenance (what produced the file) and are skipped.
      */
-    public ObjectNode tree(String preset, Path overrideFile, List<String> sets) {
-        return tree(preset, null, overrideFile, sets);
-    }
-
-    /**
-     * As {@link #tree(String, Path, List)} with an engine's numerics (resource
-     * {@code engines/ENGINE.json}: its engine, step and control interval; null for none) merged after
-     * the preset, so that a file or {@code --set} can still change the step.
-     */
-    public ObjectNode tree(String preset, String engine, Path overrideFile, List<String> sets) {
+    public ObjectNode tree(List<JsonNode> layers, Path overrideFile, List<String> sets) {
         ObjectNode tree = defaultsTree();
-        if (preset != null) {
-            merge(tree, presetTree(preset), "");
-        }
-        if (engine != null) {
-            merge(tree, resourceTree(ENGINES + engine + ".json", "engine " + engine), "");
+        for (JsonNode layer : layers) {
+            merge(tree, layer, "");
         }
         if (overrideFile != null) {
             merge(tree, readFile(overrideFile), "");
@@ -98,19 +66,8 @@ public final class ConfigLoader<T> {
         return tree;
     }
 
-    /** Names of the presets shipped in the jar (resource folder {@value #PRESETS}). */
-    public static List<String> presets() {
-        return List.of("paper", "n2-agar", "swim-crawl");
-    }
-
-    private JsonNode presetTree(String name) {
-        if (!presets().contains(name)) {
-            throw new InputException("--preset " + name + ": no such preset (known: " + String.join(", ", presets()) + ")");
-        }
-        return resourceTree(PRESETS + name + ".json", "preset " + name);
-    }
-
-    private static JsonNode resourceTree(String resource, String what) {
+    /** A JSON resource of the build (a preset, an engine's numerics); {@code what} names it in errors. */
+    protected static JsonNode resourceTree(String resource, String what) {
         try (InputStream in = ConfigLoader.class.getResourceAsStream(resource)) {
             if (in == null) {
                 throw new IllegalStateException(what + " missing from the build");

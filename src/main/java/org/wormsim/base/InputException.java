@@ -1,7 +1,7 @@
-package org.wormsim.io;
+package org.wormsim.base;
 
-/** A user input (file, option, value) that cannot be used; the message is one line naming it. */
-public final class InputException extends RuntimeException {
+/** A user input (file, option, value, frame) that cannot be used; the message is one line naming it. */
+public final class InputException extends UserException {
     private static final long serialVersionUID = 1L;
 
     public InputException(String message) {

@@ -1,7 +1,7 @@
-package org.wormsim.model;
+package org.wormsim.base;
 
 /** A configuration value that is missing, malformed or out of range; the message names the field. */
-public final class ConfigException extends IllegalArgumentException {
+public final class ConfigException extends UserException {
     private static final long serialVersionUID = 1L;
     private final String field;
 

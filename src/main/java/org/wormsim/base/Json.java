@@ -1,4 +1,4 @@
-package org.wormsim.io;
+package org.wormsim.base;
 
 import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.databind.DeserializationFeature;

@@ -1,4 +1,4 @@
-package org.wormsim.io;
+package org.wormsim.base;
 
 import java.io.IOException;
 import java.io.OutputStream;

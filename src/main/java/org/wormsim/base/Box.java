@@ -1,4 +1,4 @@
-package org.wormsim.analyzer;
+package org.wormsim.base;
 
 /**
  * An axis-aligned pixel rectangle: columns x … x+w−1, rows y … y+h−1.

@@ -1,4 +1,4 @@
-package org.wormsim.video;
+package org.wormsim.analyzer;
 
 import org.bytedeco.javacpp.DoublePointer;
 import org.bytedeco.opencv.global.opencv_core;
@@ -8,9 +8,10 @@ import org.bytedeco.opencv.opencv_core.Point2d;
 import org.bytedeco.opencv.opencv_core.Rect;
 import org.bytedeco.opencv.opencv_core.Scalar;
 import org.bytedeco.opencv.opencv_core.Size;
-import org.wormsim.analyzer.Box;
-import org.wormsim.analyzer.GrayImage;
+import org.wormsim.base.Box;
+import org.wormsim.base.GrayImage;
 
+import org.wormsim.video.MatImages;
 /**
  * Background (stage) motion between two consecutive frames, by phase correlation (Kuglin &amp;
  * Hines 1975; OpenCV {@code phaseCorrelate}, sub-pixel peak, Hanning window). Each frame is
@@ -63,7 +64,7 @@ public final class StageMotion {
 
     private Mat prepared(GrayImage g, Box[] worms) {
         Mat f = new Mat();
-        try (Mat m = g.toMat(); Mat mean = new Mat(); Size k = new Size(BLUR, BLUR)) {
+        try (Mat m = MatImages.toMat(g); Mat mean = new Mat(); Size k = new Size(BLUR, BLUR)) {
             m.convertTo(f, opencv_core.CV_32F);
             opencv_imgproc.blur(f, mean, k);
             opencv_core.subtract(f, mean, f);

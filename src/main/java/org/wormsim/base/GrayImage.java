@@ -1,13 +1,15 @@
-package org.wormsim.analyzer;
+package org.wormsim.base;
 
+import java.awt.image.BufferedImage;
+import java.awt.image.DataBufferByte;
 import java.util.Arrays;
-import org.bytedeco.opencv.global.opencv_core;
-import org.bytedeco.opencv.opencv_core.Mat;
 
 /**
- * An immutable 8-bit gray image on the Java heap, row-major, values 0 (black) … 255 (white): how a
- * decoded frame travels from the decoder thread to the pipeline, and what overlays and stage-motion
- * measurement read. The pipeline's stages work on OpenCV {@link Mat}s made by {@link #toMat()}.
+ * An immutable 8-bit grey image on the Java heap, row-major, values 0 (black) … 255 (white), pixel
+ * (x, y) at {@code y * width + x} with x to the right and y down: a decoded video frame on its way
+ * to the analysis, a rendered microscope frame on its way to the encoder, what overlays and the
+ * tagging window show. The analyzer's stages work on OpenCV {@code Mat}s made from it by
+ * {@code video.MatImages}.
  */
 public final class GrayImage {
     private final int width;
@@ -32,14 +34,6 @@ public final class GrayImage {
     /** Takes ownership of {@code pixels}: the caller must not touch the array afterwards. */
     public static GrayImage wrap(int width, int height, byte[] pixels) {
         return new GrayImage(width, height, pixels);
-    }
-
-    /** A copy of an 8-bit single-channel Mat (which may be a view into a larger one). */
-    public static GrayImage of(Mat m) {
-        if (m.type() != opencv_core.CV_8UC1) {
-            throw new IllegalArgumentException("expected an 8-bit gray Mat, got type " + m.type());
-        }
-        return new GrayImage(m.cols(), m.rows(), bytes(m));
     }
 
     /**
@@ -77,13 +71,6 @@ public final class GrayImage {
         return pixels.clone();
     }
 
-    /** A new 8-bit single-channel Mat holding these pixels; the caller closes it. */
-    public Mat toMat() {
-        Mat m = new Mat(height, width, opencv_core.CV_8UC1);
-        m.data().put(pixels);
-        return m;
-    }
-
     /** The pixels of {@code box} (which must lie inside the image) as a new image. */
     public GrayImage crop(Box box) {
         if (box.x() < 0 || box.y() < 0 || box.right() > width || box.bottom() > height) {
@@ -96,19 +83,12 @@ public final class GrayImage {
         return new GrayImage(box.w(), box.h(), p);
     }
 
-    /** The bytes of an 8-bit single-channel Mat, row by row (copied; the Mat may be a view). */
-    static byte[] bytes(Mat m) {
-        int w = m.cols();
-        int h = m.rows();
-        byte[] p = new byte[w * h];
-        if (m.isContinuous()) {
-            m.data().get(p);
-            return p;
-        }
-        try (Mat c = m.clone()) {
-            c.data().get(p);
-        }
-        return p;
+    /** A {@link BufferedImage#TYPE_BYTE_GRAY} copy, e.g. for PNG through ImageIO or a Swing view. */
+    public BufferedImage toBufferedImage() {
+        BufferedImage img = new BufferedImage(width, height, BufferedImage.TYPE_BYTE_GRAY);
+        byte[] dst = ((DataBufferByte) img.getRaster().getDataBuffer()).getData();
+        System.arraycopy(pixels, 0, dst, 0, pixels.length);
+        return img;
     }
 
     @Override

@@ -1,11 +1,11 @@
-package org.wormsim.video;
+package org.wormsim.analyzer;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.Random;
 import org.junit.jupiter.api.Test;
-import org.wormsim.analyzer.Box;
-import org.wormsim.analyzer.GrayImage;
+import org.wormsim.base.Box;
+import org.wormsim.base.GrayImage;
 
 class StageMotionTest {
     private static final int W = 200;

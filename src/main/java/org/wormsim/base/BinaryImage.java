@@ -1,14 +1,12 @@
-package org.wormsim.analyzer;
+package org.wormsim.base;
 
 import java.util.Arrays;
-import org.bytedeco.opencv.global.opencv_core;
-import org.bytedeco.opencv.opencv_core.Mat;
 
 /**
  * An immutable binary image on the Java heap, row-major; {@code true} (set) is worm / foreground.
  * A copy of a stage's result (the worm mask, the thinned line) that outlives the frame's native
- * memory, for overlays and tests; the stages themselves work on 8-bit {@link Mat}s (0 unset, 255
- * set), which {@link #toMat()} and {@link #of(Mat)} convert from and to.
+ * memory, for overlays and tests; the analyzer's stages work on 8-bit OpenCV {@code Mat}s (0 unset,
+ * 255 set), which {@code video.MatImages} converts from and to.
  */
 public final class BinaryImage {
     private final int width;
@@ -31,21 +29,8 @@ public final class BinaryImage {
     }
 
     /** From row-major flags, not copied: the caller gives up {@code set}. */
-    static BinaryImage wrap(int width, int height, boolean[] set) {
+    public static BinaryImage wrap(int width, int height, boolean[] set) {
         return new BinaryImage(width, height, set);
-    }
-
-    /** A copy of an 8-bit single-channel Mat: nonzero is set. */
-    public static BinaryImage of(Mat m) {
-        if (m.type() != opencv_core.CV_8UC1) {
-            throw new IllegalArgumentException("expected an 8-bit binary Mat, got type " + m.type());
-        }
-        byte[] p = GrayImage.bytes(m);
-        boolean[] s = new boolean[p.length];
-        for (int i = 0; i < p.length; i++) {
-            s[i] = p[i] != 0;
-        }
-        return new BinaryImage(m.cols(), m.rows(), s);
     }
 
     /** From rows where {@code #} (or any char but {@code .} and space) is set; for tests. */
@@ -76,15 +61,6 @@ public final class BinaryImage {
             }
         }
         return b.toString();
-    }
-
-    /** A new 8-bit Mat, 255 where set and 0 elsewhere; the caller closes it. */
-    public Mat toMat() {
-        byte[] p = new byte[set.length];
-        for (int i = 0; i < p.length; i++) {
-            p[i] = set[i] ? (byte) 255 : 0;
-        }
-        return GrayImage.wrap(width, height, p).toMat();
     }
 
     public int width() {
