@@ -1,14 +1,15 @@
 package org.wormsim.analyzer;
 
-import java.util.List;
-
 import org.wormsim.base.ConfigException;
 import org.wormsim.base.ConfigLoader;
+import org.wormsim.base.FrameRange;
+import org.wormsim.base.Roi;
 
-import org.wormsim.base.Box;
 /**
  * Every WormAnalyzer setting, bound strictly from {@code resources/analyzer.json}, a
- * {@code --config} file and {@code --set} overrides; each part checks itself.
+ * {@code --config} file and {@code --set} overrides; each part checks itself when it is made, so
+ * a config that exists is valid. Command-line options apply typed overrides through the
+ * {@code with…} methods.
  *
  * @param input what to read: ROI, frame range, frame rate, pixel size
  * @param threshold binarization
@@ -39,18 +40,30 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
         return LOADER;
     }
 
+    public AnalyzerConfig withInput(Input i) {
+        return new AnalyzerConfig(i, threshold, region, thinning, ends, shape, tracking, stage);
+    }
+
+    public AnalyzerConfig withThreshold(Threshold t) {
+        return new AnalyzerConfig(input, t, region, thinning, ends, shape, tracking, stage);
+    }
+
+    public AnalyzerConfig withStage(Stage s) {
+        return new AnalyzerConfig(input, threshold, region, thinning, ends, shape, tracking, s);
+    }
+
     /**
-     * @param roi {@code x,y,w,h} in pixels, or {@code ""} for the full frame
-     * @param frames {@code from:to} (inclusive, either side may be empty), or {@code all}
+     * @param roi the region analysed in every frame (JSON {@code "x,y,w,h"}, or {@code ""} for the
+     *     whole frame)
+     * @param frames the frames read (JSON {@code "from:to"}, inclusive, either side may be empty,
+     *     or {@code "all"})
      * @param fps frame rate for timestamps, or 0 to read it from the container
      * @param umPerPx pixel size in µm, or 0 when unknown (outputs stay in pixels)
      */
-    public record Input(String roi, String frames, double fps, double umPerPx) {
+    public record Input(Roi roi, FrameRange frames, double fps, double umPerPx) {
         public Input {
             present("roi", roi);
             present("frames", frames);
-            parseRoi("roi", roi);
-            parseFrames("frames", frames);
             if (!(fps >= 0) || !Double.isFinite(fps)) {
                 throw new ConfigException("fps", "must be > 0, or 0 for the container's, got " + fps);
             }
@@ -59,30 +72,66 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
             }
         }
 
-        /** The ROI, or null for the full frame. */
-        public Box roiBox() {
-            return parseRoi("roi", roi);
+        /** Whether the frame rate is given here rather than read from the container. */
+        public boolean hasFps() {
+            return fps > 0;
         }
 
-        /** {from, to}; to = −1 for the end. */
-        public int[] frameRange() {
-            return parseFrames("frames", frames);
+        /** Whether the pixel size is known. */
+        public boolean hasPixelSize() {
+            return umPerPx > 0;
+        }
+
+        public Input withRoi(Roi r) {
+            return new Input(r, frames, fps, umPerPx);
+        }
+
+        public Input withFrames(FrameRange f) {
+            return new Input(roi, f, fps, umPerPx);
+        }
+
+        public Input withFps(double f) {
+            return new Input(roi, frames, f, umPerPx);
+        }
+
+        public Input withUmPerPx(double u) {
+            return new Input(roi, frames, fps, u);
         }
     }
 
     /**
-     * @param method {@code local} (3×3 rule, {@link LocalThreshold}) or {@code adaptive} (OpenCV)
-     * @param polarity {@code dark} worm on a light field, {@code light} worm on a dark field, or
-     *     {@code auto} (decided on a clip's first frame)
+     * @param method the binarization
+     * @param polarity whether the worm is darker or lighter than its field, or decided per clip
      * @param local settings of the 3×3 rule
      * @param adaptive settings of the OpenCV adaptive threshold
      */
-    public record Threshold(String method, String polarity, LocalThreshold.Settings local, Adaptive adaptive) {
+    public record Threshold(ThresholdMethod method, Polarity polarity, LocalThreshold.Settings local, Adaptive adaptive) {
         public Threshold {
-            oneOf("method", method, "local", "adaptive");
-            oneOf("polarity", polarity, "auto", "dark", "light");
+            present("method", method);
+            present("polarity", polarity);
             present("local", local);
             present("adaptive", adaptive);
+        }
+
+        /** The binarization stage of {@link #method()}. */
+        public Thresholder stage() {
+            return method == ThresholdMethod.ADAPTIVE ? new AdaptiveThreshold(adaptive) : new LocalThreshold(local);
+        }
+
+        public Threshold withMethod(ThresholdMethod m) {
+            return new Threshold(m, polarity, local, adaptive);
+        }
+
+        public Threshold withPolarity(Polarity p) {
+            return new Threshold(method, p, local, adaptive);
+        }
+
+        public Threshold withLocal(LocalThreshold.Settings l) {
+            return new Threshold(method, polarity, l, adaptive);
+        }
+
+        public Threshold withAdaptive(Adaptive a) {
+            return new Threshold(method, polarity, local, a);
         }
     }
 
@@ -101,6 +150,14 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
             if (!(offset >= 0) || !Double.isFinite(offset)) {
                 throw new ConfigException("offset", "must be >= 0, got " + offset);
             }
+        }
+
+        public Adaptive withBlockSize(int b) {
+            return new Adaptive(b, offset);
+        }
+
+        public Adaptive withOffset(double o) {
+            return new Adaptive(blockSize, o);
         }
     }
 
@@ -156,8 +213,8 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
     }
 
     /**
-     * @param mode {@code off}, {@code on} (measure the background's motion between frames,
-     *     {@code video.StageMotion}, and record the plate position of every frame) or {@code auto}
+     * @param mode {@code OFF}, {@code ON} (measure the background's motion between frames,
+     *     {@link StageMotion}, and record the plate position of every frame) or {@code AUTO}
      *     (measure it over the first {@code autoProbeS} s and keep measuring only when the
      *     background moved at least {@code autoMinPx} there)
      * @param marginPx margin around the worm's boxes left out of that measurement, px, ≥ 0
@@ -166,11 +223,9 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
      * @param autoProbeS length of the auto mode's probe, s &gt; 0
      * @param autoMinPx background path length over the probe from which the camera moves, px &gt; 0
      */
-    public record Stage(String mode, int marginPx, double minResponse, double autoProbeS, double autoMinPx) {
+    public record Stage(StageMode mode, int marginPx, double minResponse, double autoProbeS, double autoMinPx) {
         public Stage {
-            if (!List.of("off", "on", "auto").contains(mode)) {
-                throw new ConfigException("mode", "must be off, on or auto, got '" + mode + "'");
-            }
+            present("mode", mode);
             if (marginPx < 0) {
                 throw new ConfigException("marginPx", "must be >= 0, got " + marginPx);
             }
@@ -181,62 +236,10 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
                 throw new ConfigException("autoProbeS", "autoProbeS and autoMinPx must be > 0");
             }
         }
-    }
 
-    /** Parses {@code x,y,w,h}; null for {@code ""}. */
-    public static Box parseRoi(String field, String s) {
-        if (s.isBlank()) {
-            return null;
+        public Stage withMode(StageMode m) {
+            return new Stage(m, marginPx, minResponse, autoProbeS, autoMinPx);
         }
-        String[] p = s.split(",");
-        if (p.length != 4) {
-            throw new ConfigException(field, "expected x,y,w,h, got '" + s + "'");
-        }
-        int[] v = new int[4];
-        for (int i = 0; i < 4; i++) {
-            try {
-                v[i] = Integer.parseInt(p[i].trim());
-            } catch (NumberFormatException e) {
-                throw new ConfigException(field, "expected integers x,y,w,h, got '" + s + "'");
-            }
-        }
-        if (v[0] < 0 || v[1] < 0 || v[2] < 1 || v[3] < 1) {
-            throw new ConfigException(field, "needs x, y >= 0 and w, h >= 1, got '" + s + "'");
-        }
-        return new Box(v[0], v[1], v[2], v[3]);
-    }
-
-    /** Parses {@code from:to} (inclusive, sides optional) or {@code all} into {from, to or −1}. */
-    public static int[] parseFrames(String field, String s) {
-        if (s.equals("all")) {
-            return new int[] {0, -1};
-        }
-        int c = s.indexOf(':');
-        if (c < 0) {
-            throw new ConfigException(field, "expected from:to or all, got '" + s + "'");
-        }
-        try {
-            String a = s.substring(0, c).trim();
-            String b = s.substring(c + 1).trim();
-            int from = a.isEmpty() ? 0 : Integer.parseInt(a);
-            int to = b.isEmpty() ? -1 : Integer.parseInt(b);
-            if (from < 0 || (to >= 0 && to < from) || to < -1) {
-                throw new ConfigException(field, "needs 0 <= from <= to, got '" + s + "'");
-            }
-            return new int[] {from, to};
-        } catch (NumberFormatException e) {
-            throw new ConfigException(field, "expected integers from:to, got '" + s + "'");
-        }
-    }
-
-    private static void oneOf(String field, String v, String... allowed) {
-        present(field, v);
-        for (String a : allowed) {
-            if (a.equals(v)) {
-                return;
-            }
-        }
-        throw new ConfigException(field, "must be one of " + String.join(", ", allowed) + ", got '" + v + "'");
     }
 
     private static void present(String field, Object v) {

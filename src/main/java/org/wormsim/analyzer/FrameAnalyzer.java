@@ -58,20 +58,19 @@ public final class FrameAnalyzer {
 
     /**
      * @param config settings
-     * @param threshold the binarization stage chosen by {@code config.threshold().method()}
      * @param roi the region analysed, full-frame pixels (frames handed in are this region)
      */
-    public FrameAnalyzer(AnalyzerConfig config, Thresholder threshold, Box roi) {
+    public FrameAnalyzer(AnalyzerConfig config, Box roi) {
         this.config = config;
-        this.threshold = threshold;
+        this.threshold = config.threshold().stage();
         this.loops = new LoopDetection(new LoopDetection.Settings(config.shape().minHoleRadiusPx(),
                 config.shape().minRingOfBody()));
         this.thinning = new Thinning(config.thinning());
         this.ends = new EndExtension(config.ends());
         this.opening = new Opening(config.region().openingRadiusPx());
         this.roi = roi;
-        String pol = config.threshold().polarity();
-        this.light = pol.equals("auto") ? null : pol.equals("light");
+        Polarity pol = config.threshold().polarity();
+        this.light = pol == Polarity.AUTO ? null : pol == Polarity.LIGHT;
     }
 
     /** Whether the worm was taken as lighter than its field (decided on the first frame when auto). */

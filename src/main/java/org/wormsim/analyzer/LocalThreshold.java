@@ -42,6 +42,14 @@ public final class LocalThreshold implements Thresholder {
                 throw new ConfigException("minDarkContrast", "must be in [0, 1), got " + minDarkContrast);
             }
         }
+
+        public Settings withDarkSigmas(double k) {
+            return new Settings(k, edgeSigmas, minNoise, minDarkContrast);
+        }
+
+        public Settings withEdgeSigmas(double k) {
+            return new Settings(darkSigmas, k, minNoise, minDarkContrast);
+        }
     }
 
     private final Settings settings;

@@ -2,7 +2,6 @@ package org.wormsim.analyzer;
 
 import org.wormsim.video.MatImages;
 
-import java.util.Locale;
 import org.bytedeco.opencv.global.opencv_ximgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.wormsim.base.ConfigException;
@@ -53,31 +52,21 @@ public final class Thinning {
             return opencv;
         }
 
-        static Algorithm parse(String s) {
-            for (Algorithm a : values()) {
-                if (a.name().toLowerCase(Locale.ROOT).equals(s)) {
-                    return a;
-                }
-            }
-            throw new ConfigException("algorithm", "must be guo_hall or zhang_suen, got '" + s + "'");
-        }
     }
 
-    /** @param algorithm {@code guo_hall} or {@code zhang_suen} */
-    public record Settings(String algorithm) {
+    /** @param algorithm the algorithm of passes 1 and 2 (JSON {@code "guo_hall"} or {@code "zhang_suen"}) */
+    public record Settings(Algorithm algorithm) {
         public Settings {
-            Algorithm.parse(algorithm);
-        }
-
-        public Algorithm parsed() {
-            return Algorithm.parse(algorithm);
+            if (algorithm == null) {
+                throw new ConfigException("algorithm", "is missing");
+            }
         }
     }
 
     private final ParallelThinning parallel;
 
     public Thinning(Settings settings) {
-        this.parallel = new ParallelThinning(settings.parsed());
+        this.parallel = new ParallelThinning(settings.algorithm());
     }
 
     /** A new 8-bit Mat of {@code in}'s size (nonzero set) holding its one-pixel centre line; the caller closes it. */

@@ -4,19 +4,26 @@ package org.wormsim.base;
 public final class ConfigException extends UserException {
     private static final long serialVersionUID = 1L;
     private final String field;
+    private final String problem;
 
     public ConfigException(String field, String problem) {
         super(field + ": " + problem);
         this.field = field;
+        this.problem = problem;
     }
 
-    /** Dotted path of the offending field, e.g. {@code cpg.intervalMs}. */
+    /** Dotted path of the offending field, e.g. {@code cpg.intervalMs}, or the option that set it. */
     public String field() {
         return field;
     }
 
+    /** What is wrong with the value, e.g. {@code must be > 0, got -1.0}. */
+    public String problem() {
+        return problem;
+    }
+
     /** Same problem, with the field path prefixed by {@code parent}. */
     public ConfigException within(String parent) {
-        return new ConfigException(parent + "." + field, getMessage().substring(field.length() + 2));
+        return new ConfigException(parent + "." + field, problem);
     }
 }

@@ -3,6 +3,7 @@ package org.wormsim.base;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonMappingException;
 import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.exc.InvalidFormatException;
 import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
 import com.fasterxml.jackson.databind.exc.ValueInstantiationException;
 import com.fasterxml.jackson.databind.node.ArrayNode;
@@ -160,6 +161,18 @@ public class ConfigLoader<T> {
                 throw path.isEmpty() ? ce : ce.within(path);
             }
             throw new ConfigException(path.isEmpty() ? "config" : path, String.valueOf(c == null ? e.getOriginalMessage() : c.getMessage()));
+        } catch (InvalidFormatException e) {
+            String p = path(e);
+            Class<?> target = e.getTargetType();
+            if (target != null && target.isEnum()) {
+                List<String> names = new java.util.ArrayList<>();
+                for (Object c : target.getEnumConstants()) {
+                    names.add(((Enum<?>) c).name().toLowerCase(java.util.Locale.ROOT));
+                }
+                throw new ConfigException(p.isEmpty() ? "config" : p, "must be one of " + String.join(", ", names)
+                        + " (in any case), got '" + e.getValue() + "'");
+            }
+            throw new ConfigException(p.isEmpty() ? "config" : p, firstLine(e.getOriginalMessage()));
         } catch (UnrecognizedPropertyException e) {
             String p = path(e);
             throw new ConfigException(p, "unknown key (known: " + e.getKnownPropertyIds() + ")");

@@ -11,9 +11,8 @@ import java.util.List;
 import java.util.Map;
 import java.util.stream.Stream;
 import org.wormsim.analyzer.AnalyzerConfig;
+import org.wormsim.base.FrameRange;
 import org.wormsim.analyzer.FrameAnalyzer;
-import org.wormsim.analyzer.LocalThreshold;
-import org.wormsim.analyzer.Thresholder;
 import org.wormsim.batch.BatchItem;
 import org.wormsim.io.BodyFile;
 import org.wormsim.base.InputException;
@@ -24,7 +23,6 @@ import org.wormsim.skeleton.BodyRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
-import org.wormsim.analyzer.AdaptiveThreshold;
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.OverlayWriter;
 
@@ -109,11 +107,6 @@ final class AnalyzeClip {
         return !Files.isDirectory(input) && dot > 0 ? n.substring(0, dot) : n;
     }
 
-    static Thresholder thresholder(AnalyzerConfig c) {
-        return c.threshold().method().equals("adaptive") ? new AdaptiveThreshold(c.threshold().adaptive())
-                : new LocalThreshold(c.threshold().local());
-    }
-
     /** This clip as a batch item writing into {@code outDir}. */
     Item item(Path input, Path outDir) {
         return new Item(input, outDir);
@@ -126,13 +119,13 @@ final class AnalyzeClip {
         Path over = overlayPath(input, outDir);
         removeLeftovers(outDir, name);
         AnalyzerConfig.Input in = config.input();
-        int[] range = in.frameRange();
-        double fps = in.fps() > 0 ? in.fps() : Double.NaN;
-        try (FrameSource src = FrameSource.open(input, in.roiBox(), fps, range[0], range[1])) {
-            double usedFps = in.fps() > 0 ? in.fps() : src.nativeFps();
-            FrameAnalyzer analyzer = new FrameAnalyzer(config, thresholder(config), src.roi());
+        FrameRange range = in.frames();
+        double fps = in.hasFps() ? in.fps() : Double.NaN;
+        try (FrameSource src = FrameSource.open(input, in.roi(), fps, range)) {
+            double usedFps = in.hasFps() ? in.fps() : src.nativeFps();
+            FrameAnalyzer analyzer = new FrameAnalyzer(config, src.roi());
             int expected = src.expectedFrames() < 0 ? -1
-                    : (range[1] < 0 ? src.expectedFrames() : Math.min(src.expectedFrames(), range[1] + 1)) - range[0];
+                    : (range.toEnd() ? src.expectedFrames() : Math.min(src.expectedFrames(), range.to() + 1)) - range.from();
             progress.start(name, expected);
             int[] sizeSeen = {src.width(), src.height(), 0};
             List<BodyFrame> frames;
@@ -172,7 +165,7 @@ final class AnalyzeClip {
                 prov.put("settings", settingsJson);
                 BodyRecording rec = new BodyRecording(input.toAbsolutePath().normalize().toString(), src.width(),
                         src.height(), new int[] {src.roi().x(), src.roi().y(), src.roi().w(), src.roi().h()}, usedFps,
-                        in.umPerPx() > 0 ? in.umPerPx() : Double.NaN, prov, frames, null);
+                        in.hasPixelSize() ? in.umPerPx() : Double.NaN, prov, frames, null);
                 writeWcon(wcon, rec);
                 if (ow != null) {
                     ow.commit();

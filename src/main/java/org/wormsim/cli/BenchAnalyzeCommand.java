@@ -8,11 +8,11 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalyzer;
+import org.wormsim.base.FrameRange;
 import org.wormsim.skeleton.BodyFrame;
 import org.wormsim.video.FrameSource;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
-import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /**
@@ -33,14 +33,8 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
     @Parameters(paramLabel = "CLIP", description = "A video file or image folder.")
     private Path clip;
 
-    @Option(names = "--roi", paramLabel = "x,y,w,h", description = "Region of interest, pixels.")
-    private String roi;
-
-    @Option(names = "--fps", paramLabel = "F", description = "Frame rate (needed for image folders).")
-    private Double fps;
-
-    @Option(names = "--set", paramLabel = "key=value", description = "Override one analyzer setting.")
-    private List<String> sets = new ArrayList<>();
+    @CommandLine.Mixin
+    private AnalyzerOptions analyzer = new AnalyzerOptions();
 
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
@@ -49,9 +43,9 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
     private record Pass(int frames, long ok, double wallS, double cpuS) {
     }
 
-    private Pass pipeline(AnalyzerConfig cfg, double f, int[] range, PrintWriter out) throws java.io.IOException {
-        try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1])) {
-            FrameAnalyzer a = new FrameAnalyzer(cfg, AnalyzeClip.thresholder(cfg), src.roi());
+    private Pass pipeline(AnalyzerConfig cfg, double f, FrameRange range, PrintWriter out) throws java.io.IOException {
+        try (FrameSource src = FrameSource.open(clip, cfg.input().roi(), f, range)) {
+            FrameAnalyzer a = new FrameAnalyzer(cfg, src.roi());
             long t = System.nanoTime();
             long c = cpuNs();
             List<BodyFrame> frames = AnalyzeRunner.run(src, a, (fr, an) -> { }, new AnalyzeProgress(out, false));
@@ -75,8 +69,8 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
     /** Measured rounds after the warm-up: each decodes alone, then runs the whole pipeline. */
     static final int ROUNDS = 3;
 
-    private Pass decodeOnly(AnalyzerConfig cfg, double f, int[] range) {
-        try (FrameSource src = FrameSource.open(clip, cfg.input().roiBox(), f, range[0], range[1])) {
+    private Pass decodeOnly(AnalyzerConfig cfg, double f, FrameRange range) {
+        try (FrameSource src = FrameSource.open(clip, cfg.input().roi(), f, range)) {
             long t0 = System.nanoTime();
             long c0 = cpuNs();
             int decoded = 0;
@@ -107,17 +101,9 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        List<String> s = new ArrayList<>(sets);
-        if (roi != null) {
-            AnalyzerConfig.parseRoi("--roi", roi);
-            s.add("input.roi=\"" + roi + "\"");
-        }
-        if (fps != null) {
-            s.add("input.fps=" + fps);
-        }
-        AnalyzerConfig cfg = AnalyzerConfig.loader().load(null, s);
-        double f = cfg.input().fps() > 0 ? cfg.input().fps() : Double.NaN;
-        int[] range = cfg.input().frameRange();
+        AnalyzerConfig cfg = analyzer.settings();
+        double f = cfg.input().hasFps() ? cfg.input().fps() : Double.NaN;
+        FrameRange range = cfg.input().frames();
         PrintWriter out = spec.commandLine().getOut();
         Pass firstDecode = decodeOnly(cfg, f, range);
         Pass cold = pipeline(cfg, f, range, out);
@@ -140,7 +126,8 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
         Pass warm = median(warms);
         double dFps = decode.frames() / decode.wallS();
         int cores = Runtime.getRuntime().availableProcessors();
-        out.println("clip: " + clip + (roi == null ? "" : " (ROI " + roi + ")") + ", threshold " + cfg.threshold().method()
+        out.println("clip: " + clip + (cfg.input().roi().wholeFrame() ? "" : " (ROI " + cfg.input().roi() + ")")
+                + ", threshold " + cfg.threshold().method().name().toLowerCase(Locale.ROOT)
                 + ", " + cores + " cores, load average " + String.format(Locale.ROOT, "%.1f",
                         java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage()));
         out.println(String.format(Locale.ROOT, "decode only, first:    %d frames in %.2f s = %.0f frames/s (CPU %.2f ms/frame)",

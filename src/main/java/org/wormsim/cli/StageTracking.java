@@ -2,6 +2,7 @@ package org.wormsim.cli;
 
 import java.util.Locale;
 import org.wormsim.analyzer.AnalyzerConfig;
+import org.wormsim.analyzer.StageMode;
 import org.wormsim.base.Box;
 import org.wormsim.base.GrayImage;
 import org.wormsim.analyzer.StageMotion;
@@ -37,9 +38,9 @@ final class StageTracking {
         this.settings = settings;
         this.motion = new StageMotion(settings.marginPx());
         this.measured = switch (settings.mode()) {
-            case "on" -> Boolean.TRUE;
-            case "off" -> Boolean.FALSE;
-            default -> null;
+            case ON -> Boolean.TRUE;
+            case OFF -> Boolean.FALSE;
+            case AUTO -> null;
         };
     }
 
@@ -58,7 +59,7 @@ final class StageTracking {
             }
         }
         if (prevImage != null && (prevImage.width() != image.width() || prevImage.height() != image.height())) {
-            if (settings.mode().equals("on")) {
+            if (settings.mode() == StageMode.ON) {
                 throw new org.wormsim.base.InputException("--stage-motion on needs frames of one size; frame at "
                         + timeS + " s differs (use --stage-motion off)");
             }
@@ -98,10 +99,10 @@ final class StageTracking {
 
     /** What was done, for the summary line and the body file; empty when the mode is off. */
     String note() {
-        if (settings.mode().equals("off")) {
+        if (settings.mode() == StageMode.OFF) {
             return "";
         }
-        String how = settings.mode().equals("on") ? "on" : !refused.isEmpty() ? "auto: " + refused
+        String how = settings.mode() == StageMode.ON ? "on" : !refused.isEmpty() ? "auto: " + refused
                 : String.format(Locale.ROOT, "auto: over the first %d frames the background moved %.1f px net, %.1f px"
                         + " along its path", probeFrames, probeNetPx, probePathPx);
         String bad = unreliable == 0 ? "" : String.format(Locale.ROOT, ", %d frame shifts unreliable (peak < %.2f) taken as 0",

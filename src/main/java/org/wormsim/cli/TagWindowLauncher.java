@@ -11,6 +11,8 @@ import java.util.List;
 import java.util.Set;
 import java.util.concurrent.CountDownLatch;
 import javax.swing.SwingUtilities;
+import org.wormsim.base.FrameRange;
+import org.wormsim.base.Roi;
 import org.wormsim.headtag.AutoHead;
 import org.wormsim.headtag.TaggingSession;
 import org.wormsim.headtag.TaggingWindow;
@@ -68,7 +70,7 @@ final class TagWindowLauncher {
             return null;
         }
         int idx = c.shown().index();
-        try (FrameSource src = FrameSource.open(Path.of(c.recording().source()), null, c.recording().fps(), idx, idx)) {
+        try (FrameSource src = FrameSource.open(Path.of(c.recording().source()), Roi.WHOLE_FRAME, c.recording().fps(), new FrameRange(idx, idx))) {
             SourceFrame f = src.next();
             return f == null || !f.decoded() ? null : f.image().toBufferedImage();
         } catch (RuntimeException e) {

@@ -27,6 +27,7 @@ public final class WormsimCommand implements Runnable {
     /** A configured command line: user errors print one line and exit 2, bugs keep their trace. */
     public static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new WormsimCommand());
+        cl.setCaseInsensitiveEnumValuesAllowed(true);
         cl.setExecutionExceptionHandler(WormsimCommand::handle);
         cl.setParameterExceptionHandler((ex, args) -> {
             PrintWriter err = ex.getCommandLine().getErr();

@@ -3,6 +3,8 @@ package org.wormsim.video;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.wormsim.base.Box;
+import org.wormsim.base.FrameRange;
+import org.wormsim.base.Roi;
 import org.wormsim.base.InputException;
 
 /**
@@ -38,19 +40,18 @@ public interface FrameSource extends AutoCloseable {
      * Opens a video file or an image folder.
      *
      * @param input file or folder
-     * @param roi requested region, or null for the full frame
+     * @param roi requested region
      * @param fps frame rate for timestamps, or NaN to use the container's
-     * @param from first frame index, ≥ 0
-     * @param to last frame index (inclusive), or −1 for the end
+     * @param frames the frames to deliver
      */
-    static FrameSource open(Path input, Box roi, double fps, int from, int to) {
+    static FrameSource open(Path input, Roi roi, double fps, FrameRange frames) {
         if (!Files.exists(input)) {
             throw new InputException(input + ": no such file or folder");
         }
         if (Files.isDirectory(input)) {
-            return new ImageFolderSource(input, roi, fps, from, to);
+            return new ImageFolderSource(input, roi.box(), fps, frames.from(), frames.to());
         }
-        return new VideoFileSource(input, roi, fps, from, to);
+        return new VideoFileSource(input, roi.box(), fps, frames.from(), frames.to());
     }
 
     /** Checks that {@code roi} lies inside a w × h frame; the full frame when null. */

@@ -15,7 +15,7 @@ import org.wormsim.skeleton.Spine;
 import org.wormsim.base.BinaryImage;
 class EndExtensionTest {
     private static final EndExtension EXTEND = new EndExtension(new EndExtension.Settings(true, 1.0, 3.0));
-    private static final Thinning THIN = new Thinning(new Thinning.Settings("guo_hall"));
+    private static final Thinning THIN = new Thinning(new Thinning.Settings(Thinning.Algorithm.GUO_HALL));
 
     private static final String[] BAR = {
         "..............................",

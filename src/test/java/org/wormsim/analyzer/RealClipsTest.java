@@ -1,5 +1,8 @@
 package org.wormsim.analyzer;
 
+import org.wormsim.base.FrameRange;
+import org.wormsim.base.Roi;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -29,11 +32,9 @@ class RealClipsTest {
 
     private static List<Result> analyze(Path input, Box roi, double fps, int from, int to, String method) {
         AnalyzerConfig cfg = AnalyzerConfig.loader().load(null, List.of("threshold.method=\"" + method + "\""));
-        Thresholder t = method.equals("local") ? new LocalThreshold(cfg.threshold().local())
-                : new AdaptiveThreshold(cfg.threshold().adaptive());
         List<Result> out = new ArrayList<>();
-        try (FrameSource src = FrameSource.open(input, roi, fps, from, to)) {
-            FrameAnalyzer a = new FrameAnalyzer(cfg, t, src.roi());
+        try (FrameSource src = FrameSource.open(input, new Roi(roi), fps, new FrameRange(from, to))) {
+            FrameAnalyzer a = new FrameAnalyzer(cfg, src.roi());
             SourceFrame f;
             while ((f = src.next()) != null) {
                 FrameAnalysis r = f.decoded() ? a.analyze(f.image()) : null;

@@ -18,8 +18,8 @@ import org.wormsim.base.Box;
 import org.wormsim.base.GrayImage;
 import org.wormsim.base.BinaryImage;
 class StagesTest {
-    private static final Thinning GUO_HALL = new Thinning(new Thinning.Settings("guo_hall"));
-    private static final Thinning ZHANG_SUEN = new Thinning(new Thinning.Settings("zhang_suen"));
+    private static final Thinning GUO_HALL = new Thinning(new Thinning.Settings(Thinning.Algorithm.GUO_HALL));
+    private static final Thinning ZHANG_SUEN = new Thinning(new Thinning.Settings(Thinning.Algorithm.ZHANG_SUEN));
 
     private static final String[] THICK_LINE = {
         "..........................",

@@ -157,7 +157,7 @@ class ThinningTest {
     @EnumSource(Thinning.Algorithm.class)
     void triplePassGivesOpenCvsThinningThenHitOrMissPixelForPixel(Thinning.Algorithm a) {
         SplittableRandom r = new SplittableRandom(13);
-        Thinning thinning = new Thinning(new Thinning.Settings(a.name().toLowerCase(java.util.Locale.ROOT)));
+        Thinning thinning = new Thinning(new Thinning.Settings(a));
         for (int k = 0; k < 60; k++) {
             int w = 20 + r.nextInt(200);
             int h = 20 + r.nextInt(120);

@@ -281,7 +281,7 @@ class AnalyzeCommandTest {
     @Test
     void badConfigValueExitsTwoNamingTheKey(@TempDir Path dir) {
         assertBadInput(run("analyze", TIERPSY.toString(), "--set", "thinning.algorithm=\"magic\"", "--out", dir.toString()),
-                "thinning.algorithm: must be guo_hall or zhang_suen, got 'magic'");
+                "thinning.algorithm: must be one of guo_hall, zhang_suen (in any case), got 'magic'");
     }
 
     @Test

@@ -1,5 +1,8 @@
 package org.wormsim.cli;
 
+import org.wormsim.base.FrameRange;
+import org.wormsim.base.Roi;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -33,14 +36,14 @@ class AnalyzeRunnerTest {
     @Test
     void threeThreadsGiveTheSameFramesAsOneThreadInOrder() throws IOException {
         List<BodyFrame> piped;
-        try (FrameSource src = FrameSource.open(CLIP, null, Double.NaN, 0, -1)) {
-            piped = AnalyzeRunner.run(src, new FrameAnalyzer(CFG, AnalyzeClip.thresholder(CFG), src.roi()), (f, a) -> { },
+        try (FrameSource src = FrameSource.open(CLIP, Roi.WHOLE_FRAME, Double.NaN, FrameRange.ALL)) {
+            piped = AnalyzeRunner.run(src, new FrameAnalyzer(CFG, src.roi()), (f, a) -> { },
                     quiet());
         }
         List<FrameAnalysis> sequential = new ArrayList<>();
         List<Integer> indices = new ArrayList<>();
-        try (FrameSource src = FrameSource.open(CLIP, null, Double.NaN, 0, -1)) {
-            FrameAnalyzer a = new FrameAnalyzer(CFG, AnalyzeClip.thresholder(CFG), src.roi());
+        try (FrameSource src = FrameSource.open(CLIP, Roi.WHOLE_FRAME, Double.NaN, FrameRange.ALL)) {
+            FrameAnalyzer a = new FrameAnalyzer(CFG, src.roi());
             SourceFrame f;
             while ((f = src.next()) != null) {
                 indices.add(f.index());
@@ -63,9 +66,9 @@ class AnalyzeRunnerTest {
     @Test
     void aFailingSinkIsRethrownAndStopsDecodingAndPreparing() {
         IOException e = assertThrows(IOException.class, () -> {
-            try (FrameSource src = FrameSource.open(CLIP, null, Double.NaN, 0, -1)) {
+            try (FrameSource src = FrameSource.open(CLIP, Roi.WHOLE_FRAME, Double.NaN, FrameRange.ALL)) {
                 int[] n = {0};
-                AnalyzeRunner.run(src, new FrameAnalyzer(CFG, AnalyzeClip.thresholder(CFG), src.roi()), (f, a) -> {
+                AnalyzeRunner.run(src, new FrameAnalyzer(CFG, src.roi()), (f, a) -> {
                     if (++n[0] == 5) {
                         throw new IOException("disk full");
                     }

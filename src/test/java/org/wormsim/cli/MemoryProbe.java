@@ -1,5 +1,8 @@
 package org.wormsim.cli;
 
+import org.wormsim.base.FrameRange;
+import org.wormsim.base.Roi;
+
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -23,8 +26,8 @@ public final class MemoryProbe {
         AnalyzerConfig cfg = AnalyzerConfig.loader().load(null, List.of());
         PrintWriter out = new PrintWriter(System.out, true);
         int[] n = {0};
-        try (FrameSource src = FrameSource.open(Path.of(args[0]), null, 25, 0, -1)) {
-            FrameAnalyzer a = new FrameAnalyzer(cfg, AnalyzeClip.thresholder(cfg), src.roi());
+        try (FrameSource src = FrameSource.open(Path.of(args[0]), Roi.WHOLE_FRAME, 25, FrameRange.ALL)) {
+            FrameAnalyzer a = new FrameAnalyzer(cfg, src.roi());
             AnalyzeRunner.run(src, a, (f, r) -> {
                 if (++n[0] % 500 == 0) {
                     out.println(n[0] + " " + rssKb());

@@ -1,5 +1,7 @@
 package org.wormsim.cli;
 
+import org.wormsim.analyzer.StageMode;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
@@ -14,7 +16,7 @@ import org.wormsim.base.GrayImage;
 /** {@code analyze --stage-motion auto}: measured when the background moves one way, not otherwise. */
 class StageTrackingTest {
     private static final double FPS = 10;
-    private static final AnalyzerConfig.Stage AUTO = new AnalyzerConfig.Stage("auto", 10, 0.05, 2.0, 10.0);
+    private static final AnalyzerConfig.Stage AUTO = new AnalyzerConfig.Stage(StageMode.AUTO, 10, 0.05, 2.0, 10.0);
 
     /** 160×120 crop at plate offset (ox, oy) of a plate of dark and light specks on grey 170. */
     private static GrayImage plate(int ox, int oy) {
