@@ -1,14 +1,14 @@
 package org.wormsim.analyzer;
 
-import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.Spine;
 
 /**
  * The body's width near each end of a centre line, the evidence for the tail that tapers to a point
  * and the blunt head ({@code tag --auto}, docs/TAGGING.md): twice the mean distance to the
  * background (the filled mask's Euclidean distance transform, {@link WormPatch#halfWidth}) at
- * {@value #SAMPLES} points evenly spaced in arc length from {@link BodyFrame#WIDTH_FROM} to
- * {@link BodyFrame#WIDTH_TO} of the line's length from that end. Written here: the walk along the
+ * {@value #SAMPLES} points evenly spaced in arc length from {@link CentreLineFrame#WIDTH_FROM} to
+ * {@link CentreLineFrame#WIDTH_TO} of the line's length from that end. Written here: the walk along the
  * line; the distance map is OpenCV's.
  */
 final class EndWidths {
@@ -27,7 +27,7 @@ final class EndWidths {
         double first = 0;
         double last = 0;
         for (int k = 0; k < SAMPLES; k++) {
-            double f = BodyFrame.WIDTH_FROM + (BodyFrame.WIDTH_TO - BodyFrame.WIDTH_FROM) * k / (SAMPLES - 1);
+            double f = CentreLineFrame.WIDTH_FROM + (CentreLineFrame.WIDTH_TO - CentreLineFrame.WIDTH_FROM) * k / (SAMPLES - 1);
             first += halfWidthAt(path, arc, f * len, patch);
             last += halfWidthAt(path, arc, (1 - f) * len, patch);
         }

@@ -14,12 +14,12 @@ import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.base.FrameRange;
 import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.batch.BatchItem;
-import org.wormsim.io.BodyFile;
+import org.wormsim.io.CentreLineFile;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Version;
 import org.wormsim.io.Wcon;
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
@@ -30,14 +30,14 @@ import org.wormsim.video.OverlayWriter;
  * Analyses one clip into its outputs in the output folder: {@code NAME.body.txt}, {@code NAME.wcon}
  * (or {@code NAME.wcon.zip})
  * and, on request, an overlay ({@code NAME.overlay.avi} for videos, {@code NAME.overlay/} of PNGs
- * for image folders). Each output is written atomically and the body file last, so a body file
- * that exists is complete; a clip whose body file is newer than the input and records the same
+ * for image folders). Each output is written atomically and the centre-line file last, so a centre-line file
+ * that exists is complete; a clip whose centre-line file is newer than the input and records the same
  * settings and analyzer version is skipped.
  */
 final class AnalyzeClip {
     /** What became of one clip. */
-    record Outcome(Path input, int frames, Map<FrameStatus, Integer> counts, Path bodyFile, String stageNote) {
-        /** {@code INPUT: N frames: ok n, ... -> BODYFILE[; stage motion note]}. */
+    record Outcome(Path input, int frames, Map<FrameStatus, Integer> counts, Path centreLineFile, String stageNote) {
+        /** {@code INPUT: N frames: ok n, ... -> CENTRELINE_FILE[; stage motion note]}. */
         String line() {
             StringBuilder b = new StringBuilder().append(input).append(": ").append(frames).append(" frames:");
             String sep = " ";
@@ -48,7 +48,7 @@ final class AnalyzeClip {
                     sep = ", ";
                 }
             }
-            b.append(" -> ").append(bodyFile);
+            b.append(" -> ").append(centreLineFile);
             return (stageNote.isEmpty() ? b : b.append("; ").append(stageNote)).toString();
         }
     }
@@ -75,7 +75,7 @@ final class AnalyzeClip {
 
         @Override
         public String skippedLine() {
-            return input + ": up to date, skipped (" + outDir.resolve(baseName(input) + BodyFile.SUFFIX)
+            return input + ": up to date, skipped (" + outDir.resolve(baseName(input) + CentreLineFile.SUFFIX)
                     + "; --force redoes it)";
         }
 
@@ -114,7 +114,7 @@ final class AnalyzeClip {
 
     Outcome run(Path input, Path outDir) throws IOException {
         String name = baseName(input);
-        Path body = outDir.resolve(name + BodyFile.SUFFIX);
+        Path body = outDir.resolve(name + CentreLineFile.SUFFIX);
         Path wcon = outDir.resolve(Wcon.fileName(name, wconZip));
         Path over = overlayPath(input, outDir);
         removeLeftovers(outDir, name);
@@ -128,7 +128,7 @@ final class AnalyzeClip {
                     : (range.toEnd() ? src.expectedFrames() : Math.min(src.expectedFrames(), range.to() + 1)) - range.from();
             progress.start(name, expected);
             int[] sizeSeen = {src.width(), src.height(), 0};
-            List<BodyFrame> frames;
+            List<CentreLineFrame> frames;
             StageTracking stage = new StageTracking(config.stage());
             try (OverlayWriter ow = overlay ? new OverlayWriter(over, Files.isDirectory(input), usedFps, src.roi()) : null) {
                 frames = AnalyzeRunner.run(src, analyzer, stage, (f, a) -> {
@@ -155,25 +155,24 @@ final class AnalyzeClip {
                             + " is in its own image's pixels");
                 }
                 if (!stage.measured()) {
-                    frames = frames.stream().map(f -> new BodyFrame(f.index(), f.timeS(), f.status(), f.pathPx(),
-                            Double.NaN, Double.NaN, f.firstWidthPx(), f.lastWidthPx())).toList();
+                    frames = frames.stream().map(CentreLineFrame::withoutStage).toList();
                 }
                 if (!stage.note().isEmpty()) {
                     prov.put("stage_motion", stage.note() + (stage.measured()
                             ? "; phase correlation of consecutive frames, worm masked; plate = image + stage" : ""));
                 }
                 prov.put("settings", settingsJson);
-                BodyRecording rec = new BodyRecording(input.toAbsolutePath().normalize().toString(), src.width(),
-                        src.height(), new int[] {src.roi().x(), src.roi().y(), src.roi().w(), src.roi().h()}, usedFps,
+                CentreLineRecording rec = new CentreLineRecording(input.toAbsolutePath().normalize().toString(), src.width(),
+                        src.height(), src.roi(), usedFps,
                         in.hasPixelSize() ? in.umPerPx() : Double.NaN, prov, frames, null);
                 writeWcon(wcon, rec);
                 if (ow != null) {
                     ow.commit();
                 }
-                BodyFile.write(body, rec);
+                CentreLineFile.write(body, rec);
             }
             Map<FrameStatus, Integer> counts = new EnumMap<>(FrameStatus.class);
-            for (BodyFrame f : frames) {
+            for (CentreLineFrame f : frames) {
                 counts.merge(f.status(), 1, Integer::sum);
             }
             return new Outcome(input, frames.size(), counts, body, stage.note());
@@ -201,10 +200,10 @@ final class AnalyzeClip {
         }
     }
 
-    private static void writeWcon(Path wcon, BodyRecording rec) throws IOException {
+    private static void writeWcon(Path wcon, CentreLineRecording rec) throws IOException {
         boolean um = rec.hasPixelSize();
         List<SkeletonFrame> sf = new ArrayList<>(rec.frames().size());
-        for (BodyFrame f : rec.frames()) {
+        for (CentreLineFrame f : rec.frames()) {
             sf.add(new SkeletonFrame(f.index(), f.timeS(), f.status(),
                     f.ok() ? (um ? f.pathPx().scaled(rec.umPerPx()) : f.pathPx()) : null));
         }
@@ -219,18 +218,18 @@ final class AnalyzeClip {
     }
 
     /**
-     * True when the clip's body file is newer than the input and records the same settings and
+     * True when the clip's centre-line file is newer than the input and records the same settings and
      * analyzer version, and its WCON (and overlay, if asked for) exist.
      */
     private boolean upToDate(Path input, Path outDir) throws IOException {
         String name = baseName(input);
-        Path body = outDir.resolve(name + BodyFile.SUFFIX);
+        Path body = outDir.resolve(name + CentreLineFile.SUFFIX);
         Path wcon = outDir.resolve(Wcon.fileName(name, wconZip));
         Path over = overlayPath(input, outDir);
         if (!Files.isRegularFile(body) || !Files.exists(wcon) || (overlay && !Files.exists(over)) || !Files.exists(input)) {
             return false;
         }
-        Map<String, String> h = BodyFile.readHeader(body);
+        Map<String, String> h = CentreLineFile.readHeader(body);
         if (!settingsJson.equals(h.get("settings")) || !("wormsim " + Version.get()).equals(h.get("analyzer"))) {
             return false;
         }

@@ -20,13 +20,13 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /**
- * {@code wormsim analyze INPUT... --out DIR}: video files or image folders to body files, WCON and
+ * {@code wormsim analyze INPUT... --out DIR}: video files or image folders to centre-line files, WCON and
  * optional overlays (docs/ANALYZER.md). Settings: {@code resources/analyzer.json}, then {@code --config},
  * then {@code --set}, then the explicit options. One input that fails exits 2 with one line; in
  * a batch each failure is reported, the others still run, and the exit code is 1.
  */
 @Command(name = "analyze", mixinStandardHelpOptions = true, sortOptions = false,
-        description = "Turn worm videos or image folders into body files (centre-line pixel paths).")
+        description = "Turn worm videos or image folders into centre-line files (centre-line pixel paths).")
 public final class AnalyzeCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "INPUT", description = "Video files or folders of PNG/JPEG/TIFF images.")
     private List<Path> inputs;

@@ -9,7 +9,7 @@ import java.util.concurrent.TimeUnit;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.base.InputException;
-import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.SourceFrame;
@@ -34,18 +34,18 @@ final class AnalyzeRunner {
     private AnalyzeRunner() {
     }
 
-    /** Every frame of the source as a body-file frame, in order, without stage positions. */
-    static List<BodyFrame> run(FrameSource src, FrameAnalyzer analyzer, Sink sink, AnalyzeProgress progress)
+    /** Every frame of the source as a centre-line frame, in order, without stage positions. */
+    static List<CentreLineFrame> run(FrameSource src, FrameAnalyzer analyzer, Sink sink, AnalyzeProgress progress)
             throws IOException {
         return run(src, analyzer, null, sink, progress);
     }
 
     /**
-     * Every frame of the source as a body-file frame, in order; with {@code stage} non-null each
+     * Every frame of the source as a centre-line frame, in order; with {@code stage} non-null each
      * decoded frame also gets the plate position it gives ({@link StageTracking}). Frames that fail
      * to decode have none.
      */
-    static List<BodyFrame> run(FrameSource src, FrameAnalyzer analyzer, StageTracking stage, Sink sink,
+    static List<CentreLineFrame> run(FrameSource src, FrameAnalyzer analyzer, StageTracking stage, Sink sink,
             AnalyzeProgress progress) throws IOException {
         BlockingQueue<Object> decoded = new ArrayBlockingQueue<>(QUEUE);
         BlockingQueue<Object> q = new ArrayBlockingQueue<>(QUEUE);
@@ -56,7 +56,7 @@ final class AnalyzeRunner {
         tp.setDaemon(true);
         t.start();
         tp.start();
-        List<BodyFrame> out = new ArrayList<>();
+        List<CentreLineFrame> out = new ArrayList<>();
         try {
             while (true) {
                 Object o = q.take();
@@ -72,14 +72,15 @@ final class AnalyzeRunner {
                 Item item = (Item) o;
                 SourceFrame f = item.frame();
                 if (!f.decoded()) {
-                    out.add(new BodyFrame(f.index(), f.timeS(), FrameStatus.DECODE_ERROR, null));
+                    out.add(CentreLineFrame.without(f.index(), f.timeS(), FrameStatus.DECODE_ERROR));
                     sink.accept(f, null);
                 } else {
                     FrameAnalysis a = analyzer.analyze(item.prepared());
                     double[] w = a.ok() ? a.endWidthsPx() : new double[] {Double.NaN, Double.NaN};
                     double[] at = stage == null ? null : stage.next(f.timeS(), f.image(), a.maskBox());
                     at = at == null ? new double[] {Double.NaN, Double.NaN} : at;
-                    out.add(new BodyFrame(f.index(), f.timeS(), a.status(), a.pathPx(), at[0], at[1], w[0], w[1]));
+                    out.add(new CentreLineFrame(f.index(), f.timeS(), a.status(), a.pathPx()).withStage(at[0], at[1])
+                            .withEndWidths(w[0], w[1]));
                     sink.accept(f, a);
                 }
                 progress.advance();

@@ -9,7 +9,7 @@ import java.util.concurrent.Callable;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.base.FrameRange;
-import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.video.FrameSource;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -48,8 +48,8 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
             FrameAnalyzer a = new FrameAnalyzer(cfg, src.roi());
             long t = System.nanoTime();
             long c = cpuNs();
-            List<BodyFrame> frames = AnalyzeRunner.run(src, a, (fr, an) -> { }, new AnalyzeProgress(out, false));
-            return new Pass(frames.size(), frames.stream().filter(BodyFrame::ok).count(), (System.nanoTime() - t) / 1e9,
+            List<CentreLineFrame> frames = AnalyzeRunner.run(src, a, (fr, an) -> { }, new AnalyzeProgress(out, false));
+            return new Pass(frames.size(), frames.stream().filter(CentreLineFrame::ok).count(), (System.nanoTime() - t) / 1e9,
                     (cpuNs() - c) / 1e9);
         }
     }

@@ -14,12 +14,12 @@ import java.util.Map;
 import java.util.concurrent.Callable;
 import org.wormsim.headtag.HeadTracker;
 import org.wormsim.headtag.RunCheck;
-import org.wormsim.io.BodyFile;
+import org.wormsim.io.CentreLineFile;
 import org.wormsim.base.InputException;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.base.Version;
 import org.wormsim.io.Wcon;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Segmentation;
 import org.wormsim.skeleton.SkeletonSeries;
@@ -29,16 +29,17 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
+import org.wormsim.io.CentreLineInputs;
 /**
- * {@code wormsim skeletonize BODYFILE|FOLDER... [--uniform N] --out DIR}: orients each head-tagged
- * body file head → tail ({@link HeadTracker}, runs after long gaps checked by {@link RunCheck}) and cuts every path into Table 1 pieces (or N equal
+ * {@code wormsim skeletonize FILE|FOLDER... [--uniform N] --out DIR}: orients each head-tagged
+ * centre-line file head → tail ({@link HeadTracker}, runs after long gaps checked by {@link RunCheck}) and cuts every path into Table 1 pieces (or N equal
  * ones), writing {@code <clip>.skeleton.csv} and {@code <clip>.wcon} (head "L"; {@code .wcon.zip} with {@code --wcon-zip}). Untagged body
  * files are refused with a message saying how to tag them.
  */
 @Command(name = "skeletonize", mixinStandardHelpOptions = true,
-        description = "Cut head-tagged body files into skeleton files (Table 1 proportions, or --uniform N).")
+        description = "Cut head-tagged centre-line files into skeleton files (Table 1 proportions, or --uniform N).")
 public final class SkeletonizeCommand implements Callable<Integer> {
-    @Parameters(arity = "1..*", paramLabel = "BODYFILE|FOLDER", description = "*.body.txt files or folders of them")
+    @Parameters(arity = "1..*", paramLabel = "FILE|FOLDER", description = "*.body.txt files or folders of them")
     private List<Path> inputs;
 
     @Option(names = "--uniform", paramLabel = "N", description = "N equal pieces instead of Table 1 proportions")
@@ -62,7 +63,7 @@ public final class SkeletonizeCommand implements Callable<Integer> {
                 : Segmentation.uniform(uniform);
         PrintWriter stdout = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        List<Path> files = BodyInputs.resolve(inputs);
+        List<Path> files = CentreLineInputs.resolve(inputs);
         int failed = 0;
         for (Path f : files) {
             try {
@@ -80,7 +81,7 @@ public final class SkeletonizeCommand implements Callable<Integer> {
     }
 
     private String one(Path file, Segmentation seg) throws IOException {
-        BodyRecording rec = BodyFile.read(file);
+        CentreLineRecording rec = CentreLineFile.read(file);
         HeadTag tag = rec.headTag();
         if (tag == null) {
             throw new InputException(file + ": no head tag; tag it first: 'wormsim tag " + file
@@ -90,7 +91,7 @@ public final class SkeletonizeCommand implements Callable<Integer> {
         HeadTracker.Result tracked = RunCheck.apply(new HeadTracker().track(rec.frames(), tag), rec.fps());
         Map<String, String> prov = new LinkedHashMap<>();
         prov.put("program", "wormsim skeletonize " + Version.get());
-        prov.put("body_file", file.toString());
+        prov.put("centre_line_file", file.toString());
         prov.put("head_tag", String.format(Locale.ROOT, "frame=%d x=%s y=%s source=%s confidence=%s", tag.frame(),
                 tag.xPx(), tag.yPx(), tag.source().name().toLowerCase(Locale.ROOT), tag.confidence()));
         prov.put("head_tracking", String.format(Locale.ROOT, "max_jump=%s body lengths, ratio=%s; tracked=%d"
@@ -99,10 +100,9 @@ public final class SkeletonizeCommand implements Callable<Integer> {
                 tracked.count(HeadTracker.Decision.REACQUIRED), tracked.count(HeadTracker.Decision.REORIENTED),
                 tracked.count(HeadTracker.Decision.UNDECIDED), tracked.count(HeadTracker.Decision.NO_PATH),
                 tracked.runs().size()));
-        BodyRecording oriented = new BodyRecording(rec.source(), rec.frameWidthPx(), rec.frameHeightPx(), rec.roi(),
-                rec.fps(), rec.umPerPx(), rec.provenance(), tracked.frames(), tag);
+        CentreLineRecording oriented = rec.withFrames(tracked.frames());
         SkeletonSeries s = Skeletonizer.of(oriented, seg, prov);
-        String name = BodyInputs.stem(file);
+        String name = CentreLineInputs.stem(file);
         Path csv = out.resolve(name + SkeletonFile.SUFFIX);
         SkeletonFile.write(csv, s);
         Wcon.write(out.resolve(Wcon.fileName(name, wconZip)), s, Wcon.Head.L);

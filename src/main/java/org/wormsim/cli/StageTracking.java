@@ -97,7 +97,7 @@ final class StageTracking {
         return probeNetPx >= settings.autoMinPx() && probeNetPx >= 0.5 * probePathPx;
     }
 
-    /** What was done, for the summary line and the body file; empty when the mode is off. */
+    /** What was done, for the summary line and the centre-line file; empty when the mode is off. */
     String note() {
         if (settings.mode() == StageMode.OFF) {
             return "";

@@ -8,18 +8,19 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.wormsim.headtag.AutoHead;
 import org.wormsim.headtag.ManualHead;
-import org.wormsim.io.BodyFile;
+import org.wormsim.io.CentreLineFile;
 import org.wormsim.base.InputException;
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.HeadTag;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
+import org.wormsim.io.CentreLineInputs;
 /**
- * {@code wormsim tag}: writes head tags into body files (docs/TAGGING.md). {@code --head x,y} tags one
+ * {@code wormsim tag}: writes head tags into centre-line files (docs/TAGGING.md). {@code --head x,y} tags one
  * clip at the end nearest that pixel; {@code --auto} chooses the head of every clip from motion
  * ({@link AutoHead}), records that the tag is automatic and how confident it is, prints the cues,
  * and ends with the clips a person must tag; with neither, the tagging window opens on the clips
@@ -28,7 +29,7 @@ import picocli.CommandLine.Spec;
 @Command(name = "tag", mixinStandardHelpOptions = true,
         description = "Tag the head end of analysed clips (window, --head x,y, or --auto).")
 public final class TagCommand implements Callable<Integer> {
-    @Parameters(arity = "1..*", paramLabel = "CLIP|FOLDER", description = "body files (*.body.txt) or folders of them")
+    @Parameters(arity = "1..*", paramLabel = "CLIP|FOLDER", description = "centre-line files (*.body.txt) or folders of them")
     private List<Path> inputs;
 
     @Option(names = "--head", paramLabel = "x,y", description = "head position in full-frame pixels (one clip)")
@@ -51,13 +52,13 @@ public final class TagCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         PrintWriter out = spec.commandLine().getOut();
-        List<Path> files = BodyInputs.resolve(inputs);
+        List<Path> files = CentreLineInputs.resolve(inputs);
         if (head != null && auto) {
             throw new InputException("choose either --head or --auto");
         }
         if (head != null) {
             if (files.size() != 1) {
-                throw new InputException("--head tags one clip; " + files.size() + " body files given");
+                throw new InputException("--head tags one clip; " + files.size() + " centre-line files given");
             }
             out.println(manual(files.get(0)));
             return 0;
@@ -93,8 +94,8 @@ public final class TagCommand implements Callable<Integer> {
         } catch (RuntimeException e) {
             throw new InputException("--head must be x,y in pixels, got '" + head + "'");
         }
-        BodyRecording rec = BodyFile.read(file);
-        BodyFrame f = frame == null ? ManualHead.firstWithPath(rec) : ManualHead.frame(rec, frame);
+        CentreLineRecording rec = CentreLineFile.read(file);
+        CentreLineFrame f = frame == null ? ManualHead.firstWithPath(rec) : ManualHead.frame(rec, frame);
         if (f == null) {
             throw new InputException(file + ": " + (frame == null ? "no frame has a centre line" : "no frame " + frame));
         }
@@ -104,12 +105,12 @@ public final class TagCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new InputException(file + ": " + e.getMessage());
         }
-        BodyFile.write(file, rec.withHeadTag(tag));
+        CentreLineFile.write(file, rec.withHeadTag(tag));
         return describe(file, tag);
     }
 
     private String auto(Path file) throws IOException {
-        BodyRecording rec = BodyFile.read(file);
+        CentreLineRecording rec = CentreLineFile.read(file);
         if (rec.headTag() != null && rec.headTag().source() == HeadTag.Source.MANUAL && !force) {
             return file + ": has a manual tag, kept (--force replaces it)";
         }
@@ -117,7 +118,7 @@ public final class TagCommand implements Callable<Integer> {
         if (c == null) {
             return file + ": no frame has a centre line, not tagged";
         }
-        BodyFile.write(file, rec.withHeadTag(c.tag()));
+        CentreLineFile.write(file, rec.withHeadTag(c.tag()));
         if (c.needsPerson()) {
             needPerson.add(file);
         }

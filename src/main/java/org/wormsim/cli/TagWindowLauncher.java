@@ -21,7 +21,7 @@ import org.wormsim.video.FrameSource;
 import org.wormsim.video.SourceFrame;
 
 /**
- * Opens the tagging window on a folder's body files that a person must tag (untagged, or auto-tagged with
+ * Opens the tagging window on a folder's centre-line files that a person must tag (untagged, or auto-tagged with
  * low confidence; all of them when there are none such) and waits until it is closed.
  */
 final class TagWindowLauncher {

@@ -1,8 +1,8 @@
 package org.wormsim.headtag;
 
 import java.util.Comparator;
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
 
@@ -46,7 +46,7 @@ public final class AutoHead {
     }
 
     /** Whether {@code rec}'s head is still to be chosen or checked by a person: untagged, or auto-tagged with low confidence. */
-    public static boolean needsPerson(BodyRecording rec) {
+    public static boolean needsPerson(CentreLineRecording rec) {
         HeadTag t = rec.headTag();
         return t == null || t.source() == HeadTag.Source.AUTO && t.confidence() < PERSON_BELOW;
     }
@@ -55,8 +55,8 @@ public final class AutoHead {
     }
 
     /** The head of {@code rec}, or null when no frame has a path. */
-    public static Choice choose(BodyRecording rec) {
-        BodyFrame first = rec.frames().stream().filter(BodyFrame::ok).findFirst().orElse(null);
+    public static Choice choose(CentreLineRecording rec) {
+        CentreLineFrame first = rec.frames().stream().filter(CentreLineFrame::ok).findFirst().orElse(null);
         if (first == null) {
             return null;
         }
@@ -74,6 +74,6 @@ public final class AutoHead {
     }
 
     private static long okCount(HeadTracker.Result r, HeadTracker.Run run) {
-        return r.frames().subList(run.from(), run.to() + 1).stream().filter(BodyFrame::ok).count();
+        return r.frames().subList(run.from(), run.to() + 1).stream().filter(CentreLineFrame::ok).count();
     }
 }

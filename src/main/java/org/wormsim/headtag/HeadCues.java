@@ -3,7 +3,7 @@ package org.wormsim.headtag;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.Spine;
 
 /**
@@ -18,8 +18,8 @@ import org.wormsim.skeleton.Spine;
  *     direction (from 0.4 to 0.6 of the length), so turning the whole body or moving the camera does
  *     not count; with H and T the mean |Δa| between consecutive frames at the first and last end,
  *     swing = (H − T) / (H + T);</li>
- * <li>{@code taper}: the tail tapers to a point, the head is blunt: of the frames whose body file
- *     has end widths ({@link BodyFrame#firstWidthPx()}), the fraction f with the first end wider
+ * <li>{@code taper}: the tail tapers to a point, the head is blunt: of the frames whose centre-line file
+ *     has end widths ({@link CentreLineFrame#firstWidthPx()}), the fraction f with the first end wider
  *     than the last; taper = 2f − 1. NaN when no frame has widths.</li>
  * </ul>
  * The score S is the weighted mean of the cues present (wave {@value #WAVE_WEIGHT}, motion
@@ -116,18 +116,18 @@ public record HeadCues(double wave, double motion, boolean plate, double swing, 
     }
 
     /** The cues of oriented {@code frames} (paths head first as far as known) filmed at {@code fps}. */
-    public static HeadCues of(List<BodyFrame> frames, double fps) {
+    public static HeadCues of(List<CentreLineFrame> frames, double fps) {
         MotionCue m = MotionCue.of(frames, fps);
-        return new HeadCues(m.wave(), m.motion(), frames.stream().anyMatch(BodyFrame::hasStage), swing(frames),
+        return new HeadCues(m.wave(), m.motion(), frames.stream().anyMatch(CentreLineFrame::hasStage), swing(frames),
                 taper(frames));
     }
 
-    static double swing(List<BodyFrame> frames) {
+    static double swing(List<CentreLineFrame> frames) {
         double head = 0;
         double tail = 0;
-        BodyFrame prev = null;
+        CentreLineFrame prev = null;
         double[] prevA = null;
-        for (BodyFrame f : frames) {
+        for (CentreLineFrame f : frames) {
             double[] a = f.ok() && f.pathPx().size() >= 3 ? endAngles(f.pathPx()) : null;
             if (a != null && prevA != null && f.index() == prev.index() + 1) {
                 head += Math.abs(wrap(a[0] - prevA[0]));
@@ -139,10 +139,10 @@ public record HeadCues(double wave, double motion, boolean plate, double swing, 
         return head + tail > 0 ? (head - tail) / (head + tail) : 0;
     }
 
-    static double taper(List<BodyFrame> frames) {
+    static double taper(List<CentreLineFrame> frames) {
         int n = 0;
         int wider = 0;
-        for (BodyFrame f : frames) {
+        for (CentreLineFrame f : frames) {
             if (f.ok() && f.hasEndWidths() && f.firstWidthPx() != f.lastWidthPx()) {
                 n++;
                 wider += f.firstWidthPx() > f.lastWidthPx() ? 1 : 0;

@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Collections;
 import java.util.List;
-import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
@@ -66,7 +66,7 @@ public final class HeadTracker {
      * Frames in input order with paths head first (undecided ones without a path), and the
      * decision for each.
      */
-    public record Result(List<BodyFrame> frames, List<Decision> decisions, List<Run> runs) {
+    public record Result(List<CentreLineFrame> frames, List<Decision> decisions, List<Run> runs) {
         public Result {
             frames = List.copyOf(frames);
             decisions = List.copyOf(decisions);
@@ -101,9 +101,9 @@ public final class HeadTracker {
     }
 
     /** Orients {@code frames} from {@code tag}. */
-    public Result track(List<BodyFrame> frames, HeadTag tag) {
+    public Result track(List<CentreLineFrame> frames, HeadTag tag) {
         int n = frames.size();
-        BodyFrame[] out = new BodyFrame[n];
+        CentreLineFrame[] out = new CentreLineFrame[n];
         Decision[] dec = new Decision[n];
         int start = 0;
         while (start < n && frames.get(start).index() < tag.frame()) {
@@ -119,12 +119,12 @@ public final class HeadTracker {
         for (int i = start - 1; i >= 0; i--) {
             clear = step(frames.get(i), head, clear, out, dec, i);
         }
-        List<BodyFrame> oriented = Arrays.asList(out);
+        List<CentreLineFrame> oriented = Arrays.asList(out);
         return new Result(oriented, Arrays.asList(dec), runs(oriented, start));
     }
 
     /** Runs of oriented frames split where more than maxGapS passed between oriented frames. */
-    private List<Run> runs(List<BodyFrame> f, int tagPos) {
+    private List<Run> runs(List<CentreLineFrame> f, int tagPos) {
         List<Run> runs = new ArrayList<>();
         int from = -1;
         int prev = -1;
@@ -146,7 +146,7 @@ public final class HeadTracker {
     }
 
     /** Whether the tag (first frame at or after the tag's index, position tagPos) falls in from … to. */
-    private static boolean contains(List<BodyFrame> f, int from, int to, int tagPos) {
+    private static boolean contains(List<CentreLineFrame> f, int from, int to, int tagPos) {
         int t = tagPos;
         while (t < f.size() && !f.get(t).ok()) {
             t++;
@@ -155,7 +155,7 @@ public final class HeadTracker {
     }
 
     /** Decides frame i against {@code head} (updated in place); returns whether it was clear. */
-    private boolean step(BodyFrame f, double[] head, boolean prevClear, BodyFrame[] out, Decision[] dec, int i) {
+    private boolean step(CentreLineFrame f, double[] head, boolean prevClear, CentreLineFrame[] out, Decision[] dec, int i) {
         if (!f.ok()) {
             out[i] = f;
             dec[i] = Decision.NO_PATH;

@@ -1,7 +1,7 @@
 package org.wormsim.headtag;
 
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
 
@@ -19,12 +19,12 @@ public final class ManualHead {
     }
 
     /** The first frame with a path, or null. */
-    public static BodyFrame firstWithPath(BodyRecording rec) {
-        return rec.frames().stream().filter(BodyFrame::ok).findFirst().orElse(null);
+    public static CentreLineFrame firstWithPath(CentreLineRecording rec) {
+        return rec.frames().stream().filter(CentreLineFrame::ok).findFirst().orElse(null);
     }
 
     /** The frame with index {@code index}, or null. */
-    public static BodyFrame frame(BodyRecording rec, int index) {
+    public static CentreLineFrame frame(CentreLineRecording rec, int index) {
         return rec.frames().stream().filter(f -> f.index() == index).findFirst().orElse(null);
     }
 
@@ -32,7 +32,7 @@ public final class ManualHead {
      * The tag for point (x, y) on {@code frame}; throws {@link IllegalArgumentException} with a
      * message naming both ends when the point does not pick one.
      */
-    public static HeadTag at(BodyFrame frame, double x, double y) {
+    public static HeadTag at(CentreLineFrame frame, double x, double y) {
         if (frame == null || !frame.ok()) {
             throw new IllegalArgumentException("that frame has no centre line to tag");
         }

@@ -2,10 +2,11 @@ package org.wormsim.headtag;
 
 import java.util.List;
 import java.util.Map;
+import org.wormsim.base.Box;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.Segmentation;
 import org.wormsim.skeleton.Skeletonizer;
 
@@ -44,7 +45,7 @@ public record MotionCue(double wave, double motion) {
     }
 
     /** The cue of oriented {@code frames} (paths head first as far as known) filmed at {@code fps}. */
-    public static MotionCue of(List<BodyFrame> frames, double fps) {
+    public static MotionCue of(List<CentreLineFrame> frames, double fps) {
         ClipFeatures all = measure(frames, fps);
         double m = all.meanForwardSpeedUmPerS() / all.meanSpeedUmPerS();
         double votes = 0;
@@ -62,7 +63,7 @@ public record MotionCue(double wave, double motion) {
     }
 
     /** End (exclusive) of the window starting at {@code from}. */
-    private static int windowEnd(List<BodyFrame> frames, int from) {
+    private static int windowEnd(List<CentreLineFrame> frames, int from) {
         double t0 = frames.get(from).timeS();
         int to = from;
         while (to < frames.size() && frames.get(to).timeS() - t0 < WINDOW_S) {
@@ -72,8 +73,8 @@ public record MotionCue(double wave, double motion) {
         return to < frames.size() && rest < WINDOW_S / 2 ? frames.size() : to;
     }
 
-    private static ClipFeatures measure(List<BodyFrame> frames, double fps) {
-        BodyRecording rec = new BodyRecording("cue", 1, 1, new int[] {0, 0, 1, 1}, fps, Double.NaN, Map.of(), frames,
+    private static ClipFeatures measure(List<CentreLineFrame> frames, double fps) {
+        CentreLineRecording rec = new CentreLineRecording("cue", 1, 1, new Box(0, 0, 1, 1), fps, Double.NaN, Map.of(), frames,
                 null);
         return FeatureExtractor.extract(Skeletonizer.of(rec, Segmentation.uniform(24), Map.of()));
     }

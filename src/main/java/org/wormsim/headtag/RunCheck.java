@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.wormsim.headtag.HeadTracker.Decision;
 import org.wormsim.headtag.HeadTracker.Run;
-import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.CentreLineFrame;
 
 /**
  * Finds head/tail swaps: runs that proximity linked to the tag only across a long gap
@@ -26,7 +26,7 @@ public final class RunCheck {
     }
 
     public static HeadTracker.Result apply(HeadTracker.Result r, double fps) {
-        List<BodyFrame> frames = new ArrayList<>(r.frames());
+        List<CentreLineFrame> frames = new ArrayList<>(r.frames());
         List<Decision> dec = new ArrayList<>(r.decisions());
         for (Run run : r.runs()) {
             double duration = frames.get(run.to()).timeS() - frames.get(run.from()).timeS();
@@ -35,7 +35,7 @@ public final class RunCheck {
             }
             if (swapped(frames.subList(run.from(), run.to() + 1), fps)) {
                 for (int i = run.from(); i <= run.to(); i++) {
-                    BodyFrame f = frames.get(i);
+                    CentreLineFrame f = frames.get(i);
                     if (f.ok()) {
                         frames.set(i, f.reversed());
                         dec.set(i, Decision.REORIENTED);
@@ -47,7 +47,7 @@ public final class RunCheck {
     }
 
     /** Whether oriented {@code frames} of one run have the tail first (see the class comment). */
-    static boolean swapped(List<BodyFrame> frames, double fps) {
+    static boolean swapped(List<CentreLineFrame> frames, double fps) {
         HeadCues cues = HeadCues.of(frames, fps);
         if (Math.abs(cues.shapeScore()) >= SHAPE_DECISIVE) {
             return cues.shapeScore() < 0;

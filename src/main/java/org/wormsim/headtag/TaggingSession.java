@@ -14,17 +14,17 @@ import java.util.Locale;
 import java.util.Set;
 import java.util.stream.Stream;
 import org.wormsim.base.AtomicFile;
-import org.wormsim.io.BodyFile;
+import org.wormsim.io.CentreLineFile;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.HeadTag;
 
 /**
- * The head-tagging tool's state, without any display: the body files of one folder, which one is
- * shown, which are tagged or skipped, and an undo history. Every tag is written into its body file
- * at once and atomically ({@link BodyFile#write}); the shown clip and the skipped ones are kept in
+ * The head-tagging tool's state, without any display: the centre-line files of one folder, which one is
+ * shown, which are tagged or skipped, and an undo history. Every tag is written into its centre-line file
+ * at once and atomically ({@link CentreLineFile#write}); the shown clip and the skipped ones are kept in
  * {@value #STATE_FILE} in the folder, so closing and reopening resumes where the user was (or, the
  * first time, at the first untagged clip). Tagging or skipping moves on to the next clip.
  */
@@ -36,8 +36,8 @@ public final class TaggingSession {
         UNTAGGED, TAGGED_MANUAL, TAGGED_AUTO, SKIPPED
     }
 
-    /** One clip: its body file, its content, and the frame shown (first with a centre line, or null). */
-    public record Clip(Path file, BodyRecording recording, BodyFrame shown) {
+    /** One clip: its centre-line file, its content, and the frame shown (first with a centre line, or null). */
+    public record Clip(Path file, CentreLineRecording recording, CentreLineFrame shown) {
         public String name() {
             return file.getFileName().toString();
         }
@@ -57,22 +57,22 @@ public final class TaggingSession {
         this.folder = folder;
     }
 
-    /** Opens the body files of {@code folder}; throws {@link InputException} when there are none. */
+    /** Opens the centre-line files of {@code folder}; throws {@link InputException} when there are none. */
     public static TaggingSession open(Path folder) {
         return open(folder, r -> true);
     }
 
     /**
-     * Opens the body files of {@code folder} that {@code include} accepts (e.g.
+     * Opens the centre-line files of {@code folder} that {@code include} accepts (e.g.
      * {@link AutoHead#needsPerson}), or all of them when it accepts none; throws
      * {@link InputException} when there are none.
      */
-    public static TaggingSession open(Path folder, java.util.function.Predicate<BodyRecording> include) {
+    public static TaggingSession open(Path folder, java.util.function.Predicate<CentreLineRecording> include) {
         TaggingSession s = new TaggingSession(folder);
         try (Stream<Path> files = Files.list(folder)) {
             List<Clip> all = new ArrayList<>();
-            for (Path f : files.filter(p -> p.getFileName().toString().endsWith(BodyFile.SUFFIX)).sorted().toList()) {
-                BodyRecording r = BodyFile.read(f);
+            for (Path f : files.filter(p -> p.getFileName().toString().endsWith(CentreLineFile.SUFFIX)).sorted().toList()) {
+                CentreLineRecording r = CentreLineFile.read(f);
                 all.add(new Clip(f, r, ManualHead.firstWithPath(r)));
             }
             all.stream().filter(c -> include.test(c.recording())).forEach(s.clips::add);
@@ -83,7 +83,7 @@ public final class TaggingSession {
             throw new InputException(folder + ": cannot list folder: " + e.getMessage());
         }
         if (s.clips.isEmpty()) {
-            throw new InputException(folder + ": no body files (*" + BodyFile.SUFFIX + "); make them with 'wormsim analyze'");
+            throw new InputException(folder + ": no centre-line files (*" + CentreLineFile.SUFFIX + "); make them with 'wormsim analyze'");
         }
         s.current = s.resume();
         return s;
@@ -192,7 +192,7 @@ public final class TaggingSession {
         return !undo.isEmpty();
     }
 
-    /** Reverts the last tag or skip (rewriting the body file) and shows that clip again. */
+    /** Reverts the last tag or skip (rewriting the centre-line file) and shows that clip again. */
     public boolean undo() throws IOException {
         Change ch = undo.poll();
         if (ch == null) {
@@ -221,8 +221,8 @@ public final class TaggingSession {
 
     private void write(int i, HeadTag tag) throws IOException {
         Clip c = clips.get(i);
-        BodyRecording r = c.recording().withHeadTag(tag);
-        BodyFile.write(c.file(), r);
+        CentreLineRecording r = c.recording().withHeadTag(tag);
+        CentreLineFile.write(c.file(), r);
         clips.set(i, new Clip(c.file(), r, c.shown()));
     }
 

@@ -1,5 +1,6 @@
 package org.wormsim.headtag;
 
+import org.wormsim.base.Box;
 import java.awt.BasicStroke;
 import java.awt.BorderLayout;
 import java.awt.Color;
@@ -23,7 +24,7 @@ import javax.swing.JFrame;
 import javax.swing.JLabel;
 import javax.swing.SwingUtilities;
 import javax.swing.WindowConstants;
-import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
 
@@ -149,11 +150,11 @@ public final class TaggingWindow extends JFrame {
         private static final long serialVersionUID = 1L;
 
         private double[] view() {
-            int[] roi = session.current().recording().roi();
-            double s = Math.min(getWidth() / (double) roi[2], getHeight() / (double) roi[3]);
-            double ox = (getWidth() - s * roi[2]) / 2;
-            double oy = (getHeight() - s * roi[3]) / 2;
-            return new double[] {s, ox, oy, roi[0], roi[1], roi[2], roi[3]};
+            Box roi = session.current().recording().roi();
+            double s = Math.min(getWidth() / (double) roi.w(), getHeight() / (double) roi.h());
+            double ox = (getWidth() - s * roi.w()) / 2;
+            double oy = (getHeight() - s * roi.h()) / 2;
+            return new double[] {s, ox, oy, roi.x(), roi.y(), roi.w(), roi.h()};
         }
 
         double[] toImage(int cx, int cy) {
@@ -184,7 +185,7 @@ public final class TaggingWindow extends JFrame {
                 g.setColor(Color.GRAY);
                 g.fillRect(a[0], a[1], b[0] - a[0], b[1] - a[1]);
             }
-            BodyFrame f = c.shown();
+            CentreLineFrame f = c.shown();
             g.setFont(g.getFont().deriveFont(Font.BOLD, 16f));
             if (f == null) {
                 g.setColor(Color.ORANGE);

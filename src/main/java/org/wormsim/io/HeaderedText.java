@@ -4,6 +4,7 @@ import java.io.BufferedReader;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.Map;
@@ -46,9 +47,28 @@ final class HeaderedText implements AutoCloseable {
         }
     }
 
-    /** Opens {@code file} and reads its header; throws {@link InputException} when the magic line differs. */
-    static HeaderedText open(Path file, String magic, String kind) throws IOException {
-        return new HeaderedText(file, magic, kind);
+    /** What a reader makes of a file's header and rows. */
+    @FunctionalInterface
+    interface Rows<T> {
+        T read(HeaderedText text) throws IOException;
+    }
+
+    /**
+     * Opens {@code file}, reads its header (the first line must be {@code magic}) and hands it to
+     * {@code rows}. Every failure is an {@link InputException} naming the file: a missing file, a
+     * read error, and a malformed value (an {@link IllegalArgumentException} from {@code rows},
+     * whose message says what and, where it knows, the line).
+     */
+    static <T> T read(Path file, String magic, String kind, Rows<T> rows) {
+        try (HeaderedText t = new HeaderedText(file, magic, kind)) {
+            return rows.read(t);
+        } catch (NoSuchFileException e) {
+            throw new InputException(file + ": no such file");
+        } catch (IOException e) {
+            throw new InputException(file + ": cannot read: " + e.getMessage());
+        } catch (IllegalArgumentException e) {
+            throw new InputException(file + ": " + e.getMessage());
+        }
     }
 
     /** The header's key/value pairs, in file order (mutable copy for the caller to pick from). */

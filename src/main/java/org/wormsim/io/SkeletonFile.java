@@ -2,7 +2,6 @@ package org.wormsim.io;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -68,7 +67,7 @@ public final class SkeletonFile {
     }
 
     public static SkeletonSeries read(Path file) {
-        try (HeaderedText t = HeaderedText.open(file, MAGIC, "skeleton")) {
+        return HeaderedText.read(file, MAGIC, "skeleton", t -> {
             Map<String, String> meta = t.meta();
             String line = t.columns();
             int lineNo = t.lineNo();
@@ -87,13 +86,7 @@ public final class SkeletonFile {
                 }
             }
             return new SkeletonSeries(unit, points, fps, seg, meta, frames);
-        } catch (NoSuchFileException e) {
-            throw new InputException(file + ": no such file");
-        } catch (IOException e) {
-            throw new InputException(file + ": cannot read: " + e.getMessage());
-        } catch (IllegalArgumentException e) {
-            throw new InputException(file + ": " + e.getMessage());
-        }
+        });
     }
 
     private static SkeletonFrame parseRow(Path file, int lineNo, String line, int points) {

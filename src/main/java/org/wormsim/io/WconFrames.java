@@ -39,7 +39,7 @@ final class WconFrames {
             int n = p.xy() == null ? 0 : p.xy().length / 2;
             if (n >= 2 && p.head().equals("?")) {
                 throw new IllegalArgumentException(p.where() + ": head unknown (\"?\", e.g. the analyzer's paths): "
-                        + "tag and skeletonize the body file first");
+                        + "tag and skeletonize the centre-line file first");
             }
             if (n >= 2 && points == 0) {
                 points = n;

@@ -27,11 +27,11 @@ public final class Skeletonizer {
      * @param provenance extra provenance lines (e.g. the head tag and tracking counts), after the
      *     recording's own
      */
-    public static SkeletonSeries of(BodyRecording rec, Segmentation seg, Map<String, String> provenance) {
+    public static SkeletonSeries of(CentreLineRecording rec, Segmentation seg, Map<String, String> provenance) {
         boolean um = rec.hasPixelSize();
-        boolean plate = rec.frames().stream().anyMatch(BodyFrame::hasStage);
+        boolean plate = rec.frames().stream().anyMatch(CentreLineFrame::hasStage);
         List<SkeletonFrame> frames = new ArrayList<>();
-        for (BodyFrame f : rec.frames()) {
+        for (CentreLineFrame f : rec.frames()) {
             if (!f.ok()) {
                 frames.add(new SkeletonFrame(f.index(), f.timeS(), f.status(), null));
                 continue;

@@ -14,9 +14,9 @@ import java.util.List;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.io.BodyFile;
+import org.wormsim.io.CentreLineFile;
 import org.wormsim.base.Json;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.video.TestVideos;
 import picocli.CommandLine;
@@ -54,7 +54,7 @@ class AnalyzeCommandTest {
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().contains("60 frames: ok"), r.out());
         assertEquals(List.of("test.body.txt", "test.overlay.avi", "test.wcon"), listing(out), "no temporary files left");
-        BodyRecording b = BodyFile.read(out.resolve("test.body.txt"));
+        CentreLineRecording b = CentreLineFile.read(out.resolve("test.body.txt"));
         assertEquals(60, b.frames().size());
         assertEquals(15, b.fps());
         assertEquals(128, b.frameWidthPx());
@@ -81,7 +81,7 @@ class AnalyzeCommandTest {
         Run r = run("analyze", mkv.toString(), mp4.toString(), "--out", out.toString());
         assertEquals(0, r.exit(), r.err());
         for (String name : List.of("clip_a", "clip_b")) {
-            BodyRecording b = BodyFile.read(out.resolve(name + ".body.txt"));
+            CentreLineRecording b = CentreLineFile.read(out.resolve(name + ".body.txt"));
             assertEquals(30, b.frames().size(), name);
             assertTrue(b.frames().stream().filter(f -> f.ok()).count() >= 25, name + ": " + r.out());
         }
@@ -92,7 +92,7 @@ class AnalyzeCommandTest {
         Run r = run("analyze", WORMPOSE.toString(), "--fps", "15", "--frames", "150:159", "--um-per-px", "4",
                 "--overlay", "--out", out.toString());
         assertEquals(0, r.exit(), r.err());
-        BodyRecording b = BodyFile.read(out.resolve("frames.body.txt"));
+        CentreLineRecording b = CentreLineFile.read(out.resolve("frames.body.txt"));
         assertEquals(10, b.frames().size());
         assertEquals(150, b.frames().get(0).index());
         assertEquals(10.0, b.frames().get(0).timeS(), 1e-9);
@@ -248,7 +248,7 @@ class AnalyzeCommandTest {
         Files.writeString(frames.resolve("00152.png"), "broken");
         Run r = run("analyze", frames.toString(), "--fps", "15", "--out", dir.resolve("o").toString());
         assertEquals(0, r.exit(), r.err());
-        BodyRecording b = BodyFile.read(dir.resolve("o/clip.body.txt"));
+        CentreLineRecording b = CentreLineFile.read(dir.resolve("o/clip.body.txt"));
         assertEquals(5, b.frames().size());
         assertEquals(FrameStatus.DECODE_ERROR, b.frames().get(2).status());
     }

@@ -17,7 +17,7 @@ import org.junit.jupiter.api.Test;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.FrameAnalyzer;
-import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.SourceFrame;
 
@@ -35,7 +35,7 @@ class AnalyzeRunnerTest {
 
     @Test
     void threeThreadsGiveTheSameFramesAsOneThreadInOrder() throws IOException {
-        List<BodyFrame> piped;
+        List<CentreLineFrame> piped;
         try (FrameSource src = FrameSource.open(CLIP, Roi.WHOLE_FRAME, Double.NaN, FrameRange.ALL)) {
             piped = AnalyzeRunner.run(src, new FrameAnalyzer(CFG, src.roi()), (f, a) -> { },
                     quiet());
@@ -53,7 +53,7 @@ class AnalyzeRunnerTest {
         assertEquals(sequential.size(), piped.size());
         int ok = 0;
         for (int i = 0; i < piped.size(); i++) {
-            BodyFrame b = piped.get(i);
+            CentreLineFrame b = piped.get(i);
             FrameAnalysis s = sequential.get(i);
             assertEquals(indices.get(i), b.index(), "frame order");
             assertEquals(s.status(), b.status(), "frame " + b.index());

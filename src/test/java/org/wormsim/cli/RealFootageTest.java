@@ -13,7 +13,7 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.io.BodyFile;
+import org.wormsim.io.CentreLineFile;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.skeleton.Bends;
 import org.wormsim.skeleton.HeadTag;
@@ -120,8 +120,8 @@ class RealFootageTest {
                 "--roi", "25,61,691,515", "--frames", "0:180", "--stage-motion", "off");
 
         assertTrue(plate.provenance().get("frame_of_reference").startsWith("plate"));
-        assertTrue(BodyFile.readHeader(shared.resolve("broekmans/body/Video_S1_omega_turn.body.txt")).get("stage_motion")
-                .startsWith("stage motion measured (auto"), "the body file says why");
+        assertTrue(CentreLineFile.readHeader(shared.resolve("broekmans/body/Video_S1_omega_turn.body.txt")).get("stage_motion")
+                .startsWith("stage motion measured (auto"), "the centre-line file says why");
         assertTrue(image.provenance().get("frame_of_reference").startsWith("image"));
         double inImage = netDisplacement(image);
         double onPlate = netDisplacement(plate);
@@ -173,7 +173,7 @@ class RealFootageTest {
             agree += same < swapped ? 1 : 0;
         }
 
-        HeadTag tag = BodyFile.read(dir.resolve("body/frames.body.txt")).headTag();
+        HeadTag tag = CentreLineFile.read(dir.resolve("body/frames.body.txt")).headTag();
         assertEquals(HeadTag.Source.AUTO, tag.source());
         assertTrue(compared >= 200, "frames compared " + compared);
         assertTrue(agree >= 0.95 * compared, "head agrees with Tierpsy in " + agree + " of " + compared + " frames");

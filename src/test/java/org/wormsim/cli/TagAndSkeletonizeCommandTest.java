@@ -1,5 +1,7 @@
 package org.wormsim.cli;
 
+import org.wormsim.base.Box;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -11,10 +13,10 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.features.SyntheticWorm;
-import org.wormsim.io.BodyFile;
+import org.wormsim.io.CentreLineFile;
 import org.wormsim.io.SkeletonFile;
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.SkeletonSeries;
@@ -25,16 +27,16 @@ class TagAndSkeletonizeCommandTest {
     Path dir;
 
     /** A 300 px worm crawling toward +x, path order flipped every 4 frames; returns the first head. */
-    private Path bodyFile(String name, double umPerPx) throws Exception {
+    private Path centreLineFile(String name, double umPerPx) throws Exception {
         SyntheticWorm worm = new SyntheticWorm(300, 20, 0.6, 0.4);
-        List<BodyFrame> frames = new ArrayList<>();
+        List<CentreLineFrame> frames = new ArrayList<>();
         for (int i = 0; i < 60; i++) {
             Spine s = worm.at(i / 10.0, SyntheticWorm.uniform(150));
-            frames.add(i == 30 ? new BodyFrame(i, i / 10.0, FrameStatus.NO_WORM, null)
-                    : new BodyFrame(i, i / 10.0, FrameStatus.OK, (i / 4) % 2 == 1 ? s.reversed() : s));
+            frames.add(i == 30 ? new CentreLineFrame(i, i / 10.0, FrameStatus.NO_WORM, null)
+                    : new CentreLineFrame(i, i / 10.0, FrameStatus.OK, (i / 4) % 2 == 1 ? s.reversed() : s));
         }
-        Path f = dir.resolve("clips").resolve(name + BodyFile.SUFFIX);
-        BodyFile.write(f, new BodyRecording("video.avi", 3000, 1000, new int[] {0, 0, 3000, 1000}, 10, umPerPx,
+        Path f = dir.resolve("clips").resolve(name + CentreLineFile.SUFFIX);
+        CentreLineFile.write(f, new CentreLineRecording("video.avi", 3000, 1000, new Box(0, 0, 3000, 1000), 10, umPerPx,
                 Map.of("analyzer", "test"), frames, null));
         return f;
     }
@@ -42,19 +44,19 @@ class TagAndSkeletonizeCommandTest {
     /** A worm lying still: no cue says which end is the head. */
     private Path stillBodyFile(String name) throws Exception {
         Spine s = new SyntheticWorm(300, 20, 0.6, 0.4).at(0, SyntheticWorm.uniform(150));
-        List<BodyFrame> frames = new ArrayList<>();
+        List<CentreLineFrame> frames = new ArrayList<>();
         for (int i = 0; i < 60; i++) {
-            frames.add(new BodyFrame(i, i / 10.0, FrameStatus.OK, s));
+            frames.add(new CentreLineFrame(i, i / 10.0, FrameStatus.OK, s));
         }
-        Path f = dir.resolve("clips").resolve(name + BodyFile.SUFFIX);
-        BodyFile.write(f, new BodyRecording("video.avi", 3000, 1000, new int[] {0, 0, 3000, 1000}, 10, Double.NaN,
+        Path f = dir.resolve("clips").resolve(name + CentreLineFile.SUFFIX);
+        CentreLineFile.write(f, new CentreLineRecording("video.avi", 3000, 1000, new Box(0, 0, 3000, 1000), 10, Double.NaN,
                 Map.of("analyzer", "test"), frames, null));
         return f;
     }
 
     @Test
     void autoListsTheClipsAPersonMustTagAndTheWindowOpensJustThose() throws Exception {
-        Path crawling = bodyFile("a", Double.NaN);
+        Path crawling = centreLineFile("a", Double.NaN);
         Path still = stillBodyFile("b");
 
         CliRun r = CliRun.of("tag", dir.resolve("clips").toString(), "--auto");
@@ -63,7 +65,7 @@ class TagAndSkeletonizeCommandTest {
         assertTrue(r.out().contains("cues for this head: wave +"), r.out());
         assertTrue(r.out().contains("1 of 2 clips need a person"), r.out());
         assertTrue(r.out().contains("\n  " + still + "\n"), r.out());
-        assertTrue(BodyFile.read(crawling).headTag().confidence() >= org.wormsim.headtag.AutoHead.PERSON_BELOW);
+        assertTrue(CentreLineFile.read(crawling).headTag().confidence() >= org.wormsim.headtag.AutoHead.PERSON_BELOW);
         var session = org.wormsim.headtag.TaggingSession.open(dir.resolve("clips"),
                 org.wormsim.headtag.AutoHead::needsPerson);
         assertEquals(1, session.size());
@@ -71,13 +73,13 @@ class TagAndSkeletonizeCommandTest {
     }
 
     private static double[] ends(Path body) {
-        Spine p = BodyFile.read(body).frames().get(0).pathPx();
+        Spine p = CentreLineFile.read(body).frames().get(0).pathPx();
         return new double[] {p.x(0), p.y(0), p.x(p.size() - 1), p.y(p.size() - 1)};
     }
 
     @Test
     void untaggedBodyFileIsRefusedWithHowToTag() throws Exception {
-        Path body = bodyFile("a", Double.NaN);
+        Path body = centreLineFile("a", Double.NaN);
 
         CliRun r = CliRun.of("skeletonize", body.toString(), "--out", dir.resolve("out").toString());
 
@@ -88,14 +90,14 @@ class TagAndSkeletonizeCommandTest {
 
     @Test
     void manualTagThenSkeletonizeGivesHeadFirstTable1SkeletonsInMicrometres() throws Exception {
-        Path body = bodyFile("a", 2.0);
+        Path body = centreLineFile("a", 2.0);
         double[] e = ends(body);
 
         CliRun tag = CliRun.of("tag", body.toString(), "--head", (e[0] + 3) + "," + (e[1] - 2));
         CliRun sk = CliRun.of("skeletonize", dir.resolve("clips").toString(), "--out", dir.resolve("out").toString());
 
         assertEquals(0, tag.exit(), tag.err());
-        HeadTag t = BodyFile.read(body).headTag();
+        HeadTag t = CentreLineFile.read(body).headTag();
         assertEquals(HeadTag.Source.MANUAL, t.source());
         assertEquals(e[0], t.xPx(), 1e-9, "the tag records the end nearest the click");
         assertEquals(0, sk.exit(), sk.err());
@@ -115,7 +117,7 @@ class TagAndSkeletonizeCommandTest {
 
     @Test
     void uniformOptionGivesNPlusOnePointsInPixelsWithoutPixelSize() throws Exception {
-        Path body = bodyFile("a", Double.NaN);
+        Path body = centreLineFile("a", Double.NaN);
         double[] e = ends(body);
         CliRun.of("tag", body.toString(), "--head", e[0] + "," + e[1]);
 
@@ -130,34 +132,34 @@ class TagAndSkeletonizeCommandTest {
 
     @Test
     void headPointAwayFromBothEndsIsRefused() throws Exception {
-        Path body = bodyFile("a", Double.NaN);
-        Spine p = BodyFile.read(body).frames().get(0).pathPx();
+        Path body = centreLineFile("a", Double.NaN);
+        Spine p = CentreLineFile.read(body).frames().get(0).pathPx();
         int mid = p.size() / 2;
 
         CliRun r = CliRun.of("tag", body.toString(), "--head", p.x(mid) + "," + p.y(mid));
 
         assertEquals(2, r.exit());
         assertTrue(r.err().contains("not clearly at one end"), r.err());
-        assertEquals(null, BodyFile.read(body).headTag());
+        assertEquals(null, CentreLineFile.read(body).headTag());
     }
 
     @Test
     void autoTagsEveryClipOfAFolderButKeepsManualTags() throws Exception {
-        Path a = bodyFile("a", Double.NaN);
-        Path b = bodyFile("b", Double.NaN);
+        Path a = centreLineFile("a", Double.NaN);
+        Path b = centreLineFile("b", Double.NaN);
         double[] e = ends(b);
         CliRun.of("tag", b.toString(), "--head", e[2] + "," + e[3]);
 
         CliRun r = CliRun.of("tag", dir.resolve("clips").toString(), "--auto");
 
         assertEquals(0, r.exit(), r.err());
-        HeadTag ta = BodyFile.read(a).headTag();
+        HeadTag ta = CentreLineFile.read(a).headTag();
         assertEquals(HeadTag.Source.AUTO, ta.source());
         assertTrue(ta.confidence() > 0.5, "confidence " + ta.confidence());
-        Spine first = BodyFile.read(a).frames().stream().filter(f -> f.index() == ta.frame()).findFirst()
+        Spine first = CentreLineFile.read(a).frames().stream().filter(f -> f.index() == ta.frame()).findFirst()
                 .orElseThrow().pathPx();
         assertEquals(Math.max(first.x(0), first.x(first.size() - 1)), ta.xPx(), 1e-9, "leading end");
-        assertEquals(HeadTag.Source.MANUAL, BodyFile.read(b).headTag().source());
+        assertEquals(HeadTag.Source.MANUAL, CentreLineFile.read(b).headTag().source());
         assertTrue(r.out().contains("manual tag, kept"), r.out());
     }
 }

@@ -1,5 +1,7 @@
 package org.wormsim.headtag;
 
+import org.wormsim.base.Box;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -9,8 +11,8 @@ import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.wormsim.features.SyntheticWorm;
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
@@ -18,17 +20,17 @@ class AutoHeadTest {
     private static final double FPS = 10;
 
     /** A crawling worm in pixels (1 px = 1 µm), path order flipped on odd frames; head at the larger x. */
-    private static BodyRecording crawl(boolean cameraFollows) {
+    private static CentreLineRecording crawl(boolean cameraFollows) {
         SyntheticWorm worm = new SyntheticWorm(300, 20, 0.6, 0.4);
-        List<BodyFrame> frames = new ArrayList<>();
+        List<CentreLineFrame> frames = new ArrayList<>();
         for (int i = 0; i < 80; i++) {
             Spine s = worm.at(i / FPS, SyntheticWorm.uniform(150));
             if (cameraFollows) {
                 s = shift(s, -worm.forwardSpeed() * i / FPS);
             }
-            frames.add(new BodyFrame(i, i / FPS, FrameStatus.OK, i % 2 == 1 ? s.reversed() : s));
+            frames.add(new CentreLineFrame(i, i / FPS, FrameStatus.OK, i % 2 == 1 ? s.reversed() : s));
         }
-        return new BodyRecording("synthetic", 2000, 2000, new int[] {0, 0, 2000, 2000}, FPS, Double.NaN, Map.of(),
+        return new CentreLineRecording("synthetic", 2000, 2000, new Box(0, 0, 2000, 2000), FPS, Double.NaN, Map.of(),
                 frames, null);
     }
 
@@ -40,7 +42,7 @@ class AutoHeadTest {
         return Spine.of(xy);
     }
 
-    private static void assertPicksLeadingEnd(BodyRecording rec) {
+    private static void assertPicksLeadingEnd(CentreLineRecording rec) {
         AutoHead.Choice c = AutoHead.choose(rec);
 
         Spine p = rec.frames().get(0).pathPx();
@@ -57,7 +59,7 @@ class AutoHeadTest {
 
     @Test
     void picksTheHeadFromTheBodyWaveWhenTheCameraFollowsTheWorm() {
-        BodyRecording rec = crawl(true);
+        CentreLineRecording rec = crawl(true);
 
         AutoHead.Choice c = AutoHead.choose(rec);
 
@@ -67,8 +69,8 @@ class AutoHeadTest {
 
     @Test
     void givesNoTagWhenNoFrameHasAPath() {
-        BodyRecording rec = new BodyRecording("empty", 10, 10, new int[] {0, 0, 10, 10}, 5, Double.NaN, Map.of(),
-                List.of(new BodyFrame(0, 0, FrameStatus.NO_WORM, null)), null);
+        CentreLineRecording rec = new CentreLineRecording("empty", 10, 10, new Box(0, 0, 10, 10), 5, Double.NaN, Map.of(),
+                List.of(new CentreLineFrame(0, 0, FrameStatus.NO_WORM, null)), null);
 
         assertNull(AutoHead.choose(rec));
     }

@@ -8,7 +8,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.wormsim.features.SyntheticWorm;
-import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
@@ -17,19 +17,19 @@ class HeadCuesTest {
     private static final SyntheticWorm WORM = new SyntheticWorm(300, 20, 0.6, 0.4);
 
     /** The synthetic worm, head first, crawling forward (or, with {@code backward}, tail first), with end widths. */
-    private static List<BodyFrame> crawl(boolean backward, double firstWidth, double lastWidth) {
-        List<BodyFrame> frames = new ArrayList<>();
+    private static List<CentreLineFrame> crawl(boolean backward, double firstWidth, double lastWidth) {
+        List<CentreLineFrame> frames = new ArrayList<>();
         for (int i = 0; i < 80; i++) {
             double t = (backward ? 80 - i : i) / FPS;
-            frames.add(new BodyFrame(i, i / FPS, FrameStatus.OK, WORM.at(t, SyntheticWorm.uniform(150)), Double.NaN,
+            frames.add(new CentreLineFrame(i, i / FPS, FrameStatus.OK, WORM.at(t, SyntheticWorm.uniform(150)), Double.NaN,
                     Double.NaN, firstWidth, lastWidth));
         }
         return frames;
     }
 
     /** A straight 100 px body whose first (or last) 10 px sweep ±0.5 rad at 0.5 Hz while the rest keeps still. */
-    private static List<BodyFrame> sweeping(boolean firstEnd) {
-        List<BodyFrame> frames = new ArrayList<>();
+    private static List<CentreLineFrame> sweeping(boolean firstEnd) {
+        List<CentreLineFrame> frames = new ArrayList<>();
         for (int i = 0; i < 40; i++) {
             double a = 0.5 * Math.sin(2 * Math.PI * 0.5 * i / FPS);
             double[] xy = new double[2 * 101];
@@ -45,7 +45,7 @@ class HeadCuesTest {
                 xy[2 * k] = x;
                 xy[2 * k + 1] = y;
             }
-            frames.add(new BodyFrame(i, i / FPS, FrameStatus.OK, Spine.of(xy)));
+            frames.add(new CentreLineFrame(i, i / FPS, FrameStatus.OK, Spine.of(xy)));
         }
         return frames;
     }

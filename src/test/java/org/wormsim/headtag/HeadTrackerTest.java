@@ -7,7 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.wormsim.headtag.HeadTracker.Decision;
-import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
@@ -27,17 +27,17 @@ class HeadTrackerTest {
         return headFirst ? s : s.reversed();
     }
 
-    private static BodyFrame ok(int i, Spine s) {
-        return new BodyFrame(i, i / 5.0, FrameStatus.OK, s);
+    private static CentreLineFrame ok(int i, Spine s) {
+        return new CentreLineFrame(i, i / 5.0, FrameStatus.OK, s);
     }
 
-    private static void assertHeadAt(BodyFrame f, int i) {
+    private static void assertHeadAt(CentreLineFrame f, int i) {
         assertEquals(400 + 5 * i, f.pathPx().x(0), 1e-9, "head of frame " + i);
     }
 
     @Test
     void keepsTheHeadWhenThePathOrderFlipsEveryFewFrames() {
-        List<BodyFrame> frames = new ArrayList<>();
+        List<CentreLineFrame> frames = new ArrayList<>();
         for (int i = 0; i < 40; i++) {
             frames.add(ok(i, worm(i, (i / 3) % 2 == 0)));
         }
@@ -54,10 +54,10 @@ class HeadTrackerTest {
 
     @Test
     void reacquiresTheHeadAfterAGapWithinTheLargestJump() {
-        List<BodyFrame> frames = new ArrayList<>();
+        List<CentreLineFrame> frames = new ArrayList<>();
         for (int i = 0; i < 30; i++) {
             boolean gap = i >= 10 && i < 18;
-            frames.add(gap ? new BodyFrame(i, i / 5.0, FrameStatus.NO_WORM, null) : ok(i, worm(i, i % 2 == 0)));
+            frames.add(gap ? new CentreLineFrame(i, i / 5.0, FrameStatus.NO_WORM, null) : ok(i, worm(i, i % 2 == 0)));
         }
 
         HeadTracker.Result r = new HeadTracker().track(frames, new HeadTag(0, 400, 200, HeadTag.Source.MANUAL, 1));
@@ -71,7 +71,7 @@ class HeadTrackerTest {
 
     @Test
     void flagsFramesWhereTheHeadJumpedTooFarOrBothEndsAreEquallyNear() {
-        List<BodyFrame> frames = new ArrayList<>();
+        List<CentreLineFrame> frames = new ArrayList<>();
         frames.add(ok(0, worm(0, true)));
         frames.add(ok(1, worm(30, false)));
         double[] ring = new double[2 * 40];
@@ -95,7 +95,7 @@ class HeadTrackerTest {
 
     @Test
     void tracksBackwardFromATagOnALaterFrame() {
-        List<BodyFrame> frames = new ArrayList<>();
+        List<CentreLineFrame> frames = new ArrayList<>();
         for (int i = 0; i < 20; i++) {
             frames.add(ok(i, worm(i, i % 4 < 2)));
         }

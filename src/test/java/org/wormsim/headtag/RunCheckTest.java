@@ -8,7 +8,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.wormsim.features.SyntheticWorm;
 import org.wormsim.headtag.HeadTracker.Decision;
-import org.wormsim.skeleton.BodyFrame;
+import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
@@ -35,15 +35,15 @@ class RunCheckTest {
      * 6 s crawling with the head at x = 1000, a 2 s coil without a path, then 6 s crawling with the
      * worm turned round so that its head is where its tail was: proximity re-acquires the wrong end.
      */
-    private static List<BodyFrame> coilAndTurn() {
-        List<BodyFrame> frames = new ArrayList<>();
+    private static List<CentreLineFrame> coilAndTurn() {
+        List<CentreLineFrame> frames = new ArrayList<>();
         for (int i = 0; i < 140; i++) {
             double t = i / FPS;
             if (i >= 60 && i < 80) {
-                frames.add(new BodyFrame(i, t, FrameStatus.LOOP, null));
+                frames.add(new CentreLineFrame(i, t, FrameStatus.LOOP, null));
             } else {
                 Spine s = i < 60 ? placed(t, 1000, false) : placed(t, 1000 - 280, true);
-                frames.add(new BodyFrame(i, t, FrameStatus.OK, i % 3 == 0 ? s.reversed() : s));
+                frames.add(new CentreLineFrame(i, t, FrameStatus.OK, i % 3 == 0 ? s.reversed() : s));
             }
         }
         return frames;
@@ -77,11 +77,11 @@ class RunCheckTest {
 
     @Test
     void windowedWaveCueFavoursTheLongerForwardStretchOverABriefReversal() {
-        List<BodyFrame> frames = new ArrayList<>();
+        List<CentreLineFrame> frames = new ArrayList<>();
         for (int i = 0; i < 120; i++) {
             double t = i / FPS;
             double shapeTime = i < 80 ? t : 8 - (t - 8);
-            frames.add(new BodyFrame(i, t, FrameStatus.OK, WORM.at(shapeTime, SyntheticWorm.uniform(150))));
+            frames.add(new CentreLineFrame(i, t, FrameStatus.OK, WORM.at(shapeTime, SyntheticWorm.uniform(150))));
         }
 
         MotionCue cue = MotionCue.of(frames, FPS);

@@ -1,5 +1,7 @@
 package org.wormsim.headtag;
 
+import org.wormsim.base.Box;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNull;
@@ -14,9 +16,9 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.headtag.TaggingSession.ClipState;
-import org.wormsim.io.BodyFile;
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.io.CentreLineFile;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
@@ -34,15 +36,15 @@ class TaggingSessionTest {
             xy[2 * i + 1] = 50;
         }
         for (String n : List.of("a", "b", "c")) {
-            BodyFile.write(dir.resolve(n + BodyFile.SUFFIX), new BodyRecording(n + ".avi", 200, 100,
-                    new int[] {0, 0, 200, 100}, 5, Double.NaN, Map.of(), List.of(
-                            new BodyFrame(0, 0, FrameStatus.NO_WORM, null),
-                            new BodyFrame(1, 0.2, FrameStatus.OK, Spine.of(xy))), null));
+            CentreLineFile.write(dir.resolve(n + CentreLineFile.SUFFIX), new CentreLineRecording(n + ".avi", 200, 100,
+                    new Box(0, 0, 200, 100), 5, Double.NaN, Map.of(), List.of(
+                            new CentreLineFrame(0, 0, FrameStatus.NO_WORM, null),
+                            new CentreLineFrame(1, 0.2, FrameStatus.OK, Spine.of(xy))), null));
         }
     }
 
     private HeadTag tagIn(String name) {
-        return BodyFile.read(dir.resolve(name + BodyFile.SUFFIX)).headTag();
+        return CentreLineFile.read(dir.resolve(name + CentreLineFile.SUFFIX)).headTag();
     }
 
     @Test
@@ -114,8 +116,8 @@ class TaggingSessionTest {
 
     @Test
     void firstOpeningStartsAtTheFirstUntaggedClip() throws Exception {
-        BodyRecording a = BodyFile.read(dir.resolve("a" + BodyFile.SUFFIX));
-        BodyFile.write(dir.resolve("a" + BodyFile.SUFFIX), a.withHeadTag(new HeadTag(1, 10, 50, HeadTag.Source.AUTO, 0.7)));
+        CentreLineRecording a = CentreLineFile.read(dir.resolve("a" + CentreLineFile.SUFFIX));
+        CentreLineFile.write(dir.resolve("a" + CentreLineFile.SUFFIX), a.withHeadTag(new HeadTag(1, 10, 50, HeadTag.Source.AUTO, 0.7)));
 
         TaggingSession s = TaggingSession.open(dir);
 

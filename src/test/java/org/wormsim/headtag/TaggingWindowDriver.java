@@ -66,8 +66,8 @@ public final class TaggingWindowDriver {
 
     /** A stand-in video frame: agar-gray with a dark worm along each clip's centre line. */
     private static BufferedImage plate(TaggingSession.Clip c) {
-        int[] roi = c.recording().roi();
-        BufferedImage img = new BufferedImage(roi[0] + roi[2], roi[1] + roi[3], BufferedImage.TYPE_INT_RGB);
+        org.wormsim.base.Box roi = c.recording().roi();
+        BufferedImage img = new BufferedImage(roi.right(), roi.bottom(), BufferedImage.TYPE_INT_RGB);
         Graphics2D g = img.createGraphics();
         g.setColor(new Color(200, 200, 190));
         g.fillRect(0, 0, img.getWidth(), img.getHeight());

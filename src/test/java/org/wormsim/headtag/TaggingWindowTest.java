@@ -1,5 +1,7 @@
 package org.wormsim.headtag;
 
+import org.wormsim.base.Box;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -17,9 +19,9 @@ import javax.imageio.ImageIO;
 import org.wormsim.TestEnvironment;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.io.BodyFile;
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.io.CentreLineFile;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
@@ -50,9 +52,9 @@ class TaggingWindowTest {
                 xy[2 * i] = 60 + 2.5 * i;
                 xy[2 * i + 1] = 150 + 40 * Math.sin(i / 20.0);
             }
-            BodyFile.write(dir.resolve(n + BodyFile.SUFFIX), new BodyRecording(n + ".avi", 480, 320,
-                    new int[] {0, 0, 480, 320}, 5, Double.NaN, Map.of(), List.of(
-                            new BodyFrame(0, 0, FrameStatus.OK, Spine.of(xy))), null));
+            CentreLineFile.write(dir.resolve(n + CentreLineFile.SUFFIX), new CentreLineRecording(n + ".avi", 480, 320,
+                    new Box(0, 0, 480, 320), 5, Double.NaN, Map.of(), List.of(
+                            new CentreLineFrame(0, 0, FrameStatus.OK, Spine.of(xy))), null));
         }
     }
 
@@ -89,11 +91,11 @@ class TaggingWindowTest {
             server.waitFor(5, TimeUnit.SECONDS);
         }
 
-        HeadTag a = BodyFile.read(dir.resolve("a" + BodyFile.SUFFIX)).headTag();
+        HeadTag a = CentreLineFile.read(dir.resolve("a" + CentreLineFile.SUFFIX)).headTag();
         assertEquals(HeadTag.Source.MANUAL, a.source());
         assertEquals(60 + 2.5 * 120, a.xPx(), 1e-9, "the click on end 2 tagged it");
-        assertNull(BodyFile.read(dir.resolve("b" + BodyFile.SUFFIX)).headTag(), "b was skipped");
-        assertNull(BodyFile.read(dir.resolve("c" + BodyFile.SUFFIX)).headTag(), "c's tag was undone");
+        assertNull(CentreLineFile.read(dir.resolve("b" + CentreLineFile.SUFFIX)).headTag(), "b was skipped");
+        assertNull(CentreLineFile.read(dir.resolve("c" + CentreLineFile.SUFFIX)).headTag(), "c's tag was undone");
         assertTrue(Files.readString(dir.resolve(TaggingSession.STATE_FILE)).contains("b.body.txt"));
         BufferedImage img = ImageIO.read(shot.toFile());
         Set<Integer> colours = new HashSet<>();

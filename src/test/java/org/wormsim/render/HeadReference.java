@@ -8,8 +8,8 @@ import java.util.List;
 import java.util.Map;
 import org.wormsim.headtag.HeadTracker;
 import org.wormsim.headtag.RunCheck;
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.Bends;
 import org.wormsim.skeleton.Segmentation;
 import org.wormsim.skeleton.SkeletonFrame;
@@ -29,7 +29,7 @@ final class HeadReference {
     private HeadReference() {
     }
 
-    static String verdict(String name, BodyRecording rec, SkeletonSeries truth) throws Exception {
+    static String verdict(String name, CentreLineRecording rec, SkeletonSeries truth) throws Exception {
         if (truth != null) {
             SkeletonFrame t = truth.frames().get(rec.headTag().frame());
             Spine s = t.spine();
@@ -37,7 +37,7 @@ final class HeadReference {
             double toTail = Math.hypot(rec.headTag().xPx() - s.x(s.size() - 1), rec.headTag().yPx() - s.y(s.size() - 1));
             return toHead < toTail ? "right" : "wrong";
         }
-        List<BodyFrame> oriented = RunCheck.apply(new HeadTracker().track(rec.frames(), rec.headTag()), rec.fps()).frames();
+        List<CentreLineFrame> oriented = RunCheck.apply(new HeadTracker().track(rec.frames(), rec.headTag()), rec.fps()).frames();
         return switch (name) {
             case "wormpose-sample" -> wormpose(oriented) ? "right" : "wrong";
             case "broekmans-s1" -> broekmans(rec, oriented) ? "right" : "wrong";
@@ -45,7 +45,7 @@ final class HeadReference {
         };
     }
 
-    private static boolean wormpose(List<BodyFrame> oriented) throws Exception {
+    private static boolean wormpose(List<CentreLineFrame> oriented) throws Exception {
         Map<Integer, double[]> tierpsy = new HashMap<>();
         List<String> lines = Files.readAllLines(Path.of("data/wormpose-sample/skeletons.csv"));
         for (String line : lines.subList(1, lines.size())) {
@@ -56,7 +56,7 @@ final class HeadReference {
         }
         int agree = 0;
         int compared = 0;
-        for (BodyFrame f : oriented) {
+        for (CentreLineFrame f : oriented) {
             double[] h = tierpsy.get(f.index());
             if (f.ok() && h != null) {
                 Spine p = f.pathPx();
@@ -68,9 +68,9 @@ final class HeadReference {
         return 2 * agree > compared;
     }
 
-    private static boolean broekmans(BodyRecording rec, List<BodyFrame> oriented) throws Exception {
+    private static boolean broekmans(CentreLineRecording rec, List<CentreLineFrame> oriented) throws Exception {
         Map<Integer, double[]> ref = Bends.elegansBotKymogram();
-        BodyRecording o = new BodyRecording(rec.source(), rec.frameWidthPx(), rec.frameHeightPx(), rec.roi(), rec.fps(),
+        CentreLineRecording o = new CentreLineRecording(rec.source(), rec.frameWidthPx(), rec.frameHeightPx(), rec.roi(), rec.fps(),
                 rec.umPerPx(), rec.provenance(), oriented, rec.headTag());
         List<Double> ours = new ArrayList<>();
         List<Double> other = new ArrayList<>();

@@ -16,7 +16,7 @@ import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.headtag.HeadTracker;
 import org.wormsim.model.Body;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Segmentation;
 import org.wormsim.skeleton.SkeletonFrame;
@@ -53,11 +53,11 @@ class RoundTripTest {
     static Errors roundTrip(Body body, MicroscopeClip.Settings s, Path dir) throws Exception {
         Path clip = dir.resolve("clip.mp4");
         SkeletonSeries truth = SyntheticClips.render(s, clip);
-        BodyRecording rec = SyntheticClips.analyze(clip, dir.resolve("analysis"), s.fps());
+        CentreLineRecording rec = SyntheticClips.analyze(clip, dir.resolve("analysis"), s.fps());
         SkeletonFrame first = truth.frames().get(0);
         HeadTag tag = new HeadTag(0, first.spine().x(0), first.spine().y(0), HeadTag.Source.MANUAL, 1);
         HeadTracker.Result tracked = new HeadTracker().track(rec.frames(), tag);
-        BodyRecording oriented = new BodyRecording(rec.source(), rec.frameWidthPx(), rec.frameHeightPx(), rec.roi(),
+        CentreLineRecording oriented = new CentreLineRecording(rec.source(), rec.frameWidthPx(), rec.frameHeightPx(), rec.roi(),
                 rec.fps(), rec.umPerPx(), rec.provenance(), tracked.frames(), tag);
         SkeletonSeries analyzed = Skeletonizer.of(oriented, Segmentation.table1(body), Map.of());
         List<Double> errors = new ArrayList<>();

@@ -13,13 +13,13 @@ import java.util.ArrayList;
 import java.util.List;
 import org.wormsim.cli.WormsimCommand;
 import org.wormsim.control.CpgController;
-import org.wormsim.io.BodyFile;
+import org.wormsim.io.CentreLineFile;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.Body;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.PlanarWorm;
 import org.wormsim.sim.Simulation;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.video.VideoSink;
 import picocli.CommandLine;
@@ -51,7 +51,7 @@ final class SyntheticClips {
     }
 
     /** {@code wormsim analyze CLIP --out DIR [--fps F] [more]} (no --fps when F is NaN); asserts it succeeds and returns the body file. */
-    static BodyRecording analyze(Path clip, Path out, double fps, String... more) throws Exception {
+    static CentreLineRecording analyze(Path clip, Path out, double fps, String... more) throws Exception {
         List<String> args = new ArrayList<>(List.of("analyze", clip.toString(), "--out", out.toString()));
         if (!Double.isNaN(fps)) {
             args.addAll(List.of("--fps", String.valueOf(fps)));
@@ -60,7 +60,7 @@ final class SyntheticClips {
         run(args.toArray(String[]::new));
         String name = clip.getFileName().toString();
         int dot = name.lastIndexOf('.');
-        return BodyFile.read(out.resolve((dot > 0 ? name.substring(0, dot) : name) + BodyFile.SUFFIX));
+        return CentreLineFile.read(out.resolve((dot > 0 ? name.substring(0, dot) : name) + CentreLineFile.SUFFIX));
     }
 
     /** {@code wormsim tag FOLDER --auto}; asserts it succeeds and returns what it printed. */

@@ -10,8 +10,8 @@ import java.util.Locale;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.analyzer.PathDistance;
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
@@ -48,14 +48,14 @@ class UnseenSetupsTest {
     }
 
     /** Compares each frame the truth has the whole worm in with the analysed path of the same frame. */
-    static Agreement agreement(SkeletonSeries truth, BodyRecording rec) {
+    static Agreement agreement(SkeletonSeries truth, CentreLineRecording rec) {
         int good = 0;
         int frames = 0;
         List<Double> points = new ArrayList<>();
         List<Double> heads = new ArrayList<>();
         List<Double> tails = new ArrayList<>();
         java.util.Map<String, Integer> statuses = new java.util.TreeMap<>();
-        for (BodyFrame f : rec.frames()) {
+        for (CentreLineFrame f : rec.frames()) {
             statuses.merge(f.status().name().toLowerCase(Locale.ROOT), 1, Integer::sum);
         }
         for (int k = 0; k < truth.frames().size(); k++) {
@@ -64,7 +64,7 @@ class UnseenSetupsTest {
                 continue;
             }
             frames++;
-            BodyFrame a = rec.frames().get(k);
+            CentreLineFrame a = rec.frames().get(k);
             if (!a.ok()) {
                 continue;
             }
@@ -138,14 +138,14 @@ class UnseenSetupsTest {
             SkeletonSeries truth = SyntheticClips.render(s, clip);
             Path out = dir.resolve("bodies");
             SyntheticClips.analyze(clip, out, s.fps());
-            rendered.put(name, new Clip(name, SETUPS.get(name), s, truth, out.resolve(name + org.wormsim.io.BodyFile.SUFFIX)));
+            rendered.put(name, new Clip(name, SETUPS.get(name), s, truth, out.resolve(name + org.wormsim.io.CentreLineFile.SUFFIX)));
         }
         return rendered.get(name);
     }
 
     private Agreement check(String name) throws Exception {
         Clip c = clip(name);
-        Agreement r = agreement(c.truth(), org.wormsim.io.BodyFile.read(c.bodyFile()));
+        Agreement r = agreement(c.truth(), org.wormsim.io.CentreLineFile.read(c.bodyFile()));
         System.out.println(name + ": " + r);
         assertTrue(r.frames() >= 0.9 * c.truth().frames().size(), name + ": too few frames with the whole worm: " + r);
         assertTrue(r.fraction() >= MIN_GOOD_FRACTION, name + ": " + r);
@@ -195,8 +195,8 @@ class UnseenSetupsTest {
             Path out = dir.resolve("real-" + r[0]);
             SyntheticClips.analyze(Path.of(r[2]), out, Double.NaN, args.toArray(String[]::new));
             try (var files = java.nio.file.Files.list(out)) {
-                for (Path f : files.filter(x -> x.toString().endsWith(org.wormsim.io.BodyFile.SUFFIX)).toList()) {
-                    java.nio.file.Files.copy(f, bodies.resolve(r[0] + org.wormsim.io.BodyFile.SUFFIX));
+                for (Path f : files.filter(x -> x.toString().endsWith(org.wormsim.io.CentreLineFile.SUFFIX)).toList()) {
+                    java.nio.file.Files.copy(f, bodies.resolve(r[0] + org.wormsim.io.CentreLineFile.SUFFIX));
                 }
             }
         }
@@ -208,8 +208,8 @@ class UnseenSetupsTest {
             names.add(r[0]);
         }
         for (String name : names) {
-            Path f = bodies.resolve(name + org.wormsim.io.BodyFile.SUFFIX);
-            BodyRecording rec = org.wormsim.io.BodyFile.read(f);
+            Path f = bodies.resolve(name + org.wormsim.io.CentreLineFile.SUFFIX);
+            CentreLineRecording rec = org.wormsim.io.CentreLineFile.read(f);
             org.wormsim.headtag.AutoHead.Choice c = org.wormsim.headtag.AutoHead.choose(rec);
             String head = HeadReference.verdict(name, rec, rendered.containsKey(name) ? rendered.get(name).truth() : null);
             String setup = rendered.containsKey(name) ? SETUPS.get(name)

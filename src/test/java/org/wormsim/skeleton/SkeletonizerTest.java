@@ -1,5 +1,7 @@
 package org.wormsim.skeleton;
 
+import org.wormsim.base.Box;
+
 import org.wormsim.io.ModelConfigs;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -9,16 +11,16 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 
 class SkeletonizerTest {
-    private static BodyRecording rec(double umPerPx) {
+    private static CentreLineRecording rec(double umPerPx) {
         double[] xy = new double[2 * 101];
         for (int i = 0; i <= 100; i++) {
             xy[2 * i] = 300 - 2 * i;
             xy[2 * i + 1] = 50;
         }
-        List<BodyFrame> frames = List.of(new BodyFrame(0, 0, FrameStatus.OK, Spine.of(xy)),
-                new BodyFrame(1, 0.2, FrameStatus.LOOP, null),
-                new BodyFrame(2, 0.4, FrameStatus.OK, Spine.of(new double[] {5, 5, 5, 5})));
-        return new BodyRecording("clip.avi", 640, 480, new int[] {0, 0, 640, 480}, 5, umPerPx, Map.of("analyzer", "x"),
+        List<CentreLineFrame> frames = List.of(new CentreLineFrame(0, 0, FrameStatus.OK, Spine.of(xy)),
+                new CentreLineFrame(1, 0.2, FrameStatus.LOOP, null),
+                new CentreLineFrame(2, 0.4, FrameStatus.OK, Spine.of(new double[] {5, 5, 5, 5})));
+        return new CentreLineRecording("clip.avi", 640, 480, new Box(0, 0, 640, 480), 5, umPerPx, Map.of("analyzer", "x"),
                 frames, null);
     }
 
@@ -52,10 +54,10 @@ class SkeletonizerTest {
 
     @Test
     void pathsMoveOntoThePlateWhenStagePositionsAreKnown() {
-        BodyRecording r = rec(Double.NaN);
-        List<BodyFrame> moved = r.frames().stream()
-                .map(f -> new BodyFrame(f.index(), f.timeS(), f.status(), f.pathPx(), 100 + f.index(), -20)).toList();
-        BodyRecording plate = new BodyRecording(r.source(), 640, 480, r.roi(), r.fps(), r.umPerPx(), r.provenance(),
+        CentreLineRecording r = rec(Double.NaN);
+        List<CentreLineFrame> moved = r.frames().stream()
+                .map(f -> new CentreLineFrame(f.index(), f.timeS(), f.status(), f.pathPx(), 100 + f.index(), -20)).toList();
+        CentreLineRecording plate = new CentreLineRecording(r.source(), 640, 480, r.roi(), r.fps(), r.umPerPx(), r.provenance(),
                 moved, null);
 
         SkeletonSeries s = Skeletonizer.of(plate, Segmentation.uniform(25), Map.of());

@@ -1,5 +1,7 @@
 package org.wormsim.io;
 
+import org.wormsim.base.Box;
+
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
@@ -13,64 +15,64 @@ import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
 
 import org.wormsim.base.InputException;
-class BodyFileTest {
-    private static BodyRecording sample(HeadTag tag, double umPerPx) {
+class CentreLineFileTest {
+    private static CentreLineRecording sample(HeadTag tag, double umPerPx) {
         Map<String, String> prov = new LinkedHashMap<>();
         prov.put("analyzer", "wormsim test");
         prov.put("settings", "{\"a\":1,\"b\":\"x: y\"}");
-        List<BodyFrame> frames = List.of(
-                new BodyFrame(0, 0, FrameStatus.OK, Spine.of(new double[] {10, 20, 11, 21, 12, 21})),
-                new BodyFrame(1, 0.03125, FrameStatus.LOOP, null),
-                new BodyFrame(2, 0.0625, FrameStatus.OK, Spine.of(new double[] {10.5, 20.25})),
-                new BodyFrame(3, 0.09375, FrameStatus.DECODE_ERROR, null));
-        return new BodyRecording("/clips/a b.avi", 640, 480, new int[] {5, 6, 300, 200}, 32, umPerPx, prov, frames, tag);
+        List<CentreLineFrame> frames = List.of(
+                new CentreLineFrame(0, 0, FrameStatus.OK, Spine.of(new double[] {10, 20, 11, 21, 12, 21})),
+                new CentreLineFrame(1, 0.03125, FrameStatus.LOOP, null),
+                new CentreLineFrame(2, 0.0625, FrameStatus.OK, Spine.of(new double[] {10.5, 20.25})),
+                new CentreLineFrame(3, 0.09375, FrameStatus.DECODE_ERROR, null));
+        return new CentreLineRecording("/clips/a b.avi", 640, 480, new Box(5, 6, 300, 200), 32, umPerPx, prov, frames, tag);
     }
 
     @Test
     void stagePositionsRoundTripAndFilesWithoutThemStillRead(@TempDir Path dir) throws Exception {
-        List<BodyFrame> frames = List.of(
-                new BodyFrame(0, 0, FrameStatus.OK, Spine.of(new double[] {10, 20, 11, 21}), 0, 0),
-                new BodyFrame(1, 0.03125, FrameStatus.LOOP, null, -4.25, 1.5),
-                new BodyFrame(2, 0.0625, FrameStatus.DECODE_ERROR, null));
-        BodyRecording r = new BodyRecording("/clips/a.avi", 640, 480, new int[] {0, 0, 640, 480}, 32, Double.NaN,
+        List<CentreLineFrame> frames = List.of(
+                new CentreLineFrame(0, 0, FrameStatus.OK, Spine.of(new double[] {10, 20, 11, 21}), 0, 0),
+                new CentreLineFrame(1, 0.03125, FrameStatus.LOOP, null, -4.25, 1.5),
+                new CentreLineFrame(2, 0.0625, FrameStatus.DECODE_ERROR, null));
+        CentreLineRecording r = new CentreLineRecording("/clips/a.avi", 640, 480, new Box(0, 0, 640, 480), 32, Double.NaN,
                 Map.of("analyzer", "wormsim test"), frames, null);
         Path f = dir.resolve("s.body.txt");
-        BodyFile.write(f, r);
+        CentreLineFile.write(f, r);
         String text = Files.readString(f);
         assertTrue(text.contains("\nframe t status stage path\n"), text);
         assertTrue(text.contains("\n1 0.031250 loop -4.250,1.500\n"), text);
         assertTrue(text.contains("\n2 0.062500 decode_error -\n"), text);
-        assertEquals(frames, BodyFile.read(f).frames());
+        assertEquals(frames, CentreLineFile.read(f).frames());
 
         Path old = dir.resolve("old.body.txt");
-        BodyFile.write(old, sample(null, Double.NaN));
+        CentreLineFile.write(old, sample(null, Double.NaN));
         assertTrue(Files.readString(old).contains("\nframe t status path\n"), "no stage column without stage positions");
-        assertTrue(BodyFile.read(old).frames().stream().noneMatch(BodyFrame::hasStage));
+        assertTrue(CentreLineFile.read(old).frames().stream().noneMatch(CentreLineFrame::hasStage));
     }
 
     @Test
     void endWidthsRoundTripBesideStagePositionsAndSwapWhenThePathIsReversed(@TempDir Path dir) throws Exception {
-        BodyFrame ok = new BodyFrame(0, 0, FrameStatus.OK, Spine.of(new double[] {10, 20, 11, 21, 12, 22}), 1, 2, 7.5,
+        CentreLineFrame ok = new CentreLineFrame(0, 0, FrameStatus.OK, Spine.of(new double[] {10, 20, 11, 21, 12, 22}), 1, 2, 7.5,
                 3.25);
-        List<BodyFrame> frames = List.of(ok, new BodyFrame(1, 0.5, FrameStatus.LOOP, null, 3, 4));
-        BodyRecording r = new BodyRecording("/clips/a.avi", 640, 480, new int[] {0, 0, 640, 480}, 2, Double.NaN,
+        List<CentreLineFrame> frames = List.of(ok, new CentreLineFrame(1, 0.5, FrameStatus.LOOP, null, 3, 4));
+        CentreLineRecording r = new CentreLineRecording("/clips/a.avi", 640, 480, new Box(0, 0, 640, 480), 2, Double.NaN,
                 Map.of("analyzer", "wormsim test"), frames, null);
         Path f = dir.resolve("w.body.txt");
-        BodyFile.write(f, r);
+        CentreLineFile.write(f, r);
         String text = Files.readString(f);
         assertTrue(text.contains("\nframe t status stage widths path\n"), text);
         assertTrue(text.contains("\n0 0.000000 ok 1.000,2.000 7.50,3.25 10,20 11,21 12,22\n"), text);
         assertTrue(text.contains("\n1 0.500000 loop 3.000,4.000 -\n"), text);
-        assertEquals(frames, BodyFile.read(f).frames());
+        assertEquals(frames, CentreLineFile.read(f).frames());
 
-        BodyFrame back = ok.reversed();
+        CentreLineFrame back = ok.reversed();
         assertEquals(12, back.pathPx().x(0));
         assertEquals(3.25, back.firstWidthPx());
         assertEquals(7.5, back.lastWidthPx());
@@ -80,13 +82,13 @@ class BodyFileTest {
     @Test
     void writtenBodyFileReadsBackIdentically(@TempDir Path dir) throws Exception {
         Path f = dir.resolve("a.body.txt");
-        BodyRecording r = sample(null, Double.NaN);
-        BodyFile.write(f, r);
-        BodyRecording back = BodyFile.read(f);
+        CentreLineRecording r = sample(null, Double.NaN);
+        CentreLineFile.write(f, r);
+        CentreLineRecording back = CentreLineFile.read(f);
         assertEquals(r.source(), back.source());
         assertEquals(640, back.frameWidthPx());
         assertEquals(480, back.frameHeightPx());
-        assertArrayEquals(r.roi(), back.roi());
+        assertEquals(r.roi(), back.roi());
         assertEquals(32, back.fps());
         assertTrue(Double.isNaN(back.umPerPx()));
         assertEquals(r.provenance(), back.provenance());
@@ -98,10 +100,10 @@ class BodyFileTest {
     @Test
     void headTagAndPixelSizeSurviveARewrite(@TempDir Path dir) throws Exception {
         Path f = dir.resolve("a.body.txt");
-        BodyFile.write(f, sample(null, 2.5));
+        CentreLineFile.write(f, sample(null, 2.5));
         HeadTag tag = new HeadTag(0, 10, 20, HeadTag.Source.MANUAL, 1);
-        BodyFile.write(f, BodyFile.read(f).withHeadTag(tag));
-        BodyRecording back = BodyFile.read(f);
+        CentreLineFile.write(f, CentreLineFile.read(f).withHeadTag(tag));
+        CentreLineRecording back = CentreLineFile.read(f);
         assertEquals(tag, back.headTag());
         assertEquals(2.5, back.umPerPx());
         assertEquals(4, back.frames().size());
@@ -110,12 +112,12 @@ class BodyFileTest {
     @Test
     void damagedBodyFileIsRejectedNamingFileAndLine(@TempDir Path dir) throws Exception {
         Path f = dir.resolve("a.body.txt");
-        BodyFile.write(f, sample(null, Double.NaN));
+        CentreLineFile.write(f, sample(null, Double.NaN));
         Files.writeString(f, Files.readString(f).replace("1 0.031250 loop", "1 0.031250 ok"));
-        InputException e = assertThrows(InputException.class, () -> BodyFile.read(f));
+        InputException e = assertThrows(InputException.class, () -> CentreLineFile.read(f));
         assertTrue(e.getMessage().startsWith(f + ": line "), e.getMessage());
         Files.writeString(f, "hello\n");
-        assertThrows(InputException.class, () -> BodyFile.read(f));
-        assertTrue(BodyFile.readHeader(f).isEmpty());
+        assertThrows(InputException.class, () -> CentreLineFile.read(f));
+        assertTrue(CentreLineFile.readHeader(f).isEmpty());
     }
 }

@@ -4,23 +4,24 @@ import java.io.BufferedReader;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import org.wormsim.skeleton.BodyFrame;
-import org.wormsim.skeleton.BodyRecording;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
 
+import org.wormsim.base.Box;
 import org.wormsim.base.InputException;
+import org.wormsim.base.Roi;
 import org.wormsim.base.AtomicFile;
 /**
- * Reads and writes body files ({@code *.body.txt}, docs/FORMATS.md "Body files"): {@code #} header
+ * Reads and writes centre-line files ({@code *.body.txt}, docs/FORMATS.md "Centre-line files"): {@code #} header
  * lines of {@code key: value} (source, frame size, ROI, fps, pixel size, head tag, then the
  * provenance: analyzer version and resolved settings), a column line {@code frame t status path},
  * and one line per input frame: index, timestamp, status and, when {@code ok}, the ordered pixel
@@ -30,34 +31,33 @@ import org.wormsim.base.AtomicFile;
  * When the analyzer measured the body's width near each end, a {@code widths} column (before
  * {@code path}) carries {@code first,last} in px on ok frames ({@code -} on others). Writes are atomic.
  */
-public final class BodyFile {
-    /** First line of every body file. */
+public final class CentreLineFile {
+    /** First line of every centre-line file. */
     public static final String MAGIC = "# wormsim body v1";
     public static final String SUFFIX = ".body.txt";
     static final String COLUMNS = "frame t status path";
     /** Column line of files with a stage position per frame (stage motion measured). */
     static final String COLUMNS_STAGE = "frame t status stage path";
-    /** The column lines a body file may have: with or without stage and end widths. */
+    /** The column lines a centre-line file may have: with or without stage and end widths. */
     private static final List<String> COLUMN_LINES = List.of(COLUMNS, COLUMNS_STAGE, "frame t status widths path",
             "frame t status stage widths path");
     private static final Set<String> RESERVED = Set.of("source", "frame_size", "roi", "fps", "um_per_px", "unit",
             "head_tag");
 
-    private BodyFile() {
+    private CentreLineFile() {
     }
 
-    public static void write(Path file, BodyRecording r) throws IOException {
+    public static void write(Path file, CentreLineRecording r) throws IOException {
         AtomicFile.write(file, out -> out.write(format(r).getBytes(StandardCharsets.UTF_8)));
     }
 
     /** The file's full text. */
-    public static String format(BodyRecording r) {
+    public static String format(CentreLineRecording r) {
         StringBuilder b = new StringBuilder(4096 + r.frames().size() * 64);
         b.append(MAGIC).append('\n');
         header(b, "source", r.source());
         header(b, "frame_size", r.frameWidthPx() + "x" + r.frameHeightPx());
-        int[] roi = r.roi();
-        header(b, "roi", roi[0] + "," + roi[1] + "," + roi[2] + "," + roi[3]);
+        header(b, "roi", r.roi().toString());
         header(b, "fps", Double.toString(r.fps()));
         header(b, "um_per_px", r.hasPixelSize() ? Double.toString(r.umPerPx()) : "unknown");
         header(b, "unit", "px");
@@ -69,10 +69,10 @@ public final class BodyFile {
             }
             header(b, k, e.getValue());
         }
-        boolean stage = r.frames().stream().anyMatch(BodyFrame::hasStage);
-        boolean widths = r.frames().stream().anyMatch(BodyFrame::hasEndWidths);
+        boolean stage = r.frames().stream().anyMatch(CentreLineFrame::hasStage);
+        boolean widths = r.frames().stream().anyMatch(CentreLineFrame::hasEndWidths);
         b.append(COLUMN_LINES.get((stage ? 1 : 0) + (widths ? 2 : 0))).append('\n');
-        for (BodyFrame f : r.frames()) {
+        for (CentreLineFrame f : r.frames()) {
             b.append(f.index()).append(' ');
             Decimal.append(b, f.timeS(), 6).append(' ').append(f.status().token());
             if (stage) {
@@ -142,7 +142,7 @@ public final class BodyFile {
 
     /**
      * The header's {@code key: value} lines only, in order (cheap: stops at the column line), or an
-     * empty map when the file is missing or not a body file.
+     * empty map when the file is missing or not a centre-line file.
      */
     public static Map<String, String> readHeader(Path file) {
         Map<String, String> meta = new LinkedHashMap<>();
@@ -163,8 +163,8 @@ public final class BodyFile {
         }
     }
 
-    public static BodyRecording read(Path file) {
-        try (HeaderedText t = HeaderedText.open(file, MAGIC, "body")) {
+    public static CentreLineRecording read(Path file) {
+        return HeaderedText.read(file, MAGIC, "centre-line", t -> {
             Map<String, String> meta = t.meta();
             String line = t.columns();
             boolean stage = line.contains(" stage ");
@@ -174,38 +174,29 @@ public final class BodyFile {
             }
             String source = t.require("source");
             String[] size = t.require("frame_size").split("x");
-            String[] roiS = t.require("roi").split(",");
+            String roiText = t.require("roi");
             double fps = Double.parseDouble(t.require("fps"));
             String ump = t.require("um_per_px");
             String tag = t.require("head_tag");
-            if (size.length != 2 || roiS.length != 4) {
+            Box roi = Roi.parse(roiText).box();
+            if (size.length != 2 || roi == null) {
                 throw new InputException(file + ": frame_size must be WxH and roi x,y,w,h");
-            }
-            int[] roi = new int[4];
-            for (int i = 0; i < 4; i++) {
-                roi[i] = Integer.parseInt(roiS[i].trim());
             }
             Map<String, String> prov = new LinkedHashMap<>(meta);
             prov.keySet().removeAll(RESERVED);
-            List<BodyFrame> frames = new ArrayList<>();
+            List<CentreLineFrame> frames = new ArrayList<>();
             while ((line = t.nextLine()) != null) {
                 if (!line.isEmpty()) {
                     frames.add(parseFrame(file, t.lineNo(), line, stage, widths));
                 }
             }
-            return new BodyRecording(source, Integer.parseInt(size[0]), Integer.parseInt(size[1]), roi, fps,
+            return new CentreLineRecording(source, Integer.parseInt(size[0]), Integer.parseInt(size[1]), roi, fps,
                     ump.equals("unknown") ? Double.NaN : Double.parseDouble(ump), prov, frames,
                     tag.equals("none") ? null : parseTag(tag));
-        } catch (NoSuchFileException e) {
-            throw new InputException(file + ": no such file");
-        } catch (IOException e) {
-            throw new InputException(file + ": cannot read: " + e.getMessage());
-        } catch (IllegalArgumentException e) {
-            throw new InputException(file + ": " + e.getMessage());
-        }
+        });
     }
 
-    private static BodyFrame parseFrame(Path file, int lineNo, String line, boolean stage, boolean widths) {
+    private static CentreLineFrame parseFrame(Path file, int lineNo, String line, boolean stage, boolean widths) {
         String[] c = line.split(" ");
         int first = 3 + (stage ? 1 : 0) + (widths ? 1 : 0);
         if (c.length < first) {
@@ -223,7 +214,7 @@ public final class BodyFile {
                 if (c.length != first) {
                     throw new IllegalArgumentException("a frame with status " + c[2] + " carries no path");
                 }
-                return new BodyFrame(index, t, st, null, at[0], at[1]);
+                return CentreLineFrame.without(index, t, st).withStage(at[0], at[1]);
             }
             if (c.length == first) {
                 throw new IllegalArgumentException("an ok frame needs a path");
@@ -234,7 +225,7 @@ public final class BodyFile {
                 xy[2 * (i - first)] = p[0];
                 xy[2 * (i - first) + 1] = p[1];
             }
-            return new BodyFrame(index, t, st, Spine.of(xy), at[0], at[1], w[0], w[1]);
+            return CentreLineFrame.of(index, t, Spine.of(xy)).withStage(at[0], at[1]).withEndWidths(w[0], w[1]);
         } catch (IllegalArgumentException e) {
             throw new InputException(file + ": line " + lineNo + ": " + e.getMessage());
         }

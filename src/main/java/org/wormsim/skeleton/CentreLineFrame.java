@@ -1,9 +1,10 @@
 package org.wormsim.skeleton;
 
 /**
- * One frame of a body file: the analyzer's verdict and, when {@link FrameStatus#OK}, the ordered
- * centre-line pixel path between the two ends (either end first until a head is known), and, when
- * stage motion was measured, where the frame lies on the plate.
+ * One frame of a clip's centre lines (a line of a centre-line file): the analyzer's verdict and,
+ * when {@link FrameStatus#OK}, the ordered centre-line pixel path between the two ends (either end
+ * first until a head is known), and, when stage motion was measured, where the frame lies on the
+ * plate.
  *
  * @param index frame index in the source, ≥ 0
  * @param timeS timestamp, s
@@ -16,14 +17,14 @@ package org.wormsim.skeleton;
  *     {@value #WIDTH_TO} of its length from that end), px; NaN when not measured (only ok frames have it)
  * @param lastWidthPx the same near the last end, NaN exactly when {@code firstWidthPx} is
  */
-public record BodyFrame(int index, double timeS, FrameStatus status, Spine pathPx, double stageXPx, double stageYPx,
+public record CentreLineFrame(int index, double timeS, FrameStatus status, Spine pathPx, double stageXPx, double stageYPx,
         double firstWidthPx, double lastWidthPx) {
     /** Start of the stretch near each end where the end widths are measured, fraction of the length. */
     public static final double WIDTH_FROM = 0.05;
     /** End of that stretch. */
     public static final double WIDTH_TO = 0.15;
 
-    public BodyFrame {
+    public CentreLineFrame {
         if (index < 0) {
             throw new IllegalArgumentException("frame index must be >= 0, got " + index);
         }
@@ -40,18 +41,43 @@ public record BodyFrame(int index, double timeS, FrameStatus status, Spine pathP
         }
     }
 
+    /** A frame with a centre line, without stage position or end widths. */
+    public static CentreLineFrame of(int index, double timeS, Spine pathPx) {
+        return new CentreLineFrame(index, timeS, FrameStatus.OK, pathPx);
+    }
+
+    /** A frame without a centre line: the verdict {@code status} (not ok) says why. */
+    public static CentreLineFrame without(int index, double timeS, FrameStatus status) {
+        return new CentreLineFrame(index, timeS, status, null);
+    }
+
     /** A frame without end widths. */
-    public BodyFrame(int index, double timeS, FrameStatus status, Spine pathPx, double stageXPx, double stageYPx) {
+    public CentreLineFrame(int index, double timeS, FrameStatus status, Spine pathPx, double stageXPx, double stageYPx) {
         this(index, timeS, status, pathPx, stageXPx, stageYPx, Double.NaN, Double.NaN);
     }
 
     /** A frame without a stage position. */
-    public BodyFrame(int index, double timeS, FrameStatus status, Spine pathPx) {
+    public CentreLineFrame(int index, double timeS, FrameStatus status, Spine pathPx) {
         this(index, timeS, status, pathPx, Double.NaN, Double.NaN);
     }
 
     public boolean ok() {
         return status == FrameStatus.OK;
+    }
+
+    /** This frame at plate position (x, y), px (plate = image + stage). */
+    public CentreLineFrame withStage(double xPx, double yPx) {
+        return new CentreLineFrame(index, timeS, status, pathPx, xPx, yPx, firstWidthPx, lastWidthPx);
+    }
+
+    /** This frame without a plate position. */
+    public CentreLineFrame withoutStage() {
+        return withStage(Double.NaN, Double.NaN);
+    }
+
+    /** This frame with the body's widths near the path's first and last end, px. */
+    public CentreLineFrame withEndWidths(double firstPx, double lastPx) {
+        return new CentreLineFrame(index, timeS, status, pathPx, stageXPx, stageYPx, firstPx, lastPx);
     }
 
     /** Whether the frame's position on the plate is known. */
@@ -68,16 +94,16 @@ public record BodyFrame(int index, double timeS, FrameStatus status, Spine pathP
      * The same frame with another verdict and path, keeping the stage position, and the end widths
      * when the new path has the same ends in the same order.
      */
-    public BodyFrame with(FrameStatus newStatus, Spine newPath) {
+    public CentreLineFrame with(FrameStatus newStatus, Spine newPath) {
         boolean same = newPath != null && pathPx != null && newPath.size() == pathPx.size()
                 && newPath.x(0) == pathPx.x(0) && newPath.y(0) == pathPx.y(0);
-        return same ? new BodyFrame(index, timeS, newStatus, newPath, stageXPx, stageYPx, firstWidthPx, lastWidthPx)
-                : new BodyFrame(index, timeS, newStatus, newPath, stageXPx, stageYPx);
+        return same ? new CentreLineFrame(index, timeS, newStatus, newPath, stageXPx, stageYPx, firstWidthPx, lastWidthPx)
+                : new CentreLineFrame(index, timeS, newStatus, newPath, stageXPx, stageYPx);
     }
 
     /** This frame with its path in the other order (and its end widths swapped). */
-    public BodyFrame reversed() {
-        return new BodyFrame(index, timeS, status, pathPx == null ? null : pathPx.reversed(), stageXPx, stageYPx,
+    public CentreLineFrame reversed() {
+        return new CentreLineFrame(index, timeS, status, pathPx == null ? null : pathPx.reversed(), stageXPx, stageYPx,
                 lastWidthPx, firstWidthPx);
     }
 }

@@ -1,4 +1,4 @@
-package org.wormsim.cli;
+package org.wormsim.io;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -6,22 +6,21 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
-import org.wormsim.io.BodyFile;
 import org.wormsim.base.InputException;
 
-/** Body files named on a command line: files, or folders holding {@code *.body.txt} (not recursive). */
-final class BodyInputs {
-    private BodyInputs() {
+/** Centre-line files named on a command line: files, or folders holding {@code *.body.txt} (not recursive). */
+public final class CentreLineInputs {
+    private CentreLineInputs() {
     }
 
-    static List<Path> resolve(List<Path> args) {
+    public static List<Path> resolve(List<Path> args) {
         List<Path> out = new ArrayList<>();
         for (Path a : args) {
             if (Files.isDirectory(a)) {
                 try (Stream<Path> s = Files.list(a)) {
-                    List<Path> found = s.filter(p -> p.getFileName().toString().endsWith(BodyFile.SUFFIX)).sorted().toList();
+                    List<Path> found = s.filter(p -> p.getFileName().toString().endsWith(CentreLineFile.SUFFIX)).sorted().toList();
                     if (found.isEmpty()) {
-                        throw new InputException(a + ": folder holds no body file (*" + BodyFile.SUFFIX
+                        throw new InputException(a + ": folder holds no centre-line file (*" + CentreLineFile.SUFFIX
                                 + "); make them with 'wormsim analyze'");
                     }
                     out.addAll(found);
@@ -37,9 +36,9 @@ final class BodyInputs {
         return out;
     }
 
-    /** The clip name of a body file: its file name without {@code .body.txt}. */
-    static String stem(Path bodyFile) {
-        String n = bodyFile.getFileName().toString();
-        return n.endsWith(BodyFile.SUFFIX) ? n.substring(0, n.length() - BodyFile.SUFFIX.length()) : n;
+    /** The clip name of a centre-line file: its file name without {@code .body.txt}. */
+    public static String stem(Path file) {
+        String n = file.getFileName().toString();
+        return n.endsWith(CentreLineFile.SUFFIX) ? n.substring(0, n.length() - CentreLineFile.SUFFIX.length()) : n;
     }
 }
