@@ -1,18 +1,20 @@
 package org.wormsim.cli;
 
-import com.fasterxml.jackson.databind.SerializationFeature;
+import java.io.IOException;
 import java.io.PrintWriter;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.concurrent.Callable;
 import org.wormsim.analyzer.AnalyzerConfig;
+import org.wormsim.base.InputException;
+import org.wormsim.batch.BatchFolder;
+import org.wormsim.batch.BatchItem;
+import org.wormsim.batch.BatchPlan;
 import org.wormsim.batch.BatchRunner;
 import org.wormsim.batch.BatchSummary;
-import org.wormsim.base.InputException;
-import org.wormsim.base.Json;
+import org.wormsim.clip.ClipAnalysis;
 import org.wormsim.sim.ProgressListener;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -20,13 +22,12 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /**
- * {@code wormsim analyze INPUT... --out DIR}: video files or image folders to centre-line files, WCON and
- * optional overlays (docs/ANALYZER.md). Settings: {@code resources/analyzer.json}, then {@code --config},
- * then {@code --set}, then the explicit options. One input that fails exits 2 with one line; in
- * a batch each failure is reported, the others still run, and the exit code is 1.
+ * {@code wormsim analyze INPUT... --out DIR}: video files or image folders to centre-line files,
+ * WCON and optional overlays ({@link ClipAnalysis}). One input that fails exits 2 with one line;
+ * in a batch each failure is reported, the others still run, and the exit code is 1.
  */
 @Command(name = "analyze", mixinStandardHelpOptions = true, sortOptions = false,
-        description = "Turn worm videos or image folders into centre-line files (centre-line pixel paths).")
+        description = "Turn worm videos or image folders into centre-line files (NAME.body.txt) and WCON.")
 public final class AnalyzeCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "INPUT", description = "Video files or folders of PNG/JPEG/TIFF images.")
     private List<Path> inputs;
@@ -53,36 +54,28 @@ public final class AnalyzeCommand implements Callable<Integer> {
     private CommandLine.Model.CommandSpec spec;
 
     @Override
-    public Integer call() throws Exception {
+    public Integer call() throws IOException {
         AnalyzerConfig cfg = analyzer.settings();
-        String settings = Json.mapper().writer().without(SerializationFeature.INDENT_OUTPUT).writeValueAsString(cfg);
         PrintWriter stdout = spec.commandLine().getOut();
-        PrintWriter stderr = spec.commandLine().getErr();
-        Map<String, Path> names = new HashMap<>();
-        for (Path in : inputs) {
-            Path prev = names.put(AnalyzeClip.baseName(in), in);
-            if (prev != null && !prev.toAbsolutePath().normalize().equals(in.toAbsolutePath().normalize())) {
-                throw new InputException(in + ": its outputs would overwrite those of " + prev + " (same name)");
-            }
-        }
+        ClipAnalysis.requireDistinctNames(inputs);
         if (slurm.slurm) {
             return submitToSlurm(stdout);
         }
-        AnalyzeProgress progress = new AnalyzeProgress(stderr, System.console() != null);
-        AnalyzeClip clip = new AnalyzeClip(cfg, settings, overlay, wconZip, progress);
-        if (java.nio.file.Files.exists(out) && !java.nio.file.Files.isDirectory(out)) {
+        if (Files.exists(out) && !Files.isDirectory(out)) {
             throw new InputException(out + ": --out must be a folder, this is a file");
         }
-        List<AnalyzeClip.Item> items = new ArrayList<>();
+        PrintWriter stderr = spec.commandLine().getErr();
+        ClipAnalysis analysis = new ClipAnalysis(cfg, overlay, wconZip, new AnalyzeProgress(stderr, System.console() != null));
+        List<BatchItem> items = new ArrayList<>();
         for (Path in : inputs) {
-            items.add(clip.item(in, out));
+            items.add(analysis.item(in, out));
         }
         BatchRunner runner = new BatchRunner(stdout, stderr, ProgressListener.NONE);
         BatchRunner.Mode mode = force ? BatchRunner.Mode.FORCE : BatchRunner.Mode.SKIP_DONE;
         if (items.size() == 1) {
             try {
                 runner.runSingle(items.get(0), mode);
-            } catch (java.io.IOException e) {
+            } catch (IOException e) {
                 throw new InputException(inputs.get(0) + ": cannot write outputs to " + out + ": " + e.getMessage(), e);
             }
             return 0;
@@ -93,17 +86,17 @@ public final class AnalyzeCommand implements Callable<Integer> {
     }
 
     /** One item per clip, each {@code analyze CLIP --out DIR} with the options given, as one SLURM array. */
-    private int submitToSlurm(PrintWriter stdout) throws java.io.IOException {
+    private int submitToSlurm(PrintWriter stdout) throws IOException {
         java.util.Set<String> ids = SlurmSubmission.ids();
-        List<org.wormsim.batch.BatchPlan.PlanItem> items = new ArrayList<>();
+        List<BatchPlan.PlanItem> items = new ArrayList<>();
         for (Path in : inputs) {
             List<String> args = new ArrayList<>(List.of("analyze", in.toString(), "--out", out.toString()));
             args.addAll(CommandArgs.given(spec, CommandArgs.BATCH));
             if (force) {
                 args.add("--force");
             }
-            items.add(new org.wormsim.batch.BatchPlan.PlanItem(SlurmSubmission.itemId(AnalyzeClip.baseName(in), ids), args, ""));
+            items.add(new BatchPlan.PlanItem(SlurmSubmission.itemId(ClipAnalysis.baseName(in), ids), args, ""));
         }
-        return SlurmSubmission.submit(out, "analyze", items, org.wormsim.batch.BatchFolder.Start.FORCE, slurm, stdout);
+        return SlurmSubmission.submit(out, "analyze", items, BatchFolder.Start.FORCE, slurm, stdout);
     }
 }

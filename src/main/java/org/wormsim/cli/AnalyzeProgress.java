@@ -1,13 +1,14 @@
 package org.wormsim.cli;
 
 import java.io.PrintWriter;
+import org.wormsim.clip.ClipProgress;
 
 /**
  * A one-line progress bar for {@code wormsim analyze}: clip, bar, frames done, frames/s and time
  * left, redrawn at most five times a second with a carriage return. Silent when disabled (output
  * is not a terminal), so logs and tests see only the final summary.
  */
-final class AnalyzeProgress {
+final class AnalyzeProgress implements ClipProgress {
     private static final long REDRAW_NS = 200_000_000L;
     private final PrintWriter out;
     private final boolean enabled;
@@ -22,7 +23,8 @@ final class AnalyzeProgress {
         this.enabled = enabled;
     }
 
-    void start(String clipName, int expectedFrames) {
+    @Override
+    public void start(String clipName, int expectedFrames) {
         clip = clipName;
         expected = expectedFrames;
         done = 0;
@@ -30,7 +32,8 @@ final class AnalyzeProgress {
         lastDrawNs = 0;
     }
 
-    void advance() {
+    @Override
+    public void advance() {
         done++;
         long now = System.nanoTime();
         if (enabled && now - lastDrawNs >= REDRAW_NS) {
@@ -39,7 +42,8 @@ final class AnalyzeProgress {
         }
     }
 
-    void finish() {
+    @Override
+    public void finish() {
         if (enabled) {
             draw(System.nanoTime());
             out.print('\n');

@@ -15,6 +15,8 @@ import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Parameters;
 
+import org.wormsim.clip.ClipProgress;
+import org.wormsim.clip.FramePipeline;
 /**
  * {@code wormsim bench analyze CLIP}: frames/s of decoding alone and of the whole pipeline (decode,
  * prepare and analysis threads, no files written) on the same clip in one run. First one decoding pass
@@ -48,7 +50,7 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
             FrameAnalyzer a = new FrameAnalyzer(cfg, src.roi());
             long t = System.nanoTime();
             long c = cpuNs();
-            List<CentreLineFrame> frames = AnalyzeRunner.run(src, a, (fr, an) -> { }, new AnalyzeProgress(out, false));
+            List<CentreLineFrame> frames = FramePipeline.run(src, a, (fr, an) -> { }, ClipProgress.NONE);
             return new Pass(frames.size(), frames.stream().filter(CentreLineFrame::ok).count(), (System.nanoTime() - t) / 1e9,
                     (cpuNs() - c) / 1e9);
         }

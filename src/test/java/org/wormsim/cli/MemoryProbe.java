@@ -12,6 +12,7 @@ import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.analyzer.NativeMemory;
 import org.wormsim.video.FrameSource;
 
+import org.wormsim.clip.FramePipeline;
 /**
  * Run in a child JVM by {@link LongClipMemoryTest}: analyses CLIP with the default pipeline (decode
  * thread, analysis thread, as {@code analyze}) and prints the process's resident memory (VmRSS, kB)
@@ -28,7 +29,7 @@ public final class MemoryProbe {
         int[] n = {0};
         try (FrameSource src = FrameSource.open(Path.of(args[0]), Roi.WHOLE_FRAME, 25, FrameRange.ALL)) {
             FrameAnalyzer a = new FrameAnalyzer(cfg, src.roi());
-            AnalyzeRunner.run(src, a, (f, r) -> {
+            FramePipeline.run(src, a, (f, r) -> {
                 if (++n[0] % 500 == 0) {
                     out.println(n[0] + " " + rssKb());
                 }

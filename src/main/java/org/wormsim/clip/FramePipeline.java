@@ -1,4 +1,4 @@
-package org.wormsim.cli;
+package org.wormsim.clip;
 
 import java.io.IOException;
 import java.util.ArrayList;
@@ -21,21 +21,21 @@ import org.wormsim.video.SourceFrame;
  * and is rethrown on the calling thread; nothing is left running, and prepared frames still queued
  * are closed.
  */
-final class AnalyzeRunner {
+public final class FramePipeline {
     private static final int QUEUE = 8;
     private static final Object END = new Object();
 
     /** Receives every frame with its analysis (null when the frame failed to decode). */
     @FunctionalInterface
-    interface Sink {
+    public interface Sink {
         void accept(SourceFrame frame, FrameAnalysis analysis) throws IOException;
     }
 
-    private AnalyzeRunner() {
+    private FramePipeline() {
     }
 
     /** Every frame of the source as a centre-line frame, in order, without stage positions. */
-    static List<CentreLineFrame> run(FrameSource src, FrameAnalyzer analyzer, Sink sink, AnalyzeProgress progress)
+    public static List<CentreLineFrame> run(FrameSource src, FrameAnalyzer analyzer, Sink sink, ClipProgress progress)
             throws IOException {
         return run(src, analyzer, null, sink, progress);
     }
@@ -46,7 +46,7 @@ final class AnalyzeRunner {
      * to decode have none.
      */
     static List<CentreLineFrame> run(FrameSource src, FrameAnalyzer analyzer, StageTracking stage, Sink sink,
-            AnalyzeProgress progress) throws IOException {
+            ClipProgress progress) throws IOException {
         BlockingQueue<Object> decoded = new ArrayBlockingQueue<>(QUEUE);
         BlockingQueue<Object> q = new ArrayBlockingQueue<>(QUEUE);
         Stop stop = new Stop();

@@ -1,4 +1,4 @@
-package org.wormsim.cli;
+package org.wormsim.clip;
 
 import org.wormsim.base.FrameRange;
 import org.wormsim.base.Roi;
@@ -9,7 +9,6 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
-import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -25,19 +24,19 @@ import org.wormsim.video.SourceFrame;
  * The three-thread clip run (decode, prepare, analyse) gives exactly what one thread analysing the
  * frames in order gives, and a failure in the analysing thread stops the other two.
  */
-class AnalyzeRunnerTest {
+class FramePipelineTest {
     private static final Path CLIP = Path.of("data/tierpsy-lowres/test.avi");
     private static final AnalyzerConfig CFG = AnalyzerConfig.loader().load(null, List.of());
 
-    private static AnalyzeProgress quiet() {
-        return new AnalyzeProgress(new PrintWriter(PrintWriter.nullWriter()), false);
+    private static ClipProgress quiet() {
+        return ClipProgress.NONE;
     }
 
     @Test
     void threeThreadsGiveTheSameFramesAsOneThreadInOrder() throws IOException {
         List<CentreLineFrame> piped;
         try (FrameSource src = FrameSource.open(CLIP, Roi.WHOLE_FRAME, Double.NaN, FrameRange.ALL)) {
-            piped = AnalyzeRunner.run(src, new FrameAnalyzer(CFG, src.roi()), (f, a) -> { },
+            piped = FramePipeline.run(src, new FrameAnalyzer(CFG, src.roi()), (f, a) -> { },
                     quiet());
         }
         List<FrameAnalysis> sequential = new ArrayList<>();
@@ -68,7 +67,7 @@ class AnalyzeRunnerTest {
         IOException e = assertThrows(IOException.class, () -> {
             try (FrameSource src = FrameSource.open(CLIP, Roi.WHOLE_FRAME, Double.NaN, FrameRange.ALL)) {
                 int[] n = {0};
-                AnalyzeRunner.run(src, new FrameAnalyzer(CFG, src.roi()), (f, a) -> {
+                FramePipeline.run(src, new FrameAnalyzer(CFG, src.roi()), (f, a) -> {
                     if (++n[0] == 5) {
                         throw new IOException("disk full");
                     }

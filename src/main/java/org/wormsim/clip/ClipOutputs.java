@@ -1,0 +1,128 @@
+package org.wormsim.clip;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.attribute.FileTime;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.stream.Stream;
+import org.wormsim.base.Version;
+import org.wormsim.io.CentreLineFile;
+import org.wormsim.io.Wcon;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
+import org.wormsim.skeleton.LengthUnit;
+import org.wormsim.skeleton.SkeletonFrame;
+
+/**
+ * The output files of one analysed clip in its output folder: {@code NAME.body.txt} (the
+ * centre-line file), {@code NAME.wcon} (or {@code NAME.wcon.zip}) and, on request, an overlay
+ * ({@code NAME.overlay.avi} for videos, {@code NAME.overlay/} of PNGs for image folders).
+ *
+ * @param input the clip: a video file or an image folder
+ * @param outDir the output folder
+ * @param overlay whether an overlay is written
+ * @param wconZip whether the WCON is zipped
+ */
+record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip) {
+    /** Output base name of an input: its file name without extension (a folder's own name). */
+    static String baseName(Path input) {
+        Path fn = input.toAbsolutePath().normalize().getFileName();
+        String n = fn == null ? "input" : fn.toString();
+        int dot = n.lastIndexOf('.');
+        return !Files.isDirectory(input) && dot > 0 ? n.substring(0, dot) : n;
+    }
+
+    String name() {
+        return baseName(input);
+    }
+
+    Path centreLineFile() {
+        return outDir.resolve(name() + CentreLineFile.SUFFIX);
+    }
+
+    Path wcon() {
+        return outDir.resolve(Wcon.fileName(name(), wconZip));
+    }
+
+    Path overlayPath() {
+        return outDir.resolve(name() + (imageFolder() ? ".overlay" : ".overlay.avi"));
+    }
+
+    /** Whether the clip is a folder of images (its overlay is a folder of PNGs). */
+    boolean imageFolder() {
+        return Files.isDirectory(input);
+    }
+
+    /** Deletes temporary outputs of this clip left by an interrupted earlier run (hidden {@code .NAME.*} files). */
+    void removeLeftovers() throws IOException {
+        if (!Files.isDirectory(outDir)) {
+            return;
+        }
+        String prefix = "." + name() + ".";
+        try (Stream<Path> s = Files.list(outDir)) {
+            for (Path p : s.filter(p -> p.getFileName().toString().startsWith(prefix)).toList()) {
+                if (Files.isDirectory(p)) {
+                    try (Stream<Path> w = Files.walk(p)) {
+                        for (Path q : w.sorted(Comparator.reverseOrder()).toList()) {
+                            Files.deleteIfExists(q);
+                        }
+                    }
+                } else {
+                    Files.deleteIfExists(p);
+                }
+            }
+        }
+    }
+
+    /**
+     * True when the clip's centre-line file is newer than the input and records {@code settingsJson}
+     * and this analyzer's version, and its WCON (and overlay, if asked for) exist.
+     */
+    boolean upToDate(String settingsJson) throws IOException {
+        Path lines = centreLineFile();
+        if (!Files.isRegularFile(lines) || !Files.exists(wcon()) || (overlay && !Files.exists(overlayPath()))
+                || !Files.exists(input)) {
+            return false;
+        }
+        Map<String, String> h = CentreLineFile.readHeader(lines);
+        if (!settingsJson.equals(h.get("settings")) || !("wormsim " + Version.get()).equals(h.get("analyzer"))) {
+            return false;
+        }
+        FileTime made = Files.getLastModifiedTime(lines);
+        return newest(input).compareTo(made) < 0;
+    }
+
+    private static FileTime newest(Path input) throws IOException {
+        FileTime t = Files.getLastModifiedTime(input);
+        if (Files.isDirectory(input)) {
+            try (Stream<Path> s = Files.list(input)) {
+                for (Path p : s.toList()) {
+                    FileTime pt = Files.getLastModifiedTime(p);
+                    if (pt.compareTo(t) > 0) {
+                        t = pt;
+                    }
+                }
+            }
+        }
+        return t;
+    }
+
+    /** Writes the clip's centre lines as WCON: in µm when the pixel size is known, else in pixels. */
+    void writeWcon(CentreLineRecording rec) throws IOException {
+        boolean um = rec.hasPixelSize();
+        List<SkeletonFrame> sf = new ArrayList<>(rec.frames().size());
+        for (CentreLineFrame f : rec.frames()) {
+            sf.add(new SkeletonFrame(f.index(), f.timeS(), f.status(),
+                    f.ok() ? (um ? f.pathPx().scaled(rec.umPerPx()) : f.pathPx()) : null));
+        }
+        Map<String, String> prov = new LinkedHashMap<>(rec.provenance());
+        prov.put("source", rec.source());
+        prov.put("units_note", um ? "um, from um_per_px " + rec.umPerPx() : "pixels: no pixel size was given");
+        Wcon.writeFrames(wcon(), um ? LengthUnit.UM : LengthUnit.PX, rec.fps(), "pixel_path", prov, sf, Wcon.Head.UNKNOWN);
+    }
+}
