@@ -2,35 +2,23 @@ package org.wormsim.cli;
 
 import org.wormsim.io.ModelConfigs;
 
-import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.io.PrintWriter;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.EnumMap;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 import java.util.concurrent.Callable;
-import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.TimeUnit;
 import org.wormsim.fit.Evaluator;
-import org.wormsim.fit.Feature;
-import org.wormsim.fit.FitReportData;
+import org.wormsim.base.ExitCode;
 import org.wormsim.fit.FitRun;
+import org.wormsim.fit.FitSession;
 import org.wormsim.fit.FreeParameter;
 import org.wormsim.fit.Objective;
 import org.wormsim.fit.ParameterSpace;
 import org.wormsim.fit.Target;
 import org.wormsim.fit.Targets;
-import org.wormsim.base.AtomicFile;
-import org.wormsim.base.InputException;
-import org.wormsim.base.Json;
-import org.wormsim.sim.RunOutput;
 import picocli.CommandLine;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
@@ -105,11 +93,8 @@ public final class FitCommand implements Callable<Integer> {
             description = "Initial CMA-ES step, as a fraction of each parameter's range (default ${DEFAULT-VALUE}).")
     private double sigma;
 
-    @Option(names = "--resume", description = "Continue the fit in --out from its evaluations.csv.")
-    private boolean resume;
-
-    @Option(names = "--force", description = "Write into a non-empty --out, replacing its files.")
-    private boolean force;
+    @CommandLine.Mixin
+    private ResumeOptions folder = new ResumeOptions();
 
     @CommandLine.Mixin
     private ModelOptions model = new ModelOptions();
@@ -123,7 +108,6 @@ public final class FitCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         PrintWriter o = spec.commandLine().getOut();
-        PrintWriter err = spec.commandLine().getErr();
         if (slurm.slurm) {
             return submitToSlurm(o);
         }
@@ -133,74 +117,27 @@ public final class FitCommand implements Callable<Integer> {
         }
         ObjectNode base = model.tree();
         ModelConfigs.loader().bind(base);
-        ParameterSpace space = new ParameterSpace(base, freeParameters());
-        Objective objective = new Objective(weightMap());
-        if (!objective.hasTerms(ts)) {
-            throw new InputException("--target: no target offers a feature of positive weight");
-        }
-        Evaluator evaluator = new Evaluator(space, ts, objective, new Evaluator.RunLength(seconds, warmup));
+        var env = model.load().environment();
+        List<FreeParameter> defaults = noDefaults ? null
+                : ParameterSpace.defaults(ModelConfigs.defaults(), env.law(), env.immersed());
+        ParameterSpace space = new ParameterSpace(base, ParameterSpace.choose(defaults,
+                free.stream().map(FreeParameter::parse).toList(), fix));
+        Evaluator evaluator = new Evaluator(space, ts, new Objective(Objective.weights(weights)),
+                new Evaluator.RunLength(seconds, warmup));
         FitRun.Settings settings = new FitRun.Settings(evaluations, minutes, seed,
                 threads == null ? Runtime.getRuntime().availableProcessors() : threads, sigma);
-        ObjectNode settingsJson = settingsJson(ts, space, objective);
-        prepareOut(settingsJson);
-        for (Target t : ts) {
-            o.println("target " + t.name() + ": " + t.description());
-            o.println("  uses " + String.join(", ", t.goals().keySet().stream().map(Feature::shortName).toList())
-                    + (t.unusable().isEmpty() ? "" : "; not " + describe(t.unusable())));
-        }
+        FitSession session = new FitSession(evaluator, settings, model.describe(), out);
+        session.prepare(folder.resume(), folder.force());
+        session.targetLines().forEach(o::println);
         o.flush();
-        FitRun run = new FitRun(evaluator, settings, out, settingsJson);
-        // Ctrl-C: stop after the generation under way, write the report and fit.json, then let the JVM exit
-        CountDownLatch finished = new CountDownLatch(1);
-        Thread hook = new Thread(() -> {
-            run.interrupt();
-            try {
-                finished.await(2, TimeUnit.MINUTES);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-            }
-        }, "wormsim-fit-interrupt");
-        Runtime.getRuntime().addShutdownHook(hook);
-        try {
-            long t0 = System.nanoTime();
-            FitRun.Result r;
-            try (ProgressBar bar = ProgressBar.onTerminal(err, "fit")) {
-                r = run.run(resume, (done, budget, evals, best) -> bar.progress(done / (double) budget,
-                        String.format(Locale.ROOT, "best J %.4g, %d runs", best, evals)));
-            }
-            double wallS = (System.nanoTime() - t0) / 1e9;
-            FitReportData report = FitReportData.of(evaluator, r);
-            ObjectNode fitJson = settingsJson.deepCopy();
-            ObjectNode res = fitJson.putObject("result");
-            res.put("objective", r.best().score().value());
-            res.put("evaluations", r.evaluations());
-            res.put("objectiveCalls", r.calls());
-            res.put("stoppedEarly", r.stopped());
-            res.put("wallSeconds", Math.round(wallS * 10) / 10.0);
-            res.put("evaluationsPerMinute", Math.round(r.evaluations() * 60 / wallS));
-            res.set("features", report.featuresJson());
-            ObjectNode fittedValues = res.putObject("parameters");
-            r.best().values().forEach(fittedValues::put);
-            AtomicFile.writeJson(out.resolve("fit.json"), fitJson);
-            if (run.interrupted()) {
-                // the JVM is shutting down: no plots (AWT cannot start now); --resume finishes the fit
-                o.print(report.summaryText(out, wallS));
-                o.println("  interrupted: no report; --resume continues the fit");
-                o.flush();
-                return 1;
-            }
-            report.write(out.resolve("report"), wallS);
-            o.print(report.summaryText(out, wallS));
-            o.flush();
-            return 0;
-        } finally {
-            finished.countDown();
-            try {
-                Runtime.getRuntime().removeShutdownHook(hook);
-            } catch (IllegalStateException shuttingDown) {
-                // the JVM is exiting: the hook is running and now returns
-            }
+        FitSession.Outcome r;
+        try (ProgressBar bar = ProgressBar.onTerminal(spec.commandLine().getErr(), "fit")) {
+            r = session.run(folder.resume(), (done, budget, evals, best) -> bar.progress(done / (double) budget,
+                    String.format(Locale.ROOT, "best J %.4g, %d runs", best, evals)));
         }
+        o.print(r.summary());
+        o.flush();
+        return r.interrupted() ? ExitCode.PARTIAL.code() : 0;
     }
 
     /**
@@ -208,9 +145,6 @@ public final class FitCommand implements Callable<Integer> {
      * --motion, --id), each {@code DIR/NAME/} a fit folder, as one array job; {@code fits.csv} merges.
      */
     private int submitToSlurm(PrintWriter o) throws IOException {
-        if (resume && force) {
-            throw new InputException("--resume and --force: choose one");
-        }
         java.util.Set<String> ids = SlurmSubmission.ids();
         List<org.wormsim.batch.BatchPlan.PlanItem> items = new ArrayList<>();
         for (TargetArg a : targets) {
@@ -232,119 +166,6 @@ public final class FitCommand implements Callable<Integer> {
             args.addAll(List.of("--out", org.wormsim.batch.CommandItem.staging(out, id).toString()));
             items.add(new org.wormsim.batch.BatchPlan.PlanItem(id, args, id));
         }
-        return SlurmSubmission.submit(out, "fit", items, force ? org.wormsim.batch.BatchFolder.Start.FORCE
-                : resume ? org.wormsim.batch.BatchFolder.Start.RESUME : org.wormsim.batch.BatchFolder.Start.FRESH, slurm, o);
-    }
-
-    private List<FreeParameter> freeParameters() {
-        Map<String, FreeParameter> m = new LinkedHashMap<>();
-        if (!noDefaults) {
-            var env = model.load().environment();
-            for (FreeParameter p : ParameterSpace.defaults(ModelConfigs.defaults(), env.law(), env.immersed())) {
-                m.put(p.key(), p);
-            }
-        }
-        for (String f : free) {
-            FreeParameter p = FreeParameter.parse(f);
-            if (p.key().equals("cpg.intervalMs")) {
-                m.remove(ParameterSpace.PERIOD);
-            }
-            m.put(p.key(), p);
-        }
-        for (String k : fix) {
-            if (m.remove(k) == null) {
-                throw new InputException("--fix " + k + ": not a free parameter (free: " + String.join(", ", m.keySet()) + ")");
-            }
-        }
-        return new ArrayList<>(m.values());
-    }
-
-    private Map<Feature, Double> weightMap() {
-        Map<Feature, Double> w = new EnumMap<>(Objective.defaultWeights());
-        for (String s : weights) {
-            int eq = s.indexOf('=');
-            Feature f = eq > 0 ? Feature.named(s.substring(0, eq).trim()) : null;
-            if (f == null) {
-                throw new InputException("--weight " + s + ": expected FEATURE=W with FEATURE one of frequency, wavelength,"
-                        + " amplitude, speed, bend, angvel");
-            }
-            try {
-                double v = Double.parseDouble(s.substring(eq + 1).trim());
-                if (!(v >= 0) || Double.isInfinite(v)) {
-                    throw new NumberFormatException();
-                }
-                w.put(f, v);
-            } catch (NumberFormatException e) {
-                throw new InputException("--weight " + s + ": the weight must be a number >= 0");
-            }
-        }
-        return w;
-    }
-
-    /**
-     * Prepares {@code --out} and writes the fit's settings into {@code fit.json} (the result is
-     * added at the end). With {@code --resume} the settings must be those the log was made with,
-     * but for the budget: the cached objective values are only valid for the same fit.
-     */
-    private void prepareOut(ObjectNode settings) throws IOException {
-        Path fitJson = out.resolve("fit.json");
-        if (resume) {
-            if (!Files.isRegularFile(out.resolve(FitRun.EVALUATIONS)) || !Files.isRegularFile(fitJson)) {
-                throw new InputException("--resume: " + out + " holds no fit to resume (evaluations.csv and fit.json)");
-            }
-            JsonNode before = Json.mapper().readTree(Files.readString(fitJson));
-            JsonNode now = Json.mapper().readTree(Json.mapper().writeValueAsString(settings));
-            for (String key : new String[] {"model", "settings", "free", "weights", "targets"}) {
-                JsonNode a = before.path(key).deepCopy();
-                JsonNode b = now.path(key).deepCopy();
-                if (a instanceof ObjectNode x && b instanceof ObjectNode y) {
-                    x.remove("evaluations");
-                    y.remove("evaluations");
-                }
-                if (!a.equals(b)) {
-                    throw new InputException("--resume: " + key + " differ from those of the fit in " + out
-                            + " (" + fitJson + "); only --evaluations, --minutes and --threads may change");
-                }
-            }
-            return;
-        }
-        RunOutput.prepare(out, force);
-        AtomicFile.writeJson(fitJson, settings);
-    }
-
-    private ObjectNode settingsJson(List<Target> ts, ParameterSpace space, Objective objective) {
-        ObjectNode n = FitRun.provenance();
-        n.put("model", model.describe());
-        ObjectNode s = n.putObject("settings");
-        s.put("evaluations", evaluations);
-        s.put("seed", seed);
-        s.put("sigma", sigma);
-        s.put("seconds", seconds);
-        s.put("warmupS", warmup);
-        ArrayNode fr = n.putArray("free");
-        for (FreeParameter p : space.parameters()) {
-            fr.add(p.toString());
-        }
-        ObjectNode w = n.putObject("weights");
-        for (Feature f : Feature.values()) {
-            w.put(f.shortName(), objective.weight(f));
-        }
-        ArrayNode tj = n.putArray("targets");
-        for (Target t : ts) {
-            ObjectNode x = tj.addObject();
-            x.put("name", t.name());
-            x.put("description", t.description());
-            ArrayNode uses = x.putArray("uses");
-            t.goals().forEach((f, g) -> uses.add(f.shortName() + " (scale: " + g.basis() + ")"));
-            ObjectNode not = x.putObject("notUsed");
-            t.unusable().forEach((f, why) -> not.put(f.shortName(), why));
-        }
-        return n;
-    }
-
-    private static String describe(Map<Feature, String> unusable) {
-        List<String> s = new ArrayList<>();
-        unusable.forEach((f, why) -> s.add(f.shortName() + " (" + why + ")"));
-        return String.join("; ", s);
+        return SlurmSubmission.submit(out, "fit", items, folder.start(), slurm, o);
     }
 }

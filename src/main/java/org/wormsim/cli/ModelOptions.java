@@ -1,32 +1,25 @@
 package org.wormsim.cli;
 
-import org.wormsim.io.ModelConfigs;
-
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.wormsim.base.InputException;
+import org.wormsim.base.Json;
+import org.wormsim.io.ModelConfigs;
+import org.wormsim.model.ControllerKind;
+import org.wormsim.model.Engine;
+import org.wormsim.model.MediumChoice;
 import org.wormsim.model.WormConfig;
 import picocli.CommandLine.Option;
 
 /**
  * The model options every command that builds a worm shares: the embedded defaults
  * ({@code resources/model.json}), then {@code --preset}, then {@code --engine} (its engine, step and
- * control interval), then {@code --config}, then {@code --medium} and {@code --controller}, then each
- * {@code --set}.
+ * control interval), then {@code --config}, then {@code --medium} and {@code --controller} as typed
+ * overrides, then each {@code --set}.
  */
 final class ModelOptions {
-    /** The engines a user picks by name; each brings its measured numerics ({@code resources/engines/}). */
-    enum EngineChoice {
-        planar, ode
-    }
-
-    /** The controllers a user picks by name (config key {@code controller.kind}). */
-    enum ControllerName {
-        cpg, proprioceptive
-    }
-
     @Option(names = "--preset", paramLabel = "NAME",
             description = "Start from a shipped preset: paper (the original model: Coulomb friction), n2-agar "
                     + "(the paper's worm fitted to real N2 worms) or swim-crawl (a ten times more resistive agar film, "
@@ -36,7 +29,7 @@ final class ModelOptions {
     @Option(names = "--engine", paramLabel = "ENGINE",
             description = "planar (default: fast, in the agar plane) or ode (full 3D on ode4j: lifting, rolling), "
                     + "each with its measured step; --set numerics.stepMs=... still overrides it.")
-    private EngineChoice engine;
+    private Engine engine;
 
     @Option(names = "--medium", paramLabel = "MEDIUM",
             description = "agar (default: on the agar plane), water (swimming in water, 1 mPa·s) or fluid:ETA "
@@ -46,7 +39,7 @@ final class ModelOptions {
     @Option(names = "--controller", paramLabel = "KIND",
             description = "cpg (default: the clock-driven pattern generator) or proprioceptive (the rhythm from "
                     + "the body's own bending); sets controller.kind.")
-    private ControllerName controller;
+    private ControllerKind controller;
 
     @Option(names = "--config", paramLabel = "FILE", description = "JSON file overriding any subset of the model.")
     private Path config;
@@ -58,41 +51,29 @@ final class ModelOptions {
         return ModelConfigs.loader().bind(tree());
     }
 
-    /** The merged model tree before binding (a fit's base). */
+    /** The merged model tree before binding (a fit's or a sweep's base). */
     ObjectNode tree() {
-        List<String> all = new ArrayList<>(mediumSets(medium));
-        if (controller != null) {
-            all.add("controller.kind=" + controller.name());
+        ModelConfigs.Loader loader = ModelConfigs.loader();
+        ObjectNode t = loader.tree(preset, engine, config, List.of());
+        if (medium != null || controller != null) {
+            WormConfig c = loader.bind(t);
+            if (medium != null) {
+                c = c.withEnvironment(medium().applyTo(c.environment()));
+            }
+            if (controller != null) {
+                c = c.withController(c.controller().withKind(controller));
+            }
+            t = Json.mapper().valueToTree(c);
         }
-        all.addAll(sets);
-        return ModelConfigs.loader().tree(preset, engine == null ? null : engine.name(), config, all);
+        return loader.tree(List.of(t), null, sets);
     }
 
-    /** The model keys {@code --medium} stands for. */
-    static List<String> mediumSets(String medium) {
-        if (medium == null) {
-            return List.of();
+    private MediumChoice medium() {
+        try {
+            return MediumChoice.parse(medium);
+        } catch (IllegalArgumentException e) {
+            throw new InputException("--medium " + medium + ": " + e.getMessage());
         }
-        if (medium.equals("agar")) {
-            return List.of("environment.medium=AGAR");
-        }
-        if (medium.equals("water")) {
-            return List.of("environment.medium=FLUID", "environment.fluid.viscosityMPaS=1");
-        }
-        if (medium.startsWith("fluid:")) {
-            String eta = medium.substring("fluid:".length());
-            double v;
-            try {
-                v = Double.parseDouble(eta);
-            } catch (NumberFormatException e) {
-                v = Double.NaN;
-            }
-            if (!(v > 0) || Double.isInfinite(v)) {
-                throw new InputException("--medium " + medium + ": the viscosity must be a number > 0 (mPa·s)");
-            }
-            return List.of("environment.medium=FLUID", "environment.fluid.viscosityMPaS=" + eta);
-        }
-        throw new InputException("--medium " + medium + ": expected agar, water or fluid:ETA (ETA in mPa·s)");
     }
 
     /**
@@ -106,11 +87,6 @@ final class ModelOptions {
         return this;
     }
 
-    /** Adds one {@code key=value} after the user's (e.g. an engine chosen by its own option). */
-    void set(String assignment) {
-        sets.add(assignment);
-    }
-
     /** The options as given, for provenance. */
     String describe() {
         StringBuilder b = new StringBuilder();
@@ -118,7 +94,7 @@ final class ModelOptions {
             b.append("--preset ").append(preset);
         }
         if (engine != null) {
-            b.append(b.length() > 0 ? " " : "").append("--engine ").append(engine);
+            b.append(b.length() > 0 ? " " : "").append("--engine ").append(engine.userName());
         }
         if (config != null) {
             b.append(b.length() > 0 ? " " : "").append("--config ").append(config);
@@ -127,7 +103,7 @@ final class ModelOptions {
             b.append(b.length() > 0 ? " " : "").append("--medium ").append(medium);
         }
         if (controller != null) {
-            b.append(b.length() > 0 ? " " : "").append("--controller ").append(controller);
+            b.append(b.length() > 0 ? " " : "").append("--controller ").append(controller.name().toLowerCase(java.util.Locale.ROOT));
         }
         for (String s : sets) {
             b.append(b.length() > 0 ? " " : "").append("--set ").append(s);

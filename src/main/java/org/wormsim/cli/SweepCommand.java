@@ -40,11 +40,8 @@ public final class SweepCommand implements Callable<Integer> {
     @Option(names = "--threads", paramLabel = "N", description = "Runs in parallel here (default: all cores). Outputs do not depend on it.")
     private Integer threads;
 
-    @Option(names = "--resume", description = "Run only the runs of the sweep in --out that are missing or failed.")
-    private boolean resume;
-
-    @Option(names = "--force", description = "Redo every run, replacing what --out holds.")
-    private boolean force;
+    @CommandLine.Mixin
+    private ResumeOptions folder = new ResumeOptions();
 
     @CommandLine.Mixin
     private ModelOptions model = new ModelOptions();
@@ -57,9 +54,6 @@ public final class SweepCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        if (resume && force) {
-            throw new InputException("--resume and --force: choose one");
-        }
         int n = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
         if (n < 1) {
             throw new InputException("--threads: must be >= 1, got " + n);
@@ -73,16 +67,15 @@ public final class SweepCommand implements Callable<Integer> {
         if (slurm.slurm) {
             Slurm.requireInstalled();
         }
-        BatchFolder.prepare(out, plan, force ? BatchFolder.Start.FORCE
-                : resume ? BatchFolder.Start.RESUME : BatchFolder.Start.FRESH);
-        planned.writeInputs(out, force);
+        BatchFolder.prepare(out, plan, folder.start());
+        planned.writeInputs(out, folder.force());
         PrintWriter o = spec.commandLine().getOut();
         if (slurm.slurm) {
-            return SlurmSubmission.run(out, plan, force, slurm, slurmOptions, o);
+            return SlurmSubmission.run(out, plan, folder.force(), slurm, slurmOptions, o);
         }
         BatchSummary s;
         try (ProgressBar bar = ProgressBar.onTerminal(spec.commandLine().getErr(), "sweep")) {
-            s = BatchFolder.runHere(out, plan, BatchFolder.pending(out, plan, force), WormsimCommand::runInProcess, n,
+            s = BatchFolder.runHere(out, plan, BatchFolder.pending(out, plan, folder.force()), WormsimCommand::runInProcess, n,
                     "runs", o, spec.commandLine().getErr(), f -> {
                         synchronized (bar) {
                             bar.progress(f);

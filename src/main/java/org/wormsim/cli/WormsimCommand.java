@@ -3,6 +3,7 @@ package org.wormsim.cli;
 import java.io.PrintWriter;
 import org.wormsim.base.ExitCode;
 import org.wormsim.base.UserException;
+import org.wormsim.model.Engine;
 import org.wormsim.base.Version;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -28,6 +29,13 @@ public final class WormsimCommand implements Runnable {
     public static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new WormsimCommand());
         cl.setCaseInsensitiveEnumValuesAllowed(true);
+        cl.registerConverter(Engine.class, s -> {
+            try {
+                return Engine.named(s);
+            } catch (IllegalArgumentException e) {
+                throw new CommandLine.TypeConversionException(e.getMessage());
+            }
+        });
         cl.setExecutionExceptionHandler(WormsimCommand::handle);
         cl.setParameterExceptionHandler((ex, args) -> {
             PrintWriter err = ex.getCommandLine().getErr();

@@ -79,6 +79,11 @@ public final class Evaluator {
         return objective;
     }
 
+    /** How long each evaluation's run is and what it leaves unmeasured. */
+    public RunLength length() {
+        return length;
+    }
+
     public Evaluation evaluate(double[] point) {
         Map<String, Double> values = space.values(point);
         WormConfig cfg;

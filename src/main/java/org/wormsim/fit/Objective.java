@@ -5,6 +5,7 @@ import java.util.EnumMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import org.wormsim.base.InputException;
 
 /**
  * The fit's objective (docs/FIT.md): for every usable feature f of every target t, the mean over
@@ -30,6 +31,33 @@ public final class Objective {
         Map<Feature, Double> w = new EnumMap<>(Feature.class);
         for (Feature f : Feature.values()) {
             w.put(f, f == Feature.ANGULAR_VELOCITY ? 0.25 : 1.0);
+        }
+        return w;
+    }
+
+    /**
+     * The default weights with each {@code FEATURE=W} of {@code specs} applied ({@code --weight}).
+     *
+     * @throws InputException naming the spec that is not a feature and a weight ≥ 0
+     */
+    public static Map<Feature, Double> weights(List<String> specs) {
+        Map<Feature, Double> w = new EnumMap<>(defaultWeights());
+        for (String s : specs) {
+            int eq = s.indexOf('=');
+            Feature f = eq > 0 ? Feature.named(s.substring(0, eq).trim()) : null;
+            if (f == null) {
+                throw new InputException("--weight " + s + ": expected FEATURE=W with FEATURE one of frequency, wavelength,"
+                        + " amplitude, speed, bend, angvel");
+            }
+            try {
+                double v = Double.parseDouble(s.substring(eq + 1).trim());
+                if (!(v >= 0) || Double.isInfinite(v)) {
+                    throw new NumberFormatException();
+                }
+                w.put(f, v);
+            } catch (NumberFormatException e) {
+                throw new InputException("--weight " + s + ": the weight must be a number >= 0");
+            }
         }
         return w;
     }

@@ -110,6 +110,37 @@ public final class ParameterSpace {
         return p;
     }
 
+    /**
+     * The parameters a fit frees: {@code defaults} (none when null), then each of {@code free}
+     * (added, or replacing a default of the same key), then each of {@code fix} removed. The CPG's
+     * period ({@value #PERIOD}) and interval ({@value #INTERVAL}) are one degree of freedom, so
+     * freeing one of them removes the other from the defaults.
+     *
+     * @throws InputException when a key of {@code fix} is not free
+     */
+    public static List<FreeParameter> choose(List<FreeParameter> defaults, List<FreeParameter> free, List<String> fix) {
+        Map<String, FreeParameter> m = new LinkedHashMap<>();
+        if (defaults != null) {
+            for (FreeParameter p : defaults) {
+                m.put(p.key(), p);
+            }
+        }
+        for (FreeParameter p : free) {
+            if (p.key().equals(INTERVAL)) {
+                m.remove(PERIOD);
+            } else if (p.key().equals(PERIOD)) {
+                m.remove(INTERVAL);
+            }
+            m.put(p.key(), p);
+        }
+        for (String k : fix) {
+            if (m.remove(k) == null) {
+                throw new InputException("--fix " + k + ": not a free parameter (free: " + String.join(", ", m.keySet()) + ")");
+            }
+        }
+        return new ArrayList<>(m.values());
+    }
+
     /** Muscle strength from 0.5× to 3× the paper's, on a logarithmic scale (the robustness box's range). */
     public static FreeParameter muscleStrength(WormConfig paper) {
         return relative("muscles.fMaxNm", paper.muscles().fMaxNm(), 0.5, 3);

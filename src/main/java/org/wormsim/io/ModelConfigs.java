@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.wormsim.base.ConfigLoader;
 import org.wormsim.base.InputException;
+import org.wormsim.model.Engine;
 import org.wormsim.model.WormConfig;
 
 /**
@@ -51,8 +52,8 @@ public final class ModelConfigs {
             return bind(tree(preset, null, overrideFile, sets));
         }
 
-        /** As {@link #load(String, Path, List)} with the named engine's numerics after the preset. */
-        public WormConfig load(String preset, String engine, Path overrideFile, List<String> sets) {
+        /** As {@link #load(String, Path, List)} with {@code engine}'s numerics after the preset. */
+        public WormConfig load(String preset, Engine engine, Path overrideFile, List<String> sets) {
             return bind(tree(preset, engine, overrideFile, sets));
         }
 
@@ -61,7 +62,7 @@ public final class ModelConfigs {
          * {@code engine}'s numerics (null for none; after the preset, so that a file or a set can
          * still change the step), {@code overrideFile} (null for none), each of {@code sets}.
          */
-        public ObjectNode tree(String preset, String engine, Path overrideFile, List<String> sets) {
+        public ObjectNode tree(String preset, Engine engine, Path overrideFile, List<String> sets) {
             List<JsonNode> layers = new ArrayList<>();
             if (preset != null) {
                 if (!presets().contains(preset)) {
@@ -71,7 +72,7 @@ public final class ModelConfigs {
                 layers.add(resourceTree(PRESETS + preset + ".json", "preset " + preset));
             }
             if (engine != null) {
-                layers.add(resourceTree(ENGINES + engine + ".json", "engine " + engine));
+                layers.add(resourceTree(ENGINES + engine.userName() + ".json", "engine " + engine.userName()));
             }
             return tree(layers, overrideFile, sets);
         }

@@ -12,4 +12,9 @@ public record ControllerChoice(ControllerKind kind, Proprioception proprioceptiv
         Check.present("kind", kind);
         Check.present("proprioceptive", proprioceptive);
     }
+
+    /** The same parameters with {@code k} running the worm. */
+    public ControllerChoice withKind(ControllerKind k) {
+        return new ControllerChoice(k, proprioceptive);
+    }
 }

@@ -58,6 +58,11 @@ public record Environment(double gravityMPerS2, Medium medium, AgarLaw law, Fric
         return new Environment(g, medium, law, friction, film, fluid);
     }
 
+    /** On the agar plane, resisted by its law. */
+    public Environment onAgar() {
+        return new Environment(gravityMPerS2, Medium.AGAR, law, friction, film, fluid);
+    }
+
     /** In the fluid {@code f}. */
     public Environment inFluid(Fluid f) {
         return new Environment(gravityMPerS2, Medium.FLUID, law, friction, film, f);

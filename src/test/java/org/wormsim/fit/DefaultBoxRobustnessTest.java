@@ -1,5 +1,7 @@
 package org.wormsim.fit;
 
+import org.wormsim.model.Engine;
+
 import org.wormsim.io.ModelConfigs;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -121,7 +123,7 @@ class DefaultBoxRobustnessTest {
             }
             points.add(u);
         }
-        Numerics ode = ModelConfigs.loader().load(null, "ode", null, List.of()).numerics();
+        Numerics ode = ModelConfigs.loader().load(null, Engine.ODE_3D, null, List.of()).numerics();
         int completed = points.parallelStream().mapToInt(u -> check(s.values(u).toString(),
                 s.config(u).withNumerics(ode), 5)).sum();
         System.out.println("joint-law and film corners, 3D: " + completed + " of " + points.size() + " runs completed");

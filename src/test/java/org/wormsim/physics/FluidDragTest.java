@@ -1,5 +1,7 @@
 package org.wormsim.physics;
 
+import org.wormsim.model.Engine;
+
 import org.wormsim.io.ModelConfigs;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -24,7 +26,7 @@ import org.wormsim.model.WormConfig;
  */
 class FluidDragTest {
     private static WormConfig config(String engine, double viscosityMPaS) {
-        return ModelConfigs.loader().load(null, engine, null,
+        return ModelConfigs.loader().load(null, Engine.named(engine), null,
                 List.of("environment.medium=FLUID", "environment.fluid.viscosityMPaS=" + viscosityMPaS));
     }
 

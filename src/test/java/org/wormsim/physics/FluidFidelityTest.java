@@ -1,5 +1,7 @@
 package org.wormsim.physics;
 
+import org.wormsim.model.Engine;
+
 import org.wormsim.io.ModelConfigs;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -19,9 +21,9 @@ class FluidFidelityTest {
     @Test
     void planarAnd3dSwimTheSameInWater() {
         List<String> water = List.of("environment.medium=FLUID", "environment.fluid.viscosityMPaS=1");
-        EngineGait ode = EngineGait.of(ModelConfigs.loader().load(null, "ode", null, water), OdeWorm::new,
+        EngineGait ode = EngineGait.of(ModelConfigs.loader().load(null, Engine.ODE_3D, null, water), OdeWorm::new,
                 EngineFidelityTest.SECONDS, EngineFidelityTest.WARMUP_S);
-        EngineGait planar = EngineGait.of(ModelConfigs.loader().load(null, "planar", null, water), PlanarWorm::new,
+        EngineGait planar = EngineGait.of(ModelConfigs.loader().load(null, Engine.PLANAR, null, water), PlanarWorm::new,
                 EngineFidelityTest.SECONDS, EngineFidelityTest.WARMUP_S);
         GaitDeviation d = new GaitDeviation(ode, planar);
         System.out.println("FluidFidelityTest ODE    " + ode.summary());

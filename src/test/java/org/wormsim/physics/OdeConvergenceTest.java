@@ -1,5 +1,7 @@
 package org.wormsim.physics;
 
+import org.wormsim.model.Engine;
+
 import org.wormsim.io.ModelConfigs;
 
 import java.util.List;
@@ -44,7 +46,7 @@ class OdeConvergenceTest {
     @ParameterizedTest(name = "step {0} ms")
     @ValueSource(doubles = {2.5})
     void aQuarterStepGivesTheSameGait(double stepMs) {
-        WormConfig c = ModelConfigs.loader().load(null, "ode", null,
+        WormConfig c = ModelConfigs.loader().load(null, Engine.ODE_3D, null,
                 List.of("numerics.stepMs=" + stepMs, "numerics.controlIntervalMs=10"));
         assertConverged(run(c, OdeOptions.defaults()), "step " + stepMs + " ms");
     }

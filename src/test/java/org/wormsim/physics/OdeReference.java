@@ -1,5 +1,7 @@
 package org.wormsim.physics;
 
+import org.wormsim.model.Engine;
+
 import org.wormsim.io.ModelConfigs;
 
 import java.util.List;
@@ -11,6 +13,6 @@ final class OdeReference {
     }
 
     static WormConfig config() {
-        return ModelConfigs.loader().load(null, "ode", null, List.of());
+        return ModelConfigs.loader().load(null, Engine.ODE_3D, null, List.of());
     }
 }

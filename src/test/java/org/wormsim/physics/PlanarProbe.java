@@ -35,7 +35,7 @@ public final class PlanarProbe {
         double warmup = arg(args, 2, 6.6);
         double eps = arg(args, 3, 1e-3);
         boolean fitted = args.length <= 4 || Boolean.parseBoolean(args[4]);
-        WormConfig base = ModelConfigs.loader().load("paper", null, null, java.util.List.of());
+        WormConfig base = ModelConfigs.loader().load("paper", null, java.util.List.of());
         double lateral = arg(args, 5, base.environment().friction().lateral());
         double axial = arg(args, 6, base.environment().friction().axial());
         double control = arg(args, 7, base.numerics().controlIntervalMs());
