@@ -8,7 +8,7 @@ import java.util.concurrent.Callable;
 import org.wormsim.control.Controller;
 import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
-import org.wormsim.physics.Physics;
+import org.wormsim.sim.Engines;
 import org.wormsim.sim.Simulation;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -61,7 +61,7 @@ public final class BenchSimCommand implements Callable<Integer> {
         ThreadMXBean mx = ManagementFactory.getThreadMXBean();
         long cpu0 = mx.getCurrentThreadCpuTime();
         long wall0 = System.nanoTime();
-        try (Simulation sim = new Simulation(Physics.create(cfg), Controller.of(cfg, 0), cfg.numerics())) {
+        try (Simulation sim = new Simulation(Engines.create(cfg), Controller.of(cfg, 0), cfg.numerics())) {
             sim.advanceTo(s);
         }
         return new double[] {(System.nanoTime() - wall0) / 1e9, (mx.getCurrentThreadCpuTime() - cpu0) / 1e9};

@@ -15,7 +15,7 @@ import org.wormsim.render.GlUnavailableException;
 import org.wormsim.base.GrayImage;
 import org.wormsim.render.MicroscopeClip;
 import org.wormsim.render.PngFrames;
-import org.wormsim.physics.Physics;
+import org.wormsim.sim.Engines;
 import org.wormsim.sim.Simulation;
 import org.wormsim.video.VideoSink;
 import picocli.CommandLine;
@@ -115,7 +115,7 @@ public final class RenderCommand implements Callable<Integer> {
         Camera camera = follow ? Camera.FOLLOW : drift ? Camera.DRIFT : Camera.FIXED;
         var settings = new MicroscopeClip.Settings(seconds, fps, size.width(), size.height(), umPerPx, camera, seed, look);
         MicroscopeClip.Result r;
-        try (Simulation sim = new Simulation(Physics.create(cfg), Controller.of(cfg, 0), cfg.numerics())) {
+        try (Simulation sim = new Simulation(Engines.create(cfg), Controller.of(cfg, 0), cfg.numerics())) {
             VideoSink video = new VideoSink(out, size.width(), size.height(), fps);
             try {
                 PrintWriter err = spec.commandLine().getErr();

@@ -10,7 +10,7 @@ import java.util.concurrent.Callable;
 import org.wormsim.control.Controller;
 import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
-import org.wormsim.physics.Physics;
+import org.wormsim.sim.Engines;
 import org.wormsim.sim.Recording;
 import org.wormsim.sim.RunOutput;
 import org.wormsim.sim.RunSummary;
@@ -67,7 +67,7 @@ public final class SimulateCommand implements Callable<Integer> {
         double phase = seed == null ? 0.0 : 2 * Math.PI * new Random(seed).nextDouble();
         PrintWriter err = spec.commandLine().getErr();
         Recording rec;
-        try (Simulation sim = new Simulation(Physics.create(cfg), Controller.of(cfg, phase), cfg.numerics());
+        try (Simulation sim = new Simulation(Engines.create(cfg), Controller.of(cfg, phase), cfg.numerics());
              ProgressBar bar = ProgressBar.onTerminal(err, "simulate")) {
             rec = new SkeletonRecorder(seconds, fps).run(sim, seconds > 3 ? bar : f -> { });
         }

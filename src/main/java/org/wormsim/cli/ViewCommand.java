@@ -6,7 +6,7 @@ import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
 import org.wormsim.render.GlUnavailableException;
 import org.wormsim.render.WormViewer;
-import org.wormsim.physics.Physics;
+import org.wormsim.sim.Engines;
 import org.wormsim.sim.Simulation;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -29,7 +29,7 @@ public final class ViewCommand implements Callable<Integer> {
     @Override
     public Integer call() throws InterruptedException {
         WormConfig cfg = model.load();
-        try (Simulation sim = new Simulation(Physics.create(cfg), Controller.of(cfg, 0), cfg.numerics());
+        try (Simulation sim = new Simulation(Engines.create(cfg), Controller.of(cfg, 0), cfg.numerics());
                 WormViewer v = WormViewer.open(sim, cfg.body(), size.width(), size.height())) {
             v.awaitClosed();
         } catch (GlUnavailableException e) {

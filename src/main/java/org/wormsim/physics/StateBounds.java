@@ -19,7 +19,7 @@ import java.util.Locale;
  * Segment lengths are exact by construction in the planar engine; the 3D engine checks its joint
  * gaps itself.
  */
-final class StateBounds {
+public final class StateBounds {
     static final double MAX_SPEED_M_PER_S = 0.1;
     static final double START_RADIUS_M = 0.01;
 
@@ -27,7 +27,7 @@ final class StateBounds {
     }
 
     /** Throws unless a point at (x, y) m moving at (vx, vy) m/s is within bounds at {@code timeS}. */
-    static void checkPoint(double timeS, String part, double x, double y, double vx, double vy) {
+    public static void checkPoint(double timeS, String part, double x, double y, double vx, double vy) {
         if (!Double.isFinite(x) || !Double.isFinite(y)) {
             throw new SimulationFailure(timeS, part + " position is not finite");
         }
@@ -48,7 +48,7 @@ final class StateBounds {
     }
 
     /** Throws unless joint {@code k}'s (0-based) bend and bend rate are finite and the bend within ±π. */
-    static void checkBend(double timeS, int k, String axis, double bendRad, double rateRadPerS) {
+    public static void checkBend(double timeS, int k, String axis, double bendRad, double rateRadPerS) {
         if (!Double.isFinite(bendRad) || !Double.isFinite(rateRadPerS)) {
             throw new SimulationFailure(timeS, "joint J" + (k + 1) + " " + axis + " bend or rate is not finite");
         }

@@ -1,2 +1,2 @@
-/** The only package that touches ode4j: builds the worm world, applies joint torques and friction, steps it and takes snapshots. */
+/** The physics engine interface and what both engines share: the joint torque law, the state bounds every engine checks and the failure they throw. */
 package org.wormsim.physics;

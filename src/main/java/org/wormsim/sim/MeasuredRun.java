@@ -9,7 +9,6 @@ import org.wormsim.control.Controller;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.model.WormConfig;
-import org.wormsim.physics.Physics;
 import org.wormsim.physics.WormPhysics;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
@@ -65,7 +64,7 @@ public final class MeasuredRun {
 
     /** Runs {@code config} on the engine it names. */
     public static Result run(WormConfig config, Plan plan) {
-        return run(config, Physics::create, plan);
+        return run(config, Engines::create, plan);
     }
 
     /** Runs {@code config} on the engine {@code engine} builds (tests compare engine variants). */

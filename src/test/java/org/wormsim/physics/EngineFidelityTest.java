@@ -11,6 +11,9 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestInstance;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.model.WormConfig;
+import org.wormsim.physics.ode.OdeReference;
+import org.wormsim.physics.ode.OdeWorm;
+import org.wormsim.physics.planar.PlanarWorm;
 
 /**
  * The planar engine against the 3D engine on the default worm (viscous film) under the CPG
@@ -33,9 +36,9 @@ import org.wormsim.model.WormConfig;
  * CPG wiring (frequency).
  */
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
-class EngineFidelityTest {
-    static final double SECONDS = 20;
-    static final double WARMUP_S = 5;
+public class EngineFidelityTest {
+    public static final double SECONDS = 20;
+    public static final double WARMUP_S = 5;
     private static final double SPEED_TOLERANCE = 0.03;
     private static final double SHAPE_TOLERANCE = 0.05;
     /** The CPG's body-wave frequency 1/(λ Δt_cpg), Hz. */

@@ -19,19 +19,19 @@ import org.wormsim.skeleton.SkeletonFrame;
  * @param run what {@link MeasuredRun} gave
  * @param seconds simulated duration of the run, s
  */
-record EngineGait(MeasuredRun.Result run, double seconds) {
+public record EngineGait(MeasuredRun.Result run, double seconds) {
     /** Frames per simulated second (a frame every 50 ms). */
     static final double FPS = 20;
 
     /** Runs {@code config} on the engine {@code engine} builds, measuring the frames from {@code warmupS} on. */
-    static EngineGait of(WormConfig config, Function<WormConfig, WormPhysics> engine, double seconds,
+    public static EngineGait of(WormConfig config, Function<WormConfig, WormPhysics> engine, double seconds,
             double warmupS) {
         return new EngineGait(MeasuredRun.run(config, engine, new MeasuredRun.Plan(seconds, warmupS, FPS, 0)),
                 seconds);
     }
 
     /** The features of the measured frames; throws the run's failure when it stopped early. */
-    ClipFeatures features() {
+    public ClipFeatures features() {
         if (!run.complete()) {
             throw run.recording().failure();
         }
@@ -39,7 +39,7 @@ record EngineGait(MeasuredRun.Result run, double seconds) {
     }
 
     /** Mean |bend| of joints J1 … J(N−1), index 0 = J1, rad. */
-    double[] meanAbsBendRad() {
+    public double[] meanAbsBendRad() {
         ClipFeatures f = features();
         double[] b = new double[f.jointCount()];
         for (int j = 1; j <= b.length; j++) {
@@ -49,7 +49,7 @@ record EngineGait(MeasuredRun.Result run, double seconds) {
     }
 
     /** Simulated seconds per second of thread CPU (controller, physics, frames). */
-    double cpuRealTimeFactor() {
+    public double cpuRealTimeFactor() {
         return seconds / run.cpuS();
     }
 
@@ -57,7 +57,7 @@ record EngineGait(MeasuredRun.Result run, double seconds) {
      * Turn of the head direction (the principal axis oriented toward the head, as the feature
      * extractor defines it) from the first to the last measured frame, counter-clockwise &gt; 0, rad.
      */
-    double headingChangeRad() {
+    public double headingChangeRad() {
         List<SkeletonFrame> f = run.measured().frames();
         Posture a = Posture.of(f.get(0).spine());
         Posture b = Posture.of(f.get(f.size() - 1).spine());
@@ -65,7 +65,7 @@ record EngineGait(MeasuredRun.Result run, double seconds) {
     }
 
     /** One line of gait figures and cost, then the mean |bend| per joint. */
-    String summary() {
+    public String summary() {
         ClipFeatures f = features();
         StringBuilder b = new StringBuilder(String.format(Locale.ROOT,
                 "speed %.2f um/s  amplitude %.2f %%  freq %.3f Hz  wavelength %.3f L  %.3gx real time "

@@ -6,6 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.wormsim.physics.ode.OdeWorm;
+import org.wormsim.physics.planar.PlanarWorm;
 
 /**
  * Both engines swim the same way in water (docs/PHYSICS.md §6): in a fluid layer the drag acts on

@@ -11,29 +11,29 @@ import java.util.Locale;
  * @param base the run the differences are relative to
  * @param other the run compared with it
  */
-record GaitDeviation(EngineGait base, EngineGait other) {
+public record GaitDeviation(EngineGait base, EngineGait other) {
     /** Relative difference of the mean forward speed. */
-    double speed() {
+    public double speed() {
         return other.features().meanForwardSpeedUmPerS() / base.features().meanForwardSpeedUmPerS() - 1;
     }
 
     /** Relative difference of the mean amplitude. */
-    double amplitude() {
+    public double amplitude() {
         return other.features().amplitudePercent() / base.features().amplitudePercent() - 1;
     }
 
     /** Relative difference of the mean |bend| at joint J{@code joint} (1-based). */
-    double bend(int joint) {
+    public double bend(int joint) {
         return other.features().meanAbsBendRad(joint) / base.features().meanAbsBendRad(joint) - 1;
     }
 
     /** Relative difference of the mean |bend| averaged over all joints. */
-    double meanBend() {
+    public double meanBend() {
         return mean(other.meanAbsBendRad()) / mean(base.meanAbsBendRad()) - 1;
     }
 
     /** The joint (1-based) with the largest |{@link #bend}|. */
-    int worstJoint() {
+    public int worstJoint() {
         int worst = 1;
         for (int j = 2; j <= joints(); j++) {
             if (Math.abs(bend(j)) > Math.abs(bend(worst))) {
@@ -44,7 +44,7 @@ record GaitDeviation(EngineGait base, EngineGait other) {
     }
 
     /** Mean over joints of |{@link #bend}|. */
-    double meanAbsBend() {
+    public double meanAbsBend() {
         double s = 0;
         for (int j = 1; j <= joints(); j++) {
             s += Math.abs(bend(j)) / joints();
@@ -53,12 +53,12 @@ record GaitDeviation(EngineGait base, EngineGait other) {
     }
 
     /** Pearson correlation of the two mean-|bend| profiles (J1 … J(N−1)). */
-    double correlation() {
+    public double correlation() {
         return correlation(base.meanAbsBendRad(), other.meanAbsBendRad());
     }
 
     /** The differences on one line, per joint in whole per cent. */
-    String line() {
+    public String line() {
         StringBuilder b = new StringBuilder(String.format(Locale.ROOT,
                 "speed %+.1f %%  amplitude %+.1f %%  mean bend %+.1f %%  max |bend| %.1f %% (J%d)  mean |bend| %.2f %%"
                         + "  correlation %.3f%n  bend %% J1…:",
@@ -86,7 +86,7 @@ record GaitDeviation(EngineGait base, EngineGait other) {
      * Asserts the convergence criteria of docs/PHYSICS.md: speed within {@code speedTolerance},
      * amplitude and every joint's mean |bend| within {@code shapeTolerance} (relative).
      */
-    void assertWithin(String what, double speedTolerance, double shapeTolerance) {
+    public void assertWithin(String what, double speedTolerance, double shapeTolerance) {
         org.junit.jupiter.api.Assertions.assertTrue(Math.abs(speed()) < speedTolerance,
                 String.format(Locale.ROOT, "%s: speed differs by %+.2f %%", what, 100 * speed()));
         org.junit.jupiter.api.Assertions.assertEquals(0, amplitude(), shapeTolerance, what + ": relative amplitude difference");

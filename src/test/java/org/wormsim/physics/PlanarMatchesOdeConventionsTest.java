@@ -11,6 +11,9 @@ import org.wormsim.model.Engine;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;
+import org.wormsim.physics.ode.OdeWorm;
+import org.wormsim.physics.planar.PlanarTestWorms;
+import org.wormsim.physics.planar.PlanarWorm;
 
 /** The planar engine reports the same frames, signs and skeleton points as the 3D reference. */
 class PlanarMatchesOdeConventionsTest {

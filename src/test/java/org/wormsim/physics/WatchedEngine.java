@@ -11,7 +11,7 @@ import org.wormsim.model.MuscleActivations;
  *
  * @param <E> the engine's type, so that {@code afterStep} can read what only it offers
  */
-record WatchedEngine<E extends WormPhysics>(E engine, Consumer<E> afterStep, Consumer<BodyState> atClose)
+public record WatchedEngine<E extends WormPhysics>(E engine, Consumer<E> afterStep, Consumer<BodyState> atClose)
         implements WormPhysics {
     @Override
     public void step(MuscleActivations activations) {

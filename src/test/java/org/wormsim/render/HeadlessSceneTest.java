@@ -22,7 +22,7 @@ import org.wormsim.control.CpgController;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.WormConfig;
-import org.wormsim.physics.Physics;
+import org.wormsim.sim.Engines;
 import org.wormsim.sim.Recording;
 import org.wormsim.sim.RunOutput;
 import org.wormsim.sim.Simulation;
@@ -35,7 +35,7 @@ class HeadlessSceneTest {
 
     /** The real planar engine driven by the CPG. */
     private Simulation simulation() {
-        return new Simulation(Physics.create(config), new CpgController(config.cpg()), config.numerics());
+        return new Simulation(Engines.create(config), new CpgController(config.cpg()), config.numerics());
     }
 
     private String skeletonFile(List<BodyState> states) {

@@ -17,7 +17,7 @@ import org.wormsim.io.BodyFile;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.Body;
 import org.wormsim.model.WormConfig;
-import org.wormsim.physics.PlanarWorm;
+import org.wormsim.physics.planar.PlanarWorm;
 import org.wormsim.sim.Simulation;
 import org.wormsim.skeleton.BodyRecording;
 import org.wormsim.skeleton.SkeletonSeries;

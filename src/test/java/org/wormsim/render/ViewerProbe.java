@@ -11,7 +11,7 @@ import javax.imageio.ImageIO;
 import org.wormsim.control.CpgController;
 import org.wormsim.model.Body;
 import org.wormsim.model.WormConfig;
-import org.wormsim.physics.PlanarWorm;
+import org.wormsim.physics.planar.PlanarWorm;
 import org.wormsim.sim.Simulation;
 
 /**

@@ -15,7 +15,6 @@ import org.wormsim.model.BodyState;
 import org.wormsim.model.Film;
 import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;
-import org.wormsim.physics.Physics;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonSeries;
 
@@ -29,7 +28,7 @@ class DefaultWormTest {
     private static final double FPS = 25;
 
     private static ClipFeatures run(WormConfig cfg, double seconds) {
-        try (Simulation sim = new Simulation(Physics.create(cfg), new CpgController(cfg.cpg()), cfg.numerics())) {
+        try (Simulation sim = new Simulation(Engines.create(cfg), new CpgController(cfg.cpg()), cfg.numerics())) {
             Recording rec = new SkeletonRecorder(seconds, FPS).run(sim, ProgressListener.NONE);
             assertTrue(rec.complete(), () -> String.valueOf(rec.failure()));
             return FeatureExtractor.extract(new SkeletonSeries(LengthUnit.UM, cfg.body().segmentCount() + 1, FPS,
@@ -88,7 +87,7 @@ class DefaultWormTest {
     @Test
     void sixtySecondsStayFiniteJoinedAndOnThePlane() {
         Body body = DEFAULTS.body();
-        try (Simulation sim = new Simulation(Physics.create(DEFAULTS), new CpgController(DEFAULTS.cpg()),
+        try (Simulation sim = new Simulation(Engines.create(DEFAULTS), new CpgController(DEFAULTS.cpg()),
                 DEFAULTS.numerics())) {
             for (int frame = 1; frame <= 600; frame++) {
                 sim.advanceTo(frame * 0.1);

@@ -11,8 +11,8 @@ import org.wormsim.control.CpgController;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.WormConfig;
-import org.wormsim.physics.PlanarWorm;
 import org.wormsim.physics.WormPhysics;
+import org.wormsim.physics.planar.PlanarWorm;
 
 /**
  * A run counts the steps its engine had to redo, remembers when the first was, and is judged

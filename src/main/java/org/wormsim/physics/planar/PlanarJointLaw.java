@@ -1,0 +1,161 @@
+package org.wormsim.physics.planar;
+
+import java.util.Arrays;
+import org.wormsim.model.Muscles;
+import org.wormsim.physics.JointTorqueModel;
+
+/**
+ * The D/V component of the joint's elastic torque M + S + P ({@link JointTorqueModel}) as a scalar,
+ * allocation-free function of the bend θ (rad) and the joint's muscle drive u = Σ a_m dvSign_m cos α
+ * (from {@link JointTorqueModel#muscleUnit}), for the planar engine where the L/R bend is zero:
+ *
+ * <pre>
+ *   τ(θ) = u·max(0, s|θ| + F_max) − 0.8 k_s θ − k_p sign(θ) min(1, |θ|/ε),   s = 0.5 k_s − F_max/θ_max
+ * </pre>
+ *
+ * τ is piecewise linear in θ. Its breakpoints ({@link #breakpoints()}) are −ε, 0 and ε (pressure)
+ * and, when s &lt; 0, ±θ₀ with θ₀ = F_max/|s| (where a cell's force reaches zero); its stiffness
+ * k = −dτ/dθ is constant on each piece. Piece p ({@link #piece}) is the interval between breakpoint
+ * p − 1 and breakpoint p (a θ exactly on a breakpoint belongs to the piece on its left).
+ *
+ * <p>The joint energy E(θ) = −∫τ dθ is convex only where k ≥ 0. On the side opposite to an active
+ * pair, inside θ₀, k = 0.8 k_s − |u s| can be negative (strong muscles on a soft cuticle);
+ * {@link #minStiffness} and {@link #maxStiffness} bound k over every admissible drive so that the
+ * step solver can keep each step's problem convex.
+ */
+final class PlanarJointLaw {
+    private final double slope;
+    private final double fMax;
+    private final double spring;
+    private final double pressure;
+    private final double eps;
+    private final double damping;
+    private final double[] breaks;
+    /** Per piece: the sign of θ on it, whether the cells pull there (|θ| &lt; θ₀), whether pressure is in its linear band. */
+    private final double[] side;
+    private final boolean[] pulling;
+    private final boolean[] band;
+
+    PlanarJointLaw(JointTorqueModel model) {
+        Muscles p = model.params();
+        this.slope = model.cellForceSlope();
+        this.fMax = p.fMaxNm();
+        this.spring = JointTorqueModel.SPRING_SHARE * p.cuticleStiffnessNmPerRad();
+        this.pressure = p.pressureNm();
+        this.eps = p.pressureSmoothingRad();
+        this.damping = p.dampingNmsPerRad();
+        double zero = model.zeroForceBendRad();
+        double[] b = Double.isInfinite(zero) ? new double[] {-eps, 0, eps} : new double[] {-zero, -eps, 0, eps, zero};
+        Arrays.sort(b);
+        this.breaks = Arrays.stream(b).distinct().toArray();
+        int pieces = breaks.length + 1;
+        side = new double[pieces];
+        pulling = new boolean[pieces];
+        band = new boolean[pieces];
+        for (int q = 0; q < pieces; q++) {
+            double lo = q == 0 ? breaks[0] - 1 : breaks[q - 1];
+            double hi = q == breaks.length ? breaks[breaks.length - 1] + 1 : breaks[q];
+            double mid = 0.5 * (lo + hi);
+            side[q] = Math.signum(mid);
+            pulling[q] = Math.abs(mid) < zero;
+            band[q] = Math.abs(mid) < eps;
+        }
+    }
+
+    /** Elastic D/V torque M + S + P at bend {@code theta} with muscle drive {@code u}, N·m. */
+    double torque(double theta, double u) {
+        double a = Math.abs(theta);
+        double pr = a >= eps ? pressure * Math.signum(theta) : pressure * theta / eps;
+        return u * Math.max(0, slope * a + fMax) - spring * theta - pr;
+    }
+
+    /** Local stiffness k = −dτ/dθ on the piece containing {@code theta}, N·m/rad. */
+    double stiffness(double theta, double u) {
+        return stiffnessOnPiece(u, piece(theta));
+    }
+
+    /**
+     * Torque of the linear piece {@code piece} (see {@link #piece}) extended to all θ; equals
+     * {@link #torque} when θ lies on that piece.
+     */
+    double torqueOnPiece(double theta, double u, int piece) {
+        double muscle = pulling[piece] ? u * (slope * side[piece] * theta + fMax) : 0;
+        double pr = band[piece] ? pressure * theta / eps : pressure * side[piece];
+        return muscle - spring * theta - pr;
+    }
+
+    /** Stiffness −dτ/dθ of linear piece {@code piece}. */
+    double stiffnessOnPiece(double u, int piece) {
+        double k = spring - (pulling[piece] ? u * slope * side[piece] : 0);
+        return band[piece] ? k + pressure / eps : k;
+    }
+
+    /** Index of the linear piece of τ containing {@code theta}: the number of breakpoints below it. */
+    int piece(double theta) {
+        // the breakpoints are symmetric about the middle one (0): one comparison picks the half
+        int mid = breaks.length / 2;
+        if (theta > breaks[mid]) {
+            int q = mid + 1;
+            while (q < breaks.length && theta > breaks[q]) {
+                q++;
+            }
+            return q;
+        }
+        int q = 0;
+        while (q < mid && theta > breaks[q]) {
+            q++;
+        }
+        return q;
+    }
+
+    /** The breakpoints of τ in increasing order (a copy), rad. */
+    double[] breakpoints() {
+        return breaks.clone();
+    }
+
+    /** Number of breakpoints; piece indices run from 0 to this. */
+    int breakpointCount() {
+        return breaks.length;
+    }
+
+    /** Breakpoint {@code i} (0-based, increasing), rad. */
+    double breakpoint(int i) {
+        return breaks[i];
+    }
+
+    /** The least stiffness of any piece for any drive |u| ≤ {@code maxDrive}, N·m/rad (may be negative). */
+    double minStiffness(double maxDrive) {
+        double m = Double.POSITIVE_INFINITY;
+        for (int q = 0; q < side.length; q++) {
+            m = Math.min(m, Math.min(stiffnessOnPiece(maxDrive, q), stiffnessOnPiece(-maxDrive, q)));
+        }
+        return m;
+    }
+
+    /** The largest stiffness of any piece for any drive |u| ≤ {@code maxDrive}, N·m/rad. */
+    double maxStiffness(double maxDrive) {
+        double m = Double.NEGATIVE_INFINITY;
+        for (int q = 0; q < side.length; q++) {
+            m = Math.max(m, Math.max(stiffnessOnPiece(maxDrive, q), stiffnessOnPiece(-maxDrive, q)));
+        }
+        return m;
+    }
+
+    /** Torsional damping b, N·m·s/rad. */
+    double damping() {
+        return damping;
+    }
+
+    /**
+     * Exponentially fitted damping b' = h k e^{−hk/b} / (1 − e^{−hk/b}): with it, one backward-Euler
+     * step of b θ' = −k (θ − θ_eq) reproduces the exact decay e^{−hk/b} for any step h. Falls back to
+     * b when hk/b is tiny or k ≤ 0.
+     */
+    double fittedDamping(double h, double k) {
+        double z = h * k / damping;
+        if (!(z > 1e-6)) {
+            return damping;
+        }
+        return h * k / Math.expm1(z);
+    }
+}

@@ -1,0 +1,378 @@
+package org.wormsim.physics.planar;
+
+import org.wormsim.model.Body;
+import org.wormsim.model.BodyState;
+import org.wormsim.model.Friction;
+import org.wormsim.model.MuscleActivations;
+import org.wormsim.model.WormConfig;
+import org.wormsim.physics.JointTorqueModel;
+import org.wormsim.physics.SimulationFailure;
+import org.wormsim.physics.StateBounds;
+import org.wormsim.physics.Torque;
+import org.wormsim.physics.WormPhysics;
+
+/**
+ * The fast planar engine ({@code Engine.PLANAR}): the docs/MODEL.md §1–3 worm restricted to the agar plane,
+ * pure Java, no ode4j. 25 rigid boxes (Table 1 sizes and masses, inertia m(l² + 4r²)/12 about the
+ * vertical) joined by 24 pin joints that bend D/V only, in reduced coordinates (centre and heading
+ * of S1, then the 24 bends), so the joints are exact. Each step is one backward-Euler step solved
+ * exactly as a convex minimisation ({@link PlanarStepSolver}) with the docs/MODEL.md §2 torques
+ * ({@link PlanarJointLaw}) and ODE's box–plane Coulomb friction (4 bottom corners, N = mg/4 each,
+ * μ_ax along the segment axis and μ_lat across it bounded independently).
+ *
+ * <p>Restriction: the L/R component of the muscle torque is dropped. With the CPG the left and
+ * right cells of a side are co-activated and it cancels exactly; any activation with a non-zero
+ * L/R drive at some joint is rejected with {@link IllegalArgumentException}.
+ *
+ * <p>Conventions: φ_i is the angle of segment i's body x axis (head → tail) from the world x
+ * axis, counter-clockwise seen from above (+z); the D/V bend is θ_k = φ_{k+1} − φ_k, the
+ * posterior segment's rotation relative to the anterior one about +z (OdeWorm's −angle1 of its
+ * universal joint, whose axis 1 is S_k's z), so a positive D/V torque (−τ ẑ on S_k, +τ ẑ on
+ * S_{k+1}) increases θ_k. The worm starts straight along the world x axis, head toward +x, its
+ * length centred on the origin. Heights match OdeWorm's resting boxes: a segment's centre is at
+ * z = r_i; the head and tail tips (face centres) at r_1 and r_N; joint k at (r_k + r_{k+1})/2.
+ */
+public final class PlanarWorm implements WormPhysics {
+    /** σ in θ_k = σ(φ_k − φ_{k+1}): −1, the posterior segment's rotation relative to the anterior one (as OdeWorm). */
+    static final double SIGMA = -1;
+    private static final double UM = 1e-6;
+    /** Halvings of an unconverged sub-step before the run is stopped. */
+    static final int MAX_SPLITS = 4;
+
+    private final int n;
+    /** The physics step, s, and the solver's sub-step h/m ({@link #convexSubSteps}). */
+    private final double h;
+    private final double hSub;
+    private final int subSteps;
+    private final double[] halfLen;
+    private final double[] radius;
+    private final double[] mass;
+    private final double[] inertia;
+    private final double[] normal;
+    private final double muAx;
+    private final double muLat;
+    /** Viscous film or fluid: drag coefficients per unit length, N·s/m²; Coulomb law: {@code viscous} false. */
+    private final boolean viscous;
+    private final double cAx;
+    private final double cLat;
+    private final boolean fitted;
+    private final JointTorqueModel torques;
+    private final PlanarStepSolver solver;
+
+    /** Reduced coordinates q = (x, y of S1's centre, φ_1, θ_1 … θ_{N−1}), m and rad; the last step's, and a work copy. */
+    private final double[] q;
+    private final double[] rate;
+    /** Per segment (ω, v_x, v_y of the centre) at the end of the last step, and of the one before. */
+    private final double[] vel;
+    private final double[] phi;
+    private final double[] ex;
+    private final double[] ey;
+    private final double[] cx;
+    private final double[] cy;
+    private final double[] jx;
+    private final double[] jy;
+    private final double[] drive;
+    private MuscleActivations lastActivations;
+    private long steps;
+    private long newtonIterations;
+    private long unconvergedSteps;
+    private boolean closed;
+
+    /** A planar worm with the {@link PlanarOptions#DEFAULT} solver settings. */
+    public PlanarWorm(WormConfig config) {
+        this(config, PlanarOptions.DEFAULT);
+    }
+
+    public PlanarWorm(WormConfig config, PlanarOptions options) {
+        this(config, options, null);
+    }
+
+    /**
+     * Measurement hook: segment i's corners carry {@code loadFactor[i]}·m_i g/4 instead of m_i g/4
+     * (null = the flat support). Used only to test how sensitive the gait is to the support loads.
+     */
+    PlanarWorm(WormConfig config, PlanarOptions options, double[] loadFactor) {
+        Body body = config.body();
+        n = body.segmentCount();
+        h = config.numerics().stepS();
+        Friction fr = config.environment().friction();
+        muAx = fr.axial();
+        muLat = fr.lateral();
+        viscous = config.environment().viscousDrag();
+        cAx = config.environment().axialDragNsPerM2(config.body());
+        cLat = config.environment().lateralDragNsPerM2(config.body());
+        fitted = options.fittedDamping();
+        double g = config.environment().gravityMPerS2();
+        halfLen = new double[n];
+        radius = new double[n];
+        mass = new double[n];
+        inertia = new double[n];
+        normal = new double[n];
+        for (int i = 0; i < n; i++) {
+            double l = body.segment(i).lengthUm() * UM;
+            double r = body.segment(i).radiusUm() * UM;
+            halfLen[i] = l / 2;
+            radius[i] = r;
+            mass[i] = body.segmentMassKg(i);
+            inertia[i] = mass[i] * (l * l + 4 * r * r) / 12;
+            normal[i] = mass[i] * g / 4 * (loadFactor == null ? 1 : loadFactor[i]);
+        }
+        torques = new JointTorqueModel(config.muscles());
+        PlanarJointLaw law = new PlanarJointLaw(torques);
+        subSteps = convexSubSteps(law, h, options.fittedDamping(), config.muscles().muscleAngleDeg());
+        hSub = h / subSteps;
+        solver = new PlanarStepSolver(n, hSub, options.frictionSmoothingUmPerS() * UM,
+                options.maxNewtonIterations(), law);
+        q = new double[n + 2];
+        rate = new double[n - 1];
+        drive = new double[n - 1];
+        vel = new double[3 * n];
+        phi = new double[n];
+        ex = new double[n];
+        ey = new double[n];
+        cx = new double[n];
+        cy = new double[n];
+        jx = new double[n - 1];
+        jy = new double[n - 1];
+        q[0] = body.lengthUm() * UM / 2 - halfLen[0];
+        q[2] = Math.PI;
+        kinematics(q);
+    }
+
+    /**
+     * One step, backward Euler: the joint angles and the heading advance by h times their rates
+     * from u, the minimiser of the step's convex problem, and the chain is placed so that the
+     * mid-body segment's centre (the solver's reference point) moves by h times its velocity.
+     * Anchoring the translation at mid-body rather than at the head makes the position error of a
+     * rotating chain, ½(ωh)² times the distance from the anchor, symmetric about the body's middle
+     * instead of a drift toward the head: it cancels in the centroid to first order (measured in
+     * water, where forward speed is a small residual of the drag: 2.5 ms against 0.625 ms, 11 %
+     * faster with the head anchor, 0.7 % with this one; docs/PHYSICS.md §8.2).
+     */
+    @Override
+    public void step(MuscleActivations activations) {
+        if (closed) {
+            throw new IllegalStateException("planar worm is closed");
+        }
+        setDrive(activations);
+        for (int sub = 0; sub < subSteps; sub++) {
+            subStep(steps * h + sub * hSub, hSub, 0);
+        }
+        steps++;
+    }
+
+    /**
+     * The number m of solver sub-steps per physics step h that keeps every step's minimisation
+     * strictly convex. The joint term of Φ has curvature h'(h' k + b') in the joint rate (sub-step
+     * h', stiffness k of the piece, damping b'); every other term is positive semi-definite and the
+     * inertia is positive definite. So Φ is strictly convex when h' k_min + b' &gt; 0 for the least
+     * stiffness k_min any admissible drive |u| ≤ 2 cos α gives ({@link PlanarJointLaw#minStiffness}).
+     * m is the least whole number with (h/m)·max(0, −k_min) ≤ b'/2, b' taken at the largest
+     * stiffness (where the fitted damping is smallest). For the paper's constants k_min &gt; 0 and
+     * m = 1; strong muscles on a soft cuticle with little damping need more.
+     */
+    static int convexSubSteps(PlanarJointLaw law, double h, boolean fitted, double muscleAngleDeg) {
+        double maxDrive = 2 * Math.cos(Math.toRadians(muscleAngleDeg));
+        double kMin = law.minStiffness(maxDrive);
+        if (kMin >= 0) {
+            return 1;
+        }
+        double kMax = law.maxStiffness(maxDrive);
+        for (int m = 1; m < 1_000_000; m++) {
+            double hs = h / m;
+            double b = fitted ? law.fittedDamping(hs, kMax) : law.damping();
+            if (hs * -kMin <= 0.5 * b) {
+                return m;
+            }
+        }
+        throw new IllegalArgumentException("joint stiffness " + kMin + " N·m/rad needs more than 10^6 sub-steps");
+    }
+
+    /** Solver sub-steps per physics step (1 unless {@link #convexSubSteps} asks for more). */
+    public int subSteps() {
+        return subSteps;
+    }
+
+    /**
+     * Advances by {@code hBase} from time {@code t0}. A solve that does not converge within the
+     * Newton cap is never accepted: the sub-step is split into two halves, at
+     * most {@value #MAX_SPLITS} times, and the run stops with a {@link SimulationFailure} if even
+     * that does not converge.
+     */
+    private void subStep(double t0, double hBase, int depth) {
+        double hs = hBase;
+        int ref = n / 2;
+        double rx = cx[ref];
+        double ry = cy[ref];
+        solver.setStep(hs);
+        for (int i = 0; i < n; i++) {
+            double x = cx[i] - rx;
+            double y = cy[i] - ry;
+            if (viscous) {
+                solver.setBodyViscous(i, x, y, ex[i], ey[i], halfLen[i], mass[i], inertia[i], cAx, cLat);
+            } else {
+                solver.setBody(i, x, y, ex[i], ey[i], halfLen[i], radius[i], mass[i],
+                        inertia[i], normal[i], muAx, muLat);
+            }
+            double w = vel[3 * i];
+            solver.setPreviousTwist(i, w, vel[3 * i + 1] + w * y, vel[3 * i + 2] - w * x);
+        }
+        for (int k = 0; k < n - 1; k++) {
+            solver.setJoint(k, jx[k] - rx, jy[k] - ry, SIGMA, q[3 + k], drive[k], fitted);
+        }
+        double x0 = cx[0] - rx;
+        double y0 = cy[0] - ry;
+        if (!solver.solve(vel[0], vel[1] + vel[0] * y0, vel[2] - vel[0] * x0, rate)) {
+            throw new SimulationFailure(t0, "singular step system (check friction and masses)");
+        }
+        newtonIterations += solver.lastIterations();
+        if (!solver.lastConverged()) {
+            if (depth >= MAX_SPLITS) {
+                throw new SimulationFailure(t0, String.format(java.util.Locale.ROOT,
+                        "the implicit step did not converge in %d Newton iterations, even split to %.3g ms",
+                        solver.lastIterations(), hBase * 1e3));
+            }
+            unconvergedSteps++;
+            subStep(t0, hBase / 2, depth + 1);
+            subStep(t0 + hBase / 2, hBase / 2, depth + 1);
+            return;
+        }
+        for (int i = 0; i < n; i++) {
+            double w = solver.twist(i, 0);
+            vel[3 * i] = w;
+            vel[3 * i + 1] = solver.twist(i, 1) - w * (cy[i] - ry);
+            vel[3 * i + 2] = solver.twist(i, 2) + w * (cx[i] - rx);
+        }
+        double targetX = rx + hs * vel[3 * ref + 1];
+        double targetY = ry + hs * vel[3 * ref + 2];
+        q[2] += hs * vel[0];
+        for (int k = 0; k < n - 1; k++) {
+            rate[k] = solver.rate(k);
+            q[3 + k] += hs * rate[k];
+        }
+        kinematics(q);
+        q[0] += targetX - cx[ref];
+        q[1] += targetY - cy[ref];
+        kinematics(q);
+        validate(t0 + hBase);
+    }
+
+    /** Gives every segment the velocity (vx, vy) in m/s and no rotation (tests of the drag in this package). */
+    void setRigidVelocity(double vxMPerS, double vyMPerS) {
+        for (int i = 0; i < n; i++) {
+            vel[3 * i] = 0;
+            vel[3 * i + 1] = vxMPerS;
+            vel[3 * i + 2] = vyMPerS;
+        }
+    }
+
+    private void setDrive(MuscleActivations a) {
+        if (a == lastActivations) {
+            return;
+        }
+        if (a.jointCount() != n - 1) {
+            throw new IllegalArgumentException("activations for " + a.jointCount() + " joints, worm has " + (n - 1));
+        }
+        for (int k = 0; k < n - 1; k++) {
+            Torque u = torques.muscleUnit(a, k);
+            if (Math.abs(u.lr()) > 1e-12) {
+                throw new IllegalArgumentException("planar engine drops the L/R muscle torque and accepts only "
+                        + "left/right-symmetric activations; joint " + (k + 1) + " has L/R drive " + u.lr());
+            }
+            drive[k] = u.dv();
+        }
+        lastActivations = a;
+    }
+
+    /** Checks the state at time {@code t} (geometry already updated) against {@link StateBounds}. */
+    private void validate(double t) {
+        for (int k = 0; k < n - 1; k++) {
+            StateBounds.checkBend(t, k, "D/V", q[3 + k], rate[k]);
+        }
+        if (!Double.isFinite(q[2])) {
+            throw new SimulationFailure(t, "segment S1 heading is not finite");
+        }
+        for (int i = 0; i < n; i++) {
+            StateBounds.checkPoint(t, "segment S" + (i + 1), cx[i], cy[i], vel[3 * i + 1], vel[3 * i + 2]);
+        }
+    }
+
+    /** Segment headings, axes, centres and joint pivots from reduced coordinates {@code c}. */
+    private void kinematics(double[] c) {
+        phi[0] = c[2];
+        cx[0] = c[0];
+        cy[0] = c[1];
+        ex[0] = Math.cos(phi[0]);
+        ey[0] = Math.sin(phi[0]);
+        for (int i = 0; i < n - 1; i++) {
+            jx[i] = cx[i] + halfLen[i] * ex[i];
+            jy[i] = cy[i] + halfLen[i] * ey[i];
+            phi[i + 1] = phi[i] - SIGMA * c[3 + i];
+            ex[i + 1] = Math.cos(phi[i + 1]);
+            ey[i + 1] = Math.sin(phi[i + 1]);
+            cx[i + 1] = jx[i] + halfLen[i + 1] * ex[i + 1];
+            cy[i + 1] = jy[i] + halfLen[i + 1] * ey[i + 1];
+        }
+    }
+
+    @Override
+    public double timeS() {
+        return steps * h;
+    }
+
+    @Override
+    public BodyState snapshot() {
+        double[] pts = new double[3 * (n + 1)];
+        pts[0] = (cx[0] - halfLen[0] * ex[0]) / UM;
+        pts[1] = (cy[0] - halfLen[0] * ey[0]) / UM;
+        pts[2] = radius[0] / UM;
+        for (int k = 0; k < n - 1; k++) {
+            pts[3 * k + 3] = jx[k] / UM;
+            pts[3 * k + 4] = jy[k] / UM;
+            pts[3 * k + 5] = (radius[k] + radius[k + 1]) / 2 / UM;
+        }
+        int t = n - 1;
+        pts[3 * n] = (cx[t] + halfLen[t] * ex[t]) / UM;
+        pts[3 * n + 1] = (cy[t] + halfLen[t] * ey[t]) / UM;
+        pts[3 * n + 2] = radius[t] / UM;
+        double[] poses = new double[7 * n];
+        for (int i = 0; i < n; i++) {
+            poses[7 * i] = cx[i] / UM;
+            poses[7 * i + 1] = cy[i] / UM;
+            poses[7 * i + 2] = radius[i] / UM;
+            poses[7 * i + 3] = Math.cos(phi[i] / 2);
+            poses[7 * i + 6] = Math.sin(phi[i] / 2);
+        }
+        double[] ang = new double[2 * (n - 1)];
+        double[] rt = new double[2 * (n - 1)];
+        for (int k = 0; k < n - 1; k++) {
+            ang[2 * k] = q[3 + k];
+            rt[2 * k] = rate[k];
+        }
+        return new BodyState(timeS(), pts, poses, ang, rt);
+    }
+
+    /** Mean Newton iterations per step so far (diagnostics). */
+    public double meanNewtonIterations() {
+        return steps == 0 ? 0 : (double) newtonIterations / steps;
+    }
+
+    /** Mean exact line searches per step so far (diagnostics). */
+    public double meanLineSearches() {
+        return steps == 0 ? 0 : (double) solver.searches() / steps;
+    }
+
+    /**
+     * Solves that hit the Newton iteration cap before their pattern settled; each was redone as two
+     * half steps (diagnostics: none of them was accepted).
+     */
+    @Override
+    public long unconvergedSteps() {
+        return unconvergedSteps;
+    }
+
+    @Override
+    public void close() {
+        closed = true;
+    }
+}

@@ -1,0 +1,16 @@
+package org.wormsim.physics.ode;
+
+import org.wormsim.io.ModelConfigs;
+
+import java.util.List;
+import org.wormsim.model.WormConfig;
+
+/** The default worm on the 3D engine with that engine's numerics ({@code --engine ode}: 10 ms steps). */
+public final class OdeReference {
+    private OdeReference() {
+    }
+
+    public static WormConfig config() {
+        return ModelConfigs.loader().load(null, "ode", null, List.of());
+    }
+}
