@@ -1,0 +1,338 @@
+package org.wormsim.physics.planar;
+
+/**
+ * The convex objective of one implicit (backward-Euler) step of the planar worm, an incremental
+ * potential in the velocities (Kane, Marsden, Ortiz &amp; West 2000; Moreau's sweeping process for
+ * the friction):
+ *
+ * <pre>
+ *   Φ(u) = Σ_i ½ (t_i − t_i⁻)ᵀ M_i (t_i − t_i⁻)                       inertia (momentum of the last step)
+ *        + Σ_k [ E_k(θ_k + h x_k) + ½ h b'_k x_k² ]                  joint energy at the END of the step + damping
+ *        + h Σ_rows w_r ψ_ε(a_rᵀ t_i)                                Coulomb dissipation N(μ_ax|v_ax| + μ_lat|v_lat|)
+ * </pre>
+ *
+ * over u = (t_0, x_1 … x_{n−1}): the base twist and the joint rates (reduced coordinates; the pin
+ * joints hold exactly). Its stationarity condition is the backward-Euler equation
+ * M(v − v⁻) = h(τ(θ_{n+1}) − b'ω − f), f in the Coulomb set. E_k is the convex, piecewise-quadratic
+ * energy of {@link PlanarJointLaw} (so the elastic torque is fully implicit, not linearised). The
+ * friction rows are the contact corners merged exactly: a box's two corners at the same axial
+ * position share one lateral velocity, and the two at the same side share one axial velocity, so 4
+ * corners with N = mg/4 give 2 axial rows (at ±r, weight 2μ_ax N) and 2 lateral rows (at ±l/2,
+ * weight 2μ_lat N), each bounded independently (ODE's friction pyramid). Directions and lever arms
+ * are frozen at the start of the step, as in ODE. A viscous law puts linear drag rows in their place.
+ *
+ * <p>ψ_ε is |s| with the kink rounded by a quadratic (Huber) over |s| &lt; ε: the friction force is
+ * exactly Coulomb (w·sign s) once the contact slides faster than ε, and a stuck contact may creep at
+ * most ε. Φ is then C¹ and piecewise quadratic. A <em>pattern</em> names one quadratic piece: per
+ * row, whether it slides backward (0), is in the rounded band (1) or slides forward (2), then per
+ * joint the linear piece of its torque law. This class evaluates Φ on a piece (gradient and Hessian
+ * into {@link ChainSolver}), along a search direction (the exact line search of
+ * {@link BreakpointLineSearch}) and classifies a point's pattern; {@link PlanarStepSolver} minimises it.
+ */
+final class PlanarStepObjective {
+    /** Friction or drag rows per body. */
+    private static final int ROWS = 4;
+    private final int n;
+    private double h;
+    private final double eps;
+    private final PlanarJointLaw law;
+    private final double[] rowA;
+    private final double[] rowW;
+    private final double[] rowC;
+    private final double[] mass;
+    private final double[] tPrev;
+    private final double[] theta0;
+    private final double[] drive;
+    private final double[] bFit;
+    private final BreakpointLineSearch lineSearch;
+    private long searches;
+    private double searchSlope0;
+
+    /**
+     * @param bodies number of segments
+     * @param stepS step h, s
+     * @param frictionSmoothing ε, m/s: width of the rounded Coulomb kink
+     */
+    PlanarStepObjective(int bodies, double stepS, double frictionSmoothing, PlanarJointLaw law) {
+        this.n = bodies;
+        this.h = stepS;
+        this.eps = frictionSmoothing;
+        this.law = law;
+        this.lineSearch = new BreakpointLineSearch(2 * ROWS * bodies + law.breakpointCount() * (bodies - 1));
+        rowA = new double[3 * ROWS * bodies];
+        rowW = new double[ROWS * bodies];
+        rowC = new double[ROWS * bodies];
+        mass = new double[6 * bodies];
+        tPrev = new double[3 * bodies];
+        theta0 = new double[bodies - 1];
+        drive = new double[bodies - 1];
+        bFit = new double[bodies - 1];
+    }
+
+    /** Length of a pattern: one entry per row, then one per joint. */
+    int patternLength() {
+        return ROWS * n + n - 1;
+    }
+
+    /** Sets body {@code i}'s mass block and Coulomb friction rows from its pose relative to the reference point. */
+    void setBody(int i, double cx, double cy, double ex, double ey, double halfLength, double radius,
+            double m, double inertia, double normalPerCorner, double muAx, double muLat) {
+        massBlock(i, cx, cy, m, inertia);
+        double nx = -ey;
+        double ny = ex;
+        int r = ROWS * i;
+        // axial rows: direction e, through the corners at ±r across the body
+        row(r, cx + radius * nx, cy + radius * ny, ex, ey, 2 * muAx * normalPerCorner, 0);
+        row(r + 1, cx - radius * nx, cy - radius * ny, ex, ey, 2 * muAx * normalPerCorner, 0);
+        // lateral rows: direction n, through the corners at ±l/2 along the body
+        row(r + 2, cx + halfLength * ex, cy + halfLength * ey, nx, ny, 2 * muLat * normalPerCorner, 0);
+        row(r + 3, cx - halfLength * ex, cy - halfLength * ey, nx, ny, 2 * muLat * normalPerCorner, 0);
+    }
+
+    /**
+     * Sets body {@code i}'s mass block and viscous drag rows: the drag of its length 2·halfLength
+     * distributed uniformly along the axis, integrated exactly by one axial row at the centre
+     * (coefficient c_ax·l) and two lateral rows at the Gauss points ±l/(2√3) (c_lat·l/2 each: the
+     * same force and the same yaw torque c_lat l³ω/12 as the distributed drag).
+     */
+    void setBodyViscous(int i, double cx, double cy, double ex, double ey, double halfLength, double m,
+            double inertia, double cAxPerLength, double cLatPerLength) {
+        massBlock(i, cx, cy, m, inertia);
+        double nx = -ey;
+        double ny = ex;
+        double l = 2 * halfLength;
+        double g = halfLength / Math.sqrt(3);
+        int r = ROWS * i;
+        row(r, cx, cy, ex, ey, 0, cAxPerLength * l);
+        row(r + 1, cx, cy, ex, ey, 0, 0);
+        row(r + 2, cx + g * ex, cy + g * ey, nx, ny, 0, cLatPerLength * l / 2);
+        row(r + 3, cx - g * ex, cy - g * ey, nx, ny, 0, cLatPerLength * l / 2);
+    }
+
+    private void massBlock(int i, double cx, double cy, double m, double inertia) {
+        int o = 6 * i;
+        mass[o] = inertia + m * (cx * cx + cy * cy);
+        mass[o + 1] = -m * cy;
+        mass[o + 2] = m * cx;
+        mass[o + 3] = m;
+        mass[o + 4] = 0;
+        mass[o + 5] = m;
+    }
+
+    /** Row r through point p in direction d: Coulomb bound w (0 for none) and viscous coefficient c. */
+    private void row(int r, double px, double py, double dx, double dy, double w, double c) {
+        rowA[3 * r] = px * dy - py * dx;
+        rowA[3 * r + 1] = dx;
+        rowA[3 * r + 2] = dy;
+        rowW[r] = w;
+        rowC[r] = c;
+    }
+
+    /** Step length h of the coming solve, s (set before {@link #setJoint}). */
+    void setStep(double stepS) {
+        this.h = stepS;
+    }
+
+    /** The step length h, s. */
+    double step() {
+        return h;
+    }
+
+    /** Body {@code i}'s twist at the end of the last step, (ω, velocity of the point at the reference). */
+    void setPreviousTwist(int i, double omega, double vx, double vy) {
+        tPrev[3 * i] = omega;
+        tPrev[3 * i + 1] = vx;
+        tPrev[3 * i + 2] = vy;
+    }
+
+    /** Sets joint {@code k}'s bend at the step start, muscle drive and whether to fit the damping exponentially. */
+    void setJoint(int k, double theta, double u, boolean fitted) {
+        theta0[k] = theta;
+        drive[k] = u;
+        bFit[k] = fitted ? law.fittedDamping(h, law.stiffness(theta, u)) : law.damping();
+    }
+
+    /**
+     * Exact line search from the iterate (tw, x) along (dT, dX): the minimiser over α ∈ [0, 1] of
+     * Φ(u + αΔ), from φ'(0), φ''(0⁺) and the breakpoints where a friction row enters or leaves its
+     * rounded band or a joint changes piece. Stores φ'(0) for {@link #slope0}.
+     */
+    double search(double[] tw, double[] x, double[] dT, double[] dX) {
+        searches++;
+        lineSearch.clear();
+        double f = 0;
+        double s = 0;
+        for (int i = 0; i < n; i++) {
+            int o = 6 * i;
+            int q = 3 * i;
+            double d0 = dT[q];
+            double d1 = dT[q + 1];
+            double d2 = dT[q + 2];
+            double e0 = tw[q] - tPrev[q];
+            double e1 = tw[q + 1] - tPrev[q + 1];
+            double e2 = tw[q + 2] - tPrev[q + 2];
+            double m0 = mass[o] * d0 + mass[o + 1] * d1 + mass[o + 2] * d2;
+            double m1 = mass[o + 1] * d0 + mass[o + 3] * d1 + mass[o + 4] * d2;
+            double m2 = mass[o + 2] * d0 + mass[o + 4] * d1 + mass[o + 5] * d2;
+            f += m0 * e0 + m1 * e1 + m2 * e2;
+            s += m0 * d0 + m1 * d1 + m2 * d2;
+            for (int r = ROWS * i; r < ROWS * i + ROWS; r++) {
+                double a0 = rowA[3 * r];
+                double a1 = rowA[3 * r + 1];
+                double a2 = rowA[3 * r + 2];
+                double v = a0 * tw[q] + a1 * tw[q + 1] + a2 * tw[q + 2];
+                double dv = a0 * d0 + a1 * d1 + a2 * d2;
+                double hc = h * rowC[r];
+                f += hc * v * dv;
+                s += hc * dv * dv;
+                double hw = h * rowW[r];
+                if (hw == 0) {
+                    continue;
+                }
+                f += hw * Math.max(-1, Math.min(1, v / eps)) * dv;
+                double curv = hw / eps * dv * dv;
+                boolean inBand = Math.abs(v) < eps || (v == eps && dv < 0) || (v == -eps && dv > 0);
+                if (inBand) {
+                    s += curv;
+                }
+                if (dv != 0) {
+                    double lo = (-eps - v) / dv;
+                    double hi = (eps - v) / dv;
+                    if (lo > 0 && lo <= 1) {
+                        lineSearch.add(lo, dv > 0 ? curv : -curv);
+                    }
+                    if (hi > 0 && hi <= 1) {
+                        lineSearch.add(hi, dv > 0 ? -curv : curv);
+                    }
+                }
+            }
+        }
+        int breaks = law.breakpointCount();
+        for (int k = 0; k < n - 1; k++) {
+            double th = theta0[k] + h * x[k];
+            double dth = h * dX[k];
+            double u = drive[k];
+            int piece = law.piece(th);
+            if (dth > 0 && piece < breaks && th == law.breakpoint(piece)) {
+                piece++;
+            }
+            f += h * (-law.torque(th, u) + bFit[k] * x[k]) * dX[k];
+            s += h * (h * law.stiffnessOnPiece(u, piece) + bFit[k]) * dX[k] * dX[k];
+            if (dth != 0) {
+                double scale = h * h * dX[k] * dX[k];
+                for (int b = 0; b < breaks; b++) {
+                    double alpha = (law.breakpoint(b) - th) / dth;
+                    if (alpha > 0 && alpha <= 1) {
+                        double jump = scale * (law.stiffnessOnPiece(u, b + 1) - law.stiffnessOnPiece(u, b));
+                        lineSearch.add(alpha, dth > 0 ? jump : -jump);
+                    }
+                }
+            }
+        }
+        searchSlope0 = f;
+        if (!(f < 0)) {
+            return 0;
+        }
+        return lineSearch.root(f, s);
+    }
+
+    /** φ'(0) of the last {@link #search}: negative along a descent direction. */
+    double slope0() {
+        return searchSlope0;
+    }
+
+    /** Line searches since construction (diagnostics). */
+    long searches() {
+        return searches;
+    }
+
+    /**
+     * Gradient (as −f, −c) and Hessian (D, g) at the iterate (tw, x) of the quadratic piece of Φ that
+     * holds it, or, with {@code keepPattern}, of the piece recorded in {@code pattern} (extended
+     * beyond its borders), into {@code chain}; records the pattern used in {@code pattern}.
+     */
+    void assemble(double[] tw, double[] x, boolean keepPattern, byte[] pattern, ChainSolver chain) {
+        double[] d = chain.d();
+        double[] f = chain.f();
+        for (int i = 0; i < n; i++) {
+            int o = 6 * i;
+            int q = 3 * i;
+            double t0 = tw[q];
+            double t1 = tw[q + 1];
+            double t2 = tw[q + 2];
+            double e0 = t0 - tPrev[q];
+            double e1 = t1 - tPrev[q + 1];
+            double e2 = t2 - tPrev[q + 2];
+            double g0 = mass[o] * e0 + mass[o + 1] * e1 + mass[o + 2] * e2;
+            double g1 = mass[o + 1] * e0 + mass[o + 3] * e1 + mass[o + 4] * e2;
+            double g2 = mass[o + 2] * e0 + mass[o + 4] * e1 + mass[o + 5] * e2;
+            System.arraycopy(mass, o, d, o, 6);
+            for (int r = ROWS * i; r < ROWS * i + ROWS; r++) {
+                double a0 = rowA[3 * r];
+                double a1 = rowA[3 * r + 1];
+                double a2 = rowA[3 * r + 2];
+                double v = a0 * t0 + a1 * t1 + a2 * t2;
+                double hw = h * rowW[r];
+                double hc = h * rowC[r];
+                double force = hc * v;
+                addCurvature(d, o, hc, a0, a1, a2);
+                int piece = hw == 0 ? 1 : keepPattern ? pattern[r] : v >= eps ? 2 : v <= -eps ? 0 : 1;
+                pattern[r] = (byte) piece;
+                if (piece == 2 && hw > 0) {
+                    force += hw;
+                } else if (piece == 0) {
+                    force -= hw;
+                } else if (hw > 0) {
+                    force += hw * v / eps;
+                    addCurvature(d, o, hw / eps, a0, a1, a2);
+                }
+                g0 += force * a0;
+                g1 += force * a1;
+                g2 += force * a2;
+            }
+            f[q] = -g0;
+            f[q + 1] = -g1;
+            f[q + 2] = -g2;
+        }
+        double[] g = chain.g();
+        double[] c = chain.c();
+        int base = ROWS * n;
+        for (int k = 0; k < n - 1; k++) {
+            double th = theta0[k] + h * x[k];
+            int piece = keepPattern ? pattern[base + k] : law.piece(th);
+            pattern[base + k] = (byte) piece;
+            c[k] = -h * (-law.torqueOnPiece(th, drive[k], piece) + bFit[k] * x[k]);
+            g[k] = h * (h * law.stiffnessOnPiece(drive[k], piece) + bFit[k]);
+        }
+    }
+
+    private static void addCurvature(double[] d, int o, double k, double a0, double a1, double a2) {
+        if (k == 0) {
+            return;
+        }
+        d[o] += k * a0 * a0;
+        d[o + 1] += k * a0 * a1;
+        d[o + 2] += k * a0 * a2;
+        d[o + 3] += k * a1 * a1;
+        d[o + 4] += k * a1 * a2;
+        d[o + 5] += k * a2 * a2;
+    }
+
+    /** Records in {@code out} the pattern (row bands, joint pieces) at (tw, x) + (dT, dX). */
+    void classify(double[] tw, double[] x, double[] dT, double[] dX, byte[] out) {
+        for (int i = 0; i < n; i++) {
+            int q = 3 * i;
+            double t0 = tw[q] + dT[q];
+            double t1 = tw[q + 1] + dT[q + 1];
+            double t2 = tw[q + 2] + dT[q + 2];
+            for (int r = ROWS * i; r < ROWS * i + ROWS; r++) {
+                double v = rowA[3 * r] * t0 + rowA[3 * r + 1] * t1 + rowA[3 * r + 2] * t2;
+                out[r] = (byte) (rowW[r] == 0 || Math.abs(v) < eps ? 1 : v > 0 ? 2 : 0);
+            }
+        }
+        int base = ROWS * n;
+        for (int k = 0; k < n - 1; k++) {
+            out[base + k] = (byte) law.piece(theta0[k] + h * (x[k] + dX[k]));
+        }
+    }
+}
