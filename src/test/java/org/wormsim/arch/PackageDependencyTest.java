@@ -11,20 +11,25 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
+import java.util.TreeSet;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 
 /**
  * Keeps dependencies pointing inward, by reading the constant pool of every compiled class (JVM
- * spec §4.4): each engine library is referenced from its own packages only (JavaCV/OpenCV from
- * {@code video} and {@code analyzer}), and the domain packages reference no engine, no video
- * library and no GUI toolkit (so {@code model}, {@code control}, {@code skeleton}, {@code features},
- * {@code sim} and {@code headtag}, among all others, never touch JavaCV).
+ * spec §4.4): each engine library is referenced from its own packages only (ode4j from
+ * {@code physics/ode}, JavaCV/OpenCV from {@code video} and {@code analyzer}), the domain packages
+ * reference no engine, no video library and no GUI toolkit (so {@code model}, {@code control},
+ * {@code skeleton}, {@code features}, {@code sim} and {@code headtag}, among all others, never touch
+ * JavaCV), and the physics interface and its two engines do not know each other. A package is named
+ * by its whole path under {@code org/wormsim} ({@code physics}, {@code physics/ode}); a rule on an
+ * outer package such as {@code physics} covers its sub-packages too.
  */
 class PackageDependencyTest {
     private static final Path CLASSES = Path.of("target", "classes", "org", "wormsim");
     private static final Map<String, List<String>> OWNERS = Map.of(
-            "org/ode4j/", List.of("physics"),
+            "org/ode4j/", List.of("physics/ode"),
             "com/jme3/", List.of("render"),
             "org/bytedeco/", List.of("video", "analyzer"));
     private static final List<String> INWARD = List.of("model", "control", "skeleton", "features");
@@ -98,15 +103,62 @@ class PackageDependencyTest {
         assertEquals(List.of(), violations.stream().distinct().toList());
     }
 
+    /** ode4j is referenced from {@code physics/ode}, and from nowhere else. */
     @Test
-    void everyPackageHasPackageInfo() throws IOException {
-        try (Stream<Path> dirs = Files.list(CLASSES)) {
-            for (Path d : dirs.filter(Files::isDirectory).toList()) {
-                assertTrue(Files.exists(d.resolve("package-info.class")) || Files.exists(
-                        Path.of("src", "main", "java", "org", "wormsim", d.getFileName().toString(), "package-info.java")),
-                        "package-info.java missing in " + d.getFileName());
+    void ode4jIsReferencedOnlyFromPhysicsOde() throws IOException {
+        Set<String> users = new TreeSet<>();
+        for (Path cls : classFiles()) {
+            if (referencedNames(cls).stream().anyMatch(r -> r.contains("org/ode4j/"))) {
+                users.add(packageOf(cls));
             }
         }
+        assertEquals(Set.of("physics/ode"), users, "packages that reference org/ode4j");
+    }
+
+    /** The engine interface package references neither engine (the factory that picks one lives in sim). */
+    @Test
+    void physicsInterfaceKnowsNeitherEngine() throws IOException {
+        assertEquals(List.of(), references("physics", List.of("physics/planar", "physics/ode")));
+    }
+
+    /** The planar engine and the 3D engine share only the physics package, never each other. */
+    @Test
+    void theTwoEnginesDoNotReferenceEachOther() throws IOException {
+        List<String> violations = new ArrayList<>(references("physics/planar", List.of("physics/ode")));
+        violations.addAll(references("physics/ode", List.of("physics/planar")));
+        assertEquals(List.of(), violations);
+    }
+
+    @Test
+    void everyPackageHasPackageInfo() throws IOException {
+        Set<String> packages = new TreeSet<>();
+        for (Path cls : classFiles()) {
+            packages.add(packageOf(cls));
+        }
+        for (String pkg : packages) {
+            Path d = CLASSES.resolve(pkg);
+            assertTrue(Files.exists(d.resolve("package-info.class")) || Files.exists(
+                    Path.of("src", "main", "java", "org", "wormsim").resolve(pkg).resolve("package-info.java")),
+                    "package-info.java missing in " + pkg);
+        }
+    }
+
+    /** Where classes of package {@code pkg} (exactly) reference one of the packages {@code targets}. */
+    private static List<String> references(String pkg, List<String> targets) throws IOException {
+        List<String> violations = new ArrayList<>();
+        for (Path cls : classFiles()) {
+            if (!packageOf(cls).equals(pkg)) {
+                continue;
+            }
+            for (String ref : referencedNames(cls)) {
+                for (String target : targets) {
+                    if (ref.contains("org/wormsim/" + target + "/")) {
+                        violations.add(CLASSES.relativize(cls) + " depends on " + target);
+                    }
+                }
+            }
+        }
+        return violations.stream().distinct().toList();
     }
 
     private static List<Path> classFiles() throws IOException {
@@ -116,8 +168,15 @@ class PackageDependencyTest {
         }
     }
 
+    /** The class's package as its whole path under {@code org/wormsim}, e.g. {@code physics/ode}. */
     private static String packageOf(Path cls) {
-        return CLASSES.relativize(cls).getName(0).toString();
+        Path dir = CLASSES.relativize(cls).getParent();
+        if (dir == null) {
+            return "";
+        }
+        List<String> names = new ArrayList<>();
+        dir.forEach(p -> names.add(p.toString()));
+        return String.join("/", names);
     }
 
     /** Every UTF-8 constant of a class file: class names, descriptors and signatures among them. */
