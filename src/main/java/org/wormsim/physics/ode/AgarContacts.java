@@ -22,8 +22,8 @@ import org.wormsim.model.Friction;
  * contact ERP; above the plane (z &gt; 0) as a <em>speculative</em> contact, depth 0 and
  * {@code dContactMotionN} = −z/h, i.e. the solver lets the point approach by at most its gap
  * this step and no further. (ODE clamps a negative depth to 0, which would hold a point that is
- * slightly above the plane where it is: every small drift upward would then be kept — a ratchet
- * that floated the body by microns.)
+ * slightly above the plane where it is: every small drift upward would then be kept, a ratchet
+ * that would float the body.)
  */
 final class AgarContacts implements AutoCloseable {
     /** A support point becomes a contact when it is below MARGIN · r_i (above the plane: speculative). */

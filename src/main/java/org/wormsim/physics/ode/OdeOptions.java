@@ -2,7 +2,7 @@ package org.wormsim.physics.ode;
 
 /**
  * Numerical settings of the ODE engine that are not model parameters (the model lives in
- * {@link org.wormsim.model.WormConfig}); the defaults are the measured choice of docs/PHYSICS.md.
+ * {@link org.wormsim.model.WormConfig}); the defaults are the ones docs/PHYSICS.md validates.
  *
  * @param fittedDamping replace the damping b by the exponentially fitted b' = hk/(e^{hk/b} − 1) so
  *     that one implicit step is exact for a joint relaxing under a constant load
@@ -30,7 +30,7 @@ public record OdeOptions(boolean fittedDamping, double stiffnessFloor, double co
         }
     }
 
-    /** The measured default. */
+    /** The validated defaults (docs/PHYSICS.md). */
     public static OdeOptions defaults() {
         return new OdeOptions(true, 0.1, 0.2, 1e-5, 0.05);
     }

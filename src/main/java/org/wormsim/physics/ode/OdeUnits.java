@@ -62,11 +62,6 @@ final class OdeUnits {
         return n / (MASS_KG * LENGTH_M / (TIME_S * TIME_S));
     }
 
-    /** Linear stiffness N/m → internal force per internal length (1e-3 N/m). */
-    static double stiffness(double nPerM) {
-        return nPerM / (MASS_KG / (TIME_S * TIME_S));
-    }
-
     /** Linear damping N·s/m → internal force per internal velocity (1e-6 N·s/m). */
     static double linearDamping(double nsPerM) {
         return nsPerM / (MASS_KG / TIME_S);

@@ -28,7 +28,7 @@ import org.wormsim.physics.WormPhysics;
  * complementarity problem of unilateral contact (e.g. Murty 1988, ch. 2), run outside ODE so that
  * ODE only ever sees unbounded rows.</li>
  * <li>{@link AgarLaw#COULOMB}: {@link AgarContacts}, ODE contact joints with friction pyramids on the
- * four bottom corners of each box, solved by ODE's pivoting LCP solver (the original model).</li>
+ * four bottom corners of each box, solved by ODE's pivoting LCP solver (the paper's model).</li>
  * </ul>
  * A step that leaves a joint open by more than {@value #SPLIT_GAP} of the shorter segment is redone
  * as two half steps (error control by step halving, recursively, at most {@value #MAX_SPLITS} times),
@@ -65,7 +65,7 @@ public final class OdeWorm implements WormPhysics {
     private long splits;
     private long unsettled;
 
-    /** The engine with the measured default {@link OdeOptions}. */
+    /** The engine with the default {@link OdeOptions}. */
     public OdeWorm(WormConfig config) {
         this(config, OdeOptions.defaults());
     }
@@ -237,7 +237,7 @@ public final class OdeWorm implements WormPhysics {
 
     /**
      * Steps at the smallest split whose contact set still had not settled and that were kept with
-     * the set of their last solve (for measurements; none in the runs of docs/PHYSICS.md).
+     * the set of their last solve (diagnostics).
      */
     long unsettledSteps() {
         return unsettled;

@@ -88,8 +88,8 @@ public final class PlanarWorm implements WormPhysics {
     }
 
     /**
-     * Measurement hook: segment i's corners carry {@code loadFactor[i]}·m_i g/4 instead of m_i g/4
-     * (null = the flat support). Used only to test how sensitive the gait is to the support loads.
+     * A planar worm whose segment i's corners carry {@code loadFactor[i]}·m_i g/4 instead of m_i g/4
+     * (null = the flat support): a hook for measuring how sensitive the gait is to the support loads.
      */
     PlanarWorm(WormConfig config, PlanarOptions options, double[] loadFactor) {
         Body body = config.body();
@@ -145,9 +145,8 @@ public final class PlanarWorm implements WormPhysics {
      * mid-body segment's centre (the solver's reference point) moves by h times its velocity.
      * Anchoring the translation at mid-body rather than at the head makes the position error of a
      * rotating chain, ½(ωh)² times the distance from the anchor, symmetric about the body's middle
-     * instead of a drift toward the head: it cancels in the centroid to first order (measured in
-     * water, where forward speed is a small residual of the drag: 2.5 ms against 0.625 ms, 11 %
-     * faster with the head anchor, 0.7 % with this one; docs/PHYSICS.md §8.2).
+     * instead of a drift toward the head: it cancels in the centroid to first order (docs/PHYSICS.md
+     * §8.2).
      */
     @Override
     public void step(MuscleActivations activations) {
