@@ -24,7 +24,7 @@ import org.wormsim.physics.planar.PlanarWorm;
  * <pre>
  * mvn -q -B -o test-compile
  * mvn -q -B -o dependency:build-classpath -Dmdep.outputFile=cp.txt
- * java -cp target/classes:target/test-classes:$(cat cp.txt) org.wormsim.physics.OdeWormProbe \
+ * java -cp target/classes:target/test-classes:$(cat cp.txt) org.wormsim.physics.ode.OdeWormProbe \
  *     seconds=20 warmup=5 bends ode:2.5 ode:10 ode:10:cfm=1e-4 planar:2.5
  * </pre>
  *

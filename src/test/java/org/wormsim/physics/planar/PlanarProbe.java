@@ -17,7 +17,7 @@ import org.wormsim.physics.GaitDeviation;
  *
  * <pre>
  *   mvn -q -B -o test-compile
- *   java -cp target/classes:target/test-classes:$(cat cp.txt) org.wormsim.physics.PlanarProbe \
+ *   java -cp target/classes:target/test-classes:$(cat cp.txt) org.wormsim.physics.planar.PlanarProbe \
  *       [stepMs=10] [seconds=40] [warmupS=6.6] [epsUmPerS=1e-3] [fitted=true] [lateral=10] [axial=0.1] [controlMs=10] \
  *       [vs=BASE_STEP_MS]
  * </pre>
