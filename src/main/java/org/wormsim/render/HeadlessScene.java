@@ -2,10 +2,8 @@ package org.wormsim.render;
 
 import org.wormsim.sim.FrameSampler;
 
-import com.jme3.app.Application;
 import com.jme3.app.SimpleApplication;
 import com.jme3.app.state.AppState;
-import com.jme3.app.state.BaseAppState;
 import com.jme3.system.AppSettings;
 import com.jme3.system.JmeContext;
 import java.util.concurrent.CompletableFuture;
@@ -67,7 +65,7 @@ public final class HeadlessScene {
     }
 
     /** Advances the sampler each loop iteration and stops the application when it is done. */
-    private static final class SamplerState extends BaseAppState {
+    private static final class SamplerState extends BareAppState {
         private final FrameSampler sampler;
         private final CompletableFuture<Void> done;
 
@@ -90,22 +88,6 @@ public final class HeadlessScene {
             if (sampler.done()) {
                 done.complete(null);
             }
-        }
-
-        @Override
-        protected void initialize(Application app) {
-        }
-
-        @Override
-        protected void cleanup(Application app) {
-        }
-
-        @Override
-        protected void onEnable() {
-        }
-
-        @Override
-        protected void onDisable() {
         }
     }
 }

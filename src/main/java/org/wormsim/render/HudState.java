@@ -2,7 +2,6 @@ package org.wormsim.render;
 
 import com.jme3.app.Application;
 import com.jme3.app.SimpleApplication;
-import com.jme3.app.state.BaseAppState;
 import com.jme3.font.BitmapFont;
 import com.jme3.font.BitmapText;
 import com.jme3.math.ColorRGBA;
@@ -15,7 +14,7 @@ import org.wormsim.sim.RecentGait;
  * (forward centroid speed, body-wave frequency, amplitude; "-" until half that span has been
  * simulated), then the key help.
  */
-final class HudState extends BaseAppState {
+final class HudState extends BareAppState {
     static final String HELP = "P/Space pause   N step   +/- speed   F follow   "
             + "drag: left orbit, right pan   wheel zoom   Esc quit";
 
@@ -72,13 +71,5 @@ final class HudState extends BaseAppState {
     protected void cleanup(Application app) {
         status.removeFromParent();
         help.removeFromParent();
-    }
-
-    @Override
-    protected void onEnable() {
-    }
-
-    @Override
-    protected void onDisable() {
     }
 }

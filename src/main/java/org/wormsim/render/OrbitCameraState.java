@@ -1,7 +1,6 @@
 package org.wormsim.render;
 
 import com.jme3.app.Application;
-import com.jme3.app.state.BaseAppState;
 import com.jme3.input.InputManager;
 import com.jme3.input.MouseInput;
 import com.jme3.input.controls.ActionListener;
@@ -16,7 +15,7 @@ import com.jme3.renderer.Camera;
  * A camera orbiting a target point on the agar (z up): left drag orbits, right or middle drag pans
  * across the plane, the wheel zooms. When following, the target glides to the worm's centroid.
  */
-final class OrbitCameraState extends BaseAppState implements AnalogListener, ActionListener {
+final class OrbitCameraState extends BareAppState implements AnalogListener, ActionListener {
     private static final String[] MAPPINGS = {"orbit", "pan", "left", "right", "up", "down", "zoomIn", "zoomOut"};
 
     private final Vector3f target = new Vector3f();
@@ -121,13 +120,5 @@ final class OrbitCameraState extends BaseAppState implements AnalogListener, Act
             in.deleteMapping(m);
         }
         in.removeListener(this);
-    }
-
-    @Override
-    protected void onEnable() {
-    }
-
-    @Override
-    protected void onDisable() {
     }
 }

@@ -1,7 +1,6 @@
 package org.wormsim.render;
 
 import com.jme3.app.Application;
-import com.jme3.app.state.BaseAppState;
 import org.wormsim.features.Posture;
 import org.wormsim.model.BodyState;
 import org.wormsim.sim.RecentGait;
@@ -16,7 +15,7 @@ import org.wormsim.skeleton.Spine;
  * {@value #GAIT_WINDOW_S} simulated seconds sampled at {@value #GAIT_FPS} frames per simulated
  * second, re-measured every {@value #GAIT_REFRESH_S} simulated s.
  */
-final class SimulationState extends BaseAppState {
+final class SimulationState extends BareAppState {
     /** Wall time the physics may take per rendered frame, ns. */
     private static final long BUDGET_NS = 40_000_000L;
     /** Span of simulated time the HUD's gait figures describe, s. */
@@ -106,17 +105,5 @@ final class SimulationState extends BaseAppState {
             latest = sim.state();
             scene.mirror(latest);
         }
-    }
-
-    @Override
-    protected void cleanup(Application app) {
-    }
-
-    @Override
-    protected void onEnable() {
-    }
-
-    @Override
-    protected void onDisable() {
     }
 }

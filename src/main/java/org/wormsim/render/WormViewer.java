@@ -3,7 +3,6 @@ package org.wormsim.render;
 import com.jme3.app.Application;
 import com.jme3.app.SimpleApplication;
 import com.jme3.app.state.AppState;
-import com.jme3.app.state.BaseAppState;
 import com.jme3.input.KeyInput;
 import com.jme3.input.controls.ActionListener;
 import com.jme3.input.controls.KeyTrigger;
@@ -217,7 +216,7 @@ public final class WormViewer implements AutoCloseable {
     }
 
     /** Reads the window's back buffer after everything (scene and HUD) was drawn. */
-    private static final class ScreenGrab extends BaseAppState {
+    private static final class ScreenGrab extends BareAppState {
         private CompletableFuture<BufferedImage> pending;
 
         void request(CompletableFuture<BufferedImage> f) {
@@ -244,22 +243,6 @@ public final class WormViewer implements AutoCloseable {
             CompletableFuture<BufferedImage> f = pending;
             pending = null;
             f.complete(img);
-        }
-
-        @Override
-        protected void initialize(Application app) {
-        }
-
-        @Override
-        protected void cleanup(Application app) {
-        }
-
-        @Override
-        protected void onEnable() {
-        }
-
-        @Override
-        protected void onDisable() {
         }
     }
 
