@@ -8,13 +8,14 @@ import java.util.concurrent.Callable;
 import org.wormsim.control.Controller;
 import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
-import org.wormsim.render.Appearance;
-import org.wormsim.render.Camera;
-import org.wormsim.render.FrameSink;
+import org.wormsim.microscope.Appearance;
+import org.wormsim.microscope.Camera;
+import org.wormsim.microscope.FrameSink;
 import org.wormsim.render.GlUnavailableException;
 import org.wormsim.base.GrayImage;
-import org.wormsim.render.MicroscopeClip;
-import org.wormsim.render.PngFrames;
+import org.wormsim.microscope.MicroscopeClip;
+import org.wormsim.microscope.PngFrames;
+import org.wormsim.render.OffscreenRenderer;
 import org.wormsim.physics.Physics;
 import org.wormsim.sim.Simulation;
 import org.wormsim.video.VideoSink;
@@ -121,7 +122,8 @@ public final class RenderCommand implements Callable<Integer> {
                 PrintWriter err = spec.commandLine().getErr();
                 try (ProgressBar simBar = ProgressBar.onTerminal(err, "simulating");
                         ProgressBar renderBar = ProgressBar.onTerminal(err, "rendering ")) {
-                    r = MicroscopeClip.render(sim, cfg.body(), settings, out, sink(video), simBar, renderBar);
+                    r = MicroscopeClip.render(sim, cfg.body(), settings, out, sink(video), OffscreenRenderer::open,
+                            simBar, renderBar);
                 }
             } catch (RuntimeException | IOException | Error e) {
                 video.abort();

@@ -24,15 +24,19 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
+import org.wormsim.microscope.Appearance;
+import org.wormsim.microscope.TopDownRenderer;
+import org.wormsim.microscope.TopDownView;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 
 /**
- * Offscreen mode: renders the microscope scene of one worm into memory, top-down, with no window.
- * The jME loop runs on its own thread; {@link #render} hands it a snapshot and a view and waits for
- * the grey pixels read back from a frame buffer. Owns a GL context: close it.
+ * Offscreen mode, the {@link TopDownRenderer} of {@code wormsim render}: renders the microscope
+ * scene of one worm into memory, top-down, with no window. The jME loop runs on its own thread;
+ * {@link #render} hands it a snapshot and a view and waits for the grey pixels read back from a
+ * frame buffer. Owns a GL context: close it.
  */
-public final class OffscreenRenderer implements AutoCloseable {
+public final class OffscreenRenderer implements TopDownRenderer {
     private static final long START_TIMEOUT_S = 60;
     private static final long FRAME_TIMEOUT_S = 30;
     /** How long the render thread waits for work before drawing an idle frame, ms. */
@@ -106,6 +110,7 @@ public final class OffscreenRenderer implements AutoCloseable {
     }
 
     /** Renders {@code state} seen through {@code view} (whose size must be the renderer's). */
+    @Override
     public GrayImage render(BodyState state, TopDownView view) {
         if (view.width() != width || view.height() != height) {
             throw new IllegalArgumentException("view is " + view.width() + "×" + view.height()

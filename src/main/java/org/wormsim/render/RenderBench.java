@@ -1,5 +1,7 @@
 package org.wormsim.render;
 
+import org.wormsim.microscope.MicroscopeOptics;
+import org.wormsim.microscope.TopDownView;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 

@@ -18,6 +18,7 @@ import com.jme3.texture.Texture2D;
 import com.jme3.util.BufferUtils;
 import java.nio.ByteBuffer;
 import java.util.SplittableRandom;
+import org.wormsim.microscope.Appearance;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 

@@ -1,2 +1,6 @@
-/** The only package that touches jMonkeyEngine: the scene in headless, offscreen and windowed modes and microscope rendering. */
+/**
+ * The jMonkeyEngine scene of the worm in its headless, offscreen and windowed modes (the viewer and its app states,
+ * the offscreen {@link org.wormsim.microscope.TopDownRenderer}, the choice of GL backend); the only package that
+ * touches jMonkeyEngine.
+ */
 package org.wormsim.render;

@@ -5,11 +5,11 @@ package org.wormsim.render;
  * (environment variable {@code CI} set, as CI services do) the same lack fails the test instead:
  * CI installs Mesa, so rendering tests must run there.
  */
-final class GlAssumptions {
+public final class GlAssumptions {
     private GlAssumptions() {
     }
 
-    static void assumeOffscreenGl() {
+    public static void assumeOffscreenGl() {
         try {
             GlBackend.forOffscreen();
         } catch (GlUnavailableException e) {

@@ -20,6 +20,7 @@ import org.wormsim.cli.WormsimCommand;
 import picocli.CommandLine;
 import org.wormsim.control.CpgController;
 import org.wormsim.io.SkeletonFile;
+import org.wormsim.microscope.GroundTruth;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.Physics;

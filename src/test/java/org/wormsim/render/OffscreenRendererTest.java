@@ -11,6 +11,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
+import org.wormsim.microscope.TopDownView;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 

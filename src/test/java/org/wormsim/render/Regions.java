@@ -8,16 +8,16 @@ import java.util.Comparator;
 import java.util.List;
 
 /** Connected dark regions of a frame, for checking renders without the analyzer. */
-final class Regions {
+public final class Regions {
     private Regions() {
     }
 
     /** A labelled region: its pixels' extents along and across its principal axis. */
-    record Region(int area, double lengthPx, double widthPx, double cx, double cy, int minX, int minY, int maxX,
+    public record Region(int area, double lengthPx, double widthPx, double cx, double cy, int minX, int minY, int maxX,
             int maxY) {
     }
 
-    static Region largestDark(GrayImage f, int threshold) {
+    public static Region largestDark(GrayImage f, int threshold) {
         return dark(f, threshold).stream().max(Comparator.comparingInt(Region::area)).orElseThrow();
     }
 

@@ -11,7 +11,7 @@ import org.wormsim.physics.WormPhysics;
  * at a set speed. Deterministic; ignores the activations. Amplitude 0 gives the straight worm at
  * rest, centred on the origin.
  */
-final class WavePhysics implements WormPhysics {
+public final class WavePhysics implements WormPhysics {
     private final Body body;
     private final double amplitudeRad;
     private final double frequencyHz;
@@ -31,7 +31,7 @@ final class WavePhysics implements WormPhysics {
     }
 
     /** A kinematic wave of the given D/V amplitude, frequency and wavelength, gliding at {@code speedUmPerS}. */
-    static WavePhysics wave(Body body, double amplitudeRad, double frequencyHz, double wavelengthBodies,
+    public static WavePhysics wave(Body body, double amplitudeRad, double frequencyHz, double wavelengthBodies,
             double speedUmPerS, double stepS) {
         return new WavePhysics(body, amplitudeRad, frequencyHz, wavelengthBodies, speedUmPerS, stepS);
     }

@@ -1,4 +1,4 @@
-package org.wormsim.render;
+package org.wormsim.microscope;
 
 import java.nio.file.Files;
 import java.nio.file.Path;

@@ -1,4 +1,4 @@
-package org.wormsim.render;
+package org.wormsim.microscope;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -10,6 +10,7 @@ import java.util.Locale;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.analyzer.PathDistance;
+import org.wormsim.render.GlAssumptions;
 import org.wormsim.skeleton.BodyFrame;
 import org.wormsim.skeleton.BodyRecording;
 import org.wormsim.skeleton.SkeletonFrame;

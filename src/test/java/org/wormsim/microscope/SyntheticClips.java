@@ -1,4 +1,4 @@
-package org.wormsim.render;
+package org.wormsim.microscope;
 
 import org.wormsim.base.GrayImage;
 
@@ -18,6 +18,7 @@ import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.Body;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.PlanarWorm;
+import org.wormsim.render.OffscreenRenderer;
 import org.wormsim.sim.Simulation;
 import org.wormsim.skeleton.BodyRecording;
 import org.wormsim.skeleton.SkeletonSeries;
@@ -45,7 +46,7 @@ final class SyntheticClips {
                 public void close() throws java.io.IOException {
                     video.close();
                 }
-            });
+            }, OffscreenRenderer::open);
         }
         return SkeletonFile.read(MicroscopeClip.skeletonPath(clip));
     }

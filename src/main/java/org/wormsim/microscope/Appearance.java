@@ -1,4 +1,4 @@
-package org.wormsim.render;
+package org.wormsim.microscope;
 
 /**
  * How the worm and its field look in a synthetic microscope clip, beyond the flat dark worm on

@@ -1,4 +1,4 @@
-package org.wormsim.render;
+package org.wormsim.microscope;
 
 /**
  * An orthographic camera looking straight down on the agar, as a microscope does: image centre at

@@ -1,4 +1,4 @@
-package org.wormsim.render;
+package org.wormsim.microscope;
 
 import org.wormsim.base.GrayImage;
 
@@ -28,10 +28,10 @@ import org.wormsim.skeleton.LengthUnit;
  * A synthetic microscope clip with its ground truth ({@code wormsim render}). The simulation is
  * sampled first at the clip's frame rate; the field of view is then centred on the box the worm's
  * path covers, and moves as the {@link Camera} says (fixed, drifting plate, or following the
- * worm); each frame is rendered offscreen, top
- * down, and handed to an encoder thread that applies the optics and writes it, while the render
- * thread draws the next. Beside the clip go the skeleton file and the WCON of the same frames, in
- * the clip's pixel frame, with the pixel size in their provenance.
+ * worm); each frame is drawn top down by a {@link TopDownRenderer} opened for the clip, and handed
+ * to an encoder thread that applies the optics and writes it, while the render thread draws the
+ * next. Beside the clip go the skeleton file and the WCON of the same frames, in the clip's pixel
+ * frame, with the pixel size in their provenance.
  */
 public final class MicroscopeClip {
     /** Frames allowed in flight between the render and the encoder thread. */
@@ -96,19 +96,21 @@ public final class MicroscopeClip {
 
     /**
      * Simulates, renders and writes the clip to {@code sink} and its ground truth beside {@code clip}.
-     *
-     * @throws GlUnavailableException when no OpenGL is available
+     * The renderer is opened from {@code renderers} once the simulation pass is done; what it throws
+     * when it cannot open (no OpenGL, say) passes through unchanged.
      */
-    public static Result render(Simulation sim, Body body, Settings s, Path clip, FrameSink sink) throws IOException {
-        return render(sim, body, s, clip, sink, ProgressListener.NONE, ProgressListener.NONE);
+    public static Result render(Simulation sim, Body body, Settings s, Path clip, FrameSink sink,
+            TopDownRenderer.Factory renderers) throws IOException {
+        return render(sim, body, s, clip, sink, renderers, ProgressListener.NONE, ProgressListener.NONE);
     }
 
     /**
-     * As {@link #render(Simulation, Body, Settings, Path, FrameSink)}, reporting the progress of the
-     * simulation pass and of the render pass.
+     * As {@link #render(Simulation, Body, Settings, Path, FrameSink, TopDownRenderer.Factory)},
+     * reporting the progress of the simulation pass and of the render pass.
      */
     public static Result render(Simulation sim, Body body, Settings s, Path clip, FrameSink sink,
-            ProgressListener simulating, ProgressListener rendering) throws IOException {
+            TopDownRenderer.Factory renderers, ProgressListener simulating, ProgressListener rendering)
+            throws IOException {
         int n = FrameSampler.frameCount(s.seconds(), s.fps());
         List<BodyState> states = new ArrayList<>(n);
         new FrameSampler(sim, s.fps(), n, (i, st) -> {
@@ -129,7 +131,7 @@ public final class MicroscopeClip {
         });
         Semaphore slots = new Semaphore(IN_FLIGHT);
         List<Future<?>> pending = new ArrayList<>();
-        try (OffscreenRenderer gl = OffscreenRenderer.open(body, s.width(), s.height(), s.seed(), s.appearance())) {
+        try (TopDownRenderer gl = renderers.open(body, s.width(), s.height(), s.seed(), s.appearance())) {
             for (int k = 0; k < n; k++) {
                 BodyState st = states.get(k);
                 TopDownView v = views.get(k);

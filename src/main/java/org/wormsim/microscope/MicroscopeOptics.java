@@ -1,15 +1,16 @@
-package org.wormsim.render;
+package org.wormsim.microscope;
 
 import org.wormsim.base.GrayImage;
 
 import java.util.SplittableRandom;
 
 /**
- * What a stereomicroscope and its camera do to the rendered scene, applied on the CPU after the GL
- * render: optical blur (Gaussian, {@code blurSigmaPx}), uneven illumination (a radial fall-off of
- * {@code vignette} at the corners plus a linear tilt of {@code tilt} across the image, its
- * direction from the seed), and sensor noise (Gaussian, {@code noiseSigma} grey levels).
- * Deterministic: the noise of frame k depends only on the seed and k, not on threads or timing.
+ * What a stereomicroscope and its camera do to the rendered scene, applied on the CPU to each raw
+ * frame of a {@link TopDownRenderer}: optical blur (separable Gaussian, {@code blurSigmaPx}),
+ * uneven illumination (a radial fall-off of {@code vignette} at the corners plus a linear tilt of
+ * {@code tilt} across the image, its direction from the seed), and sensor noise (Gaussian,
+ * {@code noiseSigma} grey levels). Deterministic: the noise of frame k depends only on the seed
+ * and k, not on threads or timing.
  */
 public final class MicroscopeOptics {
     private static final int NOISE_TABLE = 1 << 16;

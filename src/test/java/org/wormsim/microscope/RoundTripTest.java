@@ -1,4 +1,4 @@
-package org.wormsim.render;
+package org.wormsim.microscope;
 
 import org.wormsim.io.ModelConfigs;
 
@@ -16,6 +16,7 @@ import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.headtag.HeadTracker;
 import org.wormsim.model.Body;
+import org.wormsim.render.GlAssumptions;
 import org.wormsim.skeleton.BodyRecording;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Segmentation;

@@ -1,4 +1,4 @@
-package org.wormsim.render;
+package org.wormsim.microscope;
 
 import org.wormsim.base.GrayImage;
 
@@ -19,6 +19,10 @@ import org.wormsim.model.Body;
 import org.wormsim.model.Engine;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.Numerics;
+import org.wormsim.render.GlAssumptions;
+import org.wormsim.render.OffscreenRenderer;
+import org.wormsim.render.Regions;
+import org.wormsim.render.WavePhysics;
 import org.wormsim.sim.Simulation;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
@@ -57,7 +61,7 @@ class MicroscopeClipTest {
         var settings = new MicroscopeClip.Settings(2.0, 5, 480, 360, 4.0, true, 7);
         MicroscopeClip.Result r;
         try (Simulation sim = crawler(body)) {
-            r = MicroscopeClip.render(sim, body, settings, clip, sink);
+            r = MicroscopeClip.render(sim, body, settings, clip, sink, OffscreenRenderer::open);
         }
         assertTrue(sink.closed);
         Files.createDirectories(Path.of("target", "render-test"));
@@ -107,10 +111,10 @@ class MicroscopeClipTest {
         Frames a = new Frames();
         Frames b = new Frames();
         try (Simulation sim = crawler(body)) {
-            MicroscopeClip.render(sim, body, settings, dir.resolve("a.mkv"), a);
+            MicroscopeClip.render(sim, body, settings, dir.resolve("a.mkv"), a, OffscreenRenderer::open);
         }
         try (Simulation sim = crawler(body)) {
-            MicroscopeClip.render(sim, body, settings, dir.resolve("b.mkv"), b);
+            MicroscopeClip.render(sim, body, settings, dir.resolve("b.mkv"), b, OffscreenRenderer::open);
         }
         for (int k = 0; k < a.frames.size(); k++) {
             assertTrue(java.util.Arrays.equals(a.frames.get(k).toArray(), b.frames.get(k).toArray()), "frame " + k);
