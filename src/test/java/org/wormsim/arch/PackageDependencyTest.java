@@ -98,6 +98,28 @@ class PackageDependencyTest {
         assertEquals(List.of(), violations.stream().distinct().toList());
     }
 
+    /**
+     * The synthetic microscope draws through its own {@code TopDownRenderer} interface: it references
+     * no jME or GL binding, and not the {@code render} package that implements the interface.
+     */
+    @Test
+    void microscopeReachesNoJmeNorRender() throws IOException {
+        List<String> violations = new ArrayList<>();
+        for (Path cls : classFiles()) {
+            if (!packageOf(cls).equals("microscope")) {
+                continue;
+            }
+            for (String ref : referencedNames(cls)) {
+                for (String bad : List.of("com/jme3/", "org/lwjgl/", "org/wormsim/render/")) {
+                    if (ref.contains(bad)) {
+                        violations.add(CLASSES.relativize(cls) + " uses " + bad);
+                    }
+                }
+            }
+        }
+        assertEquals(List.of(), violations.stream().distinct().toList());
+    }
+
     @Test
     void everyPackageHasPackageInfo() throws IOException {
         try (Stream<Path> dirs = Files.list(CLASSES)) {
