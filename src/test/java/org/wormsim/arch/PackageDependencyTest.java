@@ -103,6 +103,28 @@ class PackageDependencyTest {
         assertEquals(List.of(), violations.stream().distinct().toList());
     }
 
+    /**
+     * The synthetic microscope draws through its own {@code TopDownRenderer} interface: it references
+     * no jME or GL binding, and not the {@code render} package that implements the interface.
+     */
+    @Test
+    void microscopeReachesNoJmeNorRender() throws IOException {
+        List<String> violations = new ArrayList<>();
+        for (Path cls : classFiles()) {
+            if (!packageOf(cls).equals("microscope")) {
+                continue;
+            }
+            for (String ref : referencedNames(cls)) {
+                for (String bad : List.of("com/jme3/", "org/lwjgl/", "org/wormsim/render/")) {
+                    if (ref.contains(bad)) {
+                        violations.add(CLASSES.relativize(cls) + " uses " + bad);
+                    }
+                }
+            }
+        }
+        assertEquals(List.of(), violations.stream().distinct().toList());
+    }
+
     /** ode4j is referenced from {@code physics/ode}, and from nowhere else. */
     @Test
     void ode4jIsReferencedOnlyFromPhysicsOde() throws IOException {
