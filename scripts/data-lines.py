@@ -27,7 +27,7 @@ def strip(node):
 
 def main(root):
     for folder, dirs, files in sorted(os.walk(root)):
-        dirs.sort()
+        dirs[:] = sorted(d for d in dirs if not os.path.islink(os.path.join(folder, d)))
         for name in sorted(files):
             path = os.path.join(folder, name)
             rel = os.path.relpath(path, root)

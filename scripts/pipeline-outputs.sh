@@ -7,10 +7,12 @@
 set -euo pipefail
 jar=$(realpath "$1")
 out=$2
-data=$(realpath "$(dirname "$0")/../data")
 rm -rf "$out"
 mkdir -p "$out"
+# the clips are named by a path relative to OUT, so outputs do not depend on where the checkout is
+ln -s "$(realpath "$(dirname "$0")/../data")" "$out/data"
 cd "$out"
+data=data
 # every command's exit code and standard output are results too: they go into commands.txt
 run() {
     echo "+ wormsim $*" >&2
