@@ -31,6 +31,16 @@ public record BatchPlan(String command, String version, List<PlanItem> items) {
      * is renamed into place when it succeeded.
      */
     public record PlanItem(String id, List<String> args, String output) {
+        /** {@code name} as an item id (letters, digits, {@code ._-}), made unique among {@code taken}, which gets it. */
+        public static String id(String name, Set<String> taken) {
+            String base = name.replaceAll("[^A-Za-z0-9._-]", "_").replaceAll("^\\.+", "_");
+            String id = base.isEmpty() ? "item" : base;
+            for (int k = 2; !taken.add(id); k++) {
+                id = base + "-" + k;
+            }
+            return id;
+        }
+
         public PlanItem {
             args = List.copyOf(args);
             output = output == null ? "" : output;

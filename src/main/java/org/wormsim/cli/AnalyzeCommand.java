@@ -87,7 +87,7 @@ public final class AnalyzeCommand implements Callable<Integer> {
 
     /** One item per clip, each {@code analyze CLIP --out DIR} with the options given, as one SLURM array. */
     private int submitToSlurm(PrintWriter stdout) throws IOException {
-        java.util.Set<String> ids = SlurmSubmission.ids();
+        java.util.Set<String> ids = new java.util.HashSet<>();
         List<BatchPlan.PlanItem> items = new ArrayList<>();
         for (Path in : inputs) {
             List<String> args = new ArrayList<>(List.of("analyze", in.toString(), "--out", out.toString()));
@@ -95,7 +95,7 @@ public final class AnalyzeCommand implements Callable<Integer> {
             if (force) {
                 args.add("--force");
             }
-            items.add(new BatchPlan.PlanItem(SlurmSubmission.itemId(ClipAnalysis.baseName(in), ids), args, ""));
+            items.add(new BatchPlan.PlanItem(BatchPlan.PlanItem.id(ClipAnalysis.baseName(in), ids), args, ""));
         }
         return SlurmSubmission.submit(out, "analyze", items, BatchFolder.Start.FORCE, slurm, stdout);
     }

@@ -48,9 +48,7 @@ public final class ExperimentCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        Experiment e = Experiment.all().stream().filter(x -> x.name().equals(name)).findFirst().orElseThrow(() ->
-                new InputException("experiment " + name + ": unknown (known: "
-                        + String.join(", ", Experiment.all().stream().map(Experiment::name).toList()) + ")"));
+        Experiment e = Experiment.named(name);
         if (!(seconds > warmup) || !(warmup >= 0) || seconds > 3600) {
             throw new InputException("--seconds/--warmup: need 0 <= warmup < seconds <= 3600");
         }

@@ -12,6 +12,8 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.wormsim.fit.Evaluator;
 import org.wormsim.base.ExitCode;
+import org.wormsim.batch.BatchPlan;
+import org.wormsim.batch.CommandItem;
 import org.wormsim.fit.FitRun;
 import org.wormsim.fit.FitSession;
 import org.wormsim.fit.FreeParameter;
@@ -31,26 +33,8 @@ import picocli.CommandLine.Option;
 @Command(name = "fit", mixinStandardHelpOptions = true, sortOptions = false,
         description = "Fit the model to target worms (skeletons, WCON, features summaries, literature values).")
 public final class FitCommand implements Callable<Integer> {
-    /** One {@code --target FILE [--frames from:to]}. */
-    static final class TargetArg {
-        @Option(names = "--target", required = true, paramLabel = "T",
-                description = "Skeleton file, WCON, features summary (*.summary.csv) or literature JSON.")
-        Path file;
-
-        @Option(names = "--frames", paramLabel = "FROM:TO", description = "Frames of the preceding skeleton/WCON target (inclusive).")
-        String frames;
-
-        @Option(names = "--motion", paramLabel = "all|forward",
-                description = "Measure the preceding skeleton/WCON target over its forward stretches only (docs/FEATURES.md).")
-        String motion;
-
-        @Option(names = "--id", split = ",", paramLabel = "ID",
-                description = "Worm ids of the preceding WCON target (default: every worm, each its own target).")
-        List<String> ids = new ArrayList<>();
-    }
-
     @ArgGroup(exclusive = false, multiplicity = "1..*")
-    private List<TargetArg> targets;
+    private List<FitTargetOptions> targets;
 
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
     private Path out;
@@ -112,8 +96,8 @@ public final class FitCommand implements Callable<Integer> {
             return submitToSlurm(o);
         }
         List<Target> ts = new ArrayList<>();
-        for (TargetArg a : targets) {
-            ts.addAll(Targets.loadAll(Targets.Spec.of(a.file, a.frames, a.motion, a.ids)));
+        for (FitTargetOptions a : targets) {
+            ts.addAll(Targets.loadAll(a.spec()));
         }
         ObjectNode base = model.tree();
         ModelConfigs.loader().bind(base);
@@ -145,26 +129,18 @@ public final class FitCommand implements Callable<Integer> {
      * --motion, --id), each {@code DIR/NAME/} a fit folder, as one array job; {@code fits.csv} merges.
      */
     private int submitToSlurm(PrintWriter o) throws IOException {
-        java.util.Set<String> ids = SlurmSubmission.ids();
-        List<org.wormsim.batch.BatchPlan.PlanItem> items = new ArrayList<>();
-        for (TargetArg a : targets) {
-            String id = SlurmSubmission.itemId(a.file.getFileName().toString().replaceFirst("\\.[^.]*$", ""), ids);
-            List<String> args = new ArrayList<>(List.of("fit", "--target", a.file.toString()));
-            if (a.frames != null) {
-                args.addAll(List.of("--frames", a.frames));
-            }
-            if (a.motion != null) {
-                args.addAll(List.of("--motion", a.motion));
-            }
-            if (!a.ids.isEmpty()) {
-                args.addAll(List.of("--id", String.join(",", a.ids)));
-            }
+        java.util.Set<String> ids = new java.util.HashSet<>();
+        List<BatchPlan.PlanItem> items = new ArrayList<>();
+        for (FitTargetOptions a : targets) {
+            String id = BatchPlan.PlanItem.id(a.name(), ids);
+            List<String> args = new ArrayList<>(List.of("fit"));
+            args.addAll(a.args());
             args.addAll(CommandArgs.given(spec, CommandArgs.BATCH));
             if (threads == null) {
                 args.addAll(List.of("--threads", String.valueOf(slurm.cpus())));
             }
-            args.addAll(List.of("--out", org.wormsim.batch.CommandItem.staging(out, id).toString()));
-            items.add(new org.wormsim.batch.BatchPlan.PlanItem(id, args, id));
+            args.addAll(List.of("--out", CommandItem.staging(out, id).toString()));
+            items.add(new BatchPlan.PlanItem(id, args, id));
         }
         return SlurmSubmission.submit(out, "fit", items, folder.start(), slurm, o);
     }

@@ -5,15 +5,12 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.util.ArrayList;
 import java.util.List;
-import org.wormsim.features.ClipFeatures;
-import org.wormsim.features.FeatureExtractor;
+import org.wormsim.features.Measurement;
 import org.wormsim.features.MotionThresholds;
-import org.wormsim.io.ClipLoader;
 import org.wormsim.base.ConfigLoader;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
 import org.wormsim.base.ConfigException;
-import org.wormsim.skeleton.SkeletonSeries;
 import picocli.CommandLine.Option;
 
 /**
@@ -35,7 +32,7 @@ final class MotionOptions {
     private List<String> sets = new ArrayList<>();
 
     /** The thresholds: the documented defaults with every {@code --state-set} applied. */
-    MotionThresholds thresholds() {
+    private MotionThresholds thresholds() {
         ObjectNode tree = Json.mapper().valueToTree(MotionThresholds.DEFAULT);
         for (String s : sets) {
             int eq = s.indexOf('=');
@@ -62,43 +59,14 @@ final class MotionOptions {
         }
     }
 
-    /** Whether clip features are measured over forward stretches only. */
-    boolean forwardOnly() {
+    /** How clip features are measured, as the options say; an error names the option. */
+    Measurement measurement() {
         if (!motion.equals("all") && !motion.equals("forward")) {
             throw new InputException("--motion " + motion + ": expected all or forward");
         }
         if (!(minSeconds > 0)) {
             throw new InputException("--min-seconds: must be > 0, got " + minSeconds);
         }
-        return motion.equals("forward");
-    }
-
-    double minSeconds() {
-        return minSeconds;
-    }
-
-    /** Why {@code clip} has no features with {@code --motion forward}: one line naming it and its file. */
-    String noForwardStretch(ClipLoader.Clip clip) {
-        return clip.name() + " (" + clip.file() + "): no forward stretch of at least " + minSeconds
-                + " s (--motion forward)";
-    }
-
-    /** What {@code --motion forward} measured, e.g. {@code 2 forward stretches, 9.5 s}. */
-    static String describe(FeatureExtractor.Stretches m) {
-        int n = m.stretches().size();
-        return String.format(java.util.Locale.ROOT, "%d forward stretch%s, %.1f s", n, n == 1 ? "" : "es", m.seconds());
-    }
-
-    /**
-     * The clip's features as the options ask: the whole clip, or its forward stretches (null when
-     * it has none).
-     */
-    FeatureExtractor.Stretches measure(SkeletonSeries s) {
-        MotionThresholds th = thresholds();
-        if (forwardOnly()) {
-            return FeatureExtractor.forwardStretches(s, th, minSeconds);
-        }
-        ClipFeatures all = FeatureExtractor.extract(s, th);
-        return new FeatureExtractor.Stretches(all, List.of(), all.durationS());
+        return new Measurement(thresholds(), motion.equals("forward"), minSeconds);
     }
 }

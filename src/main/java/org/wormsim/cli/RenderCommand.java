@@ -5,20 +5,15 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import org.wormsim.control.Controller;
 import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
 import org.wormsim.microscope.Appearance;
 import org.wormsim.microscope.Camera;
-import org.wormsim.microscope.FrameSink;
+import org.wormsim.microscope.ClipWriter;
 import org.wormsim.render.GlUnavailableException;
-import org.wormsim.base.GrayImage;
-import org.wormsim.sim.Engines;
 import org.wormsim.microscope.MicroscopeClip;
-import org.wormsim.microscope.PngFrames;
 import org.wormsim.render.OffscreenRenderer;
 
-import org.wormsim.sim.Simulation;
 import org.wormsim.video.VideoSink;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -117,19 +112,10 @@ public final class RenderCommand implements Callable<Integer> {
         Camera camera = follow ? Camera.FOLLOW : drift ? Camera.DRIFT : Camera.FIXED;
         var settings = new MicroscopeClip.Settings(seconds, fps, size.width(), size.height(), umPerPx, camera, seed, look);
         MicroscopeClip.Result r;
-        try (Simulation sim = new Simulation(Engines.create(cfg), Controller.of(cfg, 0), cfg.numerics())) {
-            VideoSink video = new VideoSink(out, size.width(), size.height(), fps);
-            try {
-                PrintWriter err = spec.commandLine().getErr();
-                try (ProgressBar simBar = ProgressBar.onTerminal(err, "simulating");
-                        ProgressBar renderBar = ProgressBar.onTerminal(err, "rendering ")) {
-                    r = MicroscopeClip.render(sim, cfg.body(), settings, out, sink(video), OffscreenRenderer::open,
-                            simBar, renderBar);
-                }
-            } catch (RuntimeException | IOException | Error e) {
-                video.abort();
-                throw e;
-            }
+        PrintWriter err = spec.commandLine().getErr();
+        try (ProgressBar simBar = ProgressBar.onTerminal(err, "simulating");
+                ProgressBar renderBar = ProgressBar.onTerminal(err, "rendering ")) {
+            r = ClipWriter.write(cfg, settings, out, framesDir, OffscreenRenderer::open, simBar, renderBar);
         } catch (GlUnavailableException e) {
             throw new InputException("render: " + e.getMessage());
         }
@@ -143,20 +129,5 @@ public final class RenderCommand implements Callable<Integer> {
         }
         o.flush();
         return 0;
-    }
-
-    private FrameSink sink(VideoSink video) throws IOException {
-        FrameSink v = new FrameSink() {
-            @Override
-            public void write(int index, GrayImage frame) throws IOException {
-                video.write(frame.toArray());
-            }
-
-            @Override
-            public void close() throws IOException {
-                video.close();
-            }
-        };
-        return framesDir == null ? v : FrameSink.both(v, new PngFrames(framesDir));
     }
 }

@@ -1,9 +1,9 @@
 package org.wormsim.cli;
 
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.wormsim.batch.SlurmOptions;
+import org.wormsim.batch.TaskLauncher;
 import picocli.CommandLine.Option;
 
 /** The options of a command that can run its items as a SLURM job array (docs/BATCH.md). */
@@ -44,26 +44,6 @@ final class SlurmCliOptions {
 
     /** The command that starts wormsim in a task: this JVM's java with this jar (or class path). */
     static List<String> launcher() {
-        String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        String self;
-        try {
-            self = Path.of(Main.class.getProtectionDomain().getCodeSource().getLocation().toURI()).toString();
-        } catch (java.net.URISyntaxException e) {
-            throw new IllegalStateException(e);
-        }
-        return self.endsWith(".jar") ? List.of(java, "-Djava.awt.headless=true", "-jar", self)
-                : List.of(java, "-Djava.awt.headless=true", "-cp", absolute(System.getProperty("java.class.path")),
-                        Main.class.getName());
-    }
-
-    /** A class path with every entry absolute (a task starts in the batch folder). */
-    private static String absolute(String classPath) {
-        StringBuilder b = new StringBuilder();
-        for (String e : classPath.split(java.io.File.pathSeparator)) {
-            if (!e.isEmpty()) {
-                b.append(b.length() > 0 ? java.io.File.pathSeparator : "").append(Path.of(e).toAbsolutePath());
-            }
-        }
-        return b.toString();
+        return TaskLauncher.of(Main.class);
     }
 }

@@ -3,9 +3,7 @@ package org.wormsim.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
-import java.util.HashSet;
 import java.util.List;
-import java.util.Set;
 import org.wormsim.batch.BatchFolder;
 import org.wormsim.batch.BatchPlan;
 import org.wormsim.base.Version;
@@ -36,17 +34,4 @@ final class SlurmSubmission {
                 SweepCommand.POLL_MS, out);
     }
 
-    /** {@code name} as an item id (letters, digits, {@code ._-}), made unique among {@code taken}. */
-    static String itemId(String name, Set<String> taken) {
-        String base = name.replaceAll("[^A-Za-z0-9._-]", "_").replaceAll("^\\.+", "_");
-        String id = base.isEmpty() ? "item" : base;
-        for (int k = 2; !taken.add(id); k++) {
-            id = base + "-" + k;
-        }
-        return id;
-    }
-
-    static Set<String> ids() {
-        return new HashSet<>();
-    }
 }

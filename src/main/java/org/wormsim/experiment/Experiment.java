@@ -3,6 +3,7 @@ package org.wormsim.experiment;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
+import org.wormsim.base.InputException;
 import java.util.Map;
 import org.wormsim.model.WormConfig;
 import org.wormsim.sim.MeasuredRun;
@@ -43,5 +44,12 @@ public interface Experiment {
     /** The experiments the command line knows. */
     static List<Experiment> all() {
         return List.of(new TailWhip(), new CpgTiming(), new FrictionRatio(), new GaitAdaptation());
+    }
+
+    /** The experiment called {@code name}; an error lists the known ones. */
+    static Experiment named(String name) {
+        return all().stream().filter(x -> x.name().equals(name)).findFirst().orElseThrow(() -> new InputException(
+                "experiment " + name + ": unknown (known: " + String.join(", ", all().stream().map(Experiment::name).toList())
+                        + ")"));
     }
 }

@@ -1,5 +1,7 @@
 package org.wormsim.render;
 
+import org.wormsim.base.CpuClock;
+
 import org.wormsim.microscope.MicroscopeOptics;
 import org.wormsim.microscope.TopDownView;
 import org.wormsim.model.Body;
@@ -37,13 +39,13 @@ public final class RenderBench {
             for (int i = 0; i < 10; i++) {
                 r.render(pose(body, i), view);
             }
-            long c0 = cpuNanos();
+            long c0 = CpuClock.processNs();
             long t0 = System.nanoTime();
             for (int i = 0; i < frames; i++) {
                 r.render(pose(body, i), view);
             }
             long t1 = System.nanoTime();
-            long c1 = cpuNanos();
+            long c1 = CpuClock.processNs();
             for (int i = 0; i < frames; i++) {
                 optics.apply(r.render(pose(body, i), view), i);
             }
@@ -51,15 +53,6 @@ public final class RenderBench {
             return new Result(width, height, frames, r.backend(), frames / ((t1 - t0) / 1e9),
                     (c1 - c0) / 1e6 / frames, frames / ((t2 - t1) / 1e9));
         }
-    }
-
-    /** CPU time of the whole process, ns (−1 when the JVM cannot tell). */
-    private static long cpuNanos() {
-        if (java.lang.management.ManagementFactory.getOperatingSystemMXBean()
-                instanceof com.sun.management.OperatingSystemMXBean os) {
-            return os.getProcessCpuTime();
-        }
-        return -1;
     }
 
     private static BodyState pose(Body body, int i) {

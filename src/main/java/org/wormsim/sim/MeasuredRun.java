@@ -1,7 +1,7 @@
 package org.wormsim.sim;
 
-import java.lang.management.ManagementFactory;
-import java.lang.management.ThreadMXBean;
+import org.wormsim.base.CpuClock;
+
 import java.util.List;
 import java.util.Map;
 import java.util.function.Function;
@@ -69,8 +69,7 @@ public final class MeasuredRun {
 
     /** Runs {@code config} on the engine {@code engine} builds (tests compare engine variants). */
     public static Result run(WormConfig config, Function<WormConfig, WormPhysics> engine, Plan plan) {
-        ThreadMXBean mx = ManagementFactory.getThreadMXBean();
-        long cpu0 = mx.getCurrentThreadCpuTime();
+        long cpu0 = CpuClock.threadNs();
         long wall0 = System.nanoTime();
         Recording rec;
         try (Simulation sim = new Simulation(engine.apply(config), Controller.of(config, plan.phaseRad()),
@@ -78,7 +77,7 @@ public final class MeasuredRun {
             rec = new SkeletonRecorder(plan.seconds(), plan.fps()).run(sim, f -> { });
         }
         double wallS = (System.nanoTime() - wall0) / 1e9;
-        double cpuS = (mx.getCurrentThreadCpuTime() - cpu0) / 1e9;
+        double cpuS = (CpuClock.threadNs() - cpu0) / 1e9;
         List<SkeletonFrame> kept = rec.frames().stream()
                 .filter(f -> f.timeS() >= plan.warmupS() - 1e-9).toList();
         SkeletonSeries measured = new SkeletonSeries(LengthUnit.UM, config.body().segmentCount() + 1, plan.fps(),

@@ -1,6 +1,7 @@
 package org.wormsim.sim;
 
 import java.util.List;
+import java.util.Locale;
 import org.wormsim.physics.SimulationFailure;
 import org.wormsim.skeleton.SkeletonFrame;
 
@@ -35,5 +36,24 @@ public record Recording(List<SkeletonFrame> frames, SimulationFailure failure, l
     /** Whether more than {@link #MAX_UNCONVERGED_FRACTION} of the steps had to be redone. */
     public boolean tooManyUnconverged() {
         return physicsSteps > 0 && unconvergedSteps > MAX_UNCONVERGED_FRACTION * physicsSteps;
+    }
+
+    /**
+     * What the user must hear about the step solves, or null when every one converged: an error when
+     * too many were redone ({@link #tooManyUnconverged()}), else a warning.
+     */
+    public String solverNote() {
+        if (tooManyUnconverged()) {
+            return String.format(Locale.ROOT, "%d of %d steps (%.1f %%, more than the %.0f %% a converged run allows)"
+                    + " did not converge and were redone as smaller steps, the first at t = %.4f s; lower"
+                    + " numerics.stepMs (run.json: solver)", unconvergedSteps, physicsSteps,
+                    100.0 * unconvergedSteps / physicsSteps, 100 * MAX_UNCONVERGED_FRACTION, firstUnconvergedTimeS);
+        }
+        if (unconvergedSteps > 0) {
+            return String.format(Locale.ROOT, "warning: %d of %d step solves did not converge and were redone as"
+                    + " smaller steps, the first at t = %.4f s (run.json: solver)", unconvergedSteps, physicsSteps,
+                    firstUnconvergedTimeS);
+        }
+        return null;
     }
 }

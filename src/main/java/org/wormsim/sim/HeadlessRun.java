@@ -1,0 +1,59 @@
+package org.wormsim.sim;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Map;
+import java.util.Random;
+import org.wormsim.base.InputException;
+import org.wormsim.control.Controller;
+import org.wormsim.model.WormConfig;
+
+/**
+ * A headless run into its output folder, as {@code wormsim simulate} makes it: the worm simulated
+ * for a duration, its skeleton recorded at a frame rate ({@link SkeletonRecorder}), measured
+ * ({@link RunSummary}) and written with the resolved config and the run's options ({@link RunOutput}).
+ * With a seed the CPG starts at a random head phase drawn from it, else at phase 0.
+ */
+public final class HeadlessRun {
+    /** Longest run accepted, simulated seconds (one day). */
+    public static final double MAX_SECONDS = 86_400;
+
+    /** What the run recorded and what it measured. */
+    public record Outcome(Recording recording, RunSummary summary) {
+    }
+
+    private HeadlessRun() {
+    }
+
+    /**
+     * Runs {@code config} for {@code seconds} at {@code fps} frames per simulated second and writes it
+     * into {@code out} ({@code force}: replacing what it holds).
+     *
+     * @param seed the seed of the starting phase, or null for phase 0
+     */
+    public static Outcome run(WormConfig config, double seconds, double fps, Long seed, Path out, boolean force,
+            boolean wconZip, ProgressListener progress) throws IOException {
+        if (!(seconds > 0) || seconds > MAX_SECONDS) {
+            throw new InputException("--seconds: must be > 0 and <= " + (long) MAX_SECONDS + ", got " + seconds);
+        }
+        double maxFps = 1.0 / config.numerics().stepS();
+        if (!(fps > 0) || fps > maxFps) {
+            throw new InputException("--fps: must be > 0 and <= " + maxFps + " (one frame per physics step), got " + fps);
+        }
+        RunOutput output = RunOutput.prepare(out, force);
+        Map<String, Object> options = new LinkedHashMap<>();
+        options.put("seconds", seconds);
+        options.put("fps", fps);
+        options.put("seed", seed == null ? "none" : seed);
+        options.put("engine", config.numerics().engine().name());
+        double phase = seed == null ? 0.0 : 2 * Math.PI * new Random(seed).nextDouble();
+        Recording rec;
+        try (Simulation sim = new Simulation(Engines.create(config), Controller.of(config, phase), config.numerics())) {
+            rec = new SkeletonRecorder(seconds, fps).run(sim, progress);
+        }
+        RunSummary summary = RunSummary.of(config, rec, fps);
+        output.write(config, options, rec, fps, summary, wconZip);
+        return new Outcome(rec, summary);
+    }
+}
