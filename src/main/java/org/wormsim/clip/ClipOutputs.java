@@ -12,7 +12,7 @@ import java.util.Map;
 import java.util.stream.Stream;
 import org.wormsim.base.Version;
 import org.wormsim.io.CentreLineFile;
-import org.wormsim.io.Wcon;
+import org.wormsim.wcon.Wcon;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.LengthUnit;

@@ -12,7 +12,7 @@ import org.wormsim.headtag.RunCheck;
 import org.wormsim.io.CentreLineFile;
 import org.wormsim.io.CentreLineInputs;
 import org.wormsim.io.SkeletonFile;
-import org.wormsim.io.Wcon;
+import org.wormsim.wcon.Wcon;
 import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Segmentation;

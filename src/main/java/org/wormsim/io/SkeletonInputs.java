@@ -11,6 +11,8 @@ import java.util.stream.Stream;
 import org.wormsim.skeleton.SkeletonSeries;
 
 import org.wormsim.base.InputException;
+import org.wormsim.wcon.Wcon;
+import org.wormsim.wcon.WconReader;
 /**
  * Finds skeleton inputs given on a command line: skeleton files ({@code *.skeleton.csv} or
  * {@code skeleton.csv}), WCON files ({@code *.wcon}, {@code *.wcon.zip}) and folders holding them (such as a
@@ -72,7 +74,7 @@ public final class SkeletonInputs {
     /** Whether {@code file} is named as WCON ({@code *.wcon} or {@code *.wcon.zip}). */
     public static boolean isWcon(Path file) {
         String n = file.getFileName().toString();
-        return n.endsWith(".wcon") || n.endsWith(WconChunk.ZIP_SUFFIX);
+        return n.endsWith(".wcon") || n.endsWith(Wcon.ZIP_SUFFIX);
     }
 
     private static List<Path> inFolder(Path dir) {
@@ -99,7 +101,7 @@ public final class SkeletonInputs {
         if (n.endsWith(SkeletonFile.SUFFIX) && n.length() > SkeletonFile.SUFFIX.length()) {
             return n.substring(0, n.length() - SkeletonFile.SUFFIX.length());
         }
-        for (String suffix : new String[] {".wcon", WconChunk.ZIP_SUFFIX}) {
+        for (String suffix : new String[] {".wcon", Wcon.ZIP_SUFFIX}) {
             if (n.endsWith(suffix) && n.length() > suffix.length()) {
                 return n.substring(0, n.length() - suffix.length());
             }

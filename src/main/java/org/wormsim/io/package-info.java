@@ -1,2 +1,2 @@
-/** File formats (config, body, skeleton, WCON, CSV), atomic writes and the one strict Jackson mapper. */
+/** The project's file formats: centre-line and skeleton files, feature tables, model configs and presets, inputs named on a command line. */
 package org.wormsim.io;

@@ -17,7 +17,7 @@ import java.util.concurrent.Semaphore;
 import org.wormsim.sim.FrameSampler;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.base.Version;
-import org.wormsim.io.Wcon;
+import org.wormsim.wcon.Wcon;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 import org.wormsim.sim.ProgressListener;

@@ -21,7 +21,7 @@ import org.wormsim.features.Measurement;
 import org.wormsim.io.ClipLoader;
 import org.wormsim.io.FeatureTables;
 import org.wormsim.io.SkeletonInputs;
-import org.wormsim.io.WconReader;
+import org.wormsim.wcon.WconReader;
 import org.wormsim.skeleton.SkeletonSeries;
 
 /**

@@ -13,7 +13,7 @@ import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.base.Version;
-import org.wormsim.io.Wcon;
+import org.wormsim.wcon.Wcon;
 import org.wormsim.model.WormConfig;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonSeries;

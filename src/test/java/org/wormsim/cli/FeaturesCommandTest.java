@@ -10,7 +10,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.features.SyntheticWorm;
 import org.wormsim.io.SkeletonFile;
-import org.wormsim.io.Wcon;
+import org.wormsim.wcon.Wcon;
 import org.wormsim.skeleton.SkeletonSeries;
 
 class FeaturesCommandTest {

@@ -14,7 +14,7 @@ import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.base.Json;
 import org.wormsim.io.SkeletonFile;
-import org.wormsim.io.WconReader;
+import org.wormsim.wcon.WconReader;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 

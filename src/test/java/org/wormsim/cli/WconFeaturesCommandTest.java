@@ -13,7 +13,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.base.Json;
-import org.wormsim.io.WconTestFiles;
+import org.wormsim.wcon.WconTestFiles;
 import org.wormsim.skeleton.SkeletonSeries;
 
 /** {@code features} and {@code compare} on WCON as other trackers write it (issue 12's acceptance). */
@@ -146,7 +146,7 @@ class WconFeaturesCommandTest {
 
         assertEquals(0, r.exit(), r.err());
         assertFalse(Files.exists(run.resolve("worm.wcon")));
-        SkeletonSeries wcon = org.wormsim.io.WconReader.read(run.resolve("worm.wcon.zip"));
+        SkeletonSeries wcon = org.wormsim.wcon.WconReader.read(run.resolve("worm.wcon.zip"));
         SkeletonSeries csv = org.wormsim.io.SkeletonFile.read(run.resolve("worm.skeleton.csv"));
         assertEquals(csv.frames().size(), wcon.frames().size());
         assertEquals(csv.frames().get(10).spine().x(3), wcon.frames().get(10).spine().x(3), 5e-4, "the CSV's 3 decimals");

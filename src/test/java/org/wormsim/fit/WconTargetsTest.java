@@ -9,7 +9,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.base.InputException;
-import org.wormsim.io.WconTestFiles;
+import org.wormsim.wcon.WconTestFiles;
 
 /** A multi-worm WCON target is one target per worm, or those of the ids asked for. */
 class WconTargetsTest {

@@ -19,6 +19,7 @@ import org.wormsim.skeleton.Spine;
 
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
+import org.wormsim.wcon.Wcon;
 class SkeletonFileTest {
     @TempDir
     Path dir;

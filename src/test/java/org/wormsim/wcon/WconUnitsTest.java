@@ -1,4 +1,4 @@
-package org.wormsim.io;
+package org.wormsim.wcon;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;

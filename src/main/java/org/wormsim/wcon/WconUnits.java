@@ -1,4 +1,4 @@
-package org.wormsim.io;
+package org.wormsim.wcon;
 
 import java.util.Arrays;
 import java.util.Locale;

@@ -1,4 +1,4 @@
-package org.wormsim.io;
+package org.wormsim.wcon;
 
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;

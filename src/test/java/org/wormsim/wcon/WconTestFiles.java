@@ -1,4 +1,4 @@
-package org.wormsim.io;
+package org.wormsim.wcon;
 
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;

@@ -1,4 +1,4 @@
-package org.wormsim.io;
+package org.wormsim.wcon;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ArrayNode;
@@ -67,6 +67,9 @@ public final class Wcon {
     }
 
     /** The file name for a WCON output: {@code stem.wcon}, or {@code stem.wcon.zip} when zipped. */
+    /** Ending of a zipped WCON file (one WCON document per zip entry, read as chunks of one recording). */
+    public static final String ZIP_SUFFIX = WconChunk.ZIP_SUFFIX;
+
     public static String fileName(String stem, boolean zip) {
         return stem + (zip ? WconChunk.ZIP_SUFFIX : ".wcon");
     }
