@@ -6,14 +6,11 @@ import org.wormsim.io.ModelConfigs;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.wormsim.cli.WormsimCommand;
+import org.wormsim.clip.ClipPipeline;
 import org.wormsim.control.CpgController;
-import org.wormsim.io.CentreLineFile;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.Body;
 import org.wormsim.model.WormConfig;
@@ -24,9 +21,8 @@ import org.wormsim.sim.Simulation;
 import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.video.VideoSink;
-import picocli.CommandLine;
 
-/** Rendered clips of the planar engine's default worm, analysed by {@code wormsim analyze}, for the end-to-end tests. */
+/** Rendered clips of the planar engine's default worm, analysed by the clip pipeline, for the end-to-end tests. */
 final class SyntheticClips {
     private SyntheticClips() {
     }
@@ -52,31 +48,17 @@ final class SyntheticClips {
         return SkeletonFile.read(MicroscopeClip.skeletonPath(clip));
     }
 
-    /** {@code wormsim analyze CLIP --out DIR [--fps F] [more]} (no --fps when F is NaN); asserts it succeeds and returns the body file. */
-    static CentreLineRecording analyze(Path clip, Path out, double fps, String... more) throws Exception {
-        List<String> args = new ArrayList<>(List.of("analyze", clip.toString(), "--out", out.toString()));
+    /** The clip analysed into {@code out} at the defaults (with frame rate {@code fps} unless NaN) and {@code sets}; its centre lines. */
+    static CentreLineRecording analyze(Path clip, Path out, double fps, String... sets) {
+        List<String> all = new ArrayList<>(List.of(sets));
         if (!Double.isNaN(fps)) {
-            args.addAll(List.of("--fps", String.valueOf(fps)));
+            all.add("input.fps=" + fps);
         }
-        args.addAll(List.of(more));
-        run(args.toArray(String[]::new));
-        String name = clip.getFileName().toString();
-        int dot = name.lastIndexOf('.');
-        return CentreLineFile.read(out.resolve((dot > 0 ? name.substring(0, dot) : name) + CentreLineFile.SUFFIX));
+        return ClipPipeline.analyze(clip, out, ClipPipeline.settings(all.toArray(String[]::new)));
     }
 
-    /** {@code wormsim tag FOLDER --auto}; asserts it succeeds and returns what it printed. */
+    /** Every clip of {@code folder} tagged automatically; what {@code tag --auto} would print. */
     static String tagAuto(Path folder) {
-        return run("tag", folder.toString(), "--auto");
-    }
-
-    private static String run(String... args) {
-        StringWriter err = new StringWriter();
-        StringWriter out = new StringWriter();
-        CommandLine cl = WormsimCommand.commandLine();
-        cl.setErr(new PrintWriter(err, true));
-        cl.setOut(new PrintWriter(out, true));
-        assertEquals(0, cl.execute(args), String.join(" ", args) + " failed: " + err);
-        return out.toString();
+        return ClipPipeline.tagAuto(folder);
     }
 }

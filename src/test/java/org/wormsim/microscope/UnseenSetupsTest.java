@@ -171,11 +171,11 @@ class UnseenSetupsTest {
         check("follow");
     }
 
-    /** The real clips of data/ in the head-choice table: name → {setup, analyze arguments}. */
+    /** The real clips of data/ in the head-choice table: name → {setup, clip, analyzer settings}. */
     private static final String[][] REAL = {
-        {"wormpose-sample", "real: wormpose crops, 500 frames at 15/s (Tierpsy heads)", "data/wormpose-sample/frames", "--fps", "15"},
+        {"wormpose-sample", "real: wormpose crops, 500 frames at 15/s (Tierpsy heads)", "data/wormpose-sample/frames", "input.fps=15"},
         {"broekmans-s1", "real: Broekmans S1 left panel, frames 0–180, tracking camera (ElegansBot kymogram)",
-            "data/broekmans-omega-turn/Video_S1_omega_turn.avi", "--roi", "25,61,691,515", "--frames", "0:180"},
+            "data/broekmans-omega-turn/Video_S1_omega_turn.avi", "input.roi=25,61,691,515", "input.frames=\"0:180\""},
         {"tierpsy-lowres", "real: Tierpsy test clip, light worm on black, 128×96 (no reference)", "data/tierpsy-lowres/test.avi"},
     };
 

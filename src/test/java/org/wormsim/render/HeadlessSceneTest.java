@@ -6,8 +6,6 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -16,8 +14,8 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.sim.FrameSampler;
-import org.wormsim.cli.WormsimCommand;
-import picocli.CommandLine;
+import org.wormsim.sim.HeadlessRun;
+import org.wormsim.sim.ProgressListener;
 import org.wormsim.control.CpgController;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.microscope.GroundTruth;
@@ -104,15 +102,10 @@ class HeadlessSceneTest {
     }
 
     @Test
-    void headlessSceneGivesTheSimulateCommandsSkeletonRows(@TempDir Path dir) throws Exception {
+    void headlessSceneGivesTheHeadlessRunsSkeletonRows(@TempDir Path dir) throws Exception {
         Path out = dir.resolve("run");
-        CommandLine cl = WormsimCommand.commandLine();
-        cl.setOut(new PrintWriter(new StringWriter(), true));
-        StringWriter err = new StringWriter();
-        cl.setErr(new PrintWriter(err, true));
-        int code = cl.execute("simulate", "--seconds", "2", "--fps", "10", "--set", "numerics.engine=PLANAR",
-                "--quiet", "--out", out.toString());
-        assertEquals(0, code, err.toString());
+        HeadlessRun.run(ModelConfigs.loader().load(null, List.of("numerics.engine=PLANAR")), 2, 10, null, out, false,
+                false, ProgressListener.NONE);
         List<BodyState> headless = new ArrayList<>();
         try (Simulation sim = simulation()) {
             HeadlessScene.run(new FrameSampler(sim, 10, FrameSampler.frameCount(2, 10), (i, st) -> headless.add(st)));

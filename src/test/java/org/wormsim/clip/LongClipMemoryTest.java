@@ -1,4 +1,4 @@
-package org.wormsim.cli;
+package org.wormsim.clip;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;

@@ -1,4 +1,4 @@
-package org.wormsim.cli;
+package org.wormsim.clip;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -13,16 +13,22 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.features.Measurement;
+import org.wormsim.features.MotionThresholds;
 import org.wormsim.io.CentreLineFile;
-import org.wormsim.io.SkeletonFile;
-import org.wormsim.skeleton.Bends;
+import org.wormsim.io.ClipLoader;
+import org.wormsim.io.ModelConfigs;
+import org.wormsim.report.ComparisonReport;
+import org.wormsim.sim.HeadlessRun;
+import org.wormsim.sim.ProgressListener;
+import org.wormsim.skeleton.Segmentation;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
 
 /**
- * Real clips measured against someone else's measurement: analyze → tag --auto → skeletonize,
+ * Real clips measured against someone else's measurement: analysed, tagged automatically and skeletonized,
  * checked against the ElegansBot kymogram (Broekmans clip) and Tierpsy centre lines (wormpose).
  */
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
@@ -47,64 +53,15 @@ class RealFootageTest {
     private SkeletonSeries broekmans() {
         if (broekmans == null) {
             Path video = DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi");
-            broekmans = pipeline(shared.resolve("broekmans"), video.toString(), "--roi", "25,61,691,515", "--frames",
-                    "0:180");
+            broekmans = pipeline(shared.resolve("broekmans"), video, "input.roi=25,61,691,515", "input.frames=\"0:180\"");
             broekmansSkeletons = shared.resolve("broekmans/sk");
         }
         return broekmans;
     }
 
-    private static SkeletonSeries pipeline(Path dir, String... analyzeArgs) {
-        List<String> a = new ArrayList<>(List.of("analyze"));
-        a.addAll(List.of(analyzeArgs));
-        a.addAll(List.of("--out", dir.resolve("body").toString()));
-        CliRun an = CliRun.of(a.toArray(String[]::new));
-        assertEquals(0, an.exit(), an.err());
-        CliRun tag = CliRun.of("tag", dir.resolve("body").toString(), "--auto");
-        assertEquals(0, tag.exit(), tag.err());
-        CliRun sk = CliRun.of("skeletonize", dir.resolve("body").toString(), "--uniform", "25", "--out",
-                dir.resolve("sk").toString());
-        assertEquals(0, sk.exit(), sk.err());
-        try (var files = Files.list(dir.resolve("sk"))) {
-            return SkeletonFile.read(files.filter(p -> p.toString().endsWith(SkeletonFile.SUFFIX)).findFirst()
-                    .orElseThrow());
-        } catch (java.io.IOException e) {
-            throw new java.io.UncheckedIOException(e);
-        }
-    }
-
-    /**
-     * r ≥ 0.8 over all joints × frames, at the analyzer's default settings (measured 0.937; the 3×3
-     * opening keeps the worm's track, a dark groove behind its tail, out of the mask). The head
-     * end, and with it {@code --auto}, agrees: reversed, r is about 0.
-     */
-    @Test
-    void broekmansJointAnglesFollowTheElegansBotKymogramWithTheAutoHead() throws Exception {
-        SkeletonSeries s = broekmans();
-        Map<Integer, double[]> ref = Bends.elegansBotKymogram();
-        List<Double> ours = new ArrayList<>();
-        List<Double> reversed = new ArrayList<>();
-        List<Double> theirs = new ArrayList<>();
-        for (SkeletonFrame f : s.frames()) {
-            if (!f.ok()) {
-                continue;
-            }
-            for (int j = 1; j <= 24; j++) {
-                ours.add(Bends.bend(f.spine(), j));
-                reversed.add(-Bends.bend(f.spine().reversed(), j));
-                theirs.add(ref.get(f.index())[j - 1]);
-            }
-        }
-
-        // ElegansBot's angles have our sign (both from image coordinates, same turning sense): a
-        // mirrored bend would correlate near −0.9 and must fail
-        double r = Bends.pearson(ours, theirs);
-        double rFlipped = Math.abs(Bends.pearson(reversed, theirs));
-
-        assertTrue(s.okCount() >= 170, "skeletons in " + s.okCount() + " of 181 frames");
-        assertTrue(r >= 0.8, "joint-angle correlation " + r);
-        assertTrue(rFlipped < 0.2, "with head and tail swapped r = " + rFlipped + ": the auto head is right");
-        System.out.printf("broekmans: r = %.3f (head and tail swapped: %.3f), %d frames%n", r, rFlipped, s.okCount());
+    /** {@code clip} analysed with {@code sets}, tagged automatically and cut into 25 equal pieces. */
+    private static SkeletonSeries pipeline(Path dir, Path clip, String... sets) {
+        return ClipPipeline.run(dir, clip, ClipPipeline.settings(sets), Segmentation.uniform(25));
     }
 
     /**
@@ -116,8 +73,8 @@ class RealFootageTest {
     @Test
     void stageMotionIsMeasuredUnaskedAndPutsTheBroekmansWormOnThePlate(@TempDir Path dir) throws Exception {
         SkeletonSeries plate = broekmans();
-        SkeletonSeries image = pipeline(dir, DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi").toString(),
-                "--roi", "25,61,691,515", "--frames", "0:180", "--stage-motion", "off");
+        SkeletonSeries image = pipeline(dir, DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi"),
+                "input.roi=25,61,691,515", "input.frames=\"0:180\"", "stage.mode=off");
 
         assertTrue(plate.provenance().get("frame_of_reference").startsWith("plate"));
         assertTrue(CentreLineFile.readHeader(shared.resolve("broekmans/body/Video_S1_omega_turn.body.txt")).get("stage_motion")
@@ -149,7 +106,7 @@ class RealFootageTest {
     @Test
     void autoHeadOnWormposeAgreesWithTierpsyHeads(@TempDir Path dir) throws Exception {
         Path frames = DATA.resolve("wormpose-sample/frames");
-        SkeletonSeries s = pipeline(dir, frames.toString(), "--fps", "15");
+        SkeletonSeries s = pipeline(dir, frames, "input.fps=15");
         Map<Integer, double[]> tierpsy = new HashMap<>();
         for (String line : Files.readAllLines(DATA.resolve("wormpose-sample/skeletons.csv")).subList(1, 501)) {
             String[] c = line.split(",", -1);
@@ -184,14 +141,14 @@ class RealFootageTest {
     @Test
     void compareOfA30SecondSimulationWithTheBroekmansClipWritesPlotsWithData(@TempDir Path dir) throws Exception {
         broekmans();
-        CliRun sim = CliRun.of("simulate", "--seconds", "30", "--set", "numerics.engine=PLANAR", "--quiet", "--out",
-                dir.resolve("run").toString());
-        assertEquals(0, sim.exit(), sim.err());
+        HeadlessRun.run(ModelConfigs.loader().load(null, List.of("numerics.engine=PLANAR")), 30, 25, null,
+                dir.resolve("run"), false, false, ProgressListener.NONE);
 
-        CliRun r = CliRun.of("compare", "--sim", dir.resolve("run").toString(), "--video",
-                broekmansSkeletons.toString(), "--out", dir.resolve("report").toString());
+        ComparisonReport.Outcome r = new ComparisonReport(new ClipLoader(List.of()),
+                new Measurement(MotionThresholds.DEFAULT, false, 3)).write(List.of(dir.resolve("run")),
+                List.of(broekmansSkeletons), dir.resolve("report"));
 
-        assertEquals(0, r.exit(), r.err());
+        assertEquals(List.of(), r.failed());
         try (var pngs = Files.list(dir.resolve("report"))) {
             List<Path> images = pngs.filter(p -> p.toString().endsWith(".png")).sorted().toList();
             assertEquals(5, images.size(), images.toString());

@@ -1,4 +1,4 @@
-package org.wormsim.cli;
+package org.wormsim.clip;
 
 import org.wormsim.base.FrameRange;
 import org.wormsim.base.Roi;
@@ -12,7 +12,8 @@ import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.analyzer.NativeMemory;
 import org.wormsim.video.FrameSource;
 
-import org.wormsim.clip.FramePipeline;
+import org.wormsim.cli.AnalyzeProgress;
+import org.wormsim.cli.Main;
 /**
  * Run in a child JVM by {@link LongClipMemoryTest}: analyses CLIP with the default pipeline (decode
  * thread, analysis thread, as {@code analyze}) and prints the process's resident memory (VmRSS, kB)

@@ -1,4 +1,4 @@
-package org.wormsim.cli;
+package org.wormsim.features;
 
 import org.wormsim.io.ModelConfigs;
 
@@ -11,37 +11,27 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.features.ClipFeatures;
-import org.wormsim.features.FeatureExtractor;
-import org.wormsim.features.Motion;
-import org.wormsim.features.MotionEvent;
+import org.wormsim.clip.ClipPipeline;
+import org.wormsim.io.ClipLoader;
+import org.wormsim.io.SkeletonInputs;
+import org.wormsim.report.FeaturesReport;
+import org.wormsim.sim.HeadlessRun;
+import org.wormsim.sim.ProgressListener;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
 
 /** Motion states on runs whose states are known, and on the real clips (docs/FEATURES.md, "Motion states"). */
-class MotionStatesTest {
+class MotionStatesOnRealRunsTest {
     private static final Path DATA = Path.of("data");
 
     @TempDir
     Path dir;
 
-    private SkeletonSeries pipeline(String name, String... analyze) {
-        Path body = dir.resolve(name + "/body");
-        List<String> a = new ArrayList<>(List.of("analyze"));
-        a.addAll(List.of(analyze));
-        a.addAll(List.of("--out", body.toString()));
-        CliRun an = CliRun.of(a.toArray(String[]::new));
-        assertEquals(0, an.exit(), an.err());
-        assertEquals(0, CliRun.of("tag", body.toString(), "--auto").exit());
-        Path sk = dir.resolve(name + "/sk");
-        assertEquals(0, CliRun.of("skeletonize", body.toString(), "--out", sk.toString()).exit());
-        try (var files = Files.list(sk)) {
-            return SkeletonFile.read(files.filter(p -> p.toString().endsWith(SkeletonFile.SUFFIX)).findFirst().orElseThrow());
-        } catch (java.io.IOException e) {
-            throw new java.io.UncheckedIOException(e);
-        }
+    /** {@code clip} analysed with {@code sets}, tagged automatically and cut into the body's Table 1 pieces. */
+    private SkeletonSeries pipeline(String name, Path clip, String... sets) {
+        return ClipPipeline.run(dir.resolve(name), clip, ClipPipeline.settings(sets), ClipPipeline.table1());
     }
 
     /**
@@ -52,8 +42,8 @@ class MotionStatesTest {
     @Test
     void aSimulatedWormReversingOnScheduleIsForwardAndBackwardOnSchedule() throws Exception {
         Path out = dir.resolve("rev");
-        assertEquals(0, CliRun.of("simulate", "--preset", "n2-agar", "--seconds", "30", "--set", "cpg.reversals=[10,20]",
-                "--out", out.toString(), "--quiet").exit());
+        HeadlessRun.run(ModelConfigs.loader().load("n2-agar", null, List.of("cpg.reversals=[10,20]")), 30, 25, null, out,
+                false, false, ProgressListener.NONE);
         var cpg = ModelConfigs.loader().load("n2-agar", null, List.of()).cpg();
         double period = cpg.periodS();
         List<String> rows = Files.readAllLines(out.resolve("worm.frames.csv"));
@@ -91,8 +81,8 @@ class MotionStatesTest {
      */
     @Test
     void theBroekmansWormCrawlsForwardThenTurnsOnceWhereTheFramesShowIt() throws Exception {
-        SkeletonSeries s = pipeline("s1", DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi").toString(), "--roi",
-                "25,61,691,515", "--stage-motion");
+        SkeletonSeries s = pipeline("s1", DATA.resolve("broekmans-omega-turn/Video_S1_omega_turn.avi"),
+                "input.roi=25,61,691,515", "stage.mode=on");
         ClipFeatures f = FeatureExtractor.extract(s);
         long forward = 0;
         for (int i = 0; i <= 180; i++) {
@@ -113,10 +103,14 @@ class MotionStatesTest {
         Path first = dir.resolve("first.skeleton.csv");
         SkeletonFile.write(pre, cut(s, 340));
         SkeletonFile.write(first, cut(s, stretch.endFrame()));
-        CliRun fw = CliRun.of("features", pre.toString(), "--motion", "forward", "--out", dir.resolve("fw").toString());
-        CliRun alone = CliRun.of("features", first.toString(), "--out", dir.resolve("alone").toString());
-        assertEquals(0, fw.exit(), fw.err());
-        assertTrue(fw.out().contains("over 1 forward stretch"), fw.out());
+        List<String> fwLines = new ArrayList<>();
+        FeaturesReport.Outcome fw = new FeaturesReport(new ClipLoader(List.of()),
+                new Measurement(MotionThresholds.DEFAULT, true, 3), dir.resolve("fw"))
+                .run(SkeletonInputs.resolve(List.of(pre)), fwLines::add, e -> { });
+        new FeaturesReport(new ClipLoader(List.of()), new Measurement(MotionThresholds.DEFAULT, false, 3), dir.resolve("alone"))
+                .run(SkeletonInputs.resolve(List.of(first)), l -> { }, e -> { });
+        assertEquals(0, fw.exitCode(), fwLines.toString());
+        assertTrue(fwLines.get(0).contains("over 1 forward stretch"), fwLines.toString());
         for (String column : new String[] {"frequency_hz", "wavelength_body_lengths", "amplitude_pct_mean",
             "forward_velocity_px_per_s_mean"}) {
             double a = value(dir.resolve("fw/clips.csv"), column);
@@ -132,8 +126,8 @@ class MotionStatesTest {
      */
     @Test
     void cleanUncoiledFramesOfTheOtherClipsAreNeverTurns() {
-        for (SkeletonSeries s : List.of(pipeline("wormpose", DATA.resolve("wormpose-sample/frames").toString(), "--fps", "15"),
-                pipeline("tierpsy", DATA.resolve("tierpsy-lowres/test.avi").toString()))) {
+        for (SkeletonSeries s : List.of(pipeline("wormpose", DATA.resolve("wormpose-sample/frames"), "input.fps=15"),
+                pipeline("tierpsy", DATA.resolve("tierpsy-lowres/test.avi")))) {
             ClipFeatures f = FeatureExtractor.extract(s);
             assertEquals(s.frames().size(), f.motion().size());
             for (int i = 0; i < s.frames().size(); i++) {

@@ -1,4 +1,4 @@
-package org.wormsim.cli;
+package org.wormsim.fit;
 
 import org.wormsim.io.ModelConfigs;
 
@@ -11,7 +11,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
-import org.wormsim.io.SkeletonFile;
+import org.wormsim.clip.ClipPipeline;
 import org.wormsim.sim.MeasuredRun;
 import org.wormsim.skeleton.SkeletonSeries;
 
@@ -34,13 +34,9 @@ class N2AgarPresetTest {
 
     @Test
     void matchesTheForwardStretchOfS1AndThePublishedSpeed() {
-        Path body = dir.resolve("body");
-        assertEquals(0, CliRun.of("analyze", "data/broekmans-omega-turn/Video_S1_omega_turn.avi", "--roi",
-                "25,61,691,515", "--frames", "0:180", "--stage-motion", "--out", body.toString()).exit());
-        assertEquals(0, CliRun.of("tag", body.toString(), "--auto").exit());
-        Path sk = dir.resolve("sk");
-        assertEquals(0, CliRun.of("skeletonize", body.toString(), "--out", sk.toString()).exit());
-        SkeletonSeries real = SkeletonFile.read(sk.resolve("Video_S1_omega_turn.skeleton.csv"));
+        SkeletonSeries real = ClipPipeline.run(dir, Path.of("data/broekmans-omega-turn/Video_S1_omega_turn.avi"),
+                ClipPipeline.settings("input.roi=25,61,691,515", "input.frames=\"0:180\"", "stage.mode=on"),
+                ClipPipeline.table1());
         ClipFeatures target = FeatureExtractor.extract(real);
 
         var preset = ModelConfigs.loader().load("n2-agar", null, List.of());
