@@ -12,7 +12,6 @@ import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.analyzer.NativeMemory;
 import org.wormsim.video.FrameSource;
 
-import org.wormsim.cli.AnalyzeProgress;
 import org.wormsim.cli.Main;
 /**
  * Run in a child JVM by {@link LongClipMemoryTest}: analyses CLIP with the default pipeline (decode
@@ -34,7 +33,7 @@ public final class MemoryProbe {
                 if (++n[0] % 500 == 0) {
                     out.println(n[0] + " " + rssKb());
                 }
-            }, new AnalyzeProgress(new PrintWriter(PrintWriter.nullWriter()), false));
+            }, ClipProgress.NONE);
         }
     }
 
