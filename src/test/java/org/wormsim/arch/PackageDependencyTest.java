@@ -3,231 +3,181 @@ package org.wormsim.arch;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.DataInputStream;
 import java.io.IOException;
-import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayDeque;
 import java.util.ArrayList;
+import java.util.Deque;
+import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.TreeSet;
-import java.util.stream.Stream;
+import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
 /**
- * Keeps dependencies pointing inward, by reading the constant pool of every compiled class (JVM
- * spec §4.4): each engine library is referenced from its own packages only (ode4j from
- * {@code physics/ode}, JavaCV/OpenCV from {@code video} and {@code analyzer}), the domain packages
- * reference no engine, no video library and no GUI toolkit (so {@code model}, {@code control},
- * {@code skeleton}, {@code features}, {@code sim} and {@code headtag}, among all others, never touch
- * JavaCV), and the physics interface and its two engines do not know each other. A package is named
- * by its whole path under {@code org/wormsim} ({@code physics}, {@code physics/ode}); a rule on an
- * outer package such as {@code physics} covers its sub-packages too.
+ * Keeps the layers of docs/ARCHITECTURE.md, from the compiled classes ({@link PackageGraph}):
+ * each engine library is referenced from its own package only; the ground floor references no
+ * other package; the domain packages reference only the packages below them and no engine, video
+ * library or GUI toolkit; frame I/O and the file formats know nothing of the analyzer; the two
+ * physics engines sit behind the engine interface and apart from each other; the synthetic
+ * microscope draws without jME; nothing but the command line knows picocli or the command line;
+ * and the packages form no cycle.
  */
 class PackageDependencyTest {
-    private static final Path CLASSES = Path.of("target", "classes", "org", "wormsim");
     private static final Map<String, List<String>> OWNERS = Map.of(
             "org/ode4j/", List.of("physics/ode"),
             "com/jme3/", List.of("render"),
-            "org/bytedeco/", List.of("video", "analyzer"));
-    private static final List<String> INWARD = List.of("model", "control", "skeleton", "features");
-    private static final List<String> FORBIDDEN_INWARD = List.of("org/ode4j/", "com/jme3/", "org/bytedeco/",
-            "javax/swing/", "java/awt/", "org/jfree/", "picocli/");
+            "org/lwjgl/", List.of("render"),
+            "org/bytedeco/", List.of("video", "analyzer"),
+            "picocli/", List.of("cli"));
+    /** The domain packages and the only packages of ours each may reference. */
+    private static final Map<String, Set<String>> DOMAIN = Map.of(
+            "model", Set.of("base"),
+            "skeleton", Set.of("base", "model"),
+            "control", Set.of("base", "model"),
+            "features", Set.of("base", "model", "skeleton"));
+    private static final List<String> NO_GUI = List.of("org/ode4j/", "com/jme3/", "org/bytedeco/", "javax/swing/",
+            "java/awt/", "org/jfree/", "picocli/");
+
+    private static PackageGraph graph;
+
+    @BeforeAll
+    static void read() throws IOException {
+        graph = PackageGraph.read();
+    }
 
     @Test
-    void engineLibrariesAreUsedOnlyByTheirOwnPackage() throws IOException {
+    void engineLibrariesAreUsedOnlyByTheirOwnPackage() {
         List<String> violations = new ArrayList<>();
-        for (Path cls : classFiles()) {
-            String pkg = packageOf(cls);
-            for (String ref : referencedNames(cls)) {
-                OWNERS.forEach((prefix, owners) -> {
-                    if (ref.contains(prefix) && !owners.contains(pkg)) {
-                        violations.add(CLASSES.relativize(cls) + " uses " + prefix + " (only " + owners + " may)");
-                    }
-                });
-            }
-        }
-        assertEquals(List.of(), violations.stream().distinct().toList());
-    }
-
-    @Test
-    void domainPackagesKnowNoEngineVideoOrGui() throws IOException {
-        List<String> violations = new ArrayList<>();
-        for (Path cls : classFiles()) {
-            String pkg = packageOf(cls);
-            if (!INWARD.contains(pkg)) {
-                continue;
-            }
-            for (String ref : referencedNames(cls)) {
-                for (String bad : FORBIDDEN_INWARD) {
-                    if (ref.contains(bad)) {
-                        violations.add(CLASSES.relativize(cls) + " uses " + bad);
-                    }
-                }
-                for (String outer : List.of("physics", "render", "video", "analyzer", "headtag", "report", "cli", "sim", "batch")) {
-                    if (ref.contains("org/wormsim/" + outer + "/")) {
-                        violations.add(CLASSES.relativize(cls) + " depends on outer package " + outer);
-                    }
+        OWNERS.forEach((prefix, owners) -> {
+            for (String pkg : graph.packages()) {
+                if (!owners.contains(pkg)) {
+                    violations.addAll(graph.uses(pkg, prefix).stream().map(v -> v + " (only " + owners + " may)").toList());
                 }
             }
-        }
-        assertEquals(List.of(), violations.stream().distinct().toList());
-    }
-
-    /**
-     * The batch layer runs items through interfaces and command lines: it may use sim, model, io,
-     * features and report, but no engine, video or analysis internals, and not the command line.
-     */
-    @Test
-    void batchReachesNoEngineVideoAnalyzerOrCli() throws IOException {
-        List<String> violations = new ArrayList<>();
-        for (Path cls : classFiles()) {
-            if (!packageOf(cls).equals("batch")) {
-                continue;
-            }
-            for (String ref : referencedNames(cls)) {
-                for (String bad : List.of("org/ode4j/", "com/jme3/", "org/bytedeco/", "javax/swing/", "picocli/")) {
-                    if (ref.contains(bad)) {
-                        violations.add(CLASSES.relativize(cls) + " uses " + bad);
-                    }
-                }
-                for (String outer : List.of("physics", "render", "video", "analyzer", "headtag", "cli", "fit", "experiment")) {
-                    if (ref.contains("org/wormsim/" + outer + "/")) {
-                        violations.add(CLASSES.relativize(cls) + " depends on " + outer);
-                    }
-                }
-            }
-        }
-        assertEquals(List.of(), violations.stream().distinct().toList());
-    }
-
-    /**
-     * The synthetic microscope draws through its own {@code TopDownRenderer} interface: it references
-     * no jME or GL binding, and not the {@code render} package that implements the interface.
-     */
-    @Test
-    void microscopeReachesNoJmeNorRender() throws IOException {
-        List<String> violations = new ArrayList<>();
-        for (Path cls : classFiles()) {
-            if (!packageOf(cls).equals("microscope")) {
-                continue;
-            }
-            for (String ref : referencedNames(cls)) {
-                for (String bad : List.of("com/jme3/", "org/lwjgl/", "org/wormsim/render/")) {
-                    if (ref.contains(bad)) {
-                        violations.add(CLASSES.relativize(cls) + " uses " + bad);
-                    }
-                }
-            }
-        }
-        assertEquals(List.of(), violations.stream().distinct().toList());
-    }
-
-    /** ode4j is referenced from {@code physics/ode}, and from nowhere else. */
-    @Test
-    void ode4jIsReferencedOnlyFromPhysicsOde() throws IOException {
-        Set<String> users = new TreeSet<>();
-        for (Path cls : classFiles()) {
-            if (referencedNames(cls).stream().anyMatch(r -> r.contains("org/ode4j/"))) {
-                users.add(packageOf(cls));
-            }
-        }
-        assertEquals(Set.of("physics/ode"), users, "packages that reference org/ode4j");
-    }
-
-    /** The engine interface package references neither engine (the factory that picks one lives in sim). */
-    @Test
-    void physicsInterfaceKnowsNeitherEngine() throws IOException {
-        assertEquals(List.of(), references("physics", List.of("physics/planar", "physics/ode")));
-    }
-
-    /** The planar engine and the 3D engine share only the physics package, never each other. */
-    @Test
-    void theTwoEnginesDoNotReferenceEachOther() throws IOException {
-        List<String> violations = new ArrayList<>(references("physics/planar", List.of("physics/ode")));
-        violations.addAll(references("physics/ode", List.of("physics/planar")));
+        });
         assertEquals(List.of(), violations);
     }
 
     @Test
-    void everyPackageHasPackageInfo() throws IOException {
-        Set<String> packages = new TreeSet<>();
-        for (Path cls : classFiles()) {
-            packages.add(packageOf(cls));
+    void theGroundFloorReferencesNoOtherPackage() {
+        assertEquals(Set.of(), graph.dependencies().get("base"));
+    }
+
+    @Test
+    void domainPackagesReferenceOnlyTheFloorsBelowAndNoEngineVideoOrGui() {
+        List<String> violations = new ArrayList<>();
+        DOMAIN.forEach((pkg, allowed) -> {
+            for (String dep : graph.dependencies().getOrDefault(pkg, Set.of())) {
+                if (!allowed.contains(dep)) {
+                    violations.add(pkg + " depends on " + dep + " (may: " + new TreeSet<>(allowed) + ")");
+                }
+            }
+            for (String bad : NO_GUI) {
+                violations.addAll(graph.uses(pkg, bad));
+            }
+        });
+        assertEquals(List.of(), violations);
+    }
+
+    @Test
+    void frameIoAndFileFormatsKnowNothingOfTheAnalyzer() {
+        for (String pkg : List.of("video", "io", "wcon")) {
+            assertTrue(!graph.dependencies().getOrDefault(pkg, Set.of()).contains("analyzer"),
+                    pkg + " depends on analyzer: " + graph.dependencies().get(pkg));
         }
-        for (String pkg : packages) {
-            Path d = CLASSES.resolve(pkg);
+    }
+
+    @Test
+    void thePhysicsInterfaceKnowsNeitherEngineAndTheEnginesNotEachOther() {
+        Map<String, Set<String>> d = graph.dependencies();
+        assertEquals(Set.of("model"), d.get("physics"), "physics");
+        assertTrue(!d.get("physics/planar").contains("physics/ode"), "planar depends on ode: " + d.get("physics/planar"));
+        assertTrue(!d.get("physics/ode").contains("physics/planar"), "ode depends on planar: " + d.get("physics/ode"));
+    }
+
+    @Test
+    void theMicroscopeDrawsWithoutTheJmeScene() {
+        assertTrue(!graph.dependencies().get("microscope").contains("render"),
+                "microscope depends on render: " + graph.dependencies().get("microscope"));
+    }
+
+    /** The batch layer runs items through interfaces and command lines: no engine, video, analysis, fit or command line. */
+    @Test
+    void batchReachesNoEngineVideoAnalyzerFitOrCli() {
+        Set<String> deps = graph.dependencies().get("batch");
+        for (String outer : List.of("physics", "physics/planar", "physics/ode", "render", "video", "analyzer", "headtag",
+                "cli", "fit", "experiment", "clip", "microscope")) {
+            assertTrue(!deps.contains(outer), "batch depends on " + outer + ": " + deps);
+        }
+        for (String bad : NO_GUI) {
+            assertEquals(List.of(), graph.uses("batch", bad));
+        }
+    }
+
+    @Test
+    void nothingDependsOnTheCommandLine() {
+        List<String> users = new ArrayList<>();
+        graph.dependencies().forEach((pkg, deps) -> {
+            if (deps.contains("cli")) {
+                users.add(pkg);
+            }
+        });
+        assertEquals(List.of(), users);
+    }
+
+    /** Tarjan's strongly connected components of the package graph: every one a single package. */
+    @Test
+    void packagesFormNoCycle() {
+        List<Set<String>> cycles = new ArrayList<>();
+        Map<String, Set<String>> g = graph.dependencies();
+        Map<String, Integer> index = new HashMap<>();
+        Map<String, Integer> low = new HashMap<>();
+        Deque<String> stack = new ArrayDeque<>();
+        for (String p : g.keySet()) {
+            if (!index.containsKey(p)) {
+                strongConnect(p, g, index, low, stack, cycles);
+            }
+        }
+        assertEquals(List.of(), cycles);
+    }
+
+    private static void strongConnect(String v, Map<String, Set<String>> g, Map<String, Integer> index,
+            Map<String, Integer> low, Deque<String> stack, List<Set<String>> cycles) {
+        index.put(v, index.size());
+        low.put(v, index.get(v));
+        stack.push(v);
+        for (String w : g.getOrDefault(v, Set.of())) {
+            if (!index.containsKey(w)) {
+                strongConnect(w, g, index, low, stack, cycles);
+                low.put(v, Math.min(low.get(v), low.get(w)));
+            } else if (stack.contains(w)) {
+                low.put(v, Math.min(low.get(v), index.get(w)));
+            }
+        }
+        if (low.get(v).equals(index.get(v))) {
+            Set<String> scc = new TreeSet<>();
+            String w;
+            do {
+                w = stack.pop();
+                scc.add(w);
+            } while (!w.equals(v));
+            if (scc.size() > 1) {
+                cycles.add(scc);
+            }
+        }
+    }
+
+    @Test
+    void everyPackageHasPackageInfo() {
+        for (String pkg : graph.packages()) {
+            Path d = PackageGraph.CLASSES.resolve(pkg);
             assertTrue(Files.exists(d.resolve("package-info.class")) || Files.exists(
                     Path.of("src", "main", "java", "org", "wormsim").resolve(pkg).resolve("package-info.java")),
                     "package-info.java missing in " + pkg);
         }
-    }
-
-    /** Where classes of package {@code pkg} (exactly) reference one of the packages {@code targets}. */
-    private static List<String> references(String pkg, List<String> targets) throws IOException {
-        List<String> violations = new ArrayList<>();
-        for (Path cls : classFiles()) {
-            if (!packageOf(cls).equals(pkg)) {
-                continue;
-            }
-            for (String ref : referencedNames(cls)) {
-                for (String target : targets) {
-                    if (ref.contains("org/wormsim/" + target + "/")) {
-                        violations.add(CLASSES.relativize(cls) + " depends on " + target);
-                    }
-                }
-            }
-        }
-        return violations.stream().distinct().toList();
-    }
-
-    private static List<Path> classFiles() throws IOException {
-        assertTrue(Files.isDirectory(CLASSES), "compiled classes expected at " + CLASSES);
-        try (Stream<Path> s = Files.walk(CLASSES)) {
-            return s.filter(p -> p.toString().endsWith(".class")).sorted().toList();
-        }
-    }
-
-    /** The class's package as its whole path under {@code org/wormsim}, e.g. {@code physics/ode}. */
-    private static String packageOf(Path cls) {
-        Path dir = CLASSES.relativize(cls).getParent();
-        if (dir == null) {
-            return "";
-        }
-        List<String> names = new ArrayList<>();
-        dir.forEach(p -> names.add(p.toString()));
-        return String.join("/", names);
-    }
-
-    /** Every UTF-8 constant of a class file: class names, descriptors and signatures among them. */
-    static List<String> referencedNames(Path cls) throws IOException {
-        List<String> out = new ArrayList<>();
-        try (InputStream raw = Files.newInputStream(cls); DataInputStream in = new DataInputStream(raw)) {
-            in.readInt();
-            in.readUnsignedShort();
-            in.readUnsignedShort();
-            int count = in.readUnsignedShort();
-            for (int i = 1; i < count; i++) {
-                int tag = in.readUnsignedByte();
-                switch (tag) {
-                    case 1 -> out.add(in.readUTF());
-                    case 3, 4 -> in.readInt();
-                    case 5, 6 -> {
-                        in.readLong();
-                        i++;
-                    }
-                    case 7, 8, 16, 19, 20 -> in.readUnsignedShort();
-                    case 9, 10, 11, 12, 17, 18 -> in.readInt();
-                    case 15 -> {
-                        in.readUnsignedByte();
-                        in.readUnsignedShort();
-                    }
-                    default -> throw new IOException(cls + ": unknown constant pool tag " + tag);
-                }
-            }
-        }
-        return out;
     }
 }
