@@ -8,8 +8,8 @@ import java.util.Properties;
  * under a global lock, so that a garbage collection can be forced when it exceeds
  * {@code org.bytedeco.javacpp.maxPhysicalBytes}: a guard for programs that leave native memory to
  * the collector. The pipeline frees every native buffer itself (one {@code PointerScope} per frame,
- * prepared frames closed), so the guard only costs time: about a tenth of the analysis of a
- * 640×480 frame, and the lock is contended by the decode, prepare and analysis threads. It is
+ * prepared frames closed), so the guard only costs time, and its lock is contended by the decode,
+ * prepare and analysis threads. It is
  * turned off ({@code 0}) unless the user set it ({@code -Dorg.bytedeco.javacpp.maxPhysicalBytes=…}
  * or its lower-case spelling); JavaCPP's byte count of live allocations
  * ({@code org.bytedeco.javacpp.maxBytes}) stays as it is.

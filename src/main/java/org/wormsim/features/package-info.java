@@ -1,2 +1,2 @@
-/** Locomotion feature extraction per frame and summary statistics per clip. */
+/** Locomotion features, the one implementation: per frame, motion states and events, summary statistics per clip, and how a clip is measured. */
 package org.wormsim.features;

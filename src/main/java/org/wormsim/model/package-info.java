@@ -1,2 +1,2 @@
-/** Immutable body geometry, muscle, friction, controller and simulation parameters, loaded from JSON and validated. */
+/** Immutable parameters of a worm and its run (body, muscles, environment, controllers, numerics), each record validating itself when it is made. */
 package org.wormsim.model;

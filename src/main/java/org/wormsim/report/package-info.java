@@ -1,2 +1,2 @@
-/** Comparison reports of simulation against video, with plots. */
+/** What people look at: feature tables of clips, comparison reports of simulation against video, fit reports, and their plots. */
 package org.wormsim.report;

@@ -1,2 +1,2 @@
-/** The fixed-step simulation loop, its recorders and the run output folder. */
+/** The fixed-step simulation loop, the choice of engine, its recorders, headless runs and the run output folder. */
 package org.wormsim.sim;

@@ -1,2 +1,2 @@
-/** Skeletons of N+1 points and their segmentation from paths, shared by simulator and analyzer. */
+/** Centre lines and skeletons, shared by simulator and analyzer: a clip's centre-line frames, skeletons of N+1 points and their segmentation from paths. */
 package org.wormsim.skeleton;

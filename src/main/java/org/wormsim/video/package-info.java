@@ -1,2 +1,2 @@
-/** Video and image input and output through JavaCV (FFmpeg, OpenCV): frame sources, video sinks, overlays and stage motion. */
+/** Frames in and out through JavaCV (FFmpeg, OpenCV): frame sources (videos, image folders), video sinks, overlays, and the Mat form of an image. */
 package org.wormsim.video;
