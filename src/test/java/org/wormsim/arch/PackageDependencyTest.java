@@ -171,6 +171,43 @@ class PackageDependencyTest {
         }
     }
 
+    /**
+     * docs/ARCHITECTURE.md draws the layers as floors, {@code N  pkg pkg …} from the top: a
+     * package's floor is the length of the longest chain of uses below it (0 for one that uses
+     * none of ours).
+     */
+    @Test
+    void theDiagramShowsEachPackagesFloor() throws IOException {
+        Map<String, Set<String>> g = graph.dependencies();
+        Map<String, Integer> floors = new java.util.TreeMap<>();
+        for (String p : g.keySet()) {
+            floors.put(p, floor(p, g, new HashMap<>()));
+        }
+        String doc = Files.readString(Path.of("docs", "ARCHITECTURE.md"));
+        int open = doc.indexOf("```\n") + 4;
+        Map<String, Integer> drawn = new java.util.TreeMap<>();
+        for (String line : doc.substring(open, doc.indexOf("```", open)).strip().split("\n")) {
+            String[] w = line.trim().split("\\s+");
+            for (int i = 1; i < w.length; i++) {
+                drawn.put(w[i], Integer.parseInt(w[0]));
+            }
+        }
+        assertEquals(floors, drawn);
+    }
+
+    private static int floor(String p, Map<String, Set<String>> g, Map<String, Integer> memo) {
+        Integer known = memo.get(p);
+        if (known != null) {
+            return known;
+        }
+        int f = 0;
+        for (String q : g.getOrDefault(p, Set.of())) {
+            f = Math.max(f, 1 + floor(q, g, memo));
+        }
+        memo.put(p, f);
+        return f;
+    }
+
     @Test
     void everyPackageHasPackageInfo() {
         for (String pkg : graph.packages()) {
