@@ -6,8 +6,8 @@ import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Point;
 import org.bytedeco.opencv.opencv_core.Rect;
 import org.bytedeco.opencv.opencv_core.Size;
-
 import org.wormsim.base.Box;
+
 /**
  * The field behind the worm: a smooth map of its gray level, and the noise around that map. Uneven
  * illumination (vignetting, a tilted lamp, a plate thicker on one side) changes the field's level

@@ -1,13 +1,12 @@
 package org.wormsim.analyzer;
 
-import org.wormsim.video.MatImages;
-
 import java.util.Arrays;
 import org.bytedeco.opencv.opencv_core.Mat;
+import org.wormsim.base.BinaryImage;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
+import org.wormsim.video.MatImages;
 
-import org.wormsim.base.BinaryImage;
 /**
  * Endpoint pruning: of a one-pixel skeleton, keeps only the path between the two endpoints that
  * lie farthest apart along the skeleton (geodesic distance, steps of 1 and √2 px, by Dijkstra's

@@ -1,10 +1,10 @@
 package org.wormsim.analyzer;
 
+import org.wormsim.base.BinaryImage;
+import org.wormsim.base.Box;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
 
-import org.wormsim.base.Box;
-import org.wormsim.base.BinaryImage;
 /**
  * What the pipeline made of one frame.
  *

@@ -1,18 +1,17 @@
 package org.wormsim.analyzer;
 
-import org.wormsim.video.MatImages;
-
 import org.bytedeco.javacpp.PointerScope;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Rect;
 import org.bytedeco.opencv.opencv_core.Scalar;
-import org.wormsim.skeleton.FrameStatus;
-import org.wormsim.skeleton.Spine;
-
+import org.wormsim.base.BinaryImage;
 import org.wormsim.base.Box;
 import org.wormsim.base.GrayImage;
-import org.wormsim.base.BinaryImage;
+import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.skeleton.Spine;
+import org.wormsim.video.MatImages;
+
 /**
  * The WormAnalyzer pipeline for one clip (docs/ANALYZER.md): threshold → opening → largest dark region →
  * hole filling → loop check → triple-pass thinning → endpoint pruning → length check → extension

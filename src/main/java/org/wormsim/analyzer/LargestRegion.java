@@ -6,8 +6,8 @@ import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.MatExpr;
 import org.bytedeco.opencv.opencv_core.Rect;
-
 import org.wormsim.base.Box;
+
 /**
  * Keeps only the largest 8-connected region of set (dark) pixels: the worm. OpenCV
  * {@code connectedComponents} labels the regions; each label's area and bounding box are counted

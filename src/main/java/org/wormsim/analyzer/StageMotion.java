@@ -10,8 +10,8 @@ import org.bytedeco.opencv.opencv_core.Scalar;
 import org.bytedeco.opencv.opencv_core.Size;
 import org.wormsim.base.Box;
 import org.wormsim.base.GrayImage;
-
 import org.wormsim.video.MatImages;
+
 /**
  * Background (stage) motion between two consecutive frames, by phase correlation (Kuglin &amp;
  * Hines 1975; OpenCV {@code phaseCorrelate}, sub-pixel peak, Hanning window). Each frame is

@@ -1,12 +1,11 @@
 package org.wormsim.analyzer;
 
-import org.wormsim.video.MatImages;
-
 import org.bytedeco.opencv.global.opencv_ximgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
-import org.wormsim.base.ConfigException;
-
 import org.wormsim.base.BinaryImage;
+import org.wormsim.base.ConfigException;
+import org.wormsim.video.MatImages;
+
 /**
  * Triple-pass thinning to a one-pixel-wide, 8-connected centre line that keeps the topology.
  * <ol>

@@ -1,8 +1,8 @@
 package org.wormsim.analyzer;
 
 import org.bytedeco.opencv.opencv_core.Mat;
-
 import org.wormsim.base.Box;
+
 /** Binarizes a gray image with a dark worm on a lighter field: set pixels (255) are worm candidates. */
 public interface Thresholder {
     /**

@@ -1,12 +1,11 @@
 package org.wormsim.analyzer;
 
-import org.wormsim.video.MatImages;
-
 import org.bytedeco.javacpp.FloatPointer;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Size;
+import org.wormsim.video.MatImages;
 
 /**
  * The worm's bounding box as Java arrays, for the stages written here that step along the body in

@@ -1,7 +1,5 @@
 package org.wormsim.batch;
 
-import org.wormsim.io.ModelConfigs;
-
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.DoubleNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -10,11 +8,12 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.wormsim.base.AtomicFile;
+import org.wormsim.base.ConfigException;
 import org.wormsim.base.ConfigLoader;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
 import org.wormsim.base.Version;
-import org.wormsim.base.ConfigException;
+import org.wormsim.io.ModelConfigs;
 
 /**
  * A sweep turned into a batch plan: one model config per point of the design (the base model

@@ -10,12 +10,12 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import org.wormsim.features.Stats;
 import org.wormsim.base.AtomicFile;
-import org.wormsim.io.Decimal;
-import org.wormsim.io.FeatureTables;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
+import org.wormsim.features.Stats;
+import org.wormsim.io.Decimal;
+import org.wormsim.io.FeatureTables;
 import org.wormsim.report.Plots;
 import org.wormsim.sim.RunOutput;
 

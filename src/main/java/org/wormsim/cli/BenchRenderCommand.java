@@ -1,11 +1,10 @@
 package org.wormsim.cli;
 
-import org.wormsim.io.ModelConfigs;
-
 import java.io.PrintWriter;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.wormsim.base.InputException;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.Body;
 import org.wormsim.render.GlUnavailableException;
 import org.wormsim.render.RenderBench;

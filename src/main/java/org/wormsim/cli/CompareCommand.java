@@ -1,13 +1,12 @@
 package org.wormsim.cli;
 
-import org.wormsim.base.ExitCode;
-
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
+import org.wormsim.base.ExitCode;
 import org.wormsim.io.ClipLoader;
 import org.wormsim.report.ComparisonReport;
 import picocli.CommandLine.Command;

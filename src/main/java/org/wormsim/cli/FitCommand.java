@@ -1,7 +1,5 @@
 package org.wormsim.cli;
 
-import org.wormsim.io.ModelConfigs;
-
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.io.PrintWriter;
@@ -10,10 +8,10 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import org.wormsim.fit.Evaluator;
 import org.wormsim.base.ExitCode;
 import org.wormsim.batch.BatchPlan;
 import org.wormsim.batch.CommandItem;
+import org.wormsim.fit.Evaluator;
 import org.wormsim.fit.FitRun;
 import org.wormsim.fit.FitSession;
 import org.wormsim.fit.FreeParameter;
@@ -21,6 +19,7 @@ import org.wormsim.fit.Objective;
 import org.wormsim.fit.ParameterSpace;
 import org.wormsim.fit.Target;
 import org.wormsim.fit.Targets;
+import org.wormsim.io.ModelConfigs;
 import picocli.CommandLine;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;

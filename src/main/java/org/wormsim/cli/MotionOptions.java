@@ -5,12 +5,12 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.util.ArrayList;
 import java.util.List;
-import org.wormsim.features.Measurement;
-import org.wormsim.features.MotionThresholds;
+import org.wormsim.base.ConfigException;
 import org.wormsim.base.ConfigLoader;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
-import org.wormsim.base.ConfigException;
+import org.wormsim.features.Measurement;
+import org.wormsim.features.MotionThresholds;
 import picocli.CommandLine.Option;
 
 /**

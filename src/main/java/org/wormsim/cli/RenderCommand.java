@@ -6,14 +6,13 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.wormsim.base.InputException;
-import org.wormsim.model.WormConfig;
 import org.wormsim.microscope.Appearance;
 import org.wormsim.microscope.Camera;
 import org.wormsim.microscope.ClipWriter;
-import org.wormsim.render.GlUnavailableException;
 import org.wormsim.microscope.MicroscopeClip;
+import org.wormsim.model.WormConfig;
+import org.wormsim.render.GlUnavailableException;
 import org.wormsim.render.OffscreenRenderer;
-
 import org.wormsim.video.VideoSink;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;

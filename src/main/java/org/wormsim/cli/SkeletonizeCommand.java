@@ -1,23 +1,21 @@
 package org.wormsim.cli;
 
-import org.wormsim.base.ExitCode;
-
-import org.wormsim.io.ModelConfigs;
-
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
-import org.wormsim.clip.Skeletonization;
+import org.wormsim.base.ExitCode;
 import org.wormsim.base.InputException;
+import org.wormsim.clip.Skeletonization;
+import org.wormsim.io.CentreLineInputs;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.skeleton.Segmentation;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
-import org.wormsim.io.CentreLineInputs;
 /**
  * {@code wormsim skeletonize FILE|FOLDER... [--uniform N] --out DIR}: head-tagged centre-line files
  * to skeleton files in Table 1 proportions or N equal pieces ({@link Skeletonization}); in a batch

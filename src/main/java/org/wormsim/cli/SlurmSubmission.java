@@ -4,9 +4,9 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
+import org.wormsim.base.Version;
 import org.wormsim.batch.BatchFolder;
 import org.wormsim.batch.BatchPlan;
-import org.wormsim.base.Version;
 
 /** The {@code --slurm} path of analyze and fit: their items as a plan, submitted as one array job. */
 final class SlurmSubmission {

@@ -1,12 +1,11 @@
 package org.wormsim.cli;
 
-import org.wormsim.io.ModelConfigs;
-
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
+import org.wormsim.base.InputException;
 import org.wormsim.batch.BatchFolder;
 import org.wormsim.batch.BatchMerge;
 import org.wormsim.batch.BatchPlan;
@@ -14,7 +13,7 @@ import org.wormsim.batch.BatchSummary;
 import org.wormsim.batch.Slurm;
 import org.wormsim.batch.Sweep;
 import org.wormsim.batch.SweepSpec;
-import org.wormsim.base.InputException;
+import org.wormsim.io.ModelConfigs;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;

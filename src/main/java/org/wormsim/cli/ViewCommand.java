@@ -1,8 +1,8 @@
 package org.wormsim.cli;
 
 import java.util.concurrent.Callable;
-import org.wormsim.control.Controller;
 import org.wormsim.base.InputException;
+import org.wormsim.control.Controller;
 import org.wormsim.model.WormConfig;
 import org.wormsim.render.GlUnavailableException;
 import org.wormsim.render.WormViewer;

@@ -3,8 +3,8 @@ package org.wormsim.cli;
 import java.io.PrintWriter;
 import org.wormsim.base.ExitCode;
 import org.wormsim.base.UserException;
-import org.wormsim.model.Engine;
 import org.wormsim.base.Version;
+import org.wormsim.model.Engine;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 

@@ -12,11 +12,11 @@ import java.util.Map;
 import java.util.stream.Stream;
 import org.wormsim.base.Version;
 import org.wormsim.io.CentreLineFile;
-import org.wormsim.wcon.Wcon;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
+import org.wormsim.wcon.Wcon;
 
 /**
  * The output files of one analysed clip in its output folder: {@code NAME.body.txt} (the

@@ -12,12 +12,12 @@ import org.wormsim.headtag.RunCheck;
 import org.wormsim.io.CentreLineFile;
 import org.wormsim.io.CentreLineInputs;
 import org.wormsim.io.SkeletonFile;
-import org.wormsim.wcon.Wcon;
 import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Segmentation;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Skeletonizer;
+import org.wormsim.wcon.Wcon;
 
 /**
  * Turns head-tagged centre-line files into skeleton files: each clip is oriented head → tail from

@@ -3,9 +3,9 @@ package org.wormsim.clip;
 import java.util.Locale;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.StageMode;
+import org.wormsim.analyzer.StageMotion;
 import org.wormsim.base.Box;
 import org.wormsim.base.GrayImage;
-import org.wormsim.analyzer.StageMotion;
 
 /**
  * The plate position of each decoded frame under {@code analyze --stage-motion off|on|auto}

@@ -3,8 +3,8 @@ package org.wormsim.experiment;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
-import org.wormsim.base.InputException;
 import java.util.Map;
+import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
 import org.wormsim.sim.MeasuredRun;
 

@@ -1,7 +1,5 @@
 package org.wormsim.fit;
 
-import org.wormsim.io.ModelConfigs;
-
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -10,6 +8,7 @@ import java.util.Locale;
 import java.util.Map;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.io.FeatureTables.Named;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.SimulationFailure;
 import org.wormsim.report.Comparison;

@@ -1,7 +1,5 @@
 package org.wormsim.fit;
 
-import org.wormsim.io.ModelConfigs;
-
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -21,6 +19,7 @@ import org.wormsim.base.AtomicFile;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
 import org.wormsim.base.Version;
+import org.wormsim.io.ModelConfigs;
 
 /**
  * One fit, start to finish: the CMA-ES search ({@link CmaesSearch}) over an {@link Evaluator},

@@ -1,7 +1,5 @@
 package org.wormsim.fit;
 
-import org.wormsim.io.ModelConfigs;
-
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -9,10 +7,11 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.wormsim.base.ConfigException;
 import org.wormsim.base.ConfigLoader;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
-import org.wormsim.base.ConfigException;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.AgarLaw;
 import org.wormsim.model.WormConfig;
 

@@ -1,6 +1,5 @@
 package org.wormsim.headtag;
 
-import org.wormsim.base.Box;
 import java.awt.BasicStroke;
 import java.awt.BorderLayout;
 import java.awt.Color;
@@ -24,6 +23,7 @@ import javax.swing.JFrame;
 import javax.swing.JLabel;
 import javax.swing.SwingUtilities;
 import javax.swing.WindowConstants;
+import org.wormsim.base.Box;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;

@@ -10,16 +10,16 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.Box;
+import org.wormsim.base.InputException;
+import org.wormsim.base.Roi;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
 
-import org.wormsim.base.Box;
-import org.wormsim.base.InputException;
-import org.wormsim.base.Roi;
-import org.wormsim.base.AtomicFile;
 /**
  * Reads and writes centre-line files ({@code *.body.txt}, docs/FORMATS.md "Centre-line files"): {@code #} header
  * lines of {@code key: value} (source, frame size, ROI, fps, pixel size, head tag, then the

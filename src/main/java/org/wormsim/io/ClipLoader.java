@@ -7,10 +7,10 @@ import java.util.HashSet;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
-import org.wormsim.skeleton.SkeletonSeries;
-
 import org.wormsim.base.InputException;
+import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.wcon.WconReader;
+
 /**
  * Loads skeleton and WCON inputs as clips, one input at a time, for one command run: a skeleton
  * file is one clip; a WCON file gives one clip per worm id (only the ids asked for, when some

@@ -8,13 +8,13 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.InputException;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FrameFeatures;
 import org.wormsim.features.MotionEvent;
 import org.wormsim.features.Stats;
 
-import org.wormsim.base.InputException;
-import org.wormsim.base.AtomicFile;
 /**
  * CSV tables of features (docs/FEATURES.md) that a statistics package reads directly: one header
  * row, comma separated, '.' decimals, an empty cell for a missing value, no comment lines.

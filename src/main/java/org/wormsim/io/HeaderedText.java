@@ -8,8 +8,8 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.Map;
-
 import org.wormsim.base.InputException;
+
 /**
  * Reader of the project's text tables (body and skeleton files): a magic first line, then
  * {@code # key: value} header lines, then a column line, then one row per line. Keeps the line

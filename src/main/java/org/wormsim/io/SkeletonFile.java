@@ -6,14 +6,14 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.InputException;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
 
-import org.wormsim.base.InputException;
-import org.wormsim.base.AtomicFile;
 /**
  * Reads and writes skeleton files ({@code *.skeleton.csv}, docs/FORMATS.md): {@code #} header
  * lines with {@code key: value} metadata, then a CSV table {@code frame,t,status,x0,y0,…}, one row

@@ -8,11 +8,11 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
 import java.util.stream.Stream;
-import org.wormsim.skeleton.SkeletonSeries;
-
 import org.wormsim.base.InputException;
+import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.wcon.Wcon;
 import org.wormsim.wcon.WconReader;
+
 /**
  * Finds skeleton inputs given on a command line: skeleton files ({@code *.skeleton.csv} or
  * {@code skeleton.csv}), WCON files ({@code *.wcon}, {@code *.wcon.zip}) and folders holding them (such as a

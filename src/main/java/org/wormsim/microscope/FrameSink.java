@@ -1,8 +1,7 @@
 package org.wormsim.microscope;
 
-import org.wormsim.base.GrayImage;
-
 import java.io.IOException;
+import org.wormsim.base.GrayImage;
 
 /** Receives a clip's finished frames in order, on the encoder thread (a video file, a PNG folder). */
 public interface FrameSink extends AutoCloseable {

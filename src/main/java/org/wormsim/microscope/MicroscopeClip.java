@@ -1,7 +1,5 @@
 package org.wormsim.microscope;
 
-import org.wormsim.base.GrayImage;
-
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -14,15 +12,16 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.Semaphore;
-import org.wormsim.sim.FrameSampler;
-import org.wormsim.io.SkeletonFile;
+import org.wormsim.base.GrayImage;
 import org.wormsim.base.Version;
-import org.wormsim.wcon.Wcon;
+import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
+import org.wormsim.sim.FrameSampler;
 import org.wormsim.sim.ProgressListener;
 import org.wormsim.sim.Simulation;
 import org.wormsim.skeleton.LengthUnit;
+import org.wormsim.wcon.Wcon;
 
 /**
  * A synthetic microscope clip with its ground truth ({@code wormsim render}). The simulation is

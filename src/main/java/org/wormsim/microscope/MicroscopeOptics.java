@@ -1,8 +1,7 @@
 package org.wormsim.microscope;
 
-import org.wormsim.base.GrayImage;
-
 import java.util.SplittableRandom;
+import org.wormsim.base.GrayImage;
 
 /**
  * What a stereomicroscope and its camera do to the rendered scene, applied on the CPU to each raw

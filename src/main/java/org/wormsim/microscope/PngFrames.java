@@ -1,12 +1,11 @@
 package org.wormsim.microscope;
 
-import org.wormsim.base.GrayImage;
-
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
 import javax.imageio.ImageIO;
+import org.wormsim.base.GrayImage;
 
 /** Writes each frame as {@code frame_00000.png}, … (8-bit grey) into a folder. */
 public final class PngFrames implements FrameSink {

@@ -1,8 +1,8 @@
 package org.wormsim.model;
 
 import java.util.List;
-
 import org.wormsim.base.ConfigException;
+
 /**
  * The worm's body: segments S1 (head) … SN (tail) in a chain and the total mass. Segment mass is
  * m_i = W v_i / Σv with v_i = 4 r_i² l_i (docs/MODEL.md §1).

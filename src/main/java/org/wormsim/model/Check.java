@@ -1,8 +1,8 @@
 package org.wormsim.model;
 
 import java.util.List;
-
 import org.wormsim.base.ConfigException;
+
 /** Validation helpers shared by the parameter records; each failure names its field. */
 final class Check {
     private Check() {

@@ -1,8 +1,8 @@
 package org.wormsim.model;
 
 import java.util.List;
-
 import org.wormsim.base.ConfigException;
+
 /**
  * Central pattern generator parameters (docs/MODEL.md §4, Table 3).
  *

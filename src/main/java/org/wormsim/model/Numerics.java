@@ -1,6 +1,7 @@
 package org.wormsim.model;
 
 import org.wormsim.base.ConfigException;
+
 /**
  * How the physics is integrated (docs/MODEL.md §5).
  *

@@ -1,6 +1,7 @@
 package org.wormsim.model;
 
 import org.wormsim.base.ConfigException;
+
 /**
  * Everything that defines a simulated worm and its run: body, muscles, environment, CPG, controller
  * choice and numerics. Cross-field rules are checked here (one CPG weight per joint; the

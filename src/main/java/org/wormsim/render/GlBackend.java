@@ -1,11 +1,11 @@
 package org.wormsim.render;
 
+import com.jme3.system.AppSettings;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import com.jme3.system.AppSettings;
 import org.lwjgl.glfw.GLFW;
 
 /**

@@ -1,13 +1,12 @@
 package org.wormsim.render;
 
-import org.wormsim.sim.FrameSampler;
-
 import com.jme3.app.SimpleApplication;
 import com.jme3.app.state.AppState;
 import com.jme3.system.AppSettings;
 import com.jme3.system.JmeContext;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
+import org.wormsim.sim.FrameSampler;
 
 /**
  * Headless mode: the simulation runs inside a jME application with no GL context at all. jME only

@@ -1,7 +1,5 @@
 package org.wormsim.render;
 
-import org.wormsim.base.GrayImage;
-
 import com.jme3.app.SimpleApplication;
 import com.jme3.app.state.AppState;
 import com.jme3.math.ColorRGBA;
@@ -24,6 +22,7 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
+import org.wormsim.base.GrayImage;
 import org.wormsim.microscope.Appearance;
 import org.wormsim.microscope.TopDownRenderer;
 import org.wormsim.microscope.TopDownView;

@@ -1,7 +1,6 @@
 package org.wormsim.render;
 
 import org.wormsim.base.CpuClock;
-
 import org.wormsim.microscope.MicroscopeOptics;
 import org.wormsim.microscope.TopDownView;
 import org.wormsim.model.Body;

@@ -28,10 +28,10 @@ import org.jfree.data.xy.XYSeries;
 import org.jfree.data.xy.XYSeriesCollection;
 import org.jfree.data.xy.YIntervalSeries;
 import org.jfree.data.xy.YIntervalSeriesCollection;
+import org.wormsim.base.AtomicFile;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FrameFeatures;
 import org.wormsim.features.Stats;
-import org.wormsim.base.AtomicFile;
 import org.wormsim.io.FeatureTables.Named;
 
 /**

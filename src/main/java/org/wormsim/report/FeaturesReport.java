@@ -21,8 +21,8 @@ import org.wormsim.features.Measurement;
 import org.wormsim.io.ClipLoader;
 import org.wormsim.io.FeatureTables;
 import org.wormsim.io.SkeletonInputs;
-import org.wormsim.wcon.WconReader;
 import org.wormsim.skeleton.SkeletonSeries;
+import org.wormsim.wcon.WconReader;
 
 /**
  * Measures skeleton and WCON inputs (every worm of a WCON file its own clip, {@link ClipLoader})

@@ -5,12 +5,12 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.Version;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FrameFeatures;
-import org.wormsim.base.AtomicFile;
 import org.wormsim.io.Decimal;
 import org.wormsim.io.FeatureTables.Named;
-import org.wormsim.base.Version;
 
 /**
  * Writes a comparison report folder: {@code index.html} (inputs, figures, feature table),

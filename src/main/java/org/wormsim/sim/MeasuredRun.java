@@ -1,10 +1,9 @@
 package org.wormsim.sim;
 
-import org.wormsim.base.CpuClock;
-
 import java.util.List;
 import java.util.Map;
 import java.util.function.Function;
+import org.wormsim.base.CpuClock;
 import org.wormsim.control.Controller;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;

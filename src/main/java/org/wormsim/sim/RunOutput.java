@@ -8,15 +8,15 @@ import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.stream.Stream;
 import org.wormsim.base.AtomicFile;
-import org.wormsim.io.FeatureTables;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
-import org.wormsim.io.SkeletonFile;
 import org.wormsim.base.Version;
-import org.wormsim.wcon.Wcon;
+import org.wormsim.io.FeatureTables;
+import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.WormConfig;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonSeries;
+import org.wormsim.wcon.Wcon;
 
 /**
  * The output folder of one {@code simulate} run: {@code config.json} (the resolved config),

@@ -4,8 +4,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import org.wormsim.base.Box;
 import org.wormsim.base.FrameRange;
-import org.wormsim.base.Roi;
 import org.wormsim.base.InputException;
+import org.wormsim.base.Roi;
 
 /**
  * A sequence of gray frames cropped to a region of interest, from a video file or an image folder.

@@ -12,14 +12,14 @@ import java.util.Map;
 import java.util.Set;
 import java.util.zip.ZipEntry;
 import java.util.zip.ZipOutputStream;
+import org.wormsim.base.AtomicFile;
+import org.wormsim.base.Json;
+import org.wormsim.base.Version;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
 
-import org.wormsim.base.Json;
-import org.wormsim.base.AtomicFile;
-import org.wormsim.base.Version;
 /**
  * Writes WCON (Worm tracker Commons Object Notation, Javer et al. 2018; docs/FORMATS.md): units t
  * in s and x, y in um (or the non-standard "pixels" when no pixel size is known), {@code metadata} with

@@ -16,9 +16,9 @@ import java.util.Map;
 import java.util.zip.ZipEntry;
 import java.util.zip.ZipException;
 import java.util.zip.ZipFile;
-
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
+
 /**
  * One WCON file, plain ({@code .wcon}) or zipped ({@code .wcon.zip}, one WCON file inside), read
  * and checked at the top level: only {@code units}, {@code metadata}, {@code data}, {@code files}

@@ -19,10 +19,10 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import org.wormsim.skeleton.SkeletonSeries;
-
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
+import org.wormsim.skeleton.SkeletonSeries;
+
 /**
  * Reads WCON (Worm tracker Commons Object Notation; docs/FORMATS.md lists the rules implemented):
  * the file given and every chunk its {@code files} names, transitively, from the file's folder,

@@ -9,8 +9,8 @@ import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-
 import org.wormsim.base.InputException;
+
 /**
  * The {@code data} records of WCON chunks as time points per worm: each record's id (a string, or
  * a number taken as its text), t (one time, or an array), x and y (per time a point list or a

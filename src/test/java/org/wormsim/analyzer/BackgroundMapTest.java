@@ -8,8 +8,8 @@ import org.bytedeco.javacpp.indexer.UByteIndexer;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.junit.jupiter.api.Test;
-
 import org.wormsim.base.Box;
+
 /**
  * {@link BackgroundMap#levels} is the bilinear interpolation its javadoc states (map x = (x + ½)/f − ½,
  * clamped to the map's edge, plus the median correction), computed here directly from the map's

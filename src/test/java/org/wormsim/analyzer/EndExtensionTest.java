@@ -1,7 +1,5 @@
 package org.wormsim.analyzer;
 
-import org.wormsim.video.MatImages;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -9,10 +7,11 @@ import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Scalar;
 import org.junit.jupiter.api.Test;
+import org.wormsim.base.BinaryImage;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
+import org.wormsim.video.MatImages;
 
-import org.wormsim.base.BinaryImage;
 class EndExtensionTest {
     private static final EndExtension EXTEND = new EndExtension(new EndExtension.Settings(true, 1.0, 3.0));
     private static final Thinning THIN = new Thinning(new Thinning.Settings(Thinning.Algorithm.GUO_HALL));

@@ -1,8 +1,5 @@
 package org.wormsim.analyzer;
 
-import org.wormsim.base.FrameRange;
-import org.wormsim.base.Roi;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -12,13 +9,14 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.wormsim.base.Box;
+import org.wormsim.base.FrameRange;
+import org.wormsim.base.Roi;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
-
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.SourceFrame;
 
-import org.wormsim.base.Box;
 /** The default pipeline (and the OpenCV adaptive threshold) on the three real clips in {@code data/}. */
 class RealClipsTest {
     private static final Path WORMPOSE = Path.of("data/wormpose-sample");

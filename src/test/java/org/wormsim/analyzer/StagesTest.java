@@ -1,7 +1,5 @@
 package org.wormsim.analyzer;
 
-import org.wormsim.video.MatImages;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -11,12 +9,13 @@ import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Rect;
 import org.junit.jupiter.api.Test;
-import org.wormsim.skeleton.FrameStatus;
-import org.wormsim.skeleton.Spine;
-
+import org.wormsim.base.BinaryImage;
 import org.wormsim.base.Box;
 import org.wormsim.base.GrayImage;
-import org.wormsim.base.BinaryImage;
+import org.wormsim.skeleton.FrameStatus;
+import org.wormsim.skeleton.Spine;
+import org.wormsim.video.MatImages;
+
 class StagesTest {
     private static final Thinning GUO_HALL = new Thinning(new Thinning.Settings(Thinning.Algorithm.GUO_HALL));
     private static final Thinning ZHANG_SUEN = new Thinning(new Thinning.Settings(Thinning.Algorithm.ZHANG_SUEN));

@@ -1,7 +1,5 @@
 package org.wormsim.analyzer;
 
-import org.wormsim.video.MatImages;
-
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -15,8 +13,9 @@ import org.bytedeco.opencv.opencv_core.Scalar;
 import org.bytedeco.opencv.opencv_core.Size;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
-
 import org.wormsim.base.BinaryImage;
+import org.wormsim.video.MatImages;
+
 /**
  * {@link Thinning}'s hand-written passes give OpenCV's results pixel for pixel, each and composed: passes 1–2
  * ({@link ParallelThinning}) those of {@code ximgproc.thinning}, pass 3 ({@link Thinning#removeStairs})

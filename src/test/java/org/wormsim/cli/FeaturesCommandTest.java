@@ -10,8 +10,8 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.features.SyntheticWorm;
 import org.wormsim.io.SkeletonFile;
-import org.wormsim.wcon.Wcon;
 import org.wormsim.skeleton.SkeletonSeries;
+import org.wormsim.wcon.Wcon;
 
 class FeaturesCommandTest {
     @TempDir

@@ -1,7 +1,5 @@
 package org.wormsim.cli;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -15,6 +13,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.fit.FitRun;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.WormConfig;
 
 /** {@code wormsim fit} through the real command line: outputs, determinism, resume and bad input. */

@@ -1,7 +1,5 @@
 package org.wormsim.cli;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import com.fasterxml.jackson.databind.JsonNode;
@@ -10,10 +8,11 @@ import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.base.Json;
 import org.wormsim.fit.FreeParameter;
 import org.wormsim.fit.ParameterSpace;
 import org.wormsim.fit.WeightProfile;
-import org.wormsim.base.Json;
+import org.wormsim.io.ModelConfigs;
 
 /**
  * A fit finds what a gait determines: a simulated worm made with Δt 120 ms, a lateral film drag of

@@ -1,7 +1,5 @@
 package org.wormsim.cli;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -12,6 +10,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.base.Json;
+import org.wormsim.io.ModelConfigs;
 
 /**
  * {@code wormsim experiment gait-adaptation} (docs/VALIDATION.md, "Gait adaptation"), run as a user

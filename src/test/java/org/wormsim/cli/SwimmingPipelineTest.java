@@ -10,13 +10,13 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.base.Json;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
-import org.wormsim.base.Json;
 import org.wormsim.io.SkeletonFile;
-import org.wormsim.wcon.WconReader;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
+import org.wormsim.wcon.WconReader;
 
 /**
  * Everything that exists for crawling works for swimming: a proprioceptive worm swimming in water

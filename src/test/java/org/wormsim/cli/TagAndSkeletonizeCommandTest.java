@@ -1,7 +1,5 @@
 package org.wormsim.cli;
 
-import org.wormsim.base.Box;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -12,6 +10,7 @@ import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.base.Box;
 import org.wormsim.features.SyntheticWorm;
 import org.wormsim.io.CentreLineFile;
 import org.wormsim.io.SkeletonFile;

@@ -1,7 +1,5 @@
 package org.wormsim.cli;
 
-import org.wormsim.base.ExitCode;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -12,9 +10,10 @@ import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.base.ExitCode;
 import org.wormsim.base.Json;
-import org.wormsim.wcon.WconTestFiles;
 import org.wormsim.skeleton.SkeletonSeries;
+import org.wormsim.wcon.WconTestFiles;
 
 /** {@code features} and {@code compare} on WCON as other trackers write it (issue 12's acceptance). */
 class WconFeaturesCommandTest {

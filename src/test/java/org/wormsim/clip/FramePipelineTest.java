@@ -1,8 +1,5 @@
 package org.wormsim.clip;
 
-import org.wormsim.base.FrameRange;
-import org.wormsim.base.Roi;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -16,6 +13,8 @@ import org.junit.jupiter.api.Test;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.FrameAnalyzer;
+import org.wormsim.base.FrameRange;
+import org.wormsim.base.Roi;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.SourceFrame;

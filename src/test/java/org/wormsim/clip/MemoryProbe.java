@@ -1,8 +1,5 @@
 package org.wormsim.clip;
 
-import org.wormsim.base.FrameRange;
-import org.wormsim.base.Roi;
-
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -10,9 +7,11 @@ import java.util.List;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.analyzer.NativeMemory;
+import org.wormsim.base.FrameRange;
+import org.wormsim.base.Roi;
+import org.wormsim.cli.Main;
 import org.wormsim.video.FrameSource;
 
-import org.wormsim.cli.Main;
 /**
  * Run in a child JVM by {@link LongClipMemoryTest}: analyses CLIP with the default pipeline (decode
  * thread, analysis thread, as {@code analyze}) and prints the process's resident memory (VmRSS, kB)

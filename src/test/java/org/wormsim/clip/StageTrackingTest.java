@@ -1,7 +1,5 @@
 package org.wormsim.clip;
 
-import org.wormsim.analyzer.StageMode;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
@@ -11,6 +9,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 import org.wormsim.analyzer.AnalyzerConfig;
+import org.wormsim.analyzer.StageMode;
 import org.wormsim.base.GrayImage;
 
 /** {@code analyze --stage-motion auto}: measured when the background moves one way, not otherwise. */

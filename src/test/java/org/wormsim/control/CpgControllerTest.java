@@ -1,11 +1,10 @@
 package org.wormsim.control;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.Cpg;
 import org.wormsim.model.Muscle;
 import org.wormsim.model.MuscleActivations;

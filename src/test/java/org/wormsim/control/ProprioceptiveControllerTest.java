@@ -1,12 +1,11 @@
 package org.wormsim.control;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Muscle;
 import org.wormsim.model.MuscleActivations;

@@ -1,7 +1,5 @@
 package org.wormsim.experiment;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -11,6 +9,7 @@ import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.WormConfig;
 import org.wormsim.sim.MeasuredRun;
 import org.wormsim.sim.ProgressListener;

@@ -1,11 +1,10 @@
 package org.wormsim.experiment;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.Medium;
 import org.wormsim.model.WormConfig;
 

@@ -1,7 +1,5 @@
 package org.wormsim.features;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -13,11 +11,12 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.clip.ClipPipeline;
 import org.wormsim.io.ClipLoader;
+import org.wormsim.io.ModelConfigs;
+import org.wormsim.io.SkeletonFile;
 import org.wormsim.io.SkeletonInputs;
 import org.wormsim.report.FeaturesReport;
 import org.wormsim.sim.HeadlessRun;
 import org.wormsim.sim.ProgressListener;
-import org.wormsim.io.SkeletonFile;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;

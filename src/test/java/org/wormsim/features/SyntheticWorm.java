@@ -1,10 +1,9 @@
 package org.wormsim.features;
 
-import org.wormsim.io.ModelConfigs;
-
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;

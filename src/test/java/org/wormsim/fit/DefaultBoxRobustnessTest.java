@@ -1,9 +1,5 @@
 package org.wormsim.fit;
 
-import org.wormsim.model.Engine;
-
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -17,7 +13,9 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
 import org.wormsim.base.ConfigLoader;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.AgarLaw;
+import org.wormsim.model.Engine;
 import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;
 import org.wormsim.sim.MeasuredRun;

@@ -1,7 +1,5 @@
 package org.wormsim.fit;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -10,6 +8,7 @@ import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.io.ModelConfigs;
 
 /** An interrupted fit (Ctrl-C: the shutdown hook calls interrupt) stops after its generation with a valid best. */
 class FitRunTest {

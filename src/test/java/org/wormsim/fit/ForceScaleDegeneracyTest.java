@@ -1,12 +1,11 @@
 package org.wormsim.fit;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.wormsim.features.ClipFeatures;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.sim.MeasuredRun;
 
 /**

@@ -1,7 +1,5 @@
 package org.wormsim.fit;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -9,9 +7,10 @@ import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.clip.ClipPipeline;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
-import org.wormsim.clip.ClipPipeline;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.sim.MeasuredRun;
 import org.wormsim.skeleton.SkeletonSeries;
 

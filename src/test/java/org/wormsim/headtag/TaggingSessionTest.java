@@ -1,7 +1,5 @@
 package org.wormsim.headtag;
 
-import org.wormsim.base.Box;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNull;
@@ -15,6 +13,7 @@ import java.util.Map;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.base.Box;
 import org.wormsim.headtag.TaggingSession.ClipState;
 import org.wormsim.io.CentreLineFile;
 import org.wormsim.skeleton.CentreLineFrame;

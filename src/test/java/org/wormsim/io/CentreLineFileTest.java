@@ -1,7 +1,5 @@
 package org.wormsim.io;
 
-import org.wormsim.base.Box;
-
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
@@ -15,13 +13,14 @@ import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.base.Box;
+import org.wormsim.base.InputException;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.HeadTag;
 import org.wormsim.skeleton.Spine;
 
-import org.wormsim.base.InputException;
 class CentreLineFileTest {
     private static CentreLineRecording sample(HeadTag tag, double umPerPx) {
         Map<String, String> prov = new LinkedHashMap<>();

@@ -10,10 +10,10 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.base.ConfigException;
+import org.wormsim.base.ConfigLoader;
+import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
 
-import org.wormsim.base.InputException;
-import org.wormsim.base.ConfigLoader;
 class ConfigLoaderTest {
     private final ConfigLoader<WormConfig> loader = ModelConfigs.loader();
 

@@ -11,15 +11,15 @@ import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.base.InputException;
+import org.wormsim.base.Json;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
-
-import org.wormsim.base.InputException;
-import org.wormsim.base.Json;
 import org.wormsim.wcon.Wcon;
+
 class SkeletonFileTest {
     @TempDir
     Path dir;

@@ -1,9 +1,5 @@
 package org.wormsim.microscope;
 
-import org.wormsim.base.GrayImage;
-
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -14,6 +10,8 @@ import java.util.Arrays;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.base.GrayImage;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.Body;
 import org.wormsim.model.Engine;

@@ -1,7 +1,5 @@
 package org.wormsim.microscope;
 
-import org.wormsim.base.GrayImage;
-
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -9,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Arrays;
 import org.junit.jupiter.api.Test;
+import org.wormsim.base.GrayImage;
 
 class MicroscopeOpticsTest {
     private static GrayImage flat(int w, int h, int grey) {

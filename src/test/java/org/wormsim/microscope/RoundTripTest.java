@@ -1,7 +1,5 @@
 package org.wormsim.microscope;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -15,8 +13,8 @@ import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.headtag.HeadTracker;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.Body;
-import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.render.GlAssumptions;
 import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.HeadTag;

@@ -1,21 +1,18 @@
 package org.wormsim.microscope;
 
-import org.wormsim.base.GrayImage;
-
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import org.wormsim.base.GrayImage;
 import org.wormsim.clip.ClipPipeline;
 import org.wormsim.control.CpgController;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.Body;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.planar.PlanarWorm;
-
 import org.wormsim.render.OffscreenRenderer;
 import org.wormsim.sim.Simulation;
 import org.wormsim.skeleton.CentreLineRecording;

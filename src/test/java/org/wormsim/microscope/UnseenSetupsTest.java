@@ -10,8 +10,6 @@ import java.util.Locale;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.analyzer.PathDistance;
-import org.wormsim.skeleton.CentreLineFrame;
-import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.render.GlAssumptions;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.CentreLineRecording;

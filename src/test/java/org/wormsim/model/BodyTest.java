@@ -1,10 +1,9 @@
 package org.wormsim.model;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import org.junit.jupiter.api.Test;
+import org.wormsim.io.ModelConfigs;
 
 class BodyTest {
     private final Body body = ModelConfigs.defaults().body();

@@ -1,7 +1,5 @@
 package org.wormsim.model;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
@@ -9,8 +7,9 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
-
 import org.wormsim.base.ConfigException;
+import org.wormsim.io.ModelConfigs;
+
 class ProprioceptionConfigTest {
     private static String fieldOf(String... sets) {
         return assertThrows(ConfigException.class, () -> ModelConfigs.loader().load(null, List.of(sets))).field();

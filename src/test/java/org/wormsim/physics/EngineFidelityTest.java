@@ -1,7 +1,5 @@
 package org.wormsim.physics;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -10,6 +8,7 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestInstance;
 import org.wormsim.features.ClipFeatures;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.ode.OdeReference;
 import org.wormsim.physics.ode.OdeWorm;

@@ -1,13 +1,11 @@
 package org.wormsim.physics;
 
-import org.wormsim.model.Engine;
-
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.wormsim.io.ModelConfigs;
+import org.wormsim.model.Engine;
 import org.wormsim.physics.ode.OdeWorm;
 import org.wormsim.physics.planar.PlanarWorm;
 

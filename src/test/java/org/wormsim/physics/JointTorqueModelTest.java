@@ -1,11 +1,10 @@
 package org.wormsim.physics;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.Muscle;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.Muscles;

@@ -1,11 +1,10 @@
 package org.wormsim.physics;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Engine;
 import org.wormsim.model.MuscleActivations;

@@ -1,7 +1,5 @@
 package org.wormsim.physics;
 
-import org.wormsim.model.Engine;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
@@ -9,6 +7,7 @@ import java.util.Locale;
 import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
+import org.wormsim.model.Engine;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.WormConfig;
 

@@ -1,7 +1,5 @@
 package org.wormsim.render;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
@@ -13,21 +11,22 @@ import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.wormsim.sim.FrameSampler;
-import org.wormsim.sim.HeadlessRun;
-import org.wormsim.sim.ProgressListener;
 import org.wormsim.control.CpgController;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.microscope.GroundTruth;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.WormConfig;
 import org.wormsim.sim.Engines;
+import org.wormsim.sim.FrameSampler;
+import org.wormsim.sim.HeadlessRun;
+import org.wormsim.sim.ProgressListener;
 import org.wormsim.sim.Recording;
 import org.wormsim.sim.RunOutput;
 import org.wormsim.sim.Simulation;
 import org.wormsim.sim.SkeletonRecorder;
-import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.LengthUnit;
+import org.wormsim.skeleton.SkeletonSeries;
 
 class HeadlessSceneTest {
     private final WormConfig config = ModelConfigs.loader().load(null, List.of("numerics.engine=PLANAR"));

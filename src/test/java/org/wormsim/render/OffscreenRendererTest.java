@@ -1,9 +1,5 @@
 package org.wormsim.render;
 
-import org.wormsim.base.GrayImage;
-
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -11,6 +7,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
+import org.wormsim.base.GrayImage;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.microscope.TopDownView;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;

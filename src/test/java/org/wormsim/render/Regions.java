@@ -1,11 +1,10 @@
 package org.wormsim.render;
 
-import org.wormsim.base.GrayImage;
-
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
+import org.wormsim.base.GrayImage;
 
 /** Connected dark regions of a frame, for checking renders without the analyzer. */
 public final class Regions {

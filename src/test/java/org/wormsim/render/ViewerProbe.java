@@ -1,7 +1,5 @@
 package org.wormsim.render;
 
-import org.wormsim.io.ModelConfigs;
-
 import java.awt.Robot;
 import java.awt.event.KeyEvent;
 import java.nio.file.Path;
@@ -9,6 +7,7 @@ import java.util.List;
 import java.util.function.Predicate;
 import javax.imageio.ImageIO;
 import org.wormsim.control.CpgController;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.Body;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.planar.PlanarWorm;

@@ -1,7 +1,5 @@
 package org.wormsim.sim;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -10,6 +8,7 @@ import org.junit.jupiter.api.Test;
 import org.wormsim.control.CpgController;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Film;

@@ -1,7 +1,5 @@
 package org.wormsim.sim;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -9,6 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.wormsim.features.ClipFeatures;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.WormConfig;
 
 /**

@@ -1,13 +1,12 @@
 package org.wormsim.sim;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 import org.wormsim.control.CpgController;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.WormConfig;

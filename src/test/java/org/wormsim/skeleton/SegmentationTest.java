@@ -1,7 +1,5 @@
 package org.wormsim.skeleton;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -9,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.wormsim.io.ModelConfigs;
 
 class SegmentationTest {
     /** A digitised curve as a thinned skeleton has it: 8-connected pixel centres, no corner pixels. */

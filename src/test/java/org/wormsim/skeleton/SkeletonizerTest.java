@@ -1,14 +1,12 @@
 package org.wormsim.skeleton;
 
-import org.wormsim.base.Box;
-
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
+import org.wormsim.base.Box;
+import org.wormsim.io.ModelConfigs;
 
 class SkeletonizerTest {
     private static CentreLineRecording rec(double umPerPx) {

@@ -17,12 +17,12 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvFileSource;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.wormsim.base.InputException;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 
-import org.wormsim.base.InputException;
 /**
  * The reader on test files written from the WCON rules (src/test/resources/wcon, one per rule;
  * broken/expected.csv gives, for each file that breaks a rule, where and what the message names).

@@ -6,11 +6,11 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.wormsim.base.Json;
 import org.wormsim.features.SyntheticWorm;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 
-import org.wormsim.base.Json;
 /**
  * WCON files as another tracker writes them (no {@code @wormsim}): numeric ids 1, 2, …, one
  * record per worm, t, x, y in s and µm, written here from the specification's layout.

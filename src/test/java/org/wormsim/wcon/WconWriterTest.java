@@ -21,6 +21,8 @@ import java.util.Map;
 import java.util.zip.ZipFile;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.wormsim.base.Json;
+import org.wormsim.base.Version;
 import org.wormsim.features.SyntheticWorm;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.LengthUnit;
@@ -28,8 +30,6 @@ import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
 
-import org.wormsim.base.Json;
-import org.wormsim.base.Version;
 /**
  * What we write as WCON passes our schema of the specification (src/test/resources/wcon/
  * wcon.schema.json, validated by networknt's validator), carries software and settings in the

@@ -1,14 +1,12 @@
 package org.wormsim.physics.ode;
 
-import org.wormsim.model.Engine;
-
-import org.wormsim.io.ModelConfigs;
-
 import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.wormsim.io.ModelConfigs;
+import org.wormsim.model.Engine;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.EngineFidelityTest;
 import org.wormsim.physics.EngineGait;

@@ -1,10 +1,8 @@
 package org.wormsim.physics.ode;
 
-import org.wormsim.model.Engine;
-
-import org.wormsim.io.ModelConfigs;
-
 import java.util.List;
+import org.wormsim.io.ModelConfigs;
+import org.wormsim.model.Engine;
 import org.wormsim.model.WormConfig;
 
 /** The default worm on the 3D engine with that engine's numerics ({@code --engine ode}: 10 ms steps). */

@@ -1,11 +1,10 @@
 package org.wormsim.physics.ode;
 
-import org.wormsim.io.ModelConfigs;
-
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.wormsim.features.ClipFeatures;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.Engine;
 import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;

@@ -1,8 +1,7 @@
 package org.wormsim.physics.planar;
 
-import org.wormsim.io.ModelConfigs;
-
 import java.util.Locale;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.Engine;
 import org.wormsim.model.Friction;
 import org.wormsim.model.Numerics;

@@ -1,13 +1,12 @@
 package org.wormsim.physics.planar;
 
-import org.wormsim.io.ModelConfigs;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.wormsim.features.ClipFeatures;
+import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.JointTorqueModel;
 import org.wormsim.sim.MeasuredRun;
