@@ -6,10 +6,13 @@ import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.util.Comparator;
+import java.util.stream.Stream;
 
 /**
  * Writes a file under a temporary name beside its target and renames it into place only when the
- * writer finished, so a reader never sees a half-written file that looks complete.
+ * writer finished, so a reader never sees a half-written file that looks complete; and deletes
+ * what such writes leave behind.
  */
 public final class AtomicFile {
     /** Body of a write; may throw I/O errors. */
@@ -54,6 +57,18 @@ public final class AtomicFile {
             out.write(bytes);
             out.write('\n');
         });
+    }
+
+    /** Deletes {@code p}, a file or a folder with all it holds; nothing when it does not exist. */
+    public static void deleteTree(Path p) throws IOException {
+        if (!Files.exists(p)) {
+            return;
+        }
+        try (Stream<Path> w = Files.walk(p)) {
+            for (Path q : w.sorted(Comparator.reverseOrder()).toList()) {
+                Files.deleteIfExists(q);
+            }
+        }
     }
 
     public static void writeString(Path target, String text) throws IOException {

@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
+import org.wormsim.base.AtomicFile;
 import org.wormsim.base.InputException;
 import org.wormsim.sim.ProgressListener;
 
@@ -54,8 +55,8 @@ public final class BatchFolder {
             throw new InputException("--resume: " + dir + " holds no batch to resume (" + BatchPlan.file(dir) + ")");
         }
         if (start == Start.FORCE) {
-            CommandItem.deleteTree(dir.resolve(BatchPlan.FOLDER).resolve("status"));
-            CommandItem.deleteTree(dir.resolve(BatchPlan.FOLDER).resolve("running"));
+            AtomicFile.deleteTree(dir.resolve(BatchPlan.FOLDER).resolve("status"));
+            AtomicFile.deleteTree(dir.resolve(BatchPlan.FOLDER).resolve("running"));
         }
         plan.write(dir);
     }

@@ -6,9 +6,7 @@ import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
-import java.util.Comparator;
 import java.util.List;
-import java.util.stream.Stream;
 import org.wormsim.base.AtomicFile;
 import org.wormsim.base.InputException;
 
@@ -55,7 +53,7 @@ public final class CommandItem implements BatchItem {
         long t0 = System.nanoTime();
         ledger.markStarted(item.id(), note);
         if (!item.output().isEmpty()) {
-            deleteTree(staging(dir, item.output()));
+            AtomicFile.deleteTree(staging(dir, item.output()));
         }
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
@@ -70,7 +68,7 @@ public final class CommandItem implements BatchItem {
                 + out + err + "exit code " + code + "\n");
         if (code == 0 && !item.output().isEmpty()) {
             Path target = dir.resolve(item.output());
-            deleteTree(target);
+            AtomicFile.deleteTree(target);
             Files.move(staging(dir, item.output()), target, StandardCopyOption.ATOMIC_MOVE);
         }
         String message = code == 0 ? "" : failureLine(err.toString(), code);
@@ -94,14 +92,4 @@ public final class CommandItem implements BatchItem {
         return lines.isEmpty() ? "exit code " + code : lines.get(lines.size() - 1).substring("wormsim: ".length());
     }
 
-    static void deleteTree(Path p) throws IOException {
-        if (!Files.exists(p)) {
-            return;
-        }
-        try (Stream<Path> w = Files.walk(p)) {
-            for (Path q : w.sorted(Comparator.reverseOrder()).toList()) {
-                Files.deleteIfExists(q);
-            }
-        }
-    }
 }

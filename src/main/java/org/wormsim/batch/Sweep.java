@@ -104,8 +104,8 @@ public final class Sweep {
         public void writeInputs(Path dir, boolean replace) throws IOException {
             Path abs = dir.toAbsolutePath().normalize();
             if (replace) {
-                CommandItem.deleteTree(abs.resolve(RUNS));
-                CommandItem.deleteTree(abs.resolve(BatchPlan.FOLDER).resolve("configs"));
+                AtomicFile.deleteTree(abs.resolve(RUNS));
+                AtomicFile.deleteTree(abs.resolve(BatchPlan.FOLDER).resolve("configs"));
             }
             for (int i = 0; i < plan.items().size(); i++) {
                 AtomicFile.writeJson(abs.resolve(BatchPlan.FOLDER).resolve("configs")

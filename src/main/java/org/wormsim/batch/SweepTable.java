@@ -95,7 +95,7 @@ public final class SweepTable {
         }
         AtomicFile.writeString(dir.resolve(CSV), b.toString());
         int plots = 0;
-        CommandItem.deleteTree(dir.resolve("plots"));
+        AtomicFile.deleteTree(dir.resolve("plots"));
         for (String n : names) {
             if (PER_JOINT.matcher(n).find()) {
                 continue;

@@ -5,11 +5,11 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.attribute.FileTime;
 import java.util.ArrayList;
-import java.util.Comparator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.stream.Stream;
+import org.wormsim.base.AtomicFile;
 import org.wormsim.base.Version;
 import org.wormsim.io.CentreLineFile;
 import org.wormsim.skeleton.CentreLineFrame;
@@ -66,15 +66,7 @@ record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip) {
         String prefix = "." + name() + ".";
         try (Stream<Path> s = Files.list(outDir)) {
             for (Path p : s.filter(p -> p.getFileName().toString().startsWith(prefix)).toList()) {
-                if (Files.isDirectory(p)) {
-                    try (Stream<Path> w = Files.walk(p)) {
-                        for (Path q : w.sorted(Comparator.reverseOrder()).toList()) {
-                            Files.deleteIfExists(q);
-                        }
-                    }
-                } else {
-                    Files.deleteIfExists(p);
-                }
+                AtomicFile.deleteTree(p);
             }
         }
     }

@@ -5,8 +5,6 @@ import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
-import java.util.Comparator;
-import java.util.stream.Stream;
 import org.bytedeco.ffmpeg.global.avcodec;
 import org.bytedeco.ffmpeg.global.avutil;
 import org.bytedeco.javacv.FFmpegFrameRecorder;
@@ -16,6 +14,7 @@ import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Point;
 import org.bytedeco.opencv.opencv_core.Scalar;
+import org.wormsim.base.AtomicFile;
 import org.wormsim.base.BinaryImage;
 import org.wormsim.base.Box;
 import org.wormsim.base.GrayImage;
@@ -169,7 +168,7 @@ public final class OverlayWriter implements AutoCloseable {
         if (written == 0) {
             return;
         }
-        deleteRecursively(target);
+        AtomicFile.deleteTree(target);
         try {
             Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE);
         } catch (AtomicMoveNotSupportedException e) {
@@ -188,22 +187,8 @@ public final class OverlayWriter implements AutoCloseable {
             }
         }
         if (!committed) {
-            deleteRecursively(temp);
+            AtomicFile.deleteTree(temp);
         }
     }
 
-    private static void deleteRecursively(Path p) throws IOException {
-        if (!Files.exists(p)) {
-            return;
-        }
-        if (Files.isDirectory(p)) {
-            try (Stream<Path> s = Files.walk(p)) {
-                for (Path q : s.sorted(Comparator.reverseOrder()).toList()) {
-                    Files.delete(q);
-                }
-            }
-        } else {
-            Files.delete(p);
-        }
-    }
 }

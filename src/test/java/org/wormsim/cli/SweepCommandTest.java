@@ -62,7 +62,7 @@ class SweepCommandTest {
         assertTrue(again.err().contains("--resume"), again.err());
         assertEquals(1, again.errLines());
         long kept = Files.getLastModifiedTime(out.resolve("runs/run-0000/run.json")).toMillis();
-        org.wormsim.batch.BatchTestAccess.deleteTree(out.resolve("runs/run-0001"));
+        org.wormsim.base.AtomicFile.deleteTree(out.resolve("runs/run-0001"));
         Files.delete(out.resolve("batch/status/run-0001.json"));
         CliRun resumed = CliRun.of("sweep", spec.toString(), "--out", out.toString(), "--resume");
         assertEquals(0, resumed.exit(), resumed.err());

@@ -105,7 +105,7 @@ class UnseenSetupsTest {
         return a.length == 0 ? Double.NaN : a[a.length / 2];
     }
 
-    /** A rendered clip, analysed at the defaults: its truth and body file. */
+    /** A rendered clip, analysed at the defaults: its truth and centre-line file. */
     record Clip(String name, String setup, MicroscopeClip.Settings settings, SkeletonSeries truth, Path bodyFile) {
     }
 
