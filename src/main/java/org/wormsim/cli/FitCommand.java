@@ -99,8 +99,7 @@ public final class FitCommand implements Callable<Integer> {
             ts.addAll(Targets.loadAll(a.spec()));
         }
         ObjectNode base = model.tree();
-        ModelConfigs.loader().bind(base);
-        var env = model.load().environment();
+        var env = ModelConfigs.loader().bind(base).environment();
         List<FreeParameter> defaults = noDefaults ? null
                 : ParameterSpace.defaults(ModelConfigs.defaults(), env.law(), env.immersed());
         ParameterSpace space = new ParameterSpace(base, ParameterSpace.choose(defaults,
