@@ -12,7 +12,6 @@ import org.wormsim.base.ExitCode;
 import org.wormsim.batch.BatchPlan;
 import org.wormsim.batch.CommandItem;
 import org.wormsim.fit.Evaluator;
-import org.wormsim.fit.FitRun;
 import org.wormsim.fit.FitSession;
 import org.wormsim.fit.FreeParameter;
 import org.wormsim.fit.Objective;
@@ -52,29 +51,8 @@ public final class FitCommand implements Callable<Integer> {
             description = "Weight of a feature: frequency, wavelength, amplitude, speed, bend, angvel (defaults 1; angvel 0.25).")
     private List<String> weights = new ArrayList<>();
 
-    @Option(names = "--evaluations", defaultValue = "2000", paramLabel = "N",
-            description = "Objective evaluations allowed (default ${DEFAULT-VALUE}).")
-    private int evaluations;
-
-    @Option(names = "--minutes", defaultValue = "0", paramLabel = "M",
-            description = "Stop after M minutes of wall time (0: no limit; a limit makes the result depend on speed).")
-    private double minutes;
-
-    @Option(names = "--seed", defaultValue = "1", paramLabel = "N", description = "Seed of the optimiser (default ${DEFAULT-VALUE}).")
-    private long seed;
-
-    @Option(names = "--threads", paramLabel = "N", description = "Simulations in parallel (default: all cores). Results do not depend on it.")
-    private Integer threads;
-
-    @Option(names = "--seconds", defaultValue = "15", paramLabel = "S", description = "Simulated seconds per evaluation (default ${DEFAULT-VALUE}).")
-    private double seconds;
-
-    @Option(names = "--warmup", defaultValue = "4", paramLabel = "S", description = "Seconds not measured at the start (default ${DEFAULT-VALUE}).")
-    private double warmup;
-
-    @Option(names = "--sigma", defaultValue = "0.25", paramLabel = "S",
-            description = "Initial CMA-ES step, as a fraction of each parameter's range (default ${DEFAULT-VALUE}).")
-    private double sigma;
+    @CommandLine.Mixin
+    private FitSearchOptions search = new FitSearchOptions();
 
     @CommandLine.Mixin
     private ResumeOptions folder = new ResumeOptions();
@@ -104,11 +82,8 @@ public final class FitCommand implements Callable<Integer> {
                 : ParameterSpace.defaults(ModelConfigs.defaults(), env.law(), env.immersed());
         ParameterSpace space = new ParameterSpace(base, ParameterSpace.choose(defaults,
                 free.stream().map(FreeParameter::parse).toList(), fix));
-        Evaluator evaluator = new Evaluator(space, ts, new Objective(Objective.weights(weights)),
-                new Evaluator.RunLength(seconds, warmup));
-        FitRun.Settings settings = new FitRun.Settings(evaluations, minutes, seed,
-                threads == null ? Runtime.getRuntime().availableProcessors() : threads, sigma);
-        FitSession session = new FitSession(evaluator, settings, model.describe(), out);
+        Evaluator evaluator = new Evaluator(space, ts, new Objective(Objective.weights(weights)), search.length());
+        FitSession session = new FitSession(evaluator, search.settings(), model.describe(), out);
         session.prepare(folder.resume(), folder.force());
         session.targetLines().forEach(o::println);
         o.flush();
@@ -134,7 +109,7 @@ public final class FitCommand implements Callable<Integer> {
             List<String> args = new ArrayList<>(List.of("fit"));
             args.addAll(a.args());
             args.addAll(CommandArgs.given(spec, CommandArgs.BATCH));
-            if (threads == null) {
+            if (!search.threadsGiven()) {
                 args.addAll(List.of("--threads", String.valueOf(slurm.cpus())));
             }
             args.addAll(List.of("--out", CommandItem.staging(out, id).toString()));

@@ -5,6 +5,7 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import org.wormsim.base.ImageSize;
 import org.wormsim.base.InputException;
 import org.wormsim.microscope.Appearance;
 import org.wormsim.microscope.Camera;
@@ -34,7 +35,7 @@ public final class RenderCommand implements Callable<Integer> {
     @Option(names = "--fps", defaultValue = "5", paramLabel = "F", description = "Frames per second (default ${DEFAULT-VALUE}).")
     private double fps;
 
-    @Option(names = "--size", defaultValue = "1024x768", paramLabel = "WxH", converter = ImageSize.Converter.class,
+    @Option(names = "--size", defaultValue = "1024x768", paramLabel = "WxH",
             description = "Image size (default ${DEFAULT-VALUE}).")
     private ImageSize size;
 
@@ -54,28 +55,8 @@ public final class RenderCommand implements Callable<Integer> {
             + " while the plate slides under it.")
     private boolean follow;
 
-    @Option(names = "--core-width", defaultValue = "0", paramLabel = "F", description = "A lighter body core inside a"
-            + " dark rim, its width a fraction F of the body's (0: none, default; e.g. 0.6).")
-    private double coreWidth;
-
-    @Option(names = "--core-grey", defaultValue = "0.75", paramLabel = "G", description = "Grey of the body core,"
-            + " 0 black .. 1 white (default ${DEFAULT-VALUE}; the agar is about 0.80, the rim 0.22).")
-    private double coreGrey;
-
-    @Option(names = "--halo", defaultValue = "0", paramLabel = "UM", description = "A light halo this many µm wide"
-            + " around the body (default 0: none).")
-    private double haloUm;
-
-    @Option(names = "--halo-grey", defaultValue = "0.92", paramLabel = "G", description = "Grey of the halo (default ${DEFAULT-VALUE}).")
-    private double haloGrey;
-
-    @Option(names = "--vignette", defaultValue = "0.18", paramLabel = "V", description = "Illumination falling by this"
-            + " fraction toward the corners (default ${DEFAULT-VALUE}).")
-    private double vignette;
-
-    @Option(names = "--tilt", defaultValue = "0.10", paramLabel = "T", description = "Illumination changing by this"
-            + " fraction from one side to the other (default ${DEFAULT-VALUE}).")
-    private double tilt;
+    @CommandLine.Mixin
+    private AppearanceOptions look = new AppearanceOptions();
 
     @Option(names = "--seed", defaultValue = "1", description = "Seed of texture, illumination, noise and drift (default ${DEFAULT-VALUE}).")
     private long seed;
@@ -88,28 +69,14 @@ public final class RenderCommand implements Callable<Integer> {
         if (!(seconds > 0) || !(fps > 0) || !(umPerPx > 0)) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--seconds, --fps and --um-per-px must be > 0");
         }
-        try {
-            VideoSink.checkSupported(out);
-            if (size.width() % 2 != 0 || size.height() % 2 != 0) {
-                throw new InputException("--size must be even in both directions for video, got "
-                        + size.width() + "x" + size.height());
-            }
-        } catch (IOException e) {
-            throw new InputException(e.getMessage());
-        }
+        VideoSink.checkSupported(out, size.width(), size.height());
         if (drift && follow) {
             throw new CommandLine.ParameterException(spec.commandLine(), "choose either --drift or --follow");
         }
-        Appearance look;
-        try {
-            look = new Appearance(coreWidth, coreGrey, haloUm, haloGrey, vignette, tilt);
-        } catch (IllegalArgumentException e) {
-            throw new InputException("render: " + e.getMessage() + " (core width 0..0.9, greys in (0, 1),"
-                    + " halo >= 0 µm, vignette and tilt in [0, 1))");
-        }
+        Appearance appearance = look.appearance();
         WormConfig cfg = model.load();
         Camera camera = follow ? Camera.FOLLOW : drift ? Camera.DRIFT : Camera.FIXED;
-        var settings = new MicroscopeClip.Settings(seconds, fps, size.width(), size.height(), umPerPx, camera, seed, look);
+        var settings = new MicroscopeClip.Settings(seconds, fps, size.width(), size.height(), umPerPx, camera, seed, appearance);
         MicroscopeClip.Result r;
         PrintWriter err = spec.commandLine().getErr();
         try (ProgressBar simBar = ProgressBar.onTerminal(err, "simulating");

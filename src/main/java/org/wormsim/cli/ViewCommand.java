@@ -1,6 +1,7 @@
 package org.wormsim.cli;
 
 import java.util.concurrent.Callable;
+import org.wormsim.base.ImageSize;
 import org.wormsim.base.InputException;
 import org.wormsim.control.Controller;
 import org.wormsim.model.WormConfig;
@@ -22,7 +23,7 @@ public final class ViewCommand implements Callable<Integer> {
     @CommandLine.Mixin
     private ModelOptions model = new ModelOptions();
 
-    @Option(names = "--size", paramLabel = "WxH", defaultValue = "1280x800", converter = ImageSize.Converter.class,
+    @Option(names = "--size", paramLabel = "WxH", defaultValue = "1280x800",
             description = "Window size (default ${DEFAULT-VALUE}).")
     private ImageSize size;
 

@@ -1,7 +1,9 @@
 package org.wormsim.cli;
 
 import java.io.PrintWriter;
+import java.util.function.Function;
 import org.wormsim.base.ExitCode;
+import org.wormsim.base.ImageSize;
 import org.wormsim.base.UserException;
 import org.wormsim.base.Version;
 import org.wormsim.model.Engine;
@@ -29,13 +31,8 @@ public final class WormsimCommand implements Runnable {
     public static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new WormsimCommand());
         cl.setCaseInsensitiveEnumValuesAllowed(true);
-        cl.registerConverter(Engine.class, s -> {
-            try {
-                return Engine.named(s);
-            } catch (IllegalArgumentException e) {
-                throw new CommandLine.TypeConversionException(e.getMessage());
-            }
-        });
+        cl.registerConverter(Engine.class, converter(Engine::named));
+        cl.registerConverter(ImageSize.class, converter(ImageSize::parse));
         cl.setExecutionExceptionHandler(WormsimCommand::handle);
         cl.setParameterExceptionHandler((ex, args) -> {
             PrintWriter err = ex.getCommandLine().getErr();
@@ -45,6 +42,17 @@ public final class WormsimCommand implements Runnable {
             return ExitCode.USAGE.code();
         });
         return cl;
+    }
+
+    /** A picocli converter from a parser whose {@link IllegalArgumentException} says what is expected. */
+    private static <T> CommandLine.ITypeConverter<T> converter(Function<String, T> parse) {
+        return s -> {
+            try {
+                return parse.apply(s);
+            } catch (IllegalArgumentException e) {
+                throw new CommandLine.TypeConversionException(e.getMessage());
+            }
+        };
     }
 
     /** Runs one wormsim command line in this process, with its own output and error writers. */

@@ -10,6 +10,7 @@ import org.bytedeco.ffmpeg.global.avcodec;
 import org.bytedeco.ffmpeg.global.avutil;
 import org.bytedeco.javacv.FFmpegFrameRecorder;
 import org.bytedeco.javacv.Frame;
+import org.wormsim.base.InputException;
 
 /**
  * Writes 8-bit grey frames to a video file through FFmpeg, the codec chosen by the file's
@@ -128,14 +129,18 @@ public final class VideoSink implements AutoCloseable {
     }
 
     /**
-     * Checks that {@code target}'s extension names a supported container.
+     * Checks that {@code target}'s extension names a supported container and that a
+     * {@code width} × {@code height} frame can be encoded (both even, as the encoders need).
      *
-     * @throws IOException naming the extension and the supported ones otherwise
+     * @throws InputException naming what is wrong otherwise
      */
-    public static void checkSupported(Path target) throws IOException {
+    public static void checkSupported(Path target, int width, int height) {
         String ext = extension(target);
         if (!ext.equals("mp4") && !ext.equals("avi") && !ext.equals("mkv")) {
-            throw new IOException(target + ": unsupported video extension '." + ext + "' (use .mp4, .avi or .mkv)");
+            throw new InputException(target + ": unsupported video extension '." + ext + "' (use .mp4, .avi or .mkv)");
+        }
+        if (width % 2 != 0 || height % 2 != 0) {
+            throw new InputException("--size must be even in both directions for video, got " + width + "x" + height);
         }
     }
 
