@@ -22,6 +22,7 @@ import org.wormsim.report.ComparisonReport;
 import org.wormsim.sim.HeadlessRun;
 import org.wormsim.sim.ProgressListener;
 import org.wormsim.skeleton.HeadTag;
+import org.wormsim.skeleton.Bends;
 import org.wormsim.skeleton.Segmentation;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
@@ -62,6 +63,40 @@ class RealFootageTest {
     /** {@code clip} analysed with {@code sets}, tagged automatically and cut into 25 equal pieces. */
     private static SkeletonSeries pipeline(Path dir, Path clip, String... sets) {
         return ClipPipeline.run(dir, clip, ClipPipeline.settings(sets), Segmentation.uniform(25));
+    }
+
+    /**
+     * r ≥ 0.8 over all joints × frames, at the analyzer's default settings (measured 0.937; the 3×3
+     * opening keeps the worm's track, a dark groove behind its tail, out of the mask). The head
+     * end, and with it {@code --auto}, agrees: reversed, r is about 0.
+     */
+    @Test
+    void broekmansJointAnglesFollowTheElegansBotKymogramWithTheAutoHead() throws Exception {
+        SkeletonSeries s = broekmans();
+        Map<Integer, double[]> ref = Bends.elegansBotKymogram();
+        List<Double> ours = new ArrayList<>();
+        List<Double> reversed = new ArrayList<>();
+        List<Double> theirs = new ArrayList<>();
+        for (SkeletonFrame f : s.frames()) {
+            if (!f.ok()) {
+                continue;
+            }
+            for (int j = 1; j <= 24; j++) {
+                ours.add(Bends.bend(f.spine(), j));
+                reversed.add(-Bends.bend(f.spine().reversed(), j));
+                theirs.add(ref.get(f.index())[j - 1]);
+            }
+        }
+
+        // ElegansBot's angles have our sign (both from image coordinates, same turning sense): a
+        // mirrored bend would correlate near −0.9 and must fail
+        double r = Bends.pearson(ours, theirs);
+        double rFlipped = Math.abs(Bends.pearson(reversed, theirs));
+
+        assertTrue(s.okCount() >= 170, "skeletons in " + s.okCount() + " of 181 frames");
+        assertTrue(r >= 0.8, "joint-angle correlation " + r);
+        assertTrue(rFlipped < 0.2, "with head and tail swapped r = " + rFlipped + ": the auto head is right");
+        System.out.printf("broekmans: r = %.3f (head and tail swapped: %.3f), %d frames%n", r, rFlipped, s.okCount());
     }
 
     /**
