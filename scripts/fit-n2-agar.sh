@@ -2,7 +2,7 @@
 # Reproduces the n2-agar preset: analyse the forward stretch of the Broekmans clip S1 (frames
 # 0-180, left panel, plate coordinates from the stage motion), tag its head automatically, cut it
 # into the body's Table 1 proportions, then fit the model to it and to the published N2 forward
-# speed (S1 has no pixel size, so it gives no speed of its own). docs/FIT.md explains each step.
+# speed (S1 has no pixel size, so it gives no speed of its own). docs/guides/fit-the-model.md explains each step.
 # Usage: scripts/fit-n2-agar.sh [OUT] [extra fit options]   (default OUT: out/n2-agar)
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -6,7 +6,7 @@ import org.wormsim.batch.SlurmOptions;
 import org.wormsim.batch.TaskLauncher;
 import picocli.CommandLine.Option;
 
-/** The options of a command that can run its items as a SLURM job array (docs/BATCH.md). */
+/** The options of a command that can run its items as a SLURM job array (docs/guides/cluster.md). */
 final class SlurmCliOptions {
     @Option(names = "--slurm", description = "Submit the items as one SLURM job array (sbatch --array) instead of running them here.")
     boolean slurm;

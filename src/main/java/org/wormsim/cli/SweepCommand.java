@@ -22,7 +22,7 @@ import picocli.CommandLine.Parameters;
 /**
  * {@code wormsim sweep SPEC.json --out DIR}: simulations over a grid, random or Latin hypercube
  * design of model values, here on all cores or as a SLURM array; {@code sweep.csv} and plots
- * (docs/BATCH.md).
+ * (docs/guides/cluster.md).
  */
 @Command(name = "sweep", mixinStandardHelpOptions = true, sortOptions = false,
         description = "Run simulations over parameter values (grid, random, lhs); sweep.csv and plots of each feature.")

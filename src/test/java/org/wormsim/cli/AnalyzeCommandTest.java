@@ -49,7 +49,7 @@ class AnalyzeCommandTest {
     }
 
     @Test
-    void videoBecomesBodyFileWconAndOverlay(@TempDir Path out) throws Exception {
+    void videoBecomesCentreLineFileWconAndOverlay(@TempDir Path out) throws Exception {
         Run r = run("analyze", TIERPSY.toString(), "--frames", "0:59", "--overlay", "--out", out.toString());
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().contains("60 frames: ok"), r.out());
@@ -148,7 +148,7 @@ class AnalyzeCommandTest {
     }
 
     @Test
-    void truncatedVideoIsRejectedWithoutAPartialBodyFile(@TempDir Path dir) throws Exception {
+    void truncatedVideoIsRejectedWithoutAPartialCentreLineFile(@TempDir Path dir) throws Exception {
         Path cut = dir.resolve("cut.avi");
         byte[] all = Files.readAllBytes(BROEKMANS);
         Files.write(cut, java.util.Arrays.copyOf(all, all.length * 2 / 5));

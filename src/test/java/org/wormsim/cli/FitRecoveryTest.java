@@ -23,7 +23,7 @@ import org.wormsim.io.ModelConfigs;
  * within 0.5 %, so the test does not ask for it. The default free set holds muscle strength (only
  * force ratios are determined by a gait, ForceScaleDegeneracyTest); the CPG wavelength λ is held at
  * the target's (the paper's 22) because with it free a λ of 21 with other damping and weights
- * reproduces this target's features within 0.5 % (measured, docs/FIT.md), so the interval
+ * reproduces this target's features within 0.5 %, so the interval
  * Δt = period/λ is then not determined.
  */
 class FitRecoveryTest {

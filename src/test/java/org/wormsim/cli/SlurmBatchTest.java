@@ -69,7 +69,7 @@ class SlurmBatchTest {
     }
 
     @Test
-    void aBatchOfTheSharedClipsOnSlurmGivesTheSameBodyFilesAsHere() throws Exception {
+    void aBatchOfTheSharedClipsOnSlurmGivesTheSameCentreLineFilesAsHere() throws Exception {
         List<String> clips = List.of(AnalyzeCommandTest.TIERPSY.toString(), AnalyzeCommandTest.BROEKMANS.toString(),
                 AnalyzeCommandTest.WORMPOSE.toString());
         List<String> here = new ArrayList<>(List.of("analyze"));

@@ -22,7 +22,7 @@ import org.wormsim.wcon.WconReader;
  * Everything that exists for crawling works for swimming: a proprioceptive worm swimming in water
  * is rendered (the 3D scene, at render's defaults but 25 frames/s for a 1.4 Hz wave), analysed,
  * head-tagged automatically and cut into skeletons that recover the ground truth as a crawling
- * clip's do (docs/RENDER.md: every point's median error ≤ 1.5 px, both tips' ≤ 2 px); its WCON
+ * clip's do (docs/VALIDATION.md §7: every point's median error ≤ 1.5 px, both tips' ≤ 2 px); its WCON
  * gives the skeleton file's features; {@code compare} reports it against the simulation and
  * {@code fit} takes it as a target.
  */

@@ -41,7 +41,7 @@ class TagAndSkeletonizeCommandTest {
     }
 
     /** A worm lying still: no cue says which end is the head. */
-    private Path stillBodyFile(String name) throws Exception {
+    private Path stillCentreLineFile(String name) throws Exception {
         Spine s = new SyntheticWorm(300, 20, 0.6, 0.4).at(0, SyntheticWorm.uniform(150));
         List<CentreLineFrame> frames = new ArrayList<>();
         for (int i = 0; i < 60; i++) {
@@ -56,7 +56,7 @@ class TagAndSkeletonizeCommandTest {
     @Test
     void autoListsTheClipsAPersonMustTagAndTheWindowOpensJustThose() throws Exception {
         Path crawling = centreLineFile("a", Double.NaN);
-        Path still = stillBodyFile("b");
+        Path still = stillCentreLineFile("b");
 
         CliRun r = CliRun.of("tag", dir.resolve("clips").toString(), "--auto");
 
@@ -77,7 +77,7 @@ class TagAndSkeletonizeCommandTest {
     }
 
     @Test
-    void untaggedBodyFileIsRefusedWithHowToTag() throws Exception {
+    void untaggedCentreLineFileIsRefusedWithHowToTag() throws Exception {
         Path body = centreLineFile("a", Double.NaN);
 
         CliRun r = CliRun.of("skeletonize", body.toString(), "--out", dir.resolve("out").toString());

@@ -79,7 +79,7 @@ class CentreLineFileTest {
     }
 
     @Test
-    void writtenBodyFileReadsBackIdentically(@TempDir Path dir) throws Exception {
+    void writtenCentreLineFileReadsBackIdentically(@TempDir Path dir) throws Exception {
         Path f = dir.resolve("a.body.txt");
         CentreLineRecording r = sample(null, Double.NaN);
         CentreLineFile.write(f, r);
@@ -109,7 +109,7 @@ class CentreLineFileTest {
     }
 
     @Test
-    void damagedBodyFileIsRejectedNamingFileAndLine(@TempDir Path dir) throws Exception {
+    void damagedCentreLineFileIsRejectedNamingFileAndLine(@TempDir Path dir) throws Exception {
         Path f = dir.resolve("a.body.txt");
         CentreLineFile.write(f, sample(null, Double.NaN));
         Files.writeString(f, Files.readString(f).replace("1 0.031250 loop", "1 0.031250 ok"));

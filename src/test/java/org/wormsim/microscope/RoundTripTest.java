@@ -30,7 +30,7 @@ import org.wormsim.skeleton.Skeletonizer;
  * the ground truth written beside the clip: every point's median error ≤ 1.5 px and both tips'
  * ≤ 2 px, centroid speed within 5%, and the mean |bend| of every joint within max(3°, δ/l₁ + δ/l₂)
  * rad, l₁, l₂ the joint's two segments in px and δ = 0.25 px the centre line's sub-pixel step (a
- * bend between two 2.5-px segments cannot be measured to 3°). Figures: docs/RENDER.md.
+ * bend between two 2.5-px segments cannot be measured to 3°). Figures: docs/VALIDATION.md §7.
  */
 class RoundTripTest {
     private final Body body = ModelConfigs.defaults().body();

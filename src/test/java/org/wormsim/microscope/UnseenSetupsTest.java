@@ -19,12 +19,12 @@ import org.wormsim.skeleton.Spine;
 
 /**
  * The camera setups the analyzer was not built with, rendered with ground truth and analysed end to
- * end by {@code wormsim analyze} at its defaults: a worm with a light core inside a dark rim, a halo
+ * end by the clip pipeline at its defaults: a worm with a light core inside a dark rim, a halo
  * and strongly uneven light; a worm 5 px wide; a tracking camera keeping the worm centred while the
  * plate slides. In each, at least 96 % of the frames with the whole worm in view give a centre line
  * whose truth points lie a median ≤ 2 px from it and whose length is within 15 % of the truth's, and
- * each end's median distance to its true tip is ≤ 2 px (the limits of docs/ANALYZER.md, "Unseen
- * setups": 2 px median at the tips is the round trip's limit, 15 % the reference clips' length limit).
+ * each end's median distance to its true tip is ≤ 2 px (the limits of docs/VALIDATION.md §7,
+ * "Rendered clips with ground truth": 2 px median at the tips is the round trip's limit, 15 % the reference clips' length limit).
  */
 @org.junit.jupiter.api.TestInstance(org.junit.jupiter.api.TestInstance.Lifecycle.PER_CLASS)
 class UnseenSetupsTest {
@@ -106,7 +106,7 @@ class UnseenSetupsTest {
     }
 
     /** A rendered clip, analysed at the defaults: its truth and centre-line file. */
-    record Clip(String name, String setup, MicroscopeClip.Settings settings, SkeletonSeries truth, Path bodyFile) {
+    record Clip(String name, String setup, MicroscopeClip.Settings settings, SkeletonSeries truth, Path centreLineFile) {
     }
 
     private static final java.util.Map<String, MicroscopeClip.Settings> CLIPS = new java.util.LinkedHashMap<>();
@@ -146,7 +146,7 @@ class UnseenSetupsTest {
 
     private Agreement check(String name) throws Exception {
         Clip c = clip(name);
-        Agreement r = agreement(c.truth(), org.wormsim.io.CentreLineFile.read(c.bodyFile()));
+        Agreement r = agreement(c.truth(), org.wormsim.io.CentreLineFile.read(c.centreLineFile()));
         System.out.println(name + ": " + r);
         assertTrue(r.frames() >= 0.9 * c.truth().frames().size(), name + ": too few frames with the whole worm: " + r);
         assertTrue(r.fraction() >= MIN_GOOD_FRACTION, name + ": " + r);

@@ -17,8 +17,10 @@ import org.wormsim.physics.WormPhysics;
  * vertical) joined by 24 pin joints that bend D/V only, in reduced coordinates (centre and heading
  * of S1, then the 24 bends), so the joints are exact. Each step is one backward-Euler step solved
  * exactly as a convex minimisation ({@link PlanarStepSolver}) with the docs/MODEL.md §2 torques
- * ({@link PlanarJointLaw}) and ODE's box–plane Coulomb friction (4 bottom corners, N = mg/4 each,
- * μ_ax along the segment axis and μ_lat across it bounded independently).
+ * ({@link PlanarJointLaw}) and the medium's resistance (docs/MODEL.md §3): the agar as a viscous
+ * film (anisotropic drag along and across each segment, the default), the original's box–plane
+ * Coulomb friction (4 bottom corners, N = mg/4 each, μ_ax along the segment axis and μ_lat across
+ * it bounded independently), or a fluid's resistive-force drag.
  *
  * <p>Restriction: the L/R component of the muscle torque is dropped. With the CPG the left and
  * right cells of a side are co-activated and it cancels exactly; any activation with a non-zero

@@ -18,7 +18,7 @@ import org.wormsim.physics.planar.PlanarWorm;
  * Measurement harness for both engines (not a unit test): runs the CPG for a number of simulated
  * seconds per configuration and prints cost and gait (the feature extractor's, through
  * {@link EngineGait}), then each run's deviation from the first (the reference). Reproduces the
- * tables of docs/PHYSICS.md:
+ * tables of docs/VALIDATION.md §6:
  *
  * <pre>
  * mvn -q -B -o test-compile

@@ -23,7 +23,7 @@ import org.wormsim.physics.GaitDeviation;
  *
  * The worm is the paper preset's (Coulomb friction, whose coefficients the arguments set).
  * {@code vs=BASE_STEP_MS} also runs the same worm at that step and prints this run's differences
- * from it ({@link GaitDeviation}), the convergence table of docs/PHYSICS.md §8.3.
+ * from it ({@link GaitDeviation}), the convergence table of docs/VALIDATION.md §6.
  */
 public final class PlanarProbe {
     private PlanarProbe() {
