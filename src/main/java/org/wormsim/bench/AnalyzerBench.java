@@ -15,8 +15,8 @@ import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.video.FrameSource;
 
 /**
- * Frames per second of decoding alone and of the whole analysis pipeline (decode, prepare and
- * analysis threads, {@link FramePipeline}; no files written) on one clip, in one process. First one
+ * Frames per second of decoding alone and of the analysis pipeline (decode, prepare and analysis
+ * threads, {@link FramePipeline}; no stage motion, no files written) on one clip, in one process. First one
  * decoding pass and one pipeline pass, "cold": the latter includes the JIT compiling the analyzer
  * (what a single-clip {@code analyze} pays). Then unmeasured passes of both until the JIT is quiet
  * (it compiles for less than {@value #QUIET_JIT_MS} ms in one; at most {@value #MAX_WARM_UPS}

@@ -31,7 +31,7 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         out.println("clip: " + clip + (cfg.input().roi().wholeFrame() ? "" : " (ROI " + cfg.input().roi() + ")")
                 + ", threshold " + cfg.threshold().method().name().toLowerCase(Locale.ROOT) + ", "
-                + Runtime.getRuntime().availableProcessors() + " cores, load average "
+                + Runtime.getRuntime().availableProcessors() + " cores, stage motion not timed, load average "
                 + String.format(Locale.ROOT, "%.1f", CpuClock.loadAverage()));
         r.lines().forEach(out::println);
         out.flush();
