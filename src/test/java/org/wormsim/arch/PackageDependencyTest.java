@@ -198,8 +198,10 @@ class PackageDependencyTest {
     private static int floor(String p, Map<String, Set<String>> g, Map<String, Integer> memo) {
         Integer known = memo.get(p);
         if (known != null) {
+            assertTrue(known >= 0, "no floor: " + p + " is on a cycle (packagesFormNoCycle names it)");
             return known;
         }
+        memo.put(p, -1);
         int f = 0;
         for (String q : g.getOrDefault(p, Set.of())) {
             f = Math.max(f, 1 + floor(q, g, memo));
