@@ -4,6 +4,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
 import org.wormsim.io.ModelConfigs;
@@ -89,25 +90,25 @@ final class ModelOptions {
 
     /** The options as given, for provenance. */
     String describe() {
-        StringBuilder b = new StringBuilder();
+        List<String> given = new ArrayList<>();
         if (preset != null) {
-            b.append("--preset ").append(preset);
+            given.add("--preset " + preset);
         }
         if (engine != null) {
-            b.append(b.length() > 0 ? " " : "").append("--engine ").append(engine.userName());
+            given.add("--engine " + engine.userName());
         }
         if (config != null) {
-            b.append(b.length() > 0 ? " " : "").append("--config ").append(config);
+            given.add("--config " + config);
         }
         if (medium != null) {
-            b.append(b.length() > 0 ? " " : "").append("--medium ").append(medium);
+            given.add("--medium " + medium);
         }
         if (controller != null) {
-            b.append(b.length() > 0 ? " " : "").append("--controller ").append(controller.name().toLowerCase(java.util.Locale.ROOT));
+            given.add("--controller " + controller.name().toLowerCase(Locale.ROOT));
         }
         for (String s : sets) {
-            b.append(b.length() > 0 ? " " : "").append("--set ").append(s);
+            given.add("--set " + s);
         }
-        return b.length() == 0 ? "defaults" : b.toString();
+        return given.isEmpty() ? "defaults" : String.join(" ", given);
     }
 }

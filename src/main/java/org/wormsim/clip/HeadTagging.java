@@ -70,7 +70,7 @@ public final class HeadTagging {
     }
 
     /** {@code FILE: head at (x, y) in frame N, auto|manual, confidence C}. */
-    public static String describe(Path file, HeadTag t) {
+    private static String describe(Path file, HeadTag t) {
         return String.format(Locale.ROOT, "%s: head at (%.1f, %.1f) in frame %d, %s, confidence %.2f", file, t.xPx(),
                 t.yPx(), t.frame(), t.source().name().toLowerCase(Locale.ROOT), t.confidence());
     }

@@ -24,11 +24,18 @@ public record Measurement(MotionThresholds thresholds, boolean forwardOnly, doub
 
     /** The clip's features as asked: the whole clip, or its forward stretches (features null when it has none). */
     public FeatureExtractor.Stretches measure(SkeletonSeries s) {
+        return measure(s, forwardOnly ? null : FeatureExtractor.extract(s, thresholds));
+    }
+
+    /**
+     * As {@link #measure(SkeletonSeries)}, given {@code whole}, the whole clip's features with these
+     * thresholds (a caller that has them already), so they are not extracted twice.
+     */
+    public FeatureExtractor.Stretches measure(SkeletonSeries s, ClipFeatures whole) {
         if (forwardOnly) {
             return FeatureExtractor.forwardStretches(s, thresholds, minForwardS);
         }
-        ClipFeatures all = FeatureExtractor.extract(s, thresholds);
-        return new FeatureExtractor.Stretches(all, List.of(), all.durationS());
+        return new FeatureExtractor.Stretches(whole, List.of(), whole.durationS());
     }
 
     /** What a forward-only measurement covered, e.g. {@code 2 forward stretches, 9.5 s}. */

@@ -85,7 +85,7 @@ public final class FeaturesReport {
                 ClipFeatures whole = FeatureExtractor.extract(s, measurement.thresholds());
                 FeatureTables.writeFrames(out.resolve(c.name() + ".frames.csv"), whole);
                 FeatureTables.writeEvents(out.resolve(c.name() + ".events.csv"), whole);
-                FeatureExtractor.Stretches m = measurement.measure(s);
+                FeatureExtractor.Stretches m = measurement.measure(s, whole);
                 if (m.features() == null) {
                     failures.accept(noForwardStretch(c, measurement) + "; its frames and events are written, no summary");
                     failed++;
@@ -120,7 +120,7 @@ public final class FeaturesReport {
     }
 
     /** Why {@code clip} has no features with forward stretches only: one line naming it and its file. */
-    public static String noForwardStretch(ClipLoader.Clip clip, Measurement m) {
+    static String noForwardStretch(ClipLoader.Clip clip, Measurement m) {
         return clip.name() + " (" + clip.file() + "): no forward stretch of at least " + m.minForwardS()
                 + " s (--motion forward)";
     }
@@ -162,7 +162,7 @@ public final class FeaturesReport {
     }
 
     /** The clip's headline figures in one line. */
-    public static String headline(String name, ClipFeatures f) {
+    private static String headline(String name, ClipFeatures f) {
         String u = f.unit().token();
         if (f.jointCount() == 0 && !f.notComputable().isEmpty()) {
             Map<String, Double> v = f.clipValues();

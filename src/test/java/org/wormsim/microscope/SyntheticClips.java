@@ -53,9 +53,4 @@ final class SyntheticClips {
         }
         return ClipPipeline.analyze(clip, out, ClipPipeline.settings(all.toArray(String[]::new)));
     }
-
-    /** Every clip of {@code folder} tagged automatically; what {@code tag --auto} would print. */
-    static String tagAuto(Path folder) {
-        return ClipPipeline.tagAuto(folder);
-    }
 }

@@ -10,6 +10,7 @@ import java.util.Locale;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.analyzer.PathDistance;
+import org.wormsim.clip.ClipPipeline;
 import org.wormsim.render.GlAssumptions;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.CentreLineRecording;
@@ -201,7 +202,7 @@ class UnseenSetupsTest {
                 }
             }
         }
-        String said = SyntheticClips.tagAuto(bodies);
+        String said = ClipPipeline.tagAuto(bodies);
         String doc = java.nio.file.Files.readString(Path.of("docs/TAGGING.md"));
         StringBuilder table = new StringBuilder();
         List<String> names = new ArrayList<>(CLIPS.keySet());
