@@ -135,6 +135,13 @@
       <scope>test</scope>
     </dependency>
     <dependency>
+      <!-- property-based tests: generated config values, WCON, body and skeleton files (*PropertyTest) -->
+      <groupId>net.jqwik</groupId>
+      <artifactId>jqwik</artifactId>
+      <version>1.9.3</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <!-- validates the WCON we write against our schema of the specification (WconWriterTest) -->
       <groupId>com.networknt</groupId>
       <artifactId>json-schema-validator</artifactId>
