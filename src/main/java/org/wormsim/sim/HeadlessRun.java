@@ -6,6 +6,7 @@ import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.Random;
 import org.wormsim.base.InputException;
+import org.wormsim.base.OutputFolder;
 import org.wormsim.control.Controller;
 import org.wormsim.model.WormConfig;
 
@@ -28,7 +29,8 @@ public final class HeadlessRun {
 
     /**
      * Runs {@code config} for {@code seconds} at {@code fps} frames per simulated second and writes it
-     * into {@code out} ({@code force}: replacing what it holds).
+     * into {@code out} as a transaction ({@link OutputFolder}): the folder appears, or replaces the old
+     * one ({@code force}), only when all its files are written.
      *
      * @param seed the seed of the starting phase, or null for phase 0
      */
@@ -41,19 +43,22 @@ public final class HeadlessRun {
         if (!(fps > 0) || fps > maxFps) {
             throw new InputException("--fps: must be > 0 and <= " + maxFps + " (one frame per physics step), got " + fps);
         }
-        RunOutput output = RunOutput.prepare(out, force);
-        Map<String, Object> options = new LinkedHashMap<>();
-        options.put("seconds", seconds);
-        options.put("fps", fps);
-        options.put("seed", seed == null ? "none" : seed);
-        options.put("engine", config.numerics().engine().name());
-        double phase = seed == null ? 0.0 : 2 * Math.PI * new Random(seed).nextDouble();
-        Recording rec;
-        try (Simulation sim = new Simulation(Engines.create(config), Controller.of(config, phase), config.numerics())) {
-            rec = new SkeletonRecorder(seconds, fps).run(sim, progress);
+        try (OutputFolder folder = OutputFolder.begin("--out", out, force)) {
+            RunOutput output = RunOutput.in(folder.dir());
+            Map<String, Object> options = new LinkedHashMap<>();
+            options.put("seconds", seconds);
+            options.put("fps", fps);
+            options.put("seed", seed == null ? "none" : seed);
+            options.put("engine", config.numerics().engine().name());
+            double phase = seed == null ? 0.0 : 2 * Math.PI * new Random(seed).nextDouble();
+            Recording rec;
+            try (Simulation sim = new Simulation(Engines.create(config), Controller.of(config, phase), config.numerics())) {
+                rec = new SkeletonRecorder(seconds, fps).run(sim, progress);
+            }
+            RunSummary summary = RunSummary.of(config, rec, fps);
+            output.write(config, options, rec, fps, summary, wconZip);
+            folder.commit();
+            return new Outcome(rec, summary);
         }
-        RunSummary summary = RunSummary.of(config, rec, fps);
-        output.write(config, options, rec, fps, summary, wconZip);
-        return new Outcome(rec, summary);
     }
 }

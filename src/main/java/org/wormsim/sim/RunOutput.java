@@ -72,6 +72,11 @@ public final class RunOutput {
         return new RunOutput(dir);
     }
 
+    /** The run folder being written at {@code dir} (checked by its {@link org.wormsim.base.OutputFolder}). */
+    public static RunOutput in(Path dir) {
+        return new RunOutput(dir);
+    }
+
     public Path dir() {
         return dir;
     }
