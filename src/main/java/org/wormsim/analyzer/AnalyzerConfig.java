@@ -1,5 +1,6 @@
 package org.wormsim.analyzer;
 
+import org.wormsim.base.Bounds;
 import org.wormsim.base.ConfigException;
 import org.wormsim.base.ConfigLoader;
 import org.wormsim.base.FrameRange;
@@ -64,11 +65,9 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
         public Input {
             present("roi", roi);
             present("frames", frames);
-            if (!(fps >= 0) || !Double.isFinite(fps)) {
-                throw new ConfigException("fps", "must be > 0, or 0 for the container's, got " + fps);
-            }
-            if (!(umPerPx >= 0) || !Double.isFinite(umPerPx)) {
-                throw new ConfigException("umPerPx", "must be > 0, or 0 for unknown, got " + umPerPx);
+            Bounds.check("fps", fps, 0, 10_000, "a camera's frames per second; 0 reads the container's");
+            if (umPerPx != 0) {
+                Bounds.check("umPerPx", umPerPx, 0.01, 1000, "from a 100× objective's pixel to 1 mm; 0 for unknown");
             }
         }
 
@@ -144,12 +143,11 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
      */
     public record Adaptive(int blockSize, double offset) {
         public Adaptive {
-            if (blockSize < 3 || blockSize % 2 == 0) {
-                throw new ConfigException("blockSize", "must be odd and >= 3, got " + blockSize);
+            Bounds.check("blockSize", blockSize, 3, 1001, "an odd block side, px");
+            if (blockSize % 2 == 0) {
+                throw new ConfigException("blockSize", "must be odd, got " + blockSize);
             }
-            if (!(offset >= 0) || !Double.isFinite(offset)) {
-                throw new ConfigException("offset", "must be >= 0, got " + offset);
-            }
+            Bounds.check("offset", offset, 0, 255, "gray levels of an 8-bit image");
         }
 
         public Adaptive withBlockSize(int b) {
@@ -172,9 +170,7 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
             if (openingRadiusPx < 0 || openingRadiusPx > 5) {
                 throw new ConfigException("openingRadiusPx", "must be in 0 … 5, got " + openingRadiusPx);
             }
-            if (minAreaPx < 1) {
-                throw new ConfigException("minAreaPx", "must be >= 1, got " + minAreaPx);
-            }
+            Bounds.check("minAreaPx", minAreaPx, 1, 100_000_000, "pixels of a frame, at most 10^8");
             if (!(maxAreaFraction > 0 && maxAreaFraction <= 1)) {
                 throw new ConfigException("maxAreaFraction", "must be in (0, 1], got " + maxAreaFraction);
             }
@@ -194,9 +190,8 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
     public record Shape(int minHoleRadiusPx, double minRingOfBody, double minLengthPx, double minLengthPerWidth, double minLengthOfRecent) {
         public Shape {
             new LoopDetection.Settings(minHoleRadiusPx, minRingOfBody);
-            if (!(minLengthPx >= 0) || !(minLengthPerWidth >= 0)) {
-                throw new ConfigException("minLengthPx", "lengths must be >= 0");
-            }
+            Bounds.check("minLengthPx", minLengthPx, 0, 100_000, "px, within a frame's diagonal");
+            Bounds.check("minLengthPerWidth", minLengthPerWidth, 0, 1000, "body widths; an adult is about 15");
             if (!(minLengthOfRecent >= 0 && minLengthOfRecent < 1)) {
                 throw new ConfigException("minLengthOfRecent", "must be in [0, 1), got " + minLengthOfRecent);
             }
@@ -206,9 +201,7 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
     /** @param searchMarginPx margin around the previous frame's worm box searched first, px, ≥ 1 */
     public record Tracking(int searchMarginPx) {
         public Tracking {
-            if (searchMarginPx < 1) {
-                throw new ConfigException("searchMarginPx", "must be >= 1, got " + searchMarginPx);
-            }
+            Bounds.check("searchMarginPx", searchMarginPx, 1, 100_000, "px, within a frame");
         }
     }
 
@@ -226,15 +219,12 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
     public record Stage(StageMode mode, int marginPx, double minResponse, double autoProbeS, double autoMinPx) {
         public Stage {
             present("mode", mode);
-            if (marginPx < 0) {
-                throw new ConfigException("marginPx", "must be >= 0, got " + marginPx);
-            }
+            Bounds.check("marginPx", marginPx, 0, 100_000, "px, within a frame");
             if (!(minResponse >= 0 && minResponse < 1)) {
                 throw new ConfigException("minResponse", "must be in [0, 1), got " + minResponse);
             }
-            if (!(autoProbeS > 0) || !(autoMinPx > 0)) {
-                throw new ConfigException("autoProbeS", "autoProbeS and autoMinPx must be > 0");
-            }
+            Bounds.check("autoProbeS", autoProbeS, 0.04, 3600, "from one frame at 25/s to an hour");
+            Bounds.check("autoMinPx", autoMinPx, 0.01, 100_000, "px of background path, within a frame");
         }
 
         public Stage withMode(StageMode m) {

@@ -1,5 +1,6 @@
 package org.wormsim.analyzer;
 
+import org.wormsim.base.Bounds;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
@@ -35,9 +36,9 @@ public final class LocalThreshold implements Thresholder {
      */
     public record Settings(double darkSigmas, double edgeSigmas, double minNoise, double minDarkContrast) {
         public Settings {
-            positive("darkSigmas", darkSigmas);
-            positive("edgeSigmas", edgeSigmas);
-            positive("minNoise", minNoise);
+            Bounds.check("darkSigmas", darkSigmas, 0.1, 100, "noise standard deviations");
+            Bounds.check("edgeSigmas", edgeSigmas, 0.1, 100, "noise standard deviations");
+            Bounds.check("minNoise", minNoise, 0.01, 255, "gray levels of an 8-bit image");
             if (!(minDarkContrast >= 0 && minDarkContrast < 1)) {
                 throw new ConfigException("minDarkContrast", "must be in [0, 1), got " + minDarkContrast);
             }
@@ -81,11 +82,5 @@ public final class LocalThreshold implements Thresholder {
             }
         }
         return out;
-    }
-
-    static void positive(String field, double v) {
-        if (!(v > 0) || !Double.isFinite(v)) {
-            throw new ConfigException(field, "must be a finite number > 0, got " + v);
-        }
     }
 }

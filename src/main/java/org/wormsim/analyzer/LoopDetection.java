@@ -1,5 +1,6 @@
 package org.wormsim.analyzer;
 
+import org.wormsim.base.Bounds;
 import org.bytedeco.javacpp.FloatPointer;
 import org.bytedeco.javacpp.IntPointer;
 import org.bytedeco.opencv.global.opencv_core;
@@ -29,9 +30,7 @@ public final class LoopDetection {
      */
     public record Settings(int minHoleRadiusPx, double minRingOfBody) {
         public Settings {
-            if (minHoleRadiusPx < 1) {
-                throw new org.wormsim.base.ConfigException("minHoleRadiusPx", "must be >= 1, got " + minHoleRadiusPx);
-            }
+            Bounds.check("minHoleRadiusPx", minHoleRadiusPx, 1, 10_000, "px, within a frame");
             if (!(minRingOfBody > 0 && minRingOfBody <= 2)) {
                 throw new org.wormsim.base.ConfigException("minRingOfBody", "must be in (0, 2], got " + minRingOfBody);
             }

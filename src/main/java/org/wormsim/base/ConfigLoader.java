@@ -82,7 +82,12 @@ public class ConfigLoader<T> {
     /** One segment of a dotted key: a field name and, for {@code name[i]}, an array index (else −1). */
     private record Segment(String name, int index) {
         static Segment[] of(String key) {
-            String[] parts = key.split("\\.");
+            String[] parts = key.split("\\.", -1);
+            for (String part : parts) {
+                if (part.isBlank()) {
+                    throw new ConfigException(key.isEmpty() ? "''" : key, "not a key (an empty name before, between or after dots)");
+                }
+            }
             Segment[] out = new Segment[parts.length];
             for (int i = 0; i < parts.length; i++) {
                 String part = parts[i];

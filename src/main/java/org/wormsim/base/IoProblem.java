@@ -57,11 +57,26 @@ public final class IoProblem {
                 t = u.getCause();
             }
             if (t instanceof FileSystemException fs && fs.getFile() != null) {
+                Optional<java.nio.file.Path> inTheWay = fileInTheWay(java.nio.file.Path.of(fs.getFile()),
+                        fs instanceof FileAlreadyExistsException);
+                if (inTheWay.isPresent()) {
+                    return Optional.of(new InputException(inTheWay.get() + ": is a file, where a folder is meant", e));
+                }
                 String other = fs.getOtherFile() == null ? "" : " (" + fs.getOtherFile() + ")";
                 return Optional.of(new InputException(fs.getFile() + other + ": " + reason(fs), e));
             }
             if (t instanceof IOException io && userCaused(io)) {
                 return Optional.of(new InputException("cannot write: " + reason(io), e));
+            }
+        }
+        return Optional.empty();
+    }
+
+    /** The regular file among {@code p}'s parents (or {@code p} itself, when a folder was to be made there). */
+    private static Optional<java.nio.file.Path> fileInTheWay(java.nio.file.Path p, boolean itself) {
+        for (java.nio.file.Path q = itself ? p : p.getParent(); q != null; q = q.getParent()) {
+            if (java.nio.file.Files.isRegularFile(q)) {
+                return Optional.of(q);
             }
         }
         return Optional.empty();

@@ -41,11 +41,8 @@ public final class SkeletonizeCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        if (uniform != null && uniform < 2) {
-            throw new InputException("--uniform needs N >= 2, got " + uniform);
-        }
         Segmentation seg = uniform == null ? Segmentation.table1(ModelConfigs.defaults().body())
-                : Segmentation.uniform(uniform);
+                : Skeletonization.uniform(uniform);
         PrintWriter stdout = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         List<Path> files = CentreLineInputs.resolve(inputs);

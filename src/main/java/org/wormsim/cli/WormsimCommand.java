@@ -4,6 +4,7 @@ import java.io.PrintWriter;
 import java.util.function.Function;
 import org.wormsim.base.ExitCode;
 import org.wormsim.base.ImageSize;
+import org.wormsim.base.IoProblem;
 import org.wormsim.base.UserException;
 import org.wormsim.base.Version;
 import org.wormsim.model.Engine;
@@ -65,12 +66,14 @@ public final class WormsimCommand implements Runnable {
 
     private static int handle(Exception ex, CommandLine cl, CommandLine.ParseResult parsed) {
         PrintWriter err = cl.getErr();
-        if (ex instanceof UserException u) {
-            err.println("wormsim: " + ex.getMessage());
+        UserException user = ex instanceof UserException u ? u : IoProblem.asUserError(ex).orElse(null);
+        if (user != null) {
+            err.println("wormsim: " + user.getMessage());
             err.flush();
-            return u.exitCode().code();
+            return user.exitCode().code();
         }
-        err.println("wormsim: internal error: " + ex);
+        err.println("wormsim: internal error (a bug; please report it with the trace below, the command and"
+                + " `wormsim --version`): " + ex);
         ex.printStackTrace(err);
         err.flush();
         return ExitCode.INTERNAL.code();

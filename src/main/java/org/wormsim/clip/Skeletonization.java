@@ -36,6 +36,18 @@ public final class Skeletonization {
      * @param outDir the output folder
      * @param wconZip whether the WCON output is zipped
      */
+    /** Most pieces {@code --uniform} may ask for: a piece of a 1,000 px long worm is then 2 px. */
+    public static final int MAX_UNIFORM_PIECES = 500;
+
+    /** {@code --uniform N}: N equal pieces, N in [2, {@value #MAX_UNIFORM_PIECES}]. */
+    public static Segmentation uniform(int pieces) {
+        if (pieces < 2 || pieces > MAX_UNIFORM_PIECES) {
+            throw new InputException("--uniform: must be in [2, " + MAX_UNIFORM_PIECES + "] (a piece of a 1000 px long"
+                    + " worm is then 2 px, the finest a tracked centre line resolves), got " + pieces);
+        }
+        return Segmentation.uniform(pieces);
+    }
+
     public Skeletonization(Segmentation segmentation, Path outDir, boolean wconZip) {
         this.segmentation = segmentation;
         this.outDir = outDir;

@@ -43,12 +43,27 @@ public final class FitRun {
      * @param sigma initial CMA-ES step size in unit-cube coordinates, in (0, 1]
      */
     public record Settings(int evaluations, double minutes, long seed, int threads, double sigma) {
+        /** Most evaluations a fit may ask for. */
+        public static final int MAX_EVALUATIONS = 100_000_000;
+        /** Longest wall-time limit, minutes: a year. */
+        public static final double MAX_MINUTES = 525_600;
+        /** Most worker threads: far more than any machine's cores. */
+        public static final int MAX_THREADS = 4096;
+
         public Settings {
             if (evaluations < 2) {
                 throw new InputException("--evaluations: must be >= 2, got " + evaluations);
             }
-            if (threads < 1) {
-                throw new InputException("--threads: must be >= 1, got " + threads);
+            if (evaluations > MAX_EVALUATIONS) {
+                throw new InputException("--evaluations: must be <= " + MAX_EVALUATIONS + " (a year of simulations at"
+                        + " several a second), got " + evaluations);
+            }
+            if (!(minutes >= 0) || minutes > MAX_MINUTES) {
+                throw new InputException("--minutes: must be 0 (no limit) or up to " + (long) MAX_MINUTES
+                        + " (a year), got " + minutes);
+            }
+            if (threads < 1 || threads > MAX_THREADS) {
+                throw new InputException("--threads: must be in [1, " + MAX_THREADS + "], got " + threads);
             }
             if (!(sigma > 0) || sigma > 1) {
                 throw new InputException("--sigma: must be in (0, 1], got " + sigma);

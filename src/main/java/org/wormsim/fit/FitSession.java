@@ -13,6 +13,7 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import org.wormsim.base.AtomicFile;
 import org.wormsim.base.InputException;
+import org.wormsim.base.Interruption;
 import org.wormsim.base.Json;
 import org.wormsim.sim.RunOutput;
 
@@ -107,15 +108,14 @@ public final class FitSession {
                 Thread.currentThread().interrupt();
             }
         }, "wormsim-fit-interrupt");
-        Runtime.getRuntime().addShutdownHook(hook);
-        try {
+        try (Interruption signals = Interruption.onInterrupt(run::interrupt, hook)) {
             long t0 = System.nanoTime();
             FitRun.Result r = run.run(resume, progress);
             double wallS = (System.nanoTime() - t0) / 1e9;
             FitReportData report = FitReportData.of(evaluator, r);
             AtomicFile.writeJson(out.resolve("fit.json"), resultJson(r, report, wallS));
             if (run.interrupted()) {
-                // the JVM is shutting down: no plots (AWT cannot start now); --resume finishes the fit
+                // the user wants the prompt back (or the JVM is shutting down): --resume writes the plots
                 return new Outcome(report.summaryText(out, wallS) + "  interrupted: no report; --resume continues the fit\n",
                         true);
             }
@@ -123,11 +123,6 @@ public final class FitSession {
             return new Outcome(report.summaryText(out, wallS), false);
         } finally {
             finished.countDown();
-            try {
-                Runtime.getRuntime().removeShutdownHook(hook);
-            } catch (IllegalStateException shuttingDown) {
-                // the JVM is exiting: the hook is running and now returns
-            }
         }
     }
 

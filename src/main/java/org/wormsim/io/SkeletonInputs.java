@@ -1,5 +1,6 @@
 package org.wormsim.io;
 
+import com.fasterxml.jackson.databind.JsonNode;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -9,6 +10,8 @@ import java.util.List;
 import java.util.Set;
 import java.util.stream.Stream;
 import org.wormsim.base.InputException;
+import org.wormsim.base.IoProblem;
+import org.wormsim.base.Json;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.wcon.Wcon;
 import org.wormsim.wcon.WconReader;
@@ -26,6 +29,9 @@ public final class SkeletonInputs {
     public record Input(String name, Path file) {
     }
 
+    /** The record a {@code simulate} folder holds ({@code sim.RunOutput}): program, options, completeness. */
+    public static final String RUN_RECORD = "run.json";
+
     private SkeletonInputs() {
     }
 
@@ -33,6 +39,7 @@ public final class SkeletonInputs {
         List<Path> files = new ArrayList<>();
         for (Path a : args) {
             if (Files.isDirectory(a)) {
+                requireFinished(a);
                 List<Path> found = inFolder(a);
                 if (found.isEmpty()) {
                     throw new InputException(a + ": folder holds no *.skeleton.csv, skeleton.csv, *.wcon or *.wcon.zip file");
@@ -64,6 +71,35 @@ public final class SkeletonInputs {
             out.add(new Input(name, f));
         }
         return out;
+    }
+
+    /**
+     * Refuses a folder that an unfinished writer holds (a hidden {@code .NAME.partial-PID} folder) and a
+     * {@code simulate} folder whose {@code run.json} says the run did not complete (it diverged or did
+     * not move): its frames are not a run of the asked duration. Naming the skeleton file measures them anyway.
+     */
+    static void requireFinished(Path dir) {
+        Path name = dir.toAbsolutePath().normalize().getFileName();
+        if (name != null && name.toString().matches("\\..+\\.(partial|old)-\\d+")) {
+            throw new InputException(dir + ": the unfinished output of a writer, not a result");
+        }
+        Path run = dir.resolve(RUN_RECORD);
+        if (!Files.isRegularFile(run)) {
+            return;
+        }
+        JsonNode n;
+        try {
+            n = Json.mapper().readTree(run.toFile());
+        } catch (IOException e) {
+            throw new InputException(run + ": not a readable run record (" + IoProblem.reason(e) + ")");
+        }
+        if (n == null || !n.path("complete").isBoolean()) {
+            throw new InputException(run + ": not a run record (no \"complete\": true or false)");
+        }
+        if (!n.path("complete").asBoolean()) {
+            throw new InputException(dir + ": the run did not complete (" + n.path("failure").asText("no reason recorded")
+                    + "); name its skeleton file to measure its " + n.path("framesRecorded").asInt() + " frames anyway");
+        }
     }
 
     /** Reads a skeleton file or a WCON file of one worm, by its name. */

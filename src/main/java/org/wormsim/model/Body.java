@@ -7,15 +7,21 @@ import org.wormsim.base.ConfigException;
  * The worm's body: segments S1 (head) … SN (tail) in a chain and the total mass. Segment mass is
  * m_i = W v_i / Σv with v_i = 4 r_i² l_i (docs/MODEL.md §1).
  *
- * @param massKg total body mass W, kg, &gt; 0
+ * <p>Each value is checked against its range (docs/MODEL.md §8).
+ *
+ * @param massKg total body mass W, kg
  * @param segments segments head first, at least 3
  */
 public record Body(double massKg, List<Segment> segments) {
+    /** Most segments a body may have. */
+    public static final int MAX_SEGMENTS = 200;
+
     public Body {
-        Check.positive("massKg", massKg);
+        Check.range("massKg", massKg, 1e-12, 1e-6, "a nematode: from 1 ng, below an L1 larva, to 1 mg");
         segments = Check.present("segments", segments);
-        if (segments.size() < 3) {
-            throw new ConfigException("segments", "needs at least 3 segments, got " + segments.size());
+        if (segments.size() < 3 || segments.size() > MAX_SEGMENTS) {
+            throw new ConfigException("segments", "needs 3 to " + MAX_SEGMENTS
+                    + " segments (a rigid body each; more is finer than any tracker resolves), got " + segments.size());
         }
     }
 

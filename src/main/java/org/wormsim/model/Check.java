@@ -1,6 +1,7 @@
 package org.wormsim.model;
 
 import java.util.List;
+import org.wormsim.base.Bounds;
 import org.wormsim.base.ConfigException;
 
 /** Validation helpers shared by the parameter records; each failure names its field. */
@@ -37,6 +38,11 @@ final class Check {
             throw new ConfigException(field, "must be in [" + lo + ", " + hi + "], got " + v);
         }
         return v;
+    }
+
+    /** {@code v} in [lo, hi]; the message gives the range and {@code why} it holds (docs/MODEL.md §8). */
+    static double range(String field, double v, double lo, double hi, String why) {
+        return Bounds.check(field, v, lo, hi, why);
     }
 
     static <T> List<T> present(String field, List<T> list) {

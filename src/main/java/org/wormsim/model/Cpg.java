@@ -6,18 +6,24 @@ import org.wormsim.base.ConfigException;
 /**
  * Central pattern generator parameters (docs/MODEL.md §4, Table 3).
  *
- * @param wavelengthJoints λ, joints per period of the oscillator, &gt; 0
- * @param intervalMs Δt_cpg between ticks, ms, &gt; 0
+ * <p>Each value is checked against its range (docs/MODEL.md §8).
+ *
+ * @param wavelengthJoints λ, joints per period of the oscillator
+ * @param intervalMs Δt_cpg between ticks, ms
  * @param weights synaptic weight w_k of each joint, head first, each in [0, 1]
  * @param direction which way the wave travels at the start: {@code FORWARD} (head → tail, the
  *     paper's) or {@code BACKWARD} (tail → head)
- * @param reversals times at which the direction flips, s, increasing, each &gt; 0 (empty: none)
+ * @param reversals times at which the direction flips, s, increasing, each in (0, 86400] (empty: none)
  */
 public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weights, Direction direction,
         List<Double> reversals) {
+    /** Latest reversal time, s: the longest run simulate accepts. */
+    public static final double MAX_REVERSAL_S = 86_400;
+
     public Cpg {
-        Check.positive("wavelengthJoints", wavelengthJoints);
-        Check.positive("intervalMs", intervalMs);
+        Check.range("wavelengthJoints", wavelengthJoints, 1, 1000, "from one joint to 40 bodies of 25 joints");
+        Check.range("intervalMs", intervalMs, 1, 10_000,
+                "a tick per 1 ms is faster than any muscle follows; one per 10 s is no locomotion");
         weights = Check.present("weights", weights);
         for (int i = 0; i < weights.size(); i++) {
             Check.range("weights[" + i + "]", weights.get(i), 0, 1);
@@ -25,7 +31,8 @@ public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weigh
         Check.present("direction", direction);
         reversals = Check.present("reversals", reversals);
         for (int i = 0; i < reversals.size(); i++) {
-            Check.positive("reversals[" + i + "]", reversals.get(i));
+            Check.range("reversals[" + i + "]", reversals.get(i), Double.MIN_VALUE, MAX_REVERSAL_S,
+                    "a time within the longest run, one day");
             if (i > 0 && !(reversals.get(i) > reversals.get(i - 1))) {
                 throw new ConfigException("reversals[" + i + "]", "must be later than reversals[" + (i - 1) + "] ("
                         + reversals.get(i - 1) + " s), got " + reversals.get(i));

@@ -4,7 +4,9 @@ package org.wormsim.model;
  * Where the worm moves (docs/MODEL.md §3): on the agar plane, resisted by the agar's law, or
  * immersed in a fluid.
  *
- * @param gravityMPerS2 gravitational acceleration, m/s², &gt; 0 (not felt in a fluid)
+ * <p>Each value is checked against its range (docs/MODEL.md §8).
+ *
+ * @param gravityMPerS2 gravitational acceleration, m/s² (not felt in a fluid)
  * @param medium agar or fluid
  * @param law which resistance the agar opposes to sliding (on agar)
  * @param friction Coulomb coefficients (used by {@link AgarLaw#COULOMB})
@@ -14,7 +16,7 @@ package org.wormsim.model;
 public record Environment(double gravityMPerS2, Medium medium, AgarLaw law, Friction friction, Film film,
         Fluid fluid) {
     public Environment {
-        Check.positive("gravityMPerS2", gravityMPerS2);
+        Check.range("gravityMPerS2", gravityMPerS2, 0.1, 100, "Earth's 9.81 m/s² within a factor of 100");
         Check.present("medium", medium);
         Check.present("law", law);
         Check.present("friction", friction);

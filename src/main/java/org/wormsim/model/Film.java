@@ -7,16 +7,18 @@ package org.wormsim.model;
  * meniscus holds the body on the agar with up to {@code adhesionNPerM}·dl; a part of the body lifts
  * off only when pulled up harder than that (and than its weight).
  *
- * @param axialDragNsPerM2 c_ax, N·s/m² (force per metre of body per m/s), &gt; 0
- * @param lateralDragNsPerM2 c_lat, N·s/m², &gt; 0
- * @param adhesionNPerM capillary holding force per metre of body in contact, N/m, ≥ 0 (0: the
+ * <p>Each value is checked against its range (docs/MODEL.md §8).
+ *
+ * @param axialDragNsPerM2 c_ax, N·s/m² (force per metre of body per m/s)
+ * @param lateralDragNsPerM2 c_lat, N·s/m²
+ * @param adhesionNPerM capillary holding force per metre of body in contact, N/m (0: the
  *     body rests on the agar by its weight alone)
  */
 public record Film(double axialDragNsPerM2, double lateralDragNsPerM2, double adhesionNPerM) {
     public Film {
-        Check.positive("axialDragNsPerM2", axialDragNsPerM2);
-        Check.positive("lateralDragNsPerM2", lateralDragNsPerM2);
-        Check.nonNegative("adhesionNPerM", adhesionNPerM);
+        Check.range("axialDragNsPerM2", axialDragNsPerM2, 1e-5, 1e3, "from 1/2000 of a wet agar film's 0.022 N·s/m² to a gel");
+        Check.range("lateralDragNsPerM2", lateralDragNsPerM2, 1e-5, 1e3, "from 1/20000 of a wet agar film's 0.22 N·s/m² to a gel");
+        Check.range("adhesionNPerM", adhesionNPerM, 0, 10, "at most 70 times two water menisci's 0.144 N/m");
     }
 
     /** c_lat / c_ax. */

@@ -7,11 +7,13 @@ package org.wormsim.model;
  * c_N = 4πη / (ln(2q/a) + 1/2) across the body and c_T = 2πη / (ln(2q/a) − 1/2) along it, per unit
  * length (for C. elegans, L/a ≈ 25, c_N/c_T ≈ 1.55).
  *
- * @param viscosityMPaS the fluid's dynamic viscosity η, mPa·s (water at 20 °C: 1), &gt; 0
+ * <p>Each value is checked against its range (docs/MODEL.md §8).
+ *
+ * @param viscosityMPaS the fluid's dynamic viscosity η, mPa·s (water at 20 °C: 1)
  */
 public record Fluid(double viscosityMPaS) {
     public Fluid {
-        Check.positive("viscosityMPaS", viscosityMPaS);
+        Check.range("viscosityMPaS", viscosityMPaS, 0.1, 1e7, "from a tenth of water's to a stiff gel");
     }
 
     /** ln(2q/a) with q = the body length and a = its largest half-width. */

@@ -23,11 +23,17 @@ public interface WormPhysics extends AutoCloseable {
     BodyState snapshot();
 
     /**
-     * Step solves that did not converge on their own and were redone as smaller steps (each engine's
-     * class comment says what converging means for it). 0 for engines whose solver is exact.
+     * Physics steps in which a solve did not converge on its own and was redone as smaller steps
+     * (each engine's class comment says what converging means for it); at most the steps taken.
+     * 0 for engines whose solver is exact.
      */
     default long unconvergedSteps() {
         return 0;
+    }
+
+    /** Solver sub-steps each {@link #step} takes (at least 1); its cost grows with them. */
+    default int subStepsPerStep() {
+        return 1;
     }
 
     /** Releases engine resources; the world cannot be stepped afterwards. */

@@ -9,6 +9,7 @@ import org.wormsim.base.InputException;
 import org.wormsim.base.OutputFolder;
 import org.wormsim.control.Controller;
 import org.wormsim.model.WormConfig;
+import org.wormsim.physics.SimulationFailure;
 
 /**
  * A headless run into its output folder, as {@code wormsim simulate} makes it: the worm simulated
@@ -19,6 +20,12 @@ import org.wormsim.model.WormConfig;
 public final class HeadlessRun {
     /** Longest run accepted, simulated seconds (one day). */
     public static final double MAX_SECONDS = 86_400;
+
+    /**
+     * Least bend, rad, that some joint of a run must reach for the run to count as locomotion: half a
+     * degree, below what a tracker resolves on a 1 mm worm (a 45 µm segment bent 0.5° moves its end 0.4 µm).
+     */
+    public static final double MIN_BEND_RAD = Math.toRadians(0.5);
 
     /** What the run recorded and what it measured. */
     public record Outcome(Recording recording, RunSummary summary) {
@@ -43,6 +50,11 @@ public final class HeadlessRun {
         if (!(fps > 0) || fps > maxFps) {
             throw new InputException("--fps: must be > 0 and <= " + maxFps + " (one frame per physics step), got " + fps);
         }
+        int frames = new SkeletonRecorder(seconds, fps).frameCount();
+        if (frames < 2) {
+            throw new InputException("--fps " + fps + " over --seconds " + seconds + ": records " + frames
+                    + " frame, and a run's features need at least 2 (raise --fps or --seconds)");
+        }
         try (OutputFolder folder = OutputFolder.begin("--out", out, force)) {
             RunOutput output = RunOutput.in(folder.dir());
             Map<String, Object> options = new LinkedHashMap<>();
@@ -54,6 +66,11 @@ public final class HeadlessRun {
             Recording rec;
             try (Simulation sim = new Simulation(Engines.create(config), Controller.of(config, phase), config.numerics())) {
                 rec = new SkeletonRecorder(seconds, fps).run(sim, progress);
+            }
+            if (rec.complete() && rec.largestBendRad() < MIN_BEND_RAD) {
+                rec = rec.failedWith(new SimulationFailure(seconds, String.format(java.util.Locale.ROOT,
+                        "the body never bent more than %.2g° at any joint (a moving worm bends %.1f° or more):"
+                        + " these settings move nothing", Math.toDegrees(rec.largestBendRad()), Math.toDegrees(MIN_BEND_RAD))));
             }
             RunSummary summary = RunSummary.of(config, rec, fps);
             output.write(config, options, rec, fps, summary, wconZip);

@@ -11,8 +11,8 @@ import org.wormsim.skeleton.SkeletonFrame;
  * @param frames the frames recorded, in order
  * @param failure the numerical failure that stopped the run, or null when it finished
  * @param physicsSteps physics steps taken
- * @param unconvergedSteps step solves that did not converge on their own and were redone as smaller
- *     steps ({@link org.wormsim.physics.WormPhysics#unconvergedSteps()})
+ * @param unconvergedSteps physics steps in which a solve did not converge on its own and was redone
+ *     as smaller steps ({@link org.wormsim.physics.WormPhysics#unconvergedSteps()})
  * @param firstUnconvergedTimeS end of the first step that had to be redone, s; NaN if none
  */
 public record Recording(List<SkeletonFrame> frames, SimulationFailure failure, long physicsSteps,
@@ -27,6 +27,27 @@ public record Recording(List<SkeletonFrame> frames, SimulationFailure failure, l
 
     public Recording {
         frames = List.copyOf(frames);
+    }
+
+    /** The same frames, stopped by {@code f} (a run found wanting after it ended). */
+    public Recording failedWith(SimulationFailure f) {
+        return new Recording(frames, f, physicsSteps, unconvergedSteps, firstUnconvergedTimeS);
+    }
+
+    /** The largest bend between neighbouring spine segments over all frames, rad (0 without frames). */
+    public double largestBendRad() {
+        double most = 0;
+        for (SkeletonFrame f : frames) {
+            if (f.ok()) {
+                double[] p = f.spine().toArray();
+                for (int i = 2; i + 3 < p.length; i += 2) {
+                    double a = Math.atan2(p[i + 1] - p[i - 1], p[i] - p[i - 2]);
+                    double b = Math.atan2(p[i + 3] - p[i + 1], p[i + 2] - p[i]);
+                    most = Math.max(most, Math.abs(Math.IEEEremainder(b - a, 2 * Math.PI)));
+                }
+            }
+        }
+        return most;
     }
 
     public boolean complete() {
@@ -50,7 +71,7 @@ public record Recording(List<SkeletonFrame> frames, SimulationFailure failure, l
                     100.0 * unconvergedSteps / physicsSteps, 100 * MAX_UNCONVERGED_FRACTION, firstUnconvergedTimeS);
         }
         if (unconvergedSteps > 0) {
-            return String.format(Locale.ROOT, "warning: %d of %d step solves did not converge and were redone as"
+            return String.format(Locale.ROOT, "warning: %d of %d steps had a solve that did not converge and was redone as"
                     + " smaller steps, the first at t = %.4f s (run.json: solver)", unconvergedSteps, physicsSteps,
                     firstUnconvergedTimeS);
         }

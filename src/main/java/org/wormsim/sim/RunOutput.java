@@ -13,6 +13,7 @@ import org.wormsim.base.Json;
 import org.wormsim.base.Version;
 import org.wormsim.io.FeatureTables;
 import org.wormsim.io.SkeletonFile;
+import org.wormsim.io.SkeletonInputs;
 import org.wormsim.model.WormConfig;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonSeries;
@@ -29,7 +30,7 @@ import org.wormsim.wcon.Wcon;
  */
 public final class RunOutput {
     public static final String CONFIG = "config.json";
-    public static final String RUN = "run.json";
+    public static final String RUN = SkeletonInputs.RUN_RECORD;
     public static final String SKELETON = "worm" + SkeletonFile.SUFFIX;
     public static final String WCON = "worm.wcon";
     public static final String FRAMES = "worm.frames.csv";

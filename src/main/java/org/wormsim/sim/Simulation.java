@@ -27,6 +27,11 @@ public final class Simulation implements AutoCloseable {
         this.stepS = numerics.stepS();
     }
 
+    /** Solver sub-steps per physics step ({@link WormPhysics#subStepsPerStep()}). */
+    public int subStepsPerStep() {
+        return physics.subStepsPerStep();
+    }
+
     /** Simulated time, s: steps taken × step. */
     public double timeS() {
         return steps * stepS;

@@ -2,6 +2,7 @@ package org.wormsim.sim;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.wormsim.base.InputException;
 import org.wormsim.model.BodyState;
 import org.wormsim.physics.SimulationFailure;
 import org.wormsim.skeleton.SkeletonFrame;
@@ -14,6 +15,9 @@ import org.wormsim.skeleton.Spine;
  * exact time), as in the headless and offscreen scenes.
  */
 public final class SkeletonRecorder {
+    /** Most solver steps (physics steps × sub-steps) one run may take: a day at the default 2.5 ms step. */
+    public static final long MAX_SOLVER_STEPS = 40_000_000L;
+
     private final double seconds;
     private final double fps;
 
@@ -34,7 +38,22 @@ public final class SkeletonRecorder {
         return FrameSampler.frameCount(seconds, fps);
     }
 
+    /**
+     * Runs {@code sim} to the end, recording every frame.
+     *
+     * @throws InputException before the first step when the run would take more than
+     *     {@link #MAX_SOLVER_STEPS} solver steps
+     */
     public Recording run(Simulation sim, ProgressListener progress) {
+        long steps = (long) Math.ceil(seconds / sim.stepS());
+        long work = steps * sim.subStepsPerStep();
+        if (work > MAX_SOLVER_STEPS) {
+            throw new InputException(String.format(java.util.Locale.ROOT, "a run of %.6g s would take %d physics steps"
+                    + " × %d solver sub-steps = %.3g solver steps, more than the %.0e one run may take (a day at"
+                    + " the default step; see docs/MODEL.md §8): shorten the run%s", seconds, steps,
+                    sim.subStepsPerStep(), (double) work, (double) MAX_SOLVER_STEPS,
+                    sim.subStepsPerStep() > 1 ? ", or soften muscles.fMaxNm against the cuticle and damping" : ""));
+        }
         int n = frameCount();
         List<SkeletonFrame> frames = new ArrayList<>(n);
         FrameSampler sampler = new FrameSampler(sim, fps, n, (i, state) -> {

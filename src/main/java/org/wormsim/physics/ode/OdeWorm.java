@@ -62,6 +62,7 @@ public final class OdeWorm implements WormPhysics {
     private long steps;
     private long solves;
     private long unconverged;
+    private long unconvergedSolves;
     private long splits;
     private long unsettled;
 
@@ -112,7 +113,11 @@ public final class OdeWorm implements WormPhysics {
         if (activations.jointCount() != joints) {
             throw new IllegalArgumentException("activations for " + activations.jointCount() + " joints, body has " + joints);
         }
+        long before = unconvergedSolves;
         advance(activations, hInternal, 0);
+        if (unconvergedSolves > before) {
+            unconverged++;
+        }
         steps++;
         state.validate(timeS());
     }
@@ -132,7 +137,7 @@ public final class OdeWorm implements WormPhysics {
             if (settled) {
                 splits++;
             } else {
-                unconverged++;
+                unconvergedSolves++;
             }
             advance(activations, h / 2, level + 1);
             advance(activations, h / 2, level + 1);

@@ -1,5 +1,6 @@
 package org.wormsim.physics.planar;
 
+import org.wormsim.base.ConfigException;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Friction;
@@ -38,6 +39,9 @@ public final class PlanarWorm implements WormPhysics {
     /** σ in θ_k = σ(φ_k − φ_{k+1}): −1, the posterior segment's rotation relative to the anterior one (as OdeWorm). */
     static final double SIGMA = -1;
     private static final double UM = 1e-6;
+    /** Most solver sub-steps per physics step ({@link #convexSubSteps}); more is refused as a setting. */
+    public static final int MAX_SUB_STEPS = 1000;
+
     /** Halvings of an unconverged sub-step before the run is stopped. */
     static final int MAX_SPLITS = 4;
 
@@ -78,6 +82,7 @@ public final class PlanarWorm implements WormPhysics {
     private long steps;
     private long newtonIterations;
     private long unconvergedSteps;
+    private long unconvergedSolves;
     private boolean closed;
 
     /** A planar worm with the {@link PlanarOptions#DEFAULT} solver settings. */
@@ -156,8 +161,12 @@ public final class PlanarWorm implements WormPhysics {
             throw new IllegalStateException("planar worm is closed");
         }
         setDrive(activations);
+        long before = unconvergedSolves;
         for (int sub = 0; sub < subSteps; sub++) {
             subStep(steps * h + sub * hSub, hSub, 0);
+        }
+        if (unconvergedSolves > before) {
+            unconvergedSteps++;
         }
         steps++;
     }
@@ -179,17 +188,26 @@ public final class PlanarWorm implements WormPhysics {
             return 1;
         }
         double kMax = law.maxStiffness(maxDrive);
-        for (int m = 1; m < 1_000_000; m++) {
+        for (int m = 1; m <= MAX_SUB_STEPS; m++) {
             double hs = h / m;
             double b = fitted ? law.fittedDamping(hs, kMax) : law.damping();
             if (hs * -kMin <= 0.5 * b) {
                 return m;
             }
         }
-        throw new IllegalArgumentException("joint stiffness " + kMin + " N·m/rad needs more than 10^6 sub-steps");
+        throw new ConfigException("muscles", String.format(java.util.Locale.ROOT, "the joints' least stiffness under"
+                + " full drive, %.3g N·m/rad, would need more than %d solver sub-steps per physics step: the muscles"
+                + " are too strong for the cuticle and the damping (lower muscles.fMaxNm, or raise"
+                + " muscles.cuticleStiffnessNmPerRad or muscles.dampingNmsPerRad)", kMin, MAX_SUB_STEPS));
     }
 
     /** Solver sub-steps per physics step (1 unless {@link #convexSubSteps} asks for more). */
+    @Override
+    public int subStepsPerStep() {
+        return subSteps;
+    }
+
+    /** As {@link #subStepsPerStep()}. */
     public int subSteps() {
         return subSteps;
     }
@@ -233,7 +251,7 @@ public final class PlanarWorm implements WormPhysics {
                         "the implicit step did not converge in %d Newton iterations, even split to %.3g ms",
                         solver.lastIterations(), hBase * 1e3));
             }
-            unconvergedSteps++;
+            unconvergedSolves++;
             subStep(t0, hBase / 2, depth + 1);
             subStep(t0 + hBase / 2, hBase / 2, depth + 1);
             return;

@@ -1,0 +1,36 @@
+package org.wormsim.base;
+
+import java.util.Locale;
+
+/**
+ * The range check of every setting: a value outside [lo, hi] (or not finite) is a {@link ConfigException}
+ * naming the field, the range and why the range holds.
+ */
+public final class Bounds {
+    private Bounds() {
+    }
+
+    /** {@code v} in [lo, hi]; {@code why} says what the range stands for. */
+    public static double check(String field, double v, double lo, double hi, String why) {
+        if (!Double.isFinite(v) || v < lo || v > hi) {
+            throw new ConfigException(field, "must be in [" + show(lo) + ", " + show(hi) + "] (" + why + "), got " + v);
+        }
+        return v;
+    }
+
+    /** {@code v} in [lo, hi] for a whole number. */
+    public static int check(String field, int v, int lo, int hi, String why) {
+        if (v < lo || v > hi) {
+            throw new ConfigException(field, "must be in [" + lo + ", " + hi + "] (" + why + "), got " + v);
+        }
+        return v;
+    }
+
+    /** A bound as people write it: {@code 1e-16}, {@code 0.01}, {@code 10000}, {@code 1.571}. */
+    public static String show(double v) {
+        if (v == Math.rint(v) && Math.abs(v) < 1e7) {
+            return Long.toString((long) v);
+        }
+        return String.format(Locale.ROOT, "%.4g", v).replaceAll("\\.?0+(e|$)", "$1");
+    }
+}
