@@ -85,7 +85,7 @@ public class ConfigLoader<T> {
             String[] parts = key.split("\\.", -1);
             for (String part : parts) {
                 if (part.isBlank()) {
-                    throw new ConfigException(key.isEmpty() ? "''" : key, "not a key (an empty name before, between or after dots)");
+                    throw new ConfigException("'" + key + "'", "not a key (an empty name before, between or after dots)");
                 }
             }
             Segment[] out = new Segment[parts.length];

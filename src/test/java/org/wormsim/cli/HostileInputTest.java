@@ -1,0 +1,209 @@
+package org.wormsim.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.function.BiConsumer;
+import java.util.function.Function;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.MethodSource;
+import org.wormsim.Faults;
+import org.wormsim.base.Box;
+import org.wormsim.features.SyntheticWorm;
+import org.wormsim.io.CentreLineFile;
+import org.wormsim.skeleton.CentreLineFrame;
+import org.wormsim.skeleton.CentreLineRecording;
+import org.wormsim.skeleton.FrameStatus;
+
+/**
+ * The hostile-input campaign, one row per case: a command a user might type against bad input or a
+ * real fault (a read-only or full file system), the exit code it must give, a word its one-line
+ * answer must name, and what must (not) be left behind. No row may print a stack trace or take
+ * longer than {@link #LIMIT}. Faults that need a process of their own (SIGKILL, SIGINT, two
+ * writers) are in {@link HostileProcessTest}.
+ */
+class HostileInputTest {
+    /** Longest any row may take: the commands refuse before doing work, or do a few seconds of it. */
+    static final Duration LIMIT = Duration.ofSeconds(90);
+
+    private static Path dir;
+    private static Faults faults;
+
+    /** What a row runs against: good and broken inputs made once. */
+    record Fixture(Path dir) {
+        Path run() {
+            return dir.resolve("run");
+        }
+
+        Path diverged() {
+            return dir.resolve("diverged");
+        }
+
+        Path body() {
+            return dir.resolve("clips/worm" + CentreLineFile.SUFFIX);
+        }
+
+        Path clip() {
+            return dir.resolve("clip");
+        }
+
+        Path file() {
+            return dir.resolve("a-file");
+        }
+
+        Path readOnly() {
+            return dir.resolve("ro");
+        }
+
+        Path full() {
+            return dir.resolve("full");
+        }
+
+        Path fresh(String name) {
+            return dir.resolve("out").resolve(name);
+        }
+    }
+
+    /** One case: its name, its command line, the exit code, a word the one line names, a check of what is left. */
+    record Case(String name, Function<Fixture, List<String>> args, int exit, String names, BiConsumer<Fixture, CliRun> left) {
+        @Override
+        public String toString() {
+            return name;
+        }
+    }
+
+    @BeforeAll
+    static void fixtures(@org.junit.jupiter.api.io.TempDir Path tmp) throws Exception {
+        dir = tmp;
+        faults = new Faults();
+        Fixture f = new Fixture(dir);
+        assertEquals(0, CliRun.of("simulate", "--out", f.run().toString(), "--seconds", "3", "--quiet").exit());
+        assertEquals(1, CliRun.of("simulate", "--out", f.diverged().toString(), "--seconds", "2", "--quiet", "--set",
+                "muscles.cuticleStiffnessNmPerRad=1e-8").exit(), "a cuticle 1000 times an adult's diverges within 2 s");
+        Files.writeString(f.file(), "not a folder\n");
+        SyntheticWorm worm = new SyntheticWorm(300, 20, 0.6, 0.4);
+        List<CentreLineFrame> frames = new ArrayList<>();
+        for (int i = 0; i < 40; i++) {
+            frames.add(new CentreLineFrame(i, i / 10.0, FrameStatus.OK, worm.at(i / 10.0, SyntheticWorm.uniform(150))));
+        }
+        CentreLineFile.write(f.body(), new CentreLineRecording("video.avi", 3000, 1000, new Box(0, 0, 3000, 1000), 10,
+                Double.NaN, Map.of("analyzer", "test"), frames, null));
+        assertEquals(0, CliRun.of("tag", f.body().toString(), "--auto").exit());
+        assertEquals(0, CliRun.of("skeletonize", f.body().toString(), "--out", f.clip().toString()).exit());
+        faults.readOnlyFolder(f.readOnly(), f.body());
+        if (Faults.canMount()) {
+            faults.smallFileSystem(f.full(), 96);
+        }
+    }
+
+    @AfterAll
+    static void undoFaults() throws IOException {
+        faults.close();
+    }
+
+    static Stream<Case> cases() {
+        List<Case> c = new ArrayList<>();
+        BiConsumer<Fixture, CliRun> nothing = (f, r) -> { };
+        // runs that would hang or take hours are refused before the first step
+        for (String set : List.of("cpg.intervalMs=1e-300", "cpg.intervalMs=1e-6", "muscles.cuticleStiffnessNmPerRad=1e-5",
+                "muscles.fMaxNm=1e-6", "muscles.fMaxNm=1", "muscles.fMaxNm=1e308")) {
+            String key = set.substring(0, set.indexOf('='));
+            c.add(new Case("simulate --set " + set, f -> List.of("simulate", "--out", f.fresh(key).toString(), "--set", set),
+                    2, key, (f, r) -> assertFalse(Files.exists(f.fresh(key)), "no folder for a refused run")));
+        }
+        for (String set : List.of("..=1", ".=1", "cpg..intervalMs=1", "cpg.intervalMs.=1", "=1", " =1", "cpg. .intervalMs=1")) {
+            c.add(new Case("simulate --set " + set, f -> List.of("simulate", "--out", f.fresh("k").toString(), "--set", set),
+                    2, set.startsWith("=") ? "--set" : "not a key", nothing));
+        }
+        c.add(new Case("a run needing more solver steps than a run may take", f -> List.of("simulate", "--out",
+                f.fresh("long").toString(), "--seconds", "86400", "--set", "numerics.stepMs=0.5", "--set",
+                "numerics.controlIntervalMs=10"), 2, "solver steps", nothing));
+        c.add(new Case("simulate --fps 0.01 records one frame", f -> List.of("simulate", "--out", f.fresh("fps").toString(),
+                "--fps", "0.01"), 2, "--fps", (f, r) -> assertFalse(Files.exists(f.fresh("fps")))));
+        c.add(new Case("simulate --seconds 1e308", f -> List.of("simulate", "--out", f.fresh("s").toString(), "--seconds",
+                "1e308"), 2, "--seconds", nothing));
+        // outputs that cannot be written
+        c.add(new Case("simulate --out a file", f -> List.of("simulate", "--out", f.file().toString(), "--seconds", "1"),
+                2, "a-file", (f, r) -> assertTrue(Files.isRegularFile(f.file()))));
+        c.add(new Case("simulate --out below a file", f -> List.of("simulate", "--out", f.file().resolve("x").toString(),
+                "--seconds", "1"), 2, "a-file", nothing));
+        c.add(new Case("simulate --out on a read-only file system", f -> List.of("simulate", "--out",
+                f.readOnly().resolve("run").toString(), "--seconds", "1"), 2, "ro", nothing));
+        for (String cmd : List.of("features", "skeletonize")) {
+            Function<Fixture, String> in = cmd.equals("features") ? f -> f.run().toString() : f -> f.body().toString();
+            c.add(new Case(cmd + " --out a file", f -> List.of(cmd, in.apply(f), "--out", f.file().toString()), 2, "a-file",
+                    (f, r) -> assertTrue(Files.isRegularFile(f.file()))));
+            c.add(new Case(cmd + " --out below a file", f -> List.of(cmd, in.apply(f), "--out",
+                    f.file().resolve("x").toString()), 2, "a-file", nothing));
+            c.add(new Case(cmd + " --out read-only", f -> List.of(cmd, in.apply(f), "--out",
+                    f.readOnly().resolve("x").toString()), 2, "ro", nothing));
+        }
+        c.add(new Case("compare --out a file", f -> List.of("compare", "--sim", f.run().toString(), "--video",
+                f.clip().toString(), "--out", f.file().toString()), 2, "a-file", nothing));
+        c.add(new Case("compare --out read-only", f -> List.of("compare", "--sim", f.run().toString(), "--video",
+                f.clip().toString(), "--out", f.readOnly().resolve("c").toString()), 2, "ro", nothing));
+        c.add(new Case("tag a body file on a read-only file system", f -> List.of("tag",
+                f.readOnly().resolve(f.body().getFileName()).toString(), "--auto"), 2, "ro", nothing));
+        c.add(new Case("tag --head NaN,NaN", f -> List.of("tag", f.body().toString(), "--head", "NaN,NaN"), 2, "--head",
+                nothing));
+        // incomplete results are not taken for complete ones
+        c.add(new Case("features of a diverged run", f -> List.of("features", f.diverged().toString(), "--out",
+                f.fresh("fd").toString()), 2, "did not complete", (f, r) -> assertFalse(Files.exists(f.fresh("fd")))));
+        c.add(new Case("compare with a diverged run", f -> List.of("compare", "--sim", f.diverged().toString(), "--video",
+                f.clip().toString(), "--out", f.fresh("cd").toString()), 2, "did not complete", nothing));
+        c.add(new Case("a run that never bends is not complete", f -> List.of("simulate", "--out",
+                f.fresh("still").toString(), "--seconds", "2", "--quiet", "--set", "muscles.fMaxNm=1e-16"), 1, "never bent",
+                (f, r) -> assertTrue(read(f.fresh("still").resolve("run.json")).contains("\"complete\" : false"))));
+        c.add(new Case("skeletonize --uniform 1000000", f -> List.of("skeletonize", f.body().toString(), "--uniform",
+                "1000000", "--out", f.fresh("u").toString()), 2, "--uniform", nothing));
+        c.add(new Case("fit --minutes -1", f -> List.of("fit", "--target", "data/targets/n2-forward-speed.json", "--minutes", "-1", "--out", f.fresh("fit").toString()), 2,
+                "--minutes", nothing));
+        if (Faults.canMount()) {
+            c.add(new Case("simulate onto a full disk", f -> List.of("simulate", "--out", f.full().resolve("run").toString(),
+                    "--seconds", "30", "--quiet"), 2, "space", (f, r) -> assertEquals(List.of(), list(f.full()),
+                    "a full disk leaves neither the folder nor its hidden staging folder")));
+        }
+        return c.stream();
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("cases")
+    void answersInOneLineAndLeavesNothingThatLooksComplete(Case c) {
+        Fixture f = new Fixture(dir);
+        CliRun r = assertTimeoutPreemptively(LIMIT, () -> CliRun.of(c.args().apply(f).toArray(String[]::new)));
+        assertEquals(c.exit(), r.exit(), () -> c + ": " + r.err());
+        assertFalse(r.err().contains("\tat ") || r.err().contains("internal error"), () -> c + " printed a trace: " + r.err());
+        List<String> lines = r.err().lines().filter(l -> l.startsWith("wormsim: ") && !l.contains("warning")).toList();
+        assertEquals(1, lines.size(), () -> c + ": one line, got " + r.err());
+        assertTrue(lines.get(0).contains(c.names()), () -> c + ": the line names " + c.names() + ": " + lines.get(0));
+        c.left().accept(f, r);
+    }
+
+    static String read(Path p) {
+        try {
+            return Files.readString(p);
+        } catch (IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+    }
+
+    static List<Path> list(Path p) {
+        try (Stream<Path> s = Files.list(p)) {
+            return s.toList();
+        } catch (IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+    }
+}
