@@ -31,6 +31,8 @@ public final class Bounds {
         if (v == Math.rint(v) && Math.abs(v) < 1e7) {
             return Long.toString((long) v);
         }
-        return String.format(Locale.ROOT, "%.4g", v).replaceAll("\\.?0+(e|$)", "$1");
+        String[] f = String.format(Locale.ROOT, "%.4g", v).split("e");
+        String mantissa = f[0].contains(".") ? f[0].replaceAll("\\.?0+$", "") : f[0];
+        return f.length == 1 ? mantissa : mantissa + "e" + Integer.parseInt(f[1].replace("+", ""));
     }
 }

@@ -17,25 +17,9 @@ final class Check {
         return v;
     }
 
-    static double nonNegative(String field, double v) {
-        finite(field, v);
-        if (v < 0) {
-            throw new ConfigException(field, "must be >= 0, got " + v);
-        }
-        return v;
-    }
-
     static double finite(String field, double v) {
         if (!Double.isFinite(v)) {
             throw new ConfigException(field, "must be a finite number, got " + v);
-        }
-        return v;
-    }
-
-    static double range(String field, double v, double lo, double hi) {
-        finite(field, v);
-        if (v < lo || v > hi) {
-            throw new ConfigException(field, "must be in [" + lo + ", " + hi + "], got " + v);
         }
         return v;
     }

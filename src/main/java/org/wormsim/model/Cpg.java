@@ -26,7 +26,7 @@ public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weigh
                 "a tick per 1 ms is faster than any muscle follows; one per 10 s is no locomotion");
         weights = Check.present("weights", weights);
         for (int i = 0; i < weights.size(); i++) {
-            Check.range("weights[" + i + "]", weights.get(i), 0, 1);
+            Check.range("weights[" + i + "]", weights.get(i), 0, 1, "a weight scales the CPG's drive of its joint");
         }
         Check.present("direction", direction);
         reversals = Check.present("reversals", reversals);

@@ -19,10 +19,10 @@ package org.wormsim.model;
 public record Proprioception(int headJoints, int headSensedJoints, double headThresholdRad, int receptiveJoints,
         double bodyThresholdRad, double muscleTimeConstantMs) {
     public Proprioception {
-        Check.positive("headJoints", headJoints);
-        Check.positive("headSensedJoints", headSensedJoints);
+        Check.range("headJoints", headJoints, 1, Body.MAX_SEGMENTS, "joints of a body, counted from the head");
+        Check.range("headSensedJoints", headSensedJoints, 1, Body.MAX_SEGMENTS, "joints of a body, counted from the head");
         Check.range("headThresholdRad", headThresholdRad, 1e-3, 2 * Math.PI, "a bend summed over the head, at most a full turn");
-        Check.positive("receptiveJoints", receptiveJoints);
+        Check.range("receptiveJoints", receptiveJoints, 1, Body.MAX_SEGMENTS, "joints of a body, counted from the head");
         Check.range("bodyThresholdRad", bodyThresholdRad, 1e-4, Math.PI, "a joint bends at most π");
         Check.range("muscleTimeConstantMs", muscleTimeConstantMs, 1, 10_000, "muscle responds in 1 ms to 10 s");
     }
