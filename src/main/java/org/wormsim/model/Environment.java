@@ -16,7 +16,7 @@ package org.wormsim.model;
 public record Environment(double gravityMPerS2, Medium medium, AgarLaw law, Friction friction, Film film,
         Fluid fluid) {
     public Environment {
-        Check.range("gravityMPerS2", gravityMPerS2, 0.1, 100, "Earth's 9.81 m/s² within a factor of 100");
+        Check.range("gravityMPerS2", gravityMPerS2, 0.01, 1000, "Earth's 9.81 m/s² within a factor of 1000");
         Check.present("medium", medium);
         Check.present("law", law);
         Check.present("friction", friction);
