@@ -24,6 +24,6 @@ public record Proprioception(int headJoints, int headSensedJoints, double headTh
         Check.range("headThresholdRad", headThresholdRad, 1e-3, 2 * Math.PI, "a bend summed over the head, at most a full turn");
         Check.range("receptiveJoints", receptiveJoints, 1, Body.MAX_SEGMENTS, "joints of a body, counted from the head");
         Check.range("bodyThresholdRad", bodyThresholdRad, 1e-4, Math.PI, "a joint bends at most π");
-        Check.range("muscleTimeConstantMs", muscleTimeConstantMs, 1, 10_000, "muscle responds in 1 ms to 10 s");
+        Check.range("muscleTimeConstantMs", muscleTimeConstantMs, 1e-3, 10_000, "from an instant (1 µs) to 10 s");
     }
 }

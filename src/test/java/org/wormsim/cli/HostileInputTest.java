@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import com.fasterxml.jackson.databind.JsonNode;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -20,6 +21,7 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.wormsim.Faults;
+import org.wormsim.base.Json;
 import org.wormsim.base.Box;
 import org.wormsim.features.SyntheticWorm;
 import org.wormsim.io.CentreLineFile;
@@ -92,6 +94,9 @@ class HostileInputTest {
         assertEquals(0, CliRun.of("simulate", "--out", f.run().toString(), "--seconds", "3", "--quiet").exit());
         assertEquals(1, CliRun.of("simulate", "--out", f.diverged().toString(), "--seconds", "2", "--quiet", "--set",
                 "muscles.cuticleStiffnessNmPerRad=1e-8").exit(), "a cuticle 1000 times an adult's diverges within 2 s");
+        JsonNode solver = Json.mapper().readTree(f.diverged().resolve("run.json").toFile()).path("solver");
+        assertTrue(solver.path("unconvergedSteps").asLong() <= solver.path("physicsSteps").asLong(),
+                "redone steps are counted per physics step, never more than were taken: " + solver);
         Files.writeString(f.file(), "not a folder\n");
         SyntheticWorm worm = new SyntheticWorm(300, 20, 0.6, 0.4);
         List<CentreLineFrame> frames = new ArrayList<>();
@@ -166,6 +171,9 @@ class HostileInputTest {
         c.add(new Case("a run that never bends is not complete", f -> List.of("simulate", "--out",
                 f.fresh("still").toString(), "--seconds", "2", "--quiet", "--set", "muscles.fMaxNm=1e-16"), 1, "never bent",
                 (f, r) -> assertTrue(read(f.fresh("still").resolve("run.json")).contains("\"complete\" : false"))));
+        c.add(new Case("features of a diverged run's skeleton file, named", f -> List.of("features",
+                f.diverged().resolve("worm.skeleton.csv").toString(), "--out", f.fresh("fdf").toString()), 0, "",
+                (f, r) -> assertTrue(Files.exists(f.fresh("fdf")))));
         c.add(new Case("skeletonize --uniform 1000000", f -> List.of("skeletonize", f.body().toString(), "--uniform",
                 "1000000", "--out", f.fresh("u").toString()), 2, "--uniform", nothing));
         c.add(new Case("fit --minutes -1", f -> List.of("fit", "--target", "data/targets/n2-forward-speed.json", "--minutes", "-1", "--out", f.fresh("fit").toString()), 2,
@@ -186,6 +194,11 @@ class HostileInputTest {
         assertEquals(c.exit(), r.exit(), () -> c + ": " + r.err());
         assertFalse(r.err().contains("\tat ") || r.err().contains("internal error"), () -> c + " printed a trace: " + r.err());
         List<String> lines = r.err().lines().filter(l -> l.startsWith("wormsim: ") && !l.contains("warning")).toList();
+        if (c.exit() == 0) {
+            assertEquals(List.of(), lines, () -> c + ": no error");
+            c.left().accept(f, r);
+            return;
+        }
         assertEquals(1, lines.size(), () -> c + ": one line, got " + r.err());
         assertTrue(lines.get(0).contains(c.names()), () -> c + ": the line names " + c.names() + ": " + lines.get(0));
         c.left().accept(f, r);

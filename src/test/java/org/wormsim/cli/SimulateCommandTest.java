@@ -87,7 +87,7 @@ class SimulateCommandTest {
     @Test
     void outThatIsAFileIsAUsageError() throws Exception {
         Path file = Files.writeString(dir.resolve("plain-file"), "x");
-        assertUsageError(CliRun.of("simulate", "--seconds", "0.1", "--out", file.toString()), "not a directory");
+        assertUsageError(CliRun.of("simulate", "--seconds", "0.1", "--out", file.toString()), "not a folder");
     }
 
     @Test
@@ -136,7 +136,7 @@ class SimulateCommandTest {
     @Test
     void numericalFailureStopsWithTimeAndPlaceAndKeepsEarlierFrames() throws Exception {
         Path out = dir.resolve("run");
-        CliRun r = CliRun.of("simulate", "--seconds", "4", "--fps", "10", "--set", "muscles.fMaxNm=1e-8",
+        CliRun r = CliRun.of("simulate", "--seconds", "4", "--fps", "10", "--set", "muscles.cuticleStiffnessNmPerRad=1e-8",
                 "--out", out.toString());
         assertEquals(1, r.exit(), r.err());
         assertTrue(r.err().matches("(?s).*simulation failed at t = [0-9.]+ s: segment S[0-9]+ moves at .*"), r.err());
