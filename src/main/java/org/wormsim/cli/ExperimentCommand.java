@@ -9,7 +9,6 @@ import org.wormsim.base.InputException;
 import org.wormsim.experiment.Experiment;
 import org.wormsim.experiment.ExperimentOutput;
 import org.wormsim.sim.MeasuredRun;
-import org.wormsim.sim.RunOutput;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -54,12 +53,11 @@ public final class ExperimentCommand implements Callable<Integer> {
         }
         MeasuredRun.Plan plan = new MeasuredRun.Plan(seconds, warmup, 25, 0);
         var cfg = model.withDefaultPreset(e.defaultPreset()).load();
-        RunOutput.prepare(out, force);
         PrintWriter err = spec.commandLine().getErr();
         Map<String, Double> f;
         try (ProgressBar bar = ProgressBar.onTerminal(err, e.name())) {
-            f = ExperimentOutput.run(e, cfg, plan, threads == null ? Runtime.getRuntime().availableProcessors() : threads,
-                    out, bar);
+            f = ExperimentOutput.runInto(e, cfg, plan, threads == null ? Runtime.getRuntime().availableProcessors() : threads,
+                    out, force, bar);
         }
         PrintWriter o = spec.commandLine().getOut();
         o.println("wormsim experiment " + e.name() + " -> " + out);

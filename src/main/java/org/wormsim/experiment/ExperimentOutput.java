@@ -9,6 +9,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
 import org.wormsim.base.AtomicFile;
+import org.wormsim.base.OutputFolder;
 import org.wormsim.base.Json;
 import org.wormsim.base.Version;
 import org.wormsim.io.Decimal;
@@ -26,6 +27,19 @@ public final class ExperimentOutput {
     }
 
     /** Runs {@code e} from {@code base} and writes {@code dir}; returns the findings. */
+    /**
+     * As {@link #run}, into the folder {@code out} written as a transaction ({@link OutputFolder}; {@code force}:
+     * replacing the folder there).
+     */
+    public static Map<String, Double> runInto(Experiment e, WormConfig base, MeasuredRun.Plan plan, int threads, Path out,
+            boolean force, ProgressListener progress) throws IOException {
+        try (OutputFolder folder = OutputFolder.begin("--out", out, force)) {
+            Map<String, Double> findings = run(e, base, plan, threads, folder.dir(), progress);
+            folder.commit();
+            return findings;
+        }
+    }
+
     public static Map<String, Double> run(Experiment e, WormConfig base, MeasuredRun.Plan plan, int threads, Path dir,
             ProgressListener progress) throws IOException {
         List<Outcome> out = new Runner(plan, threads).run(e.variants(base), e::plan, progress);

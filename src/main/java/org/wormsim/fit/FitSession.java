@@ -15,6 +15,7 @@ import org.wormsim.base.AtomicFile;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Interruption;
 import org.wormsim.base.Json;
+import org.wormsim.base.OutputLock;
 import org.wormsim.sim.RunOutput;
 
 /**
@@ -22,9 +23,10 @@ import org.wormsim.sim.RunOutput;
  * from the start (the targets and what each offers, the free parameters, the weights, the model)
  * and the result at the end; {@link FitRun} searches, writing {@code evaluations.csv} and
  * {@code fitted.json} as it goes; {@code report/} gets the plots. A resumed fit must have the
- * settings its log was made with, but for the budget. An interruption (Ctrl-C, a job's end)
- * stops the search after the generation under way and writes {@code fit.json} before the JVM
- * exits; {@code --resume} then continues.
+ * settings its log was made with, but for the budget. An interruption (Ctrl-C, a job's end;
+ * {@link Interruption}) stops the search after the generation under way and writes
+ * {@code fit.json}, and the command ends (exit 1); {@code --resume} then continues. A lock
+ * ({@link OutputLock}) keeps a second fit out of the folder.
  */
 public final class FitSession {
     /** What became of the fit: the summary to print, and whether an interruption cut it short. */
@@ -35,6 +37,8 @@ public final class FitSession {
     private final FitRun.Settings settings;
     private final Path out;
     private final ObjectNode settingsJson;
+    /** Held from {@link #prepare} to the end of {@link #run}: one writer per fit folder. */
+    private OutputLock lock;
 
     /**
      * @param evaluator the targets, the free parameters, the objective and the run length
@@ -68,6 +72,16 @@ public final class FitSession {
      * ({@code force}: replacing what it holds) and writes the settings into {@code fit.json}.
      */
     public void prepare(boolean resume, boolean force) throws IOException {
+        lock = OutputLock.acquire("--out", out);
+        try {
+            check(resume, force);
+        } catch (IOException | RuntimeException e) {
+            lock.close();
+            throw e;
+        }
+    }
+
+    private void check(boolean resume, boolean force) throws IOException {
         Path fitJson = out.resolve("fit.json");
         if (!resume) {
             RunOutput.prepare(out, force);
@@ -123,6 +137,9 @@ public final class FitSession {
             return new Outcome(report.summaryText(out, wallS), false);
         } finally {
             finished.countDown();
+            if (lock != null) {
+                lock.close();
+            }
         }
     }
 

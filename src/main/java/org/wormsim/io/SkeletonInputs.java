@@ -93,10 +93,7 @@ public final class SkeletonInputs {
         } catch (IOException e) {
             throw new InputException(run + ": not a readable run record (" + IoProblem.reason(e) + ")");
         }
-        if (n == null || !n.path("complete").isBoolean()) {
-            throw new InputException(run + ": not a run record (no \"complete\": true or false)");
-        }
-        if (!n.path("complete").asBoolean()) {
+        if (n != null && n.path("complete").isBoolean() && !n.path("complete").asBoolean()) {
             throw new InputException(dir + ": the run did not complete (" + n.path("failure").asText("no reason recorded")
                     + "); name its skeleton file to measure its " + n.path("framesRecorded").asInt() + " frames anyway");
         }

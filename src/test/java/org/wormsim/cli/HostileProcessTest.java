@@ -105,7 +105,7 @@ class HostileProcessTest {
     }
 
     @Test
-    void aFitStoppedWithCtrlCWritesItsStateAndExitsOne() throws Exception {
+    void aFitStoppedWithCtrlCWritesItsStateAndExitsOneAndNoSecondFitWritesBesideIt() throws Exception {
         Path out = dir.resolve("fit");
         Path log = dir.resolve("fit.log");
         try (Faults faults = new Faults()) {
@@ -113,6 +113,10 @@ class HostileProcessTest {
                     out.toString(), "--no-default-free", "--free", "cpg.intervalMs=80:200", "--seconds", "6", "--warmup", "2",
                     "--evaluations", "400", "--threads", "1");
             await(() -> lines(out.resolve("evaluations.csv")) > 3, "a few evaluations");
+            CliRun second = CliRun.of("fit", "--target", "data/targets/n2-forward-speed.json", "--out", out.toString(),
+                    "--no-default-free", "--free", "cpg.intervalMs=80:200", "--seconds", "6", "--warmup", "2", "--resume");
+            assertEquals(2, second.exit(), second.err());
+            assertTrue(second.err().contains("being written by process " + p.pid()), second.err());
             Faults.signal(p, "INT");
             assertTrue(p.waitFor(120, TimeUnit.SECONDS), "the fit stops after the generation under way");
             assertEquals(1, p.exitValue(), Files.readString(log));
