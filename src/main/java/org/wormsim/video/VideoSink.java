@@ -11,12 +11,14 @@ import org.bytedeco.ffmpeg.global.avutil;
 import org.bytedeco.javacv.FFmpegFrameRecorder;
 import org.bytedeco.javacv.Frame;
 import org.wormsim.base.InputException;
+import org.wormsim.base.IoProblem;
 
 /**
  * Writes 8-bit grey frames to a video file through FFmpeg, the codec chosen by the file's
  * extension: {@code .mp4} H.264 (libopenh264, the only H.264 encoder in this FFmpeg build),
  * {@code .avi} MJPEG, {@code .mkv} FFV1 (lossless). The file is written under a temporary name
  * and moved into place on {@link #close()}, so a crash never leaves a clip that looks complete.
+ * Muxer and encoder run bit-exact: the same frames give the same bytes in every container.
  */
 public final class VideoSink implements AutoCloseable {
     private final Path target;
@@ -38,16 +40,23 @@ public final class VideoSink implements AutoCloseable {
         this.width = width;
         this.height = height;
         String ext = extension(target);
-        Path dir = target.toAbsolutePath().getParent();
-        Files.createDirectories(dir);
-        this.temp = dir.resolve("." + target.getFileName() + ".part." + ext);
+        if (!ext.equals("mp4") && !ext.equals("avi") && !ext.equals("mkv")) {
+            throw new IOException(target + ": unsupported video extension '." + ext + "' (use .mp4, .avi or .mkv)");
+        }
+        if (!ext.equals("mkv")) {
+            requireEven(width, height, ext);
+        }
+        this.temp = writableTemp(target, ext);
         // FFmpeg's own console chatter (stream dumps, encoder notes); failures still surface as exceptions
         avutil.av_log_set_level(avutil.AV_LOG_ERROR);
         recorder = new FFmpegFrameRecorder(temp.toFile(), width, height, 0);
         recorder.setFrameRate(fps);
+        // bit-exact muxing and encoding: no random Matroska segment UID, no creation date, no
+        // library version strings, so the same frames give the same bytes
+        recorder.setOption("fflags", "+bitexact");
+        recorder.setVideoOption("flags", "+bitexact");
         switch (ext) {
             case "mp4" -> {
-                requireEven(width, height, ext);
                 recorder.setFormat("mp4");
                 recorder.setVideoCodec(avcodec.AV_CODEC_ID_H264);
                 recorder.setPixelFormat(avutil.AV_PIX_FMT_YUV420P);
@@ -55,7 +64,6 @@ public final class VideoSink implements AutoCloseable {
                 recorder.setGopSize((int) Math.max(1, Math.round(fps * 2)));
             }
             case "avi" -> {
-                requireEven(width, height, ext);
                 recorder.setFormat("avi");
                 recorder.setVideoCodec(avcodec.AV_CODEC_ID_MJPEG);
                 recorder.setPixelFormat(avutil.AV_PIX_FMT_YUVJ420P);
@@ -66,15 +74,36 @@ public final class VideoSink implements AutoCloseable {
                 recorder.setVideoCodec(avcodec.AV_CODEC_ID_FFV1);
                 recorder.setPixelFormat(avutil.AV_PIX_FMT_GRAY8);
             }
-            default -> throw new IOException(target + ": unsupported video extension '." + ext
-                    + "' (use .mp4, .avi or .mkv)");
+            default -> throw new IllegalStateException("extension checked above: " + ext);
         }
         frame = new Frame(width, height, Frame.DEPTH_UBYTE, 1);
         try {
             recorder.start();
         } catch (FFmpegFrameRecorder.Exception e) {
             release();
+            Files.deleteIfExists(temp);
             throw new IOException(target + ": cannot start the video encoder: " + e.getMessage(), e);
+        }
+    }
+
+    /**
+     * The hidden temporary file beside {@code target}, created empty to prove the folder can be
+     * written before any encoding starts.
+     *
+     * @throws InputException naming the file when it is a folder, or its folder cannot be made or written
+     */
+    private static Path writableTemp(Path target, String ext) {
+        if (Files.isDirectory(target)) {
+            throw new InputException(target + ": is a folder, not a video file");
+        }
+        Path dir = target.toAbsolutePath().getParent();
+        Path temp = dir.resolve("." + target.getFileName() + ".part." + ext);
+        try {
+            Files.createDirectories(dir);
+            Files.newOutputStream(temp).close();
+            return temp;
+        } catch (IOException e) {
+            throw new InputException(target + ": cannot write the video there: " + IoProblem.reason(e));
         }
     }
 

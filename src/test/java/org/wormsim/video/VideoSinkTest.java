@@ -60,4 +60,39 @@ class VideoSinkTest {
         IOException e = assertThrows(IOException.class, () -> new VideoSink(dir.resolve("c.gif"), 64, 48, 5));
         assertTrue(e.getMessage().contains(".gif"), e.getMessage());
     }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"clip.mp4", "clip.avi", "clip.mkv"})
+    void sameFramesGiveTheSameBytes(String name, @TempDir Path dir) throws Exception {
+        byte[][] clips = new byte[2][];
+        for (int run = 0; run < 2; run++) {
+            Path out = dir.resolve(run + name);
+            try (VideoSink v = new VideoSink(out, 96, 64, 5)) {
+                for (int k = 0; k < 8; k++) {
+                    v.write(frame(96, 64, k));
+                }
+            }
+            clips[run] = Files.readAllBytes(out);
+            if (run == 0) {
+                Thread.sleep(1100); // a creation time in seconds would differ
+            }
+        }
+        assertTrue(java.util.Arrays.equals(clips[0], clips[1]), name + " differs between two runs");
+    }
+
+    @Test
+    void aTargetUnderAFileIsOneLineNamingIt(@TempDir Path dir) throws Exception {
+        Path file = Files.writeString(dir.resolve("plain.txt"), "x");
+        org.wormsim.base.InputException e = assertThrows(org.wormsim.base.InputException.class,
+                () -> new VideoSink(file.resolve("c.mkv"), 64, 48, 5));
+        assertTrue(e.getMessage().startsWith(file.resolve("c.mkv") + ": cannot write the video there"), e.getMessage());
+    }
+
+    @Test
+    void aTargetThatIsAFolderIsRefusedBeforeEncoding(@TempDir Path dir) throws Exception {
+        Path folder = Files.createDirectory(dir.resolve("c.mkv"));
+        org.wormsim.base.InputException e = assertThrows(org.wormsim.base.InputException.class,
+                () -> new VideoSink(folder, 64, 48, 5));
+        assertTrue(e.getMessage().contains("is a folder"), e.getMessage());
+    }
 }
