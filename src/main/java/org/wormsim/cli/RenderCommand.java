@@ -66,15 +66,13 @@ public final class RenderCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        if (!(seconds > 0) || !(fps > 0) || !(umPerPx > 0)) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--seconds, --fps and --um-per-px must be > 0");
-        }
         VideoSink.checkSupported(out, size.width(), size.height());
         if (drift && follow) {
             throw new CommandLine.ParameterException(spec.commandLine(), "choose either --drift or --follow");
         }
         Appearance appearance = look.appearance();
         WormConfig cfg = model.load();
+        ClipWriter.checkOptions(seconds, fps, umPerPx, cfg.numerics());
         Camera camera = follow ? Camera.FOLLOW : drift ? Camera.DRIFT : Camera.FIXED;
         var settings = new MicroscopeClip.Settings(seconds, fps, size.width(), size.height(), umPerPx, camera, seed, appearance);
         MicroscopeClip.Result r;

@@ -1,11 +1,17 @@
 package org.wormsim.microscope;
 
 import java.io.IOException;
+import java.math.BigDecimal;
 import java.nio.file.Path;
+import java.util.Locale;
 import org.wormsim.base.GrayImage;
+import org.wormsim.base.InputException;
 import org.wormsim.control.Controller;
+import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;
 import org.wormsim.sim.Engines;
+import org.wormsim.sim.FrameSampler;
+import org.wormsim.sim.HeadlessRun;
 import org.wormsim.sim.ProgressListener;
 import org.wormsim.sim.Simulation;
 import org.wormsim.video.VideoSink;
@@ -17,7 +23,46 @@ import org.wormsim.video.VideoSink;
  * rendering fails is deleted, not left half-written.
  */
 public final class ClipWriter {
+    /**
+     * Most frames a clip may have. Every frame's body state and ground truth (about 4 KB) stay in
+     * memory until the clip is written, 400 MB at this count; and as many 1024×768 PNGs fill tens of GB.
+     */
+    public static final int MAX_FRAMES = 100_000;
+
+    /** Longest clip, simulated seconds: the longest headless run. */
+    public static final double MAX_SECONDS = HeadlessRun.MAX_SECONDS;
+
     private ClipWriter() {
+    }
+
+    /**
+     * Checks the clip options before anything is simulated: {@code seconds} in (0, {@link #MAX_SECONDS}],
+     * {@code fps} in (0, one frame per physics step of {@code numerics}], at most {@link #MAX_FRAMES}
+     * frames in all, and a finite pixel size &gt; 0.
+     *
+     * @throws InputException naming the option, its range and why
+     */
+    public static void checkOptions(double seconds, double fps, double umPerPx, Numerics numerics) {
+        if (!(seconds > 0) || seconds > MAX_SECONDS) {
+            throw new InputException("--seconds: must be > 0 and <= " + num(MAX_SECONDS) + " (one day), got " + seconds);
+        }
+        double maxFps = 1.0 / numerics.stepS();
+        if (!(fps > 0) || fps > maxFps) {
+            throw new InputException("--fps: must be > 0 and <= " + num(maxFps) + " (one frame per physics step of "
+                    + num(numerics.stepMs()) + " ms), got " + fps);
+        }
+        if (!(umPerPx > 0) || !Double.isFinite(umPerPx)) {
+            throw new InputException("--um-per-px: must be a finite number > 0, got " + umPerPx);
+        }
+        if (seconds * fps >= MAX_FRAMES) {
+            throw new InputException("--seconds " + num(seconds) + " at --fps " + num(fps) + ": would make "
+                    + FrameSampler.frameCount(seconds, fps) + " frames, more than the " + MAX_FRAMES
+                    + " a clip may have (they are held in memory); render a shorter clip or a lower --fps");
+        }
+    }
+
+    private static String num(double v) {
+        return new BigDecimal(String.format(Locale.ROOT, "%.6g", v)).stripTrailingZeros().toPlainString();
     }
 
     /**
@@ -27,6 +72,7 @@ public final class ClipWriter {
     public static MicroscopeClip.Result write(WormConfig config, MicroscopeClip.Settings settings, Path video,
             Path framesDir, TopDownRenderer.Factory renderers, ProgressListener simulating, ProgressListener rendering)
             throws IOException {
+        checkOptions(settings.seconds(), settings.fps(), settings.umPerPx(), config.numerics());
         try (Simulation sim = new Simulation(Engines.create(config), Controller.of(config, 0), config.numerics())) {
             VideoSink sink = new VideoSink(video, settings.width(), settings.height(), settings.fps());
             try {

@@ -63,6 +63,41 @@ class RenderCommandTest {
         assertTrue(r.out().contains("6 frames 320x240"), r.out());
     }
 
+    @Test
+    void frameRateAboveThePhysicsStepRateIsOneLineNamingTheRange(@TempDir Path dir) {
+        CliRun r = CliRun.of("render", "--seconds", "1", "--fps", "1e9", "--out", dir.resolve("c.mkv").toString());
+        assertEquals(2, r.exit(), r.err());
+        assertEquals(1, r.errLines(), r.err());
+        assertTrue(r.err().startsWith("wormsim: --fps: must be > 0 and <= 400 (one frame per physics step of 2.5 ms)"),
+                r.err());
+    }
+
+    @Test
+    void hugeDurationIsOneLineNamingTheRange(@TempDir Path dir) {
+        CliRun r = CliRun.of("render", "--seconds", "1e308", "--out", dir.resolve("c.mkv").toString());
+        assertEquals(2, r.exit(), r.err());
+        assertEquals(1, r.errLines(), r.err());
+        assertTrue(r.err().startsWith("wormsim: --seconds: must be > 0 and <= 86400"), r.err());
+    }
+
+    @Test
+    void moreFramesThanAClipMayHaveIsOneLine(@TempDir Path dir) {
+        CliRun r = CliRun.of("render", "--seconds", "3000", "--fps", "100", "--out", dir.resolve("c.mkv").toString());
+        assertEquals(2, r.exit(), r.err());
+        assertEquals(1, r.errLines(), r.err());
+        assertTrue(r.err().contains("would make 300001 frames, more than the 100000"), r.err());
+        assertEquals(0, dir.toFile().list().length, "nothing written");
+    }
+
+    @Test
+    void videoUnderAFileIsOneLine(@TempDir Path dir) throws Exception {
+        Path file = Files.writeString(dir.resolve("plain"), "x");
+        CliRun r = CliRun.of("render", "--seconds", "0.2", "--size", "64x48", "--out", file.resolve("c.mkv").toString());
+        assertEquals(2, r.exit(), r.err());
+        assertEquals(1, r.errLines(), r.err());
+        assertTrue(r.err().startsWith("wormsim: " + file.resolve("c.mkv") + ": cannot write the video there"), r.err());
+    }
+
     /** Whether this machine has offscreen OpenGL (Mesa's OSMesa or a GPU). */
     static boolean glAvailable() {
         try {
