@@ -18,9 +18,10 @@ import org.wormsim.video.VideoSink;
 
 /**
  * A simulated worm filmed through the synthetic microscope into a video file ({@link VideoSink}:
- * its container and codec from the file's extension), and on request every frame as a PNG too,
- * with the ground-truth skeleton and WCON beside the video ({@link MicroscopeClip}). A video whose
- * rendering fails is deleted, not left half-written.
+ * its container and codec from the file's extension), and on request every frame as a PNG too
+ * ({@link PngFrames}, a folder written as a transaction), with the ground-truth skeleton and WCON
+ * beside the video ({@link MicroscopeClip}). A video or frames folder whose rendering fails is
+ * deleted, not left half-written.
  */
 public final class ClipWriter {
     /**
@@ -68,24 +69,30 @@ public final class ClipWriter {
     /**
      * Renders {@code config}'s worm as {@code settings} say into {@code video} (and PNGs into
      * {@code framesDir} unless it is null), drawing through the renderers {@code renderers} opens.
+     * Both outputs are opened, and so checked to be writable, before the simulation starts.
      */
     public static MicroscopeClip.Result write(WormConfig config, MicroscopeClip.Settings settings, Path video,
             Path framesDir, TopDownRenderer.Factory renderers, ProgressListener simulating, ProgressListener rendering)
             throws IOException {
         checkOptions(settings.seconds(), settings.fps(), settings.umPerPx(), config.numerics());
+        PngFrames pngs = framesDir == null ? null : PngFrames.begin(framesDir, settings.fps());
+        VideoSink sink = null;
         try (Simulation sim = new Simulation(Engines.create(config), Controller.of(config, 0), config.numerics())) {
-            VideoSink sink = new VideoSink(video, settings.width(), settings.height(), settings.fps());
-            try {
-                return MicroscopeClip.render(sim, config.body(), settings, video, frames(sink, framesDir), renderers,
-                        simulating, rendering);
-            } catch (RuntimeException | IOException | Error e) {
+            sink = new VideoSink(video, settings.width(), settings.height(), settings.fps());
+            return MicroscopeClip.render(sim, config.body(), settings, video, frames(sink, pngs), renderers,
+                    simulating, rendering);
+        } catch (RuntimeException | IOException | Error e) {
+            if (sink != null) {
                 sink.abort();
-                throw e;
             }
+            if (pngs != null) {
+                pngs.abort();
+            }
+            throw e;
         }
     }
 
-    private static FrameSink frames(VideoSink video, Path framesDir) throws IOException {
+    private static FrameSink frames(VideoSink video, PngFrames pngs) {
         FrameSink v = new FrameSink() {
             @Override
             public void write(int index, GrayImage frame) throws IOException {
@@ -97,6 +104,6 @@ public final class ClipWriter {
                 video.close();
             }
         };
-        return framesDir == null ? v : FrameSink.both(v, new PngFrames(framesDir));
+        return pngs == null ? v : FrameSink.both(v, pngs);
     }
 }

@@ -1,6 +1,7 @@
 package org.wormsim.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
@@ -96,6 +97,47 @@ class RenderCommandTest {
         assertEquals(2, r.exit(), r.err());
         assertEquals(1, r.errLines(), r.err());
         assertTrue(r.err().startsWith("wormsim: " + file.resolve("c.mkv") + ": cannot write the video there"), r.err());
+    }
+
+    @Test
+    void framesDirThatIsAFileOrUnderAFileIsOneLine(@TempDir Path dir) throws Exception {
+        Path file = Files.writeString(dir.resolve("plain"), "x");
+        for (Path frames : new Path[] {file, file.resolve("frames")}) {
+            CliRun r = CliRun.of("render", "--seconds", "0.2", "--size", "64x48", "--out", dir.resolve("c.mkv").toString(),
+                    "--frames-dir", frames.toString());
+            assertEquals(2, r.exit(), r.err());
+            assertEquals(1, r.errLines(), r.err());
+            assertTrue(r.err().startsWith("wormsim: --frames-dir " + frames + ": "), r.err());
+        }
+        assertFalse(Files.exists(dir.resolve("c.mkv")));
+    }
+
+    @Test
+    void reRenderReplacesTheFramesFolderWholeAndMatroskaBytesRepeat(@TempDir Path dir) throws Exception {
+        org.wormsim.TestEnvironment.require(glAvailable(), "no OpenGL for offscreen rendering (apt-get install libosmesa6)");
+        Path frames = dir.resolve("frames");
+        byte[][] clips = new byte[2][];
+        for (int run = 0; run < 2; run++) {
+            Path clip = dir.resolve(run + ".mkv");
+            CliRun r = CliRun.of("render", "--seconds", run == 0 ? "1" : "0.4", "--fps", "5", "--size", "96x64",
+                    "--um-per-px", "16", "--out", clip.toString(), "--frames-dir", frames.toString());
+            assertEquals(0, r.exit(), r.err());
+            if (run == 0) {
+                assertEquals(7, Files.list(frames).count(), "6 PNGs and the marker");
+                Thread.sleep(1100);
+            }
+        }
+        try (var files = Files.list(frames)) {
+            assertEquals(java.util.List.of("frame_00000.png", "frame_00001.png", "frame_00002.png", "frames.json"),
+                    files.map(p -> p.getFileName().toString()).sorted().toList());
+        }
+        for (int run = 0; run < 2; run++) {
+            CliRun r = CliRun.of("render", "--seconds", "0.4", "--fps", "5", "--size", "96x64", "--um-per-px", "16",
+                    "--out", dir.resolve("same" + run + ".mkv").toString());
+            assertEquals(0, r.exit(), r.err());
+            clips[run] = Files.readAllBytes(dir.resolve("same" + run + ".mkv"));
+        }
+        assertTrue(java.util.Arrays.equals(clips[0], clips[1]), "two renders of the same clip differ");
     }
 
     /** Whether this machine has offscreen OpenGL (Mesa's OSMesa or a GPU). */
