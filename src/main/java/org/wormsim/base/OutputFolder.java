@@ -6,6 +6,7 @@ import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.util.regex.Pattern;
 import java.util.stream.Stream;
 
 /**
@@ -16,6 +17,8 @@ import java.util.stream.Stream;
  * killed writer left behind is removed by the next one.
  */
 public final class OutputFolder implements AutoCloseable {
+    /** Names of the hidden folders a writer stages in, or sets aside while swapping. */
+    private static final Pattern HIDDEN = Pattern.compile("^\\..+\\.(partial|old)-\\d+$");
     private final String option;
     private final Path target;
     private final Path staging;
@@ -55,6 +58,15 @@ public final class OutputFolder implements AutoCloseable {
             lock.close();
             throw e;
         }
+    }
+
+    /**
+     * Whether {@code dir} is named as a folder a writer is still filling (or died filling), or one
+     * set aside while swapping: not a finished output.
+     */
+    public static boolean isUnfinished(Path dir) {
+        Path name = dir.toAbsolutePath().normalize().getFileName();
+        return name != null && HIDDEN.matcher(name.toString()).matches();
     }
 
     /** The hidden folder to write into until {@link #commit()}. */

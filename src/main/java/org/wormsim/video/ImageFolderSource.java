@@ -6,18 +6,25 @@ import java.nio.file.Path;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Locale;
+import java.util.Optional;
 import java.util.stream.Stream;
 import org.bytedeco.opencv.global.opencv_imgcodecs;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.wormsim.base.Box;
+import org.wormsim.base.FramesManifest;
 import org.wormsim.base.GrayImage;
 import org.wormsim.base.InputException;
+import org.wormsim.base.OutputFolder;
 
 /**
  * Frames from a folder of PNG, JPEG or TIFF images in natural order ({@code 2.png} before
  * {@code 10.png}), read as 8-bit gray by OpenCV's {@code imread}. Images may differ in size; the
  * ROI is clipped to each image (without an ROI each image is used whole) and a frame whose image
- * cannot be read is reported as such.
+ * cannot be read is reported as such. Each image's size is checked against {@link FrameLimits} from
+ * its header before it is decoded. A frames folder of {@code wormsim render} holds a
+ * {@link FramesManifest}: a folder whose image count differs from it is refused, as is one named
+ * as a folder still being written ({@link OutputFolder#isUnfinished}); its frame rate is the
+ * folder's own when none is given.
  */
 final class ImageFolderSource implements FrameSource {
     private final Path folder;
@@ -25,6 +32,8 @@ final class ImageFolderSource implements FrameSource {
     private final Box roi;
     private final boolean fullFrame;
     private final double fps;
+    /** The frame rate the folder's {@link FramesManifest} records, or NaN. */
+    private final double markerFps;
     private final int to;
     private final int width;
     private final int height;
@@ -32,6 +41,10 @@ final class ImageFolderSource implements FrameSource {
 
     ImageFolderSource(Path folder, Box roi, double fps, int from, int to) {
         this.folder = folder;
+        if (OutputFolder.isUnfinished(folder)) {
+            throw new InputException(folder + ": an unfinished output folder (still being written, or its writer"
+                    + " was killed); analyze the finished folder");
+        }
         try (Stream<Path> s = Files.list(folder)) {
             files = s.filter(p -> Files.isRegularFile(p) && isImage(p)).sorted(Comparator.comparing(
                     p -> p.getFileName().toString(), ImageFolderSource::naturalCompare)).toList();
@@ -41,21 +54,30 @@ final class ImageFolderSource implements FrameSource {
         if (files.isEmpty()) {
             throw new InputException(folder + ": folder holds no PNG, JPEG or TIFF images" + videoHint(folder));
         }
-        if (!(fps > 0) || !Double.isFinite(fps)) {
+        Optional<FramesManifest> marker = FramesManifest.in(folder);
+        if (marker.isPresent() && marker.get().frames() != files.size()) {
+            throw new InputException(folder.resolve(FramesManifest.FILE) + ": says " + marker.get().frames()
+                    + " frames, the folder holds " + files.size() + " images (an incomplete or changed frames folder)");
+        }
+        this.markerFps = marker.map(FramesManifest::fps).orElse(Double.NaN);
+        double rate = Double.isNaN(fps) ? markerFps : fps;
+        if (!(rate > 0) || !Double.isFinite(rate)) {
             throw new InputException(folder + ": an image folder has no frame rate; pass --fps");
         }
         if (from >= files.size()) {
             throw new InputException(folder + ": no frames at or after frame " + from + " (" + files.size() + " images)");
         }
+        FrameLimits.checkImage(files.get(from));
         GrayImage first = read(files.get(from));
         if (first == null) {
             throw new InputException(files.get(from) + ": not an image OpenCV can read");
         }
         width = first.width();
         height = first.height();
+        FrameLimits.check(files.get(from).toString(), width, height);
         this.roi = FrameSource.checkRoi(folder, roi, width, height);
         this.fullFrame = roi == null;
-        this.fps = fps;
+        this.fps = rate;
         this.to = to < 0 ? files.size() - 1 : Math.min(to, files.size() - 1);
         this.nextIndex = from;
     }
@@ -111,7 +133,12 @@ final class ImageFolderSource implements FrameSource {
     }
 
     private static GrayImage read(Path file) {
-        Mat m = opencv_imgcodecs.imread(file.toString(), opencv_imgcodecs.IMREAD_GRAYSCALE);
+        Mat m;
+        try {
+            m = opencv_imgcodecs.imread(file.toString(), opencv_imgcodecs.IMREAD_GRAYSCALE);
+        } catch (RuntimeException e) {
+            return null; // OpenCV refuses the file (a size beyond its own limits, a damaged header)
+        }
         try {
             if (m == null || m.empty()) {
                 return null;
@@ -141,7 +168,7 @@ final class ImageFolderSource implements FrameSource {
 
     @Override
     public double nativeFps() {
-        return Double.NaN;
+        return markerFps;
     }
 
     @Override
@@ -156,6 +183,7 @@ final class ImageFolderSource implements FrameSource {
         }
         int index = nextIndex++;
         double t = index / fps;
+        FrameLimits.checkImage(files.get(index));
         GrayImage img = read(files.get(index));
         if (img == null) {
             return new SourceFrame(index, t, null, 0, 0, files.get(index).getFileName() + ": unreadable image");

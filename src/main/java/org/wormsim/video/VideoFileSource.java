@@ -62,6 +62,7 @@ final class VideoFileSource implements FrameSource {
             throw new InputException(input + ": holds no video stream");
         }
         try {
+            FrameLimits.check(input.toString(), grabber.getImageWidth(), grabber.getImageHeight());
             this.roi = FrameSource.checkRoi(input, roi, grabber.getImageWidth(), grabber.getImageHeight());
         } catch (InputException e) {
             closeQuietly();
@@ -194,6 +195,10 @@ final class VideoFileSource implements FrameSource {
                 return null;
             }
             consecutiveErrors = 0;
+            if (f.imageWidth != width() || f.imageHeight != height()) {
+                throw new InputException(input + ": frame " + index + " is " + f.imageWidth + "x" + f.imageHeight
+                        + " px, the stream's frames are " + width() + "x" + height());
+            }
             if (index < from) {
                 continue;
             }
