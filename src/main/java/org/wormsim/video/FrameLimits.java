@@ -16,11 +16,14 @@ import org.wormsim.base.InputException;
  * so an image that declares a huge size is refused before anything is allocated for it.
  */
 final class FrameLimits {
-    /** Smallest side, px: the smallest frame {@code render} makes; a worm of the shortest length the analyzer accepts, with background around it, needs about this much. */
+    /**
+     * Smallest side, px: the smallest frame {@code render} makes, and the smallest at which every
+     * step of the pipeline runs (phase correlation needs a window wider than one pixel).
+     */
     static final int MIN_SIDE = 16;
     /** Largest side, px. */
     static final int MAX_SIDE = 16_384;
-    /** Most pixels in a frame (2^26, e.g. 8192 × 8192): with the analyzer's per-pixel working arrays, several hundred MB. */
+    /** Most pixels in a frame (2^26, e.g. 8192 × 8192): the local threshold's float working images take about 1 GB. */
     static final int MAX_PIXELS = 1 << 26;
 
     private FrameLimits() {

@@ -39,7 +39,8 @@ class KilledRenderTest {
 
     @Test
     void killedRenderLeavesNoFramesFolderAndTheNextRenderCleansUp(@TempDir Path dir) throws Exception {
-        TestEnvironment.require(RenderCommandTest.glAvailable(), "no OpenGL for offscreen rendering (apt-get install libosmesa6)");
+        TestEnvironment.require(RenderCommandTest.glAvailable(),
+                "no OpenGL for offscreen rendering (apt-get install libosmesa6)");
         Path frames = dir.resolve("frames");
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
         Process p = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), Main.class.getName(),
@@ -57,7 +58,8 @@ class KilledRenderTest {
             p.destroyForcibly();
             p.waitFor(30, TimeUnit.SECONDS);
         }
-        assertTrue(seen >= 20, "the render was killed after writing " + seen + " frames: " + Files.readString(dir.resolve("child.log")));
+        assertTrue(seen >= 20, "the render was killed after writing " + seen + " frames: "
+                + Files.readString(dir.resolve("child.log")));
         assertFalse(Files.exists(frames), "a killed render left " + frames + ": " + listing(dir));
         assertFalse(Files.exists(dir.resolve("clip.mkv")), "a killed render left a clip: " + listing(dir));
         Path left = staging(dir).orElseThrow();
