@@ -12,6 +12,7 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.Semaphore;
+import java.util.concurrent.TimeUnit;
 import org.wormsim.base.GrayImage;
 import org.wormsim.base.Version;
 import org.wormsim.io.SkeletonFile;
@@ -155,6 +156,7 @@ public final class MicroscopeClip {
             }
         } finally {
             encoder.shutdownNow();
+            awaitEncoder(encoder);
         }
         sink.close();
         double fps = n / ((System.nanoTime() - start) / 1e9);
@@ -204,6 +206,18 @@ public final class MicroscopeClip {
 
     private static String fmt(double v) {
         return String.format(Locale.ROOT, "%.6g", v);
+    }
+
+    /**
+     * Waits until the encoder thread has finished the frame it is writing (frames still queued are
+     * dropped), so that a caller cleaning up after a failure never frees the sink under it.
+     */
+    private static void awaitEncoder(ExecutorService encoder) {
+        try {
+            encoder.awaitTermination(1, TimeUnit.MINUTES); // one frame takes milliseconds
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
     }
 
     private static void failFast(List<Future<?>> pending) throws IOException {
