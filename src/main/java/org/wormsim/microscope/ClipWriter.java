@@ -75,6 +75,10 @@ public final class ClipWriter {
             Path framesDir, TopDownRenderer.Factory renderers, ProgressListener simulating, ProgressListener rendering)
             throws IOException {
         checkOptions(settings.seconds(), settings.fps(), settings.umPerPx(), config.numerics());
+        if (framesDir != null && video.toAbsolutePath().normalize().startsWith(framesDir.toAbsolutePath().normalize())) {
+            throw new InputException("--out " + video + ": lies inside --frames-dir " + framesDir
+                    + ", which is replaced whole; write the clip beside it");
+        }
         PngFrames pngs = framesDir == null ? null : PngFrames.begin(framesDir, settings.fps());
         VideoSink sink = null;
         try (Simulation sim = new Simulation(Engines.create(config), Controller.of(config, 0), config.numerics())) {

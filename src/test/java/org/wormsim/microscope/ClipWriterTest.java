@@ -121,6 +121,15 @@ class ClipWriterTest {
     }
 
     @Test
+    void aClipInsideTheFramesFolderIsRefused(@TempDir Path dir) {
+        Path frames = dir.resolve("frames");
+        InputException e = assertThrows(InputException.class, () -> ClipWriter.write(config, settings(0.2),
+                frames.resolve("clip.mkv"), frames, probing(() -> { }), ProgressListener.NONE, ProgressListener.NONE));
+        assertTrue(e.getMessage().contains("lies inside --frames-dir"), e.getMessage());
+        assertEquals(List.of(), listing(dir));
+    }
+
+    @Test
     void tooManyFramesAreRefusedNamingBothOptions() {
         InputException e = assertThrows(InputException.class,
                 () -> ClipWriter.checkOptions(30_000, 5, 4, config.numerics()));
