@@ -62,11 +62,6 @@ public final class PngFrames implements FrameSink {
         return String.format(Locale.ROOT, "frame_%05d.png", index);
     }
 
-    /** The hidden folder the frames are written into until {@link #close()}. */
-    public Path staging() {
-        return folder.dir();
-    }
-
     @Override
     public void write(int index, GrayImage frame) throws IOException {
         if (!ImageIO.write(frame.toBufferedImage(), "png", folder.dir().resolve(name(index)).toFile())) {
