@@ -1,45 +1,102 @@
 package org.wormsim.microscope;
 
 import java.io.IOException;
+import java.math.BigDecimal;
 import java.nio.file.Path;
+import java.util.Locale;
 import org.wormsim.base.GrayImage;
+import org.wormsim.base.InputException;
 import org.wormsim.control.Controller;
+import org.wormsim.model.Numerics;
 import org.wormsim.model.WormConfig;
 import org.wormsim.sim.Engines;
+import org.wormsim.sim.FrameSampler;
+import org.wormsim.sim.HeadlessRun;
 import org.wormsim.sim.ProgressListener;
 import org.wormsim.sim.Simulation;
 import org.wormsim.video.VideoSink;
 
 /**
  * A simulated worm filmed through the synthetic microscope into a video file ({@link VideoSink}:
- * its container and codec from the file's extension), and on request every frame as a PNG too,
- * with the ground-truth skeleton and WCON beside the video ({@link MicroscopeClip}). A video whose
- * rendering fails is deleted, not left half-written.
+ * its container and codec from the file's extension), and on request every frame as a PNG too
+ * ({@link PngFrames}, a folder written as a transaction), with the ground-truth skeleton and WCON
+ * beside the video ({@link MicroscopeClip}). A video or frames folder whose rendering fails is
+ * deleted, not left half-written.
  */
 public final class ClipWriter {
+    /**
+     * Most frames a clip may have. Every frame's body state and ground truth (about 4 KB) stay in
+     * memory until the clip is written, 400 MB at this count; and as many 1024×768 PNGs fill tens of GB.
+     */
+    public static final int MAX_FRAMES = 100_000;
+
+    /** Longest clip, simulated seconds: the longest headless run. */
+    public static final double MAX_SECONDS = HeadlessRun.MAX_SECONDS;
+
     private ClipWriter() {
+    }
+
+    /**
+     * Checks the clip options before anything is simulated: {@code seconds} in (0, {@link #MAX_SECONDS}],
+     * {@code fps} in (0, one frame per physics step of {@code numerics}], at most {@link #MAX_FRAMES}
+     * frames in all, and a finite pixel size &gt; 0.
+     *
+     * @throws InputException naming the option, its range and why
+     */
+    public static void checkOptions(double seconds, double fps, double umPerPx, Numerics numerics) {
+        if (!(seconds > 0) || seconds > MAX_SECONDS) {
+            throw new InputException("--seconds: must be > 0 and <= " + num(MAX_SECONDS) + " (one day), got " + seconds);
+        }
+        double maxFps = 1.0 / numerics.stepS();
+        if (!(fps > 0) || fps > maxFps) {
+            throw new InputException("--fps: must be > 0 and <= " + num(maxFps) + " (one frame per physics step of "
+                    + num(numerics.stepMs()) + " ms), got " + fps);
+        }
+        if (!(umPerPx > 0) || !Double.isFinite(umPerPx)) {
+            throw new InputException("--um-per-px: must be a finite number > 0, got " + umPerPx);
+        }
+        if (seconds * fps >= MAX_FRAMES) {
+            throw new InputException("--seconds " + num(seconds) + " at --fps " + num(fps) + ": would make "
+                    + FrameSampler.frameCount(seconds, fps) + " frames, more than the " + MAX_FRAMES
+                    + " a clip may have (they are held in memory); render a shorter clip or a lower --fps");
+        }
+    }
+
+    private static String num(double v) {
+        return new BigDecimal(String.format(Locale.ROOT, "%.6g", v)).stripTrailingZeros().toPlainString();
     }
 
     /**
      * Renders {@code config}'s worm as {@code settings} say into {@code video} (and PNGs into
      * {@code framesDir} unless it is null), drawing through the renderers {@code renderers} opens.
+     * Both outputs are opened, and so checked to be writable, before the simulation starts.
      */
     public static MicroscopeClip.Result write(WormConfig config, MicroscopeClip.Settings settings, Path video,
             Path framesDir, TopDownRenderer.Factory renderers, ProgressListener simulating, ProgressListener rendering)
             throws IOException {
+        checkOptions(settings.seconds(), settings.fps(), settings.umPerPx(), config.numerics());
+        if (framesDir != null && video.toAbsolutePath().normalize().startsWith(framesDir.toAbsolutePath().normalize())) {
+            throw new InputException("--out " + video + ": lies inside --frames-dir " + framesDir
+                    + ", which is replaced whole; write the clip beside it");
+        }
+        PngFrames pngs = framesDir == null ? null : PngFrames.begin(framesDir, settings.fps());
+        VideoSink sink = null;
         try (Simulation sim = new Simulation(Engines.create(config), Controller.of(config, 0), config.numerics())) {
-            VideoSink sink = new VideoSink(video, settings.width(), settings.height(), settings.fps());
-            try {
-                return MicroscopeClip.render(sim, config.body(), settings, video, frames(sink, framesDir), renderers,
-                        simulating, rendering);
-            } catch (RuntimeException | IOException | Error e) {
+            sink = new VideoSink(video, settings.width(), settings.height(), settings.fps());
+            return MicroscopeClip.render(sim, config.body(), settings, video, frames(sink, pngs), renderers,
+                    simulating, rendering);
+        } catch (RuntimeException | IOException | Error e) {
+            if (sink != null) {
                 sink.abort();
-                throw e;
             }
+            if (pngs != null) {
+                pngs.abort();
+            }
+            throw e;
         }
     }
 
-    private static FrameSink frames(VideoSink video, Path framesDir) throws IOException {
+    private static FrameSink frames(VideoSink video, PngFrames pngs) {
         FrameSink v = new FrameSink() {
             @Override
             public void write(int index, GrayImage frame) throws IOException {
@@ -51,6 +108,6 @@ public final class ClipWriter {
                 video.close();
             }
         };
-        return framesDir == null ? v : FrameSink.both(v, new PngFrames(framesDir));
+        return pngs == null ? v : FrameSink.both(v, pngs);
     }
 }

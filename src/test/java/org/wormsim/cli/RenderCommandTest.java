@@ -1,6 +1,7 @@
 package org.wormsim.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
@@ -61,6 +62,102 @@ class RenderCommandTest {
         String wcon = Files.readString(dir.resolve("worm.wcon"));
         assertTrue(wcon.contains("\"um_per_px\"") && wcon.contains("\"pixels\""), wcon.substring(0, 200));
         assertTrue(r.out().contains("6 frames 320x240"), r.out());
+    }
+
+    @Test
+    void frameRateAboveThePhysicsStepRateIsOneLineNamingTheRange(@TempDir Path dir) {
+        CliRun r = CliRun.of("render", "--seconds", "1", "--fps", "1e9", "--out", dir.resolve("c.mkv").toString());
+        assertEquals(2, r.exit(), r.err());
+        assertEquals(1, r.errLines(), r.err());
+        assertTrue(r.err().startsWith("wormsim: --fps: must be > 0 and <= 400 (one frame per physics step of 2.5 ms)"),
+                r.err());
+    }
+
+    @Test
+    void hugeDurationIsOneLineNamingTheRange(@TempDir Path dir) {
+        CliRun r = CliRun.of("render", "--seconds", "1e308", "--out", dir.resolve("c.mkv").toString());
+        assertEquals(2, r.exit(), r.err());
+        assertEquals(1, r.errLines(), r.err());
+        assertTrue(r.err().startsWith("wormsim: --seconds: must be > 0 and <= 86400"), r.err());
+    }
+
+    @Test
+    void moreFramesThanAClipMayHaveIsOneLine(@TempDir Path dir) {
+        CliRun r = CliRun.of("render", "--seconds", "3000", "--fps", "100", "--out", dir.resolve("c.mkv").toString());
+        assertEquals(2, r.exit(), r.err());
+        assertEquals(1, r.errLines(), r.err());
+        assertTrue(r.err().contains("would make 300001 frames, more than the 100000"), r.err());
+        assertEquals(0, dir.toFile().list().length, "nothing written");
+    }
+
+    @Test
+    void videoUnderAFileIsOneLine(@TempDir Path dir) throws Exception {
+        Path file = Files.writeString(dir.resolve("plain"), "x");
+        CliRun r = CliRun.of("render", "--seconds", "0.2", "--size", "64x48", "--out", file.resolve("c.mkv").toString());
+        assertEquals(2, r.exit(), r.err());
+        assertEquals(1, r.errLines(), r.err());
+        assertTrue(r.err().startsWith("wormsim: " + file.resolve("c.mkv") + ": cannot write the video there"), r.err());
+    }
+
+    @Test
+    void framesDirThatIsAFileOrUnderAFileIsOneLine(@TempDir Path dir) throws Exception {
+        Path file = Files.writeString(dir.resolve("plain"), "x");
+        for (Path frames : new Path[] {file, file.resolve("frames")}) {
+            CliRun r = CliRun.of("render", "--seconds", "0.2", "--size", "64x48", "--out", dir.resolve("c.mkv").toString(),
+                    "--frames-dir", frames.toString());
+            assertEquals(2, r.exit(), r.err());
+            assertEquals(1, r.errLines(), r.err());
+            assertTrue(r.err().startsWith("wormsim: --frames-dir " + frames + ": "), r.err());
+        }
+        assertFalse(Files.exists(dir.resolve("c.mkv")));
+    }
+
+    @Test
+    void outputsInAReadOnlyFolderAreOneLine(@TempDir Path dir) throws Exception {
+        Path ro = Files.createDirectory(dir.resolve("ro"));
+        assertTrue(ro.toFile().setWritable(false));
+        try {
+            org.junit.jupiter.api.Assumptions.assumeFalse(Files.isWritable(ro), "root writes into read-only folders");
+            CliRun video = CliRun.of("render", "--seconds", "0.2", "--size", "64x48", "--out", ro.resolve("c.mkv").toString());
+            assertEquals(2, video.exit(), video.err());
+            assertEquals(1, video.errLines(), video.err());
+            assertTrue(video.err().contains("permission denied"), video.err());
+            CliRun frames = CliRun.of("render", "--seconds", "0.2", "--size", "64x48", "--out", dir.resolve("c.mkv").toString(),
+                    "--frames-dir", ro.resolve("frames").toString());
+            assertEquals(2, frames.exit(), frames.err());
+            assertEquals(1, frames.errLines(), frames.err());
+            assertTrue(frames.err().startsWith("wormsim: --frames-dir " + ro.resolve("frames")), frames.err());
+        } finally {
+            ro.toFile().setWritable(true);
+        }
+    }
+
+    @Test
+    void reRenderReplacesTheFramesFolderWholeAndMatroskaBytesRepeat(@TempDir Path dir) throws Exception {
+        org.wormsim.TestEnvironment.require(glAvailable(), "no OpenGL for offscreen rendering (apt-get install libosmesa6)");
+        Path frames = dir.resolve("frames");
+        byte[][] clips = new byte[2][];
+        for (int run = 0; run < 2; run++) {
+            Path clip = dir.resolve(run + ".mkv");
+            CliRun r = CliRun.of("render", "--seconds", run == 0 ? "1" : "0.4", "--fps", "5", "--size", "96x64",
+                    "--um-per-px", "16", "--out", clip.toString(), "--frames-dir", frames.toString());
+            assertEquals(0, r.exit(), r.err());
+            if (run == 0) {
+                assertEquals(7, Files.list(frames).count(), "6 PNGs and the marker");
+                Thread.sleep(1100);
+            }
+        }
+        try (var files = Files.list(frames)) {
+            assertEquals(java.util.List.of("frame_00000.png", "frame_00001.png", "frame_00002.png", "frames.json"),
+                    files.map(p -> p.getFileName().toString()).sorted().toList());
+        }
+        for (int run = 0; run < 2; run++) {
+            CliRun r = CliRun.of("render", "--seconds", "0.4", "--fps", "5", "--size", "96x64", "--um-per-px", "16",
+                    "--out", dir.resolve("same" + run + ".mkv").toString());
+            assertEquals(0, r.exit(), r.err());
+            clips[run] = Files.readAllBytes(dir.resolve("same" + run + ".mkv"));
+        }
+        assertTrue(java.util.Arrays.equals(clips[0], clips[1]), "two renders of the same clip differ");
     }
 
     /** Whether this machine has offscreen OpenGL (Mesa's OSMesa or a GPU). */
