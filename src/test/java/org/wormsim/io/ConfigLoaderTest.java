@@ -56,7 +56,7 @@ class ConfigLoaderTest {
         ConfigException e = assertThrows(ConfigException.class,
                 () -> loader.load(null, List.of("environment.friction.lateral=-1")));
         assertEquals("environment.friction.lateral", e.field());
-        assertTrue(e.getMessage().contains(">= 0"), e.getMessage());
+        assertTrue(e.getMessage().contains("must be in [0, 100]"), e.getMessage());
     }
 
     @Test
