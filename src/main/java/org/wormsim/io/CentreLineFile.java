@@ -125,19 +125,20 @@ public final class CentreLineFile {
         Map<String, String> kv = new LinkedHashMap<>();
         for (String part : s.trim().split("\\s+")) {
             int eq = part.indexOf('=');
-            if (eq <= 0) {
-                throw new IllegalArgumentException("head_tag: expected key=value pairs, got '" + s + "'");
+            if (eq <= 0 || kv.put(part.substring(0, eq), part.substring(eq + 1)) != null) {
+                throw new IllegalArgumentException("head_tag: expected frame=F x=X y=Y source=manual|auto confidence=C");
             }
-            kv.put(part.substring(0, eq), part.substring(eq + 1));
         }
-        try {
-            return new HeadTag(Integer.parseInt(kv.get("frame")), Double.parseDouble(kv.get("x")),
-                    Double.parseDouble(kv.get("y")),
-                    HeadTag.Source.valueOf(kv.get("source").toUpperCase(java.util.Locale.ROOT)),
-                    Double.parseDouble(kv.get("confidence")));
-        } catch (NullPointerException e) {
-            throw new IllegalArgumentException("head_tag: needs frame, x, y, source and confidence, got '" + s + "'");
+        if (!kv.keySet().equals(Set.of("frame", "x", "y", "source", "confidence"))) {
+            throw new IllegalArgumentException("head_tag: needs frame, x, y, source and confidence, and nothing else");
         }
+        String source = kv.get("source");
+        if (!source.equals("manual") && !source.equals("auto")) {
+            throw new IllegalArgumentException("head_tag: source must be manual or auto");
+        }
+        return new HeadTag(Decimal.parseInt(kv.get("frame"), "head_tag frame"), Decimal.parse(kv.get("x")),
+                Decimal.parse(kv.get("y")), HeadTag.Source.valueOf(source.toUpperCase(java.util.Locale.ROOT)),
+                Decimal.parse(kv.get("confidence")));
     }
 
     /**
@@ -167,52 +168,61 @@ public final class CentreLineFile {
         return HeaderedText.read(file, MAGIC, "centre-line", t -> {
             Map<String, String> meta = t.meta();
             String line = t.columns();
+            if (line == null || !COLUMN_LINES.contains(line)) {
+                throw new InputException(t.at() + "missing column line '" + COLUMNS + "'");
+            }
             boolean stage = line.contains(" stage ");
             boolean widths = line.contains(" widths ");
-            if (!COLUMN_LINES.contains(line)) {
-                throw new InputException(file + ": line " + t.lineNo() + ": missing column line '" + COLUMNS + "'");
-            }
             String source = t.require("source");
-            String[] size = t.require("frame_size").split("x");
-            String roiText = t.require("roi");
-            double fps = Double.parseDouble(t.require("fps"));
+            String[] size = t.require("frame_size").split("x", -1);
+            Box roi = Roi.parse(t.require("roi")).box();
+            double fps = Decimal.parse(t.require("fps"));
             String ump = t.require("um_per_px");
+            double umPerPx = ump.equals("unknown") ? Double.NaN : Decimal.parse(ump);
             String tag = t.require("head_tag");
-            Box roi = Roi.parse(roiText).box();
             if (size.length != 2 || roi == null) {
                 throw new InputException(file + ": frame_size must be WxH and roi x,y,w,h");
+            }
+            int width = Decimal.parseInt(size[0], "frame_size width");
+            int height = Decimal.parseInt(size[1], "frame_size height");
+            if (width < 1 || height < 1 || !(umPerPx > 0 || ump.equals("unknown"))) {
+                throw new InputException(file + ": frame_size must be positive and um_per_px positive or unknown");
+            }
+            if (meta.containsKey("unit") && !meta.get("unit").equals("px")) {
+                throw new InputException(file + ": unit must be px (centre-line coordinates are pixels)");
             }
             Map<String, String> prov = new LinkedHashMap<>(meta);
             prov.keySet().removeAll(RESERVED);
             List<CentreLineFrame> frames = new ArrayList<>();
             while ((line = t.nextLine()) != null) {
                 if (!line.isEmpty()) {
-                    frames.add(parseFrame(file, t.lineNo(), line, stage, widths));
+                    CentreLineFrame f = parseFrame(t, line, stage, widths);
+                    t.checkFrameOrder(f.index());
+                    frames.add(f);
                 }
             }
-            return new CentreLineRecording(source, Integer.parseInt(size[0]), Integer.parseInt(size[1]), roi, fps,
-                    ump.equals("unknown") ? Double.NaN : Double.parseDouble(ump), prov, frames,
+            return new CentreLineRecording(source, width, height, roi, fps, umPerPx, prov, frames,
                     tag.equals("none") ? null : parseTag(tag));
         });
     }
 
-    private static CentreLineFrame parseFrame(Path file, int lineNo, String line, boolean stage, boolean widths) {
+    private static CentreLineFrame parseFrame(HeaderedText text, String line, boolean stage, boolean widths) {
         String[] c = line.split(" ");
         int first = 3 + (stage ? 1 : 0) + (widths ? 1 : 0);
         if (c.length < first) {
-            throw new InputException(file + ": line " + lineNo + ": expected 'frame t status " + (stage ? "stage " : "")
+            throw new InputException(text.at() + "expected 'frame t status " + (stage ? "stage " : "")
                     + (widths ? "widths " : "") + "[x,y …]'");
         }
         try {
-            int index = Integer.parseInt(c[0]);
-            double t = Double.parseDouble(c[1]);
+            int index = Decimal.parseInt(c[0], "frame");
+            double t = Decimal.parse(c[1]);
             FrameStatus st = FrameStatus.fromToken(c[2]);
             double[] at = stage && !c[3].equals("-") ? point(c[3]) : new double[] {Double.NaN, Double.NaN};
             String wt = widths ? c[first - 1] : "-";
             double[] w = wt.equals("-") ? new double[] {Double.NaN, Double.NaN} : point(wt);
             if (st != FrameStatus.OK) {
-                if (c.length != first) {
-                    throw new IllegalArgumentException("a frame with status " + c[2] + " carries no path");
+                if (c.length != first || !wt.equals("-")) {
+                    throw new IllegalArgumentException("a frame with status " + c[2] + " carries no path and no widths");
                 }
                 return CentreLineFrame.without(index, t, st).withStage(at[0], at[1]);
             }
@@ -227,16 +237,16 @@ public final class CentreLineFile {
             }
             return CentreLineFrame.of(index, t, Spine.of(xy)).withStage(at[0], at[1]).withEndWidths(w[0], w[1]);
         } catch (IllegalArgumentException e) {
-            throw new InputException(file + ": line " + lineNo + ": " + e.getMessage());
+            throw new InputException(text.at() + org.wormsim.base.TextLines.printable(e.getMessage()));
         }
     }
 
+    /** A finite {@code x,y} pair. */
     private static double[] point(String s) {
         int comma = s.indexOf(',');
         if (comma < 0) {
-            throw new IllegalArgumentException("point '" + s + "' is not x,y");
+            throw new IllegalArgumentException("point '" + org.wormsim.base.TextLines.printable(s) + "' is not x,y");
         }
-        return new double[] {Double.parseDouble(s.substring(0, comma)), Double.parseDouble(s.substring(comma + 1))};
+        return new double[] {Decimal.parse(s.substring(0, comma)), Decimal.parse(s.substring(comma + 1))};
     }
-
 }

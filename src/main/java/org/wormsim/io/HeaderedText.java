@@ -1,48 +1,48 @@
 package org.wormsim.io;
 
-import java.io.BufferedReader;
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import org.wormsim.base.InputException;
+import org.wormsim.base.TextLines;
 
 /**
- * Reader of the project's text tables (body and skeleton files): a magic first line, then
- * {@code # key: value} header lines, then a column line, then one row per line. Keeps the line
- * number so every error can name it.
+ * Reader of the project's text tables (centre-line and skeleton files): a magic first line, then
+ * {@code # key: value} header lines (each key once), then a column line, then one row per line,
+ * all strict UTF-8 ({@link TextLines}). Keeps the line number so every error can name it.
  */
 final class HeaderedText implements AutoCloseable {
     private final Path file;
-    private final BufferedReader reader;
+    private final TextLines lines;
     private final Map<String, String> meta = new LinkedHashMap<>();
     private final String columns;
-    private int lineNo;
+    private int[] frames = new int[64];
+    private int frameCount;
 
     private HeaderedText(Path file, String magic, String kind) throws IOException {
         this.file = file;
-        this.reader = Files.newBufferedReader(file, StandardCharsets.UTF_8);
+        this.lines = TextLines.open(file);
         try {
-            if (!magic.equals(reader.readLine())) {
-                throw new InputException(file + ": not a wormsim " + kind + " file (first line must be '" + magic + "')");
+            String first = lines.next();
+            if (!magic.equals(first)) {
+                throw new InputException(file + ": not a wormsim " + kind + " file (" + (first == null ? "it is empty"
+                        : "line 1 is not '" + magic + "'") + ")");
             }
-            lineNo = 1;
             String line;
-            while ((line = reader.readLine()) != null && line.startsWith("#")) {
-                lineNo++;
+            while ((line = lines.next()) != null && line.startsWith("#")) {
                 int c = line.indexOf(':');
                 if (c < 0) {
-                    throw new InputException(file + ": line " + lineNo + ": header line without 'key: value'");
+                    throw new InputException(at() + "header line without 'key: value'");
                 }
-                meta.put(line.substring(1, c).trim(), line.substring(c + 1).trim());
+                String key = line.substring(1, c).trim();
+                if (meta.put(key, line.substring(c + 1).trim()) != null) {
+                    throw new InputException(at() + "header key '" + TextLines.printable(key) + "' appears twice");
+                }
             }
-            lineNo++;
             columns = line;
         } catch (IOException | RuntimeException e) {
-            reader.close();
+            lines.close();
             throw e;
         }
     }
@@ -56,18 +56,16 @@ final class HeaderedText implements AutoCloseable {
     /**
      * Opens {@code file}, reads its header (the first line must be {@code magic}) and hands it to
      * {@code rows}. Every failure is an {@link InputException} naming the file: a missing file, a
-     * read error, and a malformed value (an {@link IllegalArgumentException} from {@code rows},
-     * whose message says what and, where it knows, the line).
+     * read error, bytes that are not UTF-8, and a malformed value (an {@link IllegalArgumentException}
+     * from {@code rows}, whose message says what and, where it knows, the line).
      */
     static <T> T read(Path file, String magic, String kind, Rows<T> rows) {
         try (HeaderedText t = new HeaderedText(file, magic, kind)) {
             return rows.read(t);
-        } catch (NoSuchFileException e) {
-            throw new InputException(file + ": no such file");
         } catch (IOException e) {
-            throw new InputException(file + ": cannot read: " + e.getMessage());
+            throw new InputException(file + ": cannot read: " + TextLines.printable(String.valueOf(e.getMessage())));
         } catch (IllegalArgumentException e) {
-            throw new InputException(file + ": " + e.getMessage());
+            throw new InputException(file + ": " + TextLines.printable(String.valueOf(e.getMessage())));
         }
     }
 
@@ -83,7 +81,28 @@ final class HeaderedText implements AutoCloseable {
 
     /** Line number of the last line read. */
     int lineNo() {
-        return lineNo;
+        return lines.lineNo();
+    }
+
+    /** {@code "FILE: line N: "}, the start of a message about the last line read. */
+    String at() {
+        return file + ": line " + lines.lineNo() + ": ";
+    }
+
+    /**
+     * Checks that the row just read, of frame {@code index}, comes after every earlier row's frame:
+     * frames are in strictly increasing order, so a repeated one is refused as appearing twice.
+     */
+    void checkFrameOrder(int index) {
+        if (frameCount > 0 && index <= frames[frameCount - 1]) {
+            boolean seen = java.util.Arrays.binarySearch(frames, 0, frameCount, index) >= 0;
+            throw new InputException(at() + "frame " + index + (seen ? " appears twice"
+                    : " comes after frame " + frames[frameCount - 1] + " (frames are in increasing order)"));
+        }
+        if (frameCount == frames.length) {
+            frames = java.util.Arrays.copyOf(frames, 2 * frameCount);
+        }
+        frames[frameCount++] = index;
     }
 
     /** A header value that must be present. */
@@ -97,15 +116,11 @@ final class HeaderedText implements AutoCloseable {
 
     /** The next row, or null at the end. */
     String nextLine() throws IOException {
-        String line = reader.readLine();
-        if (line != null) {
-            lineNo++;
-        }
-        return line;
+        return lines.next();
     }
 
     @Override
     public void close() throws IOException {
-        reader.close();
+        lines.close();
     }
 }

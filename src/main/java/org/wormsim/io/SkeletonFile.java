@@ -24,6 +24,10 @@ public final class SkeletonFile {
     /** First line of every skeleton file. */
     public static final String MAGIC = "# wormsim skeleton v1";
     public static final String SUFFIX = ".skeleton.csv";
+    /** The header keys of the format itself; provenance entries of these names are not written. */
+    private static final List<String> OWN_KEYS = List.of("unit", "points", "fps", "segmentation");
+    /** Most points per frame a file may declare (a column line of 2 × this + 3 cells). */
+    private static final int MAX_POINTS = 100_000;
 
     private SkeletonFile() {
     }
@@ -39,15 +43,15 @@ public final class SkeletonFile {
         b.append("# unit: ").append(s.unit().token()).append('\n');
         b.append("# points: ").append(s.points()).append('\n');
         b.append("# fps: ").append(s.fps()).append('\n');
-        b.append("# segmentation: ").append(s.segmentation()).append('\n');
+        b.append("# segmentation: ").append(oneLine(s.segmentation())).append('\n');
+        java.util.Set<String> written = new java.util.HashSet<>(OWN_KEYS);
         for (Map.Entry<String, String> e : s.provenance().entrySet()) {
-            b.append("# ").append(e.getKey()).append(": ").append(e.getValue().replace('\n', ' ')).append('\n');
+            String key = e.getKey().replaceAll("[:\\r\\n]", "_").trim();
+            if (!key.isEmpty() && written.add(key)) {
+                b.append("# ").append(key).append(": ").append(oneLine(e.getValue())).append('\n');
+            }
         }
-        b.append("frame,t,status");
-        for (int i = 0; i < s.points(); i++) {
-            b.append(",x").append(i).append(",y").append(i);
-        }
-        b.append('\n');
+        b.append(columns(s.points())).append('\n');
         for (SkeletonFrame f : s.frames()) {
             b.append(f.index()).append(',');
             Decimal.append(b, f.timeS(), 6).append(',').append(f.status().token());
@@ -70,46 +74,66 @@ public final class SkeletonFile {
         return HeaderedText.read(file, MAGIC, "skeleton", t -> {
             Map<String, String> meta = t.meta();
             String line = t.columns();
-            int lineNo = t.lineNo();
             LengthUnit unit = LengthUnit.fromToken(t.require("unit"));
-            int points = Integer.parseInt(t.require("points"));
-            double fps = Double.parseDouble(t.require("fps"));
+            int points = Decimal.parseInt(t.require("points"), "points");
+            double fps = Decimal.parse(t.require("fps"));
             String seg = t.require("segmentation");
-            meta.keySet().removeAll(List.of("unit", "points", "fps", "segmentation"));
-            if (line == null || !line.startsWith("frame,t,status")) {
-                throw new InputException(file + ": line " + lineNo + ": missing column header 'frame,t,status,…'");
+            meta.keySet().removeAll(OWN_KEYS);
+            if (points < 1 || points > MAX_POINTS) {
+                throw new InputException(file + ": points must be 1 to " + MAX_POINTS + ", got " + points);
+            }
+            if (line == null || !line.equals(columns(points))) {
+                throw new InputException(t.at() + "missing column line 'frame,t,status,x0,y0,…,x" + (points - 1) + ",y"
+                        + (points - 1) + "' (" + points + " points)");
             }
             List<SkeletonFrame> frames = new ArrayList<>();
             while ((line = t.nextLine()) != null) {
                 if (!line.isEmpty()) {
-                    frames.add(parseRow(file, t.lineNo(), line, points));
+                    SkeletonFrame f = parseRow(t, line, points);
+                    t.checkFrameOrder(f.index());
+                    frames.add(f);
                 }
             }
             return new SkeletonSeries(unit, points, fps, seg, meta, frames);
         });
     }
 
-    private static SkeletonFrame parseRow(Path file, int lineNo, String line, int points) {
+    private static String oneLine(String value) {
+        return value.replace('\n', ' ').replace('\r', ' ');
+    }
+
+    private static String columns(int points) {
+        StringBuilder b = new StringBuilder("frame,t,status");
+        for (int i = 0; i < points; i++) {
+            b.append(",x").append(i).append(",y").append(i);
+        }
+        return b.toString();
+    }
+
+    private static SkeletonFrame parseRow(HeaderedText text, String line, int points) {
         String[] c = line.split(",", -1);
         if (c.length != 3 + 2 * points) {
-            throw new InputException(file + ": line " + lineNo + ": expected " + (3 + 2 * points)
-                    + " columns, got " + c.length);
+            throw new InputException(text.at() + "expected " + (3 + 2 * points) + " columns, got " + c.length);
         }
         try {
-            int index = Integer.parseInt(c[0]);
-            double t = Double.parseDouble(c[1]);
+            int index = Decimal.parseInt(c[0], "frame");
+            double t = Decimal.parse(c[1]);
             FrameStatus st = FrameStatus.fromToken(c[2]);
             if (st != FrameStatus.OK) {
+                for (int i = 3; i < c.length; i++) {
+                    if (!c[i].isEmpty()) {
+                        throw new IllegalArgumentException("a frame with status " + c[2] + " has empty coordinates");
+                    }
+                }
                 return new SkeletonFrame(index, t, st, null);
             }
             double[] xy = new double[2 * points];
             for (int i = 0; i < xy.length; i++) {
-                xy[i] = Double.parseDouble(c[3 + i]);
+                xy[i] = Decimal.parse(c[3 + i]);
             }
             return SkeletonFrame.ok(index, t, Spine.of(xy));
         } catch (IllegalArgumentException e) {
-            throw new InputException(file + ": line " + lineNo + ": " + e.getMessage());
+            throw new InputException(text.at() + org.wormsim.base.TextLines.printable(e.getMessage()));
         }
     }
-
 }
