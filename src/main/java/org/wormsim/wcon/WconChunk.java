@@ -162,7 +162,13 @@ record WconChunk(Path file, JsonNode root, Map<String, WconUnits.Unit> units, Li
                             "files.prev and files.next list chunk names");
                 }
                 String other = name.substring(0, at) + n.asText() + name.substring(at + current.length());
-                Path p = file.resolveSibling(other);
+                Path p;
+                try {
+                    p = file.resolveSibling(other);
+                } catch (java.nio.file.InvalidPathException e) {
+                    throw WconReader.broken(file, "files." + dir + "[" + i + "]", "chunk '" + other + "' is not a file name",
+                            "files.prev and files.next list chunk names");
+                }
                 if (!Files.isRegularFile(p)) {
                     throw WconReader.broken(file, "files." + dir + "[" + i + "]", "chunk '" + other + "' not found beside it",
                             "every chunk named in files exists in the same folder");

@@ -70,7 +70,9 @@ final class WconFrames {
         double[] xy = p.xy();
         boolean centroid = Double.isFinite(p.cx()) && Double.isFinite(p.cy());
         if (points == 0) {
-            return new Row(p.timeS(), FrameStatus.OK, Spine.of(centroid ? new double[] {p.cx(), p.cy()} : xy));
+            return centroid || xy != null
+                    ? new Row(p.timeS(), FrameStatus.OK, Spine.of(centroid ? new double[] {p.cx(), p.cy()} : xy))
+                    : new Row(p.timeS(), FrameStatus.NO_WORM, null);
         }
         if (xy != null && xy.length >= 4) {
             Spine s = Spine.of(xy);
@@ -102,6 +104,11 @@ final class WconFrames {
                     FrameStatus.fromToken(rest.path("status").path(i).asText()), null));
         }
         frames.sort(Comparator.comparingInt(SkeletonFrame::index));
+        for (int i = 1; i < frames.size(); i++) {
+            if (frames.get(i).index() == frames.get(i - 1).index()) {
+                throw new IllegalArgumentException("@wormsim: frame " + frames.get(i).index() + " appears twice");
+            }
+        }
         return frames;
     }
 

@@ -133,7 +133,11 @@ final class WconRecords {
                 }
             }
             String head = head(where, rec.get("head"), t.isArray(), i, n);
-            out.add(new Point(u.get("t").toSi(ti.asDouble()), xy, cx, cy, head, where + " " + here));
+            double timeS = u.get("t").toSi(ti.asDouble());
+            if (!Double.isFinite(timeS) || !finite(xy) || Double.isInfinite(cx) || Double.isInfinite(cy)) {
+                throw broken(where, here + ": a time, position, offset or centroid is too large", "values are finite numbers");
+            }
+            out.add(new Point(timeS, xy, cx, cy, head, where + " " + here));
         }
         byId.computeIfAbsent(id, k -> new ArrayList<>()).addAll(out);
         List<ObjectNode> c = custom.computeIfAbsent(id, k -> new ArrayList<>());
@@ -236,6 +240,17 @@ final class WconRecords {
 
     private static InputException broken(String where, String what, String rule) {
         return new InputException(where + ": " + what + " (WCON rule: " + rule + ")");
+    }
+
+    private static boolean finite(double[] xy) {
+        if (xy != null) {
+            for (double v : xy) {
+                if (!Double.isFinite(v)) {
+                    return false;
+                }
+            }
+        }
+        return true;
     }
 
     private static boolean close(double a, double b) {

@@ -47,12 +47,6 @@ class CentreLineFilePropertyTest {
         FileMutations.assertReadsOrRefuses(f, m.description(), () -> CentreLineFile.read(f));
     }
 
-    /** Numbers that a file writes exactly with {@code decimals} decimals. */
-    private static Arbitrary<Double> exact(int decimals, int maxUnits) {
-        double scale = Math.pow(10, decimals);
-        return Arbitraries.integers().between(-maxUnits, maxUnits).map(k -> k / scale);
-    }
-
     @Provide
     Arbitrary<CentreLineRecording> recordings() {
         Arbitrary<String> source = Arbitraries.strings().withChars("abcXYZ019/._- µ").ofMinLength(1).ofMaxLength(30)
@@ -91,36 +85,31 @@ class CentreLineFilePropertyTest {
 
     /** 0–15 frames, increasing indices, a mix of ok and other statuses, with or without stage and widths. */
     private static Arbitrary<List<CentreLineFrame>> frames() {
-        Arbitrary<Spine> path = Arbitraries.integers().between(-5_000_000, 5_000_000).array(int[].class).ofMinSize(2)
-                .ofMaxSize(30).map(CentreLineFilePropertyTest::spine);
-        Arbitrary<FrameStatus> status = Arbitraries.of(FrameStatus.class);
-        Arbitrary<double[]> stage = Combinators.combine(exact(3, 9_000_000), exact(3, 9_000_000)).as((x, y) -> new double[] {x, y})
-                .injectNull(0.2);
-        Arbitrary<double[]> widths = Combinators.combine(exact(2, 10_000), exact(2, 10_000))
-                .as((a, b) -> new double[] {Math.abs(a), Math.abs(b)}).injectNull(0.2);
-        Arbitrary<Object[]> frame = Combinators.combine(Arbitraries.integers().between(1, 3), status, path, stage, widths)
-                .as((step, st, p, s, w) -> new Object[] {step, st, p, s, w});
-        return Combinators.combine(frame.list().ofMaxSize(15), Arbitraries.integers().between(0, 100_000),
-                Arbitraries.of(true, false), Arbitraries.of(true, false)).as((list, start, withStage, withWidths) -> {
-                    List<CentreLineFrame> out = new ArrayList<>();
-                    int index = start;
-                    for (Object[] o : list) {
-                        index += (Integer) o[0];
-                        FrameStatus st = (FrameStatus) o[1];
-                        double t = Math.round(index / 32.0 * 1e6) / 1e6;
-                        CentreLineFrame f = st == FrameStatus.OK ? CentreLineFrame.of(index, t, (Spine) o[2])
-                                : CentreLineFrame.without(index, t, st);
-                        double[] s = (double[]) o[3];
-                        double[] w = (double[]) o[4];
-                        if (withStage && s != null) {
-                            f = f.withStage(s[0], s[1]);
-                        }
-                        if (withWidths && w != null && f.ok()) {
-                            f = f.withEndWidths(w[0], w[1]);
-                        }
-                        out.add(f);
-                    }
-                    return out;
-                });
+        return Arbitraries.longs().map(seed -> {
+            java.util.Random r = new java.util.Random(seed);
+            boolean withStage = r.nextBoolean();
+            boolean withWidths = r.nextBoolean();
+            List<CentreLineFrame> out = new ArrayList<>();
+            int index = r.nextInt(100_000);
+            for (int n = r.nextInt(16); n > 0; n--) {
+                index += 1 + r.nextInt(3);
+                double t = Math.round(index / 32.0 * 1e6) / 1e6;
+                FrameStatus st = FrameStatus.values()[r.nextInt(FrameStatus.values().length)];
+                int[] k = new int[2 + r.nextInt(40)];
+                for (int i = 0; i < k.length; i++) {
+                    k[i] = r.nextInt(10_000_001) - 5_000_000;
+                }
+                CentreLineFrame f = st == FrameStatus.OK ? CentreLineFrame.of(index, t, spine(k))
+                        : CentreLineFrame.without(index, t, st);
+                if (withStage && r.nextInt(5) > 0) {
+                    f = f.withStage((r.nextInt(2_000_001) - 1_000_000) / 1000.0, (r.nextInt(2_000_001) - 1_000_000) / 1000.0);
+                }
+                if (withWidths && f.ok() && r.nextInt(5) > 0) {
+                    f = f.withEndWidths(r.nextInt(10_000) / 100.0, r.nextInt(10_000) / 100.0);
+                }
+                out.add(f);
+            }
+            return out;
+        });
     }
 }

@@ -224,4 +224,23 @@ class WconReaderTest {
         assertTrue(file.equals("not-json.wcon") || m.contains("(WCON rule: "), m);
         assertFalse(m.contains("\n"), m);
     }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"{\"current\": \"c\", \"next\": \"\\u0000\"}", "{\"current\": \"c\", \"next\": \"x/\\u0000\"}"})
+    void aChunkNameThatIsNoFileNameIsRefusedNamingTheFile(String files) throws Exception {
+        Path f = dir.resolve("c.wcon");
+        Files.writeString(f, "{\"units\": {\"t\": \"s\", \"x\": \"um\", \"y\": \"um\"}, \"files\": " + files
+                + ", \"data\": {\"id\": 1, \"t\": 0, \"x\": [1, 2], \"y\": [1, 2]}}");
+        InputException e = assertThrows(InputException.class, () -> WconReader.readAll(f));
+        assertTrue(e.getMessage().startsWith(f + ": files.next[0]: "), e.getMessage());
+    }
+
+    @Test
+    void aCoordinateBeyondTheDoubleRangeIsRefusedNamingTheRecordAndTime() throws Exception {
+        Path f = dir.resolve("huge.wcon");
+        Files.writeString(f, "{\"units\": {\"t\": \"s\", \"x\": \"m\", \"y\": \"m\"},"
+                + " \"data\": {\"id\": 1, \"t\": [0, 1], \"x\": [[1, 2], [1, 1e307]], \"y\": [[1, 2], [1, 2]]}}");
+        InputException e = assertThrows(InputException.class, () -> WconReader.readAll(f));
+        assertTrue(e.getMessage().startsWith(f + ": data (id '1'): t[1]: "), e.getMessage());
+    }
 }
