@@ -10,6 +10,7 @@ import java.util.Map;
 import java.util.Set;
 import org.wormsim.base.AtomicFile;
 import org.wormsim.base.InputException;
+import org.wormsim.base.TextLines;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FrameFeatures;
 import org.wormsim.features.MotionEvent;
@@ -98,46 +99,58 @@ public final class FeatureTables {
     public record Summary(Map<String, Stats> frameStats, Map<String, Double> clipValues) {
     }
 
-    /** Reads a per-clip summary file ({@code *.summary.csv}) written by {@link #writeSummary}. */
+    /**
+     * Reads a per-clip summary file ({@code *.summary.csv}) written by {@link #writeSummary}: strict
+     * UTF-8, its header, 7 cells a row, kind {@code frame} or {@code clip}, each feature once per kind, n a
+     * count and the statistics finite numbers or empty.
+     */
     public static Summary readSummary(Path file) {
-        List<String> lines;
-        try {
-            lines = java.nio.file.Files.readAllLines(file);
-        } catch (java.nio.file.NoSuchFileException e) {
-            throw new InputException(file + ": no such file");
-        } catch (IOException e) {
-            throw new InputException(file + ": cannot read: " + e.getMessage());
-        }
-        if (lines.isEmpty() || !lines.get(0).equals("feature,kind,n,mean,sd,median,mean_abs")) {
-            throw new InputException(file + ": not a features summary (expected header feature,kind,n,mean,sd,median,mean_abs)");
-        }
         Map<String, Stats> stats = new LinkedHashMap<>();
         Map<String, Double> clip = new LinkedHashMap<>();
-        for (int i = 1; i < lines.size(); i++) {
-            if (lines.get(i).isBlank()) {
-                continue;
+        try (TextLines lines = TextLines.open(file)) {
+            String line = lines.next();
+            if (!"feature,kind,n,mean,sd,median,mean_abs".equals(line)) {
+                throw new InputException(file + ": not a features summary (expected header feature,kind,n,mean,sd,median,mean_abs)");
             }
-            String[] c = lines.get(i).split(",", -1);
-            if (c.length != 7) {
-                throw new InputException(file + ": line " + (i + 1) + ": expected 7 fields, got " + c.length);
-            }
-            try {
-                if (c[1].equals("frame")) {
-                    stats.put(c[0], new Stats(Integer.parseInt(c[2]), num(c[3]), num(c[4]), num(c[5]), num(c[6])));
-                } else if (c[1].equals("clip")) {
-                    clip.put(c[0], num(c[3]));
-                } else {
-                    throw new InputException(file + ": line " + (i + 1) + ": kind must be frame or clip, got '" + c[1] + "'");
+            while ((line = lines.next()) != null) {
+                if (!line.isBlank()) {
+                    summaryRow(lines, line, stats, clip);
                 }
-            } catch (NumberFormatException e) {
-                throw new InputException(file + ": line " + (i + 1) + ": not a number (" + e.getMessage() + ")");
             }
+        } catch (IOException e) {
+            throw new InputException(file + ": cannot read: " + e.getMessage());
         }
         return new Summary(stats, clip);
     }
 
+    private static void summaryRow(TextLines lines, String line, Map<String, Stats> stats, Map<String, Double> clip) {
+        String at = lines.file() + ": line " + lines.lineNo() + ": ";
+        String[] c = line.split(",", -1);
+        if (c.length != 7) {
+            throw new InputException(at + "expected 7 fields, got " + c.length);
+        }
+        if (c[1].equals("frame") ? stats.containsKey(c[0]) : clip.containsKey(c[0])) {
+            throw new InputException(at + "feature '" + TextLines.printable(c[0]) + "' appears twice");
+        }
+        try {
+            if (c[1].equals("frame")) {
+                int n = Decimal.parseInt(c[2], "n");
+                if (n < 0) {
+                    throw new IllegalArgumentException("n must be >= 0");
+                }
+                stats.put(c[0], new Stats(n, num(c[3]), num(c[4]), num(c[5]), num(c[6])));
+            } else if (c[1].equals("clip")) {
+                clip.put(c[0], num(c[3]));
+            } else {
+                throw new IllegalArgumentException("kind must be frame or clip, got '" + TextLines.printable(c[1]) + "'");
+            }
+        } catch (IllegalArgumentException e) {
+            throw new InputException(at + e.getMessage());
+        }
+    }
+
     private static double num(String s) {
-        return s.isEmpty() ? Double.NaN : Double.parseDouble(s);
+        return s.isEmpty() ? Double.NaN : Decimal.parse(s);
     }
 
     static String summary(ClipFeatures f) {

@@ -119,4 +119,57 @@ class CentreLineFileTest {
         assertThrows(InputException.class, () -> CentreLineFile.read(f));
         assertTrue(CentreLineFile.readHeader(f).isEmpty());
     }
+
+    /** The line number of the line of {@code text} that starts with {@code prefix}. */
+    private static int lineOf(String text, String prefix) {
+        List<String> lines = text.lines().toList();
+        for (int i = 0; i < lines.size(); i++) {
+            if (lines.get(i).startsWith(prefix)) {
+                return i + 1;
+            }
+        }
+        throw new AssertionError(prefix);
+    }
+
+    @Test
+    void aRepeatedFrameLineIsRefusedAsAppearingTwiceAndFramesOutOfOrderAsSuch(@TempDir Path dir) throws Exception {
+        Path f = dir.resolve("a.body.txt");
+        String text = CentreLineFile.format(sample(null, Double.NaN));
+        String loop = "1 0.031250 loop\n";
+        Files.writeString(f, text.replace(loop, loop + loop));
+        InputException e = assertThrows(InputException.class, () -> CentreLineFile.read(f));
+        assertEquals(f + ": line " + (lineOf(text, "1 0.031250 loop") + 1) + ": frame 1 appears twice", e.getMessage());
+        Files.writeString(f, text.replace(loop, "").replace("3 0.093750", loop + "3 0.093750").replace("2 0.062500", "5 0.062500"));
+        e = assertThrows(InputException.class, () -> CentreLineFile.read(f));
+        assertTrue(e.getMessage().endsWith(": frame 1 comes after frame 5 (frames are in increasing order)"), e.getMessage());
+    }
+
+    @Test
+    void aBinaryFileIsRefusedAsNotTextNamingTheLineAndByte(@TempDir Path dir) throws Exception {
+        Path f = dir.resolve("a.body.txt");
+        Files.write(f, new byte[] {'#', ' ', 'w', (byte) 0xff, 0, 1, '\n'});
+        InputException e = assertThrows(InputException.class, () -> CentreLineFile.read(f));
+        assertEquals(f + ": not a text file (invalid UTF-8 on line 1, byte 3)", e.getMessage());
+        String text = CentreLineFile.format(sample(null, Double.NaN));
+        byte[] bytes = (text + "4 0.1 loop \u00e9").getBytes(java.nio.charset.StandardCharsets.UTF_8);
+        bytes[bytes.length - 1] = (byte) 0x28;
+        Files.write(f, bytes);
+        e = assertThrows(InputException.class, () -> CentreLineFile.read(f));
+        assertEquals(f + ": not a text file (invalid UTF-8 on line " + (text.lines().count() + 1) + ", byte "
+                + (bytes.length - 2) + ")", e.getMessage());
+    }
+
+    @Test
+    void nanInfinityAndHugeNumbersAreRefusedNamingTheLine(@TempDir Path dir) throws Exception {
+        Path f = dir.resolve("a.body.txt");
+        String text = CentreLineFile.format(sample(null, Double.NaN));
+        int line = lineOf(text, "0 0.000000 ok");
+        for (String bad : List.of("NaN,20", "10,Infinity", "1e999,20", "0x1p3,20")) {
+            Files.writeString(f, text.replace("0 0.000000 ok 10,20", "0 0.000000 ok " + bad));
+            InputException e = assertThrows(InputException.class, () -> CentreLineFile.read(f));
+            assertTrue(e.getMessage().startsWith(f + ": line " + line + ": '"), e.getMessage());
+        }
+        Files.writeString(f, text.replace("# fps: 32.0", "# fps: NaN"));
+        assertTrue(assertThrows(InputException.class, () -> CentreLineFile.read(f)).getMessage().contains("'NaN' is not a number"));
+    }
 }
