@@ -60,6 +60,8 @@ record WconChunk(Path file, JsonNode root, Map<String, WconUnits.Unit> units, Li
             JsonLocation at = e.getLocation();
             String where = at == null ? "" : " at line " + at.getLineNr() + ", column " + at.getColumnNr();
             throw new InputException(file + ": not valid JSON" + where + ": " + e.getOriginalMessage());
+        } catch (java.io.CharConversionException e) {
+            throw new InputException(file + ": not valid JSON text (" + e.getMessage() + ")");
         } catch (IOException e) {
             throw new InputException(file + ": cannot read: " + e.getMessage());
         }
