@@ -30,6 +30,8 @@ import org.wormsim.skeleton.Spine;
  * the frame's plate position {@code x,y} (or {@code -} when unknown); files without it still read.
  * When the analyzer measured the body's width near each end, a {@code widths} column (before
  * {@code path}) carries {@code first,last} in px on ok frames ({@code -} on others). Writes are atomic.
+ * Reading is strict (docs/FORMATS.md, "What the reader refuses"): finite plain decimals, frames in
+ * increasing order, every failure an {@link InputException} naming the file and line.
  */
 public final class CentreLineFile {
     /** First line of every centre-line file. */

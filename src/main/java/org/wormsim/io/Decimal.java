@@ -11,8 +11,6 @@ public final class Decimal {
     /** 2^53: below it a scaled double rounds to a long exactly. */
     private static final double EXACT_LIMIT = 9007199254740992.0;
 
-    private static final java.util.regex.Pattern NUMBER = java.util.regex.Pattern.compile("-?[0-9]+(\\.[0-9]+)?([eE][-+]?[0-9]{1,5})?");
-    private static final java.util.regex.Pattern INTEGER = java.util.regex.Pattern.compile("-?[0-9]{1,12}");
 
     private Decimal() {
     }
@@ -50,7 +48,7 @@ public final class Decimal {
      *     hexadecimal, blanks) or too large for a double
      */
     public static double parse(String text) {
-        if (!NUMBER.matcher(text).matches()) {
+        if (!plain(text)) {
             throw new IllegalArgumentException("'" + org.wormsim.base.TextLines.printable(text) + "' is not a number");
         }
         double v = Double.parseDouble(text);
@@ -62,7 +60,8 @@ public final class Decimal {
 
     /** Parses a decimal integer; {@code what} names it in the message when {@code text} is not one. */
     public static int parseInt(String text, String what) {
-        if (!INTEGER.matcher(text).matches()) {
+        int digits = text.startsWith("-") ? text.length() - 1 : text.length();
+        if (!plain(text) || digits > 12 || text.indexOf('.') >= 0 || text.indexOf('e') >= 0 || text.indexOf('E') >= 0) {
             throw new IllegalArgumentException(what + " '" + org.wormsim.base.TextLines.printable(text) + "' is not an integer");
         }
         try {
@@ -70,6 +69,43 @@ public final class Decimal {
         } catch (NumberFormatException e) {
             throw new IllegalArgumentException(what + " '" + org.wormsim.base.TextLines.printable(text) + "' is out of range");
         }
+    }
+
+    /** Whether {@code s} is {@code -?digits(.digits)?([eE][-+]?digits)?}, at most 5 exponent digits. */
+    private static boolean plain(String s) {
+        int n = s.length();
+        int i = n > 0 && s.charAt(0) == '-' ? 1 : 0;
+        int start = i;
+        i = digits(s, i);
+        if (i == start) {
+            return false;
+        }
+        if (i < n && s.charAt(i) == '.') {
+            int f = ++i;
+            i = digits(s, i);
+            if (i == f) {
+                return false;
+            }
+        }
+        if (i < n && (s.charAt(i) == 'e' || s.charAt(i) == 'E')) {
+            i++;
+            if (i < n && (s.charAt(i) == '-' || s.charAt(i) == '+')) {
+                i++;
+            }
+            int e = i;
+            i = digits(s, i);
+            if (i == e || i - e > 5) {
+                return false;
+            }
+        }
+        return i == n;
+    }
+
+    private static int digits(String s, int i) {
+        while (i < s.length() && s.charAt(i) >= '0' && s.charAt(i) <= '9') {
+            i++;
+        }
+        return i;
     }
 
     public static String format(double v, int digits) {

@@ -18,7 +18,8 @@ import org.wormsim.skeleton.Spine;
  * Reads and writes skeleton files ({@code *.skeleton.csv}, docs/FORMATS.md): {@code #} header
  * lines with {@code key: value} metadata, then a CSV table {@code frame,t,status,x0,y0,…}, one row
  * per frame, coordinates with 3 decimals, empty where the status is not {@code ok}. One writer and
- * reader serve the simulator and the analyzer.
+ * reader serve the simulator and the analyzer. Reading is strict as for centre-line files: finite
+ * plain decimals, exactly the declared points, frames in increasing order.
  */
 public final class SkeletonFile {
     /** First line of every skeleton file. */

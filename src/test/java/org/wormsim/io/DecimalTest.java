@@ -30,4 +30,21 @@ class DecimalTest {
         assertThrows(IllegalArgumentException.class, () -> Decimal.format(Double.NaN, 3));
         assertThrows(IllegalArgumentException.class, () -> Decimal.format(Double.NEGATIVE_INFINITY, 3));
     }
+
+    @Test
+    void parsesWhatTheWritersWriteAndRefusesNanInfinityHexAndOverflow() {
+        for (double v : new double[] {0, -1.5, 12.345, 1e-5, 6.02e23, Double.MAX_VALUE, Double.MIN_VALUE}) {
+            assertEquals(v, Decimal.parse(Double.toString(v)));
+            assertEquals(Double.parseDouble(Decimal.format(v, 6)), Decimal.parse(Decimal.format(v, 6)));
+        }
+        for (String bad : new String[] {"NaN", "Infinity", "-Infinity", "1e999", "0x1p3", "1d", "1f", "+1", " 1", "1.", ".5",
+            "", "-", "1e", "1e123456", "١"}) {
+            assertThrows(IllegalArgumentException.class, () -> Decimal.parse(bad), bad);
+        }
+        assertEquals(-12, Decimal.parseInt("-12", "frame"));
+        assertEquals("frame '2147483648' is out of range",
+                assertThrows(IllegalArgumentException.class, () -> Decimal.parseInt("2147483648", "frame")).getMessage());
+        assertEquals("frame '1.0' is not an integer",
+                assertThrows(IllegalArgumentException.class, () -> Decimal.parseInt("1.0", "frame")).getMessage());
+    }
 }
