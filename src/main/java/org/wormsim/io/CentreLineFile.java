@@ -134,7 +134,7 @@ public final class CentreLineFile {
         if (!kv.keySet().equals(Set.of("frame", "x", "y", "source", "confidence"))) {
             throw new IllegalArgumentException("head_tag: needs frame, x, y, source and confidence, and nothing else");
         }
-        String source = kv.get("source");
+        String source = kv.get("source").toLowerCase(java.util.Locale.ROOT);
         if (!source.equals("manual") && !source.equals("auto")) {
             throw new IllegalArgumentException("head_tag: source must be manual or auto");
         }
