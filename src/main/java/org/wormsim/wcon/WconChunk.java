@@ -60,6 +60,8 @@ record WconChunk(Path file, JsonNode root, Map<String, WconUnits.Unit> units, Li
             JsonLocation at = e.getLocation();
             String where = at == null ? "" : " at line " + at.getLineNr() + ", column " + at.getColumnNr();
             throw new InputException(file + ": not valid JSON" + where + ": " + e.getOriginalMessage());
+        } catch (java.io.CharConversionException e) {
+            throw new InputException(file + ": not valid JSON text (" + e.getMessage() + ")");
         } catch (IOException e) {
             throw new InputException(file + ": cannot read: " + e.getMessage());
         }
@@ -162,7 +164,13 @@ record WconChunk(Path file, JsonNode root, Map<String, WconUnits.Unit> units, Li
                             "files.prev and files.next list chunk names");
                 }
                 String other = name.substring(0, at) + n.asText() + name.substring(at + current.length());
-                Path p = file.resolveSibling(other);
+                Path p;
+                try {
+                    p = file.resolveSibling(other);
+                } catch (java.nio.file.InvalidPathException e) {
+                    throw WconReader.broken(file, "files." + dir + "[" + i + "]", "chunk '" + other + "' is not a file name",
+                            "files.prev and files.next list chunk names");
+                }
                 if (!Files.isRegularFile(p)) {
                     throw WconReader.broken(file, "files." + dir + "[" + i + "]", "chunk '" + other + "' not found beside it",
                             "every chunk named in files exists in the same folder");
