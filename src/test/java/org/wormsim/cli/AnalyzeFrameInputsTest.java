@@ -33,7 +33,7 @@ class AnalyzeFrameInputsTest {
     }
 
     /** A PNG whose header declares {@code w} × {@code h} grey pixels, with no pixel data behind it. */
-    private static byte[] declaredPng(int w, int h) throws IOException {
+    static byte[] declaredPng(int w, int h) throws IOException {
         ByteArrayOutputStream bytes = new ByteArrayOutputStream();
         DataOutputStream out = new DataOutputStream(bytes);
         out.write(new byte[] {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});

@@ -61,6 +61,13 @@ class HostileInputTest {
             return dir.resolve("clip");
         }
 
+        /** A broken input {@code name} under {@code broken/}, its folders made. */
+        Path broken(String name) throws IOException {
+            Path p = dir.resolve("broken").resolve(name);
+            Files.createDirectories(p.getParent());
+            return p;
+        }
+
         Path file() {
             return dir.resolve("a-file");
         }
@@ -108,6 +115,19 @@ class HostileInputTest {
         assertEquals(0, CliRun.of("tag", f.body().toString(), "--auto").exit());
         assertEquals(0, CliRun.of("skeletonize", f.body().toString(), "--out", f.clip().toString()).exit());
         faults.readOnlyFolder(f.readOnly(), f.body());
+        List<String> body = Files.readAllLines(f.body());
+        String frame = body.stream().filter(l -> l.matches("^[0-9]+ .* ok .*")).skip(5).findFirst().orElseThrow();
+        body.add(body.indexOf(frame) + 1, frame);
+        Files.write(f.broken("twice" + CentreLineFile.SUFFIX), body);
+        Files.write(f.broken("binary.skeleton.csv"), new byte[] {(byte) 0xff, (byte) 0xfe, 0, 1, 2, '\n', (byte) 0xc3});
+        Files.write(f.broken("huge/0.png"), AnalyzeFrameInputsTest.declaredPng(60000, 60000));
+        for (int i = 0; i < 3; i++) {
+            javax.imageio.ImageIO.write(new java.awt.image.BufferedImage(1, 1, java.awt.image.BufferedImage.TYPE_BYTE_GRAY),
+                    "png", f.broken("dots/" + i + ".png").toFile());
+        }
+        Path fit = f.dir().resolve("fit");
+        assertEquals(0, CliRun.of(fitArgs(fit, "--evaluations", "4")).exit());
+        Files.writeString(fit.resolve("evaluations.csv"), "garbage,\u0000,\"unclosed\n1,2\n", java.nio.file.StandardOpenOption.APPEND);
         if (Faults.canMount()) {
             faults.smallFileSystem(f.full(), 96);
         }
@@ -178,12 +198,36 @@ class HostileInputTest {
                 "1000000", "--out", f.fresh("u").toString()), 2, "--uniform", nothing));
         c.add(new Case("fit --minutes -1", f -> List.of("fit", "--target", "data/targets/n2-forward-speed.json", "--minutes", "-1", "--out", f.fresh("fit").toString()), 2,
                 "--minutes", nothing));
+        // broken formats and images name the file and the line or size
+        c.add(new Case("skeletonize a body file with a frame twice", f -> List.of("skeletonize",
+                f.dir().resolve("broken/twice" + CentreLineFile.SUFFIX).toString(), "--out", f.fresh("tw").toString()), 2,
+                "appears twice", nothing));
+        c.add(new Case("features of a binary file named as a skeleton file", f -> List.of("features",
+                f.dir().resolve("broken/binary.skeleton.csv").toString(), "--out", f.fresh("bin").toString()), 2,
+                "not a text file", nothing));
+        c.add(new Case("analyze a PNG declaring 60000x60000", f -> List.of("analyze", f.dir().resolve("broken/huge").toString(),
+                "--fps", "10", "--out", f.fresh("huge").toString()), 2, "60000x60000", nothing));
+        c.add(new Case("analyze a folder of 1x1 PNGs", f -> List.of("analyze", f.dir().resolve("broken/dots").toString(),
+                "--fps", "10", "--out", f.fresh("dots").toString()), 2, "1x1", nothing));
+        c.add(new Case("fit --resume on a ledger with garbage appended", f -> List.of(fitArgs(f.dir().resolve("fit"),
+                "--evaluations", "8", "--resume")), 2, "evaluations.csv", nothing));
+        c.add(new Case("render --fps 1e9", f -> List.of("render", "--seconds", "1", "--fps", "1e9", "--out",
+                f.fresh("r.mkv").toString()), 2, "--fps", (f, r) -> assertFalse(Files.exists(f.fresh("r.mkv")))));
+        c.add(new Case("render --seconds 1e308", f -> List.of("render", "--seconds", "1e308", "--out",
+                f.fresh("r.mkv").toString()), 2, "--seconds", nothing));
         if (Faults.canMount()) {
             c.add(new Case("simulate onto a full disk", f -> List.of("simulate", "--out", f.full().resolve("run").toString(),
                     "--seconds", "30", "--quiet"), 2, "space", (f, r) -> assertEquals(List.of(), list(f.full()),
                     "a full disk leaves neither the folder nor its hidden staging folder")));
         }
         return c.stream();
+    }
+
+    /** A small fit of one free parameter into {@code out}. */
+    static String[] fitArgs(Path out, String... extra) {
+        return Stream.concat(Stream.of("fit", "--target", "data/targets/n2-forward-speed.json", "--out", out.toString(),
+                "--no-default-free", "--free", "cpg.intervalMs=80:200", "--seconds", "3", "--warmup", "1", "--threads", "1"),
+                Stream.of(extra)).toArray(String[]::new);
     }
 
     @ParameterizedTest(name = "{0}")
