@@ -3,13 +3,11 @@ package org.wormsim.cli;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.wormsim.base.GrayImage;
 import org.wormsim.base.InputException;
 import org.wormsim.clip.ClipFrames;
 import org.wormsim.clip.HeadTagging;
-import org.wormsim.headtag.AutoHead;
 import org.wormsim.headtag.TaggingTool;
 import org.wormsim.io.CentreLineInputs;
 import picocli.CommandLine.Command;
@@ -67,20 +65,7 @@ public final class TagCommand implements Callable<Integer> {
             }));
             return 0;
         }
-        for (Path f : files) {
-            out.println(tagging.auto(f, force));
-        }
-        List<Path> needPerson = tagging.needPerson();
-        if (needPerson.isEmpty()) {
-            out.println(String.format(Locale.ROOT, "every clip tagged with confidence >= %.2f", AutoHead.PERSON_BELOW));
-        } else {
-            out.println(String.format(Locale.ROOT, "%d of %d clips need a person (confidence < %.2f; 'wormsim tag"
-                    + " FOLDER' opens just those):", needPerson.size(), files.size(), AutoHead.PERSON_BELOW));
-            for (Path f : needPerson) {
-                out.println("  " + f);
-            }
-        }
-        return 0;
+        return tagging.autoAll(files, force, out, spec.commandLine().getErr());
     }
 
     private static double[] point(String text) {

@@ -1,15 +1,20 @@
 package org.wormsim.clip;
 
+import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.wormsim.base.InputException;
+import org.wormsim.batch.BatchItem;
+import org.wormsim.batch.BatchRunner;
+import org.wormsim.batch.BatchSummary;
 import org.wormsim.headtag.AutoHead;
 import org.wormsim.headtag.ManualHead;
 import org.wormsim.io.CentreLineFile;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.CentreLineRecording;
+import org.wormsim.sim.ProgressListener;
 import org.wormsim.skeleton.HeadTag;
 
 /**
@@ -62,6 +67,54 @@ public final class HeadTagging {
             needPerson.add(file);
         }
         return describe(file, c.tag()) + " (cues for this head: " + c.cues().forChosenHead().describe() + ")";
+    }
+
+    /**
+     * Tags every file of {@code files} automatically ({@link #auto}), printing a line per file; a
+     * file that cannot be read or rewritten fails alone and the others are still tagged. Then prints
+     * the clips a person must tag and, when some failed, {@code N of M clips done, K failed:} with a
+     * {@code FAILED} line each. One file that fails is a user error (exit 2), as for any one input.
+     *
+     * @return 0, or {@link BatchSummary#EXIT_PARTIAL} when some files failed
+     */
+    public int autoAll(List<Path> files, boolean replaceManual, PrintWriter out, PrintWriter err) {
+        if (files.size() == 1) {
+            out.println(auto(files.get(0), replaceManual));
+        }
+        List<BatchItem> items = new ArrayList<>();
+        for (Path f : files.size() == 1 ? List.<Path>of() : files) {
+            items.add(new BatchItem() {
+                @Override
+                public String id() {
+                    return f.toString();
+                }
+
+                @Override
+                public boolean upToDate() {
+                    return false;
+                }
+
+                @Override
+                public String run() {
+                    return auto(f, replaceManual);
+                }
+            });
+        }
+        BatchSummary summary = new BatchRunner(out, err, ProgressListener.NONE).run(items, BatchRunner.Mode.FORCE, 1);
+        if (needPerson.isEmpty()) {
+            out.println(String.format(Locale.ROOT, "every clip tagged with confidence >= %.2f", AutoHead.PERSON_BELOW));
+        } else {
+            out.println(String.format(Locale.ROOT, "%d of %d clips need a person (confidence < %.2f; 'wormsim tag"
+                    + " FOLDER' opens just those):", needPerson.size(), files.size(), AutoHead.PERSON_BELOW));
+            for (Path f : needPerson) {
+                out.println("  " + f);
+            }
+        }
+        if (!summary.failures().isEmpty()) {
+            summary.print(out, "clips");
+        }
+        out.flush();
+        return summary.exitCode();
     }
 
     /** The clips tagged automatically so far whose confidence is too low to go unchecked. */

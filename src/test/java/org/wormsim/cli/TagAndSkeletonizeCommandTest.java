@@ -71,6 +71,27 @@ class TagAndSkeletonizeCommandTest {
         assertEquals(still.getFileName().toString(), session.clip(0).name());
     }
 
+    @Test
+    void autoTagsEveryReadableClipThenNamesTheUnreadableOnesAndExitsOne() throws Exception {
+        Path broken = dir.resolve("clips").resolve("a" + CentreLineFile.SUFFIX);
+        Files.createDirectories(broken.getParent());
+        Files.writeString(broken, "not a centre-line file\n");
+        Path crawling = centreLineFile("b", Double.NaN);
+        Path still = stillCentreLineFile("c");
+
+        CliRun r = CliRun.of("tag", dir.resolve("clips").toString(), "--auto");
+
+        assertEquals(1, r.exit(), r.out() + r.err());
+        assertTrue(CentreLineFile.read(crawling).headTag() != null, "the clip after the broken one is tagged");
+        assertTrue(CentreLineFile.read(still).headTag() != null, r.out());
+        assertTrue(r.out().contains("2 of 3 clips done, 1 failed:\n  FAILED " + broken), r.out());
+        assertEquals(1, r.errLines(), r.err());
+        assertTrue(r.err().startsWith("wormsim: " + broken), r.err());
+        CliRun one = CliRun.of("tag", broken.toString(), "--auto");
+        assertEquals(2, one.exit(), "one file that fails is a user error: " + one.err());
+        assertEquals(1, one.errLines(), one.err());
+    }
+
     private static double[] ends(Path body) {
         Spine p = CentreLineFile.read(body).frames().get(0).pathPx();
         return new double[] {p.x(0), p.y(0), p.x(p.size() - 1), p.y(p.size() - 1)};
