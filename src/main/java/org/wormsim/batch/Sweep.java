@@ -14,6 +14,7 @@ import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
 import org.wormsim.base.Version;
 import org.wormsim.io.ModelConfigs;
+import org.wormsim.model.WormConfig;
 
 /**
  * A sweep turned into a batch plan: one model config per point of the design (the base model
@@ -51,6 +52,7 @@ public final class Sweep {
                 throw new InputException(specFile + ": parameters." + k + ": not a model key");
             }
         }
+        checkAxes(specFile, spec, base);
         List<double[]> points = spec.points();
         Path abs = dir.toAbsolutePath().normalize();
         List<BatchPlan.PlanItem> items = new ArrayList<>();
@@ -79,10 +81,16 @@ public final class Sweep {
                 ConfigLoader.set(tree, keys.get(j), DoubleNode.valueOf(points.get(i)[j]));
                 row.put(keys.get(j), points.get(i)[j]);
             }
+            WormConfig config;
             try {
-                ModelConfigs.loader().bind(tree);
+                config = ModelConfigs.loader().bind(tree);
             } catch (ConfigException e) {
                 throw new InputException(specFile + ": " + id + " (" + row + "): " + e.getMessage());
+            }
+            double maxFps = 1.0 / config.numerics().stepS();
+            if (spec.fps() > maxFps) {
+                throw new InputException(specFile + ": fps: must be > 0 and <= " + maxFps + " (one frame per physics"
+                        + " step of " + id + "), got " + spec.fps());
             }
             configs.add(tree);
             Path configFile = abs.resolve(BatchPlan.FOLDER).resolve("configs").resolve(id + ".json");
@@ -93,6 +101,27 @@ public final class Sweep {
         }
         sweep.set("baseModel", base);
         return new Planned(new BatchPlan("sweep", Version.get(), items), configs, sweep);
+    }
+
+    /**
+     * Each axis value (a grid's values, a range's ends) set alone into {@code base} and bound by the
+     * model loader, so a value out of the key's bounds is named with its key before anything runs.
+     */
+    private static void checkAxes(Path specFile, SweepSpec spec, ObjectNode base) {
+        for (String k : spec.keys()) {
+            List<Double> vs = spec.design() == SweepDesign.GRID ? spec.values().get(k)
+                    : List.of(spec.ranges().get(k)[0], spec.ranges().get(k)[1]);
+            for (double v : vs) {
+                ObjectNode tree = base.deepCopy();
+                ConfigLoader.set(tree, k, DoubleNode.valueOf(v));
+                try {
+                    ModelConfigs.loader().bind(tree);
+                } catch (ConfigException e) {
+                    throw new InputException(specFile + ": parameters." + k + ": " + v + " is out of bounds: "
+                            + e.getMessage());
+                }
+            }
+        }
     }
 
     /**

@@ -13,6 +13,7 @@ import java.util.Map;
 import java.util.Set;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
+import org.wormsim.sim.HeadlessRun;
 
 /**
  * A parameter sweep as read from its JSON file: simulated seconds and frame rate per run, the
@@ -61,8 +62,8 @@ public record SweepSpec(double seconds, double fps, SweepDesign design, Map<Stri
                         + " seconds, fps)");
             }
         }
-        double seconds = positive(name, root, "seconds", Double.NaN);
-        double fps = positive(name, root, "fps", 25);
+        double seconds = positive(name, root, "seconds", Double.NaN, HeadlessRun.MAX_SECONDS);
+        double fps = positive(name, root, "fps", 25, Double.MAX_VALUE);
         JsonNode d = root.get("design");
         SweepDesign design = d == null ? SweepDesign.GRID : SweepDesign.named(d.asText());
         if (design == null || (d != null && !d.isTextual())) {
@@ -134,7 +135,8 @@ public record SweepSpec(double seconds, double fps, SweepDesign design, Map<Stri
         return new SweepSpec(seconds, fps, design, values, ranges, samples, seed);
     }
 
-    private static double positive(String name, JsonNode root, String field, double dflt) {
+    /** The number at {@code field}, {@code > 0} and {@code <= max} (the bounds simulate applies), or {@code dflt}. */
+    private static double positive(String name, JsonNode root, String field, double dflt, double max) {
         JsonNode v = root.get(field);
         if (v == null) {
             if (Double.isNaN(dflt)) {
@@ -142,8 +144,9 @@ public record SweepSpec(double seconds, double fps, SweepDesign design, Map<Stri
             }
             return dflt;
         }
-        if (!v.isNumber() || !(v.asDouble() > 0) || Double.isInfinite(v.asDouble())) {
-            throw new InputException(name + ": " + field + ": expected a number > 0, got " + v);
+        if (!v.isNumber() || !(v.asDouble() > 0) || !(v.asDouble() <= max)) {
+            throw new InputException(name + ": " + field + ": expected a number > 0"
+                    + (max < Double.MAX_VALUE ? " and <= " + (long) max : "") + ", got " + v);
         }
         return v.asDouble();
     }

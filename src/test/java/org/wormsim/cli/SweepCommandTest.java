@@ -84,6 +84,27 @@ class SweepCommandTest {
     }
 
     @Test
+    void specValuesOutsideWhatSimulateAcceptsAreRefusedNamingFileKeyAndRangeBeforeAnyFolder() throws Exception {
+        String[][] cases = {
+            {"{\"seconds\": 1e308, \"parameters\": {\"cpg.intervalMs\": [120]}}", ": seconds: ", "<= 86400"},
+            {"{\"seconds\": 1, \"fps\": 1e9, \"parameters\": {\"cpg.intervalMs\": [120]}}", ": fps: ", "<= "},
+            {"{\"seconds\": 1, \"fps\": 0, \"parameters\": {\"cpg.intervalMs\": [120]}}", ": fps: ", "> 0"},
+            {"{\"seconds\": 1, \"design\": \"random\", \"samples\": 2, \"parameters\": {\"cpg.intervalMs\":"
+                + " {\"lo\": -1e308, \"hi\": 150}}}", ": parameters.cpg.intervalMs: ", "out of bounds"},
+        };
+        for (String[] c : cases) {
+            Path spec = spec(c[0]);
+            Path out = dir.resolve("refused");
+            CliRun r = CliRun.of("sweep", spec.toString(), "--out", out.toString());
+            assertEquals(2, r.exit(), c[0] + ": " + r.out() + r.err());
+            assertEquals(1, r.errLines(), r.err());
+            assertTrue(r.err().startsWith("wormsim: " + spec + c[1]), c[1] + " named in: " + r.err());
+            assertTrue(r.err().contains(c[2]), c[2] + " in: " + r.err());
+            assertFalse(Files.exists(out), "no folder written for " + c[0]);
+        }
+    }
+
+    @Test
     void aBadSpecIsOneLineNamingTheFieldAndExitTwo() throws Exception {
         String[][] cases = {
             {"{\"seconds\": 1, \"design\": \"grid\", \"parameters\": {\"cpg.intervalMs\": [120, \"x\"]}}", "parameters.cpg.intervalMs"},
