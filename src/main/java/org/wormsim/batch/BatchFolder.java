@@ -143,14 +143,14 @@ public final class BatchFolder {
 
     /**
      * Prints every item's state and writes the merged outputs from what is done; 0 when every
-     * item is done, 1 when some failed, were killed, or are still to run.
+     * item is done and merged, 1 when some failed, were killed, are corrupt or still to run.
      */
     public static int collect(Path dir, PrintWriter out) throws IOException {
         JobsReport r = JobsReport.of(dir);
         r.print(out);
-        String merged = BatchMerge.write(dir);
-        if (!merged.isEmpty()) {
-            out.println(merged);
+        BatchMerge.Merged merged = BatchMerge.write(dir);
+        if (!merged.text().isEmpty()) {
+            out.println(merged.text());
         }
         if (!r.finished()) {
             out.println("some items are still queued: 'wormsim jobs " + dir + " --collect' again when they end");
@@ -158,7 +158,18 @@ public final class BatchFolder {
             out.println("'wormsim jobs " + dir + " --resume' runs the items not done");
         }
         out.flush();
-        return r.allDone() ? 0 : BatchSummary.EXIT_PARTIAL;
+        return r.allDone() && merged.complete() ? 0 : BatchSummary.EXIT_PARTIAL;
+    }
+
+    /**
+     * Writes the merged outputs after a local run and prints their report; the run's exit code, or
+     * {@link BatchSummary#EXIT_PARTIAL} when some item's result could not be merged.
+     */
+    public static int merge(Path dir, BatchSummary run, PrintWriter out) throws IOException {
+        BatchMerge.Merged merged = BatchMerge.write(dir);
+        out.println(merged.text());
+        out.flush();
+        return merged.complete() ? run.exitCode() : BatchSummary.EXIT_PARTIAL;
     }
 
     /** Items neither done nor queued on SLURM: what a resubmission runs. */

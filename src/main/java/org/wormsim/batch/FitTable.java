@@ -2,7 +2,6 @@ package org.wormsim.batch;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Iterator;
@@ -10,6 +9,7 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
 import org.wormsim.base.AtomicFile;
+import org.wormsim.base.IoProblem;
 import org.wormsim.base.Json;
 
 /**
@@ -24,20 +24,42 @@ public final class FitTable {
     private FitTable() {
     }
 
-    /** Writes {@code fits.csv}; returns a one-line report. */
-    public static String write(Path dir) throws IOException {
+    /** Writes {@code fits.csv}; a fit whose result cannot be trusted keeps its row, marked, and is left out. */
+    public static BatchMerge.Merged write(Path dir) throws IOException {
         BatchPlan plan = BatchPlan.read(dir);
         Ledger ledger = new Ledger(dir);
         List<JsonNode> results = new ArrayList<>();
         Set<String> params = new LinkedHashSet<>();
+        List<String> states = new ArrayList<>();
+        List<String> leftOut = new ArrayList<>();
         for (BatchPlan.PlanItem item : plan.items()) {
             Path f = dir.resolve(item.output()).resolve("fit.json");
-            JsonNode r = ledger.done(item.id()) && Files.isRegularFile(f) ? Json.mapper().readTree(f.toFile()).path("result")
-                    : null;
+            java.util.Optional<Ledger.Status> status = ledger.status(item.id());
+            boolean done = status.isPresent() && status.get().state() == Ledger.State.DONE;
+            JsonNode r = null;
+            String why = null;
+            if (done) {
+                try {
+                    r = Json.mapper().readTree(f.toFile()).get("result");
+                    why = r == null || !r.isObject() ? f + ": no result" : null;
+                } catch (IOException e) {
+                    why = f + ": " + IoProblem.reason(e);
+                }
+                r = why == null ? r : null;
+                why = why == null ? null : "done, but its result cannot be read: " + why + "; --resume redoes it";
+                if (why != null) {
+                    ledger.record(new Ledger.Status(item.id(), Ledger.State.FAILED, -1, why, 0));
+                }
+            }
             if (r != null) {
                 for (Iterator<String> it = r.path("parameters").fieldNames(); it.hasNext();) {
                     params.add(it.next());
                 }
+                states.add("done");
+            } else {
+                String[] n = BatchMerge.notUsed(status, why);
+                states.add(n[0]);
+                leftOut.add(item.id() + " (" + n[0] + ": " + n[1] + ")");
             }
             results.add(r);
         }
@@ -48,7 +70,7 @@ public final class FitTable {
         for (int i = 0; i < results.size(); i++) {
             JsonNode r = results.get(i);
             String id = plan.items().get(i).id();
-            b.append(id).append(',').append(r != null ? "done" : ledger.status(id).map(s -> "failed").orElse("missing"));
+            b.append(id).append(',').append(states.get(i));
             b.append(',').append(r == null ? "" : r.path("objective").asText());
             b.append(',').append(r == null ? "" : r.path("evaluations").asText());
             for (String p : params) {
@@ -58,6 +80,6 @@ public final class FitTable {
             done += r != null ? 1 : 0;
         }
         AtomicFile.writeString(dir.resolve(CSV), b.toString());
-        return "fits: " + done + " of " + results.size() + " done, " + dir.resolve(CSV);
+        return new BatchMerge.Merged("fits: " + done + " of " + results.size() + " done, " + dir.resolve(CSV), leftOut);
     }
 }

@@ -2,6 +2,7 @@ package org.wormsim.batch;
 
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.EnumMap;
@@ -12,13 +13,14 @@ import java.util.Optional;
 
 /**
  * The state of every item of a batch folder, from its files (the {@link Ledger}) and, for a
- * batch on SLURM, {@code squeue}: done, failed, pending, running, killed (started, ended without
- * a status and no longer queued) or missing (never started).
+ * batch on SLURM, {@code squeue}: done, failed, corrupt (its status file cannot be read), pending,
+ * running, killed (started, ended without a status and no longer queued) or missing (never started,
+ * or done but its output folder is gone).
  */
 public final class JobsReport {
     /** An item's state. */
     public enum State {
-        DONE, FAILED, PENDING, RUNNING, KILLED, MISSING;
+        DONE, FAILED, CORRUPT, PENDING, RUNNING, KILLED, MISSING;
 
         String token() {
             return name().toLowerCase(Locale.ROOT);
@@ -44,10 +46,17 @@ public final class JobsReport {
             String id = plan.items().get(i).id();
             Optional<Ledger.Status> s = ledger.status(id);
             String q = queue.get(i);
-            if (s.isPresent()) {
+            String output = plan.items().get(i).output();
+            if (s.isPresent() && s.get().state() == Ledger.State.DONE && !output.isEmpty()
+                    && !Files.isDirectory(dir.resolve(output))) {
+                lines.add(new Line(i, id, State.MISSING, "done, but " + dir.resolve(output) + " is gone; --resume redoes it"));
+            } else if (s.isPresent()) {
                 Ledger.Status x = s.get();
-                lines.add(new Line(i, id, x.state() == Ledger.State.DONE ? State.DONE : State.FAILED,
-                        x.state() == Ledger.State.DONE ? x.seconds() + " s" : x.message()));
+                lines.add(new Line(i, id, switch (x.state()) {
+                    case DONE -> State.DONE;
+                    case FAILED -> State.FAILED;
+                    case CORRUPT -> State.CORRUPT;
+                }, x.state() == Ledger.State.DONE ? x.seconds() + " s" : x.message()));
             } else if (q != null) {
                 boolean started = ledger.started(id);
                 lines.add(started ? new Line(i, id, State.RUNNING, ledger.startNote(id))

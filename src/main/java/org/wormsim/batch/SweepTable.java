@@ -37,8 +37,8 @@ public final class SweepTable {
     private SweepTable() {
     }
 
-    /** Writes {@code sweep.csv} and the plots; returns a one-line report. */
-    public static String write(Path dir) throws IOException {
+    /** Writes {@code sweep.csv} and the plots; a run whose result cannot be trusted keeps its row, marked, and is left out. */
+    public static BatchMerge.Merged write(Path dir) throws IOException {
         JsonNode sweep;
         try {
             sweep = Json.mapper().readTree(dir.resolve(Sweep.FILE).toFile());
@@ -53,6 +53,7 @@ public final class SweepTable {
         List<double[]> params = new ArrayList<>();
         List<Map<String, Double>> features = new ArrayList<>();
         Set<String> names = new LinkedHashSet<>();
+        List<String> leftOut = new ArrayList<>();
         for (JsonNode run : sweep.path("runs")) {
             String id = run.path("run").asText();
             ids.add(id);
@@ -63,16 +64,29 @@ public final class SweepTable {
             params.add(p);
             Path summary = dir.resolve(Sweep.RUNS).resolve(id).resolve(RunOutput.FEATURES);
             Map<String, Double> row = new LinkedHashMap<>();
-            boolean done = ledger.done(id) && Files.isRegularFile(summary);
-            if (done) {
-                FeatureTables.Summary s = FeatureTables.readSummary(summary);
-                row.putAll(s.clipValues());
-                for (Map.Entry<String, Stats> e : s.frameStats().entrySet()) {
-                    row.put(e.getKey() + "_mean", e.getValue().mean());
+            java.util.Optional<Ledger.Status> status = ledger.status(id);
+            String why = null;
+            if (status.isPresent() && status.get().state() == Ledger.State.DONE) {
+                try {
+                    FeatureTables.Summary s = FeatureTables.readSummary(summary);
+                    row.putAll(s.clipValues());
+                    for (Map.Entry<String, Stats> e : s.frameStats().entrySet()) {
+                        row.put(e.getKey() + "_mean", e.getValue().mean());
+                    }
+                } catch (InputException e) {
+                    row.clear();
+                    why = "done, but its result cannot be read: " + e.getMessage() + "; --resume redoes it";
+                    ledger.record(new Ledger.Status(id, Ledger.State.FAILED, -1, why, 0));
                 }
             }
+            if (status.isPresent() && status.get().state() == Ledger.State.DONE && why == null) {
+                states.add("done");
+            } else {
+                String[] n = BatchMerge.notUsed(status, why);
+                states.add(n[0]);
+                leftOut.add(id + " (" + n[0] + ": " + n[1] + ")");
+            }
             names.addAll(row.keySet());
-            states.add(done ? "done" : ledger.status(id).map(x -> "failed").orElse("missing"));
             features.add(row);
         }
         StringBuilder b = new StringBuilder("run,status");
@@ -113,8 +127,8 @@ public final class SweepTable {
             }
         }
         long done = states.stream().filter("done"::equals).count();
-        return "sweep: " + done + " of " + ids.size() + " runs in " + dir.resolve(CSV) + ", " + plots + " plots in "
-                + dir.resolve("plots");
+        return new BatchMerge.Merged("sweep: " + done + " of " + ids.size() + " runs in " + dir.resolve(CSV) + ", "
+                + plots + " plots in " + dir.resolve("plots"), leftOut);
     }
 
     static String fileName(String s) {

@@ -7,7 +7,6 @@ import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.wormsim.base.InputException;
 import org.wormsim.batch.BatchFolder;
-import org.wormsim.batch.BatchMerge;
 import org.wormsim.batch.BatchPlan;
 import org.wormsim.batch.BatchSummary;
 import org.wormsim.batch.Slurm;
@@ -81,8 +80,6 @@ public final class SweepCommand implements Callable<Integer> {
                         }
                     });
         }
-        o.println(BatchMerge.write(out));
-        o.flush();
-        return s.exitCode();
+        return BatchFolder.merge(out, s, o);
     }
 }

@@ -105,6 +105,39 @@ class SweepCommandTest {
     }
 
     @Test
+    void aCorruptStatusOrResultIsReportedNamedKeptInTheTableAndRedoneByResume() throws Exception {
+        Path spec = spec("{\"seconds\": 0.5, \"parameters\": {\"cpg.intervalMs\": [120, 140, 160]}}");
+        Path out = dir.resolve("s");
+        assertEquals(0, CliRun.of("sweep", spec.toString(), "--out", out.toString(), "--threads", "2").exit());
+        Path status = out.resolve("batch/status/run-0001.json");
+        String json = Files.readString(status);
+        Files.writeString(status, json.substring(0, json.length() / 2));
+        Files.writeString(out.resolve("runs/run-0002/worm.summary.csv"), "garbage\n");
+
+        CliRun jobs = CliRun.of("jobs", out.toString());
+        assertEquals(0, jobs.exit(), jobs.err());
+        assertTrue(jobs.out().matches("(?s).*run-0001  corrupt  corrupt status file " + java.util.regex.Pattern.quote(
+                status.toString()) + ".*"), jobs.out());
+        CliRun collect = CliRun.of("jobs", out.toString(), "--collect");
+        assertEquals(1, collect.exit(), "a run that cannot be trusted is not a complete merge: " + collect.out());
+        assertTrue(collect.out().contains("NOT MERGED run-0001 (corrupt: corrupt status file " + status), collect.out());
+        assertTrue(collect.out().contains("NOT MERGED run-0002 (corrupt: done, but its result cannot be read: "
+                + out.resolve("runs/run-0002/worm.summary.csv")), collect.out());
+        List<String> rows = Files.readAllLines(out.resolve("sweep.csv"));
+        assertEquals(4, rows.size(), "no run dropped from the table");
+        assertTrue(rows.get(2).startsWith("run-0001,corrupt,140.0"), rows.get(2));
+        assertTrue(rows.get(3).startsWith("run-0002,corrupt,160.0"), rows.get(3));
+
+        CliRun resumed = CliRun.of("sweep", spec.toString(), "--out", out.toString(), "--resume");
+        assertEquals(0, resumed.exit(), resumed.out() + resumed.err());
+        assertTrue(resumed.out().contains("run-0001: done"), resumed.out());
+        assertTrue(resumed.out().contains("run-0002: done"), "the run whose result was unreadable: " + resumed.out());
+        assertFalse(resumed.out().contains("run-0000: done"), resumed.out());
+        assertTrue(Files.readAllLines(out.resolve("sweep.csv")).get(2).startsWith("run-0001,done,140.0"));
+        assertTrue(Files.readAllLines(out.resolve("sweep.csv")).get(3).startsWith("run-0002,done,160.0"));
+    }
+
+    @Test
     void aBadSpecIsOneLineNamingTheFieldAndExitTwo() throws Exception {
         String[][] cases = {
             {"{\"seconds\": 1, \"design\": \"grid\", \"parameters\": {\"cpg.intervalMs\": [120, \"x\"]}}", "parameters.cpg.intervalMs"},
