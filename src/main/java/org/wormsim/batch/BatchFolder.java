@@ -172,6 +172,12 @@ public final class BatchFolder {
         return merged.complete() ? run.exitCode() : BatchSummary.EXIT_PARTIAL;
     }
 
+    /** Blocks until none of the folder's SLURM jobs is pending or running, then {@link #collect}s. */
+    public static int awaitAndCollect(Path dir, long pollMs, PrintWriter out) throws IOException {
+        Slurm.await(dir, pollMs);
+        return collect(dir, out);
+    }
+
     /** Items neither done nor queued on SLURM: what a resubmission runs. */
     public static List<Integer> toResubmit(Path dir, BatchPlan plan) throws IOException {
         java.util.Map<Integer, String> queued = Slurm.queued(dir);

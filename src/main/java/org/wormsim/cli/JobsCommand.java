@@ -5,6 +5,7 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.wormsim.base.InputException;
+import org.wormsim.base.OutputLock;
 import org.wormsim.batch.BatchFolder;
 import org.wormsim.batch.BatchPlan;
 import org.wormsim.batch.JobsReport;
@@ -14,7 +15,10 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
-/** {@code wormsim jobs DIR}: the state of every item of a batch folder; resubmit, wait for and merge a SLURM batch. */
+/**
+ * {@code wormsim jobs DIR}: the state of every item of a batch folder; resubmit, wait for and merge a
+ * SLURM batch, with the folder locked ({@link OutputLock}) while doing so.
+ */
 @Command(name = "jobs", mixinStandardHelpOptions = true, sortOptions = false,
         description = "Show done/running/failed per item of a batch folder (sweep, analyze or fit with --slurm).")
 public final class JobsCommand implements Callable<Integer> {
@@ -37,20 +41,20 @@ public final class JobsCommand implements Callable<Integer> {
     public Integer call() throws IOException {
         PrintWriter out = spec.commandLine().getOut();
         BatchPlan plan = BatchPlan.read(dir);
-        if (resume) {
-            SlurmOptions options = SlurmOptions.of(dir).orElseThrow(() -> new InputException("--resume: " + dir
-                    + " is not a SLURM batch; run its command again with --resume"));
-            return BatchFolder.submitAndReport(dir, plan, options, BatchFolder.toResubmit(dir, plan),
-                    SlurmCliOptions.launcher(), await, SweepCommand.POLL_MS, out);
+        if (!resume && !await && !collect) {
+            JobsReport.of(dir).print(out);
+            return 0;
         }
-        if (await) {
-            org.wormsim.batch.Slurm.await(dir, SweepCommand.POLL_MS);
-            return BatchFolder.collect(dir, out);
+        try (OutputLock lock = OutputLock.acquire("batch folder", dir)) {
+            return resume ? resubmit(plan, out) : await ? BatchFolder.awaitAndCollect(dir, SweepCommand.POLL_MS, out)
+                    : BatchFolder.collect(dir, out);
         }
-        if (collect) {
-            return BatchFolder.collect(dir, out);
-        }
-        JobsReport.of(dir).print(out);
-        return 0;
+    }
+
+    private int resubmit(BatchPlan plan, PrintWriter out) throws IOException {
+        SlurmOptions options = SlurmOptions.of(dir).orElseThrow(() -> new InputException("--resume: " + dir
+                + " is not a SLURM batch; run its command again with --resume"));
+        return BatchFolder.submitAndReport(dir, plan, options, BatchFolder.toResubmit(dir, plan),
+                SlurmCliOptions.launcher(), await, SweepCommand.POLL_MS, out);
     }
 }

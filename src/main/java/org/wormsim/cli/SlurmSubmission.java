@@ -15,15 +15,18 @@ final class SlurmSubmission {
 
     /**
      * Writes the plan of {@code items} into {@code dir} and submits every item ({@code start}
-     * FORCE) or those neither done nor queued; with {@code --wait}, waits and merges.
+     * FORCE) or those neither done nor queued; with {@code --wait}, waits and merges; {@code dir}
+     * stays locked meanwhile.
      */
     static int submit(Path dir, String command, List<BatchPlan.PlanItem> items, BatchFolder.Start start,
             SlurmCliOptions slurm, PrintWriter out) throws IOException {
         org.wormsim.batch.SlurmOptions options = slurm.options();
         org.wormsim.batch.Slurm.requireInstalled();
         BatchPlan plan = new BatchPlan(command, Version.get(), items);
-        BatchFolder.prepare(dir, plan, start);
-        return run(dir, plan, start == BatchFolder.Start.FORCE, slurm, options, out);
+        try (org.wormsim.base.OutputLock lock = org.wormsim.base.OutputLock.acquire("--out", dir)) {
+            BatchFolder.prepare(dir, plan, start);
+            return run(dir, plan, start == BatchFolder.Start.FORCE, slurm, options, out);
+        }
     }
 
     /** Submits the items of a prepared plan: all when forced, else those neither done nor queued. */
@@ -33,5 +36,4 @@ final class SlurmSubmission {
         return BatchFolder.submitAndReport(dir, plan, options, todo, SlurmCliOptions.launcher(), slurm.await,
                 SweepCommand.POLL_MS, out);
     }
-
 }

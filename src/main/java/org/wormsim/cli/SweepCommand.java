@@ -6,9 +6,9 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.wormsim.base.InputException;
+import org.wormsim.base.OutputLock;
 import org.wormsim.batch.BatchFolder;
 import org.wormsim.batch.BatchPlan;
-import org.wormsim.batch.BatchSummary;
 import org.wormsim.batch.Slurm;
 import org.wormsim.batch.Sweep;
 import org.wormsim.batch.SweepSpec;
@@ -21,7 +21,7 @@ import picocli.CommandLine.Parameters;
 /**
  * {@code wormsim sweep SPEC.json --out DIR}: simulations over a grid, random or Latin hypercube
  * design of model values, here on all cores or as a SLURM array; {@code sweep.csv} and plots
- * (docs/guides/cluster.md).
+ * (docs/guides/cluster.md). The folder is locked ({@link OutputLock}) while the sweep writes it.
  */
 @Command(name = "sweep", mixinStandardHelpOptions = true, sortOptions = false,
         description = "Run simulations over parameter values (grid, random, lhs); sweep.csv and plots of each feature.")
@@ -65,21 +65,20 @@ public final class SweepCommand implements Callable<Integer> {
         if (slurm.slurm) {
             Slurm.requireInstalled();
         }
-        BatchFolder.prepare(out, plan, folder.start());
-        planned.writeInputs(out, folder.force());
         PrintWriter o = spec.commandLine().getOut();
-        if (slurm.slurm) {
-            return SlurmSubmission.run(out, plan, folder.force(), slurm, slurmOptions, o);
-        }
-        BatchSummary s;
-        try (ProgressBar bar = ProgressBar.onTerminal(spec.commandLine().getErr(), "sweep")) {
-            s = BatchFolder.runHere(out, plan, BatchFolder.pending(out, plan, folder.force()), WormsimCommand::runInProcess, n,
-                    "runs", o, spec.commandLine().getErr(), f -> {
+        try (OutputLock lock = OutputLock.acquire("--out", out);
+                ProgressBar bar = ProgressBar.onTerminal(spec.commandLine().getErr(), "sweep")) {
+            BatchFolder.prepare(out, plan, folder.start());
+            planned.writeInputs(out, folder.force());
+            if (slurm.slurm) {
+                return SlurmSubmission.run(out, plan, folder.force(), slurm, slurmOptions, o);
+            }
+            return BatchFolder.merge(out, BatchFolder.runHere(out, plan, BatchFolder.pending(out, plan, folder.force()),
+                    WormsimCommand::runInProcess, n, "runs", o, spec.commandLine().getErr(), f -> {
                         synchronized (bar) {
                             bar.progress(f);
                         }
-                    });
+                    }), o);
         }
-        return BatchFolder.merge(out, s, o);
     }
 }

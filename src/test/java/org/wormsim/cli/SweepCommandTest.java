@@ -138,6 +138,35 @@ class SweepCommandTest {
     }
 
     @Test
+    void aSecondResumeOfAFolderBeingWrittenIsRefusedInOneLineNamingTheHolderAndTheFirstFinishes() throws Exception {
+        Path spec = spec("{\"seconds\": 1, \"parameters\": {\"cpg.intervalMs\": [110, 120, 130, 140, 150, 160]}}");
+        Path out = dir.resolve("s");
+        assertEquals(0, CliRun.of("sweep", spec.toString(), "--out", out.toString()).exit());
+        org.wormsim.base.AtomicFile.deleteTree(out.resolve("batch/status"));
+        Path lock = dir.resolve(".s.lock");
+        java.util.concurrent.CompletableFuture<CliRun> first = java.util.concurrent.CompletableFuture.supplyAsync(
+                () -> CliRun.of("sweep", spec.toString(), "--out", out.toString(), "--resume", "--threads", "1"));
+        long until = System.nanoTime() + 60_000_000_000L;
+        while (!Files.exists(lock) && !first.isDone() && System.nanoTime() < until) {
+            Thread.sleep(2);
+        }
+        assertTrue(Files.exists(lock), "the first resume holds the lock while it runs");
+
+        CliRun second = CliRun.of("sweep", spec.toString(), "--out", out.toString(), "--resume");
+
+        assertEquals(2, second.exit(), second.out() + second.err());
+        assertEquals(1, second.errLines(), second.err());
+        assertTrue(second.err().startsWith("wormsim: --out " + out + ": being written by process "
+                + ProcessHandle.current().pid()), second.err());
+        assertEquals("", second.out());
+        CliRun done = first.get(120, java.util.concurrent.TimeUnit.SECONDS);
+        assertEquals(0, done.exit(), done.err());
+        assertTrue(done.out().contains("6 of 6 runs done, 0 failed"), done.out());
+        assertFalse(Files.exists(lock), "released when the sweep ends");
+        assertEquals(0, CliRun.of("jobs", out.toString(), "--collect").exit());
+    }
+
+    @Test
     void aBadSpecIsOneLineNamingTheFieldAndExitTwo() throws Exception {
         String[][] cases = {
             {"{\"seconds\": 1, \"design\": \"grid\", \"parameters\": {\"cpg.intervalMs\": [120, \"x\"]}}", "parameters.cpg.intervalMs"},
