@@ -167,6 +167,58 @@ class SweepCommandTest {
     }
 
     @Test
+    void aCopiedSweepFolderResumesAndCollectsWhereItIsNow() throws Exception {
+        Path spec = spec("{\"seconds\": 0.5, \"parameters\": {\"cpg.intervalMs\": [120, 150]}}");
+        Path first = dir.resolve("first");
+        assertEquals(0, CliRun.of("sweep", spec.toString(), "--out", first.toString()).exit());
+        String plan = Files.readString(first.resolve("batch/plan.json"));
+        assertFalse(plan.contains(first.toAbsolutePath().toString()), "no absolute path into the folder: " + plan);
+        Files.delete(first.resolve("batch/status/run-0001.json"));
+        org.wormsim.base.AtomicFile.deleteTree(first.resolve("runs/run-0001"));
+        Path copy = Files.createDirectories(dir.resolve("elsewhere")).resolve("copy");
+        try (java.util.stream.Stream<Path> w = Files.walk(first)) {
+            for (Path p : w.toList()) {
+                Files.copy(p, copy.resolve(first.relativize(p).toString()));
+            }
+        }
+        org.wormsim.base.AtomicFile.deleteTree(first);
+
+        CliRun resumed = CliRun.of("sweep", spec.toString(), "--out", copy.toString(), "--resume");
+
+        assertEquals(0, resumed.exit(), resumed.out() + resumed.err());
+        assertTrue(resumed.out().contains("run-0001: done -> " + copy.resolve("runs/run-0001")), resumed.out());
+        assertFalse(resumed.out().contains("run-0000: done"), resumed.out());
+        assertTrue(Files.isRegularFile(copy.resolve("runs/run-0001/worm.summary.csv")));
+        assertFalse(Files.exists(first), "nothing written where the folder was");
+        CliRun collected = CliRun.of("jobs", copy.toString(), "--collect");
+        assertEquals(0, collected.exit(), collected.out());
+        assertTrue(Files.readAllLines(copy.resolve("sweep.csv")).get(2).startsWith("run-0001,done,150.0"));
+    }
+
+    @Test
+    void aPlanWrittenWithAbsolutePathsStillResumesInPlace() throws Exception {
+        Path spec = spec("{\"seconds\": 0.5, \"parameters\": {\"cpg.intervalMs\": [120, 150]}}");
+        Path out = dir.resolve("old");
+        assertEquals(0, CliRun.of("sweep", spec.toString(), "--out", out.toString()).exit());
+        Path planFile = out.resolve("batch/plan.json");
+        com.fasterxml.jackson.databind.node.ObjectNode plan = (com.fasterxml.jackson.databind.node.ObjectNode)
+                org.wormsim.base.Json.mapper().readTree(planFile.toFile());
+        Path abs = out.toAbsolutePath().normalize();
+        for (com.fasterxml.jackson.databind.JsonNode item : plan.path("items")) {
+            com.fasterxml.jackson.databind.node.ArrayNode args = (com.fasterxml.jackson.databind.node.ArrayNode) item.get("args");
+            for (com.fasterxml.jackson.databind.JsonNode i : ((com.fasterxml.jackson.databind.node.ObjectNode) item)
+                    .remove("folderArgs")) {
+                args.set(i.asInt(), abs.resolve(args.get(i.asInt()).asText()).normalize().toString());
+            }
+        }
+        Files.writeString(planFile, plan.toString());
+        Files.delete(out.resolve("batch/status/run-0000.json"));
+        CliRun resumed = CliRun.of("sweep", spec.toString(), "--out", out.toString(), "--resume");
+        assertEquals(0, resumed.exit(), resumed.out() + resumed.err());
+        assertTrue(resumed.out().contains("run-0000: done"), resumed.out());
+    }
+
+    @Test
     void aBadSpecIsOneLineNamingTheFieldAndExitTwo() throws Exception {
         String[][] cases = {
             {"{\"seconds\": 1, \"design\": \"grid\", \"parameters\": {\"cpg.intervalMs\": [120, \"x\"]}}", "parameters.cpg.intervalMs"},
