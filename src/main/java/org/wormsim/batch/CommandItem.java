@@ -13,8 +13,9 @@ import org.wormsim.base.InputException;
 /**
  * A plan item run as a batch item: its command line runs in this process; its log goes to
  * {@code batch/logs/ID.log}, its ending to the {@link Ledger}; an output folder is written under a
- * hidden staging name and renamed into place only when the command succeeded, so a killed task
- * leaves nothing that looks complete. Local runs and SLURM tasks run items through this one class.
+ * hidden staging name and renamed into place only when the command succeeded (an old one renamed
+ * aside first), so the output folder is complete or absent and a killed task leaves nothing that
+ * looks complete; the item is done only once its status says so, after the rename. Local runs and SLURM tasks run items through this one class.
  */
 public final class CommandItem implements BatchItem {
     private final Path dir;
@@ -54,6 +55,7 @@ public final class CommandItem implements BatchItem {
         ledger.markStarted(item.id(), note);
         if (!item.output().isEmpty()) {
             AtomicFile.deleteTree(staging(dir, item.output()));
+            AtomicFile.deleteTree(aside(dir.resolve(item.output())));
         }
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
@@ -67,9 +69,7 @@ public final class CommandItem implements BatchItem {
         AtomicFile.writeString(ledger.logFile(item.id()), "$ wormsim " + String.join(" ", item.args()) + "\n"
                 + out + err + "exit code " + code + "\n");
         if (code == 0 && !item.output().isEmpty()) {
-            Path target = dir.resolve(item.output());
-            AtomicFile.deleteTree(target);
-            Files.move(staging(dir, item.output()), target, StandardCopyOption.ATOMIC_MOVE);
+            swapIn(staging(dir, item.output()), dir.resolve(item.output()));
         }
         String message = code == 0 ? "" : failureLine(err.toString(), code);
         ledger.record(new Ledger.Status(item.id(), code == 0 ? Ledger.State.DONE : Ledger.State.FAILED, code, message,
@@ -80,6 +80,24 @@ public final class CommandItem implements BatchItem {
         String text = out.toString().strip();
         return text.isEmpty() ? item.id() + ": done" + (item.output().isEmpty() ? "" : " -> " + dir.resolve(item.output()))
                 : text;
+    }
+
+    /**
+     * Renames {@code staging} to {@code target}; an old target is first renamed aside and deleted
+     * after, so {@code target} is at every moment absent or a complete folder, never half deleted.
+     */
+    private static void swapIn(Path staging, Path target) throws IOException {
+        Path old = aside(target);
+        if (Files.exists(target)) {
+            Files.move(target, old, StandardCopyOption.ATOMIC_MOVE);
+        }
+        Files.move(staging, target, StandardCopyOption.ATOMIC_MOVE);
+        AtomicFile.deleteTree(old);
+    }
+
+    /** Where an item's old output folder waits while the new one is renamed in ({@code .NAME.old}). */
+    private static Path aside(Path target) {
+        return target.resolveSibling("." + target.getFileName() + ".old");
     }
 
     private static double seconds(long t0) {

@@ -218,6 +218,56 @@ class SweepCommandTest {
         assertTrue(resumed.out().contains("run-0000: done"), resumed.out());
     }
 
+    private static List<String> names(Path folder) throws Exception {
+        try (java.util.stream.Stream<Path> s = Files.list(folder)) {
+            return s.map(p -> p.getFileName().toString()).sorted().toList();
+        }
+    }
+
+    @Test
+    void aSweepKilledMidwayLeavesEachRunFolderCompleteOrAbsentAndResumeRedoesOnlyTheUnfinished() throws Exception {
+        Path spec = spec("{\"seconds\": 2, \"parameters\": {\"cpg.intervalMs\": [120, 130, 140, 150]}}");
+        Path out = dir.resolve("k");
+        Process child = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-Djava.awt.headless=true", "-cp", System.getProperty("java.class.path"), Main.class.getName(), "sweep",
+                spec.toString(), "--out", out.toString(), "--threads", "1")
+                .redirectErrorStream(true).redirectOutput(dir.resolve("child.log").toFile()).start();
+        long until = System.nanoTime() + 120_000_000_000L;
+        while (!Files.exists(out.resolve("batch/running/run-0001")) && child.isAlive() && System.nanoTime() < until) {
+            Thread.sleep(5);
+        }
+        Thread.sleep(300);
+        child.destroyForcibly().waitFor();
+        assertTrue(Files.isDirectory(out.resolve("runs/run-0000")), Files.readString(dir.resolve("child.log")));
+        List<String> before = names(out.resolve("runs")).stream().filter(n -> !n.startsWith(".")).toList();
+        assertTrue(before.size() < 4, "killed before the sweep ended: " + before);
+        List<String> doneBefore = new java.util.ArrayList<>();
+        for (String id : List.of("run-0000", "run-0001", "run-0002", "run-0003")) {
+            if (Files.isRegularFile(out.resolve("batch/status/" + id + ".json"))) {
+                doneBefore.add(id);
+            }
+        }
+        assertEquals(List.of("run-0000"), doneBefore, "killed while run-0001 ran");
+        CliRun jobs = CliRun.of("jobs", out.toString());
+        assertTrue(jobs.out().matches("(?s).*run-0001  killed .*"), jobs.out());
+
+        CliRun resumed = CliRun.of("sweep", spec.toString(), "--out", out.toString(), "--resume", "--threads", "1");
+
+        assertEquals(0, resumed.exit(), resumed.out() + resumed.err());
+        assertTrue(resumed.out().contains("4 of 4 runs done, 0 failed (1 up to date"), resumed.out());
+        for (String id : doneBefore) {
+            assertFalse(resumed.out().contains(id + ": done"), id + " was done before the kill: " + resumed.out());
+        }
+        assertEquals(List.of("run-0000", "run-0001", "run-0002", "run-0003"), names(out.resolve("runs")),
+                "no hidden leftovers of the killed run");
+        List<String> complete = names(out.resolve("runs/run-0003"));
+        for (String id : before) {
+            assertEquals(complete, names(out.resolve("runs/" + id)), id + " existed after the kill, so it is complete");
+        }
+        assertFalse(Files.exists(dir.resolve(".k.lock")), "the killed sweep's lock was stale and taken over");
+        assertEquals(0, CliRun.of("jobs", out.toString(), "--collect").exit());
+    }
+
     @Test
     void aBadSpecIsOneLineNamingTheFieldAndExitTwo() throws Exception {
         String[][] cases = {
