@@ -29,8 +29,8 @@ import org.wormsim.video.OverlayWriter;
  * position of each is tracked when the camera moves ({@link StageTracking}), and the centre lines
  * are written with their provenance (analyzer version, polarity, stage motion, the resolved
  * settings). Each output is written atomically and the centre-line file last, so a centre-line file
- * that exists is complete; a clip whose centre-line file is newer than the input and records the
- * same settings and analyzer version is up to date and skipped in a batch.
+ * that exists is complete; a clip whose centre-line file records the input's present content (size
+ * and SHA-256), the same settings and analyzer version is up to date and skipped.
  */
 public final class ClipAnalysis {
     /** What became of one clip. */
@@ -121,6 +121,7 @@ public final class ClipAnalysis {
     public Outcome run(Path input, Path outDir) throws IOException {
         ClipOutputs out = outputs(input, outDir);
         out.removeLeftovers();
+        String content = out.inputContent();
         AnalyzerConfig.Input in = config.input();
         FrameRange range = in.frames();
         try (FrameSource src = FrameSource.open(input, in.roi(), in.hasFps() ? in.fps() : Double.NaN, range)) {
@@ -155,7 +156,7 @@ public final class ClipAnalysis {
                 }
                 CentreLineRecording rec = new CentreLineRecording(input.toAbsolutePath().normalize().toString(),
                         src.width(), src.height(), src.roi(), fps, in.hasPixelSize() ? in.umPerPx() : Double.NaN,
-                        provenance(analyzer, stage, sizesDiffer[0]), frames, null);
+                        provenance(analyzer, stage, sizesDiffer[0], content), frames, null);
                 out.writeWcon(rec);
                 if (ow != null) {
                     ow.commit();
@@ -175,7 +176,8 @@ public final class ClipAnalysis {
     }
 
     /** How the clip was analysed, in the order the centre-line file's header gives it. */
-    private Map<String, String> provenance(FrameAnalyzer analyzer, StageTracking stage, boolean sizesDiffer) {
+    private Map<String, String> provenance(FrameAnalyzer analyzer, StageTracking stage, boolean sizesDiffer,
+            String content) {
         Map<String, String> prov = new LinkedHashMap<>();
         prov.put("analyzer", "wormsim " + Version.get());
         prov.put("polarity", analyzer.wormIsLight() ? "light worm on dark field" : "dark worm on light field");
@@ -188,6 +190,7 @@ public final class ClipAnalysis {
                     ? "; phase correlation of consecutive frames, worm masked; plate = image + stage" : ""));
         }
         prov.put("settings", settingsJson);
+        prov.put(ClipOutputs.INPUT_CONTENT, content);
         return prov;
     }
 }

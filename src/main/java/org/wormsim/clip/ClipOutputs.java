@@ -1,10 +1,14 @@
 package org.wormsim.clip;
 
 import java.io.IOException;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.attribute.FileTime;
+import java.security.MessageDigest;
+import java.security.NoSuchAlgorithmException;
 import java.util.ArrayList;
+import java.util.HexFormat;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -29,6 +33,9 @@ import org.wormsim.wcon.Wcon;
  * @param wconZip whether the WCON is zipped
  */
 record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip) {
+    /** The provenance key of the input's content the outputs were made from. */
+    static final String INPUT_CONTENT = "input_content";
+
     /** Output base name of an input: its file name without extension (a folder's own name). */
     static String baseName(Path input) {
         Path fn = input.toAbsolutePath().normalize().getFileName();
@@ -72,8 +79,10 @@ record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip) {
     }
 
     /**
-     * True when the clip's centre-line file is newer than the input and records {@code settingsJson}
-     * and this analyzer's version, and its WCON (and overlay, if asked for) exist.
+     * True when the clip's centre-line file records {@code settingsJson}, this analyzer's version and
+     * the input's present content ({@link #inputContent}), and its WCON (and overlay, if asked for)
+     * exist. Modification times play no part: a replaced input is redone whatever its time, a touched
+     * one is not.
      */
     boolean upToDate(String settingsJson) throws IOException {
         Path lines = centreLineFile();
@@ -82,26 +91,47 @@ record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip) {
             return false;
         }
         Map<String, String> h = CentreLineFile.readHeader(lines);
-        if (!settingsJson.equals(h.get("settings")) || !("wormsim " + Version.get()).equals(h.get("analyzer"))) {
-            return false;
-        }
-        FileTime made = Files.getLastModifiedTime(lines);
-        return newest(input).compareTo(made) < 0;
+        return settingsJson.equals(h.get("settings")) && ("wormsim " + Version.get()).equals(h.get("analyzer"))
+                && inputContent().equals(h.get(INPUT_CONTENT));
     }
 
-    private static FileTime newest(Path input) throws IOException {
-        FileTime t = Files.getLastModifiedTime(input);
-        if (Files.isDirectory(input)) {
-            try (Stream<Path> s = Files.list(input)) {
-                for (Path p : s.toList()) {
-                    FileTime pt = Files.getLastModifiedTime(p);
-                    if (pt.compareTo(t) > 0) {
-                        t = pt;
-                    }
-                }
+    /**
+     * The input's content in a few words, as recorded under {@value #INPUT_CONTENT}: a file's size and
+     * SHA-256; for an image folder, its file count and the SHA-256 of its files' names, sizes and
+     * SHA-256s in name order.
+     */
+    String inputContent() throws IOException {
+        if (!Files.isDirectory(input)) {
+            return Files.size(input) + " bytes, sha256 " + sha256(input);
+        }
+        List<Path> files;
+        try (Stream<Path> s = Files.list(input)) {
+            files = s.filter(Files::isRegularFile).sorted().toList();
+        }
+        MessageDigest all = digest();
+        for (Path f : files) {
+            all.update((f.getFileName() + "\t" + Files.size(f) + "\t" + sha256(f) + "\n").getBytes(StandardCharsets.UTF_8));
+        }
+        return files.size() + " files, sha256 " + HexFormat.of().formatHex(all.digest());
+    }
+
+    private static String sha256(Path file) throws IOException {
+        MessageDigest d = digest();
+        byte[] buf = new byte[1 << 20];
+        try (InputStream in = Files.newInputStream(file)) {
+            for (int n; (n = in.read(buf)) > 0;) {
+                d.update(buf, 0, n);
             }
         }
-        return t;
+        return HexFormat.of().formatHex(d.digest());
+    }
+
+    private static MessageDigest digest() {
+        try {
+            return MessageDigest.getInstance("SHA-256");
+        } catch (NoSuchAlgorithmException e) {
+            throw new IllegalStateException("every Java has SHA-256", e);
+        }
     }
 
     /** Writes the clip's centre lines as WCON: in µm when the pixel size is known, else in pixels. */

@@ -120,6 +120,48 @@ class AnalyzeCommandTest {
     }
 
     @Test
+    void upToDateFollowsTheInputsContentNotItsModificationTime(@TempDir Path dir) throws Exception {
+        Path clip = dir.resolve("clip.avi");
+        Files.copy(TIERPSY, clip);
+        Path out = dir.resolve("out");
+        String[] args = {"analyze", clip.toString(), "--frames", "0:4", "--out", out.toString()};
+        assertEquals(0, run(args).exit());
+        Path body = out.resolve("clip.body.txt");
+        assertTrue(CentreLineFile.readHeader(body).get("input_content").matches(Files.size(clip)
+                + " bytes, sha256 [0-9a-f]{64}"), Files.readString(body).substring(0, 600));
+
+        Files.setLastModifiedTime(clip, FileTime.fromMillis(System.currentTimeMillis() + 60_000));
+        Run touched = run(args);
+        assertTrue(touched.out().contains("up to date, skipped"), "same content touched newer: " + touched.out());
+
+        Path other = TestVideos.transcode(TIERPSY, dir.resolve("other.avi"), "avi",
+                org.bytedeco.ffmpeg.global.avcodec.AV_CODEC_ID_MPEG4, 10);
+        Files.copy(other, clip, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+        Files.setLastModifiedTime(clip, FileTime.fromMillis(Files.getLastModifiedTime(body).toMillis() - 3_600_000));
+        Run replaced = run(args);
+        assertEquals(0, replaced.exit(), replaced.err());
+        assertTrue(replaced.out().contains("5 frames"), "replaced by other content with an older time: " + replaced.out());
+    }
+
+    @Test
+    void anImageFolderIsUpToDateWhileItsFilesAreTheSame(@TempDir Path dir) throws Exception {
+        Path frames = Files.createDirectories(dir.resolve("frames"));
+        for (int i = 0; i < 4; i++) {
+            Files.copy(WORMPOSE.resolve(String.format("%05d.png", i)), frames.resolve(String.format("%05d.png", i)));
+        }
+        Path out = dir.resolve("out");
+        String[] args = {"analyze", frames.toString(), "--fps", "10", "--out", out.toString()};
+        assertEquals(0, run(args).exit());
+        assertTrue(run(args).out().contains("up to date, skipped"));
+        FileTime t = Files.getLastModifiedTime(frames.resolve("00002.png"));
+        Files.copy(WORMPOSE.resolve("00100.png"), frames.resolve("00002.png"), java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+        Files.setLastModifiedTime(frames.resolve("00002.png"), FileTime.fromMillis(t.toMillis() - 3_600_000));
+        Files.setLastModifiedTime(frames, FileTime.fromMillis(t.toMillis() - 3_600_000));
+        Run replaced = run(args);
+        assertTrue(replaced.out().contains("4 frames"), "one frame replaced by an older file: " + replaced.out());
+    }
+
+    @Test
     void rerunAfterAnInterruptedRunCleansUpAndFinishes(@TempDir Path out) throws Exception {
         Files.writeString(out.resolve(".test.body.txt.123.part"), "half a file");
         Files.createDirectories(out.resolve(".test.overlay.avi.9.part.avi"));
