@@ -14,6 +14,7 @@ import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.base.FrameRange;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
+import org.wormsim.base.OutputLock;
 import org.wormsim.base.Version;
 import org.wormsim.batch.BatchItem;
 import org.wormsim.io.CentreLineFile;
@@ -117,9 +118,15 @@ public final class ClipAnalysis {
         };
     }
 
-    /** Analyses clip {@code input} into {@code outDir}, replacing its outputs there. */
+    /** Analyses clip {@code input} into {@code outDir}, replacing its outputs there, with its outputs locked. */
     public Outcome run(Path input, Path outDir) throws IOException {
         ClipOutputs out = outputs(input, outDir);
+        try (OutputLock lock = out.lock()) {
+            return analyse(input, out);
+        }
+    }
+
+    private Outcome analyse(Path input, ClipOutputs out) throws IOException {
         out.removeLeftovers();
         String content = out.inputContent();
         AnalyzerConfig.Input in = config.input();

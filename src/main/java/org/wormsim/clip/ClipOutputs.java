@@ -14,6 +14,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.stream.Stream;
 import org.wormsim.base.AtomicFile;
+import org.wormsim.base.OutputLock;
 import org.wormsim.base.Version;
 import org.wormsim.io.CentreLineFile;
 import org.wormsim.skeleton.CentreLineFrame;
@@ -65,14 +66,28 @@ record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip) {
         return Files.isDirectory(input);
     }
 
-    /** Deletes temporary outputs of this clip left by an interrupted earlier run (hidden {@code .NAME.*} files). */
+    /**
+     * Locks this clip's outputs ({@code .NAME.lock} in the output folder) for one writer: a second
+     * analysis of the same clip into the same folder is refused in one line naming the holder, while
+     * other clips may be analysed into the folder at the same time.
+     */
+    OutputLock lock() {
+        return OutputLock.acquire("outputs of", outDir.resolve(name()));
+    }
+
+    /**
+     * Deletes temporary outputs of this clip left by an interrupted earlier run (hidden
+     * {@code .NAME.body.txt.*}, {@code .NAME.wcon.*}, {@code .NAME.overlay.*}); the caller holds
+     * {@link #lock()}, so none of them belongs to a running writer.
+     */
     void removeLeftovers() throws IOException {
         if (!Files.isDirectory(outDir)) {
             return;
         }
-        String prefix = "." + name() + ".";
+        List<String> prefixes = List.of("." + name() + CentreLineFile.SUFFIX + ".", "." + name() + ".wcon.",
+                "." + name() + ".overlay.");
         try (Stream<Path> s = Files.list(outDir)) {
-            for (Path p : s.filter(p -> p.getFileName().toString().startsWith(prefix)).toList()) {
+            for (Path p : s.filter(p -> prefixes.stream().anyMatch(p.getFileName().toString()::startsWith)).toList()) {
                 AtomicFile.deleteTree(p);
             }
         }

@@ -162,6 +162,28 @@ class AnalyzeCommandTest {
     }
 
     @Test
+    void aSecondAnalysisOfTheSameClipIntoTheSameFolderIsRefusedAndLeavesTheFirstsFilesAlone(@TempDir Path dir)
+            throws Exception {
+        Path out = dir.resolve("out");
+        java.util.concurrent.CompletableFuture<Run> first = java.util.concurrent.CompletableFuture.supplyAsync(
+                () -> run("analyze", TIERPSY.toString(), "--overlay", "--out", out.toString()));
+        Path lock = out.resolve(".test.lock");
+        long until = System.nanoTime() + 60_000_000_000L;
+        while (!Files.exists(lock) && !first.isDone() && System.nanoTime() < until) {
+            Thread.sleep(1);
+        }
+        assertTrue(Files.exists(lock), "the first analysis holds its clip's lock");
+
+        Run second = run("analyze", TIERPSY.toString(), "--force", "--out", out.toString());
+
+        assertBadInput(second, "outputs of " + out.resolve("test") + ": being written by process "
+                + ProcessHandle.current().pid());
+        Run done = first.get(120, java.util.concurrent.TimeUnit.SECONDS);
+        assertEquals(0, done.exit(), done.err());
+        assertEquals(List.of("test.body.txt", "test.overlay.avi", "test.wcon"), listing(out), "no lock or temporary file left");
+    }
+
+    @Test
     void rerunAfterAnInterruptedRunCleansUpAndFinishes(@TempDir Path out) throws Exception {
         Files.writeString(out.resolve(".test.body.txt.123.part"), "half a file");
         Files.createDirectories(out.resolve(".test.overlay.avi.9.part.avi"));
