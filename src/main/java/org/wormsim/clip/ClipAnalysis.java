@@ -128,10 +128,10 @@ public final class ClipAnalysis {
 
     private Outcome analyse(Path input, ClipOutputs out) throws IOException {
         out.removeLeftovers();
-        String content = out.inputContent();
         AnalyzerConfig.Input in = config.input();
         FrameRange range = in.frames();
         try (FrameSource src = FrameSource.open(input, in.roi(), in.hasFps() ? in.fps() : Double.NaN, range)) {
+            String content = out.inputContent();
             double fps = in.hasFps() ? in.fps() : src.nativeFps();
             FrameAnalyzer analyzer = new FrameAnalyzer(config, src.roi());
             int expected = src.expectedFrames() < 0 ? -1
