@@ -226,7 +226,7 @@ class SweepCommandTest {
 
     @Test
     void aSweepKilledMidwayLeavesEachRunFolderCompleteOrAbsentAndResumeRedoesOnlyTheUnfinished() throws Exception {
-        Path spec = spec("{\"seconds\": 2, \"parameters\": {\"cpg.intervalMs\": [120, 130, 140, 150]}}");
+        Path spec = spec("{\"seconds\": 5, \"parameters\": {\"cpg.intervalMs\": [120, 135, 150]}}");
         Path out = dir.resolve("k");
         Process child = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                 "-Djava.awt.headless=true", "-cp", System.getProperty("java.class.path"), Main.class.getName(), "sweep",
@@ -240,9 +240,9 @@ class SweepCommandTest {
         child.destroyForcibly().waitFor();
         assertTrue(Files.isDirectory(out.resolve("runs/run-0000")), Files.readString(dir.resolve("child.log")));
         List<String> before = names(out.resolve("runs")).stream().filter(n -> !n.startsWith(".")).toList();
-        assertTrue(before.size() < 4, "killed before the sweep ended: " + before);
+        assertTrue(before.size() < 3, "killed before the sweep ended: " + before);
         List<String> doneBefore = new java.util.ArrayList<>();
-        for (String id : List.of("run-0000", "run-0001", "run-0002", "run-0003")) {
+        for (String id : List.of("run-0000", "run-0001", "run-0002")) {
             if (Files.isRegularFile(out.resolve("batch/status/" + id + ".json"))) {
                 doneBefore.add(id);
             }
@@ -254,13 +254,13 @@ class SweepCommandTest {
         CliRun resumed = CliRun.of("sweep", spec.toString(), "--out", out.toString(), "--resume", "--threads", "1");
 
         assertEquals(0, resumed.exit(), resumed.out() + resumed.err());
-        assertTrue(resumed.out().contains("4 of 4 runs done, 0 failed (1 up to date"), resumed.out());
+        assertTrue(resumed.out().contains("3 of 3 runs done, 0 failed (1 up to date"), resumed.out());
         for (String id : doneBefore) {
             assertFalse(resumed.out().contains(id + ": done"), id + " was done before the kill: " + resumed.out());
         }
-        assertEquals(List.of("run-0000", "run-0001", "run-0002", "run-0003"), names(out.resolve("runs")),
+        assertEquals(List.of("run-0000", "run-0001", "run-0002"), names(out.resolve("runs")),
                 "no hidden leftovers of the killed run");
-        List<String> complete = names(out.resolve("runs/run-0003"));
+        List<String> complete = names(out.resolve("runs/run-0002"));
         for (String id : before) {
             assertEquals(complete, names(out.resolve("runs/" + id)), id + " existed after the kill, so it is complete");
         }
