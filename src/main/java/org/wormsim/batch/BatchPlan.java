@@ -98,11 +98,15 @@ public record BatchPlan(String command, String version, List<PlanItem> items) {
         AtomicFile.writeJson(file(dir), tree);
     }
 
-    /** {@code arg} relative to {@code base} when it is an absolute path inside it, else null. */
+    /**
+     * {@code arg} relative to {@code base} when it is a normalized absolute path inside it (one that
+     * reads back as the same string), else null.
+     */
     private static Path insideOrNull(Path base, String arg) {
         try {
             Path p = Path.of(arg);
-            return p.isAbsolute() && p.normalize().startsWith(base) ? base.relativize(p.normalize()) : null;
+            return p.isAbsolute() && p.toString().equals(arg) && p.equals(p.normalize()) && p.startsWith(base)
+                    ? base.relativize(p) : null;
         } catch (InvalidPathException e) {
             return null;
         }
