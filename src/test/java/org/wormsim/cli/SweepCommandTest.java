@@ -226,17 +226,23 @@ class SweepCommandTest {
 
     @Test
     void aSweepKilledMidwayLeavesEachRunFolderCompleteOrAbsentAndResumeRedoesOnlyTheUnfinished() throws Exception {
-        Path spec = spec("{\"seconds\": 5, \"parameters\": {\"cpg.intervalMs\": [120, 135, 150]}}");
+        Path spec = spec("{\"seconds\": 10, \"parameters\": {\"cpg.intervalMs\": [120, 135, 150]}}");
         Path out = dir.resolve("k");
         Process child = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                 "-Djava.awt.headless=true", "-cp", System.getProperty("java.class.path"), Main.class.getName(), "sweep",
                 spec.toString(), "--out", out.toString(), "--threads", "1")
                 .redirectErrorStream(true).redirectOutput(dir.resolve("child.log").toFile()).start();
         long until = System.nanoTime() + 120_000_000_000L;
-        while (!Files.exists(out.resolve("batch/running/run-0001")) && child.isAlive() && System.nanoTime() < until) {
-            Thread.sleep(5);
+        java.util.function.BooleanSupplier simulating = () -> {
+            try (java.util.stream.Stream<Path> s = Files.list(out.resolve("runs"))) {
+                return s.anyMatch(p -> p.getFileName().toString().startsWith("..run-0001.part.partial-"));
+            } catch (java.io.IOException e) {
+                return false;
+            }
+        };
+        while (!simulating.getAsBoolean() && child.isAlive() && System.nanoTime() < until) {
+            Thread.sleep(1);
         }
-        Thread.sleep(300);
         child.destroyForcibly().waitFor();
         assertTrue(Files.isDirectory(out.resolve("runs/run-0000")), Files.readString(dir.resolve("child.log")));
         List<String> before = names(out.resolve("runs")).stream().filter(n -> !n.startsWith(".")).toList();
@@ -247,7 +253,7 @@ class SweepCommandTest {
                 doneBefore.add(id);
             }
         }
-        assertEquals(List.of("run-0000"), doneBefore, "killed while run-0001 ran");
+        assertEquals(List.of("run-0000"), doneBefore, "killed while run-0001 was being simulated into its hidden folder");
         CliRun jobs = CliRun.of("jobs", out.toString());
         assertTrue(jobs.out().matches("(?s).*run-0001  killed .*"), jobs.out());
 
