@@ -14,6 +14,7 @@ import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.base.FrameRange;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
+import org.wormsim.base.OutputLock;
 import org.wormsim.base.Version;
 import org.wormsim.batch.BatchItem;
 import org.wormsim.io.CentreLineFile;
@@ -29,8 +30,8 @@ import org.wormsim.video.OverlayWriter;
  * position of each is tracked when the camera moves ({@link StageTracking}), and the centre lines
  * are written with their provenance (analyzer version, polarity, stage motion, the resolved
  * settings). Each output is written atomically and the centre-line file last, so a centre-line file
- * that exists is complete; a clip whose centre-line file is newer than the input and records the
- * same settings and analyzer version is up to date and skipped in a batch.
+ * that exists is complete; a clip whose centre-line file records the input's present content (size
+ * and SHA-256), the same settings and analyzer version is up to date and skipped.
  */
 public final class ClipAnalysis {
     /** What became of one clip. */
@@ -117,13 +118,20 @@ public final class ClipAnalysis {
         };
     }
 
-    /** Analyses clip {@code input} into {@code outDir}, replacing its outputs there. */
+    /** Analyses clip {@code input} into {@code outDir}, replacing its outputs there, with its outputs locked. */
     public Outcome run(Path input, Path outDir) throws IOException {
         ClipOutputs out = outputs(input, outDir);
+        try (OutputLock lock = out.lock()) {
+            return analyse(input, out);
+        }
+    }
+
+    private Outcome analyse(Path input, ClipOutputs out) throws IOException {
         out.removeLeftovers();
         AnalyzerConfig.Input in = config.input();
         FrameRange range = in.frames();
         try (FrameSource src = FrameSource.open(input, in.roi(), in.hasFps() ? in.fps() : Double.NaN, range)) {
+            String content = out.inputContent();
             double fps = in.hasFps() ? in.fps() : src.nativeFps();
             FrameAnalyzer analyzer = new FrameAnalyzer(config, src.roi());
             int expected = src.expectedFrames() < 0 ? -1
@@ -155,7 +163,7 @@ public final class ClipAnalysis {
                 }
                 CentreLineRecording rec = new CentreLineRecording(input.toAbsolutePath().normalize().toString(),
                         src.width(), src.height(), src.roi(), fps, in.hasPixelSize() ? in.umPerPx() : Double.NaN,
-                        provenance(analyzer, stage, sizesDiffer[0]), frames, null);
+                        provenance(analyzer, stage, sizesDiffer[0], content), frames, null);
                 out.writeWcon(rec);
                 if (ow != null) {
                     ow.commit();
@@ -175,7 +183,8 @@ public final class ClipAnalysis {
     }
 
     /** How the clip was analysed, in the order the centre-line file's header gives it. */
-    private Map<String, String> provenance(FrameAnalyzer analyzer, StageTracking stage, boolean sizesDiffer) {
+    private Map<String, String> provenance(FrameAnalyzer analyzer, StageTracking stage, boolean sizesDiffer,
+            String content) {
         Map<String, String> prov = new LinkedHashMap<>();
         prov.put("analyzer", "wormsim " + Version.get());
         prov.put("polarity", analyzer.wormIsLight() ? "light worm on dark field" : "dark worm on light field");
@@ -188,6 +197,7 @@ public final class ClipAnalysis {
                     ? "; phase correlation of consecutive frames, worm masked; plate = image + stage" : ""));
         }
         prov.put("settings", settingsJson);
+        prov.put(ClipOutputs.INPUT_CONTENT, content);
         return prov;
     }
 }
