@@ -112,6 +112,11 @@ class HostileInputTest {
         }
         CentreLineFile.write(f.body(), new CentreLineRecording("video.avi", 3000, 1000, new Box(0, 0, 3000, 1000), 10,
                 Double.NaN, Map.of("analyzer", "test"), frames, null));
+        Path clips = f.dir().resolve("clips-one-bad");
+        Files.createDirectories(clips);
+        Files.copy(f.body(), clips.resolve("b" + CentreLineFile.SUFFIX));
+        Files.writeString(clips.resolve("a" + CentreLineFile.SUFFIX), "# wormsim body v1\ngarbage\n");
+        assertTrue(read(clips.resolve("b" + CentreLineFile.SUFFIX)).contains("head_tag: none"));
         assertEquals(0, CliRun.of("tag", f.body().toString(), "--auto").exit());
         assertEquals(0, CliRun.of("skeletonize", f.body().toString(), "--out", f.clip().toString()).exit());
         faults.readOnlyFolder(f.readOnly(), f.body());
@@ -125,6 +130,10 @@ class HostileInputTest {
             javax.imageio.ImageIO.write(new java.awt.image.BufferedImage(1, 1, java.awt.image.BufferedImage.TYPE_BYTE_GRAY),
                     "png", f.broken("dots/" + i + ".png").toFile());
         }
+        Files.writeString(f.broken("spec-1e308.json"), "{\"seconds\": 1e308, \"design\": \"grid\", \"parameters\": "
+                + "{\"cpg.intervalMs\": [110, 150]}}");
+        Files.writeString(f.broken("spec-axis.json"), "{\"seconds\": 1, \"design\": \"grid\", \"parameters\": "
+                + "{\"muscles.fMaxNm\": [2.5e-12, 1e308]}}");
         Path fit = f.dir().resolve("fit");
         assertEquals(0, CliRun.of(fitArgs(fit, "--evaluations", "4")).exit());
         Files.writeString(fit.resolve("evaluations.csv"), "garbage,\u0000,\"unclosed\n1,2\n", java.nio.file.StandardOpenOption.APPEND);
@@ -211,6 +220,17 @@ class HostileInputTest {
                 "--fps", "10", "--out", f.fresh("dots").toString()), 2, "1x1", nothing));
         c.add(new Case("fit --resume on a ledger with garbage appended", f -> List.of(fitArgs(f.dir().resolve("fit"),
                 "--evaluations", "8", "--resume")), 2, "evaluations.csv", nothing));
+        // batches: one bad item does not stop the others, and nothing is written for a spec that cannot run
+        c.add(new Case("tag FOLDER --auto with one unreadable body file", f -> List.of("tag",
+                f.dir().resolve("clips-one-bad").toString(), "--auto"), 1, "a" + CentreLineFile.SUFFIX,
+                (f, r) -> assertTrue(read(f.dir().resolve("clips-one-bad/b" + CentreLineFile.SUFFIX)).contains("head_tag: ")
+                        && !read(f.dir().resolve("clips-one-bad/b" + CentreLineFile.SUFFIX)).contains("head_tag: none"),
+                        "the readable clip is tagged")));
+        for (String spec : List.of("spec-1e308.json", "spec-axis.json")) {
+            c.add(new Case("sweep " + spec, f -> List.of("sweep", f.dir().resolve("broken/" + spec).toString(), "--out",
+                    f.fresh(spec).toString()), 2, spec, (f, r) -> assertFalse(Files.exists(f.fresh(spec)),
+                    "no sweep folder for a spec that cannot run")));
+        }
         c.add(new Case("render --fps 1e9", f -> List.of("render", "--seconds", "1", "--fps", "1e9", "--out",
                 f.fresh("r.mkv").toString()), 2, "--fps", (f, r) -> assertFalse(Files.exists(f.fresh("r.mkv")))));
         c.add(new Case("render --seconds 1e308", f -> List.of("render", "--seconds", "1e308", "--out",
