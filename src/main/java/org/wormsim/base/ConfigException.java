@@ -12,6 +12,17 @@ public final class ConfigException extends UserException {
         this.problem = problem;
     }
 
+    private ConfigException(String source, String field, String problem, ConfigException cause) {
+        super(source + ": " + field + ": " + problem, cause);
+        this.field = field;
+        this.problem = problem;
+    }
+
+    /** The same problem, said to come from {@code source} (the settings file that holds the value). */
+    public ConfigException in(Object source) {
+        return new ConfigException(String.valueOf(source), field, problem, this);
+    }
+
     /** Dotted path of the offending field, e.g. {@code cpg.intervalMs}, or the option that set it. */
     public String field() {
         return field;

@@ -44,7 +44,42 @@ public class ConfigLoader<T> {
 
     /** Defaults, then {@code overrideFile} (null for none), then {@code sets}, bound. */
     public T load(Path overrideFile, List<String> sets) {
-        return bind(tree(List.of(), overrideFile, sets));
+        return bind(tree(List.of(), overrideFile, sets), overrideFile, sets);
+    }
+
+    /**
+     * Binds {@code tree}, as {@link #bind(JsonNode)}; a value refused there that came from
+     * {@code overrideFile} (and no set replaced it) is refused naming the file.
+     */
+    public T bind(JsonNode tree, Path overrideFile, List<String> sets) {
+        try {
+            return bind(tree);
+        } catch (ConfigException e) {
+            if (overrideFile != null && fromFile(e.field(), overrideFile, sets)) {
+                throw e.in(overrideFile);
+            }
+            throw e;
+        }
+    }
+
+    /** Whether {@code field}, or a group holding it, is in {@code file} and no set names it. */
+    private static boolean fromFile(String field, Path file, List<String> sets) {
+        for (String s : sets) {
+            String key = s.substring(0, Math.max(0, s.indexOf('='))).trim();
+            if (!key.isEmpty() && (field.equals(key) || field.startsWith(key + ".") || field.startsWith(key + "["))) {
+                return false;
+            }
+        }
+        JsonNode tree = readFile(file);
+        for (String f = field; !f.isEmpty(); f = f.replaceFirst("(^|\\.)[^.\\[]*$|\\[\\d+\\]$", "")) {
+            try {
+                get(tree, f);
+                return true;
+            } catch (UserException notThere) {
+                // the file may hold a group that holds the field: try the field's parent
+            }
+        }
+        return false;
     }
 
     /**
@@ -59,7 +94,11 @@ public class ConfigLoader<T> {
             merge(tree, layer, "");
         }
         if (overrideFile != null) {
-            merge(tree, readFile(overrideFile), "");
+            try {
+                merge(tree, readFile(overrideFile), "");
+            } catch (ConfigException e) {
+                throw e.in(overrideFile);
+            }
         }
         for (String s : sets) {
             applySet(tree, s);
@@ -184,7 +223,8 @@ public class ConfigLoader<T> {
         } catch (JsonMappingException e) {
             String p = path(e);
             String msg = e.getOriginalMessage();
-            if (msg.startsWith("Missing required creator property") || msg.contains("Null value for creator property")) {
+            if (msg.startsWith("Missing required creator property") || msg.startsWith("Missing creator property")
+                    || msg.contains("Null value for creator property") || msg.startsWith("Cannot map `null`")) {
                 msg = "is missing";
             } else {
                 msg = firstLine(msg);

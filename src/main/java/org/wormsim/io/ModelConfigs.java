@@ -49,12 +49,12 @@ public final class ModelConfigs {
 
         /** Defaults, then the named preset (null for none), then {@code overrideFile}, then {@code sets}, bound. */
         public WormConfig load(String preset, Path overrideFile, List<String> sets) {
-            return bind(tree(preset, null, overrideFile, sets));
+            return bind(tree(preset, null, overrideFile, sets), overrideFile, sets);
         }
 
         /** As {@link #load(String, Path, List)} with {@code engine}'s numerics after the preset. */
         public WormConfig load(String preset, Engine engine, Path overrideFile, List<String> sets) {
-            return bind(tree(preset, engine, overrideFile, sets));
+            return bind(tree(preset, engine, overrideFile, sets), overrideFile, sets);
         }
 
         /**

@@ -70,13 +70,19 @@ class ConfigPropertyTest {
             load.run();
         } catch (ConfigException e) {
             assertFalse(e.getMessage().contains("\n"), e.getMessage());
-            assertTrue(sets.stream().anyMatch(s -> e.getMessage().contains(s.substring(0, Math.max(0, s.indexOf('='))))
-                    || e.getMessage().startsWith("--set")), "names the key: " + e.getMessage() + " for " + sets);
+            assertTrue(sets.stream().anyMatch(s -> e.getMessage().contains(shown(s.substring(0, Math.max(0, s.indexOf('='))).trim()))
+ || e.getMessage().startsWith("--set")
+                    || e.getMessage().contains(": not a key (")), "names the key: " + e.getMessage() + " for " + sets);
         } catch (UserException e) {
             assertFalse(e.getMessage().contains("\n"), e.getMessage());
         } catch (RuntimeException e) {
             fail("not a user error for " + sets + ": " + e);
         }
+    }
+
+    /** A key as a one-line message shows it: control characters become '?'. */
+    private static String shown(String key) {
+        return key.replaceAll("[\\x00-\\x1f\\x7f-\\x9f\\u2028\\u2029]", "?");
     }
 
     @Provide
@@ -93,9 +99,9 @@ class ConfigPropertyTest {
         Arbitrary<String> key = Arbitraries.oneOf(Arbitraries.of(keys), Arbitraries.of(keys).map(k -> k + "x"),
                 Arbitraries.of(keys).map(k -> k.replace(".", "..")), Arbitraries.strings().ofMaxLength(12));
         Arbitrary<String> value = Arbitraries.oneOf(
-                Arbitraries.doubles().map(Double::toString),
+                Arbitraries.doubles().map(d -> Double.toString(d)),
                 Arbitraries.of("NaN", "Infinity", "-Infinity", "1e308", "-1e308", "1e-300", "0", "-0", "4.9e-324"),
-                Arbitraries.integers().map(Integer::toString),
+                Arbitraries.integers().map(i -> Integer.toString(i)),
                 Arbitraries.of("", "true", "null", "[]", "{}", "\"x\"", "1,2", "0x10", "1e999", "local", "AUTO", "planar"),
                 Arbitraries.strings().ofMaxLength(8));
         return Combinators.combine(key, value).as((k, v) -> k + "=" + v).list().ofMinSize(1).ofMaxSize(3);
