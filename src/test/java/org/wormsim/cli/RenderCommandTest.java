@@ -114,21 +114,18 @@ class RenderCommandTest {
 
     @Test
     void outputsInAReadOnlyFolderAreOneLine(@TempDir Path dir) throws Exception {
-        Path ro = Files.createDirectory(dir.resolve("ro"));
-        assertTrue(ro.toFile().setWritable(false));
-        try {
-            org.junit.jupiter.api.Assumptions.assumeFalse(Files.isWritable(ro), "root writes into read-only folders");
+        try (org.wormsim.Faults faults = new org.wormsim.Faults()) {
+            Path ro = faults.readOnlyFolder(dir.resolve("ro"));
             CliRun video = CliRun.of("render", "--seconds", "0.2", "--size", "64x48", "--out", ro.resolve("c.mkv").toString());
             assertEquals(2, video.exit(), video.err());
             assertEquals(1, video.errLines(), video.err());
-            assertTrue(video.err().contains("permission denied"), video.err());
+            assertTrue(video.err().contains("read-only file system") || video.err().contains("permission denied"),
+                    video.err());
             CliRun frames = CliRun.of("render", "--seconds", "0.2", "--size", "64x48", "--out", dir.resolve("c.mkv").toString(),
                     "--frames-dir", ro.resolve("frames").toString());
             assertEquals(2, frames.exit(), frames.err());
             assertEquals(1, frames.errLines(), frames.err());
             assertTrue(frames.err().startsWith("wormsim: --frames-dir " + ro.resolve("frames")), frames.err());
-        } finally {
-            ro.toFile().setWritable(true);
         }
     }
 
