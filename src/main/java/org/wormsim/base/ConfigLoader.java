@@ -10,8 +10,6 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.io.InputStream;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.Iterator;
 import java.util.List;
@@ -248,20 +246,11 @@ public class ConfigLoader<T> {
     }
 
     private static JsonNode readFile(Path file) {
-        try {
-            JsonNode n = Json.mapper().readTree(Files.readString(file));
-            if (n == null || !n.isObject()) {
-                throw new InputException(file + ": expected a JSON object");
-            }
-            return n;
-        } catch (NoSuchFileException e) {
-            throw new InputException(file + ": no such file");
-        } catch (JsonProcessingException e) {
-            throw new InputException(file + ": not valid JSON: " + firstLine(e.getOriginalMessage())
-                    + (e.getLocation() == null ? "" : " (line " + e.getLocation().getLineNr() + ")"));
-        } catch (IOException e) {
-            throw new InputException(file + ": cannot read: " + e.getMessage());
+        JsonNode n = Json.readFile(file);
+        if (n == null || !n.isObject()) {
+            throw new InputException(file + ": expected a JSON object");
         }
+        return n;
     }
 
     private static void merge(ObjectNode base, JsonNode over, String prefix) {

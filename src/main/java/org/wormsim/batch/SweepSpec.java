@@ -1,8 +1,6 @@
 package org.wormsim.batch;
 
 import com.fasterxml.jackson.databind.JsonNode;
-import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Iterator;
@@ -40,15 +38,7 @@ public record SweepSpec(double seconds, double fps, SweepDesign design, Map<Stri
     }
 
     public static SweepSpec read(Path file) {
-        JsonNode root;
-        try {
-            root = Json.mapper().readTree(Files.readString(file));
-        } catch (java.nio.file.NoSuchFileException e) {
-            throw new InputException(file + ": no such file");
-        } catch (IOException e) {
-            throw new InputException(file + ": not valid JSON: " + e.getMessage().lines().findFirst().orElse(""));
-        }
-        return parse(file.toString(), root);
+        return parse(file.toString(), Json.readFile(file));
     }
 
     static SweepSpec parse(String name, JsonNode root) {

@@ -1,9 +1,7 @@
 package org.wormsim.fit;
 
 import com.fasterxml.jackson.databind.JsonNode;
-import java.io.IOException;
 import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.EnumMap;
 import java.util.Iterator;
@@ -281,14 +279,7 @@ public final class Targets {
     }
 
     private static Target literature(Path f) {
-        JsonNode root;
-        try {
-            root = Json.mapper().readTree(Files.readString(f));
-        } catch (NoSuchFileException e) {
-            throw new InputException(f + ": no such file");
-        } catch (IOException e) {
-            throw new InputException(f + ": target is not valid JSON: " + firstLine(e.getMessage()));
-        }
+        JsonNode root = Json.readFile(f);
         JsonNode features = root == null ? null : root.get("features");
         if (features == null || !features.isObject() || features.isEmpty()) {
             throw new InputException(f + ": literature target needs a non-empty \"features\" object, e.g."
@@ -346,10 +337,5 @@ public final class Targets {
 
     private static String describe(double[] v) {
         return v.length == 1 ? String.valueOf(v[0]) : v.length + " values";
-    }
-
-    private static String firstLine(String s) {
-        int nl = s == null ? -1 : s.indexOf('\n');
-        return s == null ? "" : nl < 0 ? s : s.substring(0, nl);
     }
 }

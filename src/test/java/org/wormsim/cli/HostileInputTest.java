@@ -124,6 +124,7 @@ class HostileInputTest {
         String frame = body.stream().filter(l -> l.matches("^[0-9]+ .* ok .*")).skip(5).findFirst().orElseThrow();
         body.add(body.indexOf(frame) + 1, frame);
         Files.write(f.broken("twice" + CentreLineFile.SUFFIX), body);
+        Files.write(f.broken("binary.json"), new byte[] {'{', (byte) 0xff, (byte) 0xfe, 0, '}'});
         Files.write(f.broken("binary.skeleton.csv"), new byte[] {(byte) 0xff, (byte) 0xfe, 0, 1, 2, '\n', (byte) 0xc3});
         Files.write(f.broken("huge/0.png"), AnalyzeFrameInputsTest.declaredPng(60000, 60000));
         for (int i = 0; i < 3; i++) {
@@ -214,6 +215,11 @@ class HostileInputTest {
         c.add(new Case("features of a binary file named as a skeleton file", f -> List.of("features",
                 f.dir().resolve("broken/binary.skeleton.csv").toString(), "--out", f.fresh("bin").toString()), 2,
                 "not a text file", nothing));
+        for (String cmd : List.of("simulate --config", "sweep", "fit --target")) {
+            c.add(new Case(cmd + " a binary file", f -> Stream.concat(Stream.of(cmd.split(" ")), Stream.of(
+                    f.dir().resolve("broken/binary.json").toString(), "--out", f.fresh("binary").toString())).toList(), 2,
+                    "binary.json: cannot read: not a UTF-8 text file", nothing));
+        }
         c.add(new Case("analyze a PNG declaring 60000x60000", f -> List.of("analyze", f.dir().resolve("broken/huge").toString(),
                 "--fps", "10", "--out", f.fresh("huge").toString()), 2, "60000x60000", nothing));
         c.add(new Case("analyze a folder of 1x1 PNGs", f -> List.of("analyze", f.dir().resolve("broken/dots").toString(),
