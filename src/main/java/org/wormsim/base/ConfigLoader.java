@@ -134,7 +134,10 @@ public class ConfigLoader<T> {
                     try {
                         idx = Integer.parseInt(part.substring(br + 1, part.length() - 1));
                     } catch (NumberFormatException e) {
-                        throw new ConfigException(key, "bad index");
+                        idx = -1;
+                    }
+                    if (idx < 0) {
+                        throw new ConfigException(key, "bad index (a whole number from 0)");
                     }
                     part = part.substring(0, br);
                 }

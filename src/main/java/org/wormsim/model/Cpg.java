@@ -31,8 +31,11 @@ public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weigh
         Check.present("direction", direction);
         reversals = Check.present("reversals", reversals);
         for (int i = 0; i < reversals.size(); i++) {
-            Check.range("reversals[" + i + "]", reversals.get(i), Double.MIN_VALUE, MAX_REVERSAL_S,
+            double r = Check.range("reversals[" + i + "]", reversals.get(i), 0, MAX_REVERSAL_S,
                     "a time within the longest run, one day");
+            if (r == 0) {
+                throw new ConfigException("reversals[" + i + "]", "must be > 0 (the run starts in its direction), got 0");
+            }
             if (i > 0 && !(reversals.get(i) > reversals.get(i - 1))) {
                 throw new ConfigException("reversals[" + i + "]", "must be later than reversals[" + (i - 1) + "] ("
                         + reversals.get(i - 1) + " s), got " + reversals.get(i));
