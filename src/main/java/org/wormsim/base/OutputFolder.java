@@ -37,15 +37,18 @@ public final class OutputFolder implements AutoCloseable {
      *
      * @param option how the user named it, for messages (e.g. {@code --out})
      * @param force  whether a non-empty target may be replaced (on commit)
-     * @throws InputException when the target is a file, is not empty and not force, is being written
-     *                        by another process, or cannot be written
+     * @param marker the file every folder of this kind holds ({@code run.json}): {@code force}
+     *               replaces only a folder that holds it, never a folder of other files (a home folder
+     *               named by mistake)
+     * @throws InputException when the target is a file, is not empty and not force (or not of this
+     *                        kind), is being written by another process, or cannot be written
      */
-    public static OutputFolder begin(String option, Path target, boolean force) {
+    public static OutputFolder begin(String option, Path target, boolean force, String marker) {
         Path t = resolve(option, target);
-        checkReplaceable(option, target, t, force);
+        checkReplaceable(option, target, t, force, marker);
         OutputLock lock = OutputLock.acquire(option, t);
         try {
-            checkReplaceable(option, target, t, force);
+            checkReplaceable(option, target, t, force, marker);
             removeLeftovers(t);
             Path staging = t.resolveSibling("." + t.getFileName() + ".partial-" + ProcessHandle.current().pid());
             AtomicFile.deleteTree(staging);
@@ -138,18 +141,25 @@ public final class OutputFolder implements AutoCloseable {
         return t;
     }
 
-    private static void checkReplaceable(String option, Path given, Path t, boolean force) {
+    private static void checkReplaceable(String option, Path given, Path t, boolean force, String marker) {
         if (Files.exists(t) && !Files.isDirectory(t)) {
             throw new InputException(option + " " + given + ": exists and is not a folder");
         }
-        if (Files.isDirectory(t) && !force) {
-            try (Stream<Path> s = Files.list(t)) {
-                if (s.findAny().isPresent()) {
-                    throw new InputException(option + " " + given + ": folder is not empty (use --force to replace it)");
-                }
-            } catch (IOException e) {
-                throw new InputException(option + " " + given + ": cannot list: " + IoProblem.reason(e));
-            }
+        if (!Files.isDirectory(t)) {
+            return;
+        }
+        boolean empty;
+        try (Stream<Path> s = Files.list(t)) {
+            empty = s.findAny().isEmpty();
+        } catch (IOException e) {
+            throw new InputException(option + " " + given + ": cannot list: " + IoProblem.reason(e));
+        }
+        if (!empty && !force) {
+            throw new InputException(option + " " + given + ": folder is not empty (use --force to replace it)");
+        }
+        if (!empty && !Files.exists(t.resolve(marker))) {
+            throw new InputException(option + " " + given + ": --force replaces only a folder this command wrote"
+                    + " before (it holds " + marker + "); this one holds other files: name a new folder");
         }
     }
 

@@ -26,7 +26,7 @@ public final class ExperimentCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
     private Path out;
 
-    @Option(names = "--force", description = "Write into a non-empty --out, replacing its files.")
+    @Option(names = "--force", description = "Replace the folder an earlier run wrote at --out, once this one is complete.")
     private boolean force;
 
     @Option(names = "--seconds", defaultValue = "30", paramLabel = "S", description = "Simulated seconds per run (default ${DEFAULT-VALUE}).")

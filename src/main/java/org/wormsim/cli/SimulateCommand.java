@@ -27,7 +27,7 @@ public final class SimulateCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, description = "Output folder.")
     private Path out;
 
-    @Option(names = "--force", description = "Write into a non-empty --out, replacing its files.")
+    @Option(names = "--force", description = "Replace the folder an earlier run wrote at --out, once this one is complete.")
     private boolean force;
 
     @Option(names = "--seed", description = "Start the CPG at a random head phase drawn from this seed (default: phase 0).")

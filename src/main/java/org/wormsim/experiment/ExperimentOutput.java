@@ -23,6 +23,9 @@ import org.wormsim.sim.ProgressListener;
  * {@code config.json} (the base configuration) and {@code run.json} (program version, settings).
  */
 public final class ExperimentOutput {
+    /** The findings file every experiment folder holds. */
+    public static final String FINDINGS = "findings.json";
+
     private ExperimentOutput() {
     }
 
@@ -33,7 +36,7 @@ public final class ExperimentOutput {
      */
     public static Map<String, Double> runInto(Experiment e, WormConfig base, MeasuredRun.Plan plan, int threads, Path out,
             boolean force, ProgressListener progress) throws IOException {
-        try (OutputFolder folder = OutputFolder.begin("--out", out, force)) {
+        try (OutputFolder folder = OutputFolder.begin("--out", out, force, FINDINGS)) {
             Map<String, Double> findings = run(e, base, plan, threads, folder.dir(), progress);
             folder.commit();
             return findings;
@@ -53,7 +56,7 @@ public final class ExperimentOutput {
                 f.putNull(k);
             }
         });
-        AtomicFile.writeJson(dir.resolve("findings.json"), f);
+        AtomicFile.writeJson(dir.resolve(FINDINGS), f);
         AtomicFile.writeJson(dir.resolve("config.json"), base);
         ObjectNode run = Json.mapper().createObjectNode();
         run.put("program", "wormsim experiment " + e.name());

@@ -46,7 +46,7 @@ public final class PngFrames implements FrameSink {
             throw new InputException(OPTION + " " + target + ": folder is not empty and holds no "
                     + FramesManifest.FILE + " of an earlier render; name a new or empty folder");
         }
-        return new PngFrames(OutputFolder.begin(OPTION, target, earlierRender), fps);
+        return new PngFrames(OutputFolder.begin(OPTION, target, earlierRender, FramesManifest.FILE), fps);
     }
 
     private static boolean isEmpty(Path dir) {

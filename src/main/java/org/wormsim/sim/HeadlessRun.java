@@ -55,7 +55,7 @@ public final class HeadlessRun {
             throw new InputException("--fps " + fps + " over --seconds " + seconds + ": records " + frames
                     + " frame, and a run's features need at least 2 (raise --fps or --seconds)");
         }
-        try (OutputFolder folder = OutputFolder.begin("--out", out, force)) {
+        try (OutputFolder folder = OutputFolder.begin("--out", out, force, RunOutput.RUN)) {
             RunOutput output = RunOutput.in(folder.dir());
             Map<String, Object> options = new LinkedHashMap<>();
             options.put("seconds", seconds);

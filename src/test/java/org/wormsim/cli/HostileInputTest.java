@@ -172,6 +172,9 @@ class HostileInputTest {
         // outputs that cannot be written
         c.add(new Case("simulate --out a file", f -> List.of("simulate", "--out", f.file().toString(), "--seconds", "1"),
                 2, "a-file", (f, r) -> assertTrue(Files.isRegularFile(f.file()))));
+        c.add(new Case("simulate --force onto a folder of other files", f -> List.of("simulate", "--out",
+                f.dir().resolve("clips").toString(), "--force", "--seconds", "1"), 2, "--force replaces only",
+                (f, r) -> assertTrue(Files.exists(f.body()), "the folder's files are kept")));
         c.add(new Case("simulate --out below a file", f -> List.of("simulate", "--out", f.file().resolve("x").toString(),
                 "--seconds", "1"), 2, "a-file", nothing));
         c.add(new Case("simulate --out on a read-only file system", f -> List.of("simulate", "--out",
