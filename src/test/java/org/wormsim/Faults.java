@@ -54,8 +54,14 @@ public final class Faults implements AutoCloseable {
 
     /** Starts {@code wormsim ARGS} in a child JVM with this test's class path, output to {@code log}. */
     public Process wormsim(Path log, String... args) throws IOException {
-        List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
-                "-cp", System.getProperty("java.class.path"), "org.wormsim.cli.Main"));
+        return wormsim(List.of(), log, args);
+    }
+
+    /** As {@link #wormsim(Path, String...)}, with options for the child JVM (e.g. {@code -Xmx48m}). */
+    public Process wormsim(List<String> jvm, Path log, String... args) throws IOException {
+        List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString()));
+        cmd.addAll(jvm);
+        cmd.addAll(List.of("-cp", System.getProperty("java.class.path"), "org.wormsim.cli.Main"));
         cmd.addAll(List.of(args));
         Process p = new ProcessBuilder(cmd).redirectErrorStream(true).redirectOutput(log.toFile()).start();
         children.add(p);

@@ -1,6 +1,7 @@
 package org.wormsim.cli;
 
 import org.wormsim.analyzer.NativeMemory;
+import org.wormsim.base.ExitCode;
 
 /** Entry point of {@code java -jar wormsim.jar}: JavaCPP's settings first ({@link NativeMemory}), then the command. */
 public final class Main {
@@ -9,6 +10,13 @@ public final class Main {
 
     public static void main(String[] args) {
         NativeMemory.configure(System.getProperties());
-        System.exit(WormsimCommand.commandLine().execute(args));
+        int code;
+        try {
+            code = WormsimCommand.commandLine().execute(args);
+        } catch (OutOfMemoryError e) {
+            System.err.println("wormsim: " + WormsimCommand.outOfMemory());
+            code = ExitCode.USAGE.code();
+        }
+        System.exit(code);
     }
 }

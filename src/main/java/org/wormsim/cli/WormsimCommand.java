@@ -67,16 +67,24 @@ public final class WormsimCommand implements Runnable {
     private static int handle(Exception ex, CommandLine cl, CommandLine.ParseResult parsed) {
         PrintWriter err = cl.getErr();
         UserException user = ex instanceof UserException u ? u : IoProblem.asUserError(ex).orElse(null);
-        if (user != null) {
-            err.println("wormsim: " + user.getMessage());
+        String oom = java.util.stream.Stream.iterate((Throwable) ex, t -> t != null, Throwable::getCause)
+                .anyMatch(OutOfMemoryError.class::isInstance) ? outOfMemory() : null;
+        if (user != null || oom != null) {
+            err.println("wormsim: " + (user != null ? user.getMessage() : oom));
             err.flush();
-            return user.exitCode().code();
+            return user != null ? user.exitCode().code() : ExitCode.USAGE.code();
         }
         err.println("wormsim: internal error (a bug; please report it with the trace below, the command and"
                 + " `wormsim --version`): " + ex);
         ex.printStackTrace(err);
         err.flush();
         return ExitCode.INTERNAL.code();
+    }
+
+    /** What to say when the heap ran out: the input or the settings are too large for it. */
+    static String outOfMemory() {
+        return "out of memory: this input or these settings need more than the " + Runtime.getRuntime().maxMemory() / (1 << 20)
+                + " MB of heap this JVM may use (give it more: java -Xmx8g -jar wormsim.jar …)";
     }
 
     /** Reports the build's version. */

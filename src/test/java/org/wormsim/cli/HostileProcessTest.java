@@ -124,6 +124,23 @@ class HostileProcessTest {
         assertTrue(Files.readString(out.resolve("fit.json")).contains("\"stoppedEarly\" : true"));
     }
 
+    @Test
+    void aRunTooLargeForTheHeapIsOneLineAndLeavesNothing() throws Exception {
+        Path out = dir.resolve("run");
+        Path log = dir.resolve("oom.log");
+        try (Faults faults = new Faults()) {
+            Process p = faults.wormsim(List.of("-Xmx48m"), log, "simulate", "--out", out.toString(), "--seconds", "86400",
+                    "--fps", "400", "--quiet");
+            assertTrue(p.waitFor(120, TimeUnit.SECONDS), "a day's frames at 400/s outgrow 48 MB within seconds");
+            assertEquals(2, p.exitValue(), Files.readString(log));
+        }
+        List<String> lines = Files.readAllLines(log).stream().filter(l -> !l.isBlank()).toList();
+        assertEquals(1, lines.size(), String.join("\n", lines));
+        assertTrue(lines.get(0).startsWith("wormsim: out of memory: ") && lines.get(0).contains("-Xmx"), lines.get(0));
+        assertFalse(Files.exists(out));
+        assertEquals(List.of(), hidden(dir, out), "no staging folder or lock is left");
+    }
+
     private static long lines(Path p) {
         try (Stream<String> s = Files.lines(p)) {
             return s.count();
