@@ -20,6 +20,17 @@ public final class IoProblem {
     private IoProblem() {
     }
 
+    /**
+     * Refuses an input that exists but is neither a regular file nor a folder (a named pipe, a socket,
+     * a device), whose reading could block for ever.
+     */
+    public static void requireFileOrFolder(java.nio.file.Path input) {
+        if (java.nio.file.Files.exists(input) && !java.nio.file.Files.isRegularFile(input)
+                && !java.nio.file.Files.isDirectory(input)) {
+            throw new InputException(input + ": not a regular file or folder (a pipe, socket or device)");
+        }
+    }
+
     /** Why {@code e} failed, in a few words ("permission denied", "no space left on device", …). */
     public static String reason(Throwable e) {
         if (e instanceof AccessDeniedException) {

@@ -44,6 +44,7 @@ public final class Json {
      * and text that is not one JSON value are each one line naming the file.
      */
     public static JsonNode readFile(Path file) {
+        IoProblem.requireFileOrFolder(file);
         String text;
         try {
             text = Files.readString(file);

@@ -14,6 +14,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.stream.Stream;
 import org.wormsim.base.AtomicFile;
+import org.wormsim.base.IoProblem;
 import org.wormsim.base.OutputLock;
 import org.wormsim.base.Version;
 import org.wormsim.io.CentreLineFile;
@@ -116,6 +117,7 @@ record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip) {
      * SHA-256s in name order.
      */
     String inputContent() throws IOException {
+        IoProblem.requireFileOrFolder(input);
         if (!Files.isDirectory(input)) {
             return Files.size(input) + " bytes, sha256 " + sha256(input);
         }

@@ -10,6 +10,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.wormsim.base.InputException;
+import org.wormsim.base.IoProblem;
 import org.wormsim.base.Json;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
@@ -125,6 +126,7 @@ public final class Targets {
     public static Target load(Spec spec) {
         Path f = spec.file();
         String name = f.getFileName().toString();
+        IoProblem.requireFileOrFolder(f);
         if (!Files.isRegularFile(f)) {
             throw new InputException(f + ": target: no such file");
         }

@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
 import org.wormsim.base.InputException;
+import org.wormsim.base.IoProblem;
 
 /** Centre-line files named on a command line: files, or folders holding {@code *.body.txt} (not recursive). */
 public final class CentreLineInputs {
@@ -30,6 +31,7 @@ public final class CentreLineInputs {
             } else if (Files.isRegularFile(a)) {
                 out.add(a);
             } else {
+                IoProblem.requireFileOrFolder(a);
                 throw new InputException(a + ": no such file or folder");
             }
         }

@@ -52,6 +52,7 @@ public final class SkeletonInputs {
                 }
                 files.add(a);
             } else {
+                IoProblem.requireFileOrFolder(a);
                 throw new InputException(a + ": no such file or folder");
             }
         }

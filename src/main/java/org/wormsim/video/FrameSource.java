@@ -5,6 +5,7 @@ import java.nio.file.Path;
 import org.wormsim.base.Box;
 import org.wormsim.base.FrameRange;
 import org.wormsim.base.InputException;
+import org.wormsim.base.IoProblem;
 import org.wormsim.base.Roi;
 
 /**
@@ -48,6 +49,7 @@ public interface FrameSource extends AutoCloseable {
         if (!Files.exists(input)) {
             throw new InputException(input + ": no such file or folder");
         }
+        IoProblem.requireFileOrFolder(input);
         if (Files.isDirectory(input)) {
             return new ImageFolderSource(input, roi.box(), fps, frames.from(), frames.to());
         }

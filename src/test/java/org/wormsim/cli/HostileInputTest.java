@@ -135,6 +135,9 @@ class HostileInputTest {
                 + "{\"cpg.intervalMs\": [110, 150]}}");
         Files.writeString(f.broken("spec-axis.json"), "{\"seconds\": 1, \"design\": \"grid\", \"parameters\": "
                 + "{\"muscles.fMaxNm\": [2.5e-12, 1e308]}}");
+        Path fifo = f.broken("pipe.avi");
+        assertEquals(0, new ProcessBuilder("mkfifo", fifo.toString()).start().waitFor());
+        assertEquals(0, new ProcessBuilder("mkfifo", f.broken("pipe.json").toString()).start().waitFor());
         Path fit = f.dir().resolve("fit");
         assertEquals(0, CliRun.of(fitArgs(fit, "--evaluations", "4")).exit());
         Files.writeString(fit.resolve("evaluations.csv"), "garbage,\u0000,\"unclosed\n1,2\n", java.nio.file.StandardOpenOption.APPEND);
@@ -222,6 +225,13 @@ class HostileInputTest {
             c.add(new Case(cmd + " a binary file", f -> Stream.concat(Stream.of(cmd.split(" ")), Stream.of(
                     f.dir().resolve("broken/binary.json").toString(), "--out", f.fresh("binary").toString())).toList(), 2,
                     "binary.json: cannot read: not a UTF-8 text file", nothing));
+        }
+        // a named pipe would block a reader for ever
+        for (String cmd : List.of("analyze", "features", "tag", "simulate --config", "sweep", "fit --target")) {
+            String pipe = cmd.equals("analyze") || cmd.equals("features") || cmd.equals("tag") ? "pipe.avi" : "pipe.json";
+            c.add(new Case(cmd + " a named pipe", f -> Stream.concat(Stream.of(cmd.split(" ")), Stream.concat(
+                    Stream.of(f.dir().resolve("broken/" + pipe).toString()), cmd.equals("tag") ? Stream.of("--auto")
+                    : Stream.of("--out", f.fresh("pipe").toString()))).toList(), 2, "not a regular file or folder", nothing));
         }
         c.add(new Case("analyze a PNG declaring 60000x60000", f -> List.of("analyze", f.dir().resolve("broken/huge").toString(),
                 "--fps", "10", "--out", f.fresh("huge").toString()), 2, "60000x60000", nothing));
