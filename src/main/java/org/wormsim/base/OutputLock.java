@@ -63,7 +63,8 @@ public final class OutputLock implements AutoCloseable {
                             + IoProblem.reason(gone));
                 }
             } catch (IOException e) {
-                throw new InputException(option + " " + output + ": cannot write there: " + IoProblem.reason(e));
+                throw new InputException(option + " " + output + ": cannot write in its folder " + parent
+                        + " (its lock and its unfinished output are kept there): " + IoProblem.reason(e));
             }
         }
         throw new InputException(option + " " + output + ": the lock " + file + " keeps changing; another writer is starting");
