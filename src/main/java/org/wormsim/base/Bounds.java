@@ -26,6 +26,15 @@ public final class Bounds {
         return v;
     }
 
+    /** Most worker threads any command takes: far more than any machine's cores. */
+    public static final int MAX_THREADS = 4096;
+
+    /** {@code --threads N}: all cores when not given, else N in [1, {@value #MAX_THREADS}]. */
+    public static int threads(Integer given) {
+        return given == null ? Runtime.getRuntime().availableProcessors()
+                : check("--threads", given, 1, MAX_THREADS, "more threads than a machine's cores only cost memory");
+    }
+
     /** A bound as people write it: {@code 1e-16}, {@code 0.01}, {@code 10000}, {@code 1.571}. */
     public static String show(double v) {
         if (v == Math.rint(v) && Math.abs(v) < 1e7) {

@@ -2,6 +2,7 @@ package org.wormsim.cli;
 
 import java.io.PrintWriter;
 import java.util.concurrent.Callable;
+import org.wormsim.base.Bounds;
 import org.wormsim.base.InputException;
 import org.wormsim.bench.FitBench;
 import org.wormsim.sim.MeasuredRun;
@@ -36,7 +37,7 @@ public final class BenchFitCommand implements Callable<Integer> {
         if (runs < 1 || !(seconds > 4) || seconds > 3600 || !(fps > 0)) {
             throw new InputException("--runs >= 1, --seconds in (4, 3600] and --fps > 0 needed");
         }
-        int n = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
+        int n = Bounds.threads(threads);
         FitBench.Report r = FitBench.run(model.load(), new MeasuredRun.Plan(seconds, 4, fps, 0), runs, n);
         PrintWriter out = spec.commandLine().getOut();
         out.print(r.text());

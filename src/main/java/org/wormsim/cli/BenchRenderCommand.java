@@ -3,6 +3,7 @@ package org.wormsim.cli;
 import java.io.PrintWriter;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import org.wormsim.base.Bounds;
 import org.wormsim.base.InputException;
 import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.Body;
@@ -24,9 +25,7 @@ public final class BenchRenderCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        if (frames < 1) {
-            throw new InputException("--frames must be >= 1, got " + frames);
-        }
+        Bounds.check("--frames", frames, 1, 100_000, "as many as render makes");
         Body body = ModelConfigs.defaults().body();
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "load average %.2f on %d cores%n",

@@ -5,6 +5,7 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Map;
 import java.util.concurrent.Callable;
+import org.wormsim.base.Bounds;
 import org.wormsim.base.InputException;
 import org.wormsim.experiment.Experiment;
 import org.wormsim.experiment.ExperimentOutput;
@@ -56,7 +57,7 @@ public final class ExperimentCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         Map<String, Double> f;
         try (ProgressBar bar = ProgressBar.onTerminal(err, e.name())) {
-            f = ExperimentOutput.runInto(e, cfg, plan, threads == null ? Runtime.getRuntime().availableProcessors() : threads,
+            f = ExperimentOutput.runInto(e, cfg, plan, Bounds.threads(threads),
                     out, force, bar);
         }
         PrintWriter o = spec.commandLine().getOut();

@@ -5,7 +5,7 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
-import org.wormsim.base.InputException;
+import org.wormsim.base.Bounds;
 import org.wormsim.base.OutputLock;
 import org.wormsim.batch.BatchFolder;
 import org.wormsim.batch.BatchPlan;
@@ -52,10 +52,7 @@ public final class SweepCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        int n = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
-        if (n < 1) {
-            throw new InputException("--threads: must be >= 1, got " + n);
-        }
+        int n = Bounds.threads(threads);
         SweepSpec sweep = SweepSpec.read(specFile);
         ObjectNode base = model.tree();
         ModelConfigs.loader().bind(base);

@@ -15,6 +15,7 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.atomic.AtomicBoolean;
+import org.wormsim.base.Bounds;
 import org.wormsim.base.AtomicFile;
 import org.wormsim.base.InputException;
 import org.wormsim.base.Json;
@@ -47,8 +48,6 @@ public final class FitRun {
         public static final int MAX_EVALUATIONS = 100_000_000;
         /** Longest wall-time limit, minutes: a year. */
         public static final double MAX_MINUTES = 525_600;
-        /** Most worker threads: far more than any machine's cores. */
-        public static final int MAX_THREADS = 4096;
 
         public Settings {
             if (evaluations < 2) {
@@ -62,9 +61,7 @@ public final class FitRun {
                 throw new InputException("--minutes: must be 0 (no limit) or up to " + (long) MAX_MINUTES
                         + " (a year), got " + minutes);
             }
-            if (threads < 1 || threads > MAX_THREADS) {
-                throw new InputException("--threads: must be in [1, " + MAX_THREADS + "], got " + threads);
-            }
+            Bounds.check("--threads", threads, 1, Bounds.MAX_THREADS, "more threads than a machine's cores only cost memory");
             if (!(sigma > 0) || sigma > 1) {
                 throw new InputException("--sigma: must be in (0, 1], got " + sigma);
             }

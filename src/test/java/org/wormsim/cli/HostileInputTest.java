@@ -250,6 +250,15 @@ class HostileInputTest {
                     f.fresh(spec).toString()), 2, spec, (f, r) -> assertFalse(Files.exists(f.fresh(spec)),
                     "no sweep folder for a spec that cannot run")));
         }
+        for (String cmd : List.of("experiment cpg-timing", "sweep docs/examples/sweep-8.json", "bench fit")) {
+            for (String n : List.of("0", "100000")) {
+                c.add(new Case(cmd + " --threads " + n, f -> Stream.concat(Stream.of(cmd.split(" ")), Stream.concat(
+                        Stream.of("--threads", n), cmd.startsWith("bench") ? Stream.empty()
+                        : Stream.of("--out", f.fresh("threads").toString()))).toList(), 2, "--threads", nothing));
+            }
+        }
+        c.add(new Case("bench render --frames 1e9", f -> List.of("bench", "render", "--frames", "1000000000"), 2, "--frames",
+                nothing));
         c.add(new Case("render --fps 1e9", f -> List.of("render", "--seconds", "1", "--fps", "1e9", "--out",
                 f.fresh("r.mkv").toString()), 2, "--fps", (f, r) -> assertFalse(Files.exists(f.fresh("r.mkv")))));
         c.add(new Case("render --seconds 1e308", f -> List.of("render", "--seconds", "1e308", "--out",
