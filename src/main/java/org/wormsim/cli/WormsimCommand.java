@@ -66,7 +66,9 @@ public final class WormsimCommand implements Runnable {
 
     private static int handle(Exception ex, CommandLine cl, CommandLine.ParseResult parsed) {
         PrintWriter err = cl.getErr();
-        UserException user = ex instanceof UserException u ? u : IoProblem.asUserError(ex).orElse(null);
+        UserException user = java.util.stream.Stream.iterate((Throwable) ex, t -> t != null, Throwable::getCause)
+                .filter(UserException.class::isInstance).map(UserException.class::cast).findFirst()
+                .orElseGet(() -> IoProblem.asUserError(ex).orElse(null));
         String oom = java.util.stream.Stream.iterate((Throwable) ex, t -> t != null, Throwable::getCause)
                 .anyMatch(OutOfMemoryError.class::isInstance) ? outOfMemory() : null;
         if (user != null || oom != null) {

@@ -2,6 +2,7 @@ package org.wormsim.sim;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.wormsim.base.Bounds;
 import org.wormsim.base.InputException;
 import org.wormsim.model.BodyState;
 import org.wormsim.physics.SimulationFailure;
@@ -29,6 +30,10 @@ public final class SkeletonRecorder {
         if (!(seconds > 0) || !(fps > 0)) {
             throw new IllegalArgumentException("seconds and fps must be > 0");
         }
+        if (!(seconds * fps < Integer.MAX_VALUE - 1)) {
+            throw new InputException("a run of " + Bounds.show(seconds) + " s at " + Bounds.show(fps)
+                    + " frames/s would record more frames than a run can hold (2^31)");
+        }
         this.seconds = seconds;
         this.fps = fps;
     }
@@ -45,6 +50,10 @@ public final class SkeletonRecorder {
      *     {@link #MAX_SOLVER_STEPS} solver steps
      */
     public Recording run(Simulation sim, ProgressListener progress) {
+        if (fps > 1 / sim.stepS() * (1 + 1e-9)) {
+            throw new InputException("--fps " + Bounds.show(fps) + ": at most one frame per physics step ("
+                    + Bounds.show(1 / sim.stepS()) + " frames/s at the " + Bounds.show(1e3 * sim.stepS()) + " ms step)");
+        }
         long steps = (long) Math.ceil(seconds / sim.stepS());
         long work = steps * sim.subStepsPerStep();
         if (work > MAX_SOLVER_STEPS) {

@@ -257,6 +257,10 @@ class HostileInputTest {
                         : Stream.of("--out", f.fresh("threads").toString()))).toList(), 2, "--threads", nothing));
             }
         }
+        for (String fps : List.of("401", "1e9")) {
+            c.add(new Case("bench fit --fps " + fps, f -> List.of("bench", "fit", "--runs", "1", "--fps", fps), 2, "frame",
+                    nothing));
+        }
         c.add(new Case("bench render --frames 1e9", f -> List.of("bench", "render", "--frames", "1000000000"), 2, "--frames",
                 nothing));
         c.add(new Case("render --fps 1e9", f -> List.of("render", "--seconds", "1", "--fps", "1e9", "--out",
