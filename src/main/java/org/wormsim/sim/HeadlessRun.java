@@ -22,7 +22,8 @@ public final class HeadlessRun {
     public static final double MAX_SECONDS = 86_400;
 
     /**
-     * Least bend, rad, that some joint of a run must reach for the run to count as locomotion: half a
+     * Least bend, rad, that some joint of a run at least one CPG period long (λ·Δt_cpg, the time a
+     * body wave takes to pass every joint) must reach for the run to count as locomotion: half a
      * degree, below what a tracker resolves on a 1 mm worm (a 45 µm segment bent 0.5° moves its end 0.4 µm).
      */
     public static final double MIN_BEND_RAD = Math.toRadians(0.5);
@@ -67,7 +68,8 @@ public final class HeadlessRun {
             try (Simulation sim = new Simulation(Engines.create(config), Controller.of(config, phase), config.numerics())) {
                 rec = new SkeletonRecorder(seconds, fps).run(sim, progress);
             }
-            if (rec.complete() && rec.largestBendRad() < MIN_BEND_RAD) {
+            double periodS = config.cpg().wavelengthJoints() * config.cpg().intervalMs() / 1000;
+            if (rec.complete() && seconds >= periodS && rec.largestBendRad() < MIN_BEND_RAD) {
                 rec = rec.failedWith(new SimulationFailure(seconds, String.format(java.util.Locale.ROOT,
                         "the body never bent more than %.2g° at any joint (a moving worm bends %.1f° or more):"
                         + " these settings move nothing", Math.toDegrees(rec.largestBendRad()), Math.toDegrees(MIN_BEND_RAD))));

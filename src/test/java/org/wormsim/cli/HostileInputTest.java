@@ -205,11 +205,14 @@ class HostileInputTest {
         c.add(new Case("compare with a diverged run", f -> List.of("compare", "--sim", f.diverged().toString(), "--video",
                 f.clip().toString(), "--out", f.fresh("cd").toString()), 2, "did not complete", nothing));
         c.add(new Case("a run that never bends is not complete", f -> List.of("simulate", "--out",
-                f.fresh("still").toString(), "--seconds", "2", "--quiet", "--set", "muscles.fMaxNm=1e-16"), 1, "never bent",
+                f.fresh("still").toString(), "--seconds", "4", "--quiet", "--set", "muscles.fMaxNm=1e-16"), 1, "never bent",
                 (f, r) -> assertTrue(read(f.fresh("still").resolve("run.json")).contains("\"complete\" : false"))));
         c.add(new Case("features of a diverged run's skeleton file, named", f -> List.of("features",
                 f.diverged().resolve("worm.skeleton.csv").toString(), "--out", f.fresh("fdf").toString()), 0, "",
                 (f, r) -> assertTrue(Files.exists(f.fresh("fdf")))));
+        c.add(new Case("a run shorter than a CPG period is not judged by its bend", f -> List.of("simulate", "--out",
+                f.fresh("short").toString(), "--seconds", "0.1", "--quiet"), 0, "",
+                (f, r) -> assertTrue(read(f.fresh("short").resolve("run.json")).contains("\"complete\" : true"))));
         c.add(new Case("skeletonize --uniform 1000000", f -> List.of("skeletonize", f.body().toString(), "--uniform",
                 "1000000", "--out", f.fresh("u").toString()), 2, "--uniform", nothing));
         c.add(new Case("fit --minutes -1", f -> List.of("fit", "--target", "data/targets/n2-forward-speed.json", "--minutes", "-1", "--out", f.fresh("fit").toString()), 2,
