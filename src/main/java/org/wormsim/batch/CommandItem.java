@@ -15,7 +15,8 @@ import org.wormsim.base.InputException;
  * {@code batch/logs/ID.log}, its ending to the {@link Ledger}; an output folder is written under a
  * hidden staging name and renamed into place only when the command succeeded (an old one renamed
  * aside first), so the output folder is complete or absent and a killed task leaves nothing that
- * looks complete; the item is done only once its status says so, after the rename. Local runs and SLURM tasks run items through this one class.
+ * looks complete; the item is done only once its status says so, after the rename. Local runs and
+ * SLURM tasks run items through this one class.
  */
 public final class CommandItem implements BatchItem {
     private final Path dir;
