@@ -102,11 +102,12 @@ public final class Slurm {
 
     /** The shards of a submission: array index → item indices. */
     public static List<List<Integer>> readShards(Path shardFile) {
+        com.fasterxml.jackson.databind.JsonNode tree = org.wormsim.base.Json.readFile(shardFile);
         try {
-            return org.wormsim.base.Json.mapper().readValue(shardFile.toFile(),
+            return org.wormsim.base.Json.mapper().convertValue(tree,
                     new com.fasterxml.jackson.core.type.TypeReference<List<List<Integer>>>() { });
-        } catch (IOException e) {
-            throw new InputException(shardFile + ": unreadable shard list: " + e.getMessage());
+        } catch (IllegalArgumentException e) {
+            throw new InputException(shardFile + ": not a shard list (a JSON array of arrays of item indices)");
         }
     }
 
