@@ -24,7 +24,24 @@ public final class AtomicFile {
     private AtomicFile() {
     }
 
+    /**
+     * Writes {@code target} through {@code body}; an I/O error names the target (a full disk says
+     * which file it was writing).
+     */
     public static void write(Path target, Writer body) throws IOException {
+        try {
+            writeOrFail(target, body);
+        } catch (java.nio.file.FileSystemException e) {
+            throw e;
+        } catch (IOException e) {
+            java.nio.file.FileSystemException named = new java.nio.file.FileSystemException(target.toString(), null,
+                    IoProblem.reason(e));
+            named.initCause(e);
+            throw named;
+        }
+    }
+
+    private static void writeOrFail(Path target, Writer body) throws IOException {
         Path dir = target.toAbsolutePath().getParent();
         Files.createDirectories(dir);
         Path tmp = Files.createTempFile(dir, "." + target.getFileName() + ".", ".part");

@@ -73,14 +73,19 @@ public final class IoProblem {
                 if (inTheWay.isPresent()) {
                     return Optional.of(new InputException(inTheWay.get() + ": is a file, where a folder is meant", e));
                 }
-                String other = fs.getOtherFile() == null ? "" : " (" + fs.getOtherFile() + ")";
-                return Optional.of(new InputException(fs.getFile() + other + ": " + reason(fs), e));
+                String other = fs.getOtherFile() == null ? "" : " (" + asTarget(fs.getOtherFile()) + ")";
+                return Optional.of(new InputException(asTarget(fs.getFile()) + other + ": " + reason(fs), e));
             }
             if (t instanceof IOException io && userCaused(io)) {
                 return Optional.of(new InputException("cannot write: " + reason(io), e));
             }
         }
         return Optional.empty();
+    }
+
+    /** A path inside an output being written ({@code .NAME.partial-PID/…}) as the user named it ({@code NAME/…}). */
+    private static String asTarget(String path) {
+        return path.replaceAll("(^|/)\\.([^/]+)\\.partial-\\d+(?=/|$)", "$1$2");
     }
 
     /** The regular file among {@code p}'s parents (or {@code p} itself, when a folder was to be made there). */

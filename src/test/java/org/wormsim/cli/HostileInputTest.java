@@ -272,8 +272,10 @@ class HostileInputTest {
                 f.fresh("r.mkv").toString()), 2, "--seconds", nothing));
         if (Faults.canMount()) {
             c.add(new Case("simulate onto a full disk", f -> List.of("simulate", "--out", f.full().resolve("run").toString(),
-                    "--seconds", "30", "--quiet"), 2, "space", (f, r) -> assertEquals(List.of(), list(f.full()),
-                    "a full disk leaves neither the folder nor its hidden staging folder")));
+                    "--seconds", "30", "--quiet"), 2, "no space left on device", (f, r) -> {
+                        assertTrue(r.err().contains(f.full().resolve("run") + "/"), "names the file it was writing: " + r.err());
+                        assertEquals(List.of(), list(f.full()), "a full disk leaves neither the folder nor its staging folder");
+                    }));
         }
         return c.stream();
     }
