@@ -34,8 +34,12 @@ public final class AtomicFile {
         } catch (java.nio.file.FileSystemException e) {
             throw e;
         } catch (IOException e) {
+            Throwable root = e;
+            while (root.getCause() instanceof IOException inner) {
+                root = inner;
+            }
             java.nio.file.FileSystemException named = new java.nio.file.FileSystemException(target.toString(), null,
-                    IoProblem.reason(e));
+                    IoProblem.reason(root));
             named.initCause(e);
             throw named;
         }

@@ -10,6 +10,7 @@ public final class Main {
 
     public static void main(String[] args) {
         NativeMemory.configure(System.getProperties());
+        javax.imageio.ImageIO.setUseCache(false); // PNGs are built in memory: no cache file to fail on a full disk
         int code;
         try {
             code = WormsimCommand.commandLine().execute(args);

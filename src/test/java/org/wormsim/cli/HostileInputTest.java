@@ -276,6 +276,9 @@ class HostileInputTest {
                         assertTrue(r.err().contains(f.full().resolve("run") + "/"), "names the file it was writing: " + r.err());
                         assertEquals(List.of(), list(f.full()), "a full disk leaves neither the folder nor its staging folder");
                     }));
+            c.add(new Case("experiment onto a full disk", f -> List.of("experiment", "cpg-timing", "--seconds", "3",
+                    "--warmup", "1", "--out", f.full().resolve("e").toString()), 2, "no space left on device",
+                    (f, r) -> assertEquals(List.of(), list(f.full()), "no folder, no staging folder")));
         }
         return c.stream();
     }
