@@ -1,7 +1,9 @@
 package org.wormsim.microscope;
 
 import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -158,14 +160,23 @@ public final class MicroscopeClip {
             encoder.shutdownNow();
             awaitEncoder(encoder);
         }
-        sink.close();
         double fps = n / ((System.nanoTime() - start) / 1e9);
         Map<String, String> prov = provenance(s, base, optics);
         var series = truth.series(LengthUnit.PX, body.segmentCount() + 1, s.fps(), prov);
         Path skel = skeletonPath(clip);
         Path wcon = wconPath(clip);
-        SkeletonFile.write(skel, series);
-        Wcon.write(wcon, series, Wcon.Head.L);
+        Path skelPart = skel.resolveSibling("." + skel.getFileName() + ".part");
+        Path wconPart = wcon.resolveSibling(".part." + wcon.getFileName());
+        try {
+            SkeletonFile.write(skelPart, series);
+            Wcon.write(wconPart, series, Wcon.Head.L);
+            sink.close();
+            Files.move(skelPart, skel, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+            Files.move(wconPart, wcon, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        } finally {
+            Files.deleteIfExists(skelPart);
+            Files.deleteIfExists(wconPart);
+        }
         return new Result(n, series.okCount(), base, skel, wcon, fps);
     }
 

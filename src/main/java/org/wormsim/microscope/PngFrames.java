@@ -6,6 +6,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
+import org.wormsim.base.AtomicFile;
 import org.wormsim.base.FramesManifest;
 import org.wormsim.base.GrayImage;
 import org.wormsim.base.InputException;
@@ -64,9 +65,12 @@ public final class PngFrames implements FrameSink {
 
     @Override
     public void write(int index, GrayImage frame) throws IOException {
-        if (!ImageIO.write(frame.toBufferedImage(), "png", folder.dir().resolve(name(index)).toFile())) {
-            throw new IOException("no PNG writer available");
-        }
+        Path file = folder.dir().resolve(name(index));
+        AtomicFile.write(file, out -> {
+            if (!ImageIO.write(frame.toBufferedImage(), "png", out)) {
+                throw new IOException("no PNG writer available");
+            }
+        });
         written++;
         width = frame.width();
         height = frame.height();

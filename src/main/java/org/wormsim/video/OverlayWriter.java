@@ -168,6 +168,7 @@ public final class OverlayWriter implements AutoCloseable {
         if (written == 0) {
             return;
         }
+        VideoSink.requireNotCutShort(temp, target);
         AtomicFile.deleteTree(target);
         try {
             Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE);

@@ -10,6 +10,7 @@ import org.bytedeco.ffmpeg.global.avcodec;
 import org.bytedeco.ffmpeg.global.avutil;
 import org.bytedeco.javacv.FFmpegFrameRecorder;
 import org.bytedeco.javacv.Frame;
+import org.wormsim.base.AtomicFile;
 import org.wormsim.base.InputException;
 import org.wormsim.base.IoProblem;
 
@@ -126,7 +127,14 @@ public final class VideoSink implements AutoCloseable {
         }
     }
 
-    /** Finishes the file and moves it into place. */
+    /**
+     * Free space below which a finished video is taken as cut short by a full disk: FFmpeg's file
+     * output drops a write that fails for want of space without an error, so a full disk is known
+     * only by what is left on it; less than one of FFmpeg's write buffers (32 KiB) twice over.
+     */
+    static final long FULL_DISK_BYTES = 64 * 1024;
+
+    /** Finishes the file and moves it into place; refuses one a full disk cut short. */
     @Override
     public void close() throws IOException {
         if (closed) {
@@ -141,7 +149,22 @@ public final class VideoSink implements AutoCloseable {
             throw new IOException(target + ": cannot finish the video: " + e.getMessage(), e);
         }
         release();
+        requireNotCutShort(temp, target);
         Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING);
+    }
+
+    /**
+     * Refuses {@code temp}, just written by FFmpeg for {@code target}, and deletes it, when the disk
+     * it is on has less than {@link #FULL_DISK_BYTES} left: the write was likely cut short.
+     */
+    static void requireNotCutShort(Path temp, Path target) throws IOException {
+        long free = Files.getFileStore(temp).getUsableSpace();
+        if (free < FULL_DISK_BYTES) {
+            AtomicFile.deleteTree(temp);
+            throw new java.nio.file.FileSystemException(target.toString(), null, "no space left on device (" + free
+                    + " bytes free after the video was written: FFmpeg does not report a write that failed, so the"
+                    + " file would be cut short)");
+        }
     }
 
     /** Gives up: frees the encoder and deletes the partial file; nothing appears at the target. */

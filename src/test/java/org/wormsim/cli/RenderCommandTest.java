@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.io.SkeletonFile;
@@ -110,6 +111,22 @@ class RenderCommandTest {
             assertTrue(r.err().startsWith("wormsim: --frames-dir " + frames + ": "), r.err());
         }
         assertFalse(Files.exists(dir.resolve("c.mkv")));
+    }
+
+    /** FFmpeg drops a write that fails for want of space without an error: the clip must not appear cut short. */
+    @Test
+    void aClipThatFillsTheDiskIsRefusedNotLeftCutShort(@TempDir Path dir) throws Exception {
+        org.wormsim.TestEnvironment.require(glAvailable(), "no OpenGL for offscreen rendering (apt-get install libosmesa6)");
+        try (org.wormsim.Faults faults = new org.wormsim.Faults()) {
+            Path full = faults.smallFileSystem(dir.resolve("full"), 64);
+            CliRun r = CliRun.of("render", "--seconds", "2", "--size", "640x480", "--out", full.resolve("c.mkv").toString());
+            assertEquals(2, r.exit(), r.err());
+            assertEquals(1, r.errLines(), r.err());
+            assertTrue(r.err().contains(full.resolve("c.mkv") + ": no space left on device"), r.err());
+            try (var left = Files.list(full)) {
+                assertEquals(List.of(), left.toList(), "no clip, no ground truth, no partial file");
+            }
+        }
     }
 
     @Test
