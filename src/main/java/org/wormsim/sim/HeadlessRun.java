@@ -51,7 +51,8 @@ public final class HeadlessRun {
         if (!(fps > 0) || fps > maxFps) {
             throw new InputException("--fps: must be > 0 and <= " + maxFps + " (one frame per physics step), got " + fps);
         }
-        int frames = new SkeletonRecorder(seconds, fps).frameCount();
+        SkeletonRecorder recorder = new SkeletonRecorder(seconds, fps);
+        int frames = recorder.frameCount();
         if (frames < 2) {
             throw new InputException("--fps " + fps + " over --seconds " + seconds + ": records " + frames
                     + " frame, and a run's features need at least 2 (raise --fps or --seconds)");
@@ -66,7 +67,7 @@ public final class HeadlessRun {
             double phase = seed == null ? 0.0 : 2 * Math.PI * new Random(seed).nextDouble();
             Recording rec;
             try (Simulation sim = new Simulation(Engines.create(config), Controller.of(config, phase), config.numerics())) {
-                rec = new SkeletonRecorder(seconds, fps).run(sim, progress);
+                rec = recorder.run(sim, progress);
             }
             double periodS = config.cpg().wavelengthJoints() * config.cpg().intervalMs() / 1000;
             if (rec.complete() && seconds >= periodS && rec.largestBendRad() < MIN_BEND_RAD) {

@@ -207,11 +207,6 @@ public final class PlanarWorm implements WormPhysics {
         return subSteps;
     }
 
-    /** As {@link #subStepsPerStep()}. */
-    public int subSteps() {
-        return subSteps;
-    }
-
     /**
      * Advances by {@code hBase} from time {@code t0}. A solve that does not converge within the
      * Newton cap is never accepted: the sub-step is split into two halves, at
