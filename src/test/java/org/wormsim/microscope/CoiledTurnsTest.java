@@ -73,6 +73,9 @@ class CoiledTurnsTest {
         }
         List<Double> points = new ArrayList<>();
         List<Double> tips = new ArrayList<>();
+        List<Double> coiledPoints = new ArrayList<>();
+        List<Double> coiledTips = new ArrayList<>();
+        int coiledSwapped = 0;
         int swapped = 0;
         int lines = 0;
         for (int k = 0; k < truth.frames().size(); k++) {
@@ -82,20 +85,30 @@ class CoiledTurnsTest {
                 continue;
             }
             lines++;
+            boolean coiled = rec.frames().get(k).status() == FrameStatus.COILED;
             int last = t.spine().size() - 1;
+            double same = 0;
+            double turned = 0;
             for (int i = 0; i <= last; i++) {
                 double e = Math.hypot(t.spine().x(i) - o.spine().x(i), t.spine().y(i) - o.spine().y(i));
                 (i == 0 || i == last ? tips : points).add(e);
+                if (coiled) {
+                    (i == 0 || i == last ? coiledTips : coiledPoints).add(e);
+                }
+                same += e;
+                turned += Math.hypot(t.spine().x(last - i) - o.spine().x(i), t.spine().y(last - i) - o.spine().y(i));
             }
-            double toHead = Math.hypot(o.spine().x(0) - t.spine().x(0), o.spine().y(0) - t.spine().y(0));
-            double toTail = Math.hypot(o.spine().x(0) - t.spine().x(last), o.spine().y(0) - t.spine().y(last));
-            swapped += toTail < toHead ? 1 : 0;
+            // the whole line against the truth in both orders: in a closed coil the two tips lie close together
+            boolean swap = turned < same;
+            swapped += swap ? 1 : 0;
+            coiledSwapped += swap && coiled ? 1 : 0;
         }
         double median = median(points);
         double tip = median(tips);
         System.out.printf(Locale.ROOT, "%s %.0f px %s: %d frames, %d fitted (%d unresolved), %d with a line; median %.2f px,"
-                + " tips %.2f px, %d head swaps%n", turn, widthPx, look, rec.frames().size(), fitted, unresolved, lines,
-                median, tip, swapped);
+                + " tips %.2f px, %d head swaps; coiled frames alone: median %.2f px, tips %.2f px, %d head swaps%n", turn,
+                widthPx, look, rec.frames().size(), fitted, unresolved, lines, median, tip, swapped, median(coiledPoints),
+                median(coiledTips), coiledSwapped);
         assertEquals(0, unfitted, "frames left loop or too_short");
         assertTrue(fitted > 0, "the turn's frames went through the pose fit");
         double limit = SyntheticClips.defaults().coils().maxResidual();
