@@ -201,25 +201,25 @@ public final class FrameAnalyzer {
             try (Mat agar = loops.enclosedAgar(worm.mask(), filled)) {
                 if (agar != null) {
                     opencv_core.subtract(filled, agar, filled);
-                    return new FrameAnalysis(FrameStatus.LOOP, inRoi, MatImages.binary(filled), null);
+                    return new FrameAnalysis(FrameStatus.LOOP, inRoi, MatImages.binary(filled), MatImages.binary(worm.mask()), null);
                 }
             }
         }
         BinaryImage skel = thinning.line(filled);
         EndpointPruning.Result p = pruning.apply(skel);
         if (p.status() != FrameStatus.OK) {
-            return new FrameAnalysis(p.status(), inRoi, mask, skel);
+            return new FrameAnalysis(p.status(), inRoi, mask, p.status() == FrameStatus.LOOP ? MatImages.binary(worm.mask()) : null, skel);
         }
         Spine local = p.path();
         double len = local.length();
         double width = filledArea / Math.max(1, len);
         if (len < config.shape().minLengthPx() || len < config.shape().minLengthPerWidth() * width) {
-            return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, skel);
+            return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, MatImages.binary(worm.mask()), skel);
         }
         boolean shortCut = len < config.shape().minLengthOfRecent() * recentMedian();
         recent[recentCount++ % RECENT] = len;
         if (shortCut) {
-            return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, skel);
+            return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, MatImages.binary(worm.mask()), skel);
         }
         Box patchBox = b.grown(PATCH_MARGIN, new Box(0, 0, window.w(), window.h()));
         int ox = b.x() - patchBox.x();
@@ -239,7 +239,7 @@ public final class FrameAnalyzer {
             xy[i] += patchBox.x() + window.x() + roi.x();
             xy[i + 1] += patchBox.y() + window.y() + roi.y();
         }
-        return new FrameAnalysis(FrameStatus.OK, Spine.of(xy), inRoi, mask, skel, widths, profile);
+        return new FrameAnalysis(FrameStatus.OK, Spine.of(xy), inRoi, mask, null, skel, widths, profile);
     }
 
     private static Rect rect(Box b) {

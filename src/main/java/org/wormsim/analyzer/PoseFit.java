@@ -8,8 +8,9 @@ import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Point;
 import org.bytedeco.opencv.opencv_core.Scalar;
-import org.hipparchus.exception.MathIllegalStateException;
+import org.hipparchus.optim.ConvergenceChecker;
 import org.hipparchus.optim.nonlinear.vector.leastsquares.LeastSquaresBuilder;
+import org.hipparchus.optim.nonlinear.vector.leastsquares.LeastSquaresProblem;
 import org.hipparchus.optim.nonlinear.vector.leastsquares.LeastSquaresOptimizer;
 import org.hipparchus.optim.nonlinear.vector.leastsquares.LevenbergMarquardtOptimizer;
 import org.wormsim.base.BinaryImage;
@@ -18,7 +19,10 @@ import org.wormsim.base.BinaryImage;
  * Fits a worm's centre line to a silhouette the skeleton path cannot resolve (a coil, the head on
  * the body, a self-crossing): the chain of {@link PoseModel}, with this worm's length and
  * half-width profile, started from a neighbouring frame's pose, moved by Levenberg–Marquardt
- * (Hipparchus) until it lies on the silhouette's centre and its drawn body covers the worm. The
+ * (Hipparchus) until it lies on the silhouette's centre and its drawn body covers the worm's own
+ * pixels. A closed coil has many local minima (the chain slid part of a segment round it fits
+ * almost as well), so the fit may be run from several starts, all judged by the same model (its
+ * curvature prior is the first start's), and the least-cost pose kept. The
  * silhouette's signed distance comes from two OpenCV distance transforms; the verdict from the
  * fitted body drawn with OpenCV (discs at the nodes, quadrilaterals between them) against the
  * worm's pixels, each compared with a one-pixel margin ({@link #residual}). No I/O, no state
@@ -105,9 +109,27 @@ public final class PoseFit {
      * originY}), starting from {@code startXY} (N+1 nodes in the same coordinates as the result).
      */
     public Result apply(BinaryImage mask, double originX, double originY, double[] startXY, Body body) {
+        return apply(mask, mask, originX, originY, startXY, body);
+    }
+
+    /**
+     * The pose of the worm whose silhouette is {@code mask} and whose own pixels are {@code
+     * bodyPixels} (the silhouette before its holes were filled, same size: a filled hole may be
+     * agar, so the drawn body must cover only these, and may lie anywhere on the silhouette),
+     * placed at ({@code originX}, {@code originY}); fitted from {@code startXY} (N+1 nodes in the
+     * same coordinates as the result, whose curvature is the prior) and from each of {@code
+     * otherStarts}, the least-cost pose kept.
+     */
+    public Result apply(BinaryImage mask, BinaryImage bodyPixels, double originX, double originY, double[] startXY,
+            Body body, double[]... otherStarts) {
+        if (bodyPixels.width() != mask.width() || bodyPixels.height() != mask.height()) {
+            throw new IllegalArgumentException("the body pixels and the silhouette differ in size");
+        }
         int n = settings.segments();
-        if (startXY.length != 2 * (n + 1)) {
-            throw new IllegalArgumentException("need " + (n + 1) + " start nodes, got " + startXY.length / 2);
+        for (double[] start : concat(startXY, otherStarts)) {
+            if (start.length != 2 * (n + 1)) {
+                throw new IllegalArgumentException("need " + (n + 1) + " start nodes, got " + start.length / 2);
+            }
         }
         double[] hw = resample(body.halfWidthsPx(), n + 1);
         double maxHw = 0;
@@ -120,51 +142,89 @@ public final class PoseFit {
         double ox = originX - pad;
         double oy = originY - pad;
         try (PointerScope scope = new PointerScope()) {
-            Mat m = new Mat(h, w, opencv_core.CV_8UC1, new Scalar(0.0));
-            byte[] row = new byte[w];
-            int area = 0;
-            for (int y = 0; y < mask.height(); y++) {
-                java.util.Arrays.fill(row, (byte) 0);
-                for (int x = 0; x < mask.width(); x++) {
-                    if (mask.get(x, y)) {
-                        row[x + pad] = (byte) 255;
-                        area++;
-                    }
-                }
-                new BytePointer(m.ptr(y + pad)).put(row, 0, w);
-            }
+            Mat m = padded(mask, pad, w, h);
+            Mat own = bodyPixels == mask ? m : padded(bodyPixels, pad, w, h);
+            int area = opencv_core.countNonZero(own);
             float[] sdf = signedDistance(m, w, h);
             double[] sdfHalf = new double[n + 1];
             for (int i = 0; i <= n; i++) {
                 sdfHalf[i] = Math.max(0, hw[i] - 0.5);
             }
             int step = Math.max(1, (int) Math.round(Math.sqrt(area / (double) COVER_SAMPLES)));
-            double[][] cover = coverSamples(mask, pad, step);
-            double[] local = startXY.clone();
-            for (int i = 0; i < local.length; i += 2) {
-                local[i] -= ox;
-                local[i + 1] -= oy;
-            }
-            double[] p0 = PoseModel.parameters(n, local);
+            double[][] cover = coverSamples(bodyPixels, pad, step);
+            double[] p0 = PoseModel.parameters(n, shifted(startXY, -ox, -oy));
             PoseModel model = new PoseModel(n, sdf, w, h, sdfHalf, cover[0], cover[1], p0, body.lengthPx(),
                     new PoseModel.Weights(settings.smoothWeight(), settings.priorWeight(), settings.lengthWeight()));
-            double[] best = p0;
-            try {
-                LeastSquaresOptimizer.Optimum opt = LM.optimize(new LeastSquaresBuilder().start(p0).model(model)
-                        .target(new double[model.residualCount()]).maxIterations(settings.maxIterations())
-                        .maxEvaluations(4 * settings.maxIterations()).build());
-                best = opt.getPoint().toArray();
-            } catch (MathIllegalStateException e) {
-                // iterations exhausted: the start is kept and judged by its residual
+            double[] best = optimum(model, p0);
+            double bestCost = cost(model, best);
+            for (double[] start : otherStarts) {
+                double[] p = optimum(model, PoseModel.parameters(n, shifted(start, -ox, -oy)));
+                double c = cost(model, p);
+                if (c < bestCost) {
+                    bestCost = c;
+                    best = p;
+                }
             }
             double[] nodes = PoseModel.nodes(n, best);
-            double residual = residual(m, nodes, sdfHalf, area);
+            double residual = residual(m, own, nodes, sdfHalf, area);
             for (int i = 0; i < nodes.length; i += 2) {
                 nodes[i] += ox;
                 nodes[i + 1] += oy;
             }
             return new Result(nodes, residual);
         }
+    }
+
+    /**
+     * Levenberg–Marquardt from {@code p0}, stopped after the settings' iterations at the point it
+     * has reached (not thrown away: each iteration lowered the cost).
+     */
+    private double[] optimum(PoseModel model, double[] p0) {
+        int max = settings.maxIterations();
+        ConvergenceChecker<LeastSquaresProblem.Evaluation> enough = (iteration, previous, current) -> iteration >= max;
+        return LM.optimize(new LeastSquaresBuilder().start(p0).model(model).target(new double[model.residualCount()])
+                .checker(enough).maxIterations(max + 1).maxEvaluations(Integer.MAX_VALUE).build()).getPoint().toArray();
+    }
+
+    /** The model's sum of squared residuals at {@code p}. */
+    private static double cost(PoseModel model, double[] p) {
+        double sum = 0;
+        for (double r : model.value(new org.hipparchus.linear.ArrayRealVector(p, false)).getFirst().toArray()) {
+            sum += r * r;
+        }
+        return sum;
+    }
+
+    private static double[] shifted(double[] xy, double dx, double dy) {
+        double[] out = xy.clone();
+        for (int i = 0; i < out.length; i += 2) {
+            out[i] += dx;
+            out[i + 1] += dy;
+        }
+        return out;
+    }
+
+    private static double[][] concat(double[] first, double[][] rest) {
+        double[][] all = new double[rest.length + 1][];
+        all[0] = first;
+        System.arraycopy(rest, 0, all, 1, rest.length);
+        return all;
+    }
+
+    /** {@code mask} with {@code pad} pixels of background round it, 0/255, {@code w × h}. */
+    private static Mat padded(BinaryImage mask, int pad, int w, int h) {
+        Mat m = new Mat(h, w, opencv_core.CV_8UC1, new Scalar(0.0));
+        byte[] row = new byte[w];
+        for (int y = 0; y < mask.height(); y++) {
+            java.util.Arrays.fill(row, (byte) 0);
+            for (int x = 0; x < mask.width(); x++) {
+                if (mask.get(x, y)) {
+                    row[x + pad] = (byte) 255;
+                }
+            }
+            new BytePointer(m.ptr(y + pad)).put(row, 0, w);
+        }
+        return m;
     }
 
     /** S = D_in − ½ inside the silhouette, −(D_out − ½) outside: continuous across its boundary, px. */
@@ -212,10 +272,11 @@ public final class PoseFit {
 
     /**
      * The fitted body drawn (a disc of the half-width at each node, the quadrilateral between
-     * neighbouring nodes' discs) against the silhouette {@code m}: worm pixels more than a pixel
-     * from the drawn body, plus drawn pixels more than a pixel from the worm, over the worm's area.
+     * neighbouring nodes' discs) against the silhouette {@code m}: the worm's own pixels ({@code
+     * own}) more than a pixel from the drawn body, plus drawn pixels more than a pixel from the
+     * silhouette, over the worm's own area.
      */
-    static double residual(Mat m, double[] nodes, double[] half, int area) {
+    static double residual(Mat m, Mat own, double[] nodes, double[] half, int area) {
         Mat drawn = new Mat(m.rows(), m.cols(), opencv_core.CV_8UC1, new Scalar(0.0));
         int shift = 4;
         double f = 1 << shift;
@@ -249,7 +310,7 @@ public final class PoseFit {
         opencv_imgproc.dilate(m, grownWorm, kernel);
         Mat missed = new Mat();
         Mat extra = new Mat();
-        opencv_core.subtract(m, grownDrawn, missed);
+        opencv_core.subtract(own, grownDrawn, missed);
         opencv_core.subtract(drawn, grownWorm, extra);
         return (opencv_core.countNonZero(missed) + opencv_core.countNonZero(extra)) / (double) Math.max(1, area);
     }

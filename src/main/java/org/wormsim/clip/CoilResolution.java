@@ -19,23 +19,29 @@ import org.wormsim.video.SourceFrame;
 /**
  * Gives the frames the skeleton path leaves {@code loop} or {@code too_short} (a coil, the head on
  * the body) a centre line fitted to their silhouette ({@link PoseFit}), between the clean frames
- * around them. Frames wait from the first unresolved one to the next clean frame; then each
- * waiting frame is fitted twice, forward in time from the clean frame before (each fit starting
- * from the one before it, moved by the shift of the silhouette's centroid) and backward from the
- * clean frame after: the body's continuity through time decides which branch continues where it
- * crosses itself. {@link Continuity} splices the two directions, each used near its own clean
- * frame, and puts them, and the clean frame after the coil, in the end order of the clean frame
- * before it. A fit whose residual exceeds {@code coils.maxResidual} is
- * {@code unresolved}. The worm's length and half-width profile are the medians over its last
- * {@value #BODY_FRAMES} clean frames (the profile symmetric: which end is the head is not known
- * yet). Frames keep their order; a coil longer than {@code coils.maxGapFrames}, or one whose
- * waiting frames hold more than {@value #MAX_WAITING_BYTES} bytes of pixels, is fitted forward only
- * from there on, so memory stays bounded. Without a clean frame before or after, only the other
- * direction is fitted; a clip without any clean frame keeps its verdicts.
+ * around them. Frames wait from the first unresolved one to the next clean frame. Then they are
+ * fitted backward in time from the clean frame after, and forward from the clean frame before;
+ * each fit starts from the one before it in its direction, moved by the shift of the silhouette's
+ * centroid and slid along its own line by the slide the worm's last clean frames showed ({@link
+ * TrackSlide}), and is tried as well from that start slid {@value #SLIDE_OF_SEGMENT} of a segment
+ * either way and, going forward, from the backward fit of its frame (in the end order nearer the
+ * start). The least-cost pose wins: in a closed coil the chain slides round unseen into poses that
+ * fit almost as well, and the other direction of time, near its own clean frame, often holds the
+ * better one. The body's continuity through time so decides which branch continues where it
+ * crosses itself. {@link Continuity} keeps the forward fits, in the end order of the clean frame
+ * before, and turns the clean frame after to match. A fit whose residual exceeds {@code
+ * coils.maxResidual} is {@code unresolved}. The worm's length and half-width profile are the
+ * medians over its last {@value #BODY_FRAMES} clean frames (the profile symmetric: which end is
+ * the head is not known yet). Frames keep their order; a coil longer than {@code
+ * coils.maxGapFrames}, or one whose waiting frames hold more than {@value #MAX_WAITING_BYTES}
+ * bytes of pixels, is fitted forward only from there on, so memory stays bounded. Without a clean
+ * frame before, only the backward fits run; a clip without any clean frame keeps its verdicts.
  */
 final class CoilResolution {
     /** Clean frames whose median gives the worm's length and profile. */
     static final int BODY_FRAMES = 50;
+    /** How far the extra starts of each fit are slid along the body, in segments. */
+    static final double SLIDE_OF_SEGMENT = 1.0 / 3;
     /** Pixels of waiting frames held at most, bytes. */
     static final long MAX_WAITING_BYTES = 256L << 20;
 
@@ -67,8 +73,12 @@ final class CoilResolution {
     private boolean flipAfterLine;
     private int unresolved;
 
-    private record Anchor(double[] nodes, double[] centroid) {
+    /** A pose a fit starts from: its nodes, its silhouette's centroid, and the slide along its track expected of the next frame, px. */
+    private record Anchor(double[] nodes, double[] centroid, double slidePx) {
     }
+
+    private final TrackSlide track = new TrackSlide();
+    private boolean lastWasClean;
 
     /**
      * @param settings the coils settings; when disabled, frames pass unchanged
@@ -116,13 +126,16 @@ final class CoilResolution {
             resolve(after);
             if (flipAfterLine && after != null) {
                 f = new Frame(f.source(), a, f.line().reversed());
-                after = new Anchor(Continuity.reversed(after.nodes()), after.centroid());
+                after = new Anchor(Continuity.reversed(after.nodes()), after.centroid(), 0);
                 flipAfterLine = false;
             }
             out.accept(f);
-            before = after;
+            boolean same = track.observe(after.nodes(), lastWasClean);
+            lastWasClean = true;
+            before = new Anchor(after.nodes(), after.centroid(), track.predicted(same));
             return;
         }
+        lastWasClean = false;
         if (waiting.isEmpty() && !candidate(f)) {
             out.accept(f);
             return;
@@ -163,24 +176,23 @@ final class CoilResolution {
         }
         PoseFit.Result[] fwd = new PoseFit.Result[waiting.size()];
         PoseFit.Result[] bwd = new PoseFit.Result[waiting.size()];
-        if (body != null && before != null) {
-            Anchor a = before;
-            for (int i : idx) {
-                fwd[i] = fitFrom(a, waiting.get(i), centroids[i], body);
-                a = next(a, fwd[i], centroids[i]);
-            }
-        }
         if (body != null && after != null) {
             Anchor a = after;
             for (int k = idx.size() - 1; k >= 0; k--) {
                 int i = idx.get(k);
-                bwd[i] = fitFrom(a, waiting.get(i), centroids[i], body);
+                bwd[i] = fitFrom(a, waiting.get(i), centroids[i], body, null);
                 a = next(a, bwd[i], centroids[i]);
             }
         }
+        if (body != null && before != null) {
+            Anchor a = before;
+            for (int i : idx) {
+                fwd[i] = fitFrom(a, waiting.get(i), centroids[i], body, bwd[i]);
+                a = next(a, fwd[i], centroids[i]);
+            }
+        }
         boolean[] flipAfter = {false};
-        PoseFit.Result[] chosen = Continuity.choose(fwd, bwd, before == null ? null : before.nodes(),
-                after == null ? null : after.nodes(), flipAfter);
+        PoseFit.Result[] chosen = Continuity.choose(fwd, bwd, after == null ? null : after.nodes(), flipAfter);
         flipAfterLine = flipAfter[0];
         Anchor lastFitted = before;
         for (int i = 0; i < waiting.size(); i++) {
@@ -207,16 +219,30 @@ final class CoilResolution {
         waitingBytes = 0;
     }
 
-    /** The fit of {@code f}, whose silhouette's centroid is {@code c}, started from {@code from} moved by the centroids' shift. */
-    private PoseFit.Result fitFrom(Anchor from, Frame f, double[] c, PoseFit.Body body) {
+    /**
+     * The fit of {@code f}, whose silhouette's centroid is {@code c}: started from {@code from}
+     * moved by the centroids' shift, and from that pose slid a third of a segment either way along
+     * itself; when the other direction of time has fitted this frame ({@code other}), from its
+     * pose too, in the end order nearer {@code from}'s.
+     */
+    private PoseFit.Result fitFrom(Anchor from, Frame f, double[] c, PoseFit.Body body, PoseFit.Result other) {
         FrameAnalysis a = f.analysis();
         double[] start = from.nodes().clone();
         for (int i = 0; i < start.length; i += 2) {
             start[i] += c[0] - from.centroid()[0];
             start[i + 1] += c[1] - from.centroid()[1];
         }
+        start = TrackSlide.slid(start, from.slidePx());
+        double slide = SLIDE_OF_SEGMENT * body.lengthPx() / n;
+        List<double[]> others = new ArrayList<>(List.of(TrackSlide.slid(start, -slide), TrackSlide.slid(start, slide)));
+        if (other != null) {
+            double[] o = other.nodesXY();
+            double[] turned = Continuity.reversed(o);
+            others.add(Continuity.distance(o, start) <= Continuity.distance(turned, start) ? o : turned);
+        }
         long t0 = org.wormsim.base.CpuClock.threadNs();
-        PoseFit.Result r = fit.apply(a.mask(), roi.x() + a.maskBox().x(), roi.y() + a.maskBox().y(), start, body);
+        PoseFit.Result r = fit.apply(a.mask(), a.bodyPixels() == null ? a.mask() : a.bodyPixels(), roi.x() + a.maskBox().x(),
+                roi.y() + a.maskBox().y(), start, body, others.toArray(double[][]::new));
         fitCpuNs += org.wormsim.base.CpuClock.threadNs() - t0;
         fits++;
         return r;
@@ -227,7 +253,7 @@ final class CoilResolution {
         if (r == null || r.residual() > settings.maxResidual()) {
             return from;
         }
-        return new Anchor(r.nodesXY(), c);
+        return new Anchor(r.nodesXY(), c, from == null ? 0 : from.slidePx());
     }
 
     private void learn(FrameAnalysis a) {
@@ -260,7 +286,7 @@ final class CoilResolution {
 
     /** The clean frame's line as N+1 evenly spaced nodes. */
     private Anchor anchor(Spine path, FrameAnalysis a) {
-        return new Anchor(resampled(path, n), centroid(a));
+        return new Anchor(resampled(path, n), centroid(a), 0);
     }
 
     /** Centroid of the frame's silhouette, full-frame px. */

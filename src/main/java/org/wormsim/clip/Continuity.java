@@ -3,16 +3,12 @@ package org.wormsim.clip;
 import org.wormsim.analyzer.PoseFit;
 
 /**
- * Joins a coil's forward fits (from the clean frame before it) and its backward fits (from the
- * clean frame after it) into one sequence in one end order. Each direction carries the ends'
- * identity from its own clean frame and is most reliable near it: where the silhouette cannot
- * tell (a chain slides round a closed coil unseen) its fits drift the farther they go. So the
- * forward fits are taken up to a splice frame and the backward ones after it; the splice is the
- * frame where the two agree best against how much they disagree turned round (the smallest ratio
- * of the mean node distances min(d, d_turned) / max(d, d_turned)), and the nearer of the two end
- * orders there tells how the backward fits, and the clean frame after the coil, continue the clean
- * frame before it. With one direction only (a coil at a clip's start or end, or one cut off by
- * {@code coils.maxGapFrames}), that one is taken. Written here: a scan over the coil's frames.
+ * Puts a coil's fits in one end order. The forward fits (from the clean frame before the coil,
+ * each also tried from the backward fit of its frame) carry the ends' identity of that frame
+ * through the coil and are taken wherever they ran; the clean frame after the coil is turned round
+ * when it lies nearer the last forward fit turned. Without a clean frame before (a clip that
+ * starts coiled) the backward fits are taken, in the end order of the clean frame after. Written
+ * here: a comparison of node distances.
  */
 final class Continuity {
     private Continuity() {
@@ -30,51 +26,21 @@ final class Continuity {
     }
 
     /**
-     * The fit per frame (null where none ran), in the end order of {@code before} (or, without it,
-     * of {@code after}); {@code flipAfter[0]} tells whether {@code after} must be turned round to
-     * continue them.
+     * The fit per frame (null where none ran): the forward ones when any ran, else the backward
+     * ones; {@code flipAfter[0]} tells whether {@code after} must be turned round to continue them.
      *
-     * @param before the clean frame before the coil's nodes, or null
-     * @param after the clean frame after it, or null
+     * @param after the clean frame after the coil's nodes, or null
      */
-    static PoseFit.Result[] choose(PoseFit.Result[] fwd, PoseFit.Result[] bwd, double[] before, double[] after,
-            boolean[] flipAfter) {
-        int splice = -1;
-        double bestRatio = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < fwd.length; i++) {
-            if (fwd[i] != null && bwd[i] != null) {
-                double same = distance(fwd[i].nodesXY(), bwd[i].nodesXY());
-                double other = distance(fwd[i].nodesXY(), reversed(bwd[i].nodesXY()));
-                double ratio = Math.min(same, other) / Math.max(1e-9, Math.max(same, other));
-                if (ratio < bestRatio) {
-                    bestRatio = ratio;
-                    splice = i;
-                }
-            }
-        }
-        boolean turned = splice >= 0 && distance(fwd[splice].nodesXY(), reversed(bwd[splice].nodesXY())) < distance(fwd[splice].nodesXY(), bwd[splice].nodesXY());
-        boolean onlyBackward = splice < 0 && last(fwd, 0, 1) == null;
-        PoseFit.Result[] out = new PoseFit.Result[fwd.length];
-        for (int i = 0; i < out.length; i++) {
-            boolean useForward = splice < 0 ? !onlyBackward : i <= splice;
-            PoseFit.Result r = useForward ? fwd[i] : bwd[i];
-            if (r != null) {
-                out[i] = !useForward && turned ? new PoseFit.Result(reversed(r.nodesXY()), r.residual()) : r;
-            }
-        }
-        flipAfter[0] = after != null && (splice >= 0 ? turned : !onlyBackward && fwdTurnsAfter(fwd, after));
-        return out;
+    static PoseFit.Result[] choose(PoseFit.Result[] fwd, PoseFit.Result[] bwd, double[] after, boolean[] flipAfter) {
+        PoseFit.Result lastForward = last(fwd);
+        flipAfter[0] = after != null && lastForward != null
+                && distance(lastForward.nodesXY(), reversed(after)) < distance(lastForward.nodesXY(), after);
+        return (lastForward != null ? fwd : bwd).clone();
     }
 
-    /** Whether the clean frame after a coil fitted forward only lies nearer the last fit turned round. */
-    private static boolean fwdTurnsAfter(PoseFit.Result[] fwd, double[] after) {
-        PoseFit.Result lastF = last(fwd, fwd.length - 1, -1);
-        return lastF != null && distance(lastF.nodesXY(), reversed(after)) < distance(lastF.nodesXY(), after);
-    }
-
-    /** The first non-null entry from {@code from} stepping by {@code step}, or null. */
-    private static PoseFit.Result last(PoseFit.Result[] r, int from, int step) {
-        for (int i = from; i >= 0 && i < r.length; i += step) {
+    /** The last non-null entry, or null. */
+    private static PoseFit.Result last(PoseFit.Result[] r) {
+        for (int i = r.length - 1; i >= 0; i--) {
             if (r[i] != null) {
                 return r[i];
             }

@@ -116,4 +116,61 @@ class PoseFitTest {
         double limit = AnalyzerConfig.loader().load(null, java.util.List.of()).coils().maxResidual();
         assertTrue(r.residual() > limit, "residual " + r.residual() + " within the limit " + limit);
     }
+
+    /**
+     * Agar a coil encloses, too small for the loop check, is filled into the silhouette: told the
+     * worm's own pixels, the fit leaves the filled patch uncovered and stays on the body within a
+     * pixel; told only the filled silhouette, it is pulled towards the patch.
+     */
+    @Test
+    void aFilledPatchThatIsNotTheWormsOwnNeedNotBeCovered() {
+        double[] truth = chain(30, 40, 0.1, k -> 0.1 * Math.sin(2 * Math.PI * k / N));
+        BinaryImage own = draw(truth, profile(), 180, 120);
+        boolean[] set = new boolean[180 * 120];
+        for (int y = 0; y < 120; y++) {
+            for (int x = 0; x < 180; x++) {
+                set[y * 180 + x] = own.get(x, y) || Math.hypot(x - 90, y - (lineY(truth, 90) + HALF + 6)) <= 7;
+            }
+        }
+        BinaryImage filled = BinaryImage.of(180, 120, set);
+        PoseFit fit = new PoseFit(PoseFit.Settings.standard());
+        PoseFit.Body body = new PoseFit.Body(LENGTH, profile());
+        PoseFit.Result toldFit = fit.apply(filled, own, 0, 0, truth, body);
+        PoseFit.Result blindFit = fit.apply(filled, 0, 0, truth, body);
+        double told = Arrays.stream(errors(toldFit.nodesXY(), truth)).max().getAsDouble();
+        double blind = Arrays.stream(errors(blindFit.nodesXY(), truth)).max().getAsDouble();
+        assertTrue(told < 1, "told the own pixels, largest error " + told);
+        assertTrue(toldFit.residual() < 0.1, "residual " + toldFit.residual());
+        assertTrue(blind > HALF / 2, "told only the filled silhouette, largest error " + blind);
+    }
+
+    /** The y of the chain {@code nodes} where it crosses x (linear between nodes). */
+    private static double lineY(double[] nodes, double x) {
+        for (int k = 0; k < N; k++) {
+            double x0 = nodes[2 * k];
+            double x1 = nodes[2 * k + 2];
+            if ((x0 - x) * (x1 - x) <= 0 && x0 != x1) {
+                return nodes[2 * k + 1] + (x - x0) / (x1 - x0) * (nodes[2 * k + 3] - nodes[2 * k + 1]);
+            }
+        }
+        throw new IllegalArgumentException("the chain does not cross x = " + x);
+    }
+
+    /**
+     * A start of the right shape 20 px along and 6 px across converges to a wrong pose; given a
+     * second start near the truth, the fit keeps whichever ends at the lower cost, the right one.
+     */
+    @Test
+    void ofSeveralStartsTheLeastCostPoseIsKept() {
+        double[] truth = chain(30, 40, 0.2, k -> 0.12 * Math.sin(2 * Math.PI * k / N * 1.5));
+        BinaryImage img = draw(truth, profile(), 180, 140);
+        double[] near = chain(33, 37, 0.35, k -> 0.08 * Math.sin(2 * Math.PI * (k + 2) / N * 1.5));
+        PoseFit fit = new PoseFit(PoseFit.Settings.standard());
+        PoseFit.Body body = new PoseFit.Body(LENGTH, profile());
+        double[] far = chain(50, 46, 0.2, k -> 0.12 * Math.sin(2 * Math.PI * k / N * 1.5));
+        double alone = median(errors(fit.apply(img, 0, 0, far, body).nodesXY(), truth));
+        double both = median(errors(fit.apply(img, img, 0, 0, far, body, near).nodesXY(), truth));
+        assertTrue(alone > 3, "the far start alone ends " + alone + " px off");
+        assertTrue(both < 1, "with the near start too, median error " + both);
+    }
 }

@@ -180,9 +180,10 @@ class RealFootageTest {
     /**
      * Through the Broekmans worm's omega turn (frames 342–377 are loop or too_short for the
      * skeleton path) the pose fit gives every one of them a line, and at least 99 % of the clip's
-     * frames have one after tagging (the auto head leaves a few undecided). Printed, not asserted
-     * (docs/VALIDATION.md §7, "Coils"): the correlation of the bend angles over frames 330–390 with
-     * ElegansBot's kymogram, the auto head's end first; the goal |r| ≥ 0.85 is not met.
+     * frames have one after tagging (the auto head leaves a few undecided); the coiled frames' bend
+     * angles, the auto head's end first, follow ElegansBot's kymogram at r ≥ 0.7. Printed
+     * (docs/VALIDATION.md §7, "Coils"): the correlation over all frames 330–390, whose goal
+     * |r| ≥ 0.85 is not met.
      */
     @Test
     void broekmansOmegaTurnHasACentreLineInEveryFrame(@TempDir Path dir) throws Exception {
@@ -191,18 +192,27 @@ class RealFootageTest {
         Map<Integer, double[]> ref = Bends.elegansBotKymogram();
         List<Double> ours = new ArrayList<>();
         List<Double> theirs = new ArrayList<>();
+        List<Double> oursCoiled = new ArrayList<>();
+        List<Double> theirsCoiled = new ArrayList<>();
         for (SkeletonFrame f : s.frames()) {
             if (f.hasLine() && f.index() >= 330 && f.index() <= 390) {
                 for (int j = 1; j <= 24; j++) {
                     ours.add(Bends.bend(f.spine(), j));
                     theirs.add(ref.get(f.index())[j - 1]);
+                    if (f.status() == FrameStatus.COILED) {
+                        oursCoiled.add(Bends.bend(f.spine(), j));
+                        theirsCoiled.add(ref.get(f.index())[j - 1]);
+                    }
                 }
             }
         }
         assertTrue(s.lineCount() >= 0.99 * s.frames().size(), "centre lines in " + s.lineCount() + " of 600 frames");
         assertTrue(s.count(FrameStatus.COILED) >= 30, "coiled frames " + s.count(FrameStatus.COILED));
-        System.out.printf("broekmans turn: centre lines in %d of %d frames (%d coiled); frames 330-390: r = %.3f%n",
-                s.lineCount(), s.frames().size(), s.count(FrameStatus.COILED), Bends.pearson(ours, theirs));
+        assertTrue(Bends.pearson(oursCoiled, theirsCoiled) >= 0.7, "coiled frames against the kymogram: r = "
+                + Bends.pearson(oursCoiled, theirsCoiled));
+        System.out.printf("broekmans turn: centre lines in %d of %d frames (%d coiled); frames 330-390: r = %.3f,"
+                + " their coiled frames alone r = %.3f%n", s.lineCount(), s.frames().size(), s.count(FrameStatus.COILED),
+                Bends.pearson(ours, theirs), Bends.pearson(oursCoiled, theirsCoiled));
     }
 
     @Test

@@ -29,9 +29,10 @@ import org.wormsim.skeleton.Skeletonizer;
  * The pose fit on rendered omega and delta turns (the Broekmans worm's real turn postures, {@link
  * TurnClips}), at body widths of 5–25 px and in every look, against the clips' true centre lines.
  * Asserted: every frame the skeleton path cannot resolve comes out coiled or unresolved, never
- * left loop or too_short, and a fitted line is never drawn off the worm. Measured and printed, not
- * yet met (docs/VALIDATION.md §7, "Coils"): the goals of at most 5 % unresolved, a median point
- * error of 2 px, tips of 3 px and no head swap.
+ * left loop or too_short; a fitted line is never drawn off the worm; and no coiled frame has its
+ * head on the tail's side (a line nearer the truth turned round than as it is). Measured and
+ * printed (docs/VALIDATION.md §7, "Coils"), met on some clips only: the goals of at most 5 %
+ * unresolved, a median point error of 2 px and tips of 3 px.
  */
 class CoiledTurnsTest {
     private static final Body BODY = ModelConfigs.defaults().body();
@@ -111,6 +112,7 @@ class CoiledTurnsTest {
                 median(coiledTips), coiledSwapped);
         assertEquals(0, unfitted, "frames left loop or too_short");
         assertTrue(fitted > 0, "the turn's frames went through the pose fit");
+        assertEquals(0, coiledSwapped, "coiled frames with the head on the tail's side");
         double limit = SyntheticClips.defaults().coils().maxResidual();
         for (CentreLineFrame f : rec.frames()) {
             assertTrue(!f.status().fitted() || (f.residual() <= limit) == (f.status() == FrameStatus.COILED),

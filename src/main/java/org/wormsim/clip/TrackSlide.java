@@ -1,0 +1,99 @@
+package org.wormsim.clip;
+
+import java.util.ArrayDeque;
+import java.util.Deque;
+import org.wormsim.features.Stats;
+
+/**
+ * How far a crawling worm slides along its own track from frame to frame, learned from its clean
+ * frames. On agar the resistance across the body is about ten times that along it (docs/MODEL.md),
+ * so the body moves along its length and hardly sideways, and each frame's line lies close to the
+ * previous one slid by one distance s (the rendered turns follow it except where the head
+ * sweeps). Inside a closed coil the
+ * silhouette cannot show that slide, so a fit there starts from the previous pose slid by the
+ * median of the last {@value #RECENT} slides. The slide between two lines is found by a grid
+ * search over ±2 segments, 1/50 segment apart (hand-written: one parameter, no library needed).
+ */
+final class TrackSlide {
+    /** Clean-frame slides whose median is the prediction. */
+    static final int RECENT = 10;
+    private final Deque<Double> recent = new ArrayDeque<>();
+    /** The last clean frame's nodes, in the order the slides are counted in, or null. */
+    private double[] last;
+
+    /**
+     * Takes the next clean frame's nodes (any end order); {@code adjacent} is false when other
+     * frames came between it and the last clean frame (a coil, a gap), and the slides seen so far
+     * are then forgotten: across a coil the end order they were counted in may not carry over.
+     *
+     * @return whether {@code nodes} run in the order the slides are counted in
+     */
+    boolean observe(double[] nodes, boolean adjacent) {
+        boolean same = true;
+        double[] cur = nodes;
+        if (!adjacent) {
+            recent.clear();
+        }
+        if (last != null) {
+            double[] turned = Continuity.reversed(nodes);
+            same = Continuity.distance(nodes, last) <= Continuity.distance(turned, last);
+            cur = same ? nodes : turned;
+            if (adjacent) {
+                recent.addLast(between(last, cur));
+                if (recent.size() > RECENT) {
+                    recent.removeFirst();
+                }
+            }
+        }
+        last = cur;
+        return same;
+    }
+
+    /** The predicted slide of the next frame, px, for nodes in the last clean frame's own order ({@code same} from {@link #observe}). */
+    double predicted(boolean same) {
+        if (recent.isEmpty()) {
+            return 0;
+        }
+        double s = Stats.of(recent.stream().mapToDouble(Double::doubleValue).toArray()).median();
+        return same ? s : -s;
+    }
+
+    /** The slide s that best carries {@code from} onto {@code to} (same order): the least mean node distance of {@link #slid}(from, s) to {@code to}, px. */
+    static double between(double[] from, double[] to) {
+        double step = length(from) / (from.length / 2 - 1);
+        double best = 0;
+        double bestD = Double.POSITIVE_INFINITY;
+        for (int k = -100; k <= 100; k++) {
+            double s = k * step / 50;
+            double d = Continuity.distance(slid(from, s), to);
+            if (d < bestD) {
+                bestD = d;
+                best = s;
+            }
+        }
+        return best;
+    }
+
+    /** {@code nodes} (N+1, evenly spaced) slid {@code s} px along their own line, straight on beyond its ends. */
+    static double[] slid(double[] nodes, double s) {
+        int count = nodes.length / 2 - 1;
+        double step = length(nodes) / count;
+        double[] out = new double[nodes.length];
+        for (int i = 0; i <= count; i++) {
+            double at = step > 0 ? i + s / step : i;
+            int k = Math.max(0, Math.min(count - 1, (int) Math.floor(at)));
+            double t = at - k;
+            out[2 * i] = nodes[2 * k] + t * (nodes[2 * k + 2] - nodes[2 * k]);
+            out[2 * i + 1] = nodes[2 * k + 1] + t * (nodes[2 * k + 3] - nodes[2 * k + 1]);
+        }
+        return out;
+    }
+
+    private static double length(double[] nodes) {
+        double len = 0;
+        for (int k = 0; k + 3 < nodes.length; k += 2) {
+            len += Math.hypot(nodes[k + 2] - nodes[k], nodes[k + 3] - nodes[k + 1]);
+        }
+        return len;
+    }
+}
