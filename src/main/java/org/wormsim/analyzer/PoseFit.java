@@ -8,6 +8,7 @@ import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Point;
 import org.bytedeco.opencv.opencv_core.Scalar;
+import org.hipparchus.exception.MathIllegalStateException;
 import org.hipparchus.optim.ConvergenceChecker;
 import org.hipparchus.optim.nonlinear.vector.leastsquares.LeastSquaresBuilder;
 import org.hipparchus.optim.nonlinear.vector.leastsquares.LeastSquaresProblem;
@@ -33,6 +34,8 @@ public final class PoseFit {
     private static final int PAD_PX = 4;
     /** Worm pixels sampled for the coverage residuals, about. */
     private static final int COVER_SAMPLES = 150;
+    /** Evaluations an iteration at most, on average (LM evaluates again for each rejected step). */
+    private static final int EVALUATIONS_PER_ITERATION = 20;
     private static final LeastSquaresOptimizer LM = new LevenbergMarquardtOptimizer()
             .withCostRelativeTolerance(1e-4).withParameterRelativeTolerance(1e-4).withOrthoTolerance(1e-8);
     private final Settings settings;
@@ -177,13 +180,20 @@ public final class PoseFit {
 
     /**
      * Levenberg–Marquardt from {@code p0}, stopped after the settings' iterations at the point it
-     * has reached (not thrown away: each iteration lowered the cost).
+     * has reached (not thrown away: each iteration lowered the cost). Should one iteration's
+     * rejected steps pass {@value #EVALUATIONS_PER_ITERATION} evaluations an iteration in all, the
+     * start is kept, and judged by its residual.
      */
     private double[] optimum(PoseModel model, double[] p0) {
         int max = settings.maxIterations();
         ConvergenceChecker<LeastSquaresProblem.Evaluation> enough = (iteration, previous, current) -> iteration >= max;
-        return LM.optimize(new LeastSquaresBuilder().start(p0).model(model).target(new double[model.residualCount()])
-                .checker(enough).maxIterations(max + 1).maxEvaluations(Integer.MAX_VALUE).build()).getPoint().toArray();
+        try {
+            return LM.optimize(new LeastSquaresBuilder().start(p0).model(model).target(new double[model.residualCount()])
+                    .checker(enough).maxIterations(max + 1).maxEvaluations(EVALUATIONS_PER_ITERATION * max).build())
+                    .getPoint().toArray();
+        } catch (MathIllegalStateException e) {
+            return p0;
+        }
     }
 
     /** The model's sum of squared residuals at {@code p}. */
