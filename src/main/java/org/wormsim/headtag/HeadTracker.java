@@ -30,9 +30,10 @@ import org.wormsim.skeleton.Spine;
  * Coiled frames (a fitted centre line, {@link FrameStatus#COILED}) are frames with a path like ok
  * ones, but in a coil head and tail may lie together, where proximity cannot tell them apart. The
  * pose fit writes a coil in the end order of the clean frame before it, so a coiled frame takes
- * the end order of the frame decided before it, and keeps its status. Whether the end that leaves
- * a coil is the end that entered it rests on the fit, which can lose the ends' identity in a closed
- * coil; so a new run starts at the first frame after a coil, for {@link RunCheck} to judge on its own.
+ * the end order of the frame decided before it (across the coil's unresolved frames too), and
+ * keeps its status. Whether the end that leaves a coil is the end that entered it rests on the
+ * fit, which can lose the ends' identity in a closed coil; so a new run starts at the first frame
+ * after a coil, for {@link RunCheck} to judge on its own.
  * <p>
  * Proximity cannot carry the head through a long gap in which the worm may coil and uncoil (head
  * and tail can swap places), so the oriented frames are grouped into <em>runs</em>: a new run
@@ -117,13 +118,19 @@ public final class HeadTracker {
         }
         double[] head = {tag.xPx(), tag.yPx()};
         boolean clear = false;
+        int decided = -1;
         for (int i = start; i < n; i++) {
-            clear = step(frames.get(i), head, clear && i > start ? frames.get(i - 1) : null, clear, out, dec, i);
+            int j = clear && i > start ? i - 1 : acrossUnresolved(frames, decided, i);
+            clear = step(frames.get(i), head, j, frames, clear, out, dec, i);
+            decided = clear ? i : decided;
         }
         head = new double[] {tag.xPx(), tag.yPx()};
         clear = false;
+        decided = -1;
         for (int i = start - 1; i >= 0; i--) {
-            clear = step(frames.get(i), head, clear && i < start - 1 ? frames.get(i + 1) : null, clear, out, dec, i);
+            int j = clear && i < start - 1 ? i + 1 : acrossUnresolved(frames, decided, i);
+            clear = step(frames.get(i), head, j, frames, clear, out, dec, i);
+            decided = clear ? i : decided;
         }
         List<CentreLineFrame> oriented = Arrays.asList(out);
         return new Result(oriented, Arrays.asList(dec), runs(oriented, start));
@@ -163,20 +170,38 @@ public final class HeadTracker {
     }
 
     /**
-     * Decides frame i against {@code head} (updated in place); returns whether it was clear. A
-     * coiled frame, where head and tail may lie together, keeps the end order of the frame {@code
-     * prev} decided just before it: the pose fit writes a coil in the end order of the clean frame
-     * before it.
+     * The position of frame {@code decided} (the last frame decided, or -1) when frame {@code i} is
+     * coiled and only {@code unresolved} frames of the same coil lie between them: the pose fit
+     * carries the coil's end order across the frames it rejects. Else -1.
      */
-    private boolean step(CentreLineFrame f, double[] head, CentreLineFrame prev, boolean prevClear, CentreLineFrame[] out,
-            Decision[] dec, int i) {
+    private static int acrossUnresolved(List<CentreLineFrame> frames, int decided, int i) {
+        if (decided < 0 || frames.get(i).status() != FrameStatus.COILED) {
+            return -1;
+        }
+        int step = decided < i ? 1 : -1;
+        for (int k = decided + step; k != i; k += step) {
+            if (frames.get(k).status() != FrameStatus.UNRESOLVED) {
+                return -1;
+            }
+        }
+        return decided;
+    }
+
+    /**
+     * Decides frame i against {@code head} (updated in place); returns whether it was clear. A
+     * coiled frame, where head and tail may lie together, keeps the end order of the frame at
+     * position {@code j} (-1 for none), decided just before it or before the coil's unresolved
+     * frames: the pose fit writes a coil in the end order of the clean frame before it.
+     */
+    private boolean step(CentreLineFrame f, double[] head, int j, List<CentreLineFrame> frames, boolean prevClear,
+            CentreLineFrame[] out, Decision[] dec, int i) {
         if (!f.hasLine()) {
             out[i] = f;
             dec[i] = Decision.NO_PATH;
             return false;
         }
+        CentreLineFrame prev = j < 0 ? null : frames.get(j);
         if (prev != null && prev.hasLine() && f.status() == FrameStatus.COILED) {
-            int j = prev.index() < f.index() ? i - 1 : i + 1;
             boolean prevTurned = out[j].pathPx().x(0) != prev.pathPx().x(0) || out[j].pathPx().y(0) != prev.pathPx().y(0);
             out[i] = prevTurned ? f.reversed() : f;
             head[0] = out[i].pathPx().x(0);

@@ -1,6 +1,7 @@
 package org.wormsim.headtag;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
 
 import java.util.ArrayList;
@@ -151,5 +152,52 @@ class HeadTrackerTest {
                 "a new run after the coil, for RunCheck to judge on its own");
         assertEquals(0.07, r.frames().get(20).residual(), 1e-12, "a reversed coiled frame keeps its residual");
         assertEquals(r.frames(), RunCheck.apply(r, 5).frames(), "the tagged run stays as tracked");
+    }
+
+    /**
+     * Six frames in the middle of a tight coil (tail 30 px from the head) are rejected by the pose
+     * fit (unresolved, no line), and its fitted lines up to them stop 15 px short of the head tip,
+     * as fits do: from the last head seen, proximity cannot tell the ends apart after the rejected
+     * frames. The fit carries the coil's end order across the frames it rejects, so the tracker
+     * takes the next coiled frame from the one decided before them.
+     */
+    @Test
+    void carriesTheHeadAcrossACoilsUnresolvedFrames() {
+        List<CentreLineFrame> frames = new ArrayList<>();
+        for (int i = 0; i < 50; i++) {
+            double turns = i < 10 || i >= 42 ? 0 : i < 15 ? (i - 9) / 6.0 * 0.95 : i < 37 ? 0.95 : (42 - i) / 6.0 * 0.95;
+            boolean coiled = i >= 15 && i < 35;
+            boolean rejected = i >= 24 && i < 30;
+            boolean headFirst = coiled || i % 7 < 4;
+            Spine s = headFirst ? arc(i, turns) : arc(i, turns).reversed();
+            CentreLineFrame loop = CentreLineFrame.without(i, i / 5.0, FrameStatus.LOOP);
+            frames.add(rejected ? loop.fitted(null, 0.5) : coiled ? loop.fitted(i < 24 ? shortOfTheHead(s, 3) : s, 0.05) : ok(i, s));
+        }
+
+        HeadTracker.Result r = new HeadTracker().track(frames, new HeadTag(0, 401, 199, HeadTag.Source.MANUAL, 1));
+
+        for (int i = 0; i < 50; i++) {
+            CentreLineFrame f = r.frames().get(i);
+            if (i >= 24 && i < 30) {
+                assertEquals(FrameStatus.UNRESOLVED, f.status(), "frame " + i);
+                continue;
+            }
+            assertNotEquals(Decision.UNDECIDED, r.decisions().get(i), "frame " + i);
+            if (i >= 15 && i < 24) {
+                assertEquals(arc(i, 0.95).x(3), f.pathPx().x(0), 1e-9, "fitted head of frame " + i);
+            } else {
+                assertHeadAt(f, i);
+            }
+        }
+    }
+
+    /** {@code s} without its first {@code k} points. */
+    private static Spine shortOfTheHead(Spine s, int k) {
+        double[] xy = new double[2 * (s.size() - k)];
+        for (int i = k; i < s.size(); i++) {
+            xy[2 * (i - k)] = s.x(i);
+            xy[2 * (i - k) + 1] = s.y(i);
+        }
+        return Spine.of(xy);
     }
 }
