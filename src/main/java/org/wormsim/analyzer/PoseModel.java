@@ -28,8 +28,16 @@ import org.hipparchus.util.Pair;
  * </ol>
  * The node derivatives are those of a rotation about the node a parameter turns: ∂p_i/∂Θ_c =
  * R(p_i − p_c), ∂p_i/∂φ_m = R(p_i − p_m) for i &gt; m &gt; c and −R(p_i − p_m) for i &lt; m ≤ c,
- * R the quarter turn (x, y) → (−y, x). Written here because no library models a chain against a
- * distance map; the optimiser (Levenberg–Marquardt) is Hipparchus'.
+ * R the quarter turn (x, y) → (−y, x). The Jacobian is exact except in two places, where it holds
+ * a quantity fixed within a step, as ICP holds its correspondences: a coverage row's half-width h
+ * at the nearest point (its arc position moves with the chain), and the factor ds of the
+ * smoothness and prior rows. Measured on 2026-12-24, the exact derivatives let the chain slide
+ * round a coil so that its wider parts cover more pixels: the Broekmans clip's coiled frames then
+ * followed the kymogram at r = 0.57 instead of 0.82 (RealFootageTest). The optimiser reads the
+ * rows reduced to n+4 ({@link TriangularRows}), which gives it the same steps with its QR
+ * decomposition on 28 rows instead of about 250 (N = 24, 150 coverage samples). Written here
+ * because no library models a chain against a distance map; the optimiser (Levenberg–Marquardt)
+ * is Hipparchus'.
  */
 final class PoseModel implements MultivariateJacobianFunction {
     /** Weight of the signed distance's excess over the half-width (a body lying on itself). */
@@ -79,7 +87,13 @@ final class PoseModel implements MultivariateJacobianFunction {
         this.coverWeight = coverX.length == 0 ? 0 : 2 * Math.sqrt((2.0 * n + 1) / coverX.length);
     }
 
+    /** Rows of {@link #value}: the reduced system's, n+4. */
     int residualCount() {
+        return n + 4;
+    }
+
+    /** Rows of {@link #full}: every residual. */
+    int rowCount() {
         return 2 * n + 1 + coverX.length + (n - 2) + (n - 1) + 1;
     }
 
@@ -136,16 +150,43 @@ final class PoseModel implements MultivariateJacobianFunction {
         return t;
     }
 
+    /** A sink for the model's residual rows: each row's Jacobian (read, not kept) and its residual. */
+    @FunctionalInterface
+    interface Rows {
+        void add(double[] jacobianRow, double residual);
+    }
+
+    /**
+     * The residuals at {@code point} reduced to n+4 rows with their Jacobian ({@link
+     * TriangularRows}): the same sum of squares and linear model as {@link #full}'s rows, at a
+     * fraction of the optimiser's cost.
+     */
     @Override
     public Pair<RealVector, RealMatrix> value(RealVector point) {
-        double[] p = point.toArray();
+        TriangularRows t = new TriangularRows(n + 3);
+        rows(point.toArray(), t::add);
+        return new Pair<>(new ArrayRealVector(t.residuals(), false), new Array2DRowRealMatrix(t.jacobian(), false));
+    }
+
+    /** Every residual at {@code point}, in the order the class javadoc lists them, with its Jacobian. */
+    Pair<RealVector, RealMatrix> full(RealVector point) {
+        double[] r = new double[rowCount()];
+        double[][] jac = new double[rowCount()][];
+        int[] row = {0};
+        rows(point.toArray(), (j, v) -> {
+            jac[row[0]] = j.clone();
+            r[row[0]++] = v;
+        });
+        return new Pair<>(new ArrayRealVector(r, false), new Array2DRowRealMatrix(jac, false));
+    }
+
+    /** Emits the residual rows at parameters {@code p}, in the order the class javadoc lists them. */
+    private void rows(double[] p, Rows out) {
         double[] xy = nodes(n, p);
-        int m = residualCount();
         int np = n + 3;
-        double[] r = new double[m];
-        double[][] jac = new double[m][np];
+        double[] jac = new double[np];
+        double[] zeros = new double[np];
         double ds = p[3];
-        int row = 0;
         for (int q = 0; q <= 2 * n; q++) {
             int a = q / 2;
             int b = Math.min(n, a + 1);
@@ -157,9 +198,9 @@ final class PoseModel implements MultivariateJacobianFunction {
             double e = s[0] - target;
             boolean tip = q == 0 || q == 2 * n;
             double wt = e > 0 ? EXCESS : tip ? TIP : 1;
-            r[row] = wt * e;
-            pointJacobian(xy, p, a, b, t, wt * s[1], wt * s[2], jac[row]);
-            row++;
+            java.util.Arrays.fill(jac, 0);
+            pointJacobian(xy, p, a, b, t, wt * s[1], wt * s[2], jac);
+            out.add(jac, wt * e);
         }
         for (int j = 0; j < coverX.length; j++) {
             double best = Double.MAX_VALUE;
@@ -184,31 +225,33 @@ final class PoseModel implements MultivariateJacobianFunction {
             double d = Math.sqrt(best);
             double e = d - halfWidthAt((bestSeg + bestT) / n) - 1;
             if (e > 0 && d > 0) {
-                r[row] = coverWeight * e;
+                java.util.Arrays.fill(jac, 0);
                 double nx = xy[2 * bestSeg] + bestT * (xy[2 * bestSeg + 2] - xy[2 * bestSeg]);
                 double ny = xy[2 * bestSeg + 1] + bestT * (xy[2 * bestSeg + 3] - xy[2 * bestSeg + 1]);
                 double gx = -(coverX[j] - nx) / d * coverWeight;
                 double gy = -(coverY[j] - ny) / d * coverWeight;
-                pointJacobian(xy, p, bestSeg, bestSeg + 1, bestT, gx, gy, jac[row]);
+                pointJacobian(xy, p, bestSeg, bestSeg + 1, bestT, gx, gy, jac);
+                out.add(jac, coverWeight * e);
+            } else {
+                out.add(zeros, 0);
             }
-            row++;
         }
         double ws = weights.smooth() * ds;
         for (int k = 1; k < n - 1; k++) {
-            r[row] = ws * (p[4 + k] - p[3 + k]);
-            jac[row][4 + k] = ws;
-            jac[row][3 + k] = -ws;
-            row++;
+            java.util.Arrays.fill(jac, 0);
+            jac[4 + k] = ws;
+            jac[3 + k] = -ws;
+            out.add(jac, ws * (p[4 + k] - p[3 + k]));
         }
         double wp = weights.prior() * ds;
         for (int k = 1; k < n; k++) {
-            r[row] = wp * (p[3 + k] - priorTurn[k]);
-            jac[row][3 + k] = wp;
-            row++;
+            java.util.Arrays.fill(jac, 0);
+            jac[3 + k] = wp;
+            out.add(jac, wp * (p[3 + k] - priorTurn[k]));
         }
-        r[row] = weights.length() * (n * ds - lengthPx);
-        jac[row][3] = weights.length() * n;
-        return new Pair<>(new ArrayRealVector(r, false), new Array2DRowRealMatrix(jac, false));
+        java.util.Arrays.fill(jac, 0);
+        jac[3] = weights.length() * n;
+        out.add(jac, weights.length() * (n * ds - lengthPx));
     }
 
     /** The half-width at arc fraction {@code s}, linear between the N+1 samples. */

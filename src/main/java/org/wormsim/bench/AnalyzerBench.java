@@ -34,8 +34,11 @@ public final class AnalyzerBench {
     /** At most this many warm-up passes. */
     public static final int MAX_WARM_UPS = 12;
 
-    /** One timed pass over the clip: frames, frames with a centre line, wall and process CPU seconds. */
-    public record Pass(int frames, long ok, double wallS, double cpuS) {
+    /**
+     * One timed pass over the clip: frames, frames with a centre line, wall and process CPU
+     * seconds, and what the pose fit did (empty when it fitted nothing, and for decode-only).
+     */
+    public record Pass(int frames, long ok, double wallS, double cpuS, String coils) {
         public double fps() {
             return frames / wallS;
         }
@@ -72,8 +75,9 @@ public final class AnalyzerBench {
         }
 
         private String pipelineLine(String label, Pass p) {
-            return String.format(Locale.ROOT, "%s %d frames in %.2f s = %.0f frames/s (%.0f%% of decode-only; CPU %.2f ms/frame; %d ok)",
-                    label, p.frames(), p.wallS(), p.fps(), 100 * p.fps() / decode.fps(), p.cpuMsPerFrame(), p.ok());
+            return String.format(Locale.ROOT, "%s %d frames in %.2f s = %.0f frames/s (%.0f%% of decode-only; CPU %.2f ms/frame; %d ok)%s",
+                    label, p.frames(), p.wallS(), p.fps(), 100 * p.fps() / decode.fps(), p.cpuMsPerFrame(), p.ok(),
+                    p.coils().isEmpty() ? "" : "; " + p.coils());
         }
     }
 
@@ -118,9 +122,10 @@ public final class AnalyzerBench {
             FrameAnalyzer a = new FrameAnalyzer(config, src.roi());
             long t = System.nanoTime();
             long c = CpuClock.processNs();
-            List<CentreLineFrame> frames = FramePipeline.run(src, a, (fr, an, line) -> { }, ClipProgress.NONE);
+            String[] coils = {""};
+            List<CentreLineFrame> frames = FramePipeline.run(src, a, (fr, an, line) -> { }, ClipProgress.NONE, coils);
             return new Pass(frames.size(), frames.stream().filter(CentreLineFrame::ok).count(),
-                    (System.nanoTime() - t) / 1e9, (CpuClock.processNs() - c) / 1e9);
+                    (System.nanoTime() - t) / 1e9, (CpuClock.processNs() - c) / 1e9, coils[0]);
         }
     }
 
@@ -132,7 +137,7 @@ public final class AnalyzerBench {
             while (src.next() != null) {
                 decoded++;
             }
-            return new Pass(decoded, decoded, (System.nanoTime() - t0) / 1e9, (CpuClock.processNs() - c0) / 1e9);
+            return new Pass(decoded, decoded, (System.nanoTime() - t0) / 1e9, (CpuClock.processNs() - c0) / 1e9, "");
         }
     }
 

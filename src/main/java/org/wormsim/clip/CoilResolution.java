@@ -99,13 +99,17 @@ final class CoilResolution {
      * @param fitCpuNs CPU time of those fits, ns
      */
     record Summary(int coiled, int unresolved, int fits, long fitCpuNs) {
-        /** E.g. {@code coils: 36 coiled, 0 unresolved (72 fits, 9.1 ms CPU a fit)}, or empty when nothing was fitted. */
+        /**
+         * E.g. {@code coils: 36 coiled, 0 unresolved (72 fits, 9.1 ms CPU a fit, 18.2 ms a fitted
+         * frame)}, or empty when nothing was fitted.
+         */
         String note() {
             if (fits == 0) {
                 return "";
             }
-            return String.format(java.util.Locale.ROOT, "coils: %d coiled, %d unresolved (%d fits, %.1f ms CPU a fit)",
-                    coiled, unresolved, fits, fitCpuNs / 1e6 / fits);
+            return String.format(java.util.Locale.ROOT,
+                    "coils: %d coiled, %d unresolved (%d fits, %.1f ms CPU a fit, %.1f ms a fitted frame)", coiled, unresolved,
+                    fits, fitCpuNs / 1e6 / fits, fitCpuNs / 1e6 / Math.max(1, coiled + unresolved));
         }
     }
 
