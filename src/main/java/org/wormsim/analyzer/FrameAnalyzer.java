@@ -52,6 +52,8 @@ public final class FrameAnalyzer {
     private Box previous;
     private final double[] recent = new double[RECENT];
     private int recentCount;
+    /** Frames in a row whose path the relative length check has rejected. */
+    private int shortRun;
     /** Written by {@link #prepare} on the first frame, read after it through the queue or the same thread. */
     private volatile Boolean light;
 
@@ -159,7 +161,11 @@ public final class FrameAnalyzer {
         }
     }
 
-    /** Median of the recent lengths (every frame that got this far counts, so it follows real change); 0 until enough. */
+    /**
+     * Median of the recent accepted lengths (a body lying on itself for many frames does not pull
+     * it down; a run of rejected ones longer than a coil may last, {@code coils.maxGapFrames},
+     * starts it afresh, so a real change of apparent length is followed); 0 until enough.
+     */
     private double recentMedian() {
         int n = Math.min(recentCount, RECENT);
         if (n < RECENT_MIN) {
@@ -217,7 +223,13 @@ public final class FrameAnalyzer {
             return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, MatImages.binary(worm.mask()), skel);
         }
         boolean shortCut = len < config.shape().minLengthOfRecent() * recentMedian();
-        recent[recentCount++ % RECENT] = len;
+        if (!shortCut) {
+            recent[recentCount++ % RECENT] = len;
+            shortRun = 0;
+        } else if (++shortRun >= config.coils().maxGapFrames()) {
+            recentCount = 0;
+            shortRun = 0;
+        }
         if (shortCut) {
             return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, MatImages.binary(worm.mask()), skel);
         }

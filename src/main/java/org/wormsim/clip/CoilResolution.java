@@ -19,7 +19,8 @@ import org.wormsim.video.SourceFrame;
 /**
  * Gives the frames the skeleton path leaves {@code loop} or {@code too_short} (a coil, the head on
  * the body) a centre line fitted to their silhouette ({@link PoseFit}), between the clean frames
- * around them. Frames wait from the first unresolved one to the next clean frame. Then they are
+ * around them. Frames wait from the first unresolved one to the next clean frame (a clean path
+ * too long for the worm, {@link #runsRound}, does not end them). Then they are
  * fitted backward in time from the clean frame after, and forward from the clean frame before;
  * each fit starts from the one before it in its direction, moved by the shift of the silhouette's
  * centroid and slid along its own line by the slide the worm's last clean frames showed ({@link
@@ -42,6 +43,8 @@ final class CoilResolution {
     static final int BODY_FRAMES = 50;
     /** How far the extra starts of each fit are slid along the body, in segments. */
     static final double SLIDE_OF_SEGMENT = 1.0 / 3;
+    /** A clean path inside a coil longer than this fraction of the worm's length is fitted with the coil. */
+    static final double LONGEST_OF_BODY = 1.3;
     /** Pixels of waiting frames held at most, bytes. */
     static final long MAX_WAITING_BYTES = 256L << 20;
 
@@ -124,6 +127,10 @@ final class CoilResolution {
             return;
         }
         FrameAnalysis a = f.analysis();
+        if (a != null && a.ok() && !waiting.isEmpty() && runsRound(a)) {
+            a = new FrameAnalysis(FrameStatus.LOOP, null, a.maskBox(), a.mask(), null, a.skeleton(), null, null);
+            f = new Frame(f.source(), a, f.line());
+        }
         if (a != null && a.ok()) {
             learn(a);
             Anchor after = anchor(a.pathPx(), a);
@@ -155,6 +162,16 @@ final class CoilResolution {
     /** Resolves and passes on the frames still waiting (the clip has ended). */
     void finish() throws IOException {
         resolve(null);
+    }
+
+    /**
+     * Whether a clean path in the middle of a coil is longer than {@value #LONGEST_OF_BODY} of the
+     * worm's length: no worm stretches that far, so the path runs round the coil's loop (a light
+     * core or enclosed agar taken for body, filled and thinned to a ring) and the frame is fitted
+     * with the coil.
+     */
+    private boolean runsRound(FrameAnalysis a) {
+        return !lengths.isEmpty() && a.pathPx().length() > LONGEST_OF_BODY * body().lengthPx();
     }
 
     private static boolean candidate(Frame f) {

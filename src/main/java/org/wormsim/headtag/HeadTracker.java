@@ -126,7 +126,7 @@ public final class HeadTracker {
         }
         head = new double[] {tag.xPx(), tag.yPx()};
         clear = false;
-        decided = -1;
+        decided = start < n && (dec[start] == Decision.TRACKED || dec[start] == Decision.REACQUIRED) ? start : -1;
         for (int i = start - 1; i >= 0; i--) {
             int j = clear && i < start - 1 ? i + 1 : acrossUnresolved(frames, decided, i);
             clear = step(frames.get(i), head, j, frames, clear, out, dec, i);

@@ -191,6 +191,32 @@ class HeadTrackerTest {
         }
     }
 
+    /**
+     * A clip that starts in a tight coil (tail 30 px from the head) and is tagged, as {@code tag}
+     * does by default, on its first ok frame: the backward fits wrote the coil in that frame's end
+     * order (here tail first), so tracking backward from the tag the coiled frames take the tagged
+     * frame's orientation, although their lines stop short of the head tip where proximity cannot
+     * tell the ends apart.
+     */
+    @Test
+    void aClipThatStartsCoiledTakesTheEndOrderOfTheTaggedFrameAfterTheCoil() {
+        List<CentreLineFrame> frames = new ArrayList<>();
+        for (int i = 0; i < 40; i++) {
+            double turns = i < 26 ? 0.95 : Math.max(0, 0.95 - (i - 25) / 6.0);
+            Spine s = arc(i, turns);
+            frames.add(i < 20 ? CentreLineFrame.without(i, i / 5.0, FrameStatus.LOOP).fitted(shortOfTheHead(s, 3).reversed(), 0.05)
+                    : ok(i, i == 20 || i % 7 < 4 ? s.reversed() : s));
+        }
+
+        HeadTracker.Result r = new HeadTracker().track(frames, new HeadTag(20, 500, 200, HeadTag.Source.MANUAL, 1));
+
+        for (int i = 0; i < 40; i++) {
+            CentreLineFrame f = r.frames().get(i);
+            assertNotEquals(Decision.UNDECIDED, r.decisions().get(i), "frame " + i);
+            assertEquals(i < 20 ? arc(i, 0.95).x(3) : 400 + 5 * i, f.pathPx().x(0), 1e-9, "head of frame " + i);
+        }
+    }
+
     /** {@code s} without its first {@code k} points. */
     private static Spine shortOfTheHead(Spine s, int k) {
         double[] xy = new double[2 * (s.size() - k)];

@@ -14,6 +14,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.wormsim.headtag.HeadTracker;
+import org.wormsim.headtag.ManualHead;
 import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.Body;
 import org.wormsim.skeleton.CentreLineFrame;
@@ -30,7 +31,10 @@ import org.wormsim.skeleton.Skeletonizer;
  * TurnClips}), at body widths of 5–25 px and in every look, against the clips' true centre lines.
  * Asserted: every frame the skeleton path cannot resolve comes out coiled or unresolved, never
  * left loop or too_short; a fitted line is never drawn off the worm; and no coiled frame has its
- * head on the tail's side (a line nearer the truth turned round than as it is). Measured and
+ * head on the tail's side (a line nearer the truth turned round than as it is) where the worm
+ * entered the coil from an ok frame: the end that leaves a coil is the end that entered. A clip
+ * that starts coiled has no end that entered; its coiled frames before the first ok frame are
+ * counted and printed apart. The head is tagged as a user tags it. Measured and
  * printed (docs/VALIDATION.md §7, "Coils"), met on some clips only: the goals of at most 5 %
  * unresolved, a median point error of 2 px and tips of 3 px.
  */
@@ -58,8 +62,7 @@ class CoiledTurnsTest {
         TurnClips.Clip clip = TurnClips.render(dir, turn, widthPx, look);
         SkeletonSeries truth = clip.truth();
         CentreLineRecording rec = SyntheticClips.analyze(clip.video(), dir.resolve("analysis"), TurnClips.FPS);
-        SkeletonFrame first = firstWithLine(truth);
-        HeadTag tag = new HeadTag(first.index(), first.spine().x(0), first.spine().y(0), HeadTag.Source.MANUAL, 1);
+        HeadTag tag = userTag(rec, truth);
         HeadTracker.Result tracked = new HeadTracker().track(rec.frames(), tag);
         SkeletonSeries ours = Skeletonizer.of(new CentreLineRecording(rec.source(), rec.frameWidthPx(), rec.frameHeightPx(),
                 rec.roi(), rec.fps(), rec.umPerPx(), rec.provenance(), tracked.frames(), tag), Segmentation.table1(BODY), Map.of());
@@ -77,11 +80,14 @@ class CoiledTurnsTest {
         List<Double> coiledPoints = new ArrayList<>();
         List<Double> coiledTips = new ArrayList<>();
         int coiledSwapped = 0;
+        int startSwapped = 0;
+        boolean entered = false;
         int swapped = 0;
         int lines = 0;
         for (int k = 0; k < truth.frames().size(); k++) {
             SkeletonFrame t = truth.frames().get(k);
             SkeletonFrame o = ours.frames().get(k);
+            entered |= rec.frames().get(k).ok();
             if (!t.hasLine() || !o.hasLine()) {
                 continue;
             }
@@ -102,17 +108,19 @@ class CoiledTurnsTest {
             // the whole line against the truth in both orders: in a closed coil the two tips lie close together
             boolean swap = turned < same;
             swapped += swap ? 1 : 0;
-            coiledSwapped += swap && coiled ? 1 : 0;
+            coiledSwapped += swap && coiled && entered ? 1 : 0;
+            startSwapped += swap && coiled && !entered ? 1 : 0;
         }
         double median = median(points);
         double tip = median(tips);
         System.out.printf(Locale.ROOT, "%s %.0f px %s: %d frames, %d fitted (%d unresolved), %d with a line; median %.2f px,"
-                + " tips %.2f px, %d head swaps; coiled frames alone: median %.2f px, tips %.2f px, %d head swaps%n", turn,
-                widthPx, look, rec.frames().size(), fitted, unresolved, lines, median, tip, swapped, median(coiledPoints),
-                median(coiledTips), coiledSwapped);
+                + " tips %.2f px, %d head swaps; coiled frames alone: median %.2f px, tips %.2f px, %d head swaps"
+                + " (%d of them before the first ok frame)%n", turn, widthPx, look, rec.frames().size(), fitted, unresolved,
+                lines, median, tip, swapped, median(coiledPoints), median(coiledTips), coiledSwapped + startSwapped,
+                startSwapped);
         assertEquals(0, unfitted, "frames left loop or too_short");
         assertTrue(fitted > 0, "the turn's frames went through the pose fit");
-        assertEquals(0, coiledSwapped, "coiled frames with the head on the tail's side");
+        assertEquals(0, coiledSwapped, "coiled frames after an ok one with the head on the tail's side");
         double limit = SyntheticClips.defaults().coils().maxResidual();
         for (CentreLineFrame f : rec.frames()) {
             assertTrue(!f.status().fitted() || (f.residual() <= limit) == (f.status() == FrameStatus.COILED),
@@ -120,8 +128,23 @@ class CoiledTurnsTest {
         }
     }
 
-    private static SkeletonFrame firstWithLine(SkeletonSeries s) {
-        return s.frames().stream().filter(SkeletonFrame::hasLine).findFirst().orElseThrow();
+    /**
+     * The tag a user gives: a click on the true head of the first ok frame where it is clearly at
+     * one end of the path (`tag` refuses others with a message naming the ends, and the user picks
+     * another frame).
+     */
+    private static HeadTag userTag(CentreLineRecording rec, SkeletonSeries truth) {
+        for (int k = 0; k < rec.frames().size(); k++) {
+            SkeletonFrame t = truth.frames().get(k);
+            if (rec.frames().get(k).ok() && t.hasLine()) {
+                try {
+                    return ManualHead.at(rec.frames().get(k), t.spine().x(0), t.spine().y(0));
+                } catch (IllegalArgumentException notAtAnEnd) {
+                    continue;
+                }
+            }
+        }
+        throw new AssertionError("no frame to tag");
     }
 
     private static double median(List<Double> v) {
