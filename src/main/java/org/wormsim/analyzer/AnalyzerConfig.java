@@ -245,18 +245,26 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
      *     plus drawn pixels on background, over the worm's pixels), in (0, 1]
      * @param maxGapFrames the most frames waiting for the next clean frame; a longer coil is fitted
      *     forward in time only from there on, which bounds the memory it takes
+     * @param minAreaOfBody the fewest silhouette pixels a kept fit may explain, as a fraction of the
+     *     worm's area in its recent clean frames, in [0, 1): a body lying on itself hides little of
+     *     its area, so a frame with much less shows only part of the worm (it fell apart into
+     *     blobs, or lies partly outside the mask), and the whole body drawn into it is no line
      */
-    public record Coils(boolean enabled, double maxResidual, int maxGapFrames) {
+    public record Coils(boolean enabled, double maxResidual, int maxGapFrames, double minAreaOfBody) {
         public Coils {
             if (!(maxResidual > 0 && maxResidual <= 1)) {
                 throw new ConfigException("maxResidual", "must be in (0, 1] (a fraction of the worm's pixels), got "
                         + maxResidual);
             }
             Bounds.check("maxGapFrames", maxGapFrames, 1, 100_000, "frames held in memory while a coil lasts");
+            if (!(minAreaOfBody >= 0 && minAreaOfBody < 1)) {
+                throw new ConfigException("minAreaOfBody", "must be in [0, 1) (a fraction of the worm's area), got "
+                        + minAreaOfBody);
+            }
         }
 
         public Coils withEnabled(boolean on) {
-            return new Coils(on, maxResidual, maxGapFrames);
+            return new Coils(on, maxResidual, maxGapFrames, minAreaOfBody);
         }
     }
 

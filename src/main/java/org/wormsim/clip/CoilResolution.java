@@ -31,7 +31,8 @@ import org.wormsim.video.SourceFrame;
  * better one. The body's continuity through time so decides which branch continues where it
  * crosses itself. {@link Continuity} keeps the forward fits, in the end order of the clean frame
  * before, and turns the clean frame after to match. A fit whose residual exceeds {@code
- * coils.maxResidual} is {@code unresolved}. The worm's length and half-width profile are the
+ * coils.maxResidual}, or whose silhouette holds less than {@code coils.minAreaOfBody} of the
+ * worm's area in its clean frames (only part of the worm is there), is {@code unresolved}. The worm's length and half-width profile are the
  * medians over its last {@value #BODY_FRAMES} clean frames (the profile symmetric: which end is
  * the head is not known yet). Frames keep their order; a coil longer than {@code
  * coils.maxGapFrames}, or one whose waiting frames hold more than {@value #MAX_WAITING_BYTES}
@@ -67,6 +68,7 @@ final class CoilResolution {
     private long waitingBytes;
     private final Deque<double[]> profiles = new ArrayDeque<>();
     private final Deque<Double> lengths = new ArrayDeque<>();
+    private final Deque<Double> areas = new ArrayDeque<>();
     /** The last frame with a line before the waiting ones: its nodes and silhouette centroid, or null. */
     private Anchor before;
     private int coiled;
@@ -192,8 +194,10 @@ final class CoilResolution {
         }
         PoseFit.Body body = body();
         double[][] centroids = new double[waiting.size()][];
+        boolean[] whole = new boolean[waiting.size()];
         for (int i : idx) {
             centroids[i] = centroid(waiting.get(i).analysis());
+            whole[i] = body != null && wholeWorm(waiting.get(i).analysis());
         }
         PoseFit.Result[] fwd = new PoseFit.Result[waiting.size()];
         PoseFit.Result[] bwd = new PoseFit.Result[waiting.size()];
@@ -202,14 +206,14 @@ final class CoilResolution {
             for (int k = idx.size() - 1; k >= 0; k--) {
                 int i = idx.get(k);
                 bwd[i] = fitFrom(a, waiting.get(i), centroids[i], body, null);
-                a = next(a, bwd[i], centroids[i]);
+                a = next(a, whole[i] ? bwd[i] : null, centroids[i]);
             }
         }
         if (body != null && before != null) {
             Anchor a = before;
             for (int i : idx) {
                 fwd[i] = fitFrom(a, waiting.get(i), centroids[i], body, bwd[i]);
-                a = next(a, fwd[i], centroids[i]);
+                a = next(a, whole[i] ? fwd[i] : null, centroids[i]);
             }
         }
         boolean[] flipAfter = {false};
@@ -223,7 +227,7 @@ final class CoilResolution {
                 out.accept(f);
                 continue;
             }
-            boolean keep = r.residual() <= settings.maxResidual();
+            boolean keep = r.residual() <= settings.maxResidual() && whole[i];
             CentreLineFrame line = f.line().fitted(keep ? densified(r.nodesXY()) : null, r.residual());
             if (keep) {
                 coiled++;
@@ -277,12 +281,23 @@ final class CoilResolution {
         return new Anchor(r.nodesXY(), c, from == null ? 0 : from.slidePx());
     }
 
+    /**
+     * Whether the frame's silhouette holds at least {@code coils.minAreaOfBody} of the worm's
+     * area in its recent clean frames (their median).
+     */
+    private boolean wholeWorm(FrameAnalysis a) {
+        double area = Stats.of(areas.stream().mapToDouble(Double::doubleValue).toArray()).median();
+        return a.mask().count() >= settings.minAreaOfBody() * area;
+    }
+
     private void learn(FrameAnalysis a) {
         profiles.addLast(a.halfWidthsPx());
         lengths.addLast(a.pathPx().length());
+        areas.addLast((double) a.mask().count());
         if (profiles.size() > BODY_FRAMES) {
             profiles.removeFirst();
             lengths.removeFirst();
+            areas.removeFirst();
         }
     }
 
