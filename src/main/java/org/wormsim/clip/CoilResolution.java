@@ -32,15 +32,16 @@ import org.wormsim.video.SourceFrame;
  * crosses itself. {@link Continuity} keeps the forward fits, in the end order of the clean frame
  * before, and turns the clean frame after to match. A fit whose residual exceeds {@code
  * coils.maxResidual}, or whose silhouette holds less than {@code coils.minAreaOfBody} of the
- * worm's area in its clean frames (only part of the worm is there), is {@code unresolved}. The worm's length and half-width profile are the
- * medians over its last {@value #BODY_FRAMES} clean frames (the profile symmetric: which end is
- * the head is not known yet). Frames keep their order; a coil longer than {@code
- * coils.maxGapFrames}, or one whose waiting frames hold more than {@value #MAX_WAITING_BYTES}
- * bytes of pixels, is fitted forward only from there on, so memory stays bounded. Without a clean
- * frame before, only the backward fits run; a clip without any clean frame keeps its verdicts.
+ * worm's area in its clean frames (only part of the worm is there), is {@code unresolved}. The
+ * worm's length, half-width profile and area are the medians over its last {@value #BODY_FRAMES}
+ * clean frames (the profile symmetric: which end is the head is not known yet). Frames keep their
+ * order; a coil longer than {@code coils.maxGapFrames}, or one whose waiting frames hold more than
+ * {@value #MAX_WAITING_BYTES} bytes of pixels, is fitted forward only from there on, so memory
+ * stays bounded. Without a clean frame before, only the backward fits run; a clip without any
+ * clean frame keeps its verdicts.
  */
 final class CoilResolution {
-    /** Clean frames whose median gives the worm's length and profile. */
+    /** Clean frames whose median gives the worm's length, profile and area. */
     static final int BODY_FRAMES = 50;
     /** How far the extra starts of each fit are slid along the body, in segments. */
     static final double SLIDE_OF_SEGMENT = 1.0 / 3;
