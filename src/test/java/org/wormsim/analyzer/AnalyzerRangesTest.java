@@ -69,7 +69,7 @@ class AnalyzerRangesTest {
                 probed++;
             }
         }
-        assertEquals(25, keys.size(), "rows read: " + keys);
-        assertEquals(42, probed, "bounds probed (the rows with a number on each side)");
+        assertEquals(26, keys.size(), "rows read: " + keys);
+        assertEquals(43, probed, "bounds probed (the rows with a number on each side)");
     }
 }
