@@ -196,9 +196,11 @@ final class CoilResolution {
         PoseFit.Body body = body();
         double[][] centroids = new double[waiting.size()][];
         boolean[] whole = new boolean[waiting.size()];
+        // coils.minAreaOfBody: a silhouette holding less of the worm's clean-frame area shows only part of it
+        double minArea = body == null ? 0 : settings.minAreaOfBody() * median(areas);
         for (int i : idx) {
             centroids[i] = centroid(waiting.get(i).analysis());
-            whole[i] = body != null && wholeWorm(waiting.get(i).analysis());
+            whole[i] = body != null && waiting.get(i).analysis().mask().count() >= minArea;
         }
         PoseFit.Result[] fwd = new PoseFit.Result[waiting.size()];
         PoseFit.Result[] bwd = new PoseFit.Result[waiting.size()];
@@ -282,15 +284,6 @@ final class CoilResolution {
         return new Anchor(r.nodesXY(), c, from == null ? 0 : from.slidePx());
     }
 
-    /**
-     * Whether the frame's silhouette holds at least {@code coils.minAreaOfBody} of the worm's
-     * area in its recent clean frames (their median).
-     */
-    private boolean wholeWorm(FrameAnalysis a) {
-        double area = Stats.of(areas.stream().mapToDouble(Double::doubleValue).toArray()).median();
-        return a.mask().count() >= settings.minAreaOfBody() * area;
-    }
-
     private void learn(FrameAnalysis a) {
         profiles.addLast(a.halfWidthsPx());
         lengths.addLast(a.pathPx().length());
@@ -307,7 +300,7 @@ final class CoilResolution {
         if (lengths.isEmpty()) {
             return null;
         }
-        double len = Stats.of(lengths.stream().mapToDouble(Double::doubleValue).toArray()).median();
+        double len = median(lengths);
         int k = FrameAnalysis.PROFILE;
         double[] prof = new double[k];
         double[] column = new double[profiles.size()];
@@ -319,6 +312,10 @@ final class CoilResolution {
             prof[j] = Stats.of(column).median();
         }
         return new PoseFit.Body(len, prof);
+    }
+
+    private static double median(Deque<Double> v) {
+        return Stats.of(v.stream().mapToDouble(Double::doubleValue).toArray()).median();
     }
 
     /** The clean frame's line as N+1 evenly spaced nodes. */

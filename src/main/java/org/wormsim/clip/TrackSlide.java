@@ -65,7 +65,7 @@ final class TrackSlide {
         double bestD = Double.POSITIVE_INFINITY;
         for (int k = -100; k <= 100; k++) {
             double s = k * step / 50;
-            double d = Continuity.distance(slid(from, s), to);
+            double d = Continuity.distance(slid(from, s, step), to);
             if (d < bestD) {
                 bestD = d;
                 best = s;
@@ -76,8 +76,12 @@ final class TrackSlide {
 
     /** {@code nodes} (N+1, evenly spaced) slid {@code s} px along their own line, straight on beyond its ends. */
     static double[] slid(double[] nodes, double s) {
+        return slid(nodes, s, length(nodes) / (nodes.length / 2 - 1));
+    }
+
+    /** As {@link #slid(double[], double)}, the nodes {@code step} px apart. */
+    private static double[] slid(double[] nodes, double s, double step) {
         int count = nodes.length / 2 - 1;
-        double step = length(nodes) / count;
         double[] out = new double[nodes.length];
         for (int i = 0; i <= count; i++) {
             double at = step > 0 ? i + s / step : i;
