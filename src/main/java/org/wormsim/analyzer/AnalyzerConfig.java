@@ -249,8 +249,12 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
      *     worm's area in its recent clean frames, in [0, 1): a body lying on itself hides little of
      *     its area, so a frame with much less shows only part of the worm (it fell apart into
      *     blobs, or lies partly outside the mask), and the whole body drawn into it is no line
+     * @param minEndWidthOfBody a clean path is fitted like a coil when, next to either of its tips,
+     *     it is thinner than this fraction of the worm's own half-width there, in [0, 1) (0: never):
+     *     its end then runs along a track in the agar, debris or the body's edge, not the worm
      */
-    public record Coils(boolean enabled, double maxResidual, int maxGapFrames, double minAreaOfBody) {
+    public record Coils(boolean enabled, double maxResidual, int maxGapFrames, double minAreaOfBody,
+            double minEndWidthOfBody) {
         public Coils {
             if (!(maxResidual > 0 && maxResidual <= 1)) {
                 throw new ConfigException("maxResidual", "must be in (0, 1] (a fraction of the worm's pixels), got "
@@ -261,10 +265,14 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
                 throw new ConfigException("minAreaOfBody", "must be in [0, 1) (a fraction of the worm's area), got "
                         + minAreaOfBody);
             }
+            if (!(minEndWidthOfBody >= 0 && minEndWidthOfBody < 1)) {
+                throw new ConfigException("minEndWidthOfBody", "must be in [0, 1) (a fraction of the worm's half-width), got "
+                        + minEndWidthOfBody);
+            }
         }
 
         public Coils withEnabled(boolean on) {
-            return new Coils(on, maxResidual, maxGapFrames, minAreaOfBody);
+            return new Coils(on, maxResidual, maxGapFrames, minAreaOfBody, minEndWidthOfBody);
         }
     }
 

@@ -1,16 +1,13 @@
 package org.wormsim.clip;
 
 import java.io.IOException;
-import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Deque;
 import java.util.List;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.PoseFit;
 import org.wormsim.base.BinaryImage;
 import org.wormsim.base.Box;
-import org.wormsim.features.Stats;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.skeleton.Spine;
@@ -19,7 +16,9 @@ import org.wormsim.video.SourceFrame;
 /**
  * Gives the frames the skeleton path leaves {@code loop} or {@code too_short} (a coil, the head on
  * the body) a centre line fitted to their silhouette ({@link PoseFit}), between the clean frames
- * around them. Frames wait from the first unresolved one to the next clean frame (a clean path
+ * around them; so too a clean path with an end thinner than the worm ({@link LearnedBody#thinEnd},
+ * {@code coils.minEndWidthOfBody}: it runs along a track in the agar or the body's edge, not the
+ * worm). Frames wait from the first unresolved one to the next clean frame (a clean path
  * too long for the worm, {@link #runsRound}, does not end them). Then they are
  * fitted backward in time from the clean frame after, and forward from the clean frame before;
  * each fit starts from the one before it in its direction, moved by the shift of the silhouette's
@@ -33,16 +32,14 @@ import org.wormsim.video.SourceFrame;
  * before, and turns the clean frame after to match. A fit whose residual exceeds {@code
  * coils.maxResidual}, or whose silhouette holds less than {@code coils.minAreaOfBody} of the
  * worm's area in its clean frames (only part of the worm is there), is {@code unresolved}. The
- * worm's length, half-width profile and area are the medians over its last {@value #BODY_FRAMES}
- * clean frames (the profile symmetric: which end is the head is not known yet). Frames keep their
+ * worm's length, half-width profile and area are those of its last clean frames ({@link
+ * LearnedBody}). Frames keep their
  * order; a coil longer than {@code coils.maxGapFrames}, or one whose waiting frames hold more than
  * {@value #MAX_WAITING_BYTES} bytes of pixels, is fitted forward only from there on, so memory
  * stays bounded. Without a clean frame before, only the backward fits run; a clip without any
  * clean frame keeps its verdicts.
  */
 final class CoilResolution {
-    /** Clean frames whose median gives the worm's length, profile and area. */
-    static final int BODY_FRAMES = 50;
     /** How far the extra starts of each fit are slid along the body, in segments. */
     static final double SLIDE_OF_SEGMENT = 1.0 / 3;
     /** A clean path inside a coil longer than this fraction of the worm's length is fitted with the coil. */
@@ -67,9 +64,7 @@ final class CoilResolution {
     private final int n = fit.settings().segments();
     private final List<Frame> waiting = new ArrayList<>();
     private long waitingBytes;
-    private final Deque<double[]> profiles = new ArrayDeque<>();
-    private final Deque<Double> lengths = new ArrayDeque<>();
-    private final Deque<Double> areas = new ArrayDeque<>();
+    private final LearnedBody worm = new LearnedBody();
     /** The last frame with a line before the waiting ones: its nodes and silhouette centroid, or null. */
     private Anchor before;
     private int coiled;
@@ -78,6 +73,9 @@ final class CoilResolution {
     /** Whether the clean frame that ended the last coil is turned round to keep the coil's end order. */
     private boolean flipAfterLine;
     private int unresolved;
+    private int refitted;
+    /** The waiting frames that are clean paths with a thin end, by frame index. */
+    private final java.util.Set<Integer> thinFrames = new java.util.HashSet<>();
 
     /** A pose a fit starts from: its nodes, its silhouette's centroid, and the slide along its track expected of the next frame, px. */
     private record Anchor(double[] nodes, double[] centroid, double slidePx) {
@@ -100,27 +98,30 @@ final class CoilResolution {
      * What the pose fit did in one clip.
      *
      * @param coiled frames given a fitted line
+     * @param refitted clean paths with a thin end given a fitted line
      * @param unresolved frames whose best fit was rejected
      * @param fits fits run (a frame between two clean frames is fitted twice)
      * @param fitCpuNs CPU time of those fits, ns
      */
-    record Summary(int coiled, int unresolved, int fits, long fitCpuNs) {
+    record Summary(int coiled, int refitted, int unresolved, int fits, long fitCpuNs) {
         /**
          * E.g. {@code coils: 36 coiled, 0 unresolved (72 fits, 9.1 ms CPU a fit, 18.2 ms a fitted
-         * frame)}, or empty when nothing was fitted.
+         * frame)}, with {@code , 5 refitted for a thin end} after the coiled count when there were
+         * such; empty when nothing was fitted.
          */
         String note() {
             if (fits == 0) {
                 return "";
             }
             return String.format(java.util.Locale.ROOT,
-                    "coils: %d coiled, %d unresolved (%d fits, %.1f ms CPU a fit, %.1f ms a fitted frame)", coiled, unresolved,
-                    fits, fitCpuNs / 1e6 / fits, fitCpuNs / 1e6 / Math.max(1, coiled + unresolved));
+                    "coils: %d coiled%s, %d unresolved (%d fits, %.1f ms CPU a fit, %.1f ms a fitted frame)", coiled,
+                    refitted == 0 ? "" : ", " + refitted + " refitted for a thin end", unresolved, fits,
+                    fitCpuNs / 1e6 / fits, fitCpuNs / 1e6 / Math.max(1, coiled + refitted + unresolved));
         }
     }
 
     Summary summary() {
-        return new Summary(coiled, unresolved, fits, fitCpuNs);
+        return new Summary(coiled, refitted, unresolved, fits, fitCpuNs);
     }
 
     /** Takes the next frame in order. */
@@ -130,12 +131,17 @@ final class CoilResolution {
             return;
         }
         FrameAnalysis a = f.analysis();
-        if (a != null && a.ok() && !waiting.isEmpty() && runsRound(a)) {
-            a = new FrameAnalysis(FrameStatus.LOOP, null, a.maskBox(), a.mask(), null, a.skeleton(), null, null);
+        ThinEnd thin = a != null && a.ok() ? worm.thinEnd(a.halfWidthsPx(), settings.minEndWidthOfBody()) : null;
+        if (thin != null || a != null && a.ok() && !waiting.isEmpty() && runsRound(a)) {
+            if (thin != null) {
+                thinFrames.add(f.line().index());
+            }
+            a = new FrameAnalysis(FrameStatus.LOOP, null, a.maskBox(), a.mask(), thin == null ? null : thin.pixelsToCover(a, roi),
+                    a.skeleton(), null, null);
             f = new Frame(f.source(), a, f.line());
         }
         if (a != null && a.ok()) {
-            learn(a);
+            worm.learn(a);
             Anchor after = anchor(a.pathPx(), a);
             resolve(after);
             if (flipAfterLine && after != null) {
@@ -174,7 +180,7 @@ final class CoilResolution {
      * with the coil.
      */
     private boolean runsRound(FrameAnalysis a) {
-        return !lengths.isEmpty() && a.pathPx().length() > LONGEST_OF_BODY * body().lengthPx();
+        return worm.known() && a.pathPx().length() > LONGEST_OF_BODY * worm.body().lengthPx();
     }
 
     private static boolean candidate(Frame f) {
@@ -193,11 +199,11 @@ final class CoilResolution {
                 idx.add(i);
             }
         }
-        PoseFit.Body body = body();
+        PoseFit.Body body = worm.body();
         double[][] centroids = new double[waiting.size()][];
         boolean[] whole = new boolean[waiting.size()];
         // coils.minAreaOfBody: a silhouette holding less of the worm's clean-frame area shows only part of it
-        double minArea = body == null ? 0 : settings.minAreaOfBody() * median(areas);
+        double minArea = body == null ? 0 : settings.minAreaOfBody() * worm.areaPx();
         for (int i : idx) {
             centroids[i] = centroid(waiting.get(i).analysis());
             whole[i] = body != null && waiting.get(i).analysis().mask().count() >= minArea;
@@ -231,9 +237,12 @@ final class CoilResolution {
                 continue;
             }
             boolean keep = r.residual() <= settings.maxResidual() && whole[i];
-            CentreLineFrame line = f.line().fitted(keep ? densified(r.nodesXY()) : null, r.residual());
+            boolean thin = thinFrames.contains(f.line().index());
+            Spine path = keep ? densified(r.nodesXY()) : null;
+            CentreLineFrame line = thin ? f.line().refitted(path, r.residual()) : f.line().fitted(path, r.residual());
             if (keep) {
-                coiled++;
+                coiled += thin ? 0 : 1;
+                refitted += thin ? 1 : 0;
                 lastFitted = next(lastFitted, r, centroids[i]);
             } else {
                 unresolved++;
@@ -244,6 +253,7 @@ final class CoilResolution {
             before = lastFitted;
         }
         waiting.clear();
+        thinFrames.clear();
         waitingBytes = 0;
     }
 
@@ -282,40 +292,6 @@ final class CoilResolution {
             return from;
         }
         return new Anchor(r.nodesXY(), c, from == null ? 0 : from.slidePx());
-    }
-
-    private void learn(FrameAnalysis a) {
-        profiles.addLast(a.halfWidthsPx());
-        lengths.addLast(a.pathPx().length());
-        areas.addLast((double) a.mask().count());
-        if (profiles.size() > BODY_FRAMES) {
-            profiles.removeFirst();
-            lengths.removeFirst();
-            areas.removeFirst();
-        }
-    }
-
-    /** The worm's body from its recent clean frames, or null before the first. */
-    private PoseFit.Body body() {
-        if (lengths.isEmpty()) {
-            return null;
-        }
-        double len = median(lengths);
-        int k = FrameAnalysis.PROFILE;
-        double[] prof = new double[k];
-        double[] column = new double[profiles.size()];
-        for (int j = 0; j < k; j++) {
-            int i = 0;
-            for (double[] p : profiles) {
-                column[i++] = (p[j] + p[k - 1 - j]) / 2;
-            }
-            prof[j] = Stats.of(column).median();
-        }
-        return new PoseFit.Body(len, prof);
-    }
-
-    private static double median(Deque<Double> v) {
-        return Stats.of(v.stream().mapToDouble(Double::doubleValue).toArray()).median();
     }
 
     /** The clean frame's line as N+1 evenly spaced nodes. */

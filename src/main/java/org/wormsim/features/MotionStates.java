@@ -51,7 +51,8 @@ final class MotionStates {
         double[] wave = waveScore(t, bendByJoint, angVel, mid, th.waveWindowS());
         Motion[] s = new Motion[n];
         for (int i = 0; i < n; i++) {
-            boolean folded = status[i] == FrameStatus.LOOP || status[i] == FrameStatus.TOO_SHORT || status[i].fitted();
+            boolean folded = status[i] == FrameStatus.LOOP || status[i] == FrameStatus.TOO_SHORT
+                    || status[i] == FrameStatus.COILED || status[i] == FrameStatus.UNRESOLVED;
             if (folded || status[i].hasLine() && endToEnd[i] < th.turnEndToEnd()) {
                 s[i] = Motion.TURN;
             } else if (!status[i].hasLine() || !Double.isFinite(v[i])) {

@@ -33,7 +33,9 @@ import org.wormsim.skeleton.Spine;
  * the end order of the frame decided before it (across the coil's unresolved frames too), and
  * keeps its status. Whether the end that leaves a coil is the end that entered it rests on the
  * fit, which can lose the ends' identity in a closed coil; so a new run starts at the first frame
- * after a coil, for {@link RunCheck} to judge on its own.
+ * after a coil, for {@link RunCheck} to judge on its own, unless in every frame of the coil
+ * proximity was clear and chose the fit's end order (the ends stayed apart, as in a clean path
+ * refitted for a thin end: nothing there could have swapped them).
  * <p>
  * Proximity cannot carry the head through a long gap in which the worm may coil and uncoil (head
  * and tail can swap places), so the oriented frames are grouped into <em>runs</em>: a new run
@@ -112,6 +114,7 @@ public final class HeadTracker {
         int n = frames.size();
         CentreLineFrame[] out = new CentreLineFrame[n];
         Decision[] dec = new Decision[n];
+        boolean[] atRisk = new boolean[n];
         int start = 0;
         while (start < n && frames.get(start).index() < tag.frame()) {
             start++;
@@ -121,7 +124,7 @@ public final class HeadTracker {
         int decided = -1;
         for (int i = start; i < n; i++) {
             int j = clear && i > start ? i - 1 : acrossUnresolved(frames, decided, i);
-            clear = step(frames.get(i), head, j, frames, clear, out, dec, i);
+            clear = step(frames.get(i), head, j, frames, clear, out, dec, atRisk, i);
             decided = clear ? i : decided;
         }
         head = new double[] {tag.xPx(), tag.yPx()};
@@ -129,22 +132,28 @@ public final class HeadTracker {
         decided = start < n && (dec[start] == Decision.TRACKED || dec[start] == Decision.REACQUIRED) ? start : -1;
         for (int i = start - 1; i >= 0; i--) {
             int j = clear && i < start - 1 ? i + 1 : acrossUnresolved(frames, decided, i);
-            clear = step(frames.get(i), head, j, frames, clear, out, dec, i);
+            clear = step(frames.get(i), head, j, frames, clear, out, dec, atRisk, i);
             decided = clear ? i : decided;
         }
         List<CentreLineFrame> oriented = Arrays.asList(out);
-        return new Result(oriented, Arrays.asList(dec), runs(oriented, start));
+        return new Result(oriented, Arrays.asList(dec), runs(oriented, atRisk, start));
     }
 
-    /** Runs of oriented frames split where more than maxGapS passed between oriented frames. */
-    private List<Run> runs(List<CentreLineFrame> f, int tagPos) {
+    /**
+     * Runs of oriented frames split where more than maxGapS passed between oriented frames, and
+     * after a coil with a frame at risk.
+     */
+    private List<Run> runs(List<CentreLineFrame> f, boolean[] atRisk, int tagPos) {
         List<Run> runs = new ArrayList<>();
         int from = -1;
         int prev = -1;
+        boolean risk = false;
         for (int i = 0; i <= f.size(); i++) {
             boolean line = i < f.size() && f.get(i).hasLine();
-            boolean afterCoil = line && from >= 0 && f.get(prev).status() == FrameStatus.COILED
+            boolean coiled = i < f.size() && (f.get(i).status() == FrameStatus.COILED || f.get(i).status() == FrameStatus.UNRESOLVED);
+            boolean afterCoil = line && from >= 0 && risk && f.get(prev).status() == FrameStatus.COILED
                     && f.get(i).status() != FrameStatus.COILED;
+            risk = coiled && (risk || atRisk[i] || f.get(i).status() == FrameStatus.UNRESOLVED);
             if (line && from >= 0 && (afterCoil || f.get(i).timeS() - f.get(prev).timeS() > maxGapS)) {
                 runs.add(new Run(from, prev, contains(f, from, prev, tagPos)));
                 from = -1;
@@ -191,10 +200,12 @@ public final class HeadTracker {
      * Decides frame i against {@code head} (updated in place); returns whether it was clear. A
      * coiled frame, where head and tail may lie together, keeps the end order of the frame at
      * position {@code j} (-1 for none), decided just before it or before the coil's unresolved
-     * frames: the pose fit writes a coil in the end order of the clean frame before it.
+     * frames: the pose fit writes a coil in the end order of the clean frame before it. It is
+     * marked {@code atRisk} unless proximity alone is clear and chooses the same order.
      */
     private boolean step(CentreLineFrame f, double[] head, int j, List<CentreLineFrame> frames, boolean prevClear,
-            CentreLineFrame[] out, Decision[] dec, int i) {
+            CentreLineFrame[] out, Decision[] dec, boolean[] atRisk, int i) {
+        atRisk[i] = f.status() == FrameStatus.COILED;
         if (!f.hasLine()) {
             out[i] = f;
             dec[i] = Decision.NO_PATH;
@@ -204,6 +215,11 @@ public final class HeadTracker {
         if (prev != null && prev.hasLine() && f.status() == FrameStatus.COILED) {
             boolean prevTurned = out[j].pathPx().x(0) != prev.pathPx().x(0) || out[j].pathPx().y(0) != prev.pathPx().y(0);
             out[i] = prevTurned ? f.reversed() : f;
+            Spine p = f.pathPx();
+            double dFirst = Math.hypot(p.x(0) - head[0], p.y(0) - head[1]);
+            double dLast = Math.hypot(p.x(p.size() - 1) - head[0], p.y(p.size() - 1) - head[1]);
+            double near = Math.min(dFirst, dLast);
+            atRisk[i] = near > maxJump * p.length() || near > ratio * Math.max(dFirst, dLast) || (dFirst <= dLast) == prevTurned;
             head[0] = out[i].pathPx().x(0);
             head[1] = out[i].pathPx().y(0);
             dec[i] = Decision.TRACKED;

@@ -191,9 +191,12 @@ public final class FeaturesReport {
                     100 * v.get("motion_paused_fraction"), String.join(", ", f.notComputable().keySet()));
         }
         int coiled = f.frames(FrameStatus.COILED);
+        int refitted = f.frames(FrameStatus.REFITTED);
+        String fitted = coiled > 0 && refitted > 0 ? " (" + coiled + " coiled, " + refitted + " refitted)"
+                : coiled > 0 ? " (" + coiled + " coiled)" : refitted > 0 ? " (" + refitted + " refitted)" : "";
         String line = String.format(Locale.ROOT,
                 "%s: %d/%d frames%s, forward velocity %.1f %s/s, amplitude %.1f %%, frequency %.3f Hz, wavelength %.2f L",
-                name, f.lineFrames(), f.frames().size(), coiled > 0 ? " (" + coiled + " coiled)" : "",
+                name, f.lineFrames(), f.frames().size(), fitted,
                 f.meanForwardSpeedUmPerS(), u, f.amplitudePercent(), f.frequencyHz(), f.wavelengthBodyLengths());
         if (f.jointCount() == 24) {
             line += String.format(Locale.ROOT, ", mean |bend| J4-10 %.3f, J19-24 %.3f rad", f.meanAbsBendRad(4, 10),

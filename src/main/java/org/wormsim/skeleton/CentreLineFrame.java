@@ -95,6 +95,16 @@ public record CentreLineFrame(int index, double timeS, FrameStatus status, Spine
                 stageXPx, stageYPx, Double.NaN, Double.NaN, fitResidual);
     }
 
+    /**
+     * This clean frame as the pose fit left it when its path had a thin end: {@link
+     * FrameStatus#REFITTED} with the fitted {@code path}, or {@link FrameStatus#UNRESOLVED} without
+     * one when {@code path} is null; as {@link #fitted} otherwise.
+     */
+    public CentreLineFrame refitted(Spine path, double fitResidual) {
+        return new CentreLineFrame(index, timeS, path == null ? FrameStatus.UNRESOLVED : FrameStatus.REFITTED, path,
+                stageXPx, stageYPx, Double.NaN, Double.NaN, fitResidual);
+    }
+
     /** This frame at plate position (x, y), px (plate = image + stage). */
     public CentreLineFrame withStage(double xPx, double yPx) {
         return new CentreLineFrame(index, timeS, status, pathPx, xPx, yPx, firstWidthPx, lastWidthPx, residual);

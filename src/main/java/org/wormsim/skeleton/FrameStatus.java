@@ -19,6 +19,12 @@ public enum FrameStatus {
      * (analyzer {@code coils}) and explains the worm's pixels within the residual limit.
      */
     COILED,
+    /**
+     * A clean path whose end ran along something thinner than the worm (a track in the agar,
+     * debris); its centre line was fitted to the silhouette instead (analyzer {@code coils}) and
+     * explains the worm's pixels within the residual limit. Not a fold of the body.
+     */
+    REFITTED,
     /** The body is coiled or touches itself and no fitted centre line explains its pixels well enough. */
     UNRESOLVED,
     /** The frame could not be decoded. */
@@ -28,14 +34,17 @@ public enum FrameStatus {
     /** Only the worm's position (a centroid or single point) is known, no centre line: WCON from centroid trackers. */
     CENTROID_ONLY;
 
-    /** Whether frames of this status carry a centre line: {@link #OK} and {@link #COILED}. */
+    /** Whether frames of this status carry a centre line: {@link #OK}, {@link #COILED} and {@link #REFITTED}. */
     public boolean hasLine() {
-        return this == OK || this == COILED;
+        return this == OK || this == COILED || this == REFITTED;
     }
 
-    /** Whether frames of this status went through the pose fit and carry its residual: {@link #COILED}, {@link #UNRESOLVED}. */
+    /**
+     * Whether frames of this status went through the pose fit and carry its residual: {@link
+     * #COILED}, {@link #REFITTED}, {@link #UNRESOLVED}.
+     */
     public boolean fitted() {
-        return this == COILED || this == UNRESOLVED;
+        return this == COILED || this == REFITTED || this == UNRESOLVED;
     }
 
     /** Token used in files, e.g. {@code no_worm}. */

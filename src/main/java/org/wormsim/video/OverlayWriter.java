@@ -72,7 +72,8 @@ public final class OverlayWriter implements AutoCloseable {
         try (Mat gray = image != null ? MatImages.toMat(image) : new Mat(h, w, org.bytedeco.opencv.global.opencv_core.CV_8UC1,
                 new Scalar(0)); Mat bgr = new Mat()) {
             opencv_imgproc.cvtColor(gray, bgr, opencv_imgproc.COLOR_GRAY2BGR);
-            draw(bgr, mask, maskBox, pathPx, FrameStatus.COILED.token().equals(status));
+            boolean fitted = FrameStatus.COILED.token().equals(status) || FrameStatus.REFITTED.token().equals(status);
+            draw(bgr, mask, maskBox, pathPx, fitted);
             double scale = Math.max(0.5, Math.min(1.0, w / 400.0));
             try (Point org = new Point(2, (int) Math.round(12 * scale) + 1); Scalar yellow = new Scalar(0, 255, 255, 0)) {
                 opencv_imgproc.putText(bgr, index + " " + status, org, opencv_imgproc.FONT_HERSHEY_PLAIN, scale, yellow);

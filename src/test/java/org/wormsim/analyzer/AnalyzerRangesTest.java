@@ -69,7 +69,7 @@ class AnalyzerRangesTest {
                 probed++;
             }
         }
-        assertEquals(26, keys.size(), "rows read: " + keys);
-        assertEquals(43, probed, "bounds probed (the rows with a number on each side)");
+        assertEquals(27, keys.size(), "rows read: " + keys);
+        assertEquals(44, probed, "bounds probed (the rows with a number on each side)");
     }
 }

@@ -126,14 +126,14 @@ class HeadTrackerTest {
 
     /**
      * The pose fit writes a coil in the end order of the clean frame before it (frame 14, head
-     * first); head and tail lie close together in the coil, so proximity alone could not tell them
+     * first); head and tail lie together in the closed coil, so proximity alone could not tell them
      * apart; the clean frames around it come in either order.
      */
     @Test
     void carriesTheHeadThroughTwentyCoiledFramesSoTheEndThatLeavesTheCoilIsTheEndThatEntered() {
         List<CentreLineFrame> frames = new ArrayList<>();
         for (int i = 0; i < 50; i++) {
-            double turns = i < 10 || i >= 40 ? 0 : i < 15 ? (i - 9) / 6.0 * 5 / 6 : i < 35 ? 5 / 6.0 : (40 - i) / 6.0 * 5 / 6;
+            double turns = i < 10 || i >= 40 ? 0 : i < 15 ? (i - 9) / 6.0 : i < 35 ? 1 : (40 - i) / 6.0;
             boolean coiled = i >= 15 && i < 35;
             boolean headFirst = coiled || i % 7 < 4;
             Spine s = headFirst ? arc(i, turns) : arc(i, turns).reversed();
@@ -152,6 +152,29 @@ class HeadTrackerTest {
                 "a new run after the coil, for RunCheck to judge on its own");
         assertEquals(0.07, r.frames().get(20).residual(), 1e-12, "a reversed coiled frame keeps its residual");
         assertEquals(r.frames(), RunCheck.apply(r, 5).frames(), "the tagged run stays as tracked");
+    }
+
+    /**
+     * A bend of five sixths of a circle, fitted (as a clean path with a thin end would be): its
+     * ends stay a radius apart, so in every coiled frame proximity is clear and chooses the fit's
+     * end order. Nothing there could have swapped the ends, and the run goes on through it.
+     */
+    @Test
+    void aFittedStretchWhoseEndsStayApartDoesNotStartANewRun() {
+        List<CentreLineFrame> frames = new ArrayList<>();
+        for (int i = 0; i < 50; i++) {
+            double turns = i < 10 || i >= 40 ? 0 : i < 15 ? (i - 9) / 6.0 * 5 / 6 : i < 35 ? 5 / 6.0 : (40 - i) / 6.0 * 5 / 6;
+            boolean coiled = i >= 15 && i < 35;
+            Spine s = coiled || i % 7 < 4 ? arc(i, turns) : arc(i, turns).reversed();
+            frames.add(coiled ? CentreLineFrame.without(i, i / 5.0, FrameStatus.LOOP).fitted(s, 0.05) : ok(i, s));
+        }
+
+        HeadTracker.Result r = new HeadTracker().track(frames, new HeadTag(0, 401, 199, HeadTag.Source.MANUAL, 1));
+
+        for (int i = 0; i < 50; i++) {
+            assertHeadAt(r.frames().get(i), i);
+        }
+        assertEquals(List.of(new HeadTracker.Run(0, 49, true)), r.runs());
     }
 
     /**
