@@ -17,9 +17,10 @@ import org.wormsim.video.SourceFrame;
  * Gives the frames the skeleton path leaves {@code loop} or {@code too_short} (a coil, the head on
  * the body) a centre line fitted to their silhouette ({@link PoseFit}), between the clean frames
  * around them; so too a clean path with an end thinner than the worm ({@link LearnedBody#thinEnd},
- * {@code coils.minEndWidthOfBody}: it runs along a track in the agar or the body's edge, not the
- * worm). Frames wait from the first unresolved one to the next clean frame (a clean path
- * too long for the worm, {@link #runsRound}, does not end them). Then they are
+ * {@code coils.minEndWidthOfBody}: it runs along a track in the agar, not the worm; such a frame
+ * is no closed coil, so its fit has no slid starts, and a stretch of them alone is fitted forward
+ * only). Frames wait from the first unresolved one to the next clean frame (a clean path too long
+ * for the worm, {@link #runsRound}, does not end them). Then they are
  * fitted backward in time from the clean frame after, and forward from the clean frame before;
  * each fit starts from the one before it in its direction, moved by the shift of the silhouette's
  * centroid and slid along its own line by the slide the worm's last clean frames showed ({@link
@@ -210,7 +211,9 @@ final class CoilResolution {
         }
         PoseFit.Result[] fwd = new PoseFit.Result[waiting.size()];
         PoseFit.Result[] bwd = new PoseFit.Result[waiting.size()];
-        if (body != null && after != null) {
+        // clean paths with a thin end alone: no closed coil to slide round, the frame before is a fine start
+        boolean onlyThin = before != null && thinFrames.size() == idx.size();
+        if (body != null && after != null && !onlyThin) {
             Anchor a = after;
             for (int k = idx.size() - 1; k >= 0; k--) {
                 int i = idx.get(k);
@@ -272,7 +275,8 @@ final class CoilResolution {
         }
         start = TrackSlide.slid(start, from.slidePx());
         double slide = SLIDE_OF_SEGMENT * body.lengthPx() / n;
-        List<double[]> others = new ArrayList<>(List.of(TrackSlide.slid(start, -slide), TrackSlide.slid(start, slide)));
+        List<double[]> others = thinFrames.contains(f.line().index()) ? new ArrayList<>()
+                : new ArrayList<>(List.of(TrackSlide.slid(start, -slide), TrackSlide.slid(start, slide)));
         if (other != null) {
             double[] o = other.nodesXY();
             double[] turned = Continuity.reversed(o);

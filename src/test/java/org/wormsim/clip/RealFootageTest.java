@@ -67,9 +67,10 @@ class RealFootageTest {
     }
 
     /**
-     * r ≥ 0.8 over all joints × frames, at the analyzer's default settings (measured 0.937; the 3×3
-     * opening keeps the worm's track, a dark groove behind its tail, out of the mask). The head
-     * end, and with it {@code --auto}, agrees: reversed, r is about 0.
+     * r ≥ 0.8 over all joints × frames, at the analyzer's default settings (measured 0.942; the 3×3
+     * opening keeps most of the worm's track, a dark groove behind its tail, out of the mask, and
+     * the frames whose path still runs out along it are refitted). The head end, and with it
+     * {@code --auto}, agrees: reversed, r stays below 0.2 (measured 0.164).
      */
     @Test
     void broekmansJointAnglesFollowTheElegansBotKymogramWithTheAutoHead() throws Exception {

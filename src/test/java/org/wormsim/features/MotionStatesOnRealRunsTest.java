@@ -126,6 +126,8 @@ class MotionStatesOnRealRunsTest {
             double a = value(dir.resolve("fw/clips.csv"), column);
             double b = value(dir.resolve("alone/clips.csv"), column);
             assertEquals(b, a, 0.02 * Math.abs(b), column + ": forward stretch " + a + " vs its frames alone " + b);
+            System.out.printf("S1 %s: forward stretch of frames 0-340 %.4f, frames 0-%d alone %.4f%n", column, a,
+                    stretch.endFrame(), b);
         }
     }
 
