@@ -3,20 +3,13 @@ package org.wormsim.clip;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.awt.BasicStroke;
-import java.awt.Color;
-import java.awt.Graphics2D;
-import java.awt.RenderingHints;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
-import java.awt.image.BufferedImage;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.EnumSet;
 import java.util.List;
 import java.util.Set;
 import java.util.function.IntFunction;
-import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.skeleton.CentreLineFrame;
@@ -36,15 +29,7 @@ class OddCoilInputTest {
     private enum Shape { RING, BAR, TWO_BLOBS }
 
     private static Path frames(Path dir, int count, IntFunction<Shape> shape) throws Exception {
-        Path folder = Files.createDirectories(dir.resolve("frames"));
-        for (int i = 0; i < count; i++) {
-            BufferedImage img = new BufferedImage(W, H, BufferedImage.TYPE_BYTE_GRAY);
-            Graphics2D g = img.createGraphics();
-            g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
-            g.setColor(new Color(200, 200, 200));
-            g.fillRect(0, 0, W, H);
-            g.setColor(new Color(60, 60, 60));
-            g.setStroke(new BasicStroke(12, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        return DrawnFrames.write(dir, count, W, H, (i, g) -> {
             double x = 60 + i;
             switch (shape.apply(i)) {
                 case RING -> g.draw(new Ellipse2D.Double(x + 40, 60, 64, 64));
@@ -54,14 +39,7 @@ class OddCoilInputTest {
                     g.draw(new Line2D.Double(x + 130, 120, x + 200, 120));
                 }
             }
-            g.dispose();
-            for (int k = 0; k < W * H; k += 7) {
-                int v = img.getRaster().getSample(k % W, k / W, 0);
-                img.getRaster().setSample(k % W, k / W, 0, v + ((k / 7) % 5) - 2);
-            }
-            ImageIO.write(img, "png", folder.resolve(String.format("%03d.png", i)).toFile());
-        }
-        return folder;
+        });
     }
 
     private static CentreLineRecording analyze(Path dir, Path folder) {

@@ -4,15 +4,9 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.BasicStroke;
-import java.awt.Color;
-import java.awt.Graphics2D;
-import java.awt.RenderingHints;
 import java.awt.geom.Line2D;
-import java.awt.image.BufferedImage;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.skeleton.CentreLineFrame;
@@ -46,29 +40,14 @@ class ThinEndTest {
     }
 
     private static Path frames(Path dir, int count) throws Exception {
-        Path folder = Files.createDirectories(dir.resolve("frames"));
-        for (int i = 0; i < count; i++) {
-            BufferedImage img = new BufferedImage(W, H, BufferedImage.TYPE_BYTE_GRAY);
-            Graphics2D g = img.createGraphics();
-            g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
-            g.setColor(new Color(200, 200, 200));
-            g.fillRect(0, 0, W, H);
-            g.setColor(new Color(60, 60, 60));
-            g.setStroke(new BasicStroke(12, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        return DrawnFrames.write(dir, count, W, H, (i, g) -> {
             g.draw(new Line2D.Double(left(i), Y, right(i), Y));
             if (spur(i)) {
                 g.setStroke(new BasicStroke(3, BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND));
                 double d = SPUR_PX / Math.sqrt(2);
                 g.draw(new Line2D.Double(right(i) + 2, Y + 2, right(i) + 2 + d, Y + 2 + d));
             }
-            g.dispose();
-            for (int k = 0; k < W * H; k += 7) {
-                int v = img.getRaster().getSample(k % W, k / W, 0);
-                img.getRaster().setSample(k % W, k / W, 0, v + ((k / 7) % 5) - 2);
-            }
-            ImageIO.write(img, "png", folder.resolve(String.format("%03d.png", i)).toFile());
-        }
-        return folder;
+        });
     }
 
     @Test
