@@ -34,8 +34,9 @@ import org.wormsim.skeleton.Spine;
  * keeps its status. Whether the end that leaves a coil is the end that entered it rests on the
  * fit, which can lose the ends' identity in a closed coil; so a new run starts at the first frame
  * after a coil, for {@link RunCheck} to judge on its own, unless in every frame of the coil
- * proximity was clear and chose the fit's end order (the ends stayed apart, as in a clean path
- * refitted for a thin end: nothing there could have swapped them).
+ * proximity was clear and chose the fit's end order (the ends stayed apart, as in an open bend:
+ * nothing there could have swapped them). Refitted frames ({@link FrameStatus#REFITTED}, a clean
+ * path with a thin end, fitted) are no coil and are decided like ok ones.
  * <p>
  * Proximity cannot carry the head through a long gap in which the worm may coil and uncoil (head
  * and tail can swap places), so the oriented frames are grouped into <em>runs</em>: a new run
