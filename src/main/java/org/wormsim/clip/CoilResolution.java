@@ -2,7 +2,9 @@ package org.wormsim.clip;
 
 import java.io.IOException;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.List;
+import java.util.Set;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.PoseFit;
@@ -76,7 +78,7 @@ final class CoilResolution {
     private int unresolved;
     private int refitted;
     /** The waiting frames that are clean paths with a thin end, by frame index. */
-    private final java.util.Set<Integer> thinFrames = new java.util.HashSet<>();
+    private final Set<Integer> thinFrames = new HashSet<>();
 
     /** A pose a fit starts from: its nodes, its silhouette's centroid, and the slide along its track expected of the next frame, px. */
     private record Anchor(double[] nodes, double[] centroid, double slidePx) {

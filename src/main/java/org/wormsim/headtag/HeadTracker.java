@@ -212,27 +212,23 @@ public final class HeadTracker {
             dec[i] = Decision.NO_PATH;
             return false;
         }
-        CentreLineFrame prev = j < 0 ? null : frames.get(j);
-        if (prev != null && prev.hasLine() && f.status() == FrameStatus.COILED) {
-            boolean prevTurned = out[j].pathPx().x(0) != prev.pathPx().x(0) || out[j].pathPx().y(0) != prev.pathPx().y(0);
-            out[i] = prevTurned ? f.reversed() : f;
-            Spine p = f.pathPx();
-            double dFirst = Math.hypot(p.x(0) - head[0], p.y(0) - head[1]);
-            double dLast = Math.hypot(p.x(p.size() - 1) - head[0], p.y(p.size() - 1) - head[1]);
-            double near = Math.min(dFirst, dLast);
-            atRisk[i] = near > maxJump * p.length() || near > ratio * Math.max(dFirst, dLast) || (dFirst <= dLast) == prevTurned;
-            head[0] = out[i].pathPx().x(0);
-            head[1] = out[i].pathPx().y(0);
-            dec[i] = Decision.TRACKED;
-            return true;
-        }
         Spine p = f.pathPx();
         int last = p.size() - 1;
         double dFirst = Math.hypot(p.x(0) - head[0], p.y(0) - head[1]);
         double dLast = Math.hypot(p.x(last) - head[0], p.y(last) - head[1]);
         double near = Math.min(dFirst, dLast);
-        double far = Math.max(dFirst, dLast);
-        if (near > maxJump * p.length() || near > ratio * far) {
+        boolean clear = near <= maxJump * p.length() && near <= ratio * Math.max(dFirst, dLast);
+        CentreLineFrame prev = j < 0 ? null : frames.get(j);
+        if (prev != null && prev.hasLine() && f.status() == FrameStatus.COILED) {
+            boolean prevTurned = out[j].pathPx().x(0) != prev.pathPx().x(0) || out[j].pathPx().y(0) != prev.pathPx().y(0);
+            out[i] = prevTurned ? f.reversed() : f;
+            atRisk[i] = !clear || (dFirst <= dLast) == prevTurned;
+            head[0] = out[i].pathPx().x(0);
+            head[1] = out[i].pathPx().y(0);
+            dec[i] = Decision.TRACKED;
+            return true;
+        }
+        if (!clear) {
             out[i] = f.with(FrameStatus.HEAD_UNKNOWN, null);
             dec[i] = Decision.UNDECIDED;
             return false;

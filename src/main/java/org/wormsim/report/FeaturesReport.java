@@ -190,10 +190,13 @@ public final class FeaturesReport {
                     Double.isNaN(pauses) ? "?" : String.valueOf((int) pauses),
                     100 * v.get("motion_paused_fraction"), String.join(", ", f.notComputable().keySet()));
         }
-        int coiled = f.frames(FrameStatus.COILED);
-        int refitted = f.frames(FrameStatus.REFITTED);
-        String fitted = coiled > 0 && refitted > 0 ? " (" + coiled + " coiled, " + refitted + " refitted)"
-                : coiled > 0 ? " (" + coiled + " coiled)" : refitted > 0 ? " (" + refitted + " refitted)" : "";
+        List<String> fittedParts = new ArrayList<>();
+        for (FrameStatus s : List.of(FrameStatus.COILED, FrameStatus.REFITTED)) {
+            if (f.frames(s) > 0) {
+                fittedParts.add(f.frames(s) + " " + s.token());
+            }
+        }
+        String fitted = fittedParts.isEmpty() ? "" : " (" + String.join(", ", fittedParts) + ")";
         String line = String.format(Locale.ROOT,
                 "%s: %d/%d frames%s, forward velocity %.1f %s/s, amplitude %.1f %%, frequency %.3f Hz, wavelength %.2f L",
                 name, f.lineFrames(), f.frames().size(), fitted,
