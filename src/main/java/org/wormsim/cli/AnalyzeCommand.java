@@ -15,6 +15,7 @@ import org.wormsim.batch.BatchPlan;
 import org.wormsim.batch.BatchRunner;
 import org.wormsim.batch.BatchSummary;
 import org.wormsim.clip.ClipAnalysis;
+import org.wormsim.clip.ProgressLine;
 import org.wormsim.sim.ProgressListener;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -65,7 +66,7 @@ public final class AnalyzeCommand implements Callable<Integer> {
             throw new InputException(out + ": --out must be a folder, this is a file");
         }
         PrintWriter stderr = spec.commandLine().getErr();
-        ClipAnalysis analysis = new ClipAnalysis(cfg, overlay, wconZip, new AnalyzeProgress(stderr, System.console() != null));
+        ClipAnalysis analysis = new ClipAnalysis(cfg, overlay, wconZip, new ProgressLine(stderr, System.console() != null));
         List<BatchItem> items = new ArrayList<>();
         for (Path in : inputs) {
             items.add(analysis.item(in, out));

@@ -5,6 +5,9 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.wormsim.base.ExitCode;
+import org.wormsim.model.WormConfig;
+import org.wormsim.replay.ReplayInput;
+import org.wormsim.replay.ReplayRun;
 import org.wormsim.sim.HeadlessRun;
 import org.wormsim.sim.Recording;
 import picocli.CommandLine;
@@ -42,18 +45,34 @@ public final class SimulateCommand implements Callable<Integer> {
     @Option(names = "--wcon-zip", description = "Write the WCON output zipped (NAME.wcon.zip), for large outputs.")
     private boolean wconZip;
 
+    @Option(names = "--replay", description = "Drive the joints with a measured worm's bends (skeleton file, WCON or kymogram"
+            + " CSV) instead of the controller; the medium decides where it goes. The file sets duration and frame rate.")
+    private Path replay;
+
+    @Option(names = "--replay-fps", description = "Frame rate of the --replay file, frames/s (default: the file's; a kymogram has none).")
+    private Double replayFps;
+
     @Override
     public Integer call() throws IOException {
         PrintWriter err = spec.commandLine().getErr();
-        HeadlessRun.Outcome r;
-        try (ProgressBar bar = ProgressBar.onTerminal(err, "simulate")) {
-            r = HeadlessRun.run(model.load(), seconds, fps, seed, out, force, wconZip, seconds > 3 ? bar : f -> { });
+        WormConfig config = model.load();
+        Recording rec;
+        String text;
+        try (ProgressBar bar = ProgressBar.onTerminal(err, replay == null ? "simulate" : "replay")) {
+            if (replay != null) {
+                ReplayInput in = ReplayInput.read(replay, replayFps == null ? Double.NaN : replayFps, config.body().segmentCount());
+                ReplayRun.Outcome r = ReplayRun.run(config, in, out, force, wconZip, in.durationS() > 3 ? bar : f -> { });
+                rec = r.recording();
+                text = r.text();
+            } else {
+                HeadlessRun.Outcome r = HeadlessRun.run(config, seconds, fps, seed, out, force, wconZip, seconds > 3 ? bar : f -> { });
+                rec = r.recording();
+                text = r.summary().text(out);
+            }
         }
-        Recording rec = r.recording();
         if (!quiet) {
-            PrintWriter o = spec.commandLine().getOut();
-            o.print(r.summary().text(out));
-            o.flush();
+            spec.commandLine().getOut().print(text);
+            spec.commandLine().getOut().flush();
         }
         String solver = rec.solverNote();
         if (solver != null) {

@@ -1,5 +1,6 @@
 package org.wormsim.microscope;
 
+import org.wormsim.io.Kymogram;
 import java.nio.file.Path;
 import java.util.Collections;
 import java.util.LinkedHashMap;

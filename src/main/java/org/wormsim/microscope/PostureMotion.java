@@ -1,5 +1,7 @@
 package org.wormsim.microscope;
 
+import org.wormsim.control.BendTrack;
+import org.wormsim.io.Kymogram;
 import java.util.ArrayList;
 import java.util.List;
 import org.wormsim.model.AgarLaw;
@@ -11,12 +13,9 @@ import org.wormsim.model.Environment;
  * A measured worm's postures played by the model's body: each kymogram row becomes one frame's
  * {@link BodyState}, lying flat on the agar, in place of a simulation.
  *
- * <p>Shape: the kymogram's angles, scaled by the gain, turn N + 1 equal segments; segment i's
- * heading H_i = Σ_{j<i} a_j is taken to hold at its midpoint, and the heading of each of the
- * model's segments is H linearly interpolated at that segment's midpoint (held constant beyond
- * the first and last midpoints). The model's joint angles are the differences of neighbouring
- * headings, and its centre line is built from them with its own segment lengths. On a body cut
- * as the kymogram's, this gives back the kymogram's angles exactly.
+ * <p>Shape: the kymogram's angles, scaled by the gain, turn N + 1 equal segments, resampled onto
+ * the model's segments by heading interpolation ({@link BendTrack#resample}); its centre line is
+ * built from them with its own segment lengths.
  *
  * <p>Motion: frame 0 has its centroid at the origin and its mean heading along +x; each later
  * frame is placed after the one before by {@link DragStep}, the rigid motion under which the
@@ -32,40 +31,6 @@ public final class PostureMotion {
     static final double MAX_ANISOTROPY = 1000;
 
     private PostureMotion() {
-    }
-
-    /**
-     * The joint angles of {@code body} that follow the bends {@code uniformAnglesRad} of a body of
-     * the same length cut into {@code uniformAnglesRad.length + 1} equal segments (class comment).
-     */
-    public static double[] resample(double[] uniformAnglesRad, Body body) {
-        int m = uniformAnglesRad.length + 1;
-        double[] h = new double[m];
-        for (int i = 1; i < m; i++) {
-            h[i] = h[i - 1] + uniformAnglesRad[i - 1];
-        }
-        int n = body.segmentCount();
-        double[] heading = new double[n];
-        double total = body.lengthUm();
-        double start = 0;
-        for (int i = 0; i < n; i++) {
-            double mid = (start + body.segment(i).lengthUm() / 2) / total;
-            start += body.segment(i).lengthUm();
-            double u = mid * m - 0.5; // in units of uniform segments, 0 at the first midpoint
-            int j = (int) Math.floor(u);
-            if (j < 0) {
-                heading[i] = h[0];
-            } else if (j >= m - 1) {
-                heading[i] = h[m - 1];
-            } else {
-                heading[i] = h[j] + (u - j) * (h[j + 1] - h[j]);
-            }
-        }
-        double[] a = new double[n - 1];
-        for (int k = 0; k < n - 1; k++) {
-            a[k] = heading[k + 1] - heading[k];
-        }
-        return a;
     }
 
     /**
@@ -103,7 +68,7 @@ public final class PostureMotion {
             for (int j = 0; j < raw.length; j++) {
                 raw[j] *= gain;
             }
-            double[] a = resample(raw, body);
+            double[] a = BendTrack.resample(raw, body);
             double[] heading = new double[n];
             for (int i = 1; i < n; i++) {
                 heading[i] = heading[i - 1] + a[i - 1];

@@ -1,6 +1,7 @@
 package org.wormsim.physics;
 
 import org.wormsim.model.BodyState;
+import org.wormsim.model.LyingPose;
 import org.wormsim.model.MuscleActivations;
 
 /**
@@ -15,6 +16,18 @@ public interface WormPhysics extends AutoCloseable {
      *     body leaving the plane); the message says when and where
      */
     void step(MuscleActivations activations);
+
+    /**
+     * Advances one step with the muscles relaxed and each joint's D/V bend driven by the
+     * {@link PostureServo} from its value now to {@code bendsRad[k]} at the step's end (L/R bends
+     * toward 0): a measured posture replayed, the medium deciding where the body goes.
+     *
+     * @throws SimulationFailure as {@link #step}
+     */
+    void stepPosed(double[] bendsRad);
+
+    /** Lays the body at rest in {@code pose}; only before the first step. */
+    void place(LyingPose pose);
 
     /** Simulated time, s. */
     double timeS();

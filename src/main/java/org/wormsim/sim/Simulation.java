@@ -1,7 +1,9 @@
 package org.wormsim.sim;
 
+import org.wormsim.control.BendTrack;
 import org.wormsim.control.Controller;
 import org.wormsim.model.BodyState;
+import org.wormsim.model.LyingPose;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.Numerics;
 import org.wormsim.physics.WormPhysics;
@@ -10,10 +12,13 @@ import org.wormsim.physics.WormPhysics;
  * The fixed-step loop: the physics advances in steps of {@code numerics.stepMs}; the controller is
  * asked for new activations every {@code numerics.controlIntervalMs} (a whole number of steps) and
  * they are held in between. Time is always a whole number of steps, never a render frame's tpf.
+ * A replay ({@link #replaying}) has no controller: each step drives the joints to the measured
+ * bends at its end ({@link WormPhysics#stepPosed}), the muscles relaxed.
  */
 public final class Simulation implements AutoCloseable {
     private final WormPhysics physics;
     private final Controller controller;
+    private final BendTrack track;
     private final int stepsPerControl;
     private final double stepS;
     private long steps;
@@ -21,10 +26,24 @@ public final class Simulation implements AutoCloseable {
     private double firstRedoS = Double.NaN;
 
     public Simulation(WormPhysics physics, Controller controller, Numerics numerics) {
+        this(physics, controller, null, numerics);
+    }
+
+    private Simulation(WormPhysics physics, Controller controller, BendTrack track, Numerics numerics) {
         this.physics = physics;
         this.controller = controller;
+        this.track = track;
         this.stepsPerControl = numerics.stepsPerControl();
         this.stepS = numerics.stepS();
+    }
+
+    /**
+     * A replay of {@code track}: the body is laid in {@code start} and each step drives its joints
+     * along the track, the medium deciding where it goes.
+     */
+    public static Simulation replaying(WormPhysics physics, BendTrack track, LyingPose start, Numerics numerics) {
+        physics.place(start);
+        return new Simulation(physics, null, track, numerics);
     }
 
     /** Solver sub-steps per physics step ({@link WormPhysics#subStepsPerStep()}). */
@@ -67,11 +86,18 @@ public final class Simulation implements AutoCloseable {
 
     /** One physics step, asking the controller first when a control update is due. */
     public void step() {
-        if (steps % stepsPerControl == 0) {
-            activations = controller.update(timeS(), physics.snapshot());
-        }
         long redone = physics.unconvergedSteps();
-        physics.step(activations);
+        if (track != null) {
+            if (activations == null) {
+                activations = MuscleActivations.relaxed(track.frame(0).length);
+            }
+            physics.stepPosed(track.bendsAt(timeS() + stepS));
+        } else {
+            if (steps % stepsPerControl == 0) {
+                activations = controller.update(timeS(), physics.snapshot());
+            }
+            physics.step(activations);
+        }
         steps++;
         if (Double.isNaN(firstRedoS) && physics.unconvergedSteps() > redone) {
             firstRedoS = timeS();

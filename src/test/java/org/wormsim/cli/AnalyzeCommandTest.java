@@ -12,6 +12,7 @@ import java.nio.file.Path;
 import java.nio.file.attribute.FileTime;
 import java.util.List;
 import java.util.stream.Stream;
+import org.wormsim.clip.ProgressLine;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.base.Json;
@@ -326,7 +327,7 @@ class AnalyzeCommandTest {
     @Test
     void progressBarShowsFramesRateAndTimeLeft() {
         StringWriter w = new StringWriter();
-        AnalyzeProgress p = new AnalyzeProgress(new PrintWriter(w), true);
+        ProgressLine p = new ProgressLine(new PrintWriter(w), true);
         p.start("clip", 100);
         for (int i = 0; i < 10; i++) {
             p.advance();
@@ -335,7 +336,7 @@ class AnalyzeCommandTest {
         p.finish();
         assertTrue(w.toString().contains("10/100 frames"), w.toString());
         StringWriter quiet = new StringWriter();
-        AnalyzeProgress q = new AnalyzeProgress(new PrintWriter(quiet), false);
+        ProgressLine q = new ProgressLine(new PrintWriter(quiet), false);
         q.start("clip", 100);
         q.advance();
         q.finish();

@@ -1,5 +1,7 @@
 package org.wormsim.microscope;
 
+import org.wormsim.control.BendTrack;
+import org.wormsim.io.Kymogram;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -39,7 +41,7 @@ class PostureMotionTest {
         }
         Body uniform = new Body(5e-9, equal);
         for (int f = 0; f < kymogram.frameCount(); f += 37) {
-            assertArrayEquals(kymogram.angles(f), PostureMotion.resample(kymogram.angles(f), uniform), 1e-12);
+            assertArrayEquals(kymogram.angles(f), BendTrack.resample(kymogram.angles(f), uniform), 1e-12);
         }
     }
 
@@ -56,7 +58,7 @@ class PostureMotionTest {
             for (int i = 1; i < 25; i++) {
                 h[i] = h[i - 1] + a[i - 1];
             }
-            double[] m = PostureMotion.resample(a, body);
+            double[] m = BendTrack.resample(a, body);
             double u0 = body.segment(0).lengthUm() / 2 / body.lengthUm() * 25 - 0.5;
             double heading = h[0] + u0 * (h[1] - h[0]); // the first segment's heading, interpolated
             double start = 0;
@@ -173,7 +175,7 @@ class PostureMotionTest {
         for (int j = 0; j < a.length; j++) {
             a[j] *= 1.5;
         }
-        double[] want = PostureMotion.resample(a, body);
+        double[] want = BendTrack.resample(a, body);
         for (int k = 0; k < want.length; k++) {
             assertEquals(want[k], st.get(1).dvAngle(k), 1e-12);
             double heading = Math.atan2(st.get(1).point(k + 2, 1) - st.get(1).point(k + 1, 1),

@@ -1,5 +1,6 @@
 package org.wormsim.microscope;
 
+import org.wormsim.io.Kymogram;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;

@@ -1,5 +1,7 @@
 package org.wormsim.microscope;
 
+import org.wormsim.control.BendTrack;
+import org.wormsim.io.Kymogram;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -48,7 +50,7 @@ class TurnClipsTest {
         double worst = 0;
         double closest = Double.MAX_VALUE;
         for (SkeletonFrame f : truth.frames()) {
-            double[] want = PostureMotion.resample(kymogram.angles(TurnClips.FIRST_FRAME + f.index()), body);
+            double[] want = BendTrack.resample(kymogram.angles(TurnClips.FIRST_FRAME + f.index()), body);
             for (int k = 0; k < want.length; k++) {
                 double err = Math.abs(-Bends.bend(f.spine(), k + 1) - want[k]);
                 assertTrue(err <= toleranceRad(k, clip.umPerPx()), "frame " + f.index() + " joint " + (k + 1) + " off by "

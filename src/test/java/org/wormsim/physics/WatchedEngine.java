@@ -20,6 +20,17 @@ public record WatchedEngine<E extends WormPhysics>(E engine, Consumer<E> afterSt
     }
 
     @Override
+    public void stepPosed(double[] bendsRad) {
+        engine.stepPosed(bendsRad);
+        afterStep.accept(engine);
+    }
+
+    @Override
+    public void place(org.wormsim.model.LyingPose pose) {
+        engine.place(pose);
+    }
+
+    @Override
     public double timeS() {
         return engine.timeS();
     }

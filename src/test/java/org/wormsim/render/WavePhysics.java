@@ -42,6 +42,16 @@ public final class WavePhysics implements WormPhysics {
     }
 
     @Override
+    public void stepPosed(double[] bendsRad) {
+        throw new UnsupportedOperationException("this test engine takes activations only");
+    }
+
+    @Override
+    public void place(org.wormsim.model.LyingPose pose) {
+        throw new UnsupportedOperationException("this test engine starts straight");
+    }
+
+    @Override
     public void step(MuscleActivations a) {
         steps++;
     }

@@ -34,6 +34,16 @@ class UnconvergedStepsTest {
         }
 
         @Override
+        public void stepPosed(double[] bendsRad) {
+            throw new UnsupportedOperationException("this test engine takes activations only");
+        }
+
+        @Override
+        public void place(org.wormsim.model.LyingPose pose) {
+            throw new UnsupportedOperationException("this test engine starts straight");
+        }
+
+        @Override
         public void step(MuscleActivations a) {
             worm.step(a);
             steps++;

@@ -86,11 +86,32 @@ final class JointDrive {
         }
     }
 
+    /**
+     * Sets every joint's stops for a coming step of length h (internal units) as the posture servo
+     * ({@link org.wormsim.physics.PostureServo}) of stiffness {@code servoSi} N·m/rad: D/V toward
+     * {@code dvTargetsRad}, L/R toward 0.
+     */
+    void servo(double[] dvTargetsRad, double servoSi, double h) {
+        double k = OdeUnits.torque(servoSi);
+        for (int i = 0; i < joints.length; i++) {
+            DUniversalJoint j = joints[i];
+            stop(j, PARAM_N.dParamLoStop1, PARAM_N.dParamHiStop1, PARAM_N.dParamStopERP1, PARAM_N.dParamStopCFM1,
+                    SIGN_DV, dvTargetsRad[i], k, h);
+            stop(j, PARAM_N.dParamLoStop2, PARAM_N.dParamHiStop2, PARAM_N.dParamStopERP2, PARAM_N.dParamStopCFM2,
+                    SIGN_LR, 0, k, h);
+        }
+    }
+
     private void setStop(DUniversalJoint j, PARAM_N lo, PARAM_N hi, PARAM_N erpParam, PARAM_N cfmParam,
             double sign, double theta, double tauSi, double kSi, double h) {
         double k = OdeUnits.torque(Math.max(kSi, floorSi));
-        double eq = theta + OdeUnits.torque(tauSi) / k;
-        eq = Math.max(-MAX_STOP, Math.min(MAX_STOP, eq));
+        stop(j, lo, hi, erpParam, cfmParam, sign, theta + OdeUnits.torque(tauSi) / k, k, h);
+    }
+
+    /** A spring k (internal units) and damper toward {@code eqRad}, integrated by backward Euler in the solver. */
+    private void stop(DUniversalJoint j, PARAM_N lo, PARAM_N hi, PARAM_N erpParam, PARAM_N cfmParam,
+            double sign, double eqRad, double k, double h) {
+        double eq = Math.max(-MAX_STOP, Math.min(MAX_STOP, eqRad));
         double hk = h * k;
         double b = fitted ? fittedDamping(hk, dampingInternal) : dampingInternal;
         j.setParam(lo, sign * eq);

@@ -7,9 +7,11 @@ import org.ode4j.ode.DBody;
 import org.wormsim.model.AgarLaw;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Environment;
+import org.wormsim.model.LyingPose;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.JointTorqueModel;
+import org.wormsim.physics.PostureServo;
 import org.wormsim.physics.SimulationFailure;
 import org.wormsim.physics.WormPhysics;
 
@@ -59,6 +61,12 @@ public final class OdeWorm implements WormPhysics {
     private final double admitDepth;
     private final double[] saved;
     private final double[][] levelStart;
+    /** A replay's servo ({@link #stepPosed}): stiffness, N·m/rad; bends at the step's start and end; the targets of a sub-step. */
+    private final double servoK;
+    private final double[] servoFrom;
+    private final double[] servoTo;
+    private final double[] servoNow;
+    private boolean posed;
     private long steps;
     private long solves;
     private long unconverged;
@@ -103,6 +111,10 @@ public final class OdeWorm implements WormPhysics {
         this.admitDepth = OdeUnits.length(ADMIT_DEPTH_UM);
         this.saved = new double[13 * worm.segmentCount()];
         this.levelStart = new double[MAX_SPLITS][13 * worm.segmentCount()];
+        this.servoK = PostureServo.stiffnessNmPerRad(config.muscles(), stepS);
+        this.servoFrom = new double[joints];
+        this.servoTo = new double[joints];
+        this.servoNow = new double[joints];
     }
 
     @Override
@@ -113,8 +125,57 @@ public final class OdeWorm implements WormPhysics {
         if (activations.jointCount() != joints) {
             throw new IllegalArgumentException("activations for " + activations.jointCount() + " joints, body has " + joints);
         }
+        posed = false;
+        fullStep(activations);
+    }
+
+    /**
+     * One step with the muscles relaxed and every D/V bend driven by the {@link PostureServo} along the
+     * straight line from its value now to {@code bendsRad} at the step's end (L/R bends toward 0).
+     */
+    @Override
+    public void stepPosed(double[] bendsRad) {
+        if (worm.isClosed()) {
+            throw new IllegalStateException("OdeWorm is closed");
+        }
+        if (bendsRad.length != joints) {
+            throw new IllegalArgumentException("bends for " + bendsRad.length + " joints, body has " + joints);
+        }
+        for (int k = 0; k < joints; k++) {
+            servoFrom[k] = JointDrive.SIGN_DV * worm.joints[k].getAngle1();
+        }
+        System.arraycopy(bendsRad, 0, servoTo, 0, joints);
+        posed = true;
+        fullStep(MuscleActivations.relaxed(joints));
+    }
+
+    /**
+     * Lays the body at rest in {@code pose}, every box on the agar (centre at z = r_i) turned about the
+     * vertical to its segment's direction; the joints, set up straight, then read the pose's bends.
+     */
+    @Override
+    public void place(LyingPose pose) {
+        double[] phi = pose.segmentDirectionsRad();
+        if (steps > 0 || phi.length != worm.segmentCount()) {
+            throw new IllegalArgumentException("a pose of " + joints + " bends is placed before the first step");
+        }
+        double x = OdeUnits.length(pose.headXUm());
+        double y = OdeUnits.length(pose.headYUm());
+        for (int i = 0; i < phi.length; i++) {
+            double l = worm.halfLength[i];
+            DBody b = worm.bodies[i];
+            b.setPosition(x + l * Math.cos(phi[i]), y + l * Math.sin(phi[i]), worm.radius[i]);
+            b.setQuaternion(new DQuaternion(Math.cos(phi[i] / 2), 0, 0, Math.sin(phi[i] / 2)));
+            b.setLinearVel(0, 0, 0);
+            b.setAngularVel(0, 0, 0);
+            x += 2 * l * Math.cos(phi[i]);
+            y += 2 * l * Math.sin(phi[i]);
+        }
+    }
+
+    private void fullStep(MuscleActivations activations) {
         long before = unconvergedSolves;
-        advance(activations, hInternal, 0);
+        advance(activations, hInternal, 0, 0);
         if (unconvergedSolves > before) {
             unconverged++;
         }
@@ -127,11 +188,11 @@ public final class OdeWorm implements WormPhysics {
      * shorter segment (a part turning fast, e.g. a lifted tail without drag, outruns the linearised
      * joint rows), the step is taken again as two halves, down to 1/2^{@value #MAX_SPLITS} of the step.
      */
-    private void advance(MuscleActivations activations, double h, int level) {
+    private void advance(MuscleActivations activations, double h, int level, double at) {
         if (level < MAX_SPLITS) {
             save(levelStart[level]);
         }
-        boolean settled = takeStep(activations, h);
+        boolean settled = takeStep(activations, h, (at + h) / hInternal);
         if (level < MAX_SPLITS && (!settled || state.gapFractionNow() > SPLIT_GAP)) {
             restore(levelStart[level]);
             if (settled) {
@@ -139,16 +200,26 @@ public final class OdeWorm implements WormPhysics {
             } else {
                 unconvergedSolves++;
             }
-            advance(activations, h / 2, level + 1);
-            advance(activations, h / 2, level + 1);
+            advance(activations, h / 2, level + 1, at);
+            advance(activations, h / 2, level + 1, at + h / 2);
         } else if (!settled) {
             unsettled++;
         }
     }
 
-    /** One step of length h; false if the viscous law's contact set did not settle. */
-    private boolean takeStep(MuscleActivations activations, double h) {
-        drive.apply(activations, h);
+    /**
+     * One step of length h ending at fraction {@code end} of the whole step; false if the viscous
+     * law's contact set did not settle.
+     */
+    private boolean takeStep(MuscleActivations activations, double h, double end) {
+        if (posed) {
+            for (int k = 0; k < joints; k++) {
+                servoNow[k] = servoFrom[k] + end * (servoTo[k] - servoFrom[k]);
+            }
+            drive.servo(servoNow, servoK, h);
+        } else {
+            drive.apply(activations, h);
+        }
         if (viscous != null) {
             return stepViscous(h);
         }

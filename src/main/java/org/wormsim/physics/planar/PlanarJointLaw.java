@@ -1,6 +1,7 @@
 package org.wormsim.physics.planar;
 
 import java.util.Arrays;
+import org.wormsim.base.ConfigException;
 import org.wormsim.model.Muscles;
 import org.wormsim.physics.JointTorqueModel;
 
@@ -157,5 +158,35 @@ final class PlanarJointLaw {
             return damping;
         }
         return h * k / Math.expm1(z);
+    }
+
+    /**
+     * The number m of solver sub-steps per physics step h that keeps every step's minimisation
+     * strictly convex. The joint term of Φ has curvature h'(h' k + b') in the joint rate (sub-step
+     * h', stiffness k of the piece, damping b'); every other term is positive semi-definite and the
+     * inertia is positive definite. So Φ is strictly convex when h' k_min + b' &gt; 0 for the least
+     * stiffness k_min any admissible drive |u| ≤ 2 cos α gives ({@link #minStiffness}).
+     * m is the least whole number with (h/m)·max(0, −k_min) ≤ b'/2, b' taken at the largest
+     * stiffness (where the fitted damping is smallest). For the paper's constants k_min &gt; 0 and
+     * m = 1; strong muscles on a soft cuticle with little damping need more.
+     */
+    int convexSubSteps(double h, boolean fitted, double muscleAngleDeg) {
+        double maxDrive = 2 * Math.cos(Math.toRadians(muscleAngleDeg));
+        double kMin = minStiffness(maxDrive);
+        if (kMin >= 0) {
+            return 1;
+        }
+        double kMax = maxStiffness(maxDrive);
+        for (int m = 1; m <= PlanarWorm.MAX_SUB_STEPS; m++) {
+            double hs = h / m;
+            double b = fitted ? fittedDamping(hs, kMax) : damping();
+            if (hs * -kMin <= 0.5 * b) {
+                return m;
+            }
+        }
+        throw new ConfigException("muscles", String.format(java.util.Locale.ROOT, "the joints' least stiffness under"
+                + " full drive, %.3g N·m/rad, would need more than %d solver sub-steps per physics step: the muscles"
+                + " are too strong for the cuticle and the damping (lower muscles.fMaxNm, or raise"
+                + " muscles.cuticleStiffnessNmPerRad or muscles.dampingNmsPerRad)", kMin, PlanarWorm.MAX_SUB_STEPS));
     }
 }

@@ -8,6 +8,7 @@ package org.wormsim.physics.planar;
  * <pre>
  *   Φ(u) = Σ_i ½ (t_i − t_i⁻)ᵀ M_i (t_i − t_i⁻)                       inertia (momentum of the last step)
  *        + Σ_k [ E_k(θ_k + h x_k) + ½ h b'_k x_k² ]                  joint energy at the END of the step + damping
+ *        + Σ_k ½ K_k (θ_k + h x_k − θ*_k)²                           posture servo (a replay; K_k = 0 otherwise)
  *        + h Σ_rows w_r ψ_ε(a_rᵀ t_i)                                Coulomb dissipation N(μ_ax|v_ax| + μ_lat|v_lat|)
  * </pre>
  *
@@ -44,6 +45,8 @@ final class PlanarStepObjective {
     private final double[] theta0;
     private final double[] drive;
     private final double[] bFit;
+    private final double[] servoK;
+    private final double[] servoTarget;
     private final BreakpointLineSearch lineSearch;
     private long searches;
     private double searchSlope0;
@@ -67,6 +70,8 @@ final class PlanarStepObjective {
         theta0 = new double[bodies - 1];
         drive = new double[bodies - 1];
         bFit = new double[bodies - 1];
+        servoK = new double[bodies - 1];
+        servoTarget = new double[bodies - 1];
     }
 
     /** Length of a pattern: one entry per row, then one per joint. */
@@ -153,6 +158,15 @@ final class PlanarStepObjective {
     }
 
     /**
+     * Drives joint {@code k} toward bend {@code targetRad} at the end of the step with a servo of
+     * stiffness {@code stiffness} N·m/rad ({@link org.wormsim.physics.PostureServo}); 0 removes it.
+     */
+    void setServo(int k, double stiffness, double targetRad) {
+        servoK[k] = stiffness;
+        servoTarget[k] = targetRad;
+    }
+
+    /**
      * Exact line search from the iterate (tw, x) along (dT, dX): the minimiser over α ∈ [0, 1] of
      * Φ(u + αΔ), from φ'(0), φ''(0⁺) and the breakpoints where a friction row enters or leaves its
      * rounded band or a joint changes piece. Stores φ'(0) for {@link #slope0}.
@@ -216,8 +230,8 @@ final class PlanarStepObjective {
             if (dth > 0 && piece < breaks && th == law.breakpoint(piece)) {
                 piece++;
             }
-            f += h * (-law.torque(th, u) + bFit[k] * x[k]) * dX[k];
-            s += h * (h * law.stiffnessOnPiece(u, piece) + bFit[k]) * dX[k] * dX[k];
+            f += h * (-law.torque(th, u) + servoK[k] * (th - servoTarget[k]) + bFit[k] * x[k]) * dX[k];
+            s += h * (h * (law.stiffnessOnPiece(u, piece) + servoK[k]) + bFit[k]) * dX[k] * dX[k];
             if (dth != 0) {
                 double scale = h * h * dX[k] * dX[k];
                 for (int b = 0; b < breaks; b++) {
@@ -301,8 +315,8 @@ final class PlanarStepObjective {
             double th = theta0[k] + h * x[k];
             int piece = keepPattern ? pattern[base + k] : law.piece(th);
             pattern[base + k] = (byte) piece;
-            c[k] = -h * (-law.torqueOnPiece(th, drive[k], piece) + bFit[k] * x[k]);
-            g[k] = h * (h * law.stiffnessOnPiece(drive[k], piece) + bFit[k]);
+            c[k] = -h * (-law.torqueOnPiece(th, drive[k], piece) + servoK[k] * (th - servoTarget[k]) + bFit[k] * x[k]);
+            g[k] = h * (h * (law.stiffnessOnPiece(drive[k], piece) + servoK[k]) + bFit[k]);
         }
     }
 

@@ -77,6 +77,11 @@ final class PlanarStepSolver {
         phi.setJoint(k, theta, u, fitted);
     }
 
+    /** Servo on joint {@code k} ({@link PlanarStepObjective#setServo}); stiffness 0 removes it. */
+    void setServo(int k, double stiffness, double targetRad) {
+        phi.setServo(k, stiffness, targetRad);
+    }
+
     /**
      * Minimises Φ starting from the given base twist and joint rates.
      *

@@ -1,12 +1,13 @@
 package org.wormsim.physics.planar;
 
-import org.wormsim.base.ConfigException;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 import org.wormsim.model.Friction;
+import org.wormsim.model.LyingPose;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.JointTorqueModel;
+import org.wormsim.physics.PostureServo;
 import org.wormsim.physics.SimulationFailure;
 import org.wormsim.physics.StateBounds;
 import org.wormsim.physics.Torque;
@@ -39,14 +40,14 @@ public final class PlanarWorm implements WormPhysics {
     /** σ in θ_k = σ(φ_k − φ_{k+1}): −1, the posterior segment's rotation relative to the anterior one (as OdeWorm). */
     static final double SIGMA = -1;
     private static final double UM = 1e-6;
-    /** Most solver sub-steps per physics step ({@link #convexSubSteps}); more is refused as a setting. */
+    /** Most solver sub-steps per physics step ({@link PlanarJointLaw#convexSubSteps}); more is refused as a setting. */
     public static final int MAX_SUB_STEPS = 1000;
 
     /** Halvings of an unconverged sub-step before the run is stopped. */
     static final int MAX_SPLITS = 4;
 
     private final int n;
-    /** The physics step, s, and the solver's sub-step h/m ({@link #convexSubSteps}). */
+    /** The physics step, s, and the solver's sub-step h/m ({@link PlanarJointLaw#convexSubSteps}). */
     private final double h;
     private final double hSub;
     private final int subSteps;
@@ -78,6 +79,11 @@ public final class PlanarWorm implements WormPhysics {
     private final double[] jx;
     private final double[] jy;
     private final double[] drive;
+    /** A replay's servo ({@link #stepPosed}): stiffness, and the bends at the start and end of the current step. */
+    private final double servoK;
+    private final double[] servoFrom;
+    private final double[] servoTo;
+    private boolean posed;
     private MuscleActivations lastActivations;
     private long steps;
     private long newtonIterations;
@@ -126,13 +132,16 @@ public final class PlanarWorm implements WormPhysics {
         }
         torques = new JointTorqueModel(config.muscles());
         PlanarJointLaw law = new PlanarJointLaw(torques);
-        subSteps = convexSubSteps(law, h, options.fittedDamping(), config.muscles().muscleAngleDeg());
+        subSteps = law.convexSubSteps(h, options.fittedDamping(), config.muscles().muscleAngleDeg());
         hSub = h / subSteps;
         solver = new PlanarStepSolver(n, hSub, options.frictionSmoothingUmPerS() * UM,
                 options.maxNewtonIterations(), law);
         q = new double[n + 2];
         rate = new double[n - 1];
         drive = new double[n - 1];
+        servoK = PostureServo.stiffnessNmPerRad(config.muscles(), hSub);
+        servoFrom = new double[n - 1];
+        servoTo = new double[n - 1];
         vel = new double[3 * n];
         phi = new double[n];
         ex = new double[n];
@@ -161,6 +170,46 @@ public final class PlanarWorm implements WormPhysics {
             throw new IllegalStateException("planar worm is closed");
         }
         setDrive(activations);
+        posed = false;
+        advance();
+    }
+
+    /**
+     * One step with the muscles relaxed and every bend driven by the {@link PostureServo} along the
+     * straight line from its value now to {@code bendsRad} at the step's end.
+     */
+    @Override
+    public void stepPosed(double[] bendsRad) {
+        if (closed) {
+            throw new IllegalStateException("planar worm is closed");
+        }
+        if (bendsRad.length != n - 1) {
+            throw new IllegalArgumentException("bends for " + bendsRad.length + " joints, worm has " + (n - 1));
+        }
+        setDrive(MuscleActivations.relaxed(n - 1));
+        System.arraycopy(q, 3, servoFrom, 0, n - 1);
+        System.arraycopy(bendsRad, 0, servoTo, 0, n - 1);
+        posed = true;
+        advance();
+    }
+
+    /** Lays the body at rest in {@code pose}: S1's centre half a segment from the head tip along φ_0. */
+    @Override
+    public void place(LyingPose pose) {
+        double[] b = pose.bendsRad();
+        if (steps > 0 || b.length != n - 1) {
+            throw new IllegalArgumentException("a pose of " + (n - 1) + " bends is placed before the first step");
+        }
+        q[2] = pose.firstSegmentRad();
+        System.arraycopy(b, 0, q, 3, n - 1);
+        q[0] = pose.headXUm() * UM + halfLen[0] * Math.cos(q[2]);
+        q[1] = pose.headYUm() * UM + halfLen[0] * Math.sin(q[2]);
+        java.util.Arrays.fill(vel, 0);
+        java.util.Arrays.fill(rate, 0);
+        kinematics(q);
+    }
+
+    private void advance() {
         long before = unconvergedSolves;
         for (int sub = 0; sub < subSteps; sub++) {
             subStep(steps * h + sub * hSub, hSub, 0);
@@ -171,37 +220,7 @@ public final class PlanarWorm implements WormPhysics {
         steps++;
     }
 
-    /**
-     * The number m of solver sub-steps per physics step h that keeps every step's minimisation
-     * strictly convex. The joint term of Φ has curvature h'(h' k + b') in the joint rate (sub-step
-     * h', stiffness k of the piece, damping b'); every other term is positive semi-definite and the
-     * inertia is positive definite. So Φ is strictly convex when h' k_min + b' &gt; 0 for the least
-     * stiffness k_min any admissible drive |u| ≤ 2 cos α gives ({@link PlanarJointLaw#minStiffness}).
-     * m is the least whole number with (h/m)·max(0, −k_min) ≤ b'/2, b' taken at the largest
-     * stiffness (where the fitted damping is smallest). For the paper's constants k_min &gt; 0 and
-     * m = 1; strong muscles on a soft cuticle with little damping need more.
-     */
-    static int convexSubSteps(PlanarJointLaw law, double h, boolean fitted, double muscleAngleDeg) {
-        double maxDrive = 2 * Math.cos(Math.toRadians(muscleAngleDeg));
-        double kMin = law.minStiffness(maxDrive);
-        if (kMin >= 0) {
-            return 1;
-        }
-        double kMax = law.maxStiffness(maxDrive);
-        for (int m = 1; m <= MAX_SUB_STEPS; m++) {
-            double hs = h / m;
-            double b = fitted ? law.fittedDamping(hs, kMax) : law.damping();
-            if (hs * -kMin <= 0.5 * b) {
-                return m;
-            }
-        }
-        throw new ConfigException("muscles", String.format(java.util.Locale.ROOT, "the joints' least stiffness under"
-                + " full drive, %.3g N·m/rad, would need more than %d solver sub-steps per physics step: the muscles"
-                + " are too strong for the cuticle and the damping (lower muscles.fMaxNm, or raise"
-                + " muscles.cuticleStiffnessNmPerRad or muscles.dampingNmsPerRad)", kMin, MAX_SUB_STEPS));
-    }
-
-    /** Solver sub-steps per physics step (1 unless {@link #convexSubSteps} asks for more). */
+    /** Solver sub-steps per physics step (1 unless {@link PlanarJointLaw#convexSubSteps} asks for more). */
     @Override
     public int subStepsPerStep() {
         return subSteps;
@@ -233,6 +252,8 @@ public final class PlanarWorm implements WormPhysics {
         }
         for (int k = 0; k < n - 1; k++) {
             solver.setJoint(k, jx[k] - rx, jy[k] - ry, SIGMA, q[3 + k], drive[k], fitted);
+            double at = (t0 + hs - steps * h) / h;
+            solver.setServo(k, posed ? servoK : 0, servoFrom[k] + at * (servoTo[k] - servoFrom[k]));
         }
         double x0 = cx[0] - rx;
         double y0 = cy[0] - ry;
@@ -336,34 +357,7 @@ public final class PlanarWorm implements WormPhysics {
 
     @Override
     public BodyState snapshot() {
-        double[] pts = new double[3 * (n + 1)];
-        pts[0] = (cx[0] - halfLen[0] * ex[0]) / UM;
-        pts[1] = (cy[0] - halfLen[0] * ey[0]) / UM;
-        pts[2] = radius[0] / UM;
-        for (int k = 0; k < n - 1; k++) {
-            pts[3 * k + 3] = jx[k] / UM;
-            pts[3 * k + 4] = jy[k] / UM;
-            pts[3 * k + 5] = (radius[k] + radius[k + 1]) / 2 / UM;
-        }
-        int t = n - 1;
-        pts[3 * n] = (cx[t] + halfLen[t] * ex[t]) / UM;
-        pts[3 * n + 1] = (cy[t] + halfLen[t] * ey[t]) / UM;
-        pts[3 * n + 2] = radius[t] / UM;
-        double[] poses = new double[7 * n];
-        for (int i = 0; i < n; i++) {
-            poses[7 * i] = cx[i] / UM;
-            poses[7 * i + 1] = cy[i] / UM;
-            poses[7 * i + 2] = radius[i] / UM;
-            poses[7 * i + 3] = Math.cos(phi[i] / 2);
-            poses[7 * i + 6] = Math.sin(phi[i] / 2);
-        }
-        double[] ang = new double[2 * (n - 1)];
-        double[] rt = new double[2 * (n - 1)];
-        for (int k = 0; k < n - 1; k++) {
-            ang[2 * k] = q[3 + k];
-            rt[2 * k] = rate[k];
-        }
-        return new BodyState(timeS(), pts, poses, ang, rt);
+        return PlanarSnapshot.of(timeS(), q, rate, phi, cx, cy, ex, ey, jx, jy, halfLen, radius);
     }
 
     /** Mean Newton iterations per step so far (diagnostics). */

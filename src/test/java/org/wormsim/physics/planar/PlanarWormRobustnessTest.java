@@ -58,7 +58,7 @@ class PlanarWormRobustnessTest {
         double kMin = 0.8 * 3e-12 - maxDrive * (7.5e-12 / (Math.PI / 10) - 0.5 * 3e-12);
         assertEquals(kMin, law.minStiffness(maxDrive), 1e-24);
         assertTrue(2.5e-3 * -kMin > 6e-14, "a single 2.5 ms step would be non-convex");
-        int m = PlanarWorm.convexSubSteps(law, 2.5e-3, true, 30);
+        int m = law.convexSubSteps(2.5e-3, true, 30);
         double hs = 2.5e-3 / m;
         assertTrue(m > 1 && hs * kMin + law.fittedDamping(hs, law.maxStiffness(maxDrive)) > 0, "m = " + m);
 

@@ -1,4 +1,4 @@
-package org.wormsim.microscope;
+package org.wormsim.io;
 
 import java.io.IOException;
 import java.nio.file.Path;
@@ -8,7 +8,6 @@ import java.util.Locale;
 import org.wormsim.base.FrameRange;
 import org.wormsim.base.InputException;
 import org.wormsim.base.TextLines;
-import org.wormsim.io.Decimal;
 
 /**
  * A measured worm's posture over time, as a kymogram CSV holds it: a header

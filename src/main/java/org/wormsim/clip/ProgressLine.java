@@ -1,14 +1,13 @@
-package org.wormsim.cli;
+package org.wormsim.clip;
 
 import java.io.PrintWriter;
-import org.wormsim.clip.ClipProgress;
 
 /**
- * A one-line progress bar for {@code wormsim analyze}: clip, bar, frames done, frames/s and time
+ * A one-line progress bar for clips ({@code wormsim analyze}): clip, bar, frames done, frames/s and time
  * left, redrawn at most five times a second with a carriage return. Silent when disabled (output
  * is not a terminal), so logs and tests see only the final summary.
  */
-final class AnalyzeProgress implements ClipProgress {
+public final class ProgressLine implements ClipProgress {
     private static final long REDRAW_NS = 200_000_000L;
     private final PrintWriter out;
     private final boolean enabled;
@@ -18,7 +17,8 @@ final class AnalyzeProgress implements ClipProgress {
     private long startNs;
     private long lastDrawNs;
 
-    AnalyzeProgress(PrintWriter out, boolean enabled) {
+    /** A bar drawn on {@code out}, or nothing unless {@code enabled} (a terminal). */
+    public ProgressLine(PrintWriter out, boolean enabled) {
         this.out = out;
         this.enabled = enabled;
     }
