@@ -60,7 +60,7 @@ public final class SimulateCommand implements Callable<Integer> {
         String text;
         try (ProgressBar bar = ProgressBar.onTerminal(err, replay == null ? "simulate" : "replay")) {
             if (replay != null) {
-                ReplayInput in = ReplayInput.read(replay, replayFps == null ? Double.NaN : replayFps, config.body().segmentCount());
+                ReplayInput in = ReplayInput.read(replay, replayFps == null ? Double.NaN : replayFps);
                 ReplayRun.Outcome r = ReplayRun.run(config, in, out, force, wconZip, in.durationS() > 3 ? bar : f -> { });
                 rec = r.recording();
                 text = r.text();

@@ -219,7 +219,8 @@ final class EvaluationLog implements AutoCloseable {
                 c.add(z == null ? "" : Double.toString(z));
             }
             for (Feature f : new Feature[] {Feature.FREQUENCY, Feature.WAVELENGTH, Feature.AMPLITUDE, Feature.SPEED}) {
-                double v = e.ok() && !e.measured().isEmpty() ? e.measured().get(0).get(f)[0] : Double.NaN;
+                double[] m = e.ok() && !e.measured().isEmpty() ? e.measured().get(0).get(f) : null;
+                double v = m == null ? Double.NaN : m[0];
                 c.add(Double.isFinite(v) ? Double.toString(v) : "");
             }
             c.add(e.ok() ? "" : e.failure());

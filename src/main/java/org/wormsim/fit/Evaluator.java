@@ -1,6 +1,7 @@
 package org.wormsim.fit;
 
 import java.util.ArrayList;
+import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
@@ -9,6 +10,7 @@ import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.model.WormConfig;
 import org.wormsim.physics.SimulationFailure;
+import org.wormsim.replay.ReplayRun;
 import org.wormsim.sim.MeasuredRun;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.Segmentation;
@@ -19,7 +21,8 @@ import org.wormsim.skeleton.SkeletonSeries;
  * Evaluates one point of a fit: the configuration at that point is simulated (one run per distinct
  * target frame rate, so that each target is compared with frames sampled like its own), the
  * simulated skeletons are cut like each target's, measured by the feature code, and scored by the
- * {@link Objective}. A run that fails numerically, or a point the model rejects, is a failed
+ * {@link Objective}; a path target's postures are replayed through the physics at that point and
+ * scored by the path error. A run that fails numerically, or a point the model rejects, is a failed
  * evaluation with the penalty {@link Objective#FAILED}, never data. Pure function of the point:
  * safe to call from several threads.
  */
@@ -102,25 +105,53 @@ public final class Evaluator {
         }
     }
 
+    /**
+     * The simulated worm of {@code cfg} as each target sees it (same order).
+     *
+     * @param clips per target, the simulated worm's features: of the run recorded like it, or of
+     *     its own replay for a path target
+     * @param values per target, the features the objective compares
+     */
+    public record Measurement(List<ClipFeatures> clips, List<Map<Feature, double[]>> values) {
+    }
+
     /** The simulated worm of {@code cfg} measured like each target (same order); throws on failure. */
     public List<Map<Feature, double[]>> measure(WormConfig cfg) {
-        List<Map<Feature, double[]>> out = new ArrayList<>();
-        for (ClipFeatures f : clipFeatures(cfg)) {
-            out.add(Measures.of(Measures.Summary.of(f)));
-        }
-        return out;
+        return measurement(cfg).values();
+    }
+
+    /** The simulated worm's features per target ({@link Measurement#clips}); throws on failure. */
+    public List<ClipFeatures> clipFeatures(WormConfig cfg) {
+        return measurement(cfg).clips();
     }
 
     /**
-     * The simulated worm of {@code cfg} recorded like each target (same order): one run per distinct
-     * frame rate (a target without frames shares the first clip target's); throws the
-     * {@link SimulationFailure} of a failed run.
+     * Measures {@code cfg} for every target: one run per distinct frame rate of the clip targets (a
+     * target without frames shares the first clip target's), and for each path target the replay of
+     * its postures ({@link ReplayRun#replay}); throws the {@link SimulationFailure} of a failed run.
      */
-    public List<ClipFeatures> clipFeatures(WormConfig cfg) {
+    public Measurement measurement(WormConfig cfg) {
         Map<Double, MeasuredRun.Result> runs = new TreeMap<>();
-        List<ClipFeatures> out = new ArrayList<>();
-        Sampling shared = targets.stream().map(Target::sampling).filter(s -> !s.any()).findFirst().orElse(Sampling.ANY);
+        List<ClipFeatures> clips = new ArrayList<>();
+        List<Map<Feature, double[]>> values = new ArrayList<>();
+        Sampling shared = targets.stream().filter(t -> t.replay() == null).map(Target::sampling).filter(s -> !s.any())
+                .findFirst().orElse(Sampling.ANY);
         for (Target t : targets) {
+            if (t.replay() != null) {
+                ReplayRun.Measured m = ReplayRun.replay(cfg, t.replay(), f -> { });
+                if (!m.recording().complete()) {
+                    throw m.recording().failure();
+                }
+                ClipFeatures cf = m.summary().features();
+                Map<Feature, double[]> v = new EnumMap<>(Feature.class);
+                if (cf != null) {
+                    v.putAll(Measures.of(Measures.Summary.of(cf)));
+                }
+                v.put(Feature.PATH, new double[] {m.path().meanAlignedL()});
+                clips.add(cf);
+                values.add(v);
+                continue;
+            }
             Sampling s = t.sampling().any() ? shared : t.sampling();
             double fps = Math.min(s.fps(), 1 / cfg.numerics().stepS());
             MeasuredRun.Result r = runs.computeIfAbsent(fps, f -> MeasuredRun.run(cfg,
@@ -128,9 +159,11 @@ public final class Evaluator {
             if (!r.complete()) {
                 throw r.recording().failure();
             }
-            out.add(features(r, s));
+            ClipFeatures cf = features(r, s);
+            clips.add(cf);
+            values.add(Measures.of(Measures.Summary.of(cf)));
         }
-        return out;
+        return new Measurement(clips, values);
     }
 
     /** Features of a run's measured frames, cut into the target's segmentation first if it is uniform. */

@@ -17,7 +17,12 @@ public enum Feature {
     /** Standard deviation over time of each joint's bend, rad. */
     BEND("bend", "bend_sd_rad", true),
     /** Standard deviation over time of each joint's angular velocity, rad/s. */
-    ANGULAR_VELOCITY("angvel", "angvel_sd_rad_per_s", true);
+    ANGULAR_VELOCITY("angvel", "angvel_sd_rad_per_s", true),
+    /**
+     * Mean distance of a replay's centroid path from the real one after the best rigid alignment,
+     * body lengths (a skeleton or WCON target with {@code --motion path}; docs/FIT.md).
+     */
+    PATH("path", "path_error_body_lengths", false);
 
     private final String shortName;
     private final String column;

@@ -23,6 +23,8 @@ import org.wormsim.report.HtmlReport;
 public final class FitReportData {
     private final Evaluator evaluator;
     private final FitRun.Result result;
+    private final Evaluator.Measurement paper;
+    private final Evaluator.Measurement fitted;
     private final List<ClipFeatures> paperClips;
     private final List<ClipFeatures> fittedClips;
     private final double paperObjective;
@@ -30,16 +32,12 @@ public final class FitReportData {
     private FitReportData(Evaluator evaluator, FitRun.Result result) {
         this.evaluator = evaluator;
         this.result = result;
-        this.paperClips = clipsOrNull(ModelConfigs.loader().load("paper", null, List.of()));
-        this.fittedClips = clipsOrNull(evaluator.space().config(result.best().point()));
-        List<Map<Feature, double[]>> pm = new ArrayList<>();
-        if (paperClips != null) {
-            for (ClipFeatures c : paperClips) {
-                pm.add(Measures.of(Measures.Summary.of(c)));
-            }
-        }
-        this.paperObjective = paperClips == null ? Objective.FAILED
-                : evaluator.objective().score(evaluator.targets(), pm).value();
+        this.paper = measuredOrNull(ModelConfigs.loader().load("paper", null, List.of()));
+        this.fitted = measuredOrNull(evaluator.space().config(result.best().point()));
+        this.paperClips = paper == null ? null : paper.clips();
+        this.fittedClips = fitted == null ? null : fitted.clips();
+        this.paperObjective = paper == null ? Objective.FAILED
+                : evaluator.objective().score(evaluator.targets(), paper.values()).value();
     }
 
     /** Measures the paper's model and the fitted model against every target. */
@@ -118,9 +116,9 @@ public final class FitReportData {
         }
     }
 
-    private List<ClipFeatures> clipsOrNull(WormConfig cfg) {
+    private Evaluator.Measurement measuredOrNull(WormConfig cfg) {
         try {
-            return evaluator.clipFeatures(cfg);
+            return evaluator.measurement(cfg);
         } catch (SimulationFailure e) {
             return null;
         }
@@ -158,7 +156,7 @@ public final class FitReportData {
                     continue;
                 }
                 out.add(new FitReport.Feature(t.name(), g.getKey().column(), g.getValue().values()[0],
-                        g.getValue().scales()[0], scalar(paperClips, i, g.getKey()), scalar(fittedClips, i, g.getKey())));
+                        g.getValue().scales()[0], values(paper, i, g.getKey())[0], values(fitted, i, g.getKey())[0]));
             }
         }
         return out;
@@ -179,21 +177,14 @@ public final class FitReportData {
                 }
                 String unit = g.getKey() == Feature.BEND ? "rad" : "rad/s";
                 out.add(new FitReport.Profile(t.name(), g.getKey() == Feature.BEND ? "sd of bend" : "sd of angular velocity",
-                        unit, posFrom.jointPositions(), g.getValue().values(), values(paperClips, i, g.getKey()),
-                        values(fittedClips, i, g.getKey())));
+                        unit, posFrom.jointPositions(), g.getValue().values(), values(paper, i, g.getKey()),
+                        values(fitted, i, g.getKey())));
             }
         }
         return out;
     }
 
-    private static double scalar(List<ClipFeatures> clips, int i, Feature f) {
-        return values(clips, i, f)[0];
-    }
-
-    private static double[] values(List<ClipFeatures> clips, int i, Feature f) {
-        if (clips == null) {
-            return new double[] {Double.NaN};
-        }
-        return Measures.of(Measures.Summary.of(clips.get(i))).get(f);
+    private static double[] values(Evaluator.Measurement m, int i, Feature f) {
+        return m == null ? new double[] {Double.NaN} : m.values().get(i).get(f);
     }
 }

@@ -16,9 +16,11 @@ import java.util.Map;
  * @param unusable the features it cannot offer, with the reason
  * @param sampling how to record the simulated worm for comparison with it
  * @param clip the target's own features when it is a clip (for reports), else null
+ * @param replay the postures and real path a {@code --motion path} target is replayed with, else null
  */
 public record Target(String name, String description, Map<Feature, Goal> goals, Map<Feature, String> unusable,
-        Sampling sampling, org.wormsim.features.ClipFeatures clip) {
+        Sampling sampling, org.wormsim.features.ClipFeatures clip,
+        org.wormsim.replay.ReplayInput replay) {
     public Target {
         EnumMap<Feature, Goal> g = new EnumMap<>(Feature.class);
         g.putAll(goals);

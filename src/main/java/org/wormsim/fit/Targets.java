@@ -18,6 +18,7 @@ import org.wormsim.features.MotionThresholds;
 import org.wormsim.io.ClipLoader;
 import org.wormsim.io.FeatureTables;
 import org.wormsim.io.SkeletonInputs;
+import org.wormsim.replay.ReplayInput;
 import org.wormsim.skeleton.LengthUnit;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
@@ -57,6 +58,8 @@ public final class Targets {
 
     /** Forward stretches shorter than this are not measured with {@code --motion forward}, s. */
     public static final double MIN_FORWARD_S = 3;
+    /** The scale of a path error, body lengths ({@link #path}). */
+    public static final double PATH_SCALE_L = 0.1;
 
     /**
      * A target as given on the command line.
@@ -65,9 +68,10 @@ public final class Targets {
      * @param fromFrame first frame index to use, or −1 for all
      * @param toFrame last frame index to use (inclusive), or −1 for all
      * @param forwardOnly measure only its forward stretches of at least {@value #MIN_FORWARD_S} s
+     * @param path score it by replaying its postures through the physics: the path error ({@link Feature#PATH})
      * @param ids the worm ids to take from a WCON target; empty for every worm
      */
-    public record Spec(Path file, int fromFrame, int toFrame, boolean forwardOnly, List<String> ids) {
+    public record Spec(Path file, int fromFrame, int toFrame, boolean forwardOnly, boolean path, List<String> ids) {
         public Spec {
             ids = List.copyOf(ids);
         }
@@ -78,16 +82,17 @@ public final class Targets {
         }
 
         /**
-         * As {@link #of(Path, String)}, with {@code motion} {@code forward} (or null / {@code all})
-         * and the worm ids to take from a WCON target.
+         * As {@link #of(Path, String)}, with {@code motion} {@code forward}, {@code path} (or null /
+         * {@code all}) and the worm ids to take from a WCON target.
          */
         public static Spec of(Path file, String frames, String motion, List<String> ids) {
-            if (motion != null && !motion.equals("all") && !motion.equals("forward")) {
-                throw new InputException("--motion " + motion + " (target " + file + "): expected all or forward");
+            if (motion != null && !List.of("all", "forward", "path").contains(motion)) {
+                throw new InputException("--motion " + motion + " (target " + file + "): expected all, forward or path");
             }
             boolean forward = "forward".equals(motion);
+            boolean path = "path".equals(motion);
             if (frames == null || frames.isBlank()) {
-                return new Spec(file, -1, -1, forward, ids);
+                return new Spec(file, -1, -1, forward, path, ids);
             }
             String[] p = frames.split(":");
             try {
@@ -96,7 +101,7 @@ public final class Targets {
                 if (p.length != 2 || a < 0 || b < a) {
                     throw new NumberFormatException();
                 }
-                return new Spec(file, a, b, forward, ids);
+                return new Spec(file, a, b, forward, path, ids);
             } catch (RuntimeException e) {
                 throw new InputException("--frames " + frames + " (target " + file + "): expected from:to, 0 <= from <= to");
             }
@@ -146,7 +151,7 @@ public final class Targets {
     }
 
     private static void rejectRange(Spec spec, String what) {
-        if (spec.ranged() || spec.forwardOnly()) {
+        if (spec.ranged() || spec.forwardOnly() || spec.path()) {
             throw new InputException(spec.file() + ": --frames and --motion apply to skeleton and WCON targets, not to "
                     + what);
         }
@@ -163,6 +168,9 @@ public final class Targets {
                     + " frames, " + ok + " with a skeleton)");
         }
         SkeletonSeries s = new SkeletonSeries(all.unit(), all.points(), all.fps(), all.segmentation(), all.provenance(), frames);
+        if (spec.path()) {
+            return path(spec, name, s, range, ok);
+        }
         ClipFeatures cf;
         if (spec.forwardOnly()) {
             FeatureExtractor.Stretches st = FeatureExtractor.forwardStretches(s, MotionThresholds.DEFAULT, MIN_FORWARD_S);
@@ -231,7 +239,7 @@ public final class Targets {
         double halfWaves = Math.max(1, 2 * f * duration);
         String[] columns = {null, null, "amplitude_pct", "forward_velocity_" + s.unit() + "_per_s"};
         for (Feature feat : Feature.values()) {
-            if (unusable.containsKey(feat)) {
+            if (unusable.containsKey(feat) || !m.containsKey(feat)) {
                 continue;
             }
             double[] v = m.get(feat);
@@ -271,7 +279,20 @@ public final class Targets {
         if (goals.isEmpty()) {
             throw new InputException(name + ": target offers no usable feature (" + unusable + ")");
         }
-        return new Target(name, desc, goals, unusable, sampling, clip);
+        return new Target(name, desc, goals, unusable, sampling, clip, null);
+    }
+
+    /**
+     * A target scored by replaying its postures ({@link Feature#PATH}): its goal is a path error of
+     * 0 on the scale {@value #PATH_SCALE_L} L.
+     */
+    private static Target path(Spec spec, String name, SkeletonSeries s, String range, long ok) {
+        ReplayInput in = ReplayInput.of(spec.file(), s, s.fps());
+        Map<Feature, Goal> goals = Map.of(Feature.PATH, Goal.scalar(0, PATH_SCALE_L,
+                "0.1 L, near ElegansBot's 0.12 L on S1: a model as good as it scores about 1"));
+        String desc = String.format(Locale.ROOT, "%s, %d with a skeleton, %d replayed (%d interpolated), %.4g frames/s,"
+                + " scored by its path alone", range, ok, in.angles().size(), in.interpolated(), s.fps());
+        return new Target(name, desc, goals, Map.of(), new Sampling(s.fps(), 0), null, in);
     }
 
     /** The per-frame series of a scalar feature of a clip. */
@@ -292,7 +313,7 @@ public final class Targets {
         while (it.hasNext()) {
             Map.Entry<String, JsonNode> e = it.next();
             Feature feat = Feature.named(e.getKey());
-            if (feat == null || feat.profile()) {
+            if (feat == null || feat.profile() || feat == Feature.PATH) {
                 throw new InputException(f + ": features." + e.getKey() + ": unknown feature (known: frequency_hz,"
                         + " wavelength_body_lengths, amplitude_pct, forward_speed_um_per_s)");
             }
@@ -306,7 +327,7 @@ public final class Targets {
         String name = root.path("name").asText(stem(f));
         String source = root.path("source").asText("");
         return new Target(name, "literature values" + (source.isEmpty() ? "" : " (" + source + ")"), goals, Map.of(),
-                Sampling.ANY, null);
+                Sampling.ANY, null, null);
     }
 
     private static String stem(Path f) {

@@ -38,6 +38,11 @@ public record ReplayInput(Path file, double fps, int firstFrame, List<double[]> 
         double[] head, double firstSegmentRad, int interpolated) {
     /** Most frames a replay may have. */
     public static final int MAX_FRAMES = 1_000_000;
+    /**
+     * Equal segments a centre line is cut into: 25, as the default body and ElegansBot's kymograms
+     * ({@link org.wormsim.control.BendTrack} resamples them onto any body).
+     */
+    public static final int SEGMENTS = 25;
 
     /** Whether the file gave positions (a real path to compare with). */
     public boolean hasPath() {
@@ -53,10 +58,9 @@ public record ReplayInput(Path file, double fps, int firstFrame, List<double[]> 
      * Reads {@code file}: a kymogram CSV by its header, else a skeleton file or WCON by its name.
      *
      * @param fps frames per second, or NaN to take the file's (a kymogram has none)
-     * @param segments equal segments a centre line is cut into
      * @throws InputException naming the file, frame or option when it cannot be replayed
      */
-    public static ReplayInput read(Path file, double fps, int segments) {
+    public static ReplayInput read(Path file, double fps) {
         if (!Double.isNaN(fps) && !(fps > 0 && fps <= 1e6)) {
             throw new InputException("--replay-fps: must be > 0 and <= 1e6 frames/s, got " + Bounds.show(fps));
         }
@@ -75,7 +79,16 @@ public record ReplayInput(Path file, double fps, int firstFrame, List<double[]> 
         if (s.centroidOnly()) {
             throw new InputException(file + ": holds centroids only; a replay needs centre lines");
         }
-        return checked(fromLines(file, s, Double.isNaN(fps) ? s.fps() : fps, segments));
+        return of(file, s, Double.isNaN(fps) ? s.fps() : fps);
+    }
+
+    /**
+     * The replay of the centre lines of {@code s}, read from {@code file}, at {@code fps}.
+     *
+     * @throws InputException naming the file or frame when it cannot be replayed
+     */
+    public static ReplayInput of(Path file, SkeletonSeries s, double fps) {
+        return checked(fromLines(file, s, fps, SEGMENTS));
     }
 
     private static ReplayInput checked(ReplayInput in) {

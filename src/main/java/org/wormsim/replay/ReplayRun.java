@@ -48,15 +48,7 @@ public final class ReplayRun {
     /** Replays {@code in} with {@code config} into {@code out} ({@code force}: replace an earlier run's folder). */
     public static Outcome run(WormConfig config, ReplayInput in, Path out, boolean force, boolean wconZip,
             ProgressListener progress) throws IOException {
-        double maxFps = 1.0 / config.numerics().stepS();
-        if (in.fps() > maxFps) {
-            throw new InputException(in.file() + ": " + in.fps() + " frames/s is more than one frame per physics step ("
-                    + maxFps + " frames/s); give a lower --replay-fps or a smaller numerics.stepMs");
-        }
-        double bodyUm = config.body().lengthUm();
-        BendTrack track = new BendTrack(in.angles(), in.fps(), config.body());
-        LyingPose start = in.head() == null ? new LyingPose(0, 0, Math.PI, track.frame(0))
-                : new LyingPose(in.head()[0] * bodyUm, in.head()[1] * bodyUm, in.firstSegmentRad(), track.frame(0));
+        checkFps(config, in);
         try (OutputFolder folder = OutputFolder.begin("--out", out, force, RunOutput.RUN)) {
             Map<String, Object> options = new LinkedHashMap<>();
             options.put("replay", in.file().toString());
@@ -65,27 +57,55 @@ public final class ReplayRun {
             options.put("replayFrames", in.angles().size());
             options.put("replayInterpolatedFrames", in.interpolated());
             options.put("engine", config.numerics().engine().name());
-            Recording rec;
-            try (Simulation sim = Simulation.replaying(Engines.create(config), track, start, config.numerics())) {
-                rec = new SkeletonRecorder(in.durationS(), in.fps()).run(sim, progress);
+            Measured m = replay(config, in, progress);
+            if (m.path() != null) {
+                options.put("pathErrorMeanBodyLengths", m.path().meanPlacedL());
+                options.put("pathErrorEndBodyLengths", m.path().endPlacedL());
+                options.put("pathErrorAlignedMeanBodyLengths", m.path().meanAlignedL());
+                options.put("pathErrorAlignedEndBodyLengths", m.path().endAlignedL());
+                writePath(folder.dir(), in, m.simPath(), m.path());
             }
-            RunSummary summary = RunSummary.of(config, rec, in.fps());
-            PathComparison path = null;
-            if (in.hasPath() && !rec.frames().isEmpty()) {
-                List<double[]> sim = new ArrayList<>();
-                for (SkeletonFrame f : rec.frames()) {
-                    Posture p = Posture.of(f.spine());
-                    sim.add(new double[] {p.cx() / bodyUm, p.cy() / bodyUm});
-                }
-                List<double[]> real = in.centroids().subList(0, sim.size());
-                path = PathComparison.of(real, sim, false);
-                options.put("pathErrorMeanBodyLengths", path.meanPlacedL());
-                options.put("pathErrorEndBodyLengths", path.endPlacedL());
-                writePath(folder.dir(), in, real, sim, path);
-            }
-            RunOutput.in(folder.dir()).write(config, options, rec, in.fps(), summary, wconZip);
+            RunOutput.in(folder.dir()).write(config, options, m.recording(), in.fps(), m.summary(), wconZip);
             folder.commit();
-            return new Outcome(rec, summary, path, text(in, summary, path, out));
+            return new Outcome(m.recording(), m.summary(), m.path(), text(in, m.summary(), m.path(), out));
+        }
+    }
+
+    /**
+     * A replay's run and measurements, in memory.
+     *
+     * @param simPath the simulated centroid per recorded frame, body lengths
+     * @param path the comparison with the real path (null when the file has none or nothing was recorded)
+     */
+    public record Measured(Recording recording, RunSummary summary, List<double[]> simPath, PathComparison path) {
+    }
+
+    /** Replays {@code in} with {@code config} without writing anything (what a fit's path target evaluates). */
+    public static Measured replay(WormConfig config, ReplayInput in, ProgressListener progress) {
+        checkFps(config, in);
+        double bodyUm = config.body().lengthUm();
+        BendTrack track = new BendTrack(in.angles(), in.fps(), config.body());
+        LyingPose start = in.head() == null ? new LyingPose(0, 0, Math.PI, track.frame(0))
+                : new LyingPose(in.head()[0] * bodyUm, in.head()[1] * bodyUm, in.firstSegmentRad(), track.frame(0));
+        Recording rec;
+        try (Simulation sim = Simulation.replaying(Engines.create(config), track, start, config.numerics())) {
+            rec = new SkeletonRecorder(in.durationS(), in.fps()).run(sim, progress);
+        }
+        List<double[]> sim = new ArrayList<>();
+        for (SkeletonFrame f : rec.frames()) {
+            Posture p = Posture.of(f.spine());
+            sim.add(new double[] {p.cx() / bodyUm, p.cy() / bodyUm});
+        }
+        PathComparison path = in.hasPath() && !sim.isEmpty()
+                ? PathComparison.of(in.centroids().subList(0, sim.size()), sim, false) : null;
+        return new Measured(rec, RunSummary.of(config, rec, in.fps()), sim, path);
+    }
+
+    private static void checkFps(WormConfig config, ReplayInput in) {
+        double maxFps = 1.0 / config.numerics().stepS();
+        if (in.fps() > maxFps) {
+            throw new InputException(in.file() + ": " + in.fps() + " frames/s is more than one frame per physics step ("
+                    + maxFps + " frames/s); give a lower --replay-fps or a smaller numerics.stepMs");
         }
     }
 
@@ -101,8 +121,8 @@ public final class ReplayRun {
         return b.toString();
     }
 
-    private static void writePath(Path dir, ReplayInput in, List<double[]> real, List<double[]> sim, PathComparison c)
-            throws IOException {
+    private static void writePath(Path dir, ReplayInput in, List<double[]> sim, PathComparison c) throws IOException {
+        List<double[]> real = in.centroids().subList(0, sim.size());
         AtomicFile.write(dir.resolve(PATH_CSV), o -> {
             PrintWriter p = new PrintWriter(new java.io.OutputStreamWriter(o, java.nio.charset.StandardCharsets.UTF_8));
             p.println("frame,t_s,real_x_L,real_y_L,sim_x_L,sim_y_L,error_L");
