@@ -14,7 +14,10 @@ import org.wormsim.model.MuscleActivations;
  * a_k &lt; 0 (cross-inhibition). An optional phase offset φ₀ makes the head take
  * sin(2πn/λ + φ₀), so seeded runs start the gait at different phases. With {@code cpg.direction}
  * backward, or after each time in {@code cpg.reversals}, the wave runs the other way: the tail
- * joint takes the oscillator's value and the pattern shifts toward the head.
+ * joint takes the oscillator's value and the pattern shifts toward the head. At each time in
+ * {@code cpg.omegaTurns} a turn starts ({@link org.wormsim.model.Turn}): the wave runs forward and,
+ * over the turn, every joint's weighted drive is blended toward full drive of the turn's side before
+ * it reaches the muscles, bending the whole body into a C (the register itself runs on).
  */
 public final class CpgController implements Controller {
     private final Cpg cpg;
@@ -43,7 +46,7 @@ public final class CpgController implements Controller {
         while (ticks < due) {
             tick();
         }
-        return activations();
+        return activations(cpg.turnAt(timeS));
     }
 
     /**
@@ -75,14 +78,20 @@ public final class CpgController implements Controller {
         return ticks;
     }
 
-    private MuscleActivations activations() {
+    /**
+     * Motor activations from the register: each joint's signed drive w_k·a_k, blended by the turn's
+     * e ({@code turn}) toward full drive of the turn's side, (1 − e) w_k a_k + e σ, goes to the
+     * ventral cells when positive and to the dorsal ones when negative.
+     */
+    private MuscleActivations activations(double turn) {
         Muscle[] rows = Muscle.values();
         double[] a = new double[interneurons.length * rows.length];
+        int side = cpg.turn().side().sign();
         for (int k = 0; k < interneurons.length; k++) {
-            double ak = interneurons[k];
-            double motor = Math.abs(ak) * cpg.weight(k);
+            double drive = (1 - turn) * interneurons[k] * cpg.weight(k) + turn * side;
+            double motor = Math.abs(drive);
             for (Muscle m : rows) {
-                boolean on = ak > 0 ? m.ventral() : ak < 0 && !m.ventral();
+                boolean on = drive > 0 ? m.ventral() : drive < 0 && !m.ventral();
                 a[k * rows.length + m.ordinal()] = on ? motor : 0;
             }
         }

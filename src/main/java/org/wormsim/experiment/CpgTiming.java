@@ -38,7 +38,8 @@ final class CpgTiming implements Experiment {
                 s.put("wavelength_joints", lambda);
                 s.put("interval_ms", dt);
                 s.put("clock_frequency_hz", 1000 / (lambda * dt));
-                Cpg cpg = new Cpg(lambda, dt, base.cpg().weights(), base.cpg().direction(), base.cpg().reversals());
+                Cpg cpg = new Cpg(lambda, dt, base.cpg().weights(), base.cpg().direction(), base.cpg().reversals(),
+                        base.cpg().omegaTurns(), base.cpg().turn());
                 v.add(new Variant("λ " + (int) lambda + ", Δt " + (int) dt + " ms", s,
                         base.withCpg(cpg)));
             }

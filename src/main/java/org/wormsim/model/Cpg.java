@@ -14,9 +14,13 @@ import org.wormsim.base.ConfigException;
  * @param direction which way the wave travels at the start: {@code FORWARD} (head → tail, the
  *     paper's) or {@code BACKWARD} (tail → head)
  * @param reversals times at which the direction flips, s, increasing, each in (0, 86400] (empty: none)
+ * @param omegaTurns times at which an omega turn of the shape {@code turn} starts, s, increasing,
+ *     each in (0, 86400] and after the previous turn has ended (empty: none); a turn starts a
+ *     forward wave, ending a reversal as real worms' omega turns do (docs/MODEL.md §4)
+ * @param turn the shape of those turns
  */
 public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weights, Direction direction,
-        List<Double> reversals) {
+        List<Double> reversals, List<Double> omegaTurns, Turn turn) {
     /** Latest reversal time, s: the longest run simulate accepts. */
     public static final double MAX_REVERSAL_S = 86_400;
 
@@ -29,23 +33,35 @@ public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weigh
             Check.range("weights[" + i + "]", weights.get(i), 0, 1, "a weight scales the CPG's drive of its joint");
         }
         Check.present("direction", direction);
-        reversals = Check.present("reversals", reversals);
-        for (int i = 0; i < reversals.size(); i++) {
-            double r = Check.range("reversals[" + i + "]", reversals.get(i), 0, MAX_REVERSAL_S,
-                    "a time within the longest run, one day");
-            if (r == 0) {
-                throw new ConfigException("reversals[" + i + "]", "must be > 0 (the run starts in its direction), got 0");
-            }
-            if (i > 0 && !(reversals.get(i) > reversals.get(i - 1))) {
-                throw new ConfigException("reversals[" + i + "]", "must be later than reversals[" + (i - 1) + "] ("
-                        + reversals.get(i - 1) + " s), got " + reversals.get(i));
-            }
-        }
+        reversals = times("reversals", reversals, 0);
+        Check.present("turn", turn);
+        omegaTurns = times("omegaTurns", omegaTurns, turn.durationS());
     }
 
-    /** The paper's forward CPG without reversals. */
+    /** Checks a schedule: each time in (0, {@link #MAX_REVERSAL_S}], at least {@code apartS} after the one before. */
+    private static List<Double> times(String field, List<Double> times, double apartS) {
+        times = Check.present(field, times);
+        for (int i = 0; i < times.size(); i++) {
+            double r = Check.range(field + "[" + i + "]", times.get(i), 0, MAX_REVERSAL_S,
+                    "a time within the longest run, one day");
+            if (r == 0) {
+                throw new ConfigException(field + "[" + i + "]", "must be > 0 (the run starts in its direction), got 0");
+            }
+            if (i > 0 && !(times.get(i) > times.get(i - 1) + apartS)) {
+                throw new ConfigException(field + "[" + i + "]", "must be later than " + field + "[" + (i - 1) + "] ("
+                        + times.get(i - 1) + " s)" + (apartS > 0 ? " plus turn.durationS (" + apartS + " s)" : "")
+                        + ", got " + times.get(i));
+            }
+        }
+        return times;
+    }
+
+    /** The shape of a turn when none is configured: full ventral drive at its peak, 4 s long (docs/MODEL.md §4). */
+    public static final Turn DEFAULT_TURN = new Turn(1, BodySide.VENTRAL, 4);
+
+    /** The paper's forward CPG without reversals or turns. */
     public Cpg(double wavelengthJoints, double intervalMs, List<Double> weights) {
-        this(wavelengthJoints, intervalMs, weights, Direction.FORWARD, List.of());
+        this(wavelengthJoints, intervalMs, weights, Direction.FORWARD, List.of(), List.of(), DEFAULT_TURN);
     }
 
     /** Period of the wave λ·Δt, seconds. */
@@ -57,19 +73,42 @@ public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weigh
         return weights.get(joint);
     }
 
-    /** The direction in force at time {@code timeS}: the start direction flipped once per reversal up to then. */
+    /**
+     * The direction in force at time {@code timeS}: the start direction, flipped at each reversal
+     * and set forward at each turn's start, up to then.
+     */
     public Direction directionAt(double timeS) {
         Direction d = direction;
-        for (double r : reversals) {
-            if (r <= timeS) {
+        int r = 0;
+        int t = 0;
+        while (true) {
+            double nextR = r < reversals.size() ? reversals.get(r) : Double.POSITIVE_INFINITY;
+            double nextT = t < omegaTurns.size() ? omegaTurns.get(t) : Double.POSITIVE_INFINITY;
+            if (Math.min(nextR, nextT) > timeS) {
+                return d;
+            }
+            if (nextT <= nextR) {
+                d = Direction.FORWARD;
+                t++;
+            } else {
                 d = d.flipped();
+                r++;
             }
         }
-        return d;
+    }
+
+    /** The turn envelope e at {@code timeS} ({@link Turn#envelope}), 0 outside every turn. */
+    public double turnAt(double timeS) {
+        for (double start : omegaTurns) {
+            if (start <= timeS && timeS <= start + turn.durationS()) {
+                return turn.envelope(timeS - start);
+            }
+        }
+        return 0;
     }
 
     /** The same CPG with other weights. */
     public Cpg withWeights(List<Double> w) {
-        return new Cpg(wavelengthJoints, intervalMs, w, direction, reversals);
+        return new Cpg(wavelengthJoints, intervalMs, w, direction, reversals, omegaTurns, turn);
     }
 }

@@ -58,6 +58,8 @@ class S1ReplayTest {
         double isotropic = replay("isotropic", "--set", "environment.film.axialDragNsPerM2=0.22")
                 .path("pathErrorAlignedMeanBodyLengths").asDouble();
         assertTrue(agar < 0.5 * isotropic, "default agar " + agar + " L, isotropic drag " + isotropic + " L");
+        replay("paper-friction", "--preset", "paper");
+        replay("n2-agar-friction", "--preset", "n2-agar");
     }
 
     @Test

@@ -65,7 +65,7 @@ class ModelRangesTest {
     void everyDocumentedBoundIsAcceptedAndAValueJustOutsideItRefusedWithTheRange() throws Exception {
         int probed = 0;
         for (Row r : table()) {
-            if (r.key().equals("body.segments") || r.key().startsWith("cpg.reversals")) {
+            if (r.key().equals("body.segments") || r.key().startsWith("cpg.reversals") || r.key().startsWith("cpg.omegaTurns")) {
                 continue;
             }
             Double lo = number(r.lo());

@@ -1,0 +1,73 @@
+package org.wormsim.control;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.wormsim.base.ConfigException;
+import org.wormsim.io.ModelConfigs;
+import org.wormsim.model.BodySide;
+import org.wormsim.model.Cpg;
+import org.wormsim.model.Direction;
+import org.wormsim.model.Muscle;
+import org.wormsim.model.MuscleActivations;
+import org.wormsim.model.Turn;
+
+/** The CPG's own turns ({@code cpg.omegaTurns}, {@link Turn}): what they drive and what they leave alone. */
+class CpgTurnTest {
+    private final Cpg base = ModelConfigs.defaults().cpg();
+
+    private Cpg withTurns(Direction start, List<Double> reversals, List<Double> turns, Turn turn) {
+        return new Cpg(base.wavelengthJoints(), base.intervalMs(), base.weights(), start, reversals, turns, turn);
+    }
+
+    @Test
+    void atItsPeakATurnDrivesEveryJointFullyToItsSideAndOutsideItChangesNothing() {
+        Turn turn = new Turn(1, BodySide.VENTRAL, 4);
+        CpgController plain = new CpgController(withTurns(Direction.FORWARD, List.of(), List.of(), turn));
+        CpgController turning = new CpgController(withTurns(Direction.FORWARD, List.of(), List.of(5.0), turn));
+        for (double t = 0; t <= 12; t += 0.05) {
+            MuscleActivations a = plain.update(t, null);
+            MuscleActivations b = turning.update(t, null);
+            if (t < 5 || t > 9) {
+                assertEquals(a, b, "outside the turn, t = " + t);
+            }
+            if (Math.abs(t - 7) < 1e-9) {
+                for (int k = 0; k < 24; k++) {
+                    assertEquals(1, b.get(k, Muscle.MVL), 1e-12, "joint " + (k + 1));
+                    assertEquals(1, b.get(k, Muscle.MVR), 1e-12, "joint " + (k + 1));
+                    assertEquals(0, b.get(k, Muscle.MDL), 0, "joint " + (k + 1));
+                }
+            }
+        }
+    }
+
+    @Test
+    void aDorsalTurnDrivesTheDorsalCells() {
+        CpgController c = new CpgController(withTurns(Direction.FORWARD, List.of(), List.of(2.0),
+                new Turn(1, BodySide.DORSAL, 2)));
+        MuscleActivations a = c.update(3, null);
+        assertEquals(1, a.get(10, Muscle.MDR), 1e-12);
+        assertEquals(0, a.get(10, Muscle.MVR), 0);
+    }
+
+    @Test
+    void aTurnEndsAReversalAndAfterItTheWaveRunsForward() {
+        Cpg c = withTurns(Direction.FORWARD, List.of(2.0), List.of(5.0), Cpg.DEFAULT_TURN);
+        assertEquals(Direction.BACKWARD, c.directionAt(4.9));
+        assertEquals(Direction.FORWARD, c.directionAt(5.0));
+        assertEquals(Direction.FORWARD, c.directionAt(30));
+        Cpg later = withTurns(Direction.FORWARD, List.of(2.0, 12.0), List.of(5.0), Cpg.DEFAULT_TURN);
+        assertEquals(Direction.BACKWARD, later.directionAt(12.5), "a reversal after the turn flips again");
+    }
+
+    @Test
+    void aTurnThatStartsBeforeTheLastOneEndsIsRefused() {
+        ConfigException e = assertThrows(ConfigException.class, () -> ModelConfigs.loader().load(null, null,
+                List.of("cpg.omegaTurns=[10, 12]", "cpg.turn.durationS=4")));
+        assertEquals("cpg.omegaTurns[1]", e.field());
+        assertTrue(e.getMessage().contains("turn.durationS"), e.getMessage());
+    }
+}
