@@ -18,6 +18,7 @@ import org.wormsim.base.OutputLock;
 import org.wormsim.base.Version;
 import org.wormsim.batch.BatchItem;
 import org.wormsim.io.CentreLineFile;
+import org.wormsim.io.StageLog;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.FrameStatus;
@@ -139,7 +140,10 @@ public final class ClipAnalysis {
             progress.start(out.name(), expected);
             boolean[] sizesDiffer = {false};
             List<CentreLineFrame> frames;
-            StageTracking stage = new StageTracking(config.stage());
+            Path logFile = out.stageLog();
+            StageLog log = java.nio.file.Files.isRegularFile(logFile)
+                    ? StageLog.read(logFile, in.hasPixelSize() ? in.umPerPx() : Double.NaN) : null;
+            StageTracking stage = new StageTracking(config.stage(), log);
             String[] coilNote = {""};
             try (OverlayWriter ow = overlay ? new OverlayWriter(out.overlayPath(), out.imageFolder(), fps, src.roi()) : null) {
                 frames = FramePipeline.run(src, analyzer, stage, (f, a, line) -> {

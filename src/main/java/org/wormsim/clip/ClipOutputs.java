@@ -18,6 +18,7 @@ import org.wormsim.base.IoProblem;
 import org.wormsim.base.OutputLock;
 import org.wormsim.base.Version;
 import org.wormsim.io.CentreLineFile;
+import org.wormsim.io.StageLog;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.LengthUnit;
@@ -114,10 +115,21 @@ record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip) {
     /**
      * The input's content in a few words, as recorded under {@value #INPUT_CONTENT}: a file's size and
      * SHA-256; for an image folder, its file count and the SHA-256 of its files' names, sizes and
-     * SHA-256s in name order.
+     * SHA-256s in name order; then, when the clip has a stage log beside it, the log's size and SHA-256.
      */
     String inputContent() throws IOException {
         IoProblem.requireFileOrFolder(input);
+        Path log = stageLog();
+        String withLog = Files.isRegularFile(log) ? "; stage log " + Files.size(log) + " bytes, sha256 " + sha256(log) : "";
+        return clipContent() + withLog;
+    }
+
+    /** Where this clip's stage log would be: {@code NAME.stage.csv} beside it ({@link StageLog}). */
+    Path stageLog() {
+        return input.toAbsolutePath().normalize().resolveSibling(name() + StageLog.SUFFIX);
+    }
+
+    private String clipContent() throws IOException {
         if (!Files.isDirectory(input)) {
             return Files.size(input) + " bytes, sha256 " + sha256(input);
         }

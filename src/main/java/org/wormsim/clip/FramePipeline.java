@@ -91,7 +91,7 @@ public final class FramePipeline {
                 } else {
                     FrameAnalysis a = analyzer.analyze(item.prepared());
                     double[] w = a.ok() ? a.endWidthsPx() : new double[] {Double.NaN, Double.NaN};
-                    double[] at = stage == null ? null : stage.next(f.timeS(), f.image(), a.maskBox());
+                    double[] at = stage == null ? null : stage.next(f.index(), f.timeS(), f.image(), a.maskBox());
                     at = at == null ? new double[] {Double.NaN, Double.NaN} : at;
                     coils.accept(new CoilResolution.Frame(f, a, new CentreLineFrame(f.index(), f.timeS(), a.status(),
                             a.pathPx()).withStage(at[0], at[1]).withEndWidths(w[0], w[1])));

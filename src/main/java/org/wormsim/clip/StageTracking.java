@@ -6,6 +6,7 @@ import org.wormsim.analyzer.StageMode;
 import org.wormsim.analyzer.StageMotion;
 import org.wormsim.base.Box;
 import org.wormsim.base.GrayImage;
+import org.wormsim.io.StageLog;
 
 /**
  * The plate position of each decoded frame under {@code analyze --stage-motion off|on|auto}
@@ -16,7 +17,9 @@ import org.wormsim.base.GrayImage;
  * background's net displacement over them was at least {@code autoMinPx} and at least half its path
  * (a tracking camera or a moving plate moves the background one way; shifts of a background with
  * no texture, e.g. masked to black, are noise that wanders to and fro); otherwise, and when the
- * images differ in size, the clip gets no stage positions. Use one instance per clip, in frame order.
+ * images differ in size, the clip gets no stage positions. A clip with a stage log ({@link StageLog},
+ * found beside it) takes its positions from the log instead, relative to the first decoded frame's,
+ * unless the mode is off. Use one instance per clip, in frame order.
  */
 final class StageTracking {
     private final AnalyzerConfig.Stage settings;
@@ -33,21 +36,32 @@ final class StageTracking {
     private int unreliable;
     /** Null while undecided (auto, probing); then whether positions are measured. */
     private Boolean measured;
+    private final StageLog log;
+    private double[] logOrigin;
 
-    StageTracking(AnalyzerConfig.Stage settings) {
+    /** @param log the clip's stage log, or null to measure the stage's motion from the images */
+    StageTracking(AnalyzerConfig.Stage settings, StageLog log) {
         this.settings = settings;
         this.motion = new StageMotion(settings.marginPx());
-        this.measured = switch (settings.mode()) {
+        this.log = settings.mode() == StageMode.OFF ? null : log;
+        this.measured = this.log != null ? Boolean.TRUE : switch (settings.mode()) {
             case ON -> Boolean.TRUE;
             case OFF -> Boolean.FALSE;
             case AUTO -> null;
         };
     }
 
-    /** The plate position {x, y} of the next decoded frame, or null when not measured (any more). */
-    double[] next(double timeS, GrayImage image, Box wormBox) {
+    /** The plate position {x, y} of the next decoded frame, number {@code frame}, or null when not measured (any more). */
+    double[] next(int frame, double timeS, GrayImage image, Box wormBox) {
         if (Boolean.FALSE.equals(measured)) {
             return null;
+        }
+        if (log != null) {
+            double[] p = log.at(frame, timeS);
+            if (logOrigin == null) {
+                logOrigin = p;
+            }
+            return new double[] {p[0] - logOrigin[0], p[1] - logOrigin[1]};
         }
         if (Double.isNaN(t0)) {
             t0 = timeS;
@@ -101,6 +115,10 @@ final class StageTracking {
     String note() {
         if (settings.mode() == StageMode.OFF) {
             return "";
+        }
+        if (log != null) {
+            return "stage positions from the stage log " + log.file() + " (" + log.rows() + " rows by "
+                    + (log.byFrame() ? "frame" : "time") + ")";
         }
         String how = settings.mode() == StageMode.ON ? "on" : !refused.isEmpty() ? "auto: " + refused
                 : String.format(Locale.ROOT, "auto: over the first %d frames the background moved %.1f px net, %.1f px"

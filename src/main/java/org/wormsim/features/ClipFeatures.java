@@ -26,10 +26,12 @@ public final class ClipFeatures {
     private final List<Motion> motion;
     private final List<MotionEvent> events;
     private final Map<String, String> notComputable;
+    private final MotionSource motionSource;
 
     ClipFeatures(LengthUnit unit, int joints, List<FrameFeatures> frames, BodyWave.Result wave, double distance,
             double netDisplacement, double duration, double[] jointPositions, Motion[] motion, List<MotionEvent> events,
-            Map<String, String> notComputable) {
+            Map<String, String> notComputable, MotionSource motionSource) {
+        this.motionSource = motionSource;
         this.jointPositions = jointPositions.clone();
         this.motion = List.of(motion);
         this.events = List.copyOf(events);
@@ -62,7 +64,12 @@ public final class ClipFeatures {
      */
     ClipFeatures withWave(BodyWave.Result w, double durationS) {
         return new ClipFeatures(unit, joints, frames, w, distance, netDisplacement, durationS, jointPositions,
-                motion.toArray(Motion[]::new), events, notComputable);
+                motion.toArray(Motion[]::new), events, notComputable, motionSource);
+    }
+
+    /** What the motion states were read from. */
+    public MotionSource motionSource() {
+        return motionSource;
     }
 
     public LengthUnit unit() {

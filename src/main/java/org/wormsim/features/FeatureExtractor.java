@@ -174,11 +174,20 @@ public final class FeatureExtractor {
             uy[i] = post[i] == null ? Double.NaN : post[i].uy();
             len[i] = centroid ? centroidLength : post[i] == null ? Double.NaN : post[i].length();
         }
+        boolean camera = "image".equals(s.provenance().get("frame_of_reference"));
         MotionStates.Result states = MotionStates.classify(index, t, status, cx, cy, ux, uy, len, endToEnd, bendByJoint,
-                angVel, BodyWave.selectJoints(jointPos), motion);
+                angVel, BodyWave.selectJoints(jointPos), motion, camera);
+        Map<String, String> missing = centroid ? centroidNotComputable(s.unit()) : Map.of();
+        if (states.source() == MotionSource.BODY_WAVE) {
+            out = out.stream().map(FrameFeatures::withoutVelocity).toList();
+            missing = new LinkedHashMap<>(missing);
+            for (String k : List.of("forward_velocity_" + s.unit().token() + "_per_s", "speed_" + s.unit().token() + "_per_s",
+                    "distance_travelled_" + s.unit().token(), "net_displacement_" + s.unit().token())) {
+                missing.put(k, "the camera follows the worm (motion from the body wave): its travel is unknown");
+            }
+        }
         return new ClipFeatures(s.unit(), joints, out, wave, pathLength(cx, cy), netDisplacement(t, cx, cy),
-                duration(t, cx), jointPos, states.states(), states.events(),
-                centroid ? centroidNotComputable(s.unit()) : Map.of());
+                duration(t, cx), jointPos, states.states(), states.events(), missing, states.source());
     }
 
     /**

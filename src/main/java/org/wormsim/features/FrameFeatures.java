@@ -45,6 +45,12 @@ public record FrameFeatures(int index, double timeS, FrameStatus status, double 
         return angularVelocity.clone();
     }
 
+    /** This frame with its velocities unknown (NaN): a centroid the camera follows says nothing of them. */
+    public FrameFeatures withoutVelocity() {
+        return new FrameFeatures(index, timeS, status, length, cx, cy, Double.NaN, Double.NaN, Double.NaN, Double.NaN,
+                amplitudePercent, bendRad, angularVelocity);
+    }
+
     /** Bend at joint {@code j}, 1-based. */
     public double bend(int j) {
         return bendRad[j - 1];

@@ -27,11 +27,23 @@ import org.wormsim.skeleton.FrameStatus;
  * are joined; those shorter than {@code minEventS}, and forward or backward ones covering less than
  * {@code minDistanceBodyLengths}, become unknown. Turns are kept frame for frame.</li>
  * </ol>
+ * A clip in the camera's frame whose centroid does not follow its travelling wave ({@link #pinned}:
+ * the camera follows the worm, and no stage motion or stage log gave the plate's frame) has its
+ * states read from the wave instead ({@link MotionSource#BODY_WAVE}): forward or backward by the
+ * wave's direction (score beyond ±{@code waveAgreement}), paused only where the wave does not travel
+ * and the mid-body joints turn slower than {@value #STILL_RAD_PER_S} rad/s on average, the speed
+ * and the distance criterion unknown. A travelling wave is so never paused.
  * Pure computation over arrays; written by hand (no library implements these definitions).
  */
 final class MotionStates {
-    /** Per-frame states, the events, and the per-frame velocity (body lengths/s) and wave score. */
-    record Result(Motion[] states, List<MotionEvent> events, double[] velocity, double[] waveScore) {
+    /** Mean |angular velocity| of the mid-body joints below which a body whose wave does not travel is still, rad/s. */
+    static final double STILL_RAD_PER_S = 0.1;
+
+    /**
+     * Per-frame states, the events, what they were read from, and the per-frame velocity (body
+     * lengths/s; NaN throughout when read from the body wave) and wave score.
+     */
+    record Result(Motion[] states, List<MotionEvent> events, MotionSource source, double[] velocity, double[] waveScore) {
     }
 
     private MotionStates() {
@@ -44,17 +56,20 @@ final class MotionStates {
      */
     static Result classify(int[] index, double[] t, FrameStatus[] status, double[] cx, double[] cy, double[] ux,
             double[] uy, double[] length, double[] endToEnd, double[][] bendByJoint, double[][] angVel, int[] mid,
-            MotionThresholds th) {
+            MotionThresholds th, boolean cameraFrame) {
         int n = t.length;
         double len = median(length);
         double[] v = velocity(t, cx, cy, ux, uy, len, th.velocityWindowS());
         double[] wave = waveScore(t, bendByJoint, angVel, mid, th.waveWindowS());
+        MotionSource source = cameraFrame && pinned(status, v, wave, th) ? MotionSource.BODY_WAVE : MotionSource.CENTROID;
         Motion[] s = new Motion[n];
         for (int i = 0; i < n; i++) {
             boolean folded = status[i] == FrameStatus.LOOP || status[i] == FrameStatus.TOO_SHORT
                     || status[i] == FrameStatus.COILED || status[i] == FrameStatus.UNRESOLVED;
             if (folded || status[i].hasLine() && endToEnd[i] < th.turnEndToEnd()) {
                 s[i] = Motion.TURN;
+            } else if (source == MotionSource.BODY_WAVE) {
+                s[i] = fromWave(status[i], wave[i], stillness(angVel, mid, i), th);
             } else if (!status[i].hasLine() || !Double.isFinite(v[i])) {
                 s[i] = Motion.UNKNOWN;
             } else if (Math.abs(v[i]) <= th.pauseBodyLengthsPerS()) {
@@ -70,9 +85,60 @@ final class MotionStates {
             }
         }
         double frame = frameInterval(t);
+        if (source == MotionSource.BODY_WAVE) {
+            Arrays.fill(v, Double.NaN);
+        }
         bridge(s, t, th.maxGapS());
-        prune(s, t, v, frame, th);
-        return new Result(s, events(s, index, t, frame), v, wave);
+        prune(s, t, v, frame, th, source);
+        return new Result(s, events(s, index, t, frame), source, v, wave);
+    }
+
+    /**
+     * Whether the centroid fails to follow the wave: of the frames with a line whose wave runs
+     * clearly one way (|score| &gt; {@code waveAgreement}), fewer than half move at crawling speed
+     * (at least {@code moveBodyLengthsPerS}) the way the wave drives them. On the agar a travelling
+     * wave carries the body along it (head → tail forward), so a centroid that does not follow is
+     * one the camera follows.
+     */
+    private static boolean pinned(FrameStatus[] status, double[] v, double[] wave, MotionThresholds th) {
+        int travelling = 0;
+        int following = 0;
+        for (int i = 0; i < v.length; i++) {
+            if (status[i].hasLine() && Math.abs(wave[i]) > th.waveAgreement()) {
+                travelling++;
+                if (Math.signum(wave[i]) * v[i] >= th.moveBodyLengthsPerS()) {
+                    following++;
+                }
+            }
+        }
+        return travelling >= 2 && 2 * following < travelling;
+    }
+
+    /** A frame's state from its wave alone: forward or backward by the wave's direction, paused when the body is still. */
+    private static Motion fromWave(FrameStatus status, double wave, double stillness, MotionThresholds th) {
+        if (!status.hasLine()) {
+            return Motion.UNKNOWN;
+        }
+        if (wave > th.waveAgreement()) {
+            return Motion.FORWARD;
+        }
+        if (wave < -th.waveAgreement()) {
+            return Motion.BACKWARD;
+        }
+        return stillness < STILL_RAD_PER_S ? Motion.PAUSED : Motion.UNKNOWN;
+    }
+
+    /** Mean |angular velocity| of the mid-body joints at frame {@code i}, rad/s (NaN when none is finite). */
+    private static double stillness(double[][] angVel, int[] mid, int i) {
+        double sum = 0;
+        int count = 0;
+        for (int j : mid) {
+            if (Double.isFinite(angVel[j][i])) {
+                sum += Math.abs(angVel[j][i]);
+                count++;
+            }
+        }
+        return count == 0 ? Double.NaN : sum / count;
     }
 
     /** Joins runs of a moving or paused state interrupted for at most {@code maxGap} s, not by a turn. */
@@ -99,8 +165,11 @@ final class MotionStates {
         }
     }
 
-    /** Too short or too little travelled moving and paused runs become unknown. */
-    private static void prune(Motion[] s, double[] t, double[] v, double frame, MotionThresholds th) {
+    /**
+     * Too short moving and paused runs become unknown, and moving ones that travelled too little when
+     * the travel is known (not from the body wave).
+     */
+    private static void prune(Motion[] s, double[] t, double[] v, double frame, MotionThresholds th, MotionSource source) {
         int n = s.length;
         int i = 0;
         while (i < n) {
@@ -117,7 +186,7 @@ final class MotionStates {
                         distance += v[k] * (k < end ? t[k + 1] - t[k] : frame);
                     }
                 }
-                boolean moving = m != Motion.PAUSED;
+                boolean moving = m != Motion.PAUSED && source == MotionSource.CENTROID;
                 if (duration < th.minEventS() - 1e-9 || moving && Math.abs(distance) < th.minDistanceBodyLengths()) {
                     Arrays.fill(s, i, end + 1, Motion.UNKNOWN);
                 }

@@ -84,8 +84,21 @@ public final class TurnEvents {
         return detect(s, TurnThresholds.DEFAULT);
     }
 
+    /**
+     * The turn events of {@code s} at the defaults; with {@code travelKnown} false (a camera that
+     * follows the worm, {@link MotionSource#BODY_WAVE}) their reorientation is NaN, the centroid's
+     * displacement saying nothing of the heading of travel.
+     */
+    public static List<TurnEvent> detect(SkeletonSeries s, boolean travelKnown) {
+        return detect(s, TurnThresholds.DEFAULT, travelKnown);
+    }
+
     /** The turn events of {@code s} judged by {@code th}, in time order. */
     public static List<TurnEvent> detect(SkeletonSeries s, TurnThresholds th) {
+        return detect(s, th, true);
+    }
+
+    private static List<TurnEvent> detect(SkeletonSeries s, TurnThresholds th, boolean travelKnown) {
         if (s.centroidOnly() || s.points() < 3) {
             return List.of();
         }
@@ -104,8 +117,8 @@ public final class TurnEvents {
             if (f.hasLine()) {
                 Posture p = Posture.of(f.spine());
                 length[i] = p.length();
-                cx[i] = p.cx();
-                cy[i] = p.cy();
+                cx[i] = travelKnown ? p.cx() : Double.NaN;
+                cy[i] = travelKnown ? p.cy() : Double.NaN;
             }
         }
         double len = median(length);

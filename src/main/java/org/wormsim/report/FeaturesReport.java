@@ -19,6 +19,7 @@ import org.wormsim.base.Version;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.features.Measurement;
+import org.wormsim.features.MotionSource;
 import org.wormsim.features.TurnEvent;
 import org.wormsim.features.TurnEvents;
 import org.wormsim.features.TurnKind;
@@ -90,7 +91,7 @@ public final class FeaturesReport {
                 SkeletonSeries s = c.series();
                 ClipFeatures whole = FeatureExtractor.extract(s, measurement.thresholds());
                 FeatureTables.writeFrames(out.resolve(c.name() + ".frames.csv"), whole);
-                List<TurnEvent> turns = TurnEvents.detect(s);
+                List<TurnEvent> turns = TurnEvents.detect(s, whole.motionSource() == MotionSource.CENTROID);
                 FeatureTables.writeEvents(out.resolve(c.name() + ".events.csv"), whole, turns);
                 FeatureExtractor.Stretches m = measurement.measure(s, whole);
                 if (m.features() == null) {
@@ -143,6 +144,7 @@ public final class FeaturesReport {
         }
         c.put("unit", s.unit().token());
         c.put("points", s.points());
+        c.put("motion_source", f.motionSource().name().toLowerCase(Locale.ROOT));
         c.put("segmentation", s.segmentation());
         c.put("fps", s.fps());
         f.clipValues().forEach((k, v) -> {
@@ -197,16 +199,19 @@ public final class FeaturesReport {
             }
         }
         String fitted = fittedParts.isEmpty() ? "" : " (" + String.join(", ", fittedParts) + ")";
+        String speed = f.motionSource() == MotionSource.BODY_WAVE ? "forward velocity unknown"
+                : String.format(Locale.ROOT, "forward velocity %.1f %s/s", f.meanForwardSpeedUmPerS(), u);
         String line = String.format(Locale.ROOT,
-                "%s: %d/%d frames%s, forward velocity %.1f %s/s, amplitude %.1f %%, frequency %.3f Hz, wavelength %.2f L",
-                name, f.lineFrames(), f.frames().size(), fitted,
-                f.meanForwardSpeedUmPerS(), u, f.amplitudePercent(), f.frequencyHz(), f.wavelengthBodyLengths());
+                "%s: %d/%d frames%s, %s, amplitude %.1f %%, frequency %.3f Hz, wavelength %.2f L",
+                name, f.lineFrames(), f.frames().size(), fitted, speed, f.amplitudePercent(), f.frequencyHz(),
+                f.wavelengthBodyLengths());
         if (f.jointCount() == 24) {
             line += String.format(Locale.ROOT, ", mean |bend| J4-10 %.3f, J19-24 %.3f rad", f.meanAbsBendRad(4, 10),
                     f.meanAbsBendRad(19, 24));
         }
         long omega = turns.stream().filter(e -> e.kind() == TurnKind.OMEGA).count();
-        return line + String.format(Locale.ROOT, ", turns %d omega %d delta", omega, turns.size() - omega);
+        return line + String.format(Locale.ROOT, ", turns %d omega %d delta; motion states from %s", omega,
+                turns.size() - omega, f.motionSource().description());
     }
 
 }

@@ -1,18 +1,25 @@
 package org.wormsim.clip;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.StageMode;
 import org.wormsim.base.GrayImage;
+import org.wormsim.base.InputException;
+import org.wormsim.io.StageLog;
 
-/** {@code analyze --stage-motion auto}: measured when the background moves one way, not otherwise. */
+/** {@code analyze --stage-motion auto}: measured when the background moves one way, not otherwise; a stage log read instead. */
 class StageTrackingTest {
     private static final double FPS = 10;
     private static final AnalyzerConfig.Stage AUTO = new AnalyzerConfig.Stage(StageMode.AUTO, 10, 0.05, 2.0, 10.0);
@@ -40,10 +47,10 @@ class StageTrackingTest {
 
     @Test
     void aPlateSlidingOneWayIsMeasuredWithoutBeingAsked() {
-        StageTracking t = new StageTracking(AUTO);
+        StageTracking t = new StageTracking(AUTO, null);
         double[] last = null;
         for (int i = 0; i < 30; i++) {
-            last = t.next(i / FPS, plate(3 * i, i), null);
+            last = t.next(i, i / FPS, plate(3 * i, i), null);
         }
         assertTrue(t.measured(), t.note());
         assertNotNull(last, "still measured after the probe");
@@ -54,30 +61,70 @@ class StageTrackingTest {
 
     @Test
     void aStillPlateIsNotMeasuredPastTheProbe() {
-        StageTracking t = new StageTracking(AUTO);
+        StageTracking t = new StageTracking(AUTO, null);
         for (int i = 0; i < 20; i++) {
-            t.next(i / FPS, plate(0, 0), null);
+            t.next(i, i / FPS, plate(0, 0), null);
         }
-        assertNull(t.next(2.0, plate(0, 0), null));
+        assertNull(t.next((int) (2.0 * FPS), 2.0, plate(0, 0), null));
         assertFalse(t.measured());
         assertTrue(t.note().startsWith("stage motion not measured (auto"), t.note());
     }
 
     @Test
     void aBackgroundWithoutTextureIsNotTakenForACameraMoving() {
-        StageTracking t = new StageTracking(AUTO);
+        StageTracking t = new StageTracking(AUTO, null);
         for (int i = 0; i < 25; i++) {
-            t.next(i / FPS, blank(i), null);
+            t.next(i, i / FPS, blank(i), null);
         }
         assertFalse(t.measured(), t.note());
     }
 
     @Test
     void imagesOfDifferentSizesAreNotMeasuredInAuto() {
-        StageTracking t = new StageTracking(AUTO);
-        t.next(0, plate(0, 0), null);
-        assertNull(t.next(0.1, GrayImage.of(10, 10, new byte[100]), null));
+        StageTracking t = new StageTracking(AUTO, null);
+        t.next(0, 0, plate(0, 0), null);
+        assertNull(t.next(1, 0.1, GrayImage.of(10, 10, new byte[100]), null));
         assertFalse(t.measured());
         assertTrue(t.note().contains("images differ in size"), t.note());
+    }
+
+    @Test
+    void aStageLogGivesThePositionsEvenOfABlankBackground(@TempDir Path dir) throws Exception {
+        Path f = dir.resolve("clip.stage.csv");
+        Files.writeString(f, "frame,x_um,y_um\n0,100,50\n10,140,30\n");
+        StageTracking t = new StageTracking(AUTO, StageLog.read(f, 2.0));
+        assertArrayEquals(new double[] {0, 0}, t.next(0, 0, blank(0), null), 1e-12);
+        assertArrayEquals(new double[] {10, -5}, t.next(5, 0.5, blank(5), null), 1e-12, "halfway, µm turned into px");
+        assertArrayEquals(new double[] {20, -10}, t.next(10, 1.0, blank(10), null), 1e-12);
+        assertTrue(t.measured());
+        assertTrue(t.note().contains("stage log") && t.note().contains("2 rows by frame"), t.note());
+        InputException e = assertThrows(InputException.class, () -> t.next(11, 1.1, blank(11), null));
+        assertTrue(e.getMessage().contains("frame 11") && e.getMessage().contains(f.toString()), e.getMessage());
+    }
+
+    @Test
+    void stageMotionOffIgnoresTheLog(@TempDir Path dir) throws Exception {
+        Path f = dir.resolve("clip.stage.csv");
+        Files.writeString(f, "t_s,x_px,y_px\n0,0,0\n1,5,5\n");
+        StageTracking t = new StageTracking(new AnalyzerConfig.Stage(StageMode.OFF, 10, 0.05, 2.0, 10.0), StageLog.read(f, 1));
+        assertNull(t.next(0, 0, blank(0), null));
+        assertFalse(t.measured());
+    }
+
+    @Test
+    void aBadStageLogIsOneLineNamingTheFileLineAndColumn(@TempDir Path dir) throws Exception {
+        Path f = dir.resolve("clip.stage.csv");
+        Files.writeString(f, "frame,x_px,y_px\n0,1,1\n1,abc,2\n");
+        InputException e = assertThrows(InputException.class, () -> StageLog.read(f, Double.NaN));
+        assertTrue(e.getMessage().startsWith(f + ": line 3, column 2 (x_px)"), e.getMessage());
+        Files.writeString(f, "frame,x_um,y_um\n0,1,1\n");
+        e = assertThrows(InputException.class, () -> StageLog.read(f, Double.NaN));
+        assertTrue(e.getMessage().contains("--um-per-px"), e.getMessage());
+        Files.writeString(f, "frame,x_px,y_px\n3,1,1\n2,1,1\n");
+        e = assertThrows(InputException.class, () -> StageLog.read(f, Double.NaN));
+        assertTrue(e.getMessage().contains("line 3, column 1 (frame): 2 does not increase"), e.getMessage());
+        Files.writeString(f, "time,x,y\n");
+        e = assertThrows(InputException.class, () -> StageLog.read(f, Double.NaN));
+        assertTrue(e.getMessage().contains("expected the header"), e.getMessage());
     }
 }

@@ -26,7 +26,11 @@ final class SyntheticClips {
 
     /** Simulates the default worm from rest and renders it with {@code s} into {@code clip} (H.264 .mp4, MJPEG .avi); returns the truth. */
     static SkeletonSeries render(MicroscopeClip.Settings s, Path clip) throws Exception {
-        WormConfig cfg = ModelConfigs.loader().load(null, List.of("numerics.engine=PLANAR"));
+        return render(s, clip, ModelConfigs.loader().load(null, List.of("numerics.engine=PLANAR")));
+    }
+
+    /** As {@link #render(MicroscopeClip.Settings, Path)}, the worm of {@code cfg} (planar engine, CPG). */
+    static SkeletonSeries render(MicroscopeClip.Settings s, Path clip, WormConfig cfg) throws Exception {
         Body body = cfg.body();
         try (Simulation sim = new Simulation(new PlanarWorm(cfg), new CpgController(cfg.cpg()), cfg.numerics());
                 VideoSink video = new VideoSink(clip, s.width(), s.height(), s.fps())) {
