@@ -18,10 +18,10 @@ import picocli.CommandLine.Parameters;
 /** {@code wormsim experiment NAME --out DIR}: runs one of the experiments of docs/VALIDATION.md. */
 @Command(name = "experiment", mixinStandardHelpOptions = true, sortOptions = false,
         description = "Run an experiment: tail-whip, cpg-timing, friction-ratio (the paper's claims, on the paper's "
-                + "model unless --preset says otherwise) or gait-adaptation (both controllers from water to "
-                + "1e5 mPa·s and on agar, on the default model).")
+                + "model unless --preset says otherwise), gait-adaptation (both controllers from water to "
+                + "1e5 mPa·s and on agar, on the default model) or escape (reversal, turn and replay against S1, on n2-agar).")
 public final class ExperimentCommand implements Callable<Integer> {
-    @Parameters(index = "0", paramLabel = "NAME", description = "tail-whip, cpg-timing, friction-ratio or gait-adaptation")
+    @Parameters(index = "0", paramLabel = "NAME", description = "tail-whip, cpg-timing, friction-ratio, gait-adaptation or escape")
     private String name;
 
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")

@@ -43,7 +43,7 @@ public interface Experiment {
 
     /** The experiments the command line knows. */
     static List<Experiment> all() {
-        return List.of(new TailWhip(), new CpgTiming(), new FrictionRatio(), new GaitAdaptation());
+        return List.of(new TailWhip(), new CpgTiming(), new FrictionRatio(), new GaitAdaptation(), new Escape());
     }
 
     /** The experiment called {@code name}; an error lists the known ones. */
