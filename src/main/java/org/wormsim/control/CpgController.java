@@ -17,7 +17,8 @@ import org.wormsim.model.MuscleActivations;
  * joint takes the oscillator's value and the pattern shifts toward the head. At each time in
  * {@code cpg.omegaTurns} a turn starts ({@link org.wormsim.model.Turn}): the wave runs forward and,
  * over the turn, every joint's weighted drive is blended toward full drive of the turn's side before
- * it reaches the muscles, bending the whole body into a C (the register itself runs on).
+ * it reaches the muscles, joint by joint as the turn travels down the body with the wave (one joint
+ * per tick), so the body bends into a deep C from the head back (the register itself runs on).
  */
 public final class CpgController implements Controller {
     private final Cpg cpg;
@@ -46,7 +47,7 @@ public final class CpgController implements Controller {
         while (ticks < due) {
             tick();
         }
-        return activations(cpg.turnAt(timeS));
+        return activations(timeS);
     }
 
     /**
@@ -79,15 +80,17 @@ public final class CpgController implements Controller {
     }
 
     /**
-     * Motor activations from the register: each joint's signed drive w_k·a_k, blended by the turn's
-     * e ({@code turn}) toward full drive of the turn's side, (1 − e) w_k a_k + e σ, goes to the
-     * ventral cells when positive and to the dorsal ones when negative.
+     * Motor activations from the register at {@code timeS}: each joint's signed drive w_k·a_k,
+     * blended toward full drive of the turn's side by the turn's e as it reaches that joint,
+     * e(t − kΔt) for joint k (0 the head), (1 − e) w_k a_k + e σ, goes to the ventral cells when
+     * positive and to the dorsal ones when negative.
      */
-    private MuscleActivations activations(double turn) {
+    private MuscleActivations activations(double timeS) {
         Muscle[] rows = Muscle.values();
         double[] a = new double[interneurons.length * rows.length];
         int side = cpg.turn().side().sign();
         for (int k = 0; k < interneurons.length; k++) {
+            double turn = cpg.turnAt(timeS - k * cpg.intervalMs() / 1000.0);
             double drive = (1 - turn) * interneurons[k] * cpg.weight(k) + turn * side;
             double motor = Math.abs(drive);
             for (Muscle m : rows) {

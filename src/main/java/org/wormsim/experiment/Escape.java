@@ -40,7 +40,7 @@ import org.wormsim.skeleton.SkeletonSeries;
  * two are compared by the timing of their states, the turn's bend depth (the largest angle the
  * line turns through along any stretch of it, as {@link TurnEvents} measures it) and the
  * reorientation (the heading of travel over {@value #HEADING_WINDOW_S} s after the turn minus that
- * over as long before it). S1's postures are also replayed along its real path on the base model and
+ * over as long before it; the model's turn ends when it has passed the tail). S1's postures are also replayed along its real path on the base model and
  * on the default film, beside ElegansBot's published figure on the same kymogram (quoted:
  * {@value #ELEGANSBOT_MEAN_L} L mean, {@value #ELEGANSBOT_END_L} L at the end; Chung, Chang &amp; Kim,
  * eLife RP92562, 2024). Needs the shared clip at its path relative to the working directory.
@@ -102,7 +102,8 @@ final class Escape implements Experiment {
         Outcome m = outcomes.get(0);
         ClipFeatures model = m.features();
         double mTurn = model == null ? Double.NaN : m.variant().settings().get("turn_s");
-        double duration = m.variant().config().cpg().turn().durationS();
+        Cpg cpg = m.variant().config().cpg();
+        double duration = cpg.turn().durationS() + (cpg.weights().size() - 1) * cpg.intervalMs() / 1000;
         f.put("model_reversal_s", model == null ? Double.NaN : first(model, Motion.BACKWARD));
         f.put("model_turn_state_s", model == null ? Double.NaN : first(model, Motion.TURN));
         f.put("model_turn_depth_deg", model == null ? Double.NaN : maxDepth(model, mTurn, mTurn + duration));

@@ -4,9 +4,10 @@ package org.wormsim.model;
  * The shape of the CPG's own omega turns ({@code cpg.omegaTurns}; docs/MODEL.md §4): over a turn
  * every joint's weighted CPG drive is blended toward full drive of one side,
  * (1 − e) w_k a_k + e·σ with σ = +1 ventral, −1 dorsal, and e = depth · sin²(π τ / D) at
- * time τ into the turn of duration D: the body bends into a C, the large-amplitude third
- * "eigenworm" of Stephens et al. (PLoS Comput Biol 4, e1000028, 2008) with which omega turns are
- * made, and unbends into the wave again.
+ * time τ into the turn of duration D, reaching joint k k CPG ticks after the head, as the wave
+ * does: the body bends into a C, the large-amplitude third "eigenworm" of Stephens et al. (PLoS
+ * Comput Biol 4, e1000028, 2008) with which omega turns are made, from the head back, and the head
+ * leaves it first.
  *
  * @param depth e's peak, the share of the head's drive given to the turn's side, in [0, 1]
  * @param side the side the body bends toward

@@ -24,21 +24,27 @@ class CpgTurnTest {
     }
 
     @Test
-    void atItsPeakATurnDrivesEveryJointFullyToItsSideAndOutsideItChangesNothing() {
+    void aTurnReachesEachJointAsTheWaveDoesDrivesItFullyToItsSideAtItsPeakAndOutsideItChangesNothing() {
         Turn turn = new Turn(1, BodySide.VENTRAL, 4);
+        double tick = base.intervalMs() / 1000;
+        double lastJointEnds = 5 + 4 + 23 * tick;
         CpgController plain = new CpgController(withTurns(Direction.FORWARD, List.of(), List.of(), turn));
         CpgController turning = new CpgController(withTurns(Direction.FORWARD, List.of(), List.of(5.0), turn));
-        for (double t = 0; t <= 12; t += 0.05) {
+        for (int step = 0; step <= 400; step++) {
+            double t = step * 0.05;
             MuscleActivations a = plain.update(t, null);
             MuscleActivations b = turning.update(t, null);
-            if (t < 5 || t > 9) {
+            if (t < 5 || t > lastJointEnds + 1e-9) {
                 assertEquals(a, b, "outside the turn, t = " + t);
             }
-            if (Math.abs(t - 7) < 1e-9) {
-                for (int k = 0; k < 24; k++) {
-                    assertEquals(1, b.get(k, Muscle.MVL), 1e-12, "joint " + (k + 1));
-                    assertEquals(1, b.get(k, Muscle.MVR), 1e-12, "joint " + (k + 1));
-                    assertEquals(0, b.get(k, Muscle.MDL), 0, "joint " + (k + 1));
+            for (int k = 0; k < 24; k++) {
+                double peak = 5 + 2 + k * tick;
+                if (Math.abs(t - peak) < 1e-9) {
+                    assertEquals(1, b.get(k, Muscle.MVL), 1e-12, "joint " + (k + 1) + " at its peak");
+                    assertEquals(0, b.get(k, Muscle.MDL), 0, "joint " + (k + 1) + " at its peak");
+                }
+                if (t < 5 + k * tick - 1e-9) {
+                    assertEquals(a.get(k, Muscle.MVL), b.get(k, Muscle.MVL), 0, "joint " + (k + 1) + " before the turn reaches it");
                 }
             }
         }
@@ -48,7 +54,8 @@ class CpgTurnTest {
     void aDorsalTurnDrivesTheDorsalCells() {
         CpgController c = new CpgController(withTurns(Direction.FORWARD, List.of(), List.of(2.0),
                 new Turn(1, BodySide.DORSAL, 2)));
-        MuscleActivations a = c.update(3, null);
+        double peakOfJoint11 = 2 + 1 + 10 * base.intervalMs() / 1000;
+        MuscleActivations a = c.update(peakOfJoint11, null);
         assertEquals(1, a.get(10, Muscle.MDR), 1e-12);
         assertEquals(0, a.get(10, Muscle.MVR), 0);
     }

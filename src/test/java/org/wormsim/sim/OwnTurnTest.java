@@ -57,11 +57,11 @@ class OwnTurnTest {
     @Test
     void aTurnOfItsOwnBendsDeeperThanCrawlingAndLeavesOnANewHeading() {
         WormConfig c = ModelConfigs.loader().load("n2-agar", null, List.of("cpg.omegaTurns=[10]"));
-        SkeletonSeries s = MeasuredRun.run(c, new MeasuredRun.Plan(20, 0.001, 25, 0)).measured();
+        SkeletonSeries s = MeasuredRun.run(c, new MeasuredRun.Plan(22, 0.001, 25, 0)).measured();
         double crawl = maxDepth(s, 4, 10);
-        double turn = maxDepth(s, 10, 15);
+        double turn = maxDepth(s, 10, 16);
         double crawlTurned = Math.abs(Math.IEEEremainder(headingDeg(s, 6, 10) - headingDeg(s, 2, 6), 360));
-        double turned = Math.abs(Math.IEEEremainder(headingDeg(s, 15, 19) - headingDeg(s, 6, 10), 360));
+        double turned = Math.abs(Math.IEEEremainder(headingDeg(s, 16, 20) - headingDeg(s, 6, 10), 360));
         System.out.printf("n2-agar, cpg.omegaTurns=[10]: bend depth %.0f° (crawling up to %.0f°); heading turned"
                 + " %.1f° across the turn, %.1f° over 4 s of crawling%n", turn, crawl, turned, crawlTurned);
         assertTrue(turn > 1.5 * crawl, "turn " + turn + "°, crawling " + crawl + "°");
