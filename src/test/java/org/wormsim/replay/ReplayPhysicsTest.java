@@ -11,6 +11,7 @@ import java.util.List;
 import java.util.Locale;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.wormsim.control.BendTrack;
 import org.wormsim.features.Posture;
@@ -29,9 +30,9 @@ import org.wormsim.skeleton.Spine;
  * The physics of a replay, against what resistive-force theory derives for a body whose shape is
  * prescribed: in a viscous medium without inertia the body moves so that the drag on it sums to
  * zero force and torque. So with equal drag along and across the body the centroid cannot move at
- * all (Σ c v dl = c · L · v_centroid = 0), and with the agar's anisotropy the body crawls as the
- * kinematic placement of {@link PostureMotion} (an independent implementation of that balance,
- * one drag point per segment) predicts, within 2 % (measured 0.3–0.4 %).
+ * all (Σ c v dl = c · L · v_centroid = 0), and with the agar's or a fluid's anisotropy the body moves
+ * as the kinematic placement of {@link PostureMotion} (an independent implementation of that
+ * balance, one drag point per segment) predicts, within 2 %.
  */
 class ReplayPhysicsTest {
     private static final double FPS = 25;
@@ -89,9 +90,10 @@ class ReplayPhysicsTest {
     }
 
     @ParameterizedTest
-    @ValueSource(strings = {"planar", "ode"})
-    void onTheAgarTheReplayedWaveCrawlsAsResistiveForceTheoryPredicts(String engine, @TempDir Path dir) throws IOException {
-        WormConfig c = config(engine);
+    @CsvSource({"planar, AGAR", "ode, AGAR", "planar, FLUID", "ode, FLUID"})
+    void inEveryMediumTheReplayedWaveMovesAsResistiveForceTheoryPredicts(String engine, String medium, @TempDir Path dir)
+            throws IOException {
+        WormConfig c = config(engine, "environment.medium=" + medium);
         List<double[]> rows = travellingWave(101, 24);
         List<double[]> p = replayCentroids(c, rows);
         double[] resampledFirst = BendTrack.resample(rows.get(0), c.body());
@@ -102,8 +104,8 @@ class ReplayPhysicsTest {
         double[] a = centroid(rft.get(0));
         double[] b = centroid(rft.get(100));
         double want = Math.hypot(b[0] - a[0], b[1] - a[1]);
-        System.out.printf("agar, %s: replay crawls %.1f µm in 4 s, resistive-force placement %.1f µm (%.1f %%)%n",
-                engine, sim, want, 100 * (sim / want - 1));
+        System.out.printf("%s, %s: replay moves %.1f µm in 4 s, resistive-force placement %.1f µm (%.1f %%)%n",
+                medium, engine, sim, want, 100 * (sim / want - 1));
         assertEquals(want, sim, 0.02 * want);
     }
 
