@@ -88,14 +88,7 @@ class SimulateReplayTest {
     @Test
     void framesWithoutALineAreInterpolatedAndTheOutputSaysSo() throws Exception {
         Path skeleton = simulated("planar", 4);
-        List<String> lines = new ArrayList<>(Files.readAllLines(skeleton));
-        int header = lines.indexOf(lines.stream().filter(l -> l.startsWith("frame,")).findFirst().orElseThrow());
-        for (int f = 40; f < 45; f++) {
-            String[] c = lines.get(header + 1 + f).split(",", -1);
-            lines.set(header + 1 + f, c[0] + "," + c[1] + ",no_worm" + ",".repeat(c.length - 3));
-        }
-        Path gappy = dir.resolve("gappy.skeleton.csv");
-        Files.write(gappy, lines);
+        Path gappy = withoutLines(skeleton, 40, 45, "gappy.skeleton.csv");
         Path out = dir.resolve("out");
         CliRun r = CliRun.of("simulate", "--replay", gappy.toString(), "--out", out.toString());
         assertEquals(0, r.exit(), r.err());
@@ -103,6 +96,19 @@ class SimulateReplayTest {
         JsonNode run = Json.mapper().readTree(out.resolve("run.json").toFile());
         assertEquals(5, run.path("options").path("replayInterpolatedFrames").asInt());
         assertTrue(pathErrorMean(out) < 0.02);
+    }
+
+    /** {@code skeleton} with frames {@code from} (inclusive) to {@code to} (exclusive) turned into no_worm rows, as {@code name}. */
+    private Path withoutLines(Path skeleton, int from, int to, String name) throws Exception {
+        List<String> lines = new ArrayList<>(Files.readAllLines(skeleton));
+        int header = lines.indexOf(lines.stream().filter(l -> l.startsWith("frame,")).findFirst().orElseThrow());
+        for (int f = from; f < to && header + 1 + f < lines.size(); f++) {
+            String[] c = lines.get(header + 1 + f).split(",", -1);
+            lines.set(header + 1 + f, c[0] + "," + c[1] + ",no_worm" + ",".repeat(c.length - 3));
+        }
+        Path out = dir.resolve(name);
+        Files.write(out, lines);
+        return out;
     }
 
     private void assertRefused(Path out, String expected, String... args) {
@@ -120,6 +126,12 @@ class SimulateReplayTest {
         return k;
     }
 
+    private void assertKymogramRefused(String expected, String... rows) throws Exception {
+        Path out = dir.resolve("out");
+        assertRefused(out, expected, "simulate", "--replay", kymogram(rows).toString(), "--replay-fps", "10", "--out",
+                out.toString());
+    }
+
     @Test
     void aKymogramWithoutAFrameRateIsRefused() throws Exception {
         Path out = dir.resolve("out");
@@ -129,38 +141,23 @@ class SimulateReplayTest {
 
     @Test
     void aKymogramWithANanAngleNamesItsLineAndColumn() throws Exception {
-        Path out = dir.resolve("out");
-        Path k = kymogram("0,0.1,0.2,0.1", "1,0.2,NaN,0.0");
-        assertRefused(out, "line 3, column 3", "simulate", "--replay", k.toString(), "--replay-fps", "10", "--out",
-                out.toString());
+        assertKymogramRefused("line 3, column 3", "0,0.1,0.2,0.1", "1,0.2,NaN,0.0");
     }
 
     @Test
     void aKymogramRowWithTooFewJointsNamesItsLine() throws Exception {
-        Path out = dir.resolve("out");
-        Path k = kymogram("0,0.1,0.2,0.1", "1,0.2,0.1");
-        assertRefused(out, "line 3", "simulate", "--replay", k.toString(), "--replay-fps", "10", "--out", out.toString());
+        assertKymogramRefused("line 3", "0,0.1,0.2,0.1", "1,0.2,0.1");
     }
 
     @Test
     void aKymogramWithAMissingFrameNamesIt() throws Exception {
-        Path out = dir.resolve("out");
-        Path k = kymogram("0,0.1,0.2,0.1", "2,0.2,0.1,0.0");
-        assertRefused(out, "frame 2 after frame 0", "simulate", "--replay", k.toString(), "--replay-fps", "10", "--out",
-                out.toString());
+        assertKymogramRefused("frame 2 after frame 0", "0,0.1,0.2,0.1", "2,0.2,0.1,0.0");
     }
 
     @Test
     void aSkeletonFileWithOneLineIsRefused() throws Exception {
         Path skeleton = simulated("planar", 1);
-        List<String> lines = new ArrayList<>(Files.readAllLines(skeleton));
-        int header = lines.indexOf(lines.stream().filter(l -> l.startsWith("frame,")).findFirst().orElseThrow());
-        for (int i = header + 2; i < lines.size(); i++) {
-            String[] c = lines.get(i).split(",", -1);
-            lines.set(i, c[0] + "," + c[1] + ",no_worm" + ",".repeat(c.length - 3));
-        }
-        Path one = dir.resolve("one.skeleton.csv");
-        Files.write(one, lines);
+        Path one = withoutLines(skeleton, 1, Integer.MAX_VALUE, "one.skeleton.csv");
         Path out = dir.resolve("out");
         assertRefused(out, "centre lines on at least 2 frames", "simulate", "--replay", one.toString(), "--out", out.toString());
     }
