@@ -19,9 +19,12 @@ import org.wormsim.model.MuscleActivations;
  * over the turn, every joint's weighted drive is blended toward full drive of the turn's side before
  * it reaches the muscles, joint by joint as the turn travels down the body with the wave (one joint
  * per tick), so the body bends into a deep C from the head back (the register itself runs on).
+ * With {@code cpg.behaviour}'s rates the reversals and turns are drawn as the run goes
+ * ({@link BehaviourDraw}) and then act as scheduled ones.
  */
 public final class CpgController implements Controller {
-    private final Cpg cpg;
+    private final BehaviourDraw draw;
+    private Cpg cpg;
     private final double[] interneurons;
     private final double phaseRad;
     private long ticks;
@@ -37,12 +40,16 @@ public final class CpgController implements Controller {
             throw new IllegalArgumentException("phase must be finite");
         }
         this.cpg = cpg;
+        this.draw = cpg.behaviour().drawn() ? new BehaviourDraw(cpg.behaviour(), cpg.turn().durationS()) : null;
         this.phaseRad = phaseRad;
         this.interneurons = new double[cpg.weights().size()];
     }
 
     @Override
     public MuscleActivations update(double timeS, BodyState state) {
+        if (draw != null && draw.extendTo(timeS)) {
+            cpg = cpg.withSchedules(draw.reversals(), draw.turns());
+        }
         long due = (long) Math.floor(timeS * 1000.0 / cpg.intervalMs() + 1e-9);
         while (ticks < due) {
             tick();

@@ -39,7 +39,7 @@ final class CpgTiming implements Experiment {
                 s.put("interval_ms", dt);
                 s.put("clock_frequency_hz", 1000 / (lambda * dt));
                 Cpg cpg = new Cpg(lambda, dt, base.cpg().weights(), base.cpg().direction(), base.cpg().reversals(),
-                        base.cpg().omegaTurns(), base.cpg().turn());
+                        base.cpg().omegaTurns(), base.cpg().turn(), base.cpg().behaviour());
                 v.add(new Variant("λ " + (int) lambda + ", Δt " + (int) dt + " ms", s,
                         base.withCpg(cpg)));
             }

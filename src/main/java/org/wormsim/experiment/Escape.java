@@ -77,8 +77,7 @@ final class Escape implements Experiment {
         s.put("reversal_s", reversal);
         s.put("turn_s", turn);
         Cpg c = base.cpg();
-        WormConfig escape = base.withCpg(new Cpg(c.wavelengthJoints(), c.intervalMs(), c.weights(), c.direction(),
-                List.of(reversal), List.of(turn), c.turn()));
+        WormConfig escape = base.withCpg(c.withSchedules(List.of(reversal), List.of(turn)));
         return List.of(new Variant("model", s, escape));
     }
 

@@ -18,9 +18,11 @@ import org.wormsim.base.ConfigException;
  *     each in (0, 86400] and after the previous turn has ended (empty: none); a turn starts a
  *     forward wave, ending a reversal as real worms' omega turns do (docs/MODEL.md §4)
  * @param turn the shape of those turns
+ * @param behaviour reversals and turns drawn at random instead ({@link Behaviour}); with any rate
+ *     above 0, {@code reversals} and {@code omegaTurns} must be empty
  */
 public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weights, Direction direction,
-        List<Double> reversals, List<Double> omegaTurns, Turn turn) {
+        List<Double> reversals, List<Double> omegaTurns, Turn turn, Behaviour behaviour) {
     /** Latest reversal time, s: the longest run simulate accepts. */
     public static final double MAX_REVERSAL_S = 86_400;
 
@@ -36,6 +38,11 @@ public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weigh
         reversals = times("reversals", reversals, 0);
         Check.present("turn", turn);
         omegaTurns = times("omegaTurns", omegaTurns, turn.durationS());
+        Check.present("behaviour", behaviour);
+        if (behaviour.drawn() && !(reversals.isEmpty() && omegaTurns.isEmpty())) {
+            throw new ConfigException("behaviour", "draws reversals and turns at its rates; schedule them in reversals and"
+                    + " omegaTurns or draw them, not both (set the rates to 0 or empty the lists)");
+        }
     }
 
     /** Checks a schedule: each time in (0, {@link #MAX_REVERSAL_S}], at least {@code apartS} after the one before. */
@@ -61,7 +68,7 @@ public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weigh
 
     /** The paper's forward CPG without reversals or turns. */
     public Cpg(double wavelengthJoints, double intervalMs, List<Double> weights) {
-        this(wavelengthJoints, intervalMs, weights, Direction.FORWARD, List.of(), List.of(), DEFAULT_TURN);
+        this(wavelengthJoints, intervalMs, weights, Direction.FORWARD, List.of(), List.of(), DEFAULT_TURN, Behaviour.NONE);
     }
 
     /** Period of the wave λ·Δt, seconds. */
@@ -109,6 +116,11 @@ public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weigh
 
     /** The same CPG with other weights. */
     public Cpg withWeights(List<Double> w) {
-        return new Cpg(wavelengthJoints, intervalMs, w, direction, reversals, omegaTurns, turn);
+        return new Cpg(wavelengthJoints, intervalMs, w, direction, reversals, omegaTurns, turn, behaviour);
+    }
+
+    /** The same CPG with these schedules (drawn ones, {@link Behaviour}) and nothing left to draw. */
+    public Cpg withSchedules(List<Double> reversalTimes, List<Double> turnTimes) {
+        return new Cpg(wavelengthJoints, intervalMs, weights, direction, reversalTimes, turnTimes, turn, Behaviour.NONE);
     }
 }

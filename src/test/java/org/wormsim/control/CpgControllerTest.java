@@ -108,7 +108,7 @@ class CpgControllerTest {
     }
 
     private Cpg cpg(org.wormsim.model.Direction d, List<Double> reversals) {
-        return new Cpg(cpg.wavelengthJoints(), cpg.intervalMs(), cpg.weights(), d, reversals, List.of(), cpg.turn());
+        return new Cpg(cpg.wavelengthJoints(), cpg.intervalMs(), cpg.weights(), d, reversals, List.of(), cpg.turn(), cpg.behaviour());
     }
 
     /** Backward, the tail joint takes the oscillator and the wave moves one joint toward the head per tick. */

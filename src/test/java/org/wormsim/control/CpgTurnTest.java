@@ -20,7 +20,7 @@ class CpgTurnTest {
     private final Cpg base = ModelConfigs.defaults().cpg();
 
     private Cpg withTurns(Direction start, List<Double> reversals, List<Double> turns, Turn turn) {
-        return new Cpg(base.wavelengthJoints(), base.intervalMs(), base.weights(), start, reversals, turns, turn);
+        return new Cpg(base.wavelengthJoints(), base.intervalMs(), base.weights(), start, reversals, turns, turn, base.behaviour());
     }
 
     @Test
