@@ -52,6 +52,9 @@ public final class SimulateCommand implements Callable<Integer> {
     @Option(names = "--replay-fps", description = "Frame rate of the --replay file, frames/s (default: the file's; a kymogram has none).")
     private Double replayFps;
 
+    @Option(names = "--replay-id", paramLabel = "ID", description = "The worm of a --replay WCON that holds several.")
+    private String replayId;
+
     @Override
     public Integer call() throws IOException {
         PrintWriter err = spec.commandLine().getErr();
@@ -60,7 +63,7 @@ public final class SimulateCommand implements Callable<Integer> {
         String text;
         try (ProgressBar bar = ProgressBar.onTerminal(err, replay == null ? "simulate" : "replay")) {
             if (replay != null) {
-                ReplayInput in = ReplayInput.read(replay, replayFps == null ? Double.NaN : replayFps);
+                ReplayInput in = ReplayInput.read(replay, replayFps == null ? Double.NaN : replayFps, replayId);
                 ReplayRun.Outcome r = ReplayRun.run(config, in, out, force, wconZip, in.durationS() > 3 ? bar : f -> { });
                 rec = r.recording();
                 text = r.text();

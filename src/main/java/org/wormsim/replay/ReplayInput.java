@@ -12,6 +12,7 @@ import org.wormsim.skeleton.Segmentation;
 import org.wormsim.skeleton.SkeletonFrame;
 import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
+import org.wormsim.wcon.WconReader;
 
 /**
  * What a replay plays: per frame, the turning angles of the measured worm cut into equal segments,
@@ -61,6 +62,14 @@ public record ReplayInput(Path file, double fps, int firstFrame, List<double[]> 
      * @throws InputException naming the file, frame or option when it cannot be replayed
      */
     public static ReplayInput read(Path file, double fps) {
+        return read(file, fps, null);
+    }
+
+    /**
+     * As {@link #read(Path, double)}; {@code wormId} picks the worm of a WCON that holds several
+     * (null: the file's only worm).
+     */
+    public static ReplayInput read(Path file, double fps, String wormId) {
         if (!Double.isNaN(fps) && !(fps > 0 && fps <= 1e6)) {
             throw new InputException("--replay-fps: must be > 0 and <= 1e6 frames/s, got " + Bounds.show(fps));
         }
@@ -75,7 +84,10 @@ public record ReplayInput(Path file, double fps, int firstFrame, List<double[]> 
             }
             return checked(new ReplayInput(file, fps, k.firstFrame(), a, List.of(), null, Double.NaN, 0));
         }
-        SkeletonSeries s = SkeletonInputs.load(file);
+        if (wormId != null && !SkeletonInputs.isWcon(file)) {
+            throw new InputException("--replay-id " + wormId + ": " + file + " is no WCON; only a WCON holds several worms");
+        }
+        SkeletonSeries s = SkeletonInputs.isWcon(file) ? worm(file, wormId) : SkeletonInputs.load(file);
         if (s.centroidOnly()) {
             throw new InputException(file + ": holds centroids only; a replay needs centre lines");
         }
@@ -89,6 +101,21 @@ public record ReplayInput(Path file, double fps, int firstFrame, List<double[]> 
      */
     public static ReplayInput of(Path file, SkeletonSeries s, double fps) {
         return checked(fromLines(file, s, fps, SEGMENTS));
+    }
+
+    /** The worm {@code id} of a WCON, or its only worm when {@code id} is null. */
+    private static SkeletonSeries worm(Path file, String id) {
+        WconReader.Contents c = WconReader.readAll(file);
+        if (id == null) {
+            if (c.worms().size() != 1) {
+                throw new InputException(file + ": holds " + c.worms().size() + " worms (ids " + c.ids()
+                        + "); pick one with --replay-id");
+            }
+            return c.worms().get(0).series();
+        }
+        return c.worms().stream().filter(w -> w.id().equals(id)).map(WconReader.Worm::series).findFirst()
+                .orElseThrow(() -> new InputException("--replay-id " + id + ": " + file + " holds no worm of that id (ids "
+                        + c.ids() + ")"));
     }
 
     private static ReplayInput checked(ReplayInput in) {

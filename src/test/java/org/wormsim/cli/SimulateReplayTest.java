@@ -169,4 +169,39 @@ class SimulateReplayTest {
         assertRefused(out, "one frame per physics step", "simulate", "--replay", k.toString(), "--replay-fps", "1000",
                 "--out", out.toString());
     }
+
+    /** Two straight worms crawling along x, ids "a" and "b", 3 frames at 1 s. */
+    private Path twoWorms() throws Exception {
+        StringBuilder b = new StringBuilder("{\"units\": {\"t\": \"s\", \"x\": \"um\", \"y\": \"um\"}, \"data\": [");
+        for (String id : List.of("a", "b")) {
+            b.append(id.equals("a") ? "" : ",").append("{\"id\": \"").append(id).append("\", \"t\": [0, 1, 2], \"x\": [");
+            for (int f = 0; f < 3; f++) {
+                b.append(f == 0 ? "" : ",").append("[");
+                for (int p = 0; p < 26; p++) {
+                    b.append(p == 0 ? "" : ",").append(1000 - 40 * p + 10 * f);
+                }
+                b.append("]");
+            }
+            b.append("], \"y\": [");
+            for (int f = 0; f < 3; f++) {
+                b.append(f == 0 ? "" : ",").append("[").append(String.join(",", java.util.Collections.nCopies(26,
+                        id.equals("a") ? "0" : "500"))).append("]");
+            }
+            b.append("]}");
+        }
+        Path w = dir.resolve("two.wcon");
+        Files.writeString(w, b.append("]}"));
+        return w;
+    }
+
+    @Test
+    void aWconOfSeveralWormsNeedsTheIdOfOne() throws Exception {
+        Path w = twoWorms();
+        Path out = dir.resolve("out");
+        assertRefused(out, "pick one with --replay-id", "simulate", "--replay", w.toString(), "--out", out.toString());
+        assertRefused(out, "holds no worm of that id (ids a, b)", "simulate", "--replay", w.toString(), "--replay-id", "c",
+                "--out", out.toString());
+        CliRun r = CliRun.of("simulate", "--replay", w.toString(), "--replay-id", "b", "--quiet", "--out", out.toString());
+        assertEquals(0, r.exit(), r.err());
+    }
 }
