@@ -3,8 +3,10 @@ package org.wormsim.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.concurrent.Callable;
 import org.wormsim.base.ExitCode;
+import org.wormsim.base.InputException;
 import org.wormsim.model.WormConfig;
 import org.wormsim.replay.ReplayInput;
 import org.wormsim.replay.ReplayRun;
@@ -46,7 +48,8 @@ public final class SimulateCommand implements Callable<Integer> {
     private boolean wconZip;
 
     @Option(names = "--replay", description = "Drive the joints with a measured worm's bends (skeleton file, WCON or kymogram"
-            + " CSV) instead of the controller; the medium decides where it goes. The file sets duration and frame rate.")
+            + " CSV) instead of the controller; the medium decides where it goes. The file sets duration and frame rate"
+            + " (no --seconds, --fps or --seed).")
     private Path replay;
 
     @Option(names = "--replay-fps", description = "Frame rate of the --replay file, frames/s (default: the file's; a kymogram has none).")
@@ -63,6 +66,11 @@ public final class SimulateCommand implements Callable<Integer> {
         String text;
         try (ProgressBar bar = ProgressBar.onTerminal(err, replay == null ? "simulate" : "replay")) {
             if (replay != null) {
+                for (String o : List.of("--seconds", "--fps", "--seed")) {
+                    if (spec.commandLine().getParseResult().hasMatchedOption(o)) {
+                        throw new InputException(o + ": a --replay runs as long and records as often as its file");
+                    }
+                }
                 ReplayInput in = ReplayInput.read(replay, replayFps == null ? Double.NaN : replayFps, replayId);
                 ReplayRun.Outcome r = ReplayRun.run(config, in, out, force, wconZip, in.durationS() > 3 ? bar : f -> { });
                 rec = r.recording();

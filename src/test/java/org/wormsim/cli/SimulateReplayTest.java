@@ -204,4 +204,14 @@ class SimulateReplayTest {
         CliRun r = CliRun.of("simulate", "--replay", w.toString(), "--replay-id", "b", "--quiet", "--out", out.toString());
         assertEquals(0, r.exit(), r.err());
     }
+
+    @Test
+    void aReplayTakesItsDurationAndFrameRateFromItsFile() throws Exception {
+        Path out = dir.resolve("out");
+        Path k = kymogram("0,0.1,0.2,0.1", "1,0.2,0.1,0.0");
+        assertRefused(out, "--seconds: a --replay runs as long", "simulate", "--replay", k.toString(), "--replay-fps", "10",
+                "--seconds", "5", "--out", out.toString());
+        assertRefused(out, "--seed", "simulate", "--replay", k.toString(), "--replay-fps", "10", "--seed", "3",
+                "--out", out.toString());
+    }
 }
