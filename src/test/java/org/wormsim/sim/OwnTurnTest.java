@@ -67,4 +67,27 @@ class OwnTurnTest {
         assertTrue(turn > 1.5 * crawl, "turn " + turn + "°, crawling " + crawl + "°");
         assertTrue(turned > 3 * crawlTurned, "turned " + turned + "°, crawling " + crawlTurned + "°");
     }
+
+    /**
+     * The muscle law is what stops the turn closing (docs/MODEL.md §4): with a fully active pair
+     * balancing at 0.5 rad instead of π/10, the same turn closes into an omega that the turn-event
+     * code finds, but the crawl bends deeper too, so the preset's fit to S1's crawl would no longer hold.
+     */
+    @Test
+    void withALargerBalanceBendTheTurnClosesIntoAnOmegaAndTheCrawlDeepens() {
+        WormConfig paper = ModelConfigs.loader().load("n2-agar", null, List.of("cpg.omegaTurns=[10]"));
+        WormConfig strong = ModelConfigs.loader().load("n2-agar", null, List.of("cpg.omegaTurns=[10]", "muscles.thetaMaxRad=0.5"));
+        SkeletonSeries a = MeasuredRun.run(paper, new MeasuredRun.Plan(22, 0.001, 25, 0)).measured();
+        SkeletonSeries b = MeasuredRun.run(strong, new MeasuredRun.Plan(22, 0.001, 25, 0)).measured();
+        List<org.wormsim.features.TurnEvent> none = org.wormsim.features.TurnEvents.detect(a);
+        List<org.wormsim.features.TurnEvent> turns = org.wormsim.features.TurnEvents.detect(b);
+        double crawlA = maxDepth(a, 4, 10);
+        double crawlB = maxDepth(b, 4, 10);
+        System.out.printf("n2-agar with muscles.thetaMaxRad=0.5: turn events %s; crawling bends up to %.0f° (%.0f° at π/10)%n",
+                turns, crawlB, crawlA);
+        assertTrue(none.isEmpty(), "at π/10 no turn event: " + none);
+        assertTrue(turns.stream().anyMatch(e -> e.kind() == org.wormsim.features.TurnKind.OMEGA && e.startS() >= 10
+                && e.startS() <= 14), "an omega between 10 and 14 s: " + turns);
+        assertTrue(crawlB > 1.2 * crawlA, "crawl " + crawlB + "° against " + crawlA + "°");
+    }
 }
