@@ -85,33 +85,51 @@ public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weigh
      * and set forward at each turn's start, up to then.
      */
     public Direction directionAt(double timeS) {
-        Direction d = direction;
-        int r = 0;
-        int t = 0;
-        while (true) {
-            double nextR = r < reversals.size() ? reversals.get(r) : Double.POSITIVE_INFINITY;
-            double nextT = t < omegaTurns.size() ? omegaTurns.get(t) : Double.POSITIVE_INFINITY;
-            if (Math.min(nextR, nextT) > timeS) {
-                return d;
-            }
-            if (nextT <= nextR) {
-                d = Direction.FORWARD;
-                t++;
-            } else {
-                d = d.flipped();
-                r++;
-            }
+        int turns = atMost(omegaTurns, timeS);
+        int flips = atMost(reversals, timeS);
+        if (turns == 0) {
+            return flips % 2 == 0 ? direction : direction.flipped();
         }
+        // the last turn set the wave forward; reversals at or after its start (a tie counts after it) flip it since
+        int since = flips - below(reversals, omegaTurns.get(turns - 1));
+        return since % 2 == 0 ? Direction.FORWARD : Direction.BACKWARD;
     }
 
     /** The turn envelope e at {@code timeS} ({@link Turn#envelope}), 0 outside every turn. */
     public double turnAt(double timeS) {
-        for (double start : omegaTurns) {
-            if (start <= timeS && timeS <= start + turn.durationS()) {
-                return turn.envelope(timeS - start);
+        // turns do not overlap (each starts after the one before has ended): only the last start up to now can hold it
+        int i = atMost(omegaTurns, timeS);
+        return i == 0 ? 0 : turn.envelope(timeS - omegaTurns.get(i - 1));
+    }
+
+    /** How many of the increasing {@code times} are at most {@code t} (binary search: called every control step). */
+    private static int atMost(List<Double> times, double t) {
+        int lo = 0;
+        int hi = times.size();
+        while (lo < hi) {
+            int mid = (lo + hi) >>> 1;
+            if (times.get(mid) <= t) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
             }
         }
-        return 0;
+        return lo;
+    }
+
+    /** How many of the increasing {@code times} are below {@code t}. */
+    private static int below(List<Double> times, double t) {
+        int lo = 0;
+        int hi = times.size();
+        while (lo < hi) {
+            int mid = (lo + hi) >>> 1;
+            if (times.get(mid) < t) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        return lo;
     }
 
     /** The same CPG with other weights. */

@@ -68,6 +68,8 @@ class CpgTurnTest {
         assertEquals(Direction.FORWARD, c.directionAt(30));
         Cpg later = withTurns(Direction.FORWARD, List.of(2.0, 12.0), List.of(5.0), Cpg.DEFAULT_TURN);
         assertEquals(Direction.BACKWARD, later.directionAt(12.5), "a reversal after the turn flips again");
+        Cpg tie = withTurns(Direction.FORWARD, List.of(5.0), List.of(5.0), Cpg.DEFAULT_TURN);
+        assertEquals(Direction.BACKWARD, tie.directionAt(5.0), "a reversal at a turn's start counts after it");
     }
 
     @Test
