@@ -9,7 +9,7 @@ import org.wormsim.model.WormConfig;
 import org.wormsim.sim.MeasuredRun;
 
 /**
- * A claim of the paper turned into runs: the variants to simulate, and what their measured gaits
+ * A claim of the paper, or a comparison with a real clip, turned into runs: the variants to simulate, and what their measured gaits
  * show (docs/VALIDATION.md).
  */
 public interface Experiment {

@@ -21,7 +21,7 @@ import org.wormsim.wcon.WconReader;
  *
  * <p>A kymogram CSV ({@link Kymogram}) gives its angles as they are and no positions. A skeleton
  * file or a WCON ({@link SkeletonInputs#load}) gives centre lines; each is cut at equal arc
- * lengths into {@code segments} segments ({@link Segmentation#uniform}), whose turning angles and
+ * lengths into {@link #SEGMENTS} segments ({@link Segmentation#uniform}), whose turning angles and
  * centroid are {@link Posture}'s. Frames before the first centre line and after the last are left out; frames between
  * without one are filled by linear interpolation of the angles and the centroid on both sides and
  * counted in {@link #interpolated()}.
