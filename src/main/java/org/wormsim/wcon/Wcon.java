@@ -113,6 +113,57 @@ public final class Wcon {
 
     private static ObjectNode toJson(LengthUnit unit, double fps, String segmentation, Map<String, String> provenance,
             List<SkeletonFrame> frames, double[] residuals, Head head, JsonNode settings) {
+        ObjectNode root = header(unit, fps, segmentation, provenance, settings);
+        ObjectNode ours = (ObjectNode) root.get(WconReader.OURS);
+        ObjectNode rec = record(root.putArray("data"), provenance.getOrDefault("wcon_id", "1"), frames, residuals, head,
+                ours.putObject("frames_without_centre_line"));
+        JsonNode recCustom = source(provenance, "wcon_record_custom");
+        if (recCustom != null && recCustom.isArray() && recCustom.size() == 1) {
+            ObjectNode own = (ObjectNode) rec.remove(WconReader.OURS);
+            recCustom.get(0).fields().forEachRemaining(e -> rec.set(e.getKey(), e.getValue()));
+            rec.set(WconReader.OURS, own);
+        } else if (recCustom != null && recCustom.isArray()) {
+            ours.set("source_record_fields", recCustom);
+        }
+        return root;
+    }
+
+    /** One worm of a file of several ({@link #writeWorms}): its WCON id, frames and pose-fit residuals (or null). */
+    public record WormFrames(String id, List<SkeletonFrame> frames, double[] residuals) {
+        public WormFrames {
+            if (id == null || id.isBlank() || frames == null) {
+                throw new IllegalArgumentException("a worm needs an id and its frames");
+            }
+            if (residuals != null && residuals.length != frames.size()) {
+                throw new IllegalArgumentException(residuals.length + " residuals for " + frames.size() + " frames");
+            }
+            frames = List.copyOf(frames);
+        }
+    }
+
+    /**
+     * Writes several worms into one file, one {@code data} record each in the given order, as the
+     * tracker-commons format has a plate: each record's frames without a centre line go in its own
+     * {@code @wormsim.frames_without_centre_line}. The ids must differ.
+     */
+    public static void writeWorms(Path file, LengthUnit unit, double fps, String segmentation,
+            Map<String, String> provenance, List<WormFrames> worms, Head head) throws IOException {
+        if (worms.isEmpty() || worms.stream().map(WormFrames::id).distinct().count() != worms.size()) {
+            throw new IllegalArgumentException("need at least one worm, with distinct ids");
+        }
+        ObjectNode root = header(unit, fps, segmentation, provenance, null);
+        ArrayNode data = root.putArray("data");
+        for (WormFrames w : worms) {
+            ObjectNode missing = JsonNodeFactory.instance.objectNode();
+            ObjectNode rec = record(data, w.id(), w.frames(), w.residuals(), head, missing);
+            ((ObjectNode) rec.get(WconReader.OURS)).set("frames_without_centre_line", missing);
+        }
+        save(file, root);
+    }
+
+    /** The file's units, metadata and top-level {@code @wormsim} object (frame rate, segmentation, provenance, settings). */
+    private static ObjectNode header(LengthUnit unit, double fps, String segmentation, Map<String, String> provenance,
+            JsonNode settings) {
         JsonNodeFactory f = JsonNodeFactory.instance;
         ObjectNode root = f.objectNode();
         ObjectNode units = root.putObject("units");
@@ -139,18 +190,25 @@ public final class Wcon {
         if (custom != null && custom.isObject()) {
             custom.fields().forEachRemaining(e -> root.set(e.getKey(), e.getValue()));
         }
-        ObjectNode missing = ours.putObject("frames_without_centre_line");
+        return root;
+    }
+
+    /**
+     * Adds one worm's record to {@code data}: id, t, x, y, head and its {@code @wormsim} frame
+     * indices (statuses and residuals where needed); frames without a line go into {@code missing}.
+     */
+    private static ObjectNode record(ArrayNode data, String id, List<SkeletonFrame> frames, double[] residuals,
+            Head head, ObjectNode missing) {
         ArrayNode mFrame = missing.putArray("frame");
         ArrayNode mT = missing.putArray("t");
         ArrayNode mStatus = missing.putArray("status");
         ArrayNode mResidual = fitted(frames, residuals, false) ? missing.putArray("residual") : null;
-        ArrayNode data = root.putArray("data");
         ObjectNode rec = data.addObject();
-        rec.put("id", provenance.getOrDefault("wcon_id", "1"));
+        rec.put("id", id);
         ArrayNode t = rec.putArray("t");
         ArrayNode xs = rec.putArray("x");
         ArrayNode ys = rec.putArray("y");
-        ObjectNode recOurs = f.objectNode();
+        ObjectNode recOurs = JsonNodeFactory.instance.objectNode();
         ArrayNode index = recOurs.putArray("frame");
         ArrayNode status = frames.stream().anyMatch(fr -> fr.hasLine() && !fr.ok()) ? recOurs.putArray("status") : null;
         ArrayNode residual = fitted(frames, residuals, true) ? recOurs.putArray("residual") : null;
@@ -184,14 +242,8 @@ public final class Wcon {
             }
         }
         rec.put("head", head == Head.L ? "L" : "?");
-        JsonNode recCustom = source(provenance, "wcon_record_custom");
-        if (recCustom != null && recCustom.isArray() && recCustom.size() == 1) {
-            recCustom.get(0).fields().forEachRemaining(e -> rec.set(e.getKey(), e.getValue()));
-        } else if (recCustom != null && recCustom.isArray()) {
-            ours.set("source_record_fields", recCustom);
-        }
         rec.set(WconReader.OURS, recOurs);
-        return root;
+        return rec;
     }
 
     /** Whether a residual is known for a fitted frame with a line ({@code line}) or without one. */

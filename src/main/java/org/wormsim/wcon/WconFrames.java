@@ -84,14 +84,17 @@ final class WconFrames {
     /**
      * Frames as wormsim wrote them: the record's {@code @wormsim.frame} indices (and
      * {@code @wormsim.status}, when given, the statuses of those with a centre line) for its times,
-     * and {@code @wormsim.frames_without_centre_line} for the rest; null when the file does not say.
+     * and {@code @wormsim.frames_without_centre_line} for the rest (the record's own, in a file of
+     * several worms, else the file's); null when the file does not say.
      */
     private static List<SkeletonFrame> ownFrames(WconRecords.Worm w, List<Row> rows, JsonNode ours) {
         if (ours == null || w.customFields().size() != 1) {
             return null;
         }
-        JsonNode idx = w.customFields().get(0).path(WconReader.OURS).path("frame");
-        JsonNode rest = ours.path("frames_without_centre_line");
+        JsonNode recOurs = w.customFields().get(0).path(WconReader.OURS);
+        JsonNode idx = recOurs.path("frame");
+        JsonNode rest = recOurs.has("frames_without_centre_line") ? recOurs.path("frames_without_centre_line")
+                : ours.path("frames_without_centre_line");
         if (!idx.isArray() || idx.size() != rows.size() || !rest.path("frame").isArray()) {
             return null;
         }

@@ -104,11 +104,13 @@ public final class WconReader {
         JsonNode ours = root.path(OURS);
         List<Worm> out = new ArrayList<>();
         for (WconRecords.Worm w : worms) {
-            Map<String, String> prov = provenance(root, meta, legacy, w, worms.size() == 1 ? ours : null);
+            JsonNode own = worms.size() == 1 || w.customFields().size() == 1
+                    && w.customFields().get(0).path(OURS).has("frames_without_centre_line") ? ours : null;
+            Map<String, String> prov = provenance(root, meta, legacy, w, own);
             double fps = ours.path("fps").asDouble(legacy ? meta.path("fps").asDouble(Double.NaN) : Double.NaN);
             String seg = ours.path("segmentation").asText(legacy ? meta.path("segmentation").asText("wcon") : "wcon");
             try {
-                out.add(new Worm(w.id(), WconFrames.series(w, pixels, fps, seg, prov, worms.size() == 1 ? ours : null)));
+                out.add(new Worm(w.id(), WconFrames.series(w, pixels, fps, seg, prov, own)));
             } catch (IllegalArgumentException e) {
                 throw new InputException(file + ": id '" + w.id() + "': " + e.getMessage());
             }
