@@ -21,9 +21,10 @@ import org.wormsim.base.Roi;
  * @param tracking search window around the previous frame's worm
  * @param stage measurement of the background's (camera's) motion
  * @param coils the pose fit of frames the skeleton path cannot resolve
+ * @param plate how many worms are followed, and what makes a region a worm on a plate of several
  */
 public record AnalyzerConfig(Input input, Threshold threshold, Region region, Thinning.Settings thinning,
-        EndExtension.Settings ends, Shape shape, Tracking tracking, Stage stage, Coils coils) {
+        EndExtension.Settings ends, Shape shape, Tracking tracking, Stage stage, Coils coils, Plate plate) {
     private static final ConfigLoader<AnalyzerConfig> LOADER = new ConfigLoader<>(AnalyzerConfig.class, "/analyzer.json");
 
     public AnalyzerConfig {
@@ -36,6 +37,7 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
         present("tracking", tracking);
         present("stage", stage);
         present("coils", coils);
+        present("plate", plate);
     }
 
     /** The loader of these settings: defaults {@code resources/analyzer.json}, then a file, then sets. */
@@ -44,19 +46,23 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
     }
 
     public AnalyzerConfig withInput(Input i) {
-        return new AnalyzerConfig(i, threshold, region, thinning, ends, shape, tracking, stage, coils);
+        return new AnalyzerConfig(i, threshold, region, thinning, ends, shape, tracking, stage, coils, plate);
     }
 
     public AnalyzerConfig withThreshold(Threshold t) {
-        return new AnalyzerConfig(input, t, region, thinning, ends, shape, tracking, stage, coils);
+        return new AnalyzerConfig(input, t, region, thinning, ends, shape, tracking, stage, coils, plate);
     }
 
     public AnalyzerConfig withStage(Stage s) {
-        return new AnalyzerConfig(input, threshold, region, thinning, ends, shape, tracking, s, coils);
+        return new AnalyzerConfig(input, threshold, region, thinning, ends, shape, tracking, s, coils, plate);
+    }
+
+    public AnalyzerConfig withPlate(Plate p) {
+        return new AnalyzerConfig(input, threshold, region, thinning, ends, shape, tracking, stage, coils, p);
     }
 
     public AnalyzerConfig withCoils(Coils c) {
-        return new AnalyzerConfig(input, threshold, region, thinning, ends, shape, tracking, stage, c);
+        return new AnalyzerConfig(input, threshold, region, thinning, ends, shape, tracking, stage, c, plate);
     }
 
     /**
@@ -273,6 +279,53 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
 
         public Coils withEnabled(boolean on) {
             return new Coils(on, maxResidual, maxGapFrames, minAreaOfBody, minEndWidthOfBody);
+        }
+    }
+
+    /**
+     * @param worms how many worms are followed: {@code all} (every worm-like region, each tracked
+     *     with an identity), {@code 1} (the largest region in each frame, one worm per clip) or N
+     *     (the N tracks seen longest)
+     * @param minTrackS tracks seen for a shorter time are left out of the outputs (and counted), s ≥ 0
+     * @param minElongation smallest elongation B²/(4A) of a worm region ({@link WormRegions}), ≥ 0
+     * @param minAreaOfLargest a region smaller than this fraction of the frame's largest worm-like
+     *     region is not a worm, in [0, 1]
+     */
+    public record Plate(String worms, double minTrackS, double minElongation, double minAreaOfLargest) {
+        /** The value of {@code worms} that follows every worm. */
+        public static final String ALL = "all";
+
+        public Plate {
+            present("worms", worms);
+            if (!worms.equals(ALL)) {
+                int n;
+                try {
+                    n = Integer.parseInt(worms);
+                } catch (NumberFormatException e) {
+                    throw new ConfigException("worms", "must be all or a whole number of worms, got '" + worms + "'");
+                }
+                Bounds.check("worms", n, 1, 10_000, "worms on a plate");
+            }
+            Bounds.check("minTrackS", minTrackS, 0, 1e6, "s of a clip");
+            new WormRegions.Settings(1, 1, minElongation, minAreaOfLargest);
+        }
+
+        /** Whether the clip is analysed as one worm, the largest region of each frame (today's single-worm path). */
+        public boolean single() {
+            return worms.equals("1");
+        }
+
+        /** How many tracks are kept at most: all of them ({@link Integer#MAX_VALUE}) or N. */
+        public int maxTracks() {
+            return worms.equals(ALL) ? Integer.MAX_VALUE : Integer.parseInt(worms);
+        }
+
+        public Plate withWorms(String w) {
+            return new Plate(w, minTrackS, minElongation, minAreaOfLargest);
+        }
+
+        public Plate withMinTrackS(double s) {
+            return new Plate(worms, s, minElongation, minAreaOfLargest);
         }
     }
 

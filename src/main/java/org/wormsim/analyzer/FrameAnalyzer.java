@@ -1,5 +1,6 @@
 package org.wormsim.analyzer;
 
+import java.util.List;
 import org.bytedeco.javacpp.PointerScope;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.opencv_core.Mat;
@@ -187,14 +188,86 @@ public final class FrameAnalyzer {
         if (worm == null || worm.area() < config.region().minAreaPx()) {
             return mayRetry ? null : FrameAnalysis.none(FrameStatus.NO_WORM);
         }
-        Box b = worm.box();
+        return ofRegion(g, levels, worm.mask(), worm.box(), worm.area(), window, full, mayRetry);
+    }
+
+    /**
+     * Every worm-like region of the prepared frame's whole ROI ({@link WormRegions}, settings
+     * {@code region} and {@code plate}), thresholded and opened as a single worm's window is, in
+     * ROI px; does not close {@code frame}. Close the regions.
+     */
+    public List<WormRegions.Region> regions(Prepared frame) {
+        Mat roiMat = frame.image;
+        Box full = new Box(0, 0, roiMat.cols(), roiMat.rows());
+        AnalyzerConfig.Plate p = config.plate();
+        WormRegions stage = new WormRegions(new WormRegions.Settings(config.region().minAreaPx(),
+                (long) (config.region().maxAreaFraction() * full.w() * full.h()), p.minElongation(), p.minAreaOfLargest()));
+        try (Mat bin = threshold.apply(roiMat, frame.background.levels(full), frame.background.sigma());
+                Mat open = opening.apply(bin)) {
+            return stage.apply(open);
+        }
+    }
+
+    /**
+     * The rest of the pipeline (hole filling onwards) on one worm of a plate: {@code region}, found
+     * by {@link #regions} on {@code frame} (possibly by another instance), with {@code parts} (further
+     * regions of the same body, e.g. a coil seen as two blobs) joined to it. Use one instance per
+     * worm, in frame order: it keeps that worm's recent lengths. Does not close {@code frame}.
+     */
+    public FrameAnalysis analyzeRegion(Prepared frame, WormRegions.Region region, List<WormRegions.Region> parts) {
+        try (PointerScope scope = new PointerScope()) {
+            Mat roiMat = frame.image;
+            Box full = new Box(0, 0, roiMat.cols(), roiMat.rows());
+            Box box = region.box();
+            for (WormRegions.Region q : parts) {
+                box = union(box, q.box());
+            }
+            Box window = box.grown(PATCH_MARGIN + 1, full);
+            Mat g = new Mat(roiMat, rect(window));
+            Mat levels = frame.background.levels(window);
+            Box b = box.shifted(-window.x(), -window.y());
+            Mat mask = new Mat(b.h(), b.w(), opencv_core.CV_8UC1, new Scalar(0.0));
+            int area = 0;
+            for (WormRegions.Region q : concat(region, parts)) {
+                try (Mat dst = new Mat(mask, new Rect(q.box().x() - box.x(), q.box().y() - box.y(), q.box().w(),
+                        q.box().h()))) {
+                    opencv_core.bitwise_or(dst, q.mask(), dst);
+                }
+                area += q.areaPx();
+            }
+            FrameAnalysis r = ofRegion(g, levels, mask, b, area, window, full, false);
+            previous = r.maskBox();
+            return r;
+        }
+    }
+
+    private static List<WormRegions.Region> concat(WormRegions.Region first, List<WormRegions.Region> rest) {
+        List<WormRegions.Region> all = new java.util.ArrayList<>(rest.size() + 1);
+        all.add(first);
+        all.addAll(rest);
+        return all;
+    }
+
+    private static Box union(Box a, Box b) {
+        int x = Math.min(a.x(), b.x());
+        int y = Math.min(a.y(), b.y());
+        return new Box(x, y, Math.max(a.right(), b.right()) - x, Math.max(a.bottom(), b.bottom()) - y);
+    }
+
+    /**
+     * The pipeline from hole filling on, for the worm region {@code wormMask} (its box {@code b} in
+     * window px, {@code area} set pixels) of the search window {@code window}; null when it must be
+     * redone on the whole ROI.
+     */
+    private FrameAnalysis ofRegion(Mat g, Mat levels, Mat wormMask, Box b, int area, Box window, Box full,
+            boolean mayRetry) {
         Box inRoi = b.shifted(window.x(), window.y());
         boolean atRoiEdge = inRoi.x() == 0 || inRoi.y() == 0 || inRoi.right() == full.w() || inRoi.bottom() == full.h();
         boolean atWindowEdge = b.x() == 0 || b.y() == 0 || b.right() == window.w() || b.bottom() == window.h();
         if (mayRetry && atWindowEdge && !atRoiEdge) {
             return null;
         }
-        Mat filled = holes.apply(worm.mask());
+        Mat filled = holes.apply(wormMask);
         int filledArea = opencv_core.countNonZero(filled);
         if (filledArea > config.region().maxAreaFraction() * full.w() * full.h()) {
             return FrameAnalysis.none(FrameStatus.NO_WORM);
@@ -203,24 +276,24 @@ public final class FrameAnalyzer {
         if (atRoiEdge) {
             return new FrameAnalysis(FrameStatus.TOUCHES_BORDER, inRoi, mask, null);
         }
-        if (filledArea != worm.area()) {
-            try (Mat agar = loops.enclosedAgar(worm.mask(), filled)) {
+        if (filledArea != area) {
+            try (Mat agar = loops.enclosedAgar(wormMask, filled)) {
                 if (agar != null) {
                     opencv_core.subtract(filled, agar, filled);
-                    return new FrameAnalysis(FrameStatus.LOOP, inRoi, MatImages.binary(filled), MatImages.binary(worm.mask()), null);
+                    return new FrameAnalysis(FrameStatus.LOOP, inRoi, MatImages.binary(filled), MatImages.binary(wormMask), null);
                 }
             }
         }
         BinaryImage skel = thinning.line(filled);
         EndpointPruning.Result p = pruning.apply(skel);
         if (p.status() != FrameStatus.OK) {
-            return new FrameAnalysis(p.status(), inRoi, mask, p.status() == FrameStatus.LOOP ? MatImages.binary(worm.mask()) : null, skel);
+            return new FrameAnalysis(p.status(), inRoi, mask, p.status() == FrameStatus.LOOP ? MatImages.binary(wormMask) : null, skel);
         }
         Spine local = p.path();
         double len = local.length();
         double width = filledArea / Math.max(1, len);
         if (len < config.shape().minLengthPx() || len < config.shape().minLengthPerWidth() * width) {
-            return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, MatImages.binary(worm.mask()), skel);
+            return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, MatImages.binary(wormMask), skel);
         }
         boolean shortCut = len < config.shape().minLengthOfRecent() * recentMedian();
         if (!shortCut) {
@@ -231,7 +304,7 @@ public final class FrameAnalyzer {
             shortRun = 0;
         }
         if (shortCut) {
-            return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, MatImages.binary(worm.mask()), skel);
+            return new FrameAnalysis(FrameStatus.TOO_SHORT, inRoi, mask, MatImages.binary(wormMask), skel);
         }
         Box patchBox = b.grown(PATCH_MARGIN, new Box(0, 0, window.w(), window.h()));
         int ox = b.x() - patchBox.x();

@@ -45,6 +45,13 @@ final class AnalyzerOptions {
     @Option(names = "--coils", paramLabel = "on|off", description = "Fit a pose to coiled, self-touching frames (default on).")
     private Switch coils;
 
+    @Option(names = "--worms", paramLabel = "all|1|N", description = "Worms followed: all (default; each with an"
+            + " identity, a centre-line file and a WCON record), 1 (the largest region of each frame), or the N longest tracks.")
+    private String worms;
+
+    @Option(names = "--min-track-s", paramLabel = "S", description = "Leave out tracks seen for less than S seconds (default 1).")
+    private Double minTrackS;
+
     @Option(names = "--threshold", paramLabel = "METHOD", description = "local (3x3 rule, default) or adaptive (OpenCV).")
     private ThresholdMethod threshold;
 
@@ -105,6 +112,14 @@ final class AnalyzerOptions {
         }
         t = t.withLocal(local).withAdaptive(adaptive);
         c = c.withInput(in).withThreshold(t).withCoils(c.coils().withEnabled(coils == null ? c.coils().enabled() : coils == Switch.ON));
+        AnalyzerConfig.Plate plate = c.plate();
+        if (worms != null) {
+            plate = option("--worms", plate, p -> p.withWorms(worms));
+        }
+        if (minTrackS != null) {
+            plate = option("--min-track-s", plate, p -> p.withMinTrackS(minTrackS));
+        }
+        c = c.withPlate(plate);
         return stageMotion == null ? c : c.withStage(c.stage().withMode(stageMotion));
     }
 

@@ -145,6 +145,9 @@ public final class ClipAnalysis {
                     ? StageLog.read(logFile, in.hasPixelSize() ? in.umPerPx() : Double.NaN) : null;
             StageTracking stage = new StageTracking(config.stage(), log);
             String[] coilNote = {""};
+            if (!config.plate().single()) {
+                return plate(input, out, src, analyzer, stage, fps, content);
+            }
             try (OverlayWriter ow = overlay ? new OverlayWriter(out.overlayPath(), out.imageFolder(), fps, src.roi()) : null) {
                 frames = FramePipeline.run(src, analyzer, stage, (f, a, line) -> {
                     if (f.frameWidth() > 0 && (f.frameWidth() != src.width() || f.frameHeight() != src.height())) {
@@ -179,14 +182,38 @@ public final class ClipAnalysis {
             for (CentreLineFrame f : frames) {
                 counts.merge(f.status(), 1, Integer::sum);
             }
-            String note = stage.note().isEmpty() || coilNote[0].isEmpty() ? stage.note() + coilNote[0]
-                    : stage.note() + "; " + coilNote[0];
-            return new Outcome(input, frames.size(), counts, out.centreLineFile(), note);
+            return new Outcome(input, frames.size(), counts, out.centreLineFile(), join(stage.note(), coilNote[0]));
         }
     }
 
+    /** The plate path ({@link PlateAnalysis}): every worm of the clip with its identity. */
+    private Outcome plate(Path input, ClipOutputs out, FrameSource src, FrameAnalyzer analyzer, StageTracking stage,
+            double fps, String content) throws IOException {
+        AnalyzerConfig.Input in = config.input();
+        try (OverlayWriter ow = overlay ? new OverlayWriter(out.overlayPath(), out.imageFolder(), fps, src.roi()) : null) {
+            PlateAnalysis.Result r = new PlateAnalysis(config, out, progress).run(src, analyzer, stage, fps, ow,
+                    (frames, extra) -> {
+                        if (frames.isEmpty()) {
+                            throw new InputException(input + ": no frames");
+                        }
+                        Map<String, String> prov = provenance(analyzer, stage, false, content);
+                        prov.putAll(extra);
+                        return new CentreLineRecording(input.toAbsolutePath().normalize().toString(), src.width(),
+                                src.height(), src.roi(), fps, in.hasPixelSize() ? in.umPerPx() : Double.NaN, prov,
+                                stage.measured() ? frames : frames.stream().map(CentreLineFrame::withoutStage).toList(),
+                                null);
+                    });
+            int n = r.worms().get(0).frames().size();
+            return new Outcome(input, n, r.counts(), out.tracksFile(), join(r.note(), stage.note()));
+        }
+    }
+
+    private static String join(String a, String b) {
+        return a.isEmpty() || b.isEmpty() ? a + b : a + "; " + b;
+    }
+
     private ClipOutputs outputs(Path input, Path outDir) {
-        return new ClipOutputs(input, outDir, overlay, wconZip);
+        return new ClipOutputs(input, outDir, overlay, wconZip, !config.plate().single());
     }
 
     /** How the clip was analysed, in the order the centre-line file's header gives it. */

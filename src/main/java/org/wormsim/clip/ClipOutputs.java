@@ -19,6 +19,7 @@ import org.wormsim.base.OutputLock;
 import org.wormsim.base.Version;
 import org.wormsim.io.CentreLineFile;
 import org.wormsim.io.StageLog;
+import org.wormsim.io.TrackTable;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.LengthUnit;
@@ -34,8 +35,11 @@ import org.wormsim.wcon.Wcon;
  * @param outDir the output folder
  * @param overlay whether an overlay is written
  * @param wconZip whether the WCON is zipped
+ * @param plate whether the clip is analysed as a plate of several worms: then each worm has its
+ *     centre-line file ({@link #wormFile}), the WCON holds them all, and the track table
+ *     ({@code NAME.tracks.csv}) is written last and marks the outputs complete
  */
-record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip) {
+record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip, boolean plate) {
     /** The provenance key of the input's content the outputs were made from. */
     static final String INPUT_CONTENT = "input_content";
 
@@ -53,6 +57,35 @@ record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip) {
 
     Path centreLineFile() {
         return outDir.resolve(name() + CentreLineFile.SUFFIX);
+    }
+
+    /**
+     * The centre-line file of a plate's worm {@code id}: {@code NAME.wormK.body.txt}, or the clip's
+     * own {@code NAME.body.txt} for id 0 (the first worm kept).
+     */
+    Path wormFile(int id) {
+        return id == 0 ? centreLineFile() : outDir.resolve(name() + ".worm" + id + CentreLineFile.SUFFIX);
+    }
+
+    /** The track table of a plate clip. */
+    Path tracksFile() {
+        return outDir.resolve(name() + TrackTable.SUFFIX);
+    }
+
+    /** Deletes this clip's worm centre-line files ({@code NAME.body.txt}, {@code NAME.wormK.body.txt}) not named in {@code keep}. */
+    void removeWormFilesBut(List<String> keep) throws IOException {
+        String prefix = name() + ".worm";
+        try (Stream<Path> s = Files.list(outDir)) {
+            for (Path p : s.toList()) {
+                String f = p.getFileName().toString();
+                boolean worm = f.equals(centreLineFile().getFileName().toString()) || f.startsWith(prefix)
+                        && f.endsWith(CentreLineFile.SUFFIX) && f.substring(prefix.length(), f.length()
+                                - CentreLineFile.SUFFIX.length()).chars().allMatch(Character::isDigit);
+                if (worm && !keep.contains(f)) {
+                    Files.delete(p);
+                }
+            }
+        }
     }
 
     Path wcon() {
@@ -87,7 +120,7 @@ record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip) {
             return;
         }
         List<String> prefixes = List.of("." + name() + CentreLineFile.SUFFIX + ".", "." + name() + ".wcon.",
-                "." + name() + ".overlay.");
+                "." + name() + ".overlay.", "." + name() + ".worm", "." + name() + TrackTable.SUFFIX + ".");
         try (Stream<Path> s = Files.list(outDir)) {
             for (Path p : s.filter(p -> prefixes.stream().anyMatch(p.getFileName().toString()::startsWith)).toList()) {
                 AtomicFile.deleteTree(p);
@@ -102,12 +135,12 @@ record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip) {
      * one is not.
      */
     boolean upToDate(String settingsJson) throws IOException {
-        Path lines = centreLineFile();
+        Path lines = plate ? tracksFile() : centreLineFile();
         if (!Files.isRegularFile(lines) || !Files.exists(wcon()) || (overlay && !Files.exists(overlayPath()))
                 || !Files.exists(input)) {
             return false;
         }
-        Map<String, String> h = CentreLineFile.readHeader(lines);
+        Map<String, String> h = plate ? TrackTable.readHeader(lines) : CentreLineFile.readHeader(lines);
         return settingsJson.equals(h.get("settings")) && ("wormsim " + Version.get()).equals(h.get("analyzer"))
                 && inputContent().equals(h.get(INPUT_CONTENT));
     }
@@ -165,15 +198,36 @@ record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip) {
 
     /** Writes the clip's centre lines as WCON: in µm when the pixel size is known, else in pixels. */
     void writeWcon(CentreLineRecording rec) throws IOException {
+        Wcon.writeFrames(wcon(), rec.hasPixelSize() ? LengthUnit.UM : LengthUnit.PX, rec.fps(), "pixel_path",
+                wconProvenance(rec), skeletonFrames(rec), Wcon.Head.UNKNOWN);
+    }
+
+    /** Writes a plate's worms as one WCON, record {@code ids[k]} holding {@code recs[k]}'s centre lines. */
+    void writePlateWcon(List<CentreLineRecording> recs, List<String> ids) throws IOException {
+        List<Wcon.WormFrames> worms = new ArrayList<>();
+        for (int k = 0; k < recs.size(); k++) {
+            worms.add(new Wcon.WormFrames(ids.get(k), skeletonFrames(recs.get(k)), null));
+        }
+        Map<String, String> prov = wconProvenance(recs.get(0));
+        prov.remove("worm");
+        Wcon.writeWorms(wcon(), recs.get(0).hasPixelSize() ? LengthUnit.UM : LengthUnit.PX, recs.get(0).fps(),
+                "pixel_path", prov, worms, Wcon.Head.UNKNOWN);
+    }
+
+    private static List<SkeletonFrame> skeletonFrames(CentreLineRecording rec) {
         boolean um = rec.hasPixelSize();
         List<SkeletonFrame> sf = new ArrayList<>(rec.frames().size());
         for (CentreLineFrame f : rec.frames()) {
             sf.add(new SkeletonFrame(f.index(), f.timeS(), f.status(),
                     f.hasLine() ? (um ? f.pathPx().scaled(rec.umPerPx()) : f.pathPx()) : null));
         }
+        return sf;
+    }
+
+    private static Map<String, String> wconProvenance(CentreLineRecording rec) {
         Map<String, String> prov = new LinkedHashMap<>(rec.provenance());
         prov.put("source", rec.source());
-        prov.put("units_note", um ? "um, from um_per_px " + rec.umPerPx() : "pixels: no pixel size was given");
-        Wcon.writeFrames(wcon(), um ? LengthUnit.UM : LengthUnit.PX, rec.fps(), "pixel_path", prov, sf, Wcon.Head.UNKNOWN);
+        prov.put("units_note", rec.hasPixelSize() ? "um, from um_per_px " + rec.umPerPx() : "pixels: no pixel size was given");
+        return prov;
     }
 }

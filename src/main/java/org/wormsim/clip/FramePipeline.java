@@ -57,6 +57,53 @@ public final class FramePipeline {
      */
     static List<CentreLineFrame> run(FrameSource src, FrameAnalyzer analyzer, StageTracking stage, Sink sink,
             ClipProgress progress, String[] coilNote) throws IOException {
+        List<CentreLineFrame> out = new ArrayList<>();
+        CoilResolution coils = new CoilResolution(analyzer.coils(), analyzer.roi(), r -> {
+            out.add(r.line());
+            sink.accept(r.source(), r.analysis(), r.line());
+        });
+        drive(src, analyzer, new Consumer() {
+            @Override
+            public void accept(SourceFrame f, FrameAnalyzer.Prepared prepared) throws IOException {
+                if (prepared == null) {
+                    coils.accept(new CoilResolution.Frame(f, null,
+                            CentreLineFrame.without(f.index(), f.timeS(), FrameStatus.DECODE_ERROR)));
+                    return;
+                }
+                FrameAnalysis a = analyzer.analyze(prepared);
+                double[] w = a.ok() ? a.endWidthsPx() : new double[] {Double.NaN, Double.NaN};
+                double[] at = stage == null ? null : stage.next(f.index(), f.timeS(), f.image(), a.maskBox());
+                at = at == null ? new double[] {Double.NaN, Double.NaN} : at;
+                coils.accept(new CoilResolution.Frame(f, a, new CentreLineFrame(f.index(), f.timeS(), a.status(),
+                        a.pathPx()).withStage(at[0], at[1]).withEndWidths(w[0], w[1])));
+            }
+
+            @Override
+            public void finish() throws IOException {
+                coils.finish();
+                coilNote[0] = coils.summary().note();
+            }
+        }, progress);
+        return out;
+    }
+
+    /**
+     * What the calling thread does with each frame, in order: {@code prepared} is null when the frame
+     * failed to decode; otherwise the consumer owns it and closes it (analysing it closes it).
+     */
+    interface Consumer {
+        void accept(SourceFrame frame, FrameAnalyzer.Prepared prepared) throws IOException;
+
+        /** After the last frame. */
+        void finish() throws IOException;
+    }
+
+    /**
+     * Decodes and prepares the source's frames on two threads and hands each to {@code consumer} on
+     * the calling thread, in order; then {@link Consumer#finish}.
+     */
+    static void drive(FrameSource src, FrameAnalyzer analyzer, Consumer consumer, ClipProgress progress)
+            throws IOException {
         BlockingQueue<Object> decoded = new ArrayBlockingQueue<>(QUEUE);
         BlockingQueue<Object> q = new ArrayBlockingQueue<>(QUEUE);
         Stop stop = new Stop();
@@ -66,11 +113,6 @@ public final class FramePipeline {
         tp.setDaemon(true);
         t.start();
         tp.start();
-        List<CentreLineFrame> out = new ArrayList<>();
-        CoilResolution coils = new CoilResolution(analyzer.coils(), analyzer.roi(), r -> {
-            out.add(r.line());
-            sink.accept(r.source(), r.analysis(), r.line());
-        });
         try {
             while (true) {
                 Object o = q.take();
@@ -84,22 +126,10 @@ public final class FramePipeline {
                     throw new IllegalStateException("decoding or preparing a frame failed", e);
                 }
                 Item item = (Item) o;
-                SourceFrame f = item.frame();
-                if (!f.decoded()) {
-                    coils.accept(new CoilResolution.Frame(f, null,
-                            CentreLineFrame.without(f.index(), f.timeS(), FrameStatus.DECODE_ERROR)));
-                } else {
-                    FrameAnalysis a = analyzer.analyze(item.prepared());
-                    double[] w = a.ok() ? a.endWidthsPx() : new double[] {Double.NaN, Double.NaN};
-                    double[] at = stage == null ? null : stage.next(f.index(), f.timeS(), f.image(), a.maskBox());
-                    at = at == null ? new double[] {Double.NaN, Double.NaN} : at;
-                    coils.accept(new CoilResolution.Frame(f, a, new CentreLineFrame(f.index(), f.timeS(), a.status(),
-                            a.pathPx()).withStage(at[0], at[1]).withEndWidths(w[0], w[1])));
-                }
+                consumer.accept(item.frame(), item.frame().decoded() ? item.prepared() : null);
                 progress.advance();
             }
-            coils.finish();
-            coilNote[0] = coils.summary().note();
+            consumer.finish();
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new InputException("interrupted");
@@ -117,7 +147,6 @@ public final class FramePipeline {
             drain(q);
             decoded.clear();
         }
-        return out;
     }
 
     /** Releases the native memory of frames left in the queue when the run stops early. */

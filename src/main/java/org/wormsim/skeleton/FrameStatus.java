@@ -27,6 +27,11 @@ public enum FrameStatus {
     REFITTED,
     /** The body is coiled or touches itself and no fitted centre line explains its pixels well enough. */
     UNRESOLVED,
+    /**
+     * On a plate of several worms: this worm touches or crosses another, and the merged region
+     * holds no centre line of either; the identities are linked again when they part.
+     */
+    TOUCHING,
     /** The frame could not be decoded. */
     DECODE_ERROR,
     /** A centre line was found but head tracking could not tell its head end from its tail. */

@@ -67,27 +67,114 @@ public final class OverlayWriter implements AutoCloseable {
      */
     public void write(int index, GrayImage image, BinaryImage mask, Box maskBox, Spine pathPx, String status)
             throws IOException {
-        int w = image != null ? image.width() : roi.w();
-        int h = image != null ? image.height() : roi.h();
-        try (Mat gray = image != null ? MatImages.toMat(image) : new Mat(h, w, org.bytedeco.opencv.global.opencv_core.CV_8UC1,
-                new Scalar(0)); Mat bgr = new Mat()) {
-            opencv_imgproc.cvtColor(gray, bgr, opencv_imgproc.COLOR_GRAY2BGR);
+        try (Mat bgr = background(image)) {
             boolean fitted = FrameStatus.COILED.token().equals(status) || FrameStatus.REFITTED.token().equals(status);
             draw(bgr, mask, maskBox, pathPx, fitted);
-            double scale = Math.max(0.5, Math.min(1.0, w / 400.0));
-            try (Point org = new Point(2, (int) Math.round(12 * scale) + 1); Scalar yellow = new Scalar(0, 255, 255, 0)) {
-                opencv_imgproc.putText(bgr, index + " " + status, org, opencv_imgproc.FONT_HERSHEY_PLAIN, scale, yellow);
-            }
-            if (png) {
-                Path f = temp.resolve(String.format("%06d.png", index));
-                if (!opencv_imgcodecs.imwrite(f.toString(), bgr)) {
-                    throw new IOException(f + ": cannot write overlay PNG");
-                }
-            } else {
-                record(bgr);
-            }
-            written++;
+            finish(bgr, index, index + " " + status);
         }
+    }
+
+    /**
+     * One worm of a plate in a frame: its track id, mask (or null) where {@code maskBox} says, centre
+     * line in full-frame px (or null) and status.
+     */
+    public record Worm(int id, BinaryImage mask, Box maskBox, Spine pathPx, FrameStatus status) {
+    }
+
+    /**
+     * Draws and appends one frame of a plate: each worm's outline and centre line in its own colour
+     * ({@link #colour}), its id beside it, and the frame's index with the number of worms.
+     */
+    public void writePlate(int index, GrayImage image, java.util.List<Worm> worms) throws IOException {
+        try (Mat bgr = background(image)) {
+            for (Worm wm : worms) {
+                int[] c = colour(wm.id());
+                drawPlate(bgr, wm, c);
+            }
+            finish(bgr, index, index + " " + worms.size() + (worms.size() == 1 ? " worm" : " worms"));
+        }
+    }
+
+    /**
+     * The colour of track {@code id}, blue-green-red 0–255: hues a golden angle apart, so that
+     * neighbouring ids differ and any number of ids get colours.
+     */
+    public static int[] colour(int id) {
+        double h = (id * 0.618033988749895) % 1.0 * 6;
+        int i = (int) h;
+        double f = h - i;
+        double v = 255;
+        double p = v * 0.25;
+        double q = v * (1 - 0.75 * f);
+        double t = v * (0.25 + 0.75 * f);
+        double[] rgb = switch (i) {
+            case 0 -> new double[] {v, t, p};
+            case 1 -> new double[] {q, v, p};
+            case 2 -> new double[] {p, v, t};
+            case 3 -> new double[] {p, q, v};
+            case 4 -> new double[] {t, p, v};
+            default -> new double[] {v, p, q};
+        };
+        return new int[] {(int) rgb[2], (int) rgb[1], (int) rgb[0]};
+    }
+
+    private void drawPlate(Mat bgr, Worm wm, int[] c) {
+        org.bytedeco.javacpp.indexer.UByteIndexer ix = bgr.createIndexer();
+        BinaryImage m = wm.mask();
+        Box b = wm.maskBox();
+        Spine p = wm.pathPx();
+        try {
+            for (int y = 0; m != null && y < m.height(); y++) {
+                for (int x = 0; x < m.width(); x++) {
+                    if (m.get(x, y) && (!m.get(x - 1, y) || !m.get(x + 1, y) || !m.get(x, y - 1) || !m.get(x, y + 1))) {
+                        put(ix, b.x() + x, b.y() + y, c[0], c[1], c[2]);
+                    }
+                }
+            }
+            for (int i = 0; p != null && i < p.size(); i++) {
+                put(ix, (int) Math.round(p.x(i)) - roi.x(), (int) Math.round(p.y(i)) - roi.y(), c[0], c[1], c[2]);
+            }
+        } finally {
+            ix.close();
+        }
+        int lx = b != null ? b.x() : p != null ? (int) Math.round(p.x(0)) - roi.x() : -1;
+        int ly = b != null ? b.y() - 2 : p != null ? (int) Math.round(p.y(0)) - roi.y() - 2 : -1;
+        if (lx < 0 && ly < 0) {
+            return;
+        }
+        String label = wm.id() + (wm.status() == FrameStatus.OK ? "" : " " + wm.status().token());
+        try (Point org = new Point(Math.max(0, lx), Math.max(10, ly)); Scalar col = new Scalar(c[0], c[1], c[2], 0)) {
+            opencv_imgproc.putText(bgr, label, org, opencv_imgproc.FONT_HERSHEY_PLAIN, 0.9, col);
+        }
+    }
+
+    /** The ROI frame in grey as a BGR Mat (black when it failed to decode). */
+    private Mat background(GrayImage image) {
+        int w = image != null ? image.width() : roi.w();
+        int h = image != null ? image.height() : roi.h();
+        Mat bgr = new Mat();
+        try (Mat gray = image != null ? MatImages.toMat(image) : new Mat(h, w, org.bytedeco.opencv.global.opencv_core.CV_8UC1,
+                new Scalar(0))) {
+            opencv_imgproc.cvtColor(gray, bgr, opencv_imgproc.COLOR_GRAY2BGR);
+        }
+        return bgr;
+    }
+
+    /** Prints {@code text} at the top left and appends the frame. */
+    private void finish(Mat bgr, int index, String text) throws IOException {
+        double scale = Math.max(0.5, Math.min(1.0, bgr.cols() / 400.0));
+        try (Point org = new Point(2, (int) Math.round(12 * scale) + 1); Scalar yellow = new Scalar(0, 255, 255, 0)) {
+            opencv_imgproc.putText(bgr, text, org, opencv_imgproc.FONT_HERSHEY_PLAIN, scale, yellow);
+        }
+        if (png) {
+            Path f = temp.resolve(String.format("%06d.png", index));
+            if (!opencv_imgcodecs.imwrite(f.toString(), bgr)) {
+                throw new IOException(f + ": cannot write overlay PNG");
+            }
+        } else {
+            record(bgr);
+        }
+        written++;
     }
 
     private void record(Mat bgr) throws IOException {

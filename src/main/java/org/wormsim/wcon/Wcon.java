@@ -128,8 +128,17 @@ public final class Wcon {
         return root;
     }
 
-    /** One worm of a file of several ({@link #writeWorms}): its WCON id, frames and pose-fit residuals (or null). */
-    public record WormFrames(String id, List<SkeletonFrame> frames, double[] residuals) {
+    /**
+     * One worm of a file of several ({@link #writeWorms}): its WCON id, frames, pose-fit residuals
+     * (or null) and the custom fields of its records when it was read from WCON (the series'
+     * provenance {@code wcon_record_custom}, or null).
+     */
+    public record WormFrames(String id, List<SkeletonFrame> frames, double[] residuals, String recordCustom) {
+        /** A worm without custom record fields. */
+        public WormFrames(String id, List<SkeletonFrame> frames, double[] residuals) {
+            this(id, frames, residuals, null);
+        }
+
         public WormFrames {
             if (id == null || id.isBlank() || frames == null) {
                 throw new IllegalArgumentException("a worm needs an id and its frames");
@@ -156,7 +165,15 @@ public final class Wcon {
         for (WormFrames w : worms) {
             ObjectNode missing = JsonNodeFactory.instance.objectNode();
             ObjectNode rec = record(data, w.id(), w.frames(), w.residuals(), head, missing);
-            ((ObjectNode) rec.get(WconReader.OURS)).set("frames_without_centre_line", missing);
+            ObjectNode own = (ObjectNode) rec.remove(WconReader.OURS);
+            own.set("frames_without_centre_line", missing);
+            JsonNode custom = w.recordCustom() == null ? null : WconReader.parse(w.recordCustom());
+            if (custom != null && custom.isArray() && custom.size() == 1) {
+                custom.get(0).fields().forEachRemaining(e -> rec.set(e.getKey(), e.getValue()));
+            } else if (custom != null && custom.isArray()) {
+                own.set("source_record_fields", custom);
+            }
+            rec.set(WconReader.OURS, own);
         }
         save(file, root);
     }

@@ -69,7 +69,7 @@ class AnalyzerRangesTest {
                 probed++;
             }
         }
-        assertEquals(27, keys.size(), "rows read: " + keys);
-        assertEquals(44, probed, "bounds probed (the rows with a number on each side)");
+        assertEquals(30, keys.size(), "rows read: " + keys);
+        assertEquals(50, probed, "bounds probed (the rows with a number on each side)");
     }
 }

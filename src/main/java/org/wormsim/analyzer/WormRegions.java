@@ -1,0 +1,165 @@
+package org.wormsim.analyzer;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import org.bytedeco.javacpp.IntPointer;
+import org.bytedeco.opencv.global.opencv_core;
+import org.bytedeco.opencv.global.opencv_imgproc;
+import org.bytedeco.opencv.opencv_core.Mat;
+import org.bytedeco.opencv.opencv_core.MatExpr;
+import org.bytedeco.opencv.opencv_core.Rect;
+import org.wormsim.base.Bounds;
+import org.wormsim.base.Box;
+import org.wormsim.base.ConfigException;
+
+/**
+ * Every worm-like region of a thresholded field, for plates of several worms: the 8-connected
+ * regions (OpenCV {@code connectedComponents}) whose area lies in the settings' range, whose
+ * elongation says ribbon rather than speck, and which are not much smaller than the field's
+ * largest such region. Area, bounding box, centroid and boundary length of every label are
+ * counted here in one pass over the labels, as in {@link LargestRegion}. The elongation is
+ * B²/(4A) for a region of area A with B boundary pixels (set pixels with a 4-neighbour outside the
+ * region): about L/w for a ribbon of length L and width w, whatever its shape (a worm lying in a
+ * coil is still a ribbon), and about π for a disc, so a threshold of 4 keeps worms from a few
+ * px wide up and drops round specks and debris. Regions come in scan order of their first pixel.
+ */
+public final class WormRegions {
+    /**
+     * @param minAreaPx smallest worm region, px
+     * @param maxAreaPx largest worm region, px
+     * @param minElongation smallest elongation B²/(4A) of a worm region, ≥ 0
+     * @param minAreaOfLargest smallest area as a fraction of the frame's largest worm-like region, in [0, 1]
+     */
+    public record Settings(int minAreaPx, long maxAreaPx, double minElongation, double minAreaOfLargest) {
+        public Settings {
+            Bounds.check("minAreaPx", minAreaPx, 1, 100_000_000, "pixels of a frame, at most 10^8");
+            if (maxAreaPx < minAreaPx) {
+                throw new ConfigException("maxAreaPx", "must be at least minAreaPx " + minAreaPx + ", got " + maxAreaPx);
+            }
+            Bounds.check("minElongation", minElongation, 0, 1000, "B²/(4A): a disc is about 3, an adult worm 10 to 20");
+            if (!(minAreaOfLargest >= 0 && minAreaOfLargest <= 1)) {
+                throw new ConfigException("minAreaOfLargest", "must be in [0, 1], got " + minAreaOfLargest);
+            }
+        }
+    }
+
+    /**
+     * One worm-like region.
+     *
+     * @param box bounding box in the input's coordinates
+     * @param areaPx pixel count
+     * @param xPx centroid x, input px
+     * @param yPx centroid y, input px
+     * @param elongation B²/(4A)
+     * @param mask its pixels within {@code box}, 8-bit 0/255 (other regions cleared); closed with the region
+     */
+    public record Region(Box box, int areaPx, double xPx, double yPx, double elongation, Mat mask) implements AutoCloseable {
+        @Override
+        public void close() {
+            mask.close();
+        }
+    }
+
+    private final Settings settings;
+
+    public WormRegions(Settings settings) {
+        this.settings = settings;
+    }
+
+    /** The worm-like regions of {@code in} (8-bit, nonzero set), in scan order; empty when there is none. */
+    public List<Region> apply(Mat in) {
+        try (Mat labels = new Mat()) {
+            int n = opencv_imgproc.connectedComponents(in, labels, 8, opencv_core.CV_32S);
+            if (n <= 1) {
+                return List.of();
+            }
+            int w = labels.cols();
+            int h = labels.rows();
+            int[] l = new int[w * h];
+            try (IntPointer p = new IntPointer(labels.data())) {
+                p.get(l);
+            }
+            Stats st = new Stats(n);
+            for (int y = 0, i = 0; y < h; y++) {
+                for (int x = 0; x < w; x++, i++) {
+                    int k = l[i];
+                    if (k == 0) {
+                        continue;
+                    }
+                    boolean edge = x == 0 || y == 0 || x == w - 1 || y == h - 1 || l[i - 1] != k || l[i + 1] != k
+                            || l[i - w] != k || l[i + w] != k;
+                    st.add(k, x, y, edge);
+                }
+            }
+            int largest = 0;
+            for (int k = 1; k < n; k++) {
+                if (st.wormLike(k) && st.area[k] > largest) {
+                    largest = st.area[k];
+                }
+            }
+            List<Region> out = new ArrayList<>();
+            for (int k = 1; k < n; k++) {
+                if (!st.wormLike(k) || st.area[k] < settings.minAreaOfLargest() * largest) {
+                    continue;
+                }
+                Box box = new Box(st.x0[k], st.y0[k], st.x1[k] - st.x0[k] + 1, st.y1[k] - st.y0[k] + 1);
+                try (Rect r = new Rect(box.x(), box.y(), box.w(), box.h()); Mat view = new Mat(labels, r);
+                        MatExpr label = opencv_core.equals(view, k)) {
+                    out.add(new Region(box, st.area[k], st.sx[k] / st.area[k], st.sy[k] / st.area[k],
+                            st.elongation(k), label.asMat()));
+                }
+            }
+            return out;
+        }
+    }
+
+    /** Per-label counts of one pass over the labels. */
+    private final class Stats {
+        final int[] area;
+        final int[] boundary;
+        final int[] x0;
+        final int[] y0;
+        final int[] x1;
+        final int[] y1;
+        final double[] sx;
+        final double[] sy;
+
+        Stats(int n) {
+            area = new int[n];
+            boundary = new int[n];
+            x0 = new int[n];
+            y0 = new int[n];
+            x1 = new int[n];
+            y1 = new int[n];
+            sx = new double[n];
+            sy = new double[n];
+            Arrays.fill(x0, Integer.MAX_VALUE);
+            Arrays.fill(y0, Integer.MAX_VALUE);
+            Arrays.fill(x1, -1);
+            Arrays.fill(y1, -1);
+        }
+
+        void add(int k, int x, int y, boolean edge) {
+            area[k]++;
+            if (edge) {
+                boundary[k]++;
+            }
+            sx[k] += x;
+            sy[k] += y;
+            x0[k] = Math.min(x0[k], x);
+            x1[k] = Math.max(x1[k], x);
+            y0[k] = Math.min(y0[k], y);
+            y1[k] = y;
+        }
+
+        double elongation(int k) {
+            return (double) boundary[k] * boundary[k] / (4.0 * area[k]);
+        }
+
+        boolean wormLike(int k) {
+            return area[k] >= settings.minAreaPx() && area[k] <= settings.maxAreaPx()
+                    && elongation(k) >= settings.minElongation();
+        }
+    }
+}
