@@ -1,23 +1,32 @@
 package org.wormsim.microscope;
 
+import java.util.List;
 import org.wormsim.base.GrayImage;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 
 /**
- * Draws one worm's microscope scene, a dark body on light agar, seen straight down through a
- * {@link TopDownView}, into a grey image: the raw frame, before {@link MicroscopeOptics}. Owns
- * whatever context it draws with (a GL context, say): close it.
+ * Draws the microscope scene of one worm, or of several sharing one body, dark bodies on light
+ * agar, seen straight down through a {@link TopDownView}, into a grey image: the raw frame, before
+ * {@link MicroscopeOptics}. Owns whatever context it draws with (a GL context, say): close it.
  */
 public interface TopDownRenderer extends AutoCloseable {
     /** Renders {@code state} seen through {@code view}, whose size must be the renderer's. */
-    GrayImage render(BodyState state, TopDownView view);
+    default GrayImage render(BodyState state, TopDownView view) {
+        return render(List.of(state), view);
+    }
+
+    /**
+     * Renders every worm of {@code states} (at least one; where they overlap, one silhouette)
+     * seen through {@code view}, whose size must be the renderer's.
+     */
+    GrayImage render(List<BodyState> states, TopDownView view);
 
     /** Releases the renderer's context; idempotent. */
     @Override
     void close();
 
-    /** Opens a renderer of one worm at a fixed image size. */
+    /** Opens a renderer of worms of one body at a fixed image size. */
     @FunctionalInterface
     interface Factory {
         /**

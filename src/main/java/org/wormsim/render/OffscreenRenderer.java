@@ -16,6 +16,7 @@ import com.jme3.texture.FrameBuffer;
 import com.jme3.texture.Image;
 import com.jme3.util.BufferUtils;
 import java.nio.ByteBuffer;
+import java.util.List;
 import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
@@ -31,7 +32,7 @@ import org.wormsim.model.BodyState;
 
 /**
  * Offscreen mode, the {@link TopDownRenderer} of {@code wormsim render}: renders the microscope
- * scene of one worm into memory, top-down, with no window. The jME loop runs on its own thread;
+ * scene of one worm or a plate of them into memory, top-down, with no window. The jME loop runs on its own thread;
  * {@link #render} hands it a snapshot and a view and waits for the grey pixels read back from a
  * frame buffer. Owns a GL context: close it.
  */
@@ -50,7 +51,7 @@ public final class OffscreenRenderer implements TopDownRenderer {
     private final GlBackend backend;
     private boolean closed;
 
-    private record Request(BodyState state, TopDownView view, CompletableFuture<GrayImage> result) {
+    private record Request(List<BodyState> states, TopDownView view, CompletableFuture<GrayImage> result) {
     }
 
     private OffscreenRenderer(Body body, int width, int height, long seed, Appearance appearance) {
@@ -108,9 +109,15 @@ public final class OffscreenRenderer implements TopDownRenderer {
         return backend;
     }
 
-    /** Renders {@code state} seen through {@code view} (whose size must be the renderer's). */
+    /**
+     * Renders the worms of {@code states} seen through {@code view} (whose size must be the
+     * renderer's), all in one draw of the scene.
+     */
     @Override
-    public GrayImage render(BodyState state, TopDownView view) {
+    public GrayImage render(List<BodyState> states, TopDownView view) {
+        if (states.isEmpty()) {
+            throw new IllegalArgumentException("need at least one body state");
+        }
         if (view.width() != width || view.height() != height) {
             throw new IllegalArgumentException("view is " + view.width() + "×" + view.height()
                     + ", renderer " + width + "×" + height);
@@ -119,7 +126,7 @@ public final class OffscreenRenderer implements TopDownRenderer {
             throw new IllegalStateException("renderer is closed");
         }
         CompletableFuture<GrayImage> f = new CompletableFuture<>();
-        requests.add(new Request(state, view, f));
+        requests.add(new Request(List.copyOf(states), view, f));
         try {
             return f.get(FRAME_TIMEOUT_S, TimeUnit.SECONDS);
         } catch (InterruptedException e) {
@@ -196,7 +203,7 @@ public final class OffscreenRenderer implements TopDownRenderer {
                 return;
             }
             if (current != null) {
-                scene.mirror(current.state());
+                scene.mirror(current.states());
                 aim(cam, current.view());
             }
         }

@@ -5,29 +5,32 @@ import com.jme3.light.AmbientLight;
 import com.jme3.light.DirectionalLight;
 import com.jme3.material.Material;
 import com.jme3.math.ColorRGBA;
-import com.jme3.math.Quaternion;
 import com.jme3.math.Vector3f;
 import com.jme3.scene.Geometry;
 import com.jme3.scene.Node;
-import com.jme3.scene.shape.Box;
-import com.jme3.scene.shape.Cylinder;
+import com.jme3.scene.Spatial;
 import com.jme3.scene.shape.Quad;
 import com.jme3.texture.Image;
 import com.jme3.texture.Texture;
 import com.jme3.texture.Texture2D;
 import com.jme3.util.BufferUtils;
 import java.nio.ByteBuffer;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.SplittableRandom;
 import org.wormsim.microscope.Appearance;
 import org.wormsim.model.Body;
 import org.wormsim.model.BodyState;
 
 /**
- * The world a camera looks at: the worm as one box per segment (length l_i, cross-section 2r_i, as
- * in the model) lying on a textured agar plane z = 0. Seen through the microscope, a vertical disc
- * at each joint fills the wedge the two boxes leave on the outside of a bend, so the silhouette is a
- * smooth body, as a real worm's is. Scene units are µm, z up. The scene only
- * mirrors {@link BodyState} snapshots; it never advances anything itself.
+ * The world a camera looks at: one or more worms ({@link WormModel}: one box per segment, length
+ * l_i, cross-section 2r_i, as in the model) lying on a textured agar plane z = 0. Seen through the
+ * microscope, a vertical disc at each joint fills the wedge the two boxes leave on the outside of a
+ * bend, so the silhouette is a smooth body, as a real worm's is. Scene units are µm, z up. The
+ * scene only mirrors {@link BodyState} snapshots; it never advances anything itself. It holds as
+ * many worms as the most states it has mirrored at once: a worm is made the first time it is
+ * needed and reused after; worms beyond the states of a frame are hidden. All worms share the one
+ * body, its materials, and so a single draw of the scene.
  */
 final class WormScene {
     /** How the scene is drawn. */
@@ -47,17 +50,11 @@ final class WormScene {
     static final int SPECKS = 3000;
 
     private final Node root = new Node("worm-scene");
-    private final Node worm = new Node("worm");
-    private final Geometry[] segments;
-    /** Microscope style only: a vertical disc at each joint filling the wedge between two boxes. */
-    private final Geometry[] joints;
-    /** Microscope style with a body core: a lighter flat box (and disc) on top of each inner segment (joint). */
-    private final Geometry[] cores;
-    private final Geometry[] coreJoints;
-    /** Microscope style with a halo: a light flat box (and disc) under each segment (joint), wider than the body. */
-    private final Geometry[] halos;
-    private final Geometry[] haloJoints;
-    private final float coreLift;
+    private final Body body;
+    private final boolean micro;
+    private final Appearance look;
+    private final WormModel.Materials materials;
+    private final List<WormModel> worms = new ArrayList<>();
 
     /**
      * @param seed seeds the agar texture, so that renders are reproducible
@@ -71,67 +68,18 @@ final class WormScene {
      * @param look body core and halo (microscope style only)
      */
     WormScene(AssetManager assets, Body body, Style style, long seed, Appearance look) {
-        segments = new Geometry[body.segmentCount()];
+        this.body = body;
+        this.micro = style == Style.MICROSCOPE;
+        this.look = look;
         float body0 = (float) Appearance.WORM_GREY;
-        Material wormMat = material(assets, style, style == Style.MICROSCOPE
+        Material wormMat = material(assets, style, micro
                 ? new ColorRGBA(body0, body0, body0, 1f) : new ColorRGBA(0.85f, 0.62f, 0.45f, 1f));
-        Material headMat = style == Style.MICROSCOPE ? wormMat
-                : material(assets, style, new ColorRGBA(0.95f, 0.35f, 0.25f, 1f));
-        for (int i = 0; i < segments.length; i++) {
-            float hl = (float) body.segment(i).lengthUm() / 2f;
-            float r = (float) body.segment(i).radiusUm();
-            Geometry g = new Geometry("S" + (i + 1), new Box(hl, r, r));
-            g.setMaterial(i == 0 ? headMat : wormMat);
-            segments[i] = g;
-            worm.attachChild(g);
-        }
-        joints = new Geometry[style == Style.MICROSCOPE ? body.jointCount() : 0];
-        for (int k = 0; k < joints.length; k++) {
-            float r = (float) Math.min(body.segment(k).radiusUm(), body.segment(k + 1).radiusUm());
-            Geometry g = new Geometry("J" + (k + 1), new Cylinder(2, 24, r, 2 * r, true));
-            g.setMaterial(wormMat);
-            joints[k] = g;
-            worm.attachChild(g);
-        }
-        boolean micro = style == Style.MICROSCOPE;
-        int n = body.segmentCount();
-        float maxR = 0;
-        for (int i = 0; i < n; i++) {
-            maxR = Math.max(maxR, (float) body.segment(i).radiusUm());
-        }
-        coreLift = 2 * maxR + 1;
-        cores = new Geometry[micro && look.hasCore() ? n : 0];
-        coreJoints = new Geometry[cores.length > 0 ? body.jointCount() : 0];
-        Material coreMat = material(assets, style, grey(look.coreGrey()));
-        float f = (float) look.coreWidthFraction();
-        for (int i = 1; i < cores.length - 1; i++) {
-            float r = f * (float) body.segment(i).radiusUm();
-            cores[i] = flat("C" + (i + 1), (float) body.segment(i).lengthUm() / 2f, r, coreMat);
-        }
-        for (int k = 1; k < coreJoints.length - 1; k++) {
-            float r = f * (float) Math.min(body.segment(k).radiusUm(), body.segment(k + 1).radiusUm());
-            coreJoints[k] = disc("CJ" + (k + 1), r, coreMat);
-        }
-        halos = new Geometry[micro && look.hasHalo() ? n : 0];
-        haloJoints = new Geometry[halos.length > 0 ? body.jointCount() : 0];
-        Material haloMat = material(assets, style, grey(look.haloGrey()));
-        float h = (float) look.haloUm();
-        for (int i = 0; i < halos.length; i++) {
-            halos[i] = flat("H" + (i + 1), (float) body.segment(i).lengthUm() / 2f + h,
-                    (float) body.segment(i).radiusUm() + h, haloMat);
-        }
-        for (int k = 0; k < haloJoints.length; k++) {
-            float r = (float) Math.min(body.segment(k).radiusUm(), body.segment(k + 1).radiusUm()) + h;
-            haloJoints[k] = disc("HJ" + (k + 1), r, haloMat);
-        }
-        for (Geometry[] gs : new Geometry[][] {cores, coreJoints, halos, haloJoints}) {
-            for (Geometry g : gs) {
-                if (g != null) {
-                    worm.attachChild(g);
-                }
-            }
-        }
-        root.attachChild(worm);
+        Material headMat = micro ? wormMat : material(assets, style, new ColorRGBA(0.95f, 0.35f, 0.25f, 1f));
+        materials = new WormModel.Materials(wormMat, headMat, material(assets, style, grey(look.coreGrey())),
+                material(assets, style, grey(look.haloGrey())));
+        WormModel first = new WormModel("worm", body, micro, look, materials);
+        worms.add(first);
+        root.attachChild(first.node());
         root.attachChild(agar(assets, style, seed));
         if (style == Style.VIEWER) {
             DirectionalLight sun = new DirectionalLight(new Vector3f(-0.4f, -0.3f, -1f).normalizeLocal(),
@@ -146,57 +94,35 @@ final class WormScene {
         return root;
     }
 
-    /** Moves every segment box to its pose in {@code s}. */
+    /** Worms the scene holds (shown or hidden). */
+    int wormCount() {
+        return worms.size();
+    }
+
+    /** Moves the (first) worm to its pose in {@code s}, hiding any others. */
     void mirror(BodyState s) {
-        if (s.segmentCount() != segments.length) {
-            throw new IllegalArgumentException("state has " + s.segmentCount() + " segments, scene " + segments.length);
+        mirror(List.of(s));
+    }
+
+    /** Moves worm k to its pose in {@code states.get(k)}, making worms as needed and hiding those beyond the states. */
+    void mirror(List<BodyState> states) {
+        if (states.isEmpty()) {
+            throw new IllegalArgumentException("need at least one body state");
         }
-        for (int i = 0; i < segments.length; i++) {
-            segments[i].setLocalTranslation((float) s.pose(i, 0), (float) s.pose(i, 1), (float) s.pose(i, 2));
-            segments[i].setLocalRotation(new Quaternion((float) s.pose(i, 4), (float) s.pose(i, 5),
-                    (float) s.pose(i, 6), (float) s.pose(i, 3)));
+        while (worms.size() < states.size()) {
+            WormModel w = new WormModel("worm" + (worms.size() + 1), body, micro, look, materials);
+            worms.add(w);
+            root.attachChild(w.node());
         }
-        for (int k = 0; k < joints.length; k++) {
-            float r = ((Cylinder) joints[k].getMesh()).getRadius();
-            joints[k].setLocalTranslation((float) s.point(k + 1, 0), (float) s.point(k + 1, 1), r);
-        }
-        placeFlat(cores, s, coreLift);
-        placeFlat(halos, s, HALO_LIFT);
-        for (int k = 0; k < coreJoints.length; k++) {
-            if (coreJoints[k] != null) {
-                coreJoints[k].setLocalTranslation((float) s.point(k + 1, 0), (float) s.point(k + 1, 1), coreLift);
+        for (int k = 0; k < worms.size(); k++) {
+            WormModel w = worms.get(k);
+            if (k < states.size()) {
+                w.mirror(states.get(k));
+                w.node().setCullHint(Spatial.CullHint.Inherit);
+            } else {
+                w.node().setCullHint(Spatial.CullHint.Always);
             }
         }
-        for (int k = 0; k < haloJoints.length; k++) {
-            haloJoints[k].setLocalTranslation((float) s.point(k + 1, 0), (float) s.point(k + 1, 1), HALO_LIFT);
-        }
-    }
-
-    /** Height of the halo above the agar, µm: below the body, above the plate. */
-    private static final float HALO_LIFT = 0.3f;
-
-    /** Lays flat boxes over (or under) their segments: the segment's position and heading, at height {@code z}. */
-    private static void placeFlat(Geometry[] flat, BodyState s, float z) {
-        for (int i = 0; i < flat.length; i++) {
-            if (flat[i] != null) {
-                flat[i].setLocalTranslation((float) s.pose(i, 0), (float) s.pose(i, 1), z);
-                flat[i].setLocalRotation(new Quaternion((float) s.pose(i, 4), (float) s.pose(i, 5),
-                        (float) s.pose(i, 6), (float) s.pose(i, 3)));
-            }
-        }
-    }
-
-    private static Geometry flat(String name, float halfLength, float halfWidth, Material m) {
-        Geometry g = new Geometry(name, new Box(halfLength, halfWidth, 0.1f));
-        g.setMaterial(m);
-        return g;
-    }
-
-    /** A flat disc (a short vertical cylinder: jME's cylinder axis is z). */
-    private static Geometry disc(String name, float r, Material m) {
-        Geometry g = new Geometry(name, new Cylinder(2, 24, r, 0.2f, true));
-        g.setMaterial(m);
-        return g;
     }
 
     private static ColorRGBA grey(double v) {

@@ -37,7 +37,7 @@ class ClipWriterTest {
     private static TopDownRenderer.Factory probing(Runnable probe) {
         return (body, w, h, seed, look) -> new TopDownRenderer() {
             @Override
-            public GrayImage render(BodyState state, TopDownView view) {
+            public GrayImage render(List<BodyState> states, TopDownView view) {
                 probe.run();
                 byte[] p = new byte[w * h];
                 Arrays.fill(p, (byte) 200);
