@@ -94,6 +94,17 @@ public final class MicroscopeClip {
         return clip.resolveSibling(stem(clip) + SkeletonFile.SUFFIX);
     }
 
+    /**
+     * The skeleton file of worm {@code worm} (1 …) of a plate beside {@code clip}: its name without
+     * extension + {@code .worm<worm>.skeleton.csv}.
+     */
+    public static Path skeletonPath(Path clip, int worm) {
+        if (worm < 1) {
+            throw new IllegalArgumentException("worms count from 1, got " + worm);
+        }
+        return clip.resolveSibling(stem(clip) + ".worm" + worm + SkeletonFile.SUFFIX);
+    }
+
     /** The WCON file beside {@code clip}: its name without extension + {@code .wcon}. */
     public static Path wconPath(Path clip) {
         return clip.resolveSibling(stem(clip) + ".wcon");
@@ -142,9 +153,37 @@ public final class MicroscopeClip {
         TopDownView base = fieldOfView(states, s);
         List<TopDownView> views = s.camera().views(states, base, s.seed());
         MicroscopeOptics optics = MicroscopeOptics.of(s.appearance(), s.seed());
-        double maxR = body.segments().stream().mapToDouble(g -> g.radiusUm()).max().orElse(0);
-        double margin = maxR / s.umPerPx() + 2;
         GroundTruth truth = new GroundTruth();
+        double fps = renderFrames(List.of(states), views, body, s, optics, sink, renderers, rendering, List.of(truth));
+        Map<String, String> prov = provenance(s, base, optics);
+        prov.putAll(source);
+        var series = truth.series(LengthUnit.PX, body.segmentCount() + 1, s.fps(), prov);
+        Path skel = skeletonPath(clip);
+        Path wcon = wconPath(clip);
+        commit(List.of(new Output(skel, p -> SkeletonFile.write(p, series)),
+                new Output(wcon, p -> Wcon.write(p, series, Wcon.Head.L))), sink);
+        return new Result(n, series.okCount(), base, skel, wcon, fps);
+    }
+
+    /** Border margin of the ground truth, px: the body's largest radius and 2 px. */
+    static double marginPx(Body body, Settings s) {
+        double maxR = body.segments().stream().mapToDouble(g -> g.radiusUm()).max().orElse(0);
+        return maxR / s.umPerPx() + 2;
+    }
+
+    /**
+     * Draws frame k of every worm of {@code worms} (state sequences of one length) through
+     * {@code views.get(k)} in one render, adds each worm's frame to its ground truth in
+     * {@code truths}, and hands the raw frame to an encoder thread that applies {@code optics} and
+     * writes it to {@code sink} (not closed), at most {@value #IN_FLIGHT} frames in flight.
+     *
+     * @return frames rendered (and encoded) per wall-clock second
+     */
+    static double renderFrames(List<List<BodyState>> worms, List<TopDownView> views, Body body, Settings s,
+            MicroscopeOptics optics, FrameSink sink, TopDownRenderer.Factory renderers, ProgressListener rendering,
+            List<GroundTruth> truths) throws IOException {
+        int n = worms.get(0).size();
+        double margin = marginPx(body, s);
         long start = System.nanoTime();
         ExecutorService encoder = Executors.newSingleThreadExecutor(r -> {
             Thread t = new Thread(r, "wormsim-encoder");
@@ -154,11 +193,16 @@ public final class MicroscopeClip {
         Semaphore slots = new Semaphore(IN_FLIGHT);
         List<Future<?>> pending = new ArrayList<>();
         try (TopDownRenderer gl = renderers.open(body, s.width(), s.height(), s.seed(), s.appearance())) {
+            List<BodyState> frame = new ArrayList<>(worms.size());
             for (int k = 0; k < n; k++) {
-                BodyState st = states.get(k);
                 TopDownView v = views.get(k);
-                GrayImage raw = gl.render(st, v);
-                truth.addPixels(k, st, v, margin);
+                frame.clear();
+                for (int w = 0; w < worms.size(); w++) {
+                    BodyState st = worms.get(w).get(k);
+                    frame.add(st);
+                    truths.get(w).addPixels(k, st, v, margin);
+                }
+                GrayImage raw = frame.size() == 1 ? gl.render(frame.get(0), v) : gl.render(frame, v);
                 slots.acquireUninterruptibly();
                 int index = k;
                 pending.add(encoder.submit(() -> {
@@ -180,25 +224,42 @@ public final class MicroscopeClip {
             encoder.shutdownNow();
             awaitEncoder(encoder);
         }
-        double fps = n / ((System.nanoTime() - start) / 1e9);
-        Map<String, String> prov = provenance(s, base, optics);
-        prov.putAll(source);
-        var series = truth.series(LengthUnit.PX, body.segmentCount() + 1, s.fps(), prov);
-        Path skel = skeletonPath(clip);
-        Path wcon = wconPath(clip);
-        Path skelPart = skel.resolveSibling("." + skel.getFileName() + ".part");
-        Path wconPart = wcon.resolveSibling(".part." + wcon.getFileName());
-        try {
-            SkeletonFile.write(skelPart, series);
-            Wcon.write(wconPart, series, Wcon.Head.L);
-            sink.close();
-            Files.move(skelPart, skel, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-            Files.move(wconPart, wcon, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        } finally {
-            Files.deleteIfExists(skelPart);
-            Files.deleteIfExists(wconPart);
+        return n / ((System.nanoTime() - start) / 1e9);
+    }
+
+    /** Writes one ground-truth file. */
+    @FunctionalInterface
+    interface FileWriter {
+        void write(Path file) throws IOException;
+    }
+
+    /** A ground-truth file {@code target} and what writes it. */
+    record Output(Path target, FileWriter writer) {
+        /** The hidden part file it is written to first: {@code .NAME.part}, or {@code .part.NAME} for WCON (keeping its extension). */
+        Path part() {
+            String name = target.getFileName().toString();
+            return target.resolveSibling(name.endsWith(".wcon") ? ".part." + name : "." + name + ".part");
         }
-        return new Result(n, series.okCount(), base, skel, wcon, fps);
+    }
+
+    /**
+     * Writes every output to its part file, closes the sink (the clip is then complete), and
+     * moves every part into place atomically; parts are removed if anything fails.
+     */
+    static void commit(List<Output> outputs, FrameSink sink) throws IOException {
+        try {
+            for (Output o : outputs) {
+                o.writer().write(o.part());
+            }
+            sink.close();
+            for (Output o : outputs) {
+                Files.move(o.part(), o.target(), StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+            }
+        } finally {
+            for (Output o : outputs) {
+                Files.deleteIfExists(o.part());
+            }
+        }
     }
 
     /** The view centred on the box covered by every skeleton point of the clip. */
@@ -218,7 +279,7 @@ public final class MicroscopeClip {
         return new TopDownView(s.width(), s.height(), s.umPerPx(), (x0 + x1) / 2, (y0 + y1) / 2);
     }
 
-    private static Map<String, String> provenance(Settings s, TopDownView v, MicroscopeOptics o) {
+    static Map<String, String> provenance(Settings s, TopDownView v, MicroscopeOptics o) {
         Map<String, String> p = new LinkedHashMap<>();
         p.put("source", "wormsim render " + Version.get());
         p.put("um_per_px", fmt(s.umPerPx()));
