@@ -65,6 +65,10 @@ public final class RenderCommand implements Callable<Integer> {
             + " while the plate slides under it.")
     private boolean follow;
 
+    @Option(names = "--worms", defaultValue = "1", paramLabel = "N", description = "Worms on the plate, 1 to 50, each"
+            + " simulated on its own, placed at random, crossings included (default ${DEFAULT-VALUE}; docs/RENDER.md).")
+    private int worms;
+
     @CommandLine.Mixin
     private AppearanceOptions look = new AppearanceOptions();
 
@@ -76,6 +80,7 @@ public final class RenderCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
+        ClipWriter.checkWorms(worms, follow, postures != null);
         VideoSink.checkSupported(out, size.width(), size.height());
         if (drift && follow) {
             throw new CommandLine.ParameterException(spec.commandLine(), "choose either --drift or --follow");
@@ -86,15 +91,19 @@ public final class RenderCommand implements Callable<Integer> {
         double length = ClipWriter.checkOptions(seconds, poses, fps, umPerPx, cfg.numerics());
         Camera camera = follow ? Camera.FOLLOW : drift ? Camera.DRIFT : Camera.FIXED;
         var settings = new MicroscopeClip.Settings(length, fps, size.width(), size.height(), umPerPx, camera, seed, appearance);
-        MicroscopeClip.Result r;
+        String summary;
         PrintWriter err = spec.commandLine().getErr();
         try (ProgressBar simBar = ProgressBar.onTerminal(err, "simulating");
                 ProgressBar renderBar = ProgressBar.onTerminal(err, "rendering ")) {
-            r = ClipWriter.write(cfg, poses, settings, out, framesDir, OffscreenRenderer::open, simBar, renderBar);
+            summary = worms > 1
+                    ? ClipWriter.writePlate(cfg, worms, settings, out, framesDir, OffscreenRenderer::open, simBar,
+                            renderBar).summary(out)
+                    : ClipWriter.write(cfg, poses, settings, out, framesDir, OffscreenRenderer::open, simBar, renderBar)
+                            .summary(out);
         } catch (GlUnavailableException e) {
             throw new InputException("render: " + e.getMessage());
         }
-        spec.commandLine().getOut().append(r.summary(out)).flush();
+        spec.commandLine().getOut().append(summary).flush();
         return 0;
     }
 }

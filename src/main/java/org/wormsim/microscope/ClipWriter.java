@@ -119,10 +119,7 @@ public final class ClipWriter {
             ProgressListener rendering) throws IOException {
         checkOptions(postures == null ? settings.seconds() : null, postures, settings.fps(), settings.umPerPx(),
                 config.numerics());
-        if (framesDir != null && video.toAbsolutePath().normalize().startsWith(framesDir.toAbsolutePath().normalize())) {
-            throw new InputException("--out " + video + ": lies inside --frames-dir " + framesDir
-                    + ", which is replaced whole; write the clip beside it");
-        }
+        checkFramesDir(video, framesDir);
         PngFrames pngs = framesDir == null ? null : PngFrames.begin(framesDir, settings.fps());
         VideoSink sink = null;
         try (Simulation sim = postures != null ? null
@@ -141,6 +138,67 @@ public final class ClipWriter {
                 pngs.abort();
             }
             throw e;
+        }
+    }
+
+    /**
+     * Checks the plate options before anything is written: {@code worms} in 1 … {@link PlateClip#MAX_WORMS},
+     * and more than one only for a simulated clip without a tracking camera.
+     *
+     * @throws InputException naming the option
+     */
+    public static void checkWorms(int worms, boolean follow, boolean postures) {
+        if (worms < 1 || worms > PlateClip.MAX_WORMS) {
+            throw new InputException("--worms: must be 1 to " + PlateClip.MAX_WORMS + ", got " + worms);
+        }
+        if (worms > 1 && follow) {
+            throw new InputException("--worms " + worms + " with --follow: a plate's field of view is fixed"
+                    + " (or drifts with --drift); --follow tracks one worm");
+        }
+        if (worms > 1 && postures) {
+            throw new InputException("--worms " + worms + " with --postures: the postures pose one worm; a plate is simulated");
+        }
+    }
+
+    /**
+     * Renders a plate of {@code worms} of {@code config}'s worms (more than one) as {@code settings}
+     * say into {@code video} (and PNGs into {@code framesDir} unless it is null), each worm simulated
+     * on its own ({@link PlateClip}). Checked as {@link #write} is, and: at most {@link #MAX_FRAMES}
+     * worm-frames in all (each held in memory), no tracking camera.
+     */
+    public static PlateClip.Result writePlate(WormConfig config, int worms, MicroscopeClip.Settings settings,
+            Path video, Path framesDir, TopDownRenderer.Factory renderers, ProgressListener simulating,
+            ProgressListener rendering) throws IOException {
+        checkWorms(worms, settings.camera() == Camera.FOLLOW, false);
+        checkOptions(settings.seconds(), settings.fps(), settings.umPerPx(), config.numerics());
+        long wormFrames = (long) worms * FrameSampler.frameCount(settings.seconds(), settings.fps());
+        if (wormFrames > MAX_FRAMES) {
+            throw new InputException("--worms " + worms + ": would make " + wormFrames + " worm-frames, more than the "
+                    + MAX_FRAMES + " a clip may hold (they are held in memory); render fewer worms or a shorter clip");
+        }
+        checkFramesDir(video, framesDir);
+        PngFrames pngs = framesDir == null ? null : PngFrames.begin(framesDir, settings.fps());
+        VideoSink sink = null;
+        try {
+            sink = new VideoSink(video, settings.width(), settings.height(), settings.fps());
+            return PlateClip.render(() -> new Simulation(Engines.create(config), Controller.of(config, 0),
+                    config.numerics()), worms, config.body(), settings, video, frames(sink, pngs), renderers,
+                    simulating, rendering);
+        } catch (RuntimeException | IOException | Error e) {
+            if (sink != null) {
+                sink.abort();
+            }
+            if (pngs != null) {
+                pngs.abort();
+            }
+            throw e;
+        }
+    }
+
+    private static void checkFramesDir(Path video, Path framesDir) {
+        if (framesDir != null && video.toAbsolutePath().normalize().startsWith(framesDir.toAbsolutePath().normalize())) {
+            throw new InputException("--out " + video + ": lies inside --frames-dir " + framesDir
+                    + ", which is replaced whole; write the clip beside it");
         }
     }
 

@@ -193,10 +193,9 @@ public final class MicroscopeClip {
         Semaphore slots = new Semaphore(IN_FLIGHT);
         List<Future<?>> pending = new ArrayList<>();
         try (TopDownRenderer gl = renderers.open(body, s.width(), s.height(), s.seed(), s.appearance())) {
-            List<BodyState> frame = new ArrayList<>(worms.size());
             for (int k = 0; k < n; k++) {
                 TopDownView v = views.get(k);
-                frame.clear();
+                List<BodyState> frame = new ArrayList<>(worms.size());
                 for (int w = 0; w < worms.size(); w++) {
                     BodyState st = worms.get(w).get(k);
                     frame.add(st);
