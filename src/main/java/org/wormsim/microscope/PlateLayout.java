@@ -14,7 +14,8 @@ import org.wormsim.model.BodyState;
  * random centroid among those that keep the whole body of frame 0 inside the field (at least the
  * border margin from the edge); the candidate with the best score wins, the score being the
  * frame-0 distance to the nearest placed worm as a fraction of a body length (capped at 1: the
- * worms spread over the field) plus the fraction of frames whose centroid stays in the field.</li>
+ * worms spread over the field) plus {@value #STAY_WEIGHT} times the fraction of frames whose
+ * centroid stays in the field.</li>
  * <li>The second worm is aimed at the first, so that the plate has a crossing: a random heading
  * and a random frame t in the last three quarters of the clip, and the motion that puts its
  * middle skeleton point at t onto the first worm's middle point at t (their centre lines cross
@@ -29,6 +30,8 @@ import org.wormsim.model.BodyState;
 final class PlateLayout {
     static final int CANDIDATES = 16;
     static final int AIM_TRIES = 200;
+    /** Weight of staying in the field against spreading out, in a candidate's score. */
+    static final double STAY_WEIGHT = 0.25;
     /** Keeps the layout's random numbers apart from the texture's, noise's and drift's of the same seed. */
     private static final long SALT = 0x706C6174654CL;
 
@@ -90,7 +93,7 @@ final class PlateLayout {
                 double y = m.y(c0[0], c0[1]);
                 stay += x >= box[0] && x <= box[1] && y >= box[2] && y <= box[3] ? 1 : 0;
             }
-            double score = apart + stay / (double) w.size();
+            double score = apart + STAY_WEIGHT * stay / w.size();
             if (score > bestScore) {
                 bestScore = score;
                 best = m;

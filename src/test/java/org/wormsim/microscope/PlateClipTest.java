@@ -137,6 +137,34 @@ class PlateClipTest {
     }
 
     @Test
+    void aRendererReusesItsWormsAndHidesThoseBeyondAFramesStates() throws Exception {
+        GlAssumptions.assumeOffscreenGl();
+        var s = settings(1, 320, 240, 12, 9);
+        List<List<BodyState>> plate = PlateClip.place(PlateClip.simulate(WORM, 3, s, ProgressListener.NONE), CFG.body(), s);
+        TopDownView view = new TopDownView(320, 240, 12, 0, 0);
+        List<BodyState> three = plate.stream().map(w -> w.get(0)).toList();
+        try (TopDownRenderer gl = OffscreenRenderer.open(CFG.body(), 320, 240, 9)) {
+            GrayImage alone = gl.render(three.get(0), view);
+            int[] count = new int[1];
+            components(gl.render(three, view), count);
+            int drawn = count[0];
+            components(gl.render(List.of(three.get(0)), view), count);
+            assertEquals(1, count[0], "one worm drawn after three");
+            assertArrayEquals(alone.toArray(), gl.render(three.get(0), view).toArray(), "as it was drawn before the others were made");
+            assertTrue(drawn >= 1 && drawn <= 3, drawn + " regions of three worms");
+            assertTrue(darkPixels(gl.render(three, view)) > darkPixels(alone), "three worms cover more than one");
+        }
+    }
+
+    private static long darkPixels(GrayImage f) {
+        long n = 0;
+        for (byte b : f.toArray()) {
+            n += (b & 0xff) < 120 ? 1 : 0;
+        }
+        return n;
+    }
+
+    @Test
     void theSecondWormsPathCrossesTheFirstsInView(@TempDir Path dir) throws Exception {
         for (long seed = 1; seed <= 4; seed++) {
             PlateClip.Result r = flatPlate(2, settings(12, 640, 480, 8, seed), dir.resolve("p" + seed + ".mkv"));
