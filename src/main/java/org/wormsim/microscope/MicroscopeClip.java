@@ -34,7 +34,8 @@ import org.wormsim.wcon.Wcon;
  * worm); each frame is drawn top down by a {@link TopDownRenderer} opened for the clip, and handed
  * to an encoder thread that applies the optics and writes it, while the render thread draws the
  * next. Beside the clip go the skeleton file and the WCON of the same frames, in the clip's pixel
- * frame, with the pixel size in their provenance.
+ * frame, with the pixel size in their provenance. A plate of several worms goes through the same
+ * loop ({@link #renderFrames}, {@link PlateClip}).
  */
 public final class MicroscopeClip {
     /** Frames allowed in flight between the render and the encoder thread. */
