@@ -1,0 +1,366 @@
+package org.wormsim.track;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Comparator;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Set;
+import org.wormsim.base.Box;
+
+/**
+ * One frame of {@link Tracker}: its detections linked to the open targets by the Kuhn–Munkres
+ * algorithm (JGraphT, {@link Assignment}) per connected component of the candidate graph, then
+ * partings ({@link Parting}), touching joins, PARTs and new tracks, in that order.
+ */
+final class FrameStep {
+    private final Tracker.Settings settings;
+    private final Ledger ledger;
+    private final int frame;
+    private final List<Detection> dets;
+    private final List<Target> targets;
+    private final boolean firstFrame;
+    private final List<List<TrackState>> holders = new ArrayList<>();
+    private final Group[] groupOn;
+    private final boolean[] taken;
+    private final boolean[] continuing;
+    private final Set<TrackState> afterTouch = new LinkedHashSet<>();
+    private final List<Placement> out = new ArrayList<>();
+
+    FrameStep(Tracker.Settings settings, Ledger ledger, int frame, List<Detection> dets, List<Target> targets,
+            boolean firstFrame) {
+        this.settings = settings;
+        this.ledger = ledger;
+        this.frame = frame;
+        this.dets = List.copyOf(dets);
+        this.targets = targets;
+        this.firstFrame = firstFrame;
+        for (int j = 0; j < dets.size(); j++) {
+            holders.add(new ArrayList<>());
+        }
+        groupOn = new Group[dets.size()];
+        taken = new boolean[dets.size()];
+        continuing = new boolean[dets.size()];
+    }
+
+    List<Placement> run() {
+        int[] detOf = link();
+        int[] linksTo = new int[dets.size()];
+        for (int j : detOf) {
+            if (j >= 0) {
+                linksTo[j]++;
+            }
+        }
+        List<Integer> parting = new ArrayList<>();
+        for (int k = 0; k < targets.size(); k++) {
+            int j = detOf[k];
+            if (targets.get(k) instanceof Group && (j < 0 || linksTo[j] == 1)) {
+                parting.add(k);
+            } else if (j >= 0) {
+                hold(j, targets.get(k));
+            }
+        }
+        for (int k : parting) {
+            part((Group) targets.get(k), detOf[k], linksTo);
+        }
+        join(detOf);
+        apply();
+        parts();
+        for (int j = 0; j < dets.size(); j++) {
+            if (!taken[j]) {
+                Detection d = dets.get(j);
+                start(j, firstFrame ? TrackStart.FIRST_FRAME : d.atEdge() ? TrackStart.FIELD_EDGE : TrackStart.APPEARED);
+            }
+        }
+        out.sort(Comparator.comparingInt(Placement::trackId).thenComparing(Placement::role)
+                .thenComparingInt(Placement::detection));
+        return List.copyOf(out);
+    }
+
+    private void hold(int j, Target t) {
+        holders.get(j).addAll(members(t));
+        taken[j] = true;
+        if (t instanceof Group g && groupOn[j] == null) {
+            groupOn[j] = g;
+        }
+    }
+
+    private double linkCost(Target t, Detection d) {
+        double reach = settings.maxStepPx() * t.coastFrames(frame);
+        if (!near(t.predictedBox(frame), d.box(), reach)) {
+            return Double.NaN;
+        }
+        double c = Math.hypot(d.xPx() - t.predictedXPx(frame), d.yPx() - t.predictedYPx(frame)) / reach
+                + Math.abs(Math.log(d.areaPx() / t.expectedAreaPx()));
+        return Math.min(c, 2 * Tracker.LINK_GATE);
+    }
+
+    /** For each target, the detection it is linked to, or −1. */
+    private int[] link() {
+        int u = targets.size();
+        int n = dets.size();
+        double[][] cost = new double[u][n];
+        int[] detOf = new int[u];
+        Arrays.fill(detOf, -1);
+        int[] bestOf = new int[u];
+        for (int k = 0; k < u; k++) {
+            bestOf[k] = -1;
+            for (int j = 0; j < n; j++) {
+                cost[k][j] = linkCost(targets.get(k), dets.get(j));
+                if (!Double.isNaN(cost[k][j]) && cost[k][j] < Tracker.LINK_GATE
+                        && (bestOf[k] < 0 || cost[k][j] < cost[k][bestOf[k]])) {
+                    bestOf[k] = j;
+                }
+            }
+        }
+        boolean[] fixedDet = new boolean[n];
+        for (int j = 0; j < n; j++) {
+            List<Integer> sharers = new ArrayList<>();
+            List<TrackState> worms = new ArrayList<>();
+            for (int k = 0; k < u; k++) {
+                if (bestOf[k] == j) {
+                    sharers.add(k);
+                    worms.addAll(members(targets.get(k)));
+                }
+            }
+            if (sharers.size() >= 2 && holds(dets.get(j), worms)) {
+                for (int k : sharers) {
+                        detOf[k] = j;
+                    }
+                fixedDet[j] = true;
+            }
+        }
+        // connected components of the candidate graph among what is not fixed: targets 0..u-1, detections u..u+n-1
+        int[] root = new int[u + n];
+        for (int i = 0; i < root.length; i++) {
+            root[i] = i;
+        }
+        for (int k = 0; k < u; k++) {
+            for (int j = 0; j < n; j++) {
+                if (detOf[k] < 0 && !fixedDet[j] && !Double.isNaN(cost[k][j])) {
+                    root[find(root, k)] = find(root, u + j);
+                }
+            }
+        }
+        boolean[] done = new boolean[u];
+        for (int k0 = 0; k0 < u; k0++) {
+            if (done[k0] || detOf[k0] >= 0) {
+                continue;
+            }
+            List<Integer> rows = new ArrayList<>();
+            List<Integer> cols = new ArrayList<>();
+            for (int k = k0; k < u; k++) {
+                if (detOf[k] < 0 && find(root, k) == find(root, k0)) {
+                    rows.add(k);
+                    done[k] = true;
+                }
+            }
+            for (int j = 0; j < n; j++) {
+                if (!fixedDet[j] && find(root, u + j) == find(root, k0)) {
+                    cols.add(j);
+                }
+            }
+            double[][] sub = new double[rows.size()][cols.size()];
+            for (int r = 0; r < rows.size(); r++) {
+                for (int c = 0; c < cols.size(); c++) {
+                    sub[r][c] = cost[rows.get(r)][cols.get(c)];
+                }
+            }
+            Assignment a = Assignment.best(sub, cols.size(), Tracker.LINK_GATE);
+            for (int r = 0; r < rows.size(); r++) {
+                detOf[rows.get(r)] = a.columnOf(r) < 0 ? -1 : cols.get(a.columnOf(r));
+            }
+        }
+        return detOf;
+    }
+
+    /** A group linked to {@code j} (or to nothing): parted when two or more worm-sized detections near it are free. */
+    private void part(Group g, int j, int[] linksTo) {
+        List<TrackState> members = g.members();
+        double smallest = members.stream().mapToDouble(TrackState::typicalAreaPx).min().orElseThrow();
+        double reach = settings.maxStepPx() * g.coastFrames(frame);
+        List<Integer> pieces = new ArrayList<>();
+        for (int i = 0; i < dets.size(); i++) {
+            Detection d = dets.get(i);
+            if (i == j || (!taken[i] && linksTo[i] == 0 && near(g.predictedBox(frame), d.box(), reach)
+                    && d.areaPx() >= settings.partAreaFraction() * smallest)) {
+                pieces.add(i);
+            }
+        }
+        if (pieces.size() < 2) {
+            if (j >= 0) {
+                hold(j, g);
+            }
+            return;
+        }
+        int[] pieceOf = Parting.relink(members, pieces.stream().map(dets::get).toList(), frame,
+                settings.maxStepPx(), settings.ambiguityMargin());
+        if (pieceOf == null) {
+            for (TrackState m : members) {
+                m.end(TrackEnd.SPLIT_AFTER_TOUCH);
+                ledger.countSplit();
+            }
+            pieces.forEach(p -> start(p, TrackStart.SPLIT_AFTER_TOUCH));
+            return;
+        }
+        for (int m = 0; m < members.size(); m++) {
+            TrackState t = members.get(m);
+            t.setGroup(null);
+            if (pieceOf[m] >= 0) {
+                int p = pieces.get(pieceOf[m]);
+                holders.get(p).add(t);
+                taken[p] = true;
+                afterTouch.add(t);
+            }
+        }
+        for (int p : pieces) {
+            continuing[p] = holders.get(p).size() >= 2;
+        }
+    }
+
+    /** Unlinked tracks alone join a detection large enough for them and its holders. */
+    private void join(int[] detOf) {
+        List<List<TrackState>> pending = new ArrayList<>();
+        dets.forEach(d -> pending.add(new ArrayList<>()));
+        for (int k = 0; k < targets.size(); k++) {
+            if (detOf[k] >= 0 || !(targets.get(k) instanceof TrackState t) || !t.open() || afterTouch.contains(t)) {
+                continue;
+            }
+            int best = -1;
+            double bestPx = settings.maxStepPx();
+            for (int j = 0; j < dets.size(); j++) {
+                Detection d = dets.get(j);
+                List<TrackState> worms = new ArrayList<>(taken[j] ? holders.get(j) : pending.get(j));
+                worms.add(t);
+                boolean open = taken[j] ? !holders.get(j).isEmpty() : true;
+                double px = distancePx(t.predictedXPx(frame), t.predictedYPx(frame), d.box());
+                if (open && px <= bestPx && (best < 0 || px < bestPx) && holds(d, worms)
+                        && d.areaPx() >= settings.mergeAreaRatio() * t.typicalAreaPx()) {
+                    best = j;
+                    bestPx = px;
+                }
+            }
+            if (best >= 0) {
+                (taken[best] ? holders : pending).get(best).add(t);
+            }
+        }
+        for (int j = 0; j < dets.size(); j++) {
+            if (pending.get(j).size() >= 2) {
+                holders.get(j).addAll(pending.get(j));
+                taken[j] = true;
+            }
+        }
+    }
+
+    /** Places the holders of each detection: alone, or touching as a group. */
+    private void apply() {
+        for (int j = 0; j < dets.size(); j++) {
+            List<TrackState> h = holders.get(j);
+            Detection d = dets.get(j);
+            if (h.size() == 1) {
+                TrackState t = h.get(0);
+                if (afterTouch.contains(t) || t.group() != null) {
+                    t.placeAloneAfterTouch(frame, d);
+                } else {
+                    t.placeAlone(frame, d);
+                }
+                t.setGroup(null);
+                out.add(new Placement(t.id(), j, Role.ALONE));
+            } else if (h.size() >= 2) {
+                Group g = groupOn[j];
+                if (g == null) {
+                    g = new Group(h, frame, d);
+                    if (!continuing[j]) {
+                        ledger.countTouchingEpisode();
+                        h.forEach(TrackState::countTouchingEpisode);
+                    }
+                } else {
+                    List<TrackState> before = g.members();
+                    List<TrackState> newcomers = h.stream().filter(t -> !before.contains(t)).toList();
+                    newcomers.forEach(TrackState::countTouchingEpisode);
+                    g.add(newcomers);
+                    g.place(frame, d);
+                }
+                h.sort(Comparator.comparingInt(TrackState::id));
+                for (TrackState t : h) {
+                    t.setGroup(g);
+                    t.placeTouching(frame, d);
+                    out.add(new Placement(t.id(), j, Role.TOUCHING));
+                }
+            }
+        }
+    }
+
+    /** A free detection smaller than partAreaFraction of a placed track's typical area, near its box, is a PART of it. */
+    private void parts() {
+        for (int j = 0; j < dets.size(); j++) {
+            if (taken[j]) {
+                continue;
+            }
+            Detection d = dets.get(j);
+            TrackState owner = null;
+            double ownerGapPx = Double.POSITIVE_INFINITY;
+            for (int i = 0; i < dets.size(); i++) {
+                double gap = gapPx(dets.get(i).box(), d.box());
+                for (TrackState t : holders.get(i)) {
+                    if (gap <= settings.maxStepPx() && d.areaPx() < settings.partAreaFraction() * t.typicalAreaPx()
+                            && (gap < ownerGapPx || (gap == ownerGapPx && t.id() < owner.id()))) {
+                        owner = t;
+                        ownerGapPx = gap;
+                    }
+                }
+            }
+            if (owner != null) {
+                out.add(new Placement(owner.id(), j, Role.PART));
+                taken[j] = true;
+            }
+        }
+    }
+
+    private void start(int j, TrackStart how) {
+        TrackState t = ledger.start(frame, how, dets.get(j));
+        taken[j] = true;
+        out.add(new Placement(t.id(), j, Role.ALONE));
+    }
+
+    private static List<TrackState> members(Target t) {
+        return t instanceof Group g ? g.members() : List.of((TrackState) t);
+    }
+
+    /** Whether {@code d} is large enough to hold all of {@code worms} touching. */
+    private boolean holds(Detection d, List<TrackState> worms) {
+        int n = worms.size();
+        if (n < 2) {
+            return true;
+        }
+        double mean = worms.stream().mapToDouble(TrackState::typicalAreaPx).average().orElseThrow();
+        return d.areaPx() >= (n - 2 + settings.mergeAreaRatio()) * mean;
+    }
+
+    /** Whether box {@code a} grown by {@code m} on every side meets box {@code b}. */
+    private static boolean near(Box a, Box b, double m) {
+        return a.x() - m < b.right() && b.x() < a.right() + m && a.y() - m < b.bottom() && b.y() < a.bottom() + m;
+    }
+
+    /** The gap between boxes (0 when they meet), px. */
+    private static double gapPx(Box a, Box b) {
+        double dx = Math.max(0, Math.max(a.x() - b.right(), b.x() - a.right()));
+        double dy = Math.max(0, Math.max(a.y() - b.bottom(), b.y() - a.bottom()));
+        return Math.hypot(dx, dy);
+    }
+
+    /** The distance from a point to a box (0 inside), px. */
+    private static double distancePx(double x, double y, Box b) {
+        double dx = Math.max(0, Math.max(b.x() - x, x - b.right()));
+        double dy = Math.max(0, Math.max(b.y() - y, y - b.bottom()));
+        return Math.hypot(dx, dy);
+    }
+
+    private static int find(int[] root, int i) {
+        while (root[i] != i) {
+            root[i] = root[root[i]];
+            i = root[i];
+        }
+        return i;
+    }
+}
