@@ -204,7 +204,8 @@ public final class ClipAnalysis {
                                 null);
                     });
             int n = r.worms().get(0).frames().size();
-            return new Outcome(input, n, r.counts(), out.tracksFile(), join(r.note(), stage.note()));
+            return new Outcome(input, n, r.counts(), out.centreLineFile(), join(r.note() + " (" + out.tracksFile()
+                    .getFileName() + ")", stage.note()));
         }
     }
 
