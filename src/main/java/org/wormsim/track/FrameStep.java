@@ -25,6 +25,7 @@ final class FrameStep {
     private final boolean[] taken;
     private final boolean[] continuing;
     private final Set<TrackState> afterTouch = new LinkedHashSet<>();
+    private final List<TrackState> unplacedAfterPart = new ArrayList<>();
     private final List<Placement> out = new ArrayList<>();
 
     FrameStep(Tracker.Settings settings, Ledger ledger, int frame, List<Detection> dets, List<Target> targets,
@@ -187,7 +188,8 @@ final class FrameStep {
                 pieces.add(i);
             }
         }
-        if (pieces.size() < 2) {
+        boolean shrunk = pieces.size() == 1 && members.size() >= 2 && !holds(dets.get(pieces.get(0)), members);
+        if (pieces.size() < 2 && !shrunk) {
             if (j >= 0) {
                 hold(j, g);
             }
@@ -211,6 +213,8 @@ final class FrameStep {
                 holders.get(p).add(t);
                 taken[p] = true;
                 afterTouch.add(t);
+            } else {
+                unplacedAfterPart.add(t);
             }
         }
         for (int p : pieces) {
@@ -222,19 +226,24 @@ final class FrameStep {
     private void join(int[] detOf) {
         List<List<TrackState>> pending = new ArrayList<>();
         dets.forEach(d -> pending.add(new ArrayList<>()));
+        List<TrackState> unlinked = new ArrayList<>(unplacedAfterPart);
         for (int k = 0; k < targets.size(); k++) {
-            if (detOf[k] >= 0 || !(targets.get(k) instanceof TrackState t) || !t.open() || afterTouch.contains(t)) {
-                continue;
+            if (detOf[k] < 0 && targets.get(k) instanceof TrackState t && t.open()) {
+                unlinked.add(t);
             }
+        }
+        unlinked.sort(Comparator.comparingInt(TrackState::id));
+        for (TrackState t : unlinked) {
             int best = -1;
-            double bestPx = settings.maxStepPx();
+            double bestPx = Double.POSITIVE_INFINITY;
             for (int j = 0; j < dets.size(); j++) {
                 Detection d = dets.get(j);
                 List<TrackState> worms = new ArrayList<>(taken[j] ? holders.get(j) : pending.get(j));
                 worms.add(t);
                 boolean open = taken[j] ? !holders.get(j).isEmpty() : true;
                 double px = distancePx(t.predictedXPx(frame), t.predictedYPx(frame), d.box());
-                if (open && px <= bestPx && (best < 0 || px < bestPx) && holds(d, worms)
+                boolean close = px <= settings.maxStepPx();
+                if (open && close && px < bestPx && holds(d, worms)
                         && d.areaPx() >= settings.mergeAreaRatio() * t.typicalAreaPx()) {
                     best = j;
                     bestPx = px;
@@ -257,7 +266,12 @@ final class FrameStep {
         for (int j = 0; j < dets.size(); j++) {
             List<TrackState> h = holders.get(j);
             Detection d = dets.get(j);
-            if (h.size() == 1) {
+            if (h.isEmpty()) {
+                continue;
+            }
+            boolean touching = h.size() >= 2
+                    || (!d.atEdge() && h.get(0).seenWhole() && d.areaPx() >= settings.mergeAreaRatio() * h.get(0).typicalAreaPx());
+            if (!touching) {
                 TrackState t = h.get(0);
                 if (afterTouch.contains(t) || t.group() != null) {
                     t.placeAloneAfterTouch(frame, d);
@@ -266,11 +280,11 @@ final class FrameStep {
                 }
                 t.setGroup(null);
                 out.add(new Placement(t.id(), j, Role.ALONE));
-            } else if (h.size() >= 2) {
+            } else {
                 Group g = groupOn[j];
                 if (g == null) {
                     g = new Group(h, frame, d);
-                    if (!continuing[j]) {
+                    if (!continuing[j] && !(h.size() == 1 && afterTouch.contains(h.get(0)))) {
                         ledger.countTouchingEpisode();
                         h.forEach(TrackState::countTouchingEpisode);
                     }

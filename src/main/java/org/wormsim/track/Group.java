@@ -6,7 +6,8 @@ import java.util.List;
 import org.wormsim.base.Box;
 
 /**
- * A touching group: two or more tracks seen as one detection, followed as one blob by its own
+ * A touching group: tracks seen as one detection (two or more, or one on a detection large enough
+ * for two: touching a worm no track follows), followed as one blob by its own
  * constant-velocity model (velocity smoothed exponentially, weight {@value TrackState#VELOCITY_SMOOTHING})
  * and its merged area, while each member's own state stays frozen at its last ALONE frame.
  */

@@ -10,10 +10,13 @@ import java.util.List;
  * ambiguity margin. A member's cost for a detection is the distance from its predicted position
  * (pre-touch centroid plus pre-touch velocity times the frames since, at most
  * {@value TrackState#MAX_COAST_FRAMES}) in units of maxStepPx, plus |ln| of the area ratio, plus
- * the angle between its pre-touch velocity and the way from its pre-touch centroid to the
- * detection, weighted by its pre-touch speed (full weight from
- * {@value #FULL_DIRECTION_WEIGHT_STEP_FRACTION} × maxStepPx per frame). A detection large enough
- * for k worms offers k slots, so that members may stay merged on it.
+ * the angle (radians) between its pre-touch velocity and the way from its pre-touch centroid to
+ * the detection, weighted by its pre-touch speed (full weight from
+ * {@value #FULL_DIRECTION_WEIGHT_STEP_FRACTION} × maxStepPx per frame). The position and direction
+ * terms are divided by √(frames since the pre-touch state): a worm's position and heading diffuse
+ * while it is hidden in the blob, so after a long touch the cues weigh less and an unclear parting
+ * is split rather than guessed. A detection large enough for k worms offers k slots, so that
+ * members may stay merged on it.
  */
 final class Parting {
     /** Groups of more members than this are not re-linked but split. */
@@ -72,7 +75,8 @@ final class Parting {
         int e = Math.max(1, Math.min(TrackState.MAX_COAST_FRAMES, frame - t.aloneFrame()));
         double vx = t.vxPxPerFrame();
         double vy = t.vyPxPerFrame();
-        double position = Math.hypot(d.xPx() - (t.xPx() + vx * e), d.yPx() - (t.yPx() + vy * e)) / maxStepPx;
+        double uncertainty = Math.sqrt(Math.max(1, frame - t.aloneFrame()));
+        double position = Math.hypot(d.xPx() - (t.xPx() + vx * e), d.yPx() - (t.yPx() + vy * e)) / (maxStepPx * uncertainty);
         double size = Math.abs(Math.log(d.areaPx() / (capacity * t.typicalAreaPx())));
         double speed = Math.hypot(vx, vy);
         double dx = d.xPx() - t.xPx();
@@ -82,7 +86,7 @@ final class Parting {
         if (speed > 0 && way > 0) {
             double cos = Math.max(-1, Math.min(1, (vx * dx + vy * dy) / (speed * way)));
             double weight = Math.min(1, speed / (FULL_DIRECTION_WEIGHT_STEP_FRACTION * maxStepPx));
-            direction = weight * Math.acos(cos);
+            direction = weight * Math.acos(cos) / uncertainty;
         }
         return Math.min(MAX_PAIR_COST, position + size + direction);
     }

@@ -8,7 +8,8 @@ import org.wormsim.base.Box;
 /**
  * One open track's state: its last ALONE box, centroid and velocity (a constant-velocity model,
  * the velocity smoothed exponentially with weight {@value #VELOCITY_SMOOTHING} on the newest step),
- * its typical area (the median of the areas of its last {@value #AREA_HISTORY} ALONE frames), and
+ * its typical area (the median of the areas of its last {@value #AREA_HISTORY} ALONE frames off the
+ * field's edge, where a worm is seen whole), and
  * the bookkeeping the finished {@link Track} is made of. While the worm is in a touching group its
  * own position and velocity stay frozen at its last ALONE frame.
  */
@@ -35,6 +36,7 @@ final class TrackState implements Target {
     private boolean moved;
     private int aloneFrame;
     private final Deque<Integer> areasPx = new ArrayDeque<>();
+    private final Deque<Integer> edgeAreasPx = new ArrayDeque<>();
 
     TrackState(int id, int frame, TrackStart start, Detection d) {
         this.id = id;
@@ -88,10 +90,15 @@ final class TrackState implements Target {
         return vyPxPerFrame;
     }
 
-    /** The median area of its recent ALONE frames, px. */
+    /** The median area of its recent ALONE frames off the field's edge (of those at the edge while there are none), px. */
     double typicalAreaPx() {
-        int[] a = areasPx.stream().mapToInt(Integer::intValue).sorted().toArray();
+        int[] a = (areasPx.isEmpty() ? edgeAreasPx : areasPx).stream().mapToInt(Integer::intValue).sorted().toArray();
         return a.length % 2 == 1 ? a[a.length / 2] : 0.5 * (a[a.length / 2 - 1] + a[a.length / 2]);
+    }
+
+    /** Whether it has been seen whole (ALONE off the field's edge), so that its typical area is its own. */
+    boolean seenWhole() {
+        return !areasPx.isEmpty();
     }
 
     @Override
@@ -165,9 +172,10 @@ final class TrackState implements Target {
         aloneFrame = frame;
         lastFrame = frame;
         lastAtEdge = d.atEdge();
-        areasPx.addLast(d.areaPx());
-        if (areasPx.size() > AREA_HISTORY) {
-            areasPx.removeFirst();
+        Deque<Integer> areas = d.atEdge() ? edgeAreasPx : areasPx;
+        areas.addLast(d.areaPx());
+        if (areas.size() > AREA_HISTORY) {
+            areas.removeFirst();
         }
     }
 

@@ -90,7 +90,7 @@ public final class Tracker {
         if (started && frame <= previousFrame) {
             throw new IllegalArgumentException("frame must increase: " + frame + " after " + previousFrame);
         }
-        if (detections == null || detections.contains(null)) {
+        if (detections == null || detections.stream().anyMatch(d -> d == null)) {
             throw new IllegalArgumentException("detections must be a list without nulls");
         }
         boolean firstFrame = !started;
@@ -134,9 +134,6 @@ public final class Tracker {
         }
         for (Group g : groups) {
             g.prune();
-            if (g.members().size() < 2) {
-                g.members().forEach(t -> t.setGroup(null));
-            }
         }
         List<Target> out = new ArrayList<>();
         Set<Group> added = new LinkedHashSet<>();
