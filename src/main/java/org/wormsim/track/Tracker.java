@@ -16,9 +16,13 @@ import java.util.Set;
  * re-linked from its members' pre-touch states ({@link Parting}) or split when that is ambiguous;
  * unlinked tracks whose prediction lies on (or within maxStepPx of) a detection large enough for
  * them and its holders join it as a touching group, as do two or more targets whose best
- * candidate is the same large detection; a small unlinked detection near a placed track is a PART
- * of it; every other unlinked detection starts a track. A track unseen for more than
- * maxMissingFrames ends. Ties go to the lower track id and the lower detection index.
+ * candidate is the same large detection; a track alone on a detection at least mergeAreaRatio times
+ * its typical area (off the field's edge) is taken as touching a worm no track follows; a small
+ * unlinked detection near a placed track is a PART of it; every other unlinked detection starts a
+ * track. A track unseen for more than maxMissingFrames ends. Ties go to the lower track id and the
+ * lower detection index.
+ *
+ * <p>Not thread-safe: one tracker follows one clip, frame by frame.
  */
 public final class Tracker {
     /** Leaving a target unlinked costs this in the linking assignment. */
