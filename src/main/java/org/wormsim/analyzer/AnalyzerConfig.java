@@ -287,11 +287,12 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
      *     with an identity), {@code 1} (the largest region in each frame, one worm per clip) or N
      *     (the N tracks seen longest)
      * @param minTrackS tracks seen for a shorter time are left out of the outputs (and counted), s ≥ 0
-     * @param minElongation smallest elongation B²/(4A) of a worm region ({@link WormRegions}), ≥ 0
-     * @param minAreaOfLargest a region smaller than this fraction of the frame's largest worm-like
-     *     region is not a worm, in [0, 1]
+     * @param minElongation smallest elongation B²/(4A) of a region that starts a track ({@link WormRegions}), ≥ 0
+     * @param minAreaOfWorm a region smaller than this fraction of a worm's typical area (the
+     *     median area of the worms seen alone in the frames before; in the first frame, the largest
+     *     worm-shaped region's) is not a worm, in [0, 1]
      */
-    public record Plate(String worms, double minTrackS, double minElongation, double minAreaOfLargest) {
+    public record Plate(String worms, double minTrackS, double minElongation, double minAreaOfWorm) {
         /** The value of {@code worms} that follows every worm. */
         public static final String ALL = "all";
 
@@ -307,7 +308,7 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
                 Bounds.check("worms", n, 1, 10_000, "worms on a plate");
             }
             Bounds.check("minTrackS", minTrackS, 0, 1e6, "s of a clip");
-            new WormRegions.Settings(1, 1, minElongation, minAreaOfLargest);
+            new WormRegions.Settings(1, 1, minElongation, minAreaOfWorm);
         }
 
         /** Whether the clip is analysed as one worm, the largest region of each frame (today's single-worm path). */
@@ -321,11 +322,11 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
         }
 
         public Plate withWorms(String w) {
-            return new Plate(w, minTrackS, minElongation, minAreaOfLargest);
+            return new Plate(w, minTrackS, minElongation, minAreaOfWorm);
         }
 
         public Plate withMinTrackS(double s) {
-            return new Plate(worms, s, minElongation, minAreaOfLargest);
+            return new Plate(worms, s, minElongation, minAreaOfWorm);
         }
     }
 

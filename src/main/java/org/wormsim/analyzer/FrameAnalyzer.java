@@ -192,60 +192,95 @@ public final class FrameAnalyzer {
     }
 
     /**
-     * Every worm-like region of the prepared frame's whole ROI ({@link WormRegions}, settings
-     * {@code region} and {@code plate}), thresholded and opened as a single worm's window is, in
-     * ROI px; does not close {@code frame}. Close the regions.
+     * A frame of a plate: its worm-like regions ({@link #plate}) and the native memory they and the
+     * analyses of its worms take; closing it releases all of that and the prepared frame.
      */
-    public List<WormRegions.Region> regions(Prepared frame) {
-        Mat roiMat = frame.image;
-        Box full = new Box(0, 0, roiMat.cols(), roiMat.rows());
-        AnalyzerConfig.Plate p = config.plate();
-        WormRegions stage = new WormRegions(new WormRegions.Settings(config.region().minAreaPx(),
-                (long) (config.region().maxAreaFraction() * full.w() * full.h()), p.minElongation(), p.minAreaOfLargest()));
-        try (Mat bin = threshold.apply(roiMat, frame.background.levels(full), frame.background.sigma());
-                Mat open = opening.apply(bin)) {
-            return stage.apply(open);
+    public static final class PlateFrame implements AutoCloseable {
+        private final Prepared prepared;
+        private final PointerScope scope;
+        private final List<WormRegions.Region> regions;
+
+        private PlateFrame(Prepared prepared, PointerScope scope, List<WormRegions.Region> regions) {
+            this.prepared = prepared;
+            this.scope = scope;
+            this.regions = regions;
+        }
+
+        /** The worm-like regions, in scan order, in ROI px. */
+        public List<WormRegions.Region> regions() {
+            return regions;
+        }
+
+        /** The verdict of the worms touching in region {@code i}: {@code touching}, with that region's mask. */
+        public FrameAnalysis touching(int i) {
+            WormRegions.Region r = regions.get(i);
+            return new FrameAnalysis(FrameStatus.TOUCHING, r.box(), MatImages.binary(r.mask()), null);
+        }
+
+        @Override
+        public void close() {
+            try (prepared; scope) {
+                regions.forEach(WormRegions.Region::close);
+            }
         }
     }
 
     /**
-     * The rest of the pipeline (hole filling onwards) on one worm of a plate: {@code region}, found
-     * by {@link #regions} on {@code frame} (possibly by another instance), with {@code parts} (further
-     * regions of the same body, e.g. a coil seen as two blobs) joined to it. Use one instance per
-     * worm, in frame order: it keeps that worm's recent lengths. Does not close {@code frame}.
+     * Every worm-like region of the prepared frame's whole ROI ({@link WormRegions}, settings
+     * {@code region} and {@code plate}), thresholded and opened as a single worm's window is;
+     * {@code wormAreaPx} is a worm's typical area, NaN when not known yet. The returned frame owns
+     * {@code frame} and closes it.
      */
-    public FrameAnalysis analyzeRegion(Prepared frame, WormRegions.Region region, List<WormRegions.Region> parts) {
-        try (PointerScope scope = new PointerScope()) {
+    public PlateFrame plate(Prepared frame, double wormAreaPx) {
+        PointerScope scope = new PointerScope();
+        try {
             Mat roiMat = frame.image;
             Box full = new Box(0, 0, roiMat.cols(), roiMat.rows());
-            Box box = region.box();
-            for (WormRegions.Region q : parts) {
-                box = union(box, q.box());
+            AnalyzerConfig.Plate p = config.plate();
+            WormRegions stage = new WormRegions(new WormRegions.Settings(config.region().minAreaPx(),
+                    (long) (config.region().maxAreaFraction() * full.w() * full.h()), p.minElongation(), p.minAreaOfWorm()));
+            try (Mat bin = threshold.apply(roiMat, frame.background.levels(full), frame.background.sigma());
+                    Mat open = opening.apply(bin)) {
+                return new PlateFrame(frame, scope, stage.apply(open, wormAreaPx));
             }
-            Box window = box.grown(PATCH_MARGIN + 1, full);
-            Mat g = new Mat(roiMat, rect(window));
-            Mat levels = frame.background.levels(window);
-            Box b = box.shifted(-window.x(), -window.y());
-            Mat mask = new Mat(b.h(), b.w(), opencv_core.CV_8UC1, new Scalar(0.0));
-            int area = 0;
-            for (WormRegions.Region q : concat(region, parts)) {
-                try (Mat dst = new Mat(mask, new Rect(q.box().x() - box.x(), q.box().y() - box.y(), q.box().w(),
-                        q.box().h()))) {
-                    opencv_core.bitwise_or(dst, q.mask(), dst);
-                }
-                area += q.areaPx();
-            }
-            FrameAnalysis r = ofRegion(g, levels, mask, b, area, window, full, false);
-            previous = r.maskBox();
-            return r;
+        } catch (RuntimeException e) {
+            scope.close();
+            frame.close();
+            throw e;
         }
     }
 
-    private static List<WormRegions.Region> concat(WormRegions.Region first, List<WormRegions.Region> rest) {
-        List<WormRegions.Region> all = new java.util.ArrayList<>(rest.size() + 1);
-        all.add(first);
-        all.addAll(rest);
-        return all;
+    /**
+     * The rest of the pipeline (hole filling onwards) on one worm of a plate: region {@code region}
+     * of {@code frame} (found by another instance's {@link #plate}), with the regions {@code parts}
+     * (more of the same body, e.g. a coil seen as two blobs) joined to it. Use one instance per
+     * worm, in frame order: it keeps that worm's recent lengths.
+     */
+    public FrameAnalysis analyzeRegion(PlateFrame frame, int region, List<Integer> parts) {
+        Mat roiMat = frame.prepared.image;
+        Box full = new Box(0, 0, roiMat.cols(), roiMat.rows());
+        List<WormRegions.Region> all = new java.util.ArrayList<>();
+        all.add(frame.regions.get(region));
+        parts.forEach(i -> all.add(frame.regions.get(i)));
+        Box box = all.get(0).box();
+        for (WormRegions.Region q : all) {
+            box = union(box, q.box());
+        }
+        Box window = box.grown(PATCH_MARGIN + 1, full);
+        Mat g = new Mat(roiMat, rect(window));
+        Mat levels = frame.prepared.background.levels(window);
+        Box b = box.shifted(-window.x(), -window.y());
+        Mat mask = new Mat(b.h(), b.w(), opencv_core.CV_8UC1, new Scalar(0.0));
+        int area = 0;
+        for (WormRegions.Region q : all) {
+            try (Mat dst = new Mat(mask, new Rect(q.box().x() - box.x(), q.box().y() - box.y(), q.box().w(), q.box().h()))) {
+                opencv_core.bitwise_or(dst, q.mask(), dst);
+            }
+            area += q.areaPx();
+        }
+        FrameAnalysis r = ofRegion(g, levels, mask, b, area, window, full, false);
+        previous = r.maskBox();
+        return r;
     }
 
     private static Box union(Box a, Box b) {

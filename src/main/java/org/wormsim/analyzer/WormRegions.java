@@ -14,32 +14,36 @@ import org.wormsim.base.Box;
 import org.wormsim.base.ConfigException;
 
 /**
- * Every worm-like region of a thresholded field, for plates of several worms: the 8-connected
- * regions (OpenCV {@code connectedComponents}) whose area lies in the settings' range, whose
- * elongation says ribbon rather than speck, and which are not much smaller than the field's
- * largest such region. Area, bounding box, centroid and boundary length of every label are
+ * The candidate worm regions of a thresholded field, for plates of several worms: the
+ * 8-connected regions (OpenCV {@code connectedComponents}) whose area lies in the settings' range
+ * and which are not much smaller than a worm (the worms' typical area, as the caller knows it from
+ * earlier frames, or else the field's largest worm-shaped region); each says whether
+ * it is worm-shaped, its elongation saying ribbon rather than speck (a tracked worm curled into a
+ * tight blob may lose that shape for a while, so the others are kept to continue a track, not to
+ * start one). Area, bounding box, centroid and boundary length of every label are
  * counted here in one pass over the labels, as in {@link LargestRegion}. The elongation is
  * B²/(4A) for a region of area A with B boundary pixels (set pixels with a 4-neighbour outside the
  * region): about L/w for a ribbon of length L and width w, whatever its shape (a worm lying in a
- * coil is still a ribbon), and about π for a disc, so a threshold of 4 keeps worms from a few
- * px wide up and drops round specks and debris. Regions come in scan order of their first pixel.
+ * coil is still a ribbon), and at most π for a disc (a digital disc has fewer boundary pixels
+ * than its perimeter: about 2 to 3), so a threshold of 4 keeps worms from a few px wide up and
+ * drops round specks and debris. Regions come in scan order of their first pixel.
  */
 public final class WormRegions {
     /**
      * @param minAreaPx smallest worm region, px
      * @param maxAreaPx largest worm region, px
      * @param minElongation smallest elongation B²/(4A) of a worm region, ≥ 0
-     * @param minAreaOfLargest smallest area as a fraction of the frame's largest worm-like region, in [0, 1]
+     * @param minAreaOfWorm smallest area as a fraction of a worm's ({@link #apply(Mat, double)}), in [0, 1]
      */
-    public record Settings(int minAreaPx, long maxAreaPx, double minElongation, double minAreaOfLargest) {
+    public record Settings(int minAreaPx, long maxAreaPx, double minElongation, double minAreaOfWorm) {
         public Settings {
             Bounds.check("minAreaPx", minAreaPx, 1, 100_000_000, "pixels of a frame, at most 10^8");
             if (maxAreaPx < minAreaPx) {
                 throw new ConfigException("maxAreaPx", "must be at least minAreaPx " + minAreaPx + ", got " + maxAreaPx);
             }
             Bounds.check("minElongation", minElongation, 0, 1000, "B²/(4A): a disc is about 3, an adult worm 10 to 20");
-            if (!(minAreaOfLargest >= 0 && minAreaOfLargest <= 1)) {
-                throw new ConfigException("minAreaOfLargest", "must be in [0, 1], got " + minAreaOfLargest);
+            if (!(minAreaOfWorm >= 0 && minAreaOfWorm <= 1)) {
+                throw new ConfigException("minAreaOfWorm", "must be in [0, 1], got " + minAreaOfWorm);
             }
         }
     }
@@ -52,9 +56,10 @@ public final class WormRegions {
      * @param xPx centroid x, input px
      * @param yPx centroid y, input px
      * @param elongation B²/(4A)
+     * @param wormShaped whether the elongation is at least the settings' minimum
      * @param mask its pixels within {@code box}, 8-bit 0/255 (other regions cleared); closed with the region
      */
-    public record Region(Box box, int areaPx, double xPx, double yPx, double elongation, Mat mask) implements AutoCloseable {
+    public record Region(Box box, int areaPx, double xPx, double yPx, double elongation, boolean wormShaped, Mat mask) implements AutoCloseable {
         @Override
         public void close() {
             mask.close();
@@ -67,8 +72,12 @@ public final class WormRegions {
         this.settings = settings;
     }
 
-    /** The worm-like regions of {@code in} (8-bit, nonzero set), in scan order; empty when there is none. */
-    public List<Region> apply(Mat in) {
+    /**
+     * The candidate regions of {@code in} (8-bit, nonzero set), in scan order; empty when there is
+     * none. {@code wormAreaPx} is a worm's typical area, or NaN when not known yet (then the largest
+     * worm-shaped region's is taken): a cluster of touching worms must not make single worms look small.
+     */
+    public List<Region> apply(Mat in, double wormAreaPx) {
         try (Mat labels = new Mat()) {
             int n = opencv_imgproc.connectedComponents(in, labels, 8, opencv_core.CV_32S);
             if (n <= 1) {
@@ -92,22 +101,23 @@ public final class WormRegions {
                     st.add(k, x, y, edge);
                 }
             }
-            int largest = 0;
+            double largest = 0;
             for (int k = 1; k < n; k++) {
-                if (st.wormLike(k) && st.area[k] > largest) {
+                if (st.sized(k) && st.shaped(k) && st.area[k] > largest) {
                     largest = st.area[k];
                 }
             }
+            double worm = Double.isNaN(wormAreaPx) ? largest : wormAreaPx;
             List<Region> out = new ArrayList<>();
             for (int k = 1; k < n; k++) {
-                if (!st.wormLike(k) || st.area[k] < settings.minAreaOfLargest() * largest) {
+                if (!st.sized(k) || st.area[k] < settings.minAreaOfWorm() * worm) {
                     continue;
                 }
                 Box box = new Box(st.x0[k], st.y0[k], st.x1[k] - st.x0[k] + 1, st.y1[k] - st.y0[k] + 1);
                 try (Rect r = new Rect(box.x(), box.y(), box.w(), box.h()); Mat view = new Mat(labels, r);
                         MatExpr label = opencv_core.equals(view, k)) {
                     out.add(new Region(box, st.area[k], st.sx[k] / st.area[k], st.sy[k] / st.area[k],
-                            st.elongation(k), label.asMat()));
+                            st.elongation(k), st.shaped(k), label.asMat()));
                 }
             }
             return out;
@@ -157,9 +167,12 @@ public final class WormRegions {
             return (double) boundary[k] * boundary[k] / (4.0 * area[k]);
         }
 
-        boolean wormLike(int k) {
-            return area[k] >= settings.minAreaPx() && area[k] <= settings.maxAreaPx()
-                    && elongation(k) >= settings.minElongation();
+        boolean sized(int k) {
+            return area[k] >= settings.minAreaPx() && area[k] <= settings.maxAreaPx();
+        }
+
+        boolean shaped(int k) {
+            return elongation(k) >= settings.minElongation();
         }
     }
 }

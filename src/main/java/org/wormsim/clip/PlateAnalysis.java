@@ -19,6 +19,8 @@ import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.track.Track;
+import org.wormsim.track.TrackEnd;
+import org.wormsim.track.TrackStart;
 import org.wormsim.track.Tracker;
 import org.wormsim.video.FrameSource;
 import org.wormsim.video.OverlayWriter;
@@ -26,8 +28,7 @@ import org.wormsim.video.SourceFrame;
 
 /**
  * The plate path of {@link ClipAnalysis}: every worm of the clip followed by {@link PlateTracking},
- * then the tracks kept (seen at least {@code plate.minTrackS}, the longest N when {@code plate.worms}
- * is N). A worm's id is its track's, in the overlay, the files and the WCON alike: each kept track
+ * then the tracks kept ({@link #kept}). A worm's id is its track's, in the overlay, the files and the WCON alike: each kept track
  * is written as a centre-line file of the whole clip ({@code NAME.body.txt} for the kept track of
  * lowest id, {@code NAME.wormK.body.txt} for the others, K its id), all of them in one WCON with
  * one record per worm, and the track table ({@code NAME.tracks.csv}, every track with its fate) last.
@@ -123,11 +124,16 @@ final class PlateAnalysis {
         CentreLineRecording of(List<CentreLineFrame> frames, Map<String, String> extra);
     }
 
-    /** The tracks kept: seen at least {@code plate.minTrackS}, the longest N of them, by id. */
+    /**
+     * The tracks kept, by id: those seen at least {@code plate.minTrackS}, and those a split after
+     * touching began or ended whatever their length (a worm's identity given up, not a blip); the
+     * longest N of them when {@code plate.worms} is N.
+     */
     private List<Track> kept(List<Track> all, double fps) {
         List<Track> longEnough = new ArrayList<>();
         for (Track t : all) {
-            if ((t.lastFrame() - t.firstFrame() + 1) / fps >= config.plate().minTrackS()) {
+            boolean split = t.start() == TrackStart.SPLIT_AFTER_TOUCH || t.end() == TrackEnd.SPLIT_AFTER_TOUCH;
+            if (split || (t.lastFrame() - t.firstFrame() + 1) / fps >= config.plate().minTrackS()) {
                 longEnough.add(t);
             }
         }

@@ -7,7 +7,6 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import org.bytedeco.javacpp.PointerScope;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.FrameAnalyzer;
@@ -19,7 +18,6 @@ import org.wormsim.track.Detection;
 import org.wormsim.track.Placement;
 import org.wormsim.track.Role;
 import org.wormsim.track.Tracker;
-import org.wormsim.video.MatImages;
 import org.wormsim.video.SourceFrame;
 
 /**
@@ -73,6 +71,8 @@ final class PlateTracking implements FramePipeline.Consumer {
     private final List<Double> times = new ArrayList<>();
     private final Set<Integer> undecoded = new HashSet<>();
     private final FramePlacements placed;
+    /** The median area of the worms seen alone in the last frame that had any, px; NaN before. */
+    private double wormAreaPx = Double.NaN;
 
     /**
      * @param detector finds the regions (and decides the clip's polarity in its prepare step)
@@ -109,15 +109,15 @@ final class PlateTracking implements FramePipeline.Consumer {
             placed.placed(f, List.of());
             return;
         }
-        try (prepared; PointerScope scope = new PointerScope()) {
-            List<WormRegions.Region> regions = detector.regions(prepared);
+        try (FrameAnalyzer.PlateFrame frame = detector.plate(prepared, wormAreaPx)) {
+            List<WormRegions.Region> regions = frame.regions();
             Box field = new Box(0, 0, roi.w(), roi.h());
             List<Detection> dets = new ArrayList<>(regions.size());
             WormRegions.Region largest = null;
             for (WormRegions.Region r : regions) {
                 Box b = r.box();
                 boolean edge = b.x() == 0 || b.y() == 0 || b.right() == field.w() || b.bottom() == field.h();
-                dets.add(new Detection(b, r.xPx(), r.yPx(), r.areaPx(), edge));
+                dets.add(new Detection(b, r.xPx(), r.yPx(), r.areaPx(), edge, r.wormShaped()));
                 largest = largest == null || r.areaPx() > largest.areaPx() ? r : largest;
             }
             List<Placement> ps = tracker.next(f.index(), dets);
@@ -131,30 +131,39 @@ final class PlateTracking implements FramePipeline.Consumer {
                 }
             }
             placed.placed(f, ids);
+            learnWormArea(ps, dets);
             for (Placement p : ps) {
                 if (p.role() == Role.PART) {
                     continue;
                 }
                 Worm w = worms.computeIfAbsent(p.trackId(), Worm::new);
-                WormRegions.Region r = regions.get(p.detection());
                 FrameAnalysis a;
                 CentreLineFrame line;
                 if (p.role() == Role.TOUCHING) {
-                    a = new FrameAnalysis(FrameStatus.TOUCHING, null, r.box(), MatImages.binary(r.mask()), null, null, null, null);
+                    a = frame.touching(p.detection());
                     line = CentreLineFrame.without(f.index(), f.timeS(), FrameStatus.TOUCHING);
                 } else {
-                    List<WormRegions.Region> parts = new ArrayList<>();
+                    List<Integer> parts = new ArrayList<>();
                     for (Placement q : ps) {
                         if (q.role() == Role.PART && q.trackId() == p.trackId()) {
-                            parts.add(regions.get(q.detection()));
+                            parts.add(q.detection());
                         }
                     }
-                    a = w.analyzer.analyzeRegion(prepared, r, parts);
+                    a = w.analyzer.analyzeRegion(frame, p.detection(), parts);
                     double[] wd = a.ok() ? a.endWidthsPx() : new double[] {Double.NaN, Double.NaN};
                     line = new CentreLineFrame(f.index(), f.timeS(), a.status(), a.pathPx()).withEndWidths(wd[0], wd[1]);
                 }
                 w.coils.accept(new CoilResolution.Frame(f, a, line.withStage(sx, sy)));
             }
+        }
+    }
+
+    /** The median area of the worms placed alone in this frame becomes the worms' typical area. */
+    private void learnWormArea(List<Placement> ps, List<Detection> dets) {
+        double[] a = ps.stream().filter(p -> p.role() == Role.ALONE).mapToDouble(p -> dets.get(p.detection()).areaPx())
+                .sorted().toArray();
+        if (a.length > 0) {
+            wormAreaPx = a[a.length / 2];
         }
     }
 

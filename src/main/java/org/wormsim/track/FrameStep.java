@@ -11,7 +11,8 @@ import org.wormsim.base.Box;
 /**
  * One frame of {@link Tracker}: its detections linked to the open targets by the Kuhn–Munkres
  * algorithm (JGraphT, {@link Assignment}) per connected component of the candidate graph, then
- * partings ({@link Parting}), touching joins, PARTs and new tracks, in that order.
+ * partings ({@link Parting}), touching joins, PARTs and new tracks (from worm-shaped detections
+ * only), in that order.
  */
 final class FrameStep {
     private final Tracker.Settings settings;
@@ -68,7 +69,7 @@ final class FrameStep {
         apply();
         parts();
         for (int j = 0; j < dets.size(); j++) {
-            if (!taken[j]) {
+            if (!taken[j] && dets.get(j).wormShaped()) {
                 Detection d = dets.get(j);
                 start(j, firstFrame ? TrackStart.FIRST_FRAME : d.atEdge() ? TrackStart.FIELD_EDGE : TrackStart.APPEARED);
             }
@@ -86,8 +87,17 @@ final class FrameStep {
         }
     }
 
+    /**
+     * How far a target may be from where it is predicted, px: maxStepPx a frame, growing as the
+     * square root of the frames it has coasted (a worm's heading wanders while unseen, a random walk
+     * about the prediction), so that a long-unseen track does not reach out to a neighbour.
+     */
+    private double reach(Target t) {
+        return settings.maxStepPx() * Math.sqrt(t.coastFrames(frame));
+    }
+
     private double linkCost(Target t, Detection d) {
-        double reach = settings.maxStepPx() * t.coastFrames(frame);
+        double reach = reach(t);
         if (!near(t.predictedBox(frame), d.box(), reach)) {
             return Double.NaN;
         }
@@ -179,7 +189,7 @@ final class FrameStep {
     private void part(Group g, int j, int[] linksTo) {
         List<TrackState> members = g.members();
         double smallest = members.stream().mapToDouble(TrackState::typicalAreaPx).min().orElseThrow();
-        double reach = settings.maxStepPx() * g.coastFrames(frame);
+        double reach = reach(g);
         List<Integer> pieces = new ArrayList<>();
         for (int i = 0; i < dets.size(); i++) {
             Detection d = dets.get(i);
@@ -202,7 +212,10 @@ final class FrameStep {
                 m.end(TrackEnd.SPLIT_AFTER_TOUCH);
                 ledger.countSplit();
             }
-            pieces.forEach(p -> start(p, TrackStart.SPLIT_AFTER_TOUCH));
+            double mean = members.stream().mapToDouble(TrackState::typicalAreaPx).average().orElseThrow();
+            for (int p : pieces) {
+                startSplit(p, (int) Math.max(1, Math.min(members.size(), Math.round(dets.get(p).areaPx() / mean))));
+            }
             return;
         }
         for (int m = 0; m < members.size(); m++) {
@@ -305,7 +318,11 @@ final class FrameStep {
         }
     }
 
-    /** A free detection smaller than partAreaFraction of a placed track's typical area, near its box, is a PART of it. */
+    /**
+     * A free detection near a placed track's box is a PART of it when it is smaller than
+     * partAreaFraction of the track's typical area, or when it makes up what the track's own
+     * detection lacks ({@link #completes}).
+     */
     private void parts() {
         for (int j = 0; j < dets.size(); j++) {
             if (taken[j]) {
@@ -317,7 +334,9 @@ final class FrameStep {
             for (int i = 0; i < dets.size(); i++) {
                 double gap = gapPx(dets.get(i).box(), d.box());
                 for (TrackState t : holders.get(i)) {
-                    if (gap <= settings.maxStepPx() && d.areaPx() < settings.partAreaFraction() * t.typicalAreaPx()
+                    boolean piece = d.areaPx() < settings.partAreaFraction() * t.typicalAreaPx()
+                            || holders.get(i).size() == 1 && completes(dets.get(i), d, t);
+                    if (gap <= settings.maxStepPx() && piece
                             && (gap < ownerGapPx || (gap == ownerGapPx && t.id() < owner.id()))) {
                         owner = t;
                         ownerGapPx = gap;
@@ -331,6 +350,37 @@ final class FrameStep {
         }
     }
 
+    /**
+     * Whether {@code piece} makes up what {@code t}'s own detection lacks: together they come nearer
+     * its typical area than its detection alone (a worm whose region fell apart into two, e.g. across
+     * a light body core).
+     */
+    private static boolean completes(Detection own, Detection piece, TrackState t) {
+        double alone = Math.abs(Math.log(own.areaPx() / t.typicalAreaPx()));
+        double both = Math.abs(Math.log((own.areaPx() + piece.areaPx()) / t.typicalAreaPx()));
+        return both < alone;
+    }
+
+    /**
+     * New tracks on piece {@code j} of a group whose identities were given up: one alone, or, when
+     * the piece holds {@code worms} ≥ 2 worms still touching, that many, touching as a new group
+     * (each starting with an equal share of the piece's area as its own).
+     */
+    private void startSplit(int j, int worms) {
+        if (worms == 1) {
+            start(j, TrackStart.SPLIT_AFTER_TOUCH);
+            return;
+        }
+        Detection d = dets.get(j);
+        Detection share = new Detection(d.box(), d.xPx(), d.yPx(), Math.max(1, d.areaPx() / worms), d.atEdge(),
+                d.wormShaped());
+        for (int k = 0; k < worms; k++) {
+            holders.get(j).add(ledger.start(frame, TrackStart.SPLIT_AFTER_TOUCH, share));
+        }
+        taken[j] = true;
+        continuing[j] = true;
+    }
+
     private void start(int j, TrackStart how) {
         TrackState t = ledger.start(frame, how, dets.get(j));
         taken[j] = true;
@@ -341,14 +391,19 @@ final class FrameStep {
         return t instanceof Group g ? g.members() : List.of((TrackState) t);
     }
 
-    /** Whether {@code d} is large enough to hold all of {@code worms} touching. */
+    /**
+     * Whether {@code d} is large enough to hold all of {@code worms} touching: at least the sum of
+     * their typical areas less (2 − mergeAreaRatio) of the smallest (two equal worms crossing cover
+     * mergeAreaRatio of one; a fragment of one worm next to another is not a second worm).
+     */
     private boolean holds(Detection d, List<TrackState> worms) {
         int n = worms.size();
         if (n < 2) {
             return true;
         }
-        double mean = worms.stream().mapToDouble(TrackState::typicalAreaPx).average().orElseThrow();
-        return d.areaPx() >= (n - 2 + settings.mergeAreaRatio()) * mean;
+        double sum = worms.stream().mapToDouble(TrackState::typicalAreaPx).sum();
+        double smallest = worms.stream().mapToDouble(TrackState::typicalAreaPx).min().orElseThrow();
+        return d.areaPx() >= sum - (2 - settings.mergeAreaRatio()) * smallest;
     }
 
     /** Whether box {@code a} grown by {@code m} on every side meets box {@code b}. */

@@ -12,7 +12,10 @@ import org.wormsim.base.Box;
 import org.wormsim.base.ConfigException;
 import org.wormsim.video.MatImages;
 
-/** {@link WormRegions}: ribbons are worms, round specks and debris are not, whatever the ribbon's shape. */
+/**
+ * {@link WormRegions}: ribbons are worm-shaped whatever their shape, a round blob is not, specks
+ * and regions far smaller than the largest worm are left out.
+ */
 class WormRegionsTest {
     /** A straight worm (top), a ring-shaped coiled worm (left), a round blob of debris (right), a speck. */
     private static final String[] FIELD = {
@@ -31,14 +34,15 @@ class WormRegionsTest {
 
     private static List<WormRegions.Region> regions(WormRegions.Settings s, String[] rows) {
         try (Mat m = MatImages.toMat(BinaryImage.fromAscii(rows))) {
-            return new WormRegions(s).apply(m);
+            return new WormRegions(s).apply(m, Double.NaN);
         }
     }
 
     @Test
-    void ribbonsOfAnyShapeAreWormsAndRoundDebrisAndSpecksAreNot() {
+    void ribbonsOfAnyShapeAreWormShapedAndARoundBlobIsNot() {
         List<WormRegions.Region> r = regions(new WormRegions.Settings(5, 10_000, 4, 0), FIELD);
-        assertEquals(2, r.size(), "the straight worm and the ring");
+        assertEquals(3, r.size(), "the straight worm, the ring and the blob; the one-pixel speck is under minAreaPx");
+        assertEquals(List.of(true, true, false), r.stream().map(WormRegions.Region::wormShaped).toList());
         assertEquals(new Box(1, 1, 26, 2), r.get(0).box());
         assertEquals(52, r.get(0).areaPx());
         assertEquals(13.5, r.get(0).xPx(), 1e-9);
@@ -51,25 +55,35 @@ class WormRegionsTest {
     }
 
     @Test
-    void theDiscsElongationIsNearPi() {
+    void aRoundBlobsElongationIsBelowAWormsThreshold() {
         List<WormRegions.Region> r = regions(new WormRegions.Settings(5, 10_000, 0, 0), FIELD);
-        WormRegions.Region disc = r.stream().filter(q -> q.box().x() == 24).findFirst().orElseThrow();
-        assertTrue(disc.elongation() > 2.5 && disc.elongation() < 4, "disc: " + disc.elongation());
+        WormRegions.Region disc = r.stream().filter(q -> q.box().x() > 20).findFirst().orElseThrow();
+        assertTrue(disc.elongation() < 4, "a disc's boundary pixels number less than its perimeter: " + disc.elongation());
         r.forEach(WormRegions.Region::close);
     }
 
     @Test
     void regionsFarSmallerThanTheLargestWormAreLeftOut() {
         List<WormRegions.Region> r = regions(new WormRegions.Settings(5, 10_000, 4, 0.6), FIELD);
-        assertEquals(1, r.size(), "the ring's 24 px are under 0.6 of the straight worm's 52");
+        assertEquals(1, r.size(), "the ring's 22 px are under 0.6 of the straight worm's 52");
         r.forEach(WormRegions.Region::close);
+    }
+
+    @Test
+    void aWormsKnownAreaNotAClusterDecidesWhatIsTooSmall() {
+        try (Mat m = MatImages.toMat(BinaryImage.fromAscii(FIELD))) {
+            List<WormRegions.Region> r = new WormRegions(new WormRegions.Settings(5, 10_000, 4, 0.6)).apply(m, 30);
+            assertEquals(3, r.size(), "with worms of 30 px known, the ring of 22 and the blob of 26 are kept (0.6 × 30 = 18),"
+                    + " though under 0.6 of the largest region's 52");
+            r.forEach(WormRegions.Region::close);
+        }
     }
 
     @Test
     void theMaskHoldsOnlyItsOwnRegion() {
         List<WormRegions.Region> r = regions(new WormRegions.Settings(5, 10_000, 4, 0), FIELD);
         BinaryImage ring = MatImages.binary(r.get(1).mask());
-        assertEquals(24, ring.count());
+        assertEquals(22, ring.count());
         assertTrue(ring.get(0, 0) && !ring.get(3, 3));
         r.forEach(WormRegions.Region::close);
     }
@@ -79,6 +93,6 @@ class WormRegionsTest {
         ConfigException e = assertThrows(ConfigException.class, () -> new WormRegions.Settings(5, 10, -1, 0));
         assertTrue(e.getMessage().startsWith("minElongation"), e.getMessage());
         e = assertThrows(ConfigException.class, () -> new WormRegions.Settings(5, 10, 4, 1.5));
-        assertTrue(e.getMessage().startsWith("minAreaOfLargest"), e.getMessage());
+        assertTrue(e.getMessage().startsWith("minAreaOfWorm"), e.getMessage());
     }
 }

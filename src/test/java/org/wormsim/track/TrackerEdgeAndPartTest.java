@@ -88,6 +88,47 @@ class TrackerEdgeAndPartTest {
     }
 
     @Test
+    void aWormWhoseRegionFallsApartInTwoNearHalvesStaysOneWorm() {
+        Tracker tracker = new Tracker(SETTINGS);
+        for (int t = 0; t < 15; t++) {
+            double x = 60 + 2 * t;
+            List<Detection> dets = t >= 5 && t < 10
+                    ? List.of(Blobs.worm(x - 8, 50, 16, 8, 110, FIELD), Blobs.worm(x + 8, 50, 14, 8, 90, FIELD))
+                    : List.of(Blobs.worm(x, 50, 30, 8, 200, FIELD));
+            List<Placement> ps = tracker.next(t, dets);
+            assertEquals(1, ps.stream().filter(p -> p.role() != Role.PART).count(), "frame " + t + ": " + ps);
+            assertTrue(ps.stream().allMatch(p -> p.trackId() == 1), "frame " + t + ": " + ps);
+        }
+        assertEquals(new Tracker.Summary(1, 0, 0), tracker.summary(), "a body split 55/45 is not a second worm");
+    }
+
+    @Test
+    void aBlipFarAwayNeverJoinsAWormAsATouchingPartner() {
+        Tracker tracker = new Tracker(new Tracker.Settings(10, 10, 1.5, 0.5, 0.5));
+        for (int t = 0; t < 20; t++) {
+            List<Detection> dets = new ArrayList<>(List.of(Blobs.worm(100, 50, 30, 8, 200, FIELD)));
+            if (t == 3) {
+                dets.add(Blobs.worm(30, 85, 20, 8, 60, FIELD));
+            }
+            List<Placement> ps = tracker.next(t, dets);
+            assertTrue(ps.stream().noneMatch(p -> p.role() == Role.TOUCHING), "frame " + t + ": " + ps);
+        }
+    }
+
+    @Test
+    void aRoundBlobNeverStartsATrackButAWormCurledIntoOneStaysFollowed() {
+        Tracker tracker = new Tracker(SETTINGS);
+        for (int t = 0; t < 12; t++) {
+            Detection debris = new Detection(new Box(150, 40, 14, 14), 157, 47, 150, false, false);
+            Detection worm = t >= 4 && t < 8 ? new Detection(new Box(58, 42, 16, 16), 66, 50, 190, false, false)
+                    : Blobs.worm(66, 50, 30, 8, 200, FIELD);
+            List<Placement> ps = tracker.next(t, List.of(debris, worm));
+            assertEquals(List.of(new Placement(1, 1, Role.ALONE)), ps, "frame " + t);
+        }
+        assertEquals(1, tracker.summary().tracks());
+    }
+
+    @Test
     void aSmallDetectionFarFromEveryWormIsANewTrack() {
         Tracker tracker = new Tracker(SETTINGS);
         tracker.next(0, List.of(Blobs.worm(60, 50, 30, 8, 200, FIELD)));

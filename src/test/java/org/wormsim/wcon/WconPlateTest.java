@@ -44,7 +44,7 @@ class WconPlateTest {
         }
         SkeletonSeries first = in.worms().get(0).series();
         Path out = dir.resolve(name);
-        Wcon.writeWorms(out, first.unit(), first.fps(), first.segmentation(), first.provenance(), worms, Wcon.Head.UNKNOWN);
+        Wcon.writeWorms(out, first.unit(), first.fps(), first.segmentation(), first.provenance(), worms, Wcon.Head.L);
         WconReader.Contents back = WconReader.readAll(out);
         assertEquals(in.worms().stream().map(WconReader.Worm::id).toList(),
                 back.worms().stream().map(WconReader.Worm::id).toList());
@@ -72,7 +72,7 @@ class WconPlateTest {
                 new SkeletonFrame(2, 1.0, FrameStatus.TOUCHING, null));
         Path out = dir.resolve("plate.wcon");
         Wcon.writeWorms(out, LengthUnit.PX, 2, "pixel_path", Map.of("analyzer", "test"),
-                List.of(new Wcon.WormFrames("1", one, null), new Wcon.WormFrames("4", two, null)), Wcon.Head.UNKNOWN);
+                List.of(new Wcon.WormFrames("1", one, null), new Wcon.WormFrames("4", two, null)), Wcon.Head.L);
         WconReader.Contents back = WconReader.readAll(out);
         assertEquals(List.of("1", "4"), back.worms().stream().map(WconReader.Worm::id).toList());
         List<SkeletonFrame> b1 = back.worms().get(0).series().frames();
