@@ -16,7 +16,9 @@ import org.wormsim.video.FrameSource;
 
 /**
  * Frames per second of decoding alone and of the analysis pipeline (decode, prepare and analysis
- * threads, {@link FramePipeline}; no stage motion, no files written) on one clip, in one process. First one
+ * threads, {@link FramePipeline}; the plate path of every worm, or the largest region's with
+ * {@code plate.worms} 1, as {@code analyze} would run; no stage motion, no files written) on one
+ * clip, in one process. With several worms the "ok" count is of worm-frames with a centre line. First one
  * decoding pass and one pipeline pass, "cold": the latter includes the JIT compiling the analyzer
  * (what a single-clip {@code analyze} pays). Then unmeasured passes of both until the JIT is quiet
  * (it compiles for less than {@value #QUIET_JIT_MS} ms in one; at most {@value #MAX_WARM_UPS}
@@ -122,6 +124,13 @@ public final class AnalyzerBench {
             FrameAnalyzer a = new FrameAnalyzer(config, src.roi());
             long t = System.nanoTime();
             long c = CpuClock.processNs();
+            if (!config.plate().single()) {
+                double fps = config.input().hasFps() ? config.input().fps() : src.nativeFps();
+                FramePipeline.PlateRun r = FramePipeline.plate(src, a, config, fps, ClipProgress.NONE);
+                String tracks = r.tracks() + (r.tracks() == 1 ? " track" : " tracks");
+                return new Pass(r.frames(), r.lineFrames(), (System.nanoTime() - t) / 1e9,
+                        (CpuClock.processNs() - c) / 1e9, r.coils().isEmpty() ? tracks : tracks + "; " + r.coils());
+            }
             String[] coils = {""};
             List<CentreLineFrame> frames = FramePipeline.run(src, a, (fr, an, line) -> { }, ClipProgress.NONE, coils);
             return new Pass(frames.size(), frames.stream().filter(CentreLineFrame::ok).count(),

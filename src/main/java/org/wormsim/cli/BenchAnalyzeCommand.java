@@ -30,7 +30,8 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
         AnalyzerBench.Report r = new AnalyzerBench(clip, cfg).run();
         PrintWriter out = spec.commandLine().getOut();
         out.println("clip: " + clip + (cfg.input().roi().wholeFrame() ? "" : " (ROI " + cfg.input().roi() + ")")
-                + ", threshold " + cfg.threshold().method().name().toLowerCase(Locale.ROOT) + ", "
+                + ", threshold " + cfg.threshold().method().name().toLowerCase(Locale.ROOT)
+                + ", worms " + cfg.plate().worms() + (cfg.plate().single() ? " (largest region)" : " (plate path)") + ", "
                 + Runtime.getRuntime().availableProcessors() + " cores, stage motion not timed, load average "
                 + String.format(Locale.ROOT, "%.1f", CpuClock.loadAverage()));
         r.lines().forEach(out::println);

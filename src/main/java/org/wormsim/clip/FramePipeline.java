@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.concurrent.ArrayBlockingQueue;
 import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.TimeUnit;
+import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.base.InputException;
@@ -85,6 +86,25 @@ public final class FramePipeline {
             }
         }, progress);
         return out;
+    }
+
+    /**
+     * What the plate path ({@code plate.worms} other than 1) made of a clip without writing
+     * anything: frames read, worm-frames with a centre line, tracks, and the pose fits' note.
+     */
+    public record PlateRun(int frames, long lineFrames, int tracks, String coils) {
+    }
+
+    /** Runs the plate path on {@code src} as {@code analyze} would, without stage motion or outputs. */
+    public static PlateRun plate(FrameSource src, FrameAnalyzer analyzer, AnalyzerConfig config, double fps,
+            ClipProgress progress) throws IOException {
+        long[] lines = {0};
+        int[] frames = {0};
+        PlateTracking plate = new PlateTracking(config, analyzer, null, fps, (id, f, a, line) -> {
+            lines[0] += line.hasLine() ? 1 : 0;
+        }, (f, ids) -> frames[0]++);
+        drive(src, analyzer, plate, progress);
+        return new PlateRun(frames[0], lines[0], plate.tracks().size(), plate.coilSummary().note());
     }
 
     /**

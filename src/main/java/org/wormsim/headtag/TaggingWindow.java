@@ -217,7 +217,9 @@ public final class TaggingWindow extends JFrame {
                 g.drawString("head (" + t.source().name().toLowerCase(java.util.Locale.ROOT) + ")", q[0] + 18, q[1] + 20);
             }
             g.setColor(Color.WHITE);
-            g.drawString(c.name() + "  —  frame " + f.index(), 12, 22);
+            String worm = c.recording().provenance().get("worm");
+            g.drawString(c.name() + (worm == null ? "" : "  —  worm " + worm.split(" ", 2)[0] + " of the plate, in yellow")
+                    + "  —  frame " + f.index(), 12, 22);
             g.dispose();
         }
 
