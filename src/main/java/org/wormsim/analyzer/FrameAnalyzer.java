@@ -192,40 +192,6 @@ public final class FrameAnalyzer {
     }
 
     /**
-     * A frame of a plate: its worm-like regions ({@link #plate}) and the native memory they and the
-     * analyses of its worms take; closing it releases all of that and the prepared frame.
-     */
-    public static final class PlateFrame implements AutoCloseable {
-        private final Prepared prepared;
-        private final PointerScope scope;
-        private final List<WormRegions.Region> regions;
-
-        private PlateFrame(Prepared prepared, PointerScope scope, List<WormRegions.Region> regions) {
-            this.prepared = prepared;
-            this.scope = scope;
-            this.regions = regions;
-        }
-
-        /** The worm-like regions, in scan order, in ROI px. */
-        public List<WormRegions.Region> regions() {
-            return regions;
-        }
-
-        /** The verdict of the worms touching in region {@code i}: {@code touching}, with that region's mask. */
-        public FrameAnalysis touching(int i) {
-            WormRegions.Region r = regions.get(i);
-            return new FrameAnalysis(FrameStatus.TOUCHING, r.box(), MatImages.binary(r.mask()), null);
-        }
-
-        @Override
-        public void close() {
-            try (prepared; scope) {
-                regions.forEach(WormRegions.Region::close);
-            }
-        }
-    }
-
-    /**
      * Every worm-like region of the prepared frame's whole ROI ({@link WormRegions}, settings
      * {@code region} and {@code plate}), thresholded and opened as a single worm's window is;
      * {@code wormAreaPx} is a worm's typical area, NaN when not known yet. The returned frame owns
@@ -241,7 +207,7 @@ public final class FrameAnalyzer {
                     (long) (config.region().maxAreaFraction() * full.w() * full.h()), p.minElongation(), p.minAreaOfWorm()));
             try (Mat bin = threshold.apply(roiMat, frame.background.levels(full), frame.background.sigma());
                     Mat open = opening.apply(bin)) {
-                return new PlateFrame(frame, scope, stage.apply(open, wormAreaPx));
+                return new PlateFrame(frame.image, frame.background, frame, scope, stage.apply(open, wormAreaPx));
             }
         } catch (RuntimeException e) {
             scope.close();
@@ -251,24 +217,60 @@ public final class FrameAnalyzer {
     }
 
     /**
-     * The rest of the pipeline (hole filling onwards) on one worm of a plate: region {@code region}
-     * of {@code frame} (found by another instance's {@link #plate}), with the regions {@code parts}
-     * (more of the same body, e.g. a coil seen as two blobs) joined to it. Use one instance per
-     * worm, in frame order: it keeps that worm's recent lengths.
+     * The rest of the pipeline on one worm of a plate: region {@code region} of {@code frame}
+     * (found by another instance's {@link #plate}). A worm whose own search window holds it alone
+     * is thresholded there, as a single worm is, so a lone worm comes out as on the single-worm
+     * path; otherwise (first frame, near another worm, parts) the plate's region is analysed from
+     * hole filling onwards, with the regions {@code parts} (more of the same body, e.g. a coil seen
+     * as two blobs) joined to it. Use one instance per worm, in frame order: it keeps that worm's
+     * recent lengths and box.
      */
     public FrameAnalysis analyzeRegion(PlateFrame frame, int region, List<Integer> parts) {
-        Mat roiMat = frame.prepared.image;
-        Box full = new Box(0, 0, roiMat.cols(), roiMat.rows());
+        Box full = new Box(0, 0, frame.image().cols(), frame.image().rows());
+        FrameAnalysis r = parts.isEmpty() ? inOwnWindow(frame, region, full) : null;
+        if (r == null) {
+            r = ofRegions(frame, region, parts, full);
+        }
+        previous = r.maskBox();
+        return r;
+    }
+
+    /**
+     * What a single worm's analysis gives ({@link #inWindow}): the largest region of the previous
+     * frame's box grown by the search margin, thresholded there, when it is this worm's (it lies on
+     * region {@code region}'s pixels and on no other region's) and does not reach the window's
+     * edge; null otherwise.
+     */
+    private FrameAnalysis inOwnWindow(PlateFrame frame, int region, Box full) {
+        Box window = previous == null ? null : previous.grown(config.tracking().searchMarginPx(), full);
+        if (window == null || window.equals(full)) {
+            return null;
+        }
+        Mat g = new Mat(frame.image(), rect(window));
+        Mat levels = frame.background().levels(window);
+        LargestRegion.Region worm;
+        try (Mat bin = threshold.apply(g, levels, frame.background().sigma()); Mat open = opening.apply(bin)) {
+            worm = largest.apply(open);
+        }
+        if (worm == null || worm.area() < config.region().minAreaPx()
+                || !frame.liesOnlyOn(region, worm.box().shifted(window.x(), window.y()), worm.mask())) {
+            return null;
+        }
+        return ofRegion(g, levels, worm.mask(), worm.box(), worm.area(), window, full, true);
+    }
+
+    /** The pipeline on region {@code region} of the plate's own threshold, with the regions {@code parts} joined to it. */
+    private FrameAnalysis ofRegions(PlateFrame frame, int region, List<Integer> parts, Box full) {
         List<WormRegions.Region> all = new java.util.ArrayList<>();
-        all.add(frame.regions.get(region));
-        parts.forEach(i -> all.add(frame.regions.get(i)));
+        all.add(frame.regions().get(region));
+        parts.forEach(i -> all.add(frame.regions().get(i)));
         Box box = all.get(0).box();
         for (WormRegions.Region q : all) {
             box = union(box, q.box());
         }
         Box window = box.grown(PATCH_MARGIN + 1, full);
-        Mat g = new Mat(roiMat, rect(window));
-        Mat levels = frame.prepared.background.levels(window);
+        Mat g = new Mat(frame.image(), rect(window));
+        Mat levels = frame.background().levels(window);
         Box b = box.shifted(-window.x(), -window.y());
         Mat mask = new Mat(b.h(), b.w(), opencv_core.CV_8UC1, new Scalar(0.0));
         int area = 0;
@@ -278,9 +280,7 @@ public final class FrameAnalyzer {
             }
             area += q.areaPx();
         }
-        FrameAnalysis r = ofRegion(g, levels, mask, b, area, window, full, false);
-        previous = r.maskBox();
-        return r;
+        return ofRegion(g, levels, mask, b, area, window, full, false);
     }
 
     private static Box union(Box a, Box b) {

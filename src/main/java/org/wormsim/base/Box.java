@@ -44,6 +44,25 @@ public record Box(int x, int y, int w, int h) {
         return new Box(x + dx, y + dy, w, h);
     }
 
+    /** Whether this box grown by {@code marginPx} on every side meets {@code o}. */
+    public boolean meets(Box o, double marginPx) {
+        return x - marginPx < o.right() && o.x < right() + marginPx && y - marginPx < o.bottom() && o.y < bottom() + marginPx;
+    }
+
+    /** The gap between this box and {@code o} (0 when they meet), px. */
+    public double gapPx(Box o) {
+        double dx = Math.max(0, Math.max(x - o.right(), o.x - right()));
+        double dy = Math.max(0, Math.max(y - o.bottom(), o.y - bottom()));
+        return Math.hypot(dx, dy);
+    }
+
+    /** The distance from point ({@code px}, {@code py}) to this box (0 inside), px. */
+    public double distancePx(double px, double py) {
+        double dx = Math.max(0, Math.max(x - px, px - right()));
+        double dy = Math.max(0, Math.max(y - py, py - bottom()));
+        return Math.hypot(dx, dy);
+    }
+
     @Override
     public String toString() {
         return x + "," + y + "," + w + "," + h;

@@ -36,10 +36,19 @@ import org.wormsim.video.OverlayWriter;
  */
 public final class ClipAnalysis {
     /** What became of one clip. */
-    public record Outcome(Path input, int frames, Map<FrameStatus, Integer> counts, Path centreLineFile, String stageNote) {
-        /** {@code INPUT: N frames: ok n, ... -> CENTRELINE_FILE[; stage motion note]}. */
+    public record Outcome(Path input, int frames, Map<FrameStatus, Integer> counts, boolean wormFrames, Path centreLineFile,
+            String stageNote) {
+        /**
+         * {@code INPUT: N frames: ok n, ... -> CENTRELINE_FILE[; notes]}; on a plate of several
+         * worms the counts are of worm-frames (each worm's frames from its first to its last),
+         * {@code INPUT: N frames, M worm-frames: ok n, ...}.
+         */
         public String line() {
-            StringBuilder b = new StringBuilder().append(input).append(": ").append(frames).append(" frames:");
+            StringBuilder b = new StringBuilder().append(input).append(": ").append(frames).append(" frames");
+            if (wormFrames) {
+                b.append(", ").append(counts.values().stream().mapToInt(Integer::intValue).sum()).append(" worm-frames");
+            }
+            b.append(':');
             String sep = " ";
             for (FrameStatus s : FrameStatus.values()) {
                 Integer n = counts.get(s);
@@ -182,7 +191,7 @@ public final class ClipAnalysis {
             for (CentreLineFrame f : frames) {
                 counts.merge(f.status(), 1, Integer::sum);
             }
-            return new Outcome(input, frames.size(), counts, out.centreLineFile(), join(stage.note(), coilNote[0]));
+            return new Outcome(input, frames.size(), counts, false, out.centreLineFile(), join(stage.note(), coilNote[0]));
         }
     }
 
@@ -204,8 +213,7 @@ public final class ClipAnalysis {
                                 null);
                     });
             int n = r.worms().get(0).frames().size();
-            return new Outcome(input, n, r.counts(), out.centreLineFile(), join(r.note() + " (" + out.tracksFile()
-                    .getFileName() + ")", stage.note()));
+            return new Outcome(input, n, r.counts(), r.worms().size() > 1, out.centreLineFile(), join(r.note(), stage.note()));
         }
     }
 

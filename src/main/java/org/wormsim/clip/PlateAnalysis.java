@@ -62,7 +62,7 @@ final class PlateAnalysis {
         pending.flush(true);
         progress.finish();
         List<Track> all = plate.tracks();
-        List<Track> kept = kept(all, fps);
+        List<Track> kept = kept(all, fps, plate);
         List<CentreLineRecording> recs = new ArrayList<>();
         List<TrackTable.Row> rows = new ArrayList<>();
         Map<FrameStatus, Integer> counts = new EnumMap<>(FrameStatus.class);
@@ -79,7 +79,7 @@ final class PlateAnalysis {
             files.add(file);
             rows.add(row(true, t, frames, file));
             for (CentreLineFrame f : frames) {
-                if (f.index() >= t.firstFrame() && f.index() <= t.lastFrame()) {
+                if (kept.size() == 1 || f.index() >= t.firstFrame() && f.index() <= t.lastFrame()) {
                     counts.merge(f.status(), 1, Integer::sum);
                 }
             }
@@ -91,7 +91,9 @@ final class PlateAnalysis {
         }
         rows.sort(Comparator.comparingInt(TrackTable.Row::id));
         if (recs.isEmpty()) {
-            recs.add(recording.of(plate.framesOf(-1), Map.of("worm", "none found (" + all.size() + " tracks)")));
+            List<CentreLineFrame> none = plate.framesOf(-1);
+            recs.add(recording.of(none, Map.of("worm", "none found (" + all.size() + " tracks)")));
+            none.forEach(f -> counts.merge(f.status(), 1, Integer::sum));
             ids.add("1");
             files.add(out.wormFile(0).getFileName().toString());
         }
@@ -114,6 +116,7 @@ final class PlateAnalysis {
                 shortOnes == 0 ? "" : ", " + shortOnes + " left out" + (config.plate().maxTracks() < all.size()
                         ? " (shorter than " + config.plate().minTrackS() + " s, or beyond the " + config.plate().worms()
                                 + " longest)" : " (shorter than " + config.plate().minTrackS() + " s)"));
+        note += " (" + out.tracksFile().getFileName() + ")";
         String coils = plate.coilSummary().note();
         return new Result(recs, coils.isEmpty() ? note : note + "; " + coils, counts);
     }
@@ -126,14 +129,16 @@ final class PlateAnalysis {
 
     /**
      * The tracks kept, by id: those seen at least {@code plate.minTrackS}, and those a split after
-     * touching began or ended whatever their length (a worm's identity given up, not a blip); the
-     * longest N of them when {@code plate.worms} is N.
+     * touching began or ended whatever their length (a worm's identity given up, not a blip) when
+     * they have a centre line in at least one frame (a short piece of a track without one holds
+     * nothing to tag or measure); the longest N of them when {@code plate.worms} is N.
      */
-    private List<Track> kept(List<Track> all, double fps) {
+    private List<Track> kept(List<Track> all, double fps, PlateTracking plate) {
         List<Track> longEnough = new ArrayList<>();
         for (Track t : all) {
             boolean split = t.start() == TrackStart.SPLIT_AFTER_TOUCH || t.end() == TrackEnd.SPLIT_AFTER_TOUCH;
-            if (split || (t.lastFrame() - t.firstFrame() + 1) / fps >= config.plate().minTrackS()) {
+            boolean seenLong = (t.lastFrame() - t.firstFrame() + 1) / fps >= config.plate().minTrackS();
+            if (seenLong || split && plate.framesOf(t.id()).stream().anyMatch(CentreLineFrame::hasLine)) {
                 longEnough.add(t);
             }
         }

@@ -10,6 +10,7 @@ import java.util.Set;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.FrameAnalyzer;
+import org.wormsim.analyzer.PlateFrame;
 import org.wormsim.analyzer.WormRegions;
 import org.wormsim.base.Box;
 import org.wormsim.skeleton.CentreLineFrame;
@@ -27,7 +28,7 @@ import org.wormsim.video.SourceFrame;
  * {@link FrameAnalyzer} and its own {@link CoilResolution} (so its recent lengths, learned body
  * and coils are its own), worms in a merged region are {@code touching} for that frame, and the
  * frames of each track leave in order with their track's id. The plate position of each frame is
- * measured as for one worm, with the largest region's box left out.
+ * measured as for one worm, with the largest worm's box (as its analysis found it) left out.
  */
 final class PlateTracking implements FramePipeline.Consumer {
     /** A region of at least this many times a worm's typical area may hold two touching worms. */
@@ -109,7 +110,7 @@ final class PlateTracking implements FramePipeline.Consumer {
             placed.placed(f, List.of());
             return;
         }
-        try (FrameAnalyzer.PlateFrame frame = detector.plate(prepared, wormAreaPx)) {
+        try (PlateFrame frame = detector.plate(prepared, wormAreaPx)) {
             List<WormRegions.Region> regions = frame.regions();
             Box field = new Box(0, 0, roi.w(), roi.h());
             List<Detection> dets = new ArrayList<>(regions.size());
@@ -121,9 +122,6 @@ final class PlateTracking implements FramePipeline.Consumer {
                 largest = largest == null || r.areaPx() > largest.areaPx() ? r : largest;
             }
             List<Placement> ps = tracker.next(f.index(), dets);
-            double[] at = stage == null ? null : stage.next(f.index(), f.timeS(), f.image(), largest == null ? null : largest.box());
-            double sx = at == null ? Double.NaN : at[0];
-            double sy = at == null ? Double.NaN : at[1];
             List<Integer> ids = new ArrayList<>();
             for (Placement p : ps) {
                 if (p.role() != Role.PART && !ids.contains(p.trackId())) {
@@ -132,6 +130,10 @@ final class PlateTracking implements FramePipeline.Consumer {
             }
             placed.placed(f, ids);
             learnWormArea(ps, dets);
+            List<Worm> ws = new ArrayList<>();
+            List<FrameAnalysis> as = new ArrayList<>();
+            List<CentreLineFrame> lines = new ArrayList<>();
+            Box stageBox = largest == null ? null : largest.box();
             for (Placement p : ps) {
                 if (p.role() == Role.PART) {
                     continue;
@@ -153,7 +155,18 @@ final class PlateTracking implements FramePipeline.Consumer {
                     double[] wd = a.ok() ? a.endWidthsPx() : new double[] {Double.NaN, Double.NaN};
                     line = new CentreLineFrame(f.index(), f.timeS(), a.status(), a.pathPx()).withEndWidths(wd[0], wd[1]);
                 }
-                w.coils.accept(new CoilResolution.Frame(f, a, line.withStage(sx, sy)));
+                if (regions.get(p.detection()) == largest && a.maskBox() != null) {
+                    stageBox = a.maskBox();
+                }
+                ws.add(w);
+                as.add(a);
+                lines.add(line);
+            }
+            double[] at = stage == null ? null : stage.next(f.index(), f.timeS(), f.image(), stageBox);
+            double sx = at == null ? Double.NaN : at[0];
+            double sy = at == null ? Double.NaN : at[1];
+            for (int k = 0; k < ws.size(); k++) {
+                ws.get(k).coils.accept(new CoilResolution.Frame(f, as.get(k), lines.get(k).withStage(sx, sy)));
             }
         }
     }

@@ -1,7 +1,9 @@
 package org.wormsim.track;
 
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.LinkedHashSet;
+import java.util.List;
 import java.util.Set;
 import org.jgrapht.alg.interfaces.MatchingAlgorithm;
 import org.jgrapht.alg.matching.KuhnMunkresMinimalWeightBipartitePerfectMatching;
@@ -93,6 +95,67 @@ final class Assignment {
             }
         }
         return second;
+    }
+
+    /**
+     * The least-cost assignment of the rows and columns not fixed, solved as one problem per
+     * connected component of their candidate graph (an entry not NaN links a row and a column):
+     * the column of each row, −1 when unassigned or fixed.
+     */
+    static int[] perComponent(double[][] cost, boolean[] fixedRow, boolean[] fixedColumn, double gate) {
+        int u = fixedRow.length;
+        int n = fixedColumn.length;
+        int[] root = new int[u + n];
+        for (int i = 0; i < root.length; i++) {
+            root[i] = i;
+        }
+        for (int k = 0; k < u; k++) {
+            for (int j = 0; j < n; j++) {
+                if (!fixedRow[k] && !fixedColumn[j] && !Double.isNaN(cost[k][j])) {
+                    root[find(root, k)] = find(root, u + j);
+                }
+            }
+        }
+        int[] columnOf = new int[u];
+        Arrays.fill(columnOf, -1);
+        boolean[] done = new boolean[u];
+        for (int k0 = 0; k0 < u; k0++) {
+            if (done[k0] || fixedRow[k0]) {
+                continue;
+            }
+            List<Integer> rows = new ArrayList<>();
+            List<Integer> cols = new ArrayList<>();
+            for (int k = k0; k < u; k++) {
+                if (!fixedRow[k] && find(root, k) == find(root, k0)) {
+                    rows.add(k);
+                    done[k] = true;
+                }
+            }
+            for (int j = 0; j < n; j++) {
+                if (!fixedColumn[j] && find(root, u + j) == find(root, k0)) {
+                    cols.add(j);
+                }
+            }
+            double[][] sub = new double[rows.size()][cols.size()];
+            for (int r = 0; r < rows.size(); r++) {
+                for (int c = 0; c < cols.size(); c++) {
+                    sub[r][c] = cost[rows.get(r)][cols.get(c)];
+                }
+            }
+            Assignment a = best(sub, cols.size(), gate);
+            for (int r = 0; r < rows.size(); r++) {
+                columnOf[rows.get(r)] = a.columnOf(r) < 0 ? -1 : cols.get(a.columnOf(r));
+            }
+        }
+        return columnOf;
+    }
+
+    private static int find(int[] root, int i) {
+        while (root[i] != i) {
+            root[i] = root[root[i]];
+            i = root[i];
+        }
+        return i;
     }
 
     /** Solves the padded problem; null when it can be met only by a forbidden pair. */

@@ -6,7 +6,6 @@ import java.util.Comparator;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
-import org.wormsim.base.Box;
 
 /**
  * One frame of {@link Tracker}: its detections linked to the open targets by the Kuhn–Munkres
@@ -98,7 +97,7 @@ final class FrameStep {
 
     private double linkCost(Target t, Detection d) {
         double reach = reach(t);
-        if (!near(t.predictedBox(frame), d.box(), reach)) {
+        if (!t.predictedBox(frame).meets(d.box(), reach)) {
             return Double.NaN;
         }
         double c = Math.hypot(d.xPx() - t.predictedXPx(frame), d.yPx() - t.predictedYPx(frame)) / reach
@@ -136,51 +135,18 @@ final class FrameStep {
             }
             if (sharers.size() >= 2 && holds(dets.get(j), worms)) {
                 for (int k : sharers) {
-                        detOf[k] = j;
-                    }
+                    detOf[k] = j;
+                }
                 fixedDet[j] = true;
             }
         }
-        // connected components of the candidate graph among what is not fixed: targets 0..u-1, detections u..u+n-1
-        int[] root = new int[u + n];
-        for (int i = 0; i < root.length; i++) {
-            root[i] = i;
-        }
+        boolean[] fixedRow = new boolean[u];
         for (int k = 0; k < u; k++) {
-            for (int j = 0; j < n; j++) {
-                if (detOf[k] < 0 && !fixedDet[j] && !Double.isNaN(cost[k][j])) {
-                    root[find(root, k)] = find(root, u + j);
-                }
-            }
+            fixedRow[k] = detOf[k] >= 0;
         }
-        boolean[] done = new boolean[u];
-        for (int k0 = 0; k0 < u; k0++) {
-            if (done[k0] || detOf[k0] >= 0) {
-                continue;
-            }
-            List<Integer> rows = new ArrayList<>();
-            List<Integer> cols = new ArrayList<>();
-            for (int k = k0; k < u; k++) {
-                if (detOf[k] < 0 && find(root, k) == find(root, k0)) {
-                    rows.add(k);
-                    done[k] = true;
-                }
-            }
-            for (int j = 0; j < n; j++) {
-                if (!fixedDet[j] && find(root, u + j) == find(root, k0)) {
-                    cols.add(j);
-                }
-            }
-            double[][] sub = new double[rows.size()][cols.size()];
-            for (int r = 0; r < rows.size(); r++) {
-                for (int c = 0; c < cols.size(); c++) {
-                    sub[r][c] = cost[rows.get(r)][cols.get(c)];
-                }
-            }
-            Assignment a = Assignment.best(sub, cols.size(), Tracker.LINK_GATE);
-            for (int r = 0; r < rows.size(); r++) {
-                detOf[rows.get(r)] = a.columnOf(r) < 0 ? -1 : cols.get(a.columnOf(r));
-            }
+        int[] free = Assignment.perComponent(cost, fixedRow, fixedDet, Tracker.LINK_GATE);
+        for (int k = 0; k < u; k++) {
+            detOf[k] = fixedRow[k] ? detOf[k] : free[k];
         }
         return detOf;
     }
@@ -193,7 +159,7 @@ final class FrameStep {
         List<Integer> pieces = new ArrayList<>();
         for (int i = 0; i < dets.size(); i++) {
             Detection d = dets.get(i);
-            if (i == j || (!taken[i] && linksTo[i] == 0 && near(g.predictedBox(frame), d.box(), reach)
+            if (i == j || (!taken[i] && linksTo[i] == 0 && g.predictedBox(frame).meets(d.box(), reach)
                     && d.areaPx() >= settings.partAreaFraction() * smallest)) {
                 pieces.add(i);
             }
@@ -254,7 +220,7 @@ final class FrameStep {
                 List<TrackState> worms = new ArrayList<>(taken[j] ? holders.get(j) : pending.get(j));
                 worms.add(t);
                 boolean open = taken[j] ? !holders.get(j).isEmpty() : true;
-                double px = distancePx(t.predictedXPx(frame), t.predictedYPx(frame), d.box());
+                double px = d.box().distancePx(t.predictedXPx(frame), t.predictedYPx(frame));
                 boolean close = px <= settings.maxStepPx();
                 if (open && close && px < bestPx && holds(d, worms)
                         && d.areaPx() >= settings.mergeAreaRatio() * t.typicalAreaPx()) {
@@ -332,7 +298,7 @@ final class FrameStep {
             TrackState owner = null;
             double ownerGapPx = Double.POSITIVE_INFINITY;
             for (int i = 0; i < dets.size(); i++) {
-                double gap = gapPx(dets.get(i).box(), d.box());
+                double gap = dets.get(i).box().gapPx(d.box());
                 for (TrackState t : holders.get(i)) {
                     boolean piece = d.areaPx() < settings.partAreaFraction() * t.typicalAreaPx()
                             || holders.get(i).size() == 1 && completes(dets.get(i), d, t);
@@ -404,32 +370,5 @@ final class FrameStep {
         double sum = worms.stream().mapToDouble(TrackState::typicalAreaPx).sum();
         double smallest = worms.stream().mapToDouble(TrackState::typicalAreaPx).min().orElseThrow();
         return d.areaPx() >= sum - (2 - settings.mergeAreaRatio()) * smallest;
-    }
-
-    /** Whether box {@code a} grown by {@code m} on every side meets box {@code b}. */
-    private static boolean near(Box a, Box b, double m) {
-        return a.x() - m < b.right() && b.x() < a.right() + m && a.y() - m < b.bottom() && b.y() < a.bottom() + m;
-    }
-
-    /** The gap between boxes (0 when they meet), px. */
-    private static double gapPx(Box a, Box b) {
-        double dx = Math.max(0, Math.max(a.x() - b.right(), b.x() - a.right()));
-        double dy = Math.max(0, Math.max(a.y() - b.bottom(), b.y() - a.bottom()));
-        return Math.hypot(dx, dy);
-    }
-
-    /** The distance from a point to a box (0 inside), px. */
-    private static double distancePx(double x, double y, Box b) {
-        double dx = Math.max(0, Math.max(b.x() - x, x - b.right()));
-        double dy = Math.max(0, Math.max(b.y() - y, y - b.bottom()));
-        return Math.hypot(dx, dy);
-    }
-
-    private static int find(int[] root, int i) {
-        while (root[i] != i) {
-            root[i] = root[root[i]];
-            i = root[i];
-        }
-        return i;
     }
 }

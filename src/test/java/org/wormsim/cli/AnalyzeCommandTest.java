@@ -54,7 +54,7 @@ class AnalyzeCommandTest {
         Run r = run("analyze", TIERPSY.toString(), "--frames", "0:59", "--overlay", "--out", out.toString());
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().contains("60 frames: ok"), r.out());
-        assertEquals(List.of("test.body.txt", "test.overlay.avi", "test.wcon"), listing(out), "no temporary files left");
+        assertEquals(List.of("test.body.txt", "test.overlay.avi", "test.tracks.csv", "test.wcon"), listing(out), "no temporary files left");
         CentreLineRecording b = CentreLineFile.read(out.resolve("test.body.txt"));
         assertEquals(60, b.frames().size());
         assertEquals(15, b.fps());
@@ -181,7 +181,7 @@ class AnalyzeCommandTest {
                 + ProcessHandle.current().pid());
         Run done = first.get(120, java.util.concurrent.TimeUnit.SECONDS);
         assertEquals(0, done.exit(), done.err());
-        assertEquals(List.of("test.body.txt", "test.overlay.avi", "test.wcon"), listing(out), "no lock or temporary file left");
+        assertEquals(List.of("test.body.txt", "test.overlay.avi", "test.tracks.csv", "test.wcon"), listing(out), "no lock or temporary file left");
     }
 
     @Test
@@ -190,7 +190,7 @@ class AnalyzeCommandTest {
         Files.createDirectories(out.resolve(".test.overlay.avi.9.part.avi"));
         Run r = run("analyze", TIERPSY.toString(), "--frames", "0:4", "--out", out.toString());
         assertEquals(0, r.exit(), r.err());
-        assertEquals(List.of("test.body.txt", "test.wcon"), listing(out));
+        assertEquals(List.of("test.body.txt", "test.tracks.csv", "test.wcon"), listing(out));
     }
 
     @Test
@@ -203,7 +203,7 @@ class AnalyzeCommandTest {
         assertTrue(r.out().contains("1 of 2 clips done, 1 failed"), r.out());
         assertTrue(r.out().contains("FAILED " + missing), r.out());
         assertTrue(r.out().contains("20 frames: ok"), "per-clip counts by status: " + r.out());
-        assertEquals(List.of("test.body.txt", "test.wcon"), listing(out));
+        assertEquals(List.of("test.body.txt", "test.tracks.csv", "test.wcon"), listing(out));
     }
 
     @Test

@@ -72,8 +72,10 @@ class OddCoilInputTest {
      */
     @Test
     void aWormFallenApartInTheMiddleOfACoilIsUnresolved(@TempDir Path dir) throws Exception {
-        CentreLineRecording rec = analyze(dir, frames(dir, 40,
-                i -> i < 10 || i >= 30 ? Shape.BAR : i < 15 || i >= 25 ? Shape.RING : Shape.TWO_BLOBS));
+        // one worm by the single-worm path: on a plate, a piece 70 px from the rest would be a worm of its own (docs/ANALYZER.md, "Plates")
+        CentreLineRecording rec = ClipPipeline.analyze(frames(dir, 40,
+                i -> i < 10 || i >= 30 ? Shape.BAR : i < 15 || i >= 25 ? Shape.RING : Shape.TWO_BLOBS), dir.resolve("out"),
+                ClipPipeline.settings("input.fps=10", "plate.worms=1"));
         List<CentreLineFrame> f = rec.frames();
         for (int i = 0; i < 40; i++) {
             FrameStatus s = f.get(i).status();

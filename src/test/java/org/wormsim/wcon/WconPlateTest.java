@@ -81,7 +81,8 @@ class WconPlateTest {
         assertEquals(List.of(FrameStatus.NO_WORM, FrameStatus.OK, FrameStatus.TOUCHING),
                 b2.stream().map(SkeletonFrame::status).toList());
         assertNull(b2.get(0).spine());
-        assertEquals(25, b2.get(1).spine().y(2), 0);
+        assertEquals(25, b2.get(1).spine().x(2), 0);
+        assertEquals(5, b2.get(1).spine().y(2), 0);
         assertEquals(2, back.worms().get(1).series().fps(), 0, "the file's frame rate reaches every worm");
     }
 
