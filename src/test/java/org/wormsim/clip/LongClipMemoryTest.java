@@ -10,8 +10,9 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
 import org.wormsim.video.VideoSink;
 
 /**
@@ -20,7 +21,10 @@ import org.wormsim.video.VideoSink;
  * up front (-Xms = -Xmx, AlwaysPreTouch), so its resident memory can only grow by what is not
  * freed outside the heap. After the first 1 000 frames (JIT, native libraries, buffers settled)
  * it stays within 10 % of its value there: the issue's acceptance limit. A leak of one 160×120
- * Mat a frame would add ≈ 170 MB over the remaining 9 000 frames.
+ * Mat a frame would add ≈ 170 MB over the remaining 9 000 frames. Both the single-worm path and the
+ * plate path (the default: regions, tracker, each worm's own pipeline, files written) are measured.
+ * The heap is large enough to hold the clip's centre lines and to write them (docs/ANALYZER.md,
+ * "Threads and memory").
  */
 class LongClipMemoryTest {
     static final int FRAMES = 10_000;
@@ -38,8 +42,9 @@ class LongClipMemoryTest {
         return g;
     }
 
-    @Test
-    void residentMemoryStaysFlatOverTenThousandFrames(@TempDir Path dir) throws Exception {
+    @ParameterizedTest(name = "{0} path")
+    @ValueSource(strings = {"single", "plate"})
+    void residentMemoryStaysFlatOverTenThousandFrames(String path, @TempDir Path dir) throws Exception {
         Path clip = dir.resolve("long.avi");
         byte[][] cycle = new byte[50][];
         for (int i = 0; i < cycle.length; i++) {
@@ -51,8 +56,9 @@ class LongClipMemoryTest {
             }
         }
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        Process p = new ProcessBuilder(java, "-Xms96m", "-Xmx96m", "-XX:+AlwaysPreTouch", "-cp",
-                System.getProperty("java.class.path"), MemoryProbe.class.getName(), clip.toString())
+        Process p = new ProcessBuilder(java, "-Xms384m", "-Xmx384m", "-XX:+AlwaysPreTouch", "-cp",
+                System.getProperty("java.class.path"), MemoryProbe.class.getName(), clip.toString(), path,
+                dir.resolve("out").toString())
                 .redirectErrorStream(true).start();
         List<long[]> rss = new ArrayList<>();
         StringBuilder all = new StringBuilder();
@@ -70,7 +76,7 @@ class LongClipMemoryTest {
         assertEquals(FRAMES / 500, rss.size(), all.toString());
         long at1000 = rss.get(1)[1];
         long max = rss.stream().filter(x -> x[0] >= 1000).mapToLong(x -> x[1]).max().orElseThrow();
-        System.out.println("resident memory, kB, every 500 frames: " + all.toString().replace('\n', ' '));
+        System.out.println(path + " path: resident memory, kB, every 500 frames: " + all.toString().replace('\n', ' '));
         assertTrue(max <= 1.10 * at1000, "RSS " + at1000 + " kB at frame 1000, up to " + max + " kB later:\n" + all);
         assertTrue(Files.size(clip) > 0);
     }

@@ -13,9 +13,11 @@ import org.wormsim.cli.Main;
 import org.wormsim.video.FrameSource;
 
 /**
- * Run in a child JVM by {@link LongClipMemoryTest}: analyses CLIP with the default pipeline (decode
- * thread, analysis thread, as {@code analyze}) and prints the process's resident memory (VmRSS, kB)
- * after every 500th frame, one "frame kB" line each. JavaCPP is set up as {@link Main} sets it up.
+ * Run in a child JVM by {@link LongClipMemoryTest}: {@code CLIP single} analyses CLIP with the
+ * single-worm pipeline (decode thread, prepare thread, analysis thread, as {@code analyze --worms
+ * 1}), {@code CLIP plate OUT} with the whole plate path as {@code analyze} runs it by default, files
+ * into OUT included; either prints the process's resident memory (VmRSS, kB) after every 500th
+ * frame, one "frame kB" line each. JavaCPP is set up as {@link Main} sets it up.
  */
 public final class MemoryProbe {
     private MemoryProbe() {
@@ -26,6 +28,25 @@ public final class MemoryProbe {
         AnalyzerConfig cfg = AnalyzerConfig.loader().load(null, List.of());
         PrintWriter out = new PrintWriter(System.out, true);
         int[] n = {0};
+        if (args[1].equals("plate")) {
+            new ClipAnalysis(cfg, false, false, new ClipProgress() {
+                @Override
+                public void start(String clip, int expectedFrames) {
+                }
+
+                @Override
+                public void advance() {
+                    if (++n[0] % 500 == 0) {
+                        out.println(n[0] + " " + rssKb());
+                    }
+                }
+
+                @Override
+                public void finish() {
+                }
+            }).run(Path.of(args[0]), Path.of(args[2]));
+            return;
+        }
         try (FrameSource src = FrameSource.open(Path.of(args[0]), Roi.WHOLE_FRAME, 25, FrameRange.ALL)) {
             FrameAnalyzer a = new FrameAnalyzer(cfg, src.roi());
             FramePipeline.run(src, a, (f, r, line) -> {
@@ -36,11 +57,15 @@ public final class MemoryProbe {
         }
     }
 
-    private static long rssKb() throws java.io.IOException {
-        for (String line : Files.readAllLines(Path.of("/proc/self/status"))) {
-            if (line.startsWith("VmRSS:")) {
-                return Long.parseLong(line.replaceAll("[^0-9]", ""));
+    private static long rssKb() {
+        try {
+            for (String line : Files.readAllLines(Path.of("/proc/self/status"))) {
+                if (line.startsWith("VmRSS:")) {
+                    return Long.parseLong(line.replaceAll("[^0-9]", ""));
+                }
             }
+        } catch (java.io.IOException e) {
+            throw new java.io.UncheckedIOException(e);
         }
         throw new IllegalStateException("no VmRSS in /proc/self/status");
     }

@@ -1,6 +1,7 @@
 package org.wormsim.io;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -54,7 +55,13 @@ class FeatureTablesPropertyTest {
         assertEquals(c.stats().keySet(), s.frameStats().keySet());
         for (Map.Entry<String, Stats> e : c.stats().entrySet()) {
             assertEquals(e.getValue().n(), s.frameStats().get(e.getKey()).n(), e.getKey());
-            assertEquals(e.getValue().mean(), s.frameStats().get(e.getKey()).mean(), 1e-6 + 1e-9 * Math.abs(e.getValue().mean()));
+            double mean = e.getValue().mean();
+            double back = s.frameStats().get(e.getKey()).mean();
+            if (Double.isNaN(mean)) {
+                assertTrue(Double.isNaN(back), e.getKey() + ": a mean of no values reads back as NaN, got " + back);
+            } else {
+                assertEquals(mean, back, 1e-6 + 1e-9 * Math.abs(mean), e.getKey());
+            }
         }
         assertEquals(c.clipValues().keySet(), s.clipValues().keySet());
     }
