@@ -1,5 +1,6 @@
 package org.wormsim.analyzer;
 
+import org.bytedeco.javacpp.FloatPointer;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
@@ -155,6 +156,70 @@ public final class BackgroundMap implements AutoCloseable {
                     }
                 }
             }
+        }
+        return out;
+    }
+
+    /**
+     * The mean of {@link #levels}{@code (window)}, without making them: levels are bilinear in the
+     * map, so their sum is Σ M[j][i]·cx[i]·cy[j], with cx[i] the sum over the window's columns of map
+     * column i's weights (OpenCV's own, read by enlarging the identity as {@link #levels} enlarges
+     * the map, the replicated edge included) and cy likewise for rows.
+     */
+    public double meanLevel(Box window) {
+        int ax = Math.max(0, window.x() / f - 1);
+        int ay = Math.max(0, window.y() / f - 1);
+        int bx = Math.min(small.cols() - 1, (window.right() - 1) / f + 1);
+        int by = Math.min(small.rows() - 1, (window.bottom() - 1) / f + 1);
+        double[] cx = weightSums(bx - ax + 1, Math.min(window.x() - ax * f, (bx - ax + 1) * f - 1), window.w());
+        double[] cy = weightSums(by - ay + 1, Math.min(window.y() - ay * f, (by - ay + 1) * f - 1), window.h());
+        float[] m = new float[small.cols() * small.rows()];
+        try (FloatPointer p = new FloatPointer(small.data())) {
+            p.get(m);
+        }
+        double sum = 0;
+        for (int j = 0; j < cy.length; j++) {
+            for (int i = 0; i < cx.length; i++) {
+                sum += m[(ay + j) * small.cols() + ax + i] * cx[i] * cy[j];
+            }
+        }
+        return sum / ((double) window.w() * window.h()) + offset;
+    }
+
+    /**
+     * For n map pixels enlarged f times and cut from {@code from} for {@code len} pixels (the rest
+     * beyond the enlarged part repeating its last pixel): each map pixel's weights summed over them.
+     */
+    private double[] weightSums(int n, int from, int len) {
+        int e = n * f;
+        int v = Math.min(len, e - from);
+        double[] sums = new double[n];
+        try (Mat eye = Mat.eye(n, n, opencv_core.CV_32F).asMat(); Mat big = new Mat(); Size size = new Size(e, n)) {
+            opencv_imgproc.resize(eye, big, size, 0, 0, opencv_imgproc.INTER_LINEAR);
+            float[] w = new float[e * n];
+            try (FloatPointer p = new FloatPointer(big.data())) {
+                p.get(w);
+            }
+            for (int i = 0; i < n; i++) {
+                double s = 0;
+                for (int x = from; x < from + v; x++) {
+                    s += w[i * e + x];
+                }
+                sums[i] = s + (len - v) * (double) w[i * e + from + v - 1];
+            }
+        }
+        return sums;
+    }
+
+    /**
+     * The field's level at {@code size}, a reduction of the image (32-bit float, new; the caller
+     * closes it): the map resized there ({@code INTER_LINEAR}), for a coarse look at a large field.
+     */
+    public Mat levelsReduced(Size size) {
+        Mat out = new Mat();
+        try (Mat r = new Mat()) {
+            opencv_imgproc.resize(small, r, size, 0, 0, opencv_imgproc.INTER_LINEAR);
+            r.convertTo(out, -1, 1, offset);
         }
         return out;
     }

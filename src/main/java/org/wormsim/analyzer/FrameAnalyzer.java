@@ -205,7 +205,7 @@ public final class FrameAnalyzer {
             AnalyzerConfig.Plate p = config.plate();
             WormRegions stage = new WormRegions(new WormRegions.Settings(config.region().minAreaPx(),
                     (long) (config.region().maxAreaFraction() * full.w() * full.h()), p.minElongation(), p.minAreaOfWorm()));
-            try (Mat bin = threshold.apply(roiMat, frame.background.levels(full), frame.background.sigma());
+            try (Mat bin = threshold.applySparse(roiMat, frame.background);
                     Mat open = opening.apply(bin)) {
                 return new PlateFrame(frame.image, frame.background, frame, scope, stage.apply(open, wormAreaPx));
             }

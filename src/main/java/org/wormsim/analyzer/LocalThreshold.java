@@ -1,11 +1,13 @@
 package org.wormsim.analyzer;
 
 import org.wormsim.base.Bounds;
+import org.wormsim.base.Box;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
-import org.bytedeco.opencv.opencv_core.MatExpr;
 import org.bytedeco.opencv.opencv_core.Point;
+import org.bytedeco.opencv.opencv_core.Rect;
+import org.bytedeco.opencv.opencv_core.Scalar;
 import org.bytedeco.opencv.opencv_core.Size;
 import org.wormsim.base.ConfigException;
 
@@ -53,34 +55,103 @@ public final class LocalThreshold implements Thresholder {
         }
     }
 
+    /** Margin of a dark area beyond its dark blocks: a pale rim, the 3×3 neighbourhoods and the opening, px. */
+    static final int SPARSE_MARGIN_PX = 2 * DarkAreas.FACTOR + 2;
+
     private final Settings settings;
+    private final Mat mean = kept();
+    private final Mat sq = kept();
+    private final Mat m2 = kept();
+    private final Mat dark = kept();
+    private final Mat isDark = kept();
+    private final Mat isEdge = kept();
+    private final Mat isBelow = kept();
 
     public LocalThreshold(Settings settings) {
         this.settings = settings;
     }
 
+    /**
+     * A work image kept from call to call (its buffer is reused while the size stays, so a large
+     * frame does not cost fresh pages every time), outliving any JavaCPP scope it was made in.
+     */
+    private static Mat kept() {
+        Mat m = new Mat();
+        m.retainReference();
+        return m;
+    }
+
+    /** Not thread-safe: its work images are reused from call to call (one instance per analysing thread). */
     @Override
     public Mat apply(Mat img, Mat levels, double noise) {
+        double contrast = opencv_core.mean(levels).get(0) - darkestMean(img);
+        Mat out = new Mat(img.rows(), img.cols(), opencv_core.CV_8UC1);
+        applyInto(img, levels, noise, contrast, out);
+        return out;
+    }
+
+    /**
+     * The rule in the dark areas of the field only ({@link DarkAreas}), 0 elsewhere, each area's
+     * levels taken from the map for it alone; C is the field's mean level minus the darkest
+     * neighbourhood mean in those areas. Within each area it equals {@link #apply} on the whole
+     * field (the filters of a view see its true neighbours, and the map's levels are the same
+     * samples), up to the mean level's rounding ({@link BackgroundMap#meanLevel}) and unless the
+     * field's darkest neighbourhood lies outside them.
+     */
+    @Override
+    public Mat applySparse(Mat img, BackgroundMap background) {
+        double sigma = Math.max(settings.minNoise(), background.sigma());
+        Mat out = new Mat(img.rows(), img.cols(), opencv_core.CV_8UC1, new Scalar(0.0));
+        DarkAreas.Found found = new DarkAreas(settings.darkSigmas(), SPARSE_MARGIN_PX).apply(img, background, sigma);
+        if (found.areas().isEmpty()) {
+            return out;
+        }
+        double darkest = Double.POSITIVE_INFINITY;
+        for (Box b : found.areas()) {
+            try (Rect r = new Rect(b.x(), b.y(), b.w(), b.h()); Mat v = new Mat(img, r)) {
+                darkest = Math.min(darkest, darkestMean(v));
+            }
+        }
+        double contrast = found.meanLevel() - darkest;
+        for (Box b : found.areas()) {
+            try (Rect r = new Rect(b.x(), b.y(), b.w(), b.h()); Mat v = new Mat(img, r); Mat l = background.levels(b);
+                    Mat o = new Mat(out, r)) {
+                applyInto(v, l, background.sigma(), contrast, o);
+            }
+        }
+        return out;
+    }
+
+    /** The darkest 3×3 neighbourhood mean of {@code img}, gray levels (C's second term). */
+    double darkestMean(Mat img) {
+        try (Size k = new Size(3, 3); Point anchor = new Point(-1, -1)) {
+            opencv_imgproc.boxFilter(img, mean, opencv_core.CV_32F, k, anchor, true, opencv_core.BORDER_REPLICATE);
+        }
+        double[] darkest = new double[1];
+        opencv_core.minMaxLoc(mean, darkest, null, null, null, null);
+        return darkest[0];
+    }
+
+    /**
+     * The rule with the contrast C given (measured on a larger area than {@code img}, e.g. the whole
+     * field of which {@code img} is a piece), written into {@code out} (8-bit, {@code img}'s size;
+     * may be a view).
+     */
+    void applyInto(Mat img, Mat levels, double noise, double contrast, Mat out) {
         double sigma = Math.max(settings.minNoise(), noise);
         double edgeVar = Math.pow(settings.edgeSigmas() * sigma, 2);
-        Mat out = new Mat();
-        try (Mat mean = new Mat(); Mat sq = new Mat(); Mat m2 = new Mat(); Mat dark = new Mat(); Size k = new Size(3, 3);
-                Point anchor = new Point(-1, -1)) {
+        try (Size k = new Size(3, 3); Point anchor = new Point(-1, -1)) {
             opencv_imgproc.boxFilter(img, mean, opencv_core.CV_32F, k, anchor, true, opencv_core.BORDER_REPLICATE);
-            double[] darkest = new double[1];
-            opencv_core.minMaxLoc(mean, darkest, null, null, null, null);
-            double contrast = opencv_core.mean(levels).get(0) - darkest[0];
             levels.convertTo(dark, -1, 1, -Math.max(settings.darkSigmas() * sigma, settings.minDarkContrast() * contrast));
             opencv_imgproc.sqrBoxFilter(img, sq, opencv_core.CV_32F, k, anchor, true, opencv_core.BORDER_REPLICATE);
             opencv_core.multiply(mean, mean, m2);
             opencv_core.subtract(sq, m2, sq);
-            try (MatExpr darkE = opencv_core.lessThan(mean, dark); MatExpr edgeE = opencv_core.greaterThan(sq, edgeVar);
-                    MatExpr belowE = opencv_core.lessThan(mean, levels); Mat isDark = darkE.asMat();
-                    Mat isEdge = edgeE.asMat(); Mat isBelow = belowE.asMat()) {
-                opencv_core.bitwise_and(isEdge, isBelow, isEdge);
-                opencv_core.bitwise_or(isDark, isEdge, out);
-            }
+            opencv_core.compare(mean, dark, isDark, opencv_core.CMP_LT);
+            opencv_imgproc.threshold(sq, m2, edgeVar, 255, opencv_imgproc.THRESH_BINARY);
+            m2.convertTo(isEdge, opencv_core.CV_8U);
+            opencv_core.compare(mean, levels, isBelow, opencv_core.CMP_LT);
+            opencv_core.bitwise_and(isEdge, isBelow, isEdge);
+            opencv_core.bitwise_or(isDark, isEdge, out);
         }
-        return out;
     }
 }

@@ -14,6 +14,17 @@ public interface Thresholder {
      */
     Mat apply(Mat image, Mat levels, double sigma);
 
+    /**
+     * As {@link #apply(Mat, Mat, double)} on the whole of {@code image} with its background map,
+     * for a large field the worms cover little of: a rule may look only where anything is dark
+     * ({@link LocalThreshold}), all else 0; by default the same.
+     */
+    default Mat applySparse(Mat image, BackgroundMap background) {
+        try (Mat levels = background.levels(new Box(0, 0, image.cols(), image.rows()))) {
+            return apply(image, levels, background.sigma());
+        }
+    }
+
     /** Classifies {@code image} against its own background map. */
     default Mat apply(Mat image) {
         try (BackgroundMap bg = BackgroundMap.of(image, 1); Mat levels = bg.levels(new Box(0, 0, image.cols(),

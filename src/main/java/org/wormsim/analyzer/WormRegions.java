@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import org.bytedeco.javacpp.IntPointer;
+import org.bytedeco.javacpp.indexer.IntIndexer;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
@@ -21,7 +22,9 @@ import org.wormsim.base.ConfigException;
  * it is worm-shaped, its elongation saying ribbon rather than speck (a tracked worm curled into a
  * tight blob may lose that shape for a while, so the others are kept to continue a track, not to
  * start one). Area, bounding box, centroid and boundary length of every label are
- * counted here in one pass over the labels, as in {@link LargestRegion}. The elongation is
+ * counted here in one pass over the set pixels ({@code findNonZero}, in scan order), so the cost
+ * beyond labelling grows with the worms' pixels, not with the frame (OpenCV's {@code
+ * connectedComponentsWithStats} visits every pixel, ten times slower at 2 MP). The elongation is
  * B²/(4A) for a region of area A with B boundary pixels (set pixels with a 4-neighbour outside the
  * region): about L/w for a ribbon of length L and width w, whatever its shape (a worm lying in a
  * coil is still a ribbon), and at most π for a disc (a digital disc has fewer boundary pixels
@@ -85,19 +88,19 @@ public final class WormRegions {
             }
             int w = labels.cols();
             int h = labels.rows();
-            int[] l = new int[w * h];
-            try (IntPointer p = new IntPointer(labels.data())) {
-                p.get(l);
-            }
             Stats st = new Stats(n);
-            for (int y = 0, i = 0; y < h; y++) {
-                for (int x = 0; x < w; x++, i++) {
-                    int k = l[i];
-                    if (k == 0) {
-                        continue;
-                    }
-                    boolean edge = x == 0 || y == 0 || x == w - 1 || y == h - 1 || l[i - 1] != k || l[i + 1] != k
-                            || l[i - w] != k || l[i + w] != k;
+            try (Mat set = new Mat(); IntIndexer l = labels.createIndexer()) {
+                opencv_core.findNonZero(in, set);
+                int[] xy = new int[2 * set.rows()];
+                try (IntPointer p = new IntPointer(set.data())) {
+                    p.get(xy);
+                }
+                for (int i = 0; i < xy.length; i += 2) {
+                    int x = xy[i];
+                    int y = xy[i + 1];
+                    int k = l.get(y, x);
+                    boolean edge = x == 0 || y == 0 || x == w - 1 || y == h - 1 || l.get(y, x - 1) != k
+                            || l.get(y, x + 1) != k || l.get(y - 1, x) != k || l.get(y + 1, x) != k;
                     st.add(k, x, y, edge);
                 }
             }

@@ -28,7 +28,7 @@ import org.wormsim.video.SourceFrame;
  * {@link FrameAnalyzer} and its own {@link CoilResolution} (so its recent lengths, learned body
  * and coils are its own), worms in a merged region are {@code touching} for that frame, and the
  * frames of each track leave in order with their track's id. The plate position of each frame is
- * measured as for one worm, with the largest worm's box (as its analysis found it) left out.
+ * measured as for one worm, with every worm's box (as its analysis found it) left out.
  */
 final class PlateTracking implements FramePipeline.Consumer {
     /** A region of at least this many times a worm's typical area may hold two touching worms. */
@@ -114,12 +114,10 @@ final class PlateTracking implements FramePipeline.Consumer {
             List<WormRegions.Region> regions = frame.regions();
             Box field = new Box(0, 0, roi.w(), roi.h());
             List<Detection> dets = new ArrayList<>(regions.size());
-            WormRegions.Region largest = null;
             for (WormRegions.Region r : regions) {
                 Box b = r.box();
                 boolean edge = b.x() == 0 || b.y() == 0 || b.right() == field.w() || b.bottom() == field.h();
                 dets.add(new Detection(b, r.xPx(), r.yPx(), r.areaPx(), edge, r.wormShaped()));
-                largest = largest == null || r.areaPx() > largest.areaPx() ? r : largest;
             }
             List<Placement> ps = tracker.next(f.index(), dets);
             List<Integer> ids = new ArrayList<>();
@@ -133,9 +131,10 @@ final class PlateTracking implements FramePipeline.Consumer {
             List<Worm> ws = new ArrayList<>();
             List<FrameAnalysis> as = new ArrayList<>();
             List<CentreLineFrame> lines = new ArrayList<>();
-            Box stageBox = largest == null ? null : largest.box();
+            List<Box> wormBoxes = new ArrayList<>();
             for (Placement p : ps) {
                 if (p.role() == Role.PART) {
+                    wormBoxes.add(regions.get(p.detection()).box());
                     continue;
                 }
                 Worm w = worms.computeIfAbsent(p.trackId(), Worm::new);
@@ -155,14 +154,13 @@ final class PlateTracking implements FramePipeline.Consumer {
                     double[] wd = a.ok() ? a.endWidthsPx() : new double[] {Double.NaN, Double.NaN};
                     line = new CentreLineFrame(f.index(), f.timeS(), a.status(), a.pathPx()).withEndWidths(wd[0], wd[1]);
                 }
-                if (regions.get(p.detection()) == largest && a.maskBox() != null) {
-                    stageBox = a.maskBox();
-                }
+                wormBoxes.add(a.maskBox() != null ? a.maskBox() : regions.get(p.detection()).box());
                 ws.add(w);
                 as.add(a);
                 lines.add(line);
             }
-            double[] at = stage == null ? null : stage.next(f.index(), f.timeS(), f.image(), stageBox);
+            double[] at = stage == null ? null : stage.next(f.index(), f.timeS(), f.image(),
+                    wormBoxes.toArray(new Box[0]));
             double sx = at == null ? Double.NaN : at[0];
             double sy = at == null ? Double.NaN : at[1];
             for (int k = 0; k < ws.size(); k++) {

@@ -25,7 +25,7 @@ final class StageTracking {
     private final AnalyzerConfig.Stage settings;
     private final StageMotion motion;
     private GrayImage prevImage;
-    private Box prevBox;
+    private Box[] prevBoxes = new Box[0];
     private double sx;
     private double sy;
     private double t0 = Double.NaN;
@@ -51,8 +51,12 @@ final class StageTracking {
         };
     }
 
-    /** The plate position {x, y} of the next decoded frame, number {@code frame}, or null when not measured (any more). */
-    double[] next(int frame, double timeS, GrayImage image, Box wormBox) {
+    /**
+     * The plate position {x, y} of the next decoded frame, number {@code frame}, or null when not
+     * measured (any more); {@code wormBoxes} are the frame's worms (null entries ignored), left out
+     * of the images compared, with those of the frame before.
+     */
+    double[] next(int frame, double timeS, GrayImage image, Box... wormBoxes) {
         if (Boolean.FALSE.equals(measured)) {
             return null;
         }
@@ -82,7 +86,9 @@ final class StageTracking {
             return null;
         }
         if (prevImage != null) {
-            StageMotion.Shift d = motion.apply(prevImage, image, prevBox, wormBox);
+            Box[] both = java.util.Arrays.copyOf(prevBoxes, prevBoxes.length + wormBoxes.length);
+            System.arraycopy(wormBoxes, 0, both, prevBoxes.length, wormBoxes.length);
+            StageMotion.Shift d = motion.apply(prevImage, image, both);
             if (d.response() >= settings.minResponse()) {
                 sx -= d.dx();
                 sy -= d.dy();
@@ -98,7 +104,7 @@ final class StageTracking {
             probeFrames++;
         }
         prevImage = image;
-        prevBox = wormBox;
+        prevBoxes = wormBoxes.clone();
         return new double[] {sx, sy};
     }
 
