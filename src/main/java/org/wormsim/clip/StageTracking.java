@@ -53,10 +53,11 @@ final class StageTracking {
 
     /**
      * The plate position {x, y} of the next decoded frame, number {@code frame}, or null when not
-     * measured (any more); {@code wormBoxes} are the frame's worms (null entries ignored), left out
+     * measured (any more); {@code wormBoxes} are the frame's worms (null, or null entries, for none), left out
      * of the images compared, with those of the frame before.
      */
     double[] next(int frame, double timeS, GrayImage image, Box... wormBoxes) {
+        Box[] boxes = wormBoxes == null ? new Box[0] : wormBoxes;
         if (Boolean.FALSE.equals(measured)) {
             return null;
         }
@@ -86,8 +87,8 @@ final class StageTracking {
             return null;
         }
         if (prevImage != null) {
-            Box[] both = java.util.Arrays.copyOf(prevBoxes, prevBoxes.length + wormBoxes.length);
-            System.arraycopy(wormBoxes, 0, both, prevBoxes.length, wormBoxes.length);
+            Box[] both = java.util.Arrays.copyOf(prevBoxes, prevBoxes.length + boxes.length);
+            System.arraycopy(boxes, 0, both, prevBoxes.length, boxes.length);
             StageMotion.Shift d = motion.apply(prevImage, image, both);
             if (d.response() >= settings.minResponse()) {
                 sx -= d.dx();
@@ -104,7 +105,7 @@ final class StageTracking {
             probeFrames++;
         }
         prevImage = image;
-        prevBoxes = wormBoxes.clone();
+        prevBoxes = boxes.clone();
         return new double[] {sx, sy};
     }
 
