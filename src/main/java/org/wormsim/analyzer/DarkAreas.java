@@ -3,6 +3,7 @@ package org.wormsim.analyzer;
 import java.util.ArrayList;
 import java.util.List;
 import org.bytedeco.javacpp.IntPointer;
+import org.bytedeco.javacpp.indexer.IntIndexer;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
@@ -49,26 +50,38 @@ final class DarkAreas {
         List<Box> boxes = new ArrayList<>();
         double meanLevel;
         try (Size size = new Size(w, h); Mat small = new Mat(); Mat smallF = new Mat();
-                Mat smallLevels = background.levelsReduced(size); Mat dark = new Mat(); Mat labels = new Mat();
-                Mat stats = new Mat(); Mat centroids = new Mat()) {
+                Mat smallLevels = background.levelsReduced(size); Mat dark = new Mat(); Mat labels = new Mat()) {
             opencv_imgproc.resize(img, small, size, 0, 0, opencv_imgproc.INTER_AREA);
             meanLevel = background.meanLevel(new Box(0, 0, img.cols(), img.rows()));
             small.convertTo(smallF, opencv_core.CV_32F, 1, darkSigmas * sigma);
             opencv_core.compare(smallF, smallLevels, dark, opencv_core.CMP_LT);
-            int n = opencv_imgproc.connectedComponentsWithStats(dark, labels, stats, centroids, 8, opencv_core.CV_32S);
-            int[] st = new int[n * opencv_imgproc.CC_STAT_MAX];
-            try (IntPointer p = new IntPointer(stats.data())) {
-                p.get(st);
+            int n = opencv_imgproc.connectedComponents(dark, labels, 8, opencv_core.CV_32S);
+            int[] x0 = new int[n];
+            int[] y0 = new int[n];
+            int[] x1 = new int[n];
+            int[] y1 = new int[n];
+            java.util.Arrays.fill(x0, Integer.MAX_VALUE);
+            java.util.Arrays.fill(y0, Integer.MAX_VALUE);
+            try (Mat set = new Mat(); IntIndexer l = labels.createIndexer()) {
+                opencv_core.findNonZero(dark, set);
+                int[] xy = new int[2 * set.rows()];
+                try (IntPointer p = new IntPointer(set.data())) {
+                    p.get(xy);
+                }
+                for (int i = 0; i < xy.length; i += 2) {
+                    int k = l.get(xy[i + 1], xy[i]);
+                    x0[k] = Math.min(x0[k], xy[i]);
+                    y0[k] = Math.min(y0[k], xy[i + 1]);
+                    x1[k] = Math.max(x1[k], xy[i] + 1);
+                    y1[k] = Math.max(y1[k], xy[i + 1] + 1);
+                }
             }
             double sx = (double) img.cols() / w;
             double sy = (double) img.rows() / h;
             for (int k = 1; k < n; k++) {
-                int o = k * opencv_imgproc.CC_STAT_MAX;
-                int x0 = (int) Math.floor(st[o + opencv_imgproc.CC_STAT_LEFT] * sx) - marginPx;
-                int y0 = (int) Math.floor(st[o + opencv_imgproc.CC_STAT_TOP] * sy) - marginPx;
-                int x1 = (int) Math.ceil((st[o + opencv_imgproc.CC_STAT_LEFT] + st[o + opencv_imgproc.CC_STAT_WIDTH]) * sx) + marginPx;
-                int y1 = (int) Math.ceil((st[o + opencv_imgproc.CC_STAT_TOP] + st[o + opencv_imgproc.CC_STAT_HEIGHT]) * sy) + marginPx;
-                boxes.add(clip(x0, y0, x1, y1, img.cols(), img.rows()));
+                boxes.add(clip((int) Math.floor(x0[k] * sx) - marginPx, (int) Math.floor(y0[k] * sy) - marginPx,
+                        (int) Math.ceil(x1[k] * sx) + marginPx, (int) Math.ceil(y1[k] * sy) + marginPx, img.cols(),
+                        img.rows()));
             }
         }
         return new Found(merged(boxes), meanLevel);

@@ -205,9 +205,14 @@ public final class FrameAnalyzer {
             AnalyzerConfig.Plate p = config.plate();
             WormRegions stage = new WormRegions(new WormRegions.Settings(config.region().minAreaPx(),
                     (long) (config.region().maxAreaFraction() * full.w() * full.h()), p.minElongation(), p.minAreaOfWorm()));
-            try (Mat bin = threshold.applySparse(roiMat, frame.background);
-                    Mat open = opening.apply(bin)) {
-                return new PlateFrame(frame.image, frame.background, frame, scope, stage.apply(open, wormAreaPx));
+            try (Thresholder.Sparse bin = threshold.applySparse(roiMat, frame.background)) {
+                List<WormRegions.Piece> pieces = new java.util.ArrayList<>();
+                for (Box a : bin.areas()) {
+                    try (Mat view = new Mat(bin.out(), rect(a))) {
+                        pieces.add(new WormRegions.Piece(opening.apply(view), a));
+                    }
+                }
+                return new PlateFrame(frame.image, frame.background, frame, scope, stage.apply(pieces, wormAreaPx));
             }
         } catch (RuntimeException e) {
             scope.close();

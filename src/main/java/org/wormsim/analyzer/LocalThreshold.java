@@ -1,7 +1,6 @@
 package org.wormsim.analyzer;
 
-import org.wormsim.base.Bounds;
-import org.wormsim.base.Box;
+import java.util.List;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
@@ -9,6 +8,8 @@ import org.bytedeco.opencv.opencv_core.Point;
 import org.bytedeco.opencv.opencv_core.Rect;
 import org.bytedeco.opencv.opencv_core.Scalar;
 import org.bytedeco.opencv.opencv_core.Size;
+import org.wormsim.base.Bounds;
+import org.wormsim.base.Box;
 import org.wormsim.base.ConfigException;
 
 /**
@@ -99,12 +100,12 @@ public final class LocalThreshold implements Thresholder {
      * field's darkest neighbourhood lies outside them.
      */
     @Override
-    public Mat applySparse(Mat img, BackgroundMap background) {
+    public Sparse applySparse(Mat img, BackgroundMap background) {
         double sigma = Math.max(settings.minNoise(), background.sigma());
         Mat out = new Mat(img.rows(), img.cols(), opencv_core.CV_8UC1, new Scalar(0.0));
         DarkAreas.Found found = new DarkAreas(settings.darkSigmas(), SPARSE_MARGIN_PX).apply(img, background, sigma);
         if (found.areas().isEmpty()) {
-            return out;
+            return new Sparse(out, List.of());
         }
         double darkest = Double.POSITIVE_INFINITY;
         for (Box b : found.areas()) {
@@ -119,7 +120,7 @@ public final class LocalThreshold implements Thresholder {
                 applyInto(v, l, background.sigma(), contrast, o);
             }
         }
-        return out;
+        return new Sparse(out, found.areas());
     }
 
     /** The darkest 3×3 neighbourhood mean of {@code img}, gray levels (C's second term). */

@@ -1,5 +1,6 @@
 package org.wormsim.analyzer;
 
+import java.util.List;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.wormsim.base.Box;
 
@@ -15,13 +16,25 @@ public interface Thresholder {
     Mat apply(Mat image, Mat levels, double sigma);
 
     /**
+     * A field thresholded in parts: the whole field's result, 0 outside {@code areas}, which do
+     * not meet or touch one another; closing it closes {@code out}.
+     */
+    record Sparse(Mat out, List<Box> areas) implements AutoCloseable {
+        @Override
+        public void close() {
+            out.close();
+        }
+    }
+
+    /**
      * As {@link #apply(Mat, Mat, double)} on the whole of {@code image} with its background map,
      * for a large field the worms cover little of: a rule may look only where anything is dark
-     * ({@link LocalThreshold}), all else 0; by default the same.
+     * ({@link LocalThreshold}); by default the whole field is one area.
      */
-    default Mat applySparse(Mat image, BackgroundMap background) {
-        try (Mat levels = background.levels(new Box(0, 0, image.cols(), image.rows()))) {
-            return apply(image, levels, background.sigma());
+    default Sparse applySparse(Mat image, BackgroundMap background) {
+        Box full = new Box(0, 0, image.cols(), image.rows());
+        try (Mat levels = background.levels(full)) {
+            return new Sparse(apply(image, levels, background.sigma()), List.of(full));
         }
     }
 

@@ -1,6 +1,7 @@
 package org.wormsim.analyzer;
 
 import java.util.ArrayList;
+import java.util.Comparator;
 import java.util.Arrays;
 import java.util.List;
 import org.bytedeco.javacpp.IntPointer;
@@ -81,50 +82,93 @@ public final class WormRegions {
      * worm-shaped region's is taken): a cluster of touching worms must not make single worms look small.
      */
     public List<Region> apply(Mat in, double wormAreaPx) {
-        try (Mat labels = new Mat()) {
-            int n = opencv_imgproc.connectedComponents(in, labels, 8, opencv_core.CV_32S);
-            if (n <= 1) {
-                return List.of();
-            }
-            int w = labels.cols();
-            int h = labels.rows();
-            Stats st = new Stats(n);
-            try (Mat set = new Mat(); IntIndexer l = labels.createIndexer()) {
-                opencv_core.findNonZero(in, set);
-                int[] xy = new int[2 * set.rows()];
-                try (IntPointer p = new IntPointer(set.data())) {
-                    p.get(xy);
-                }
-                for (int i = 0; i < xy.length; i += 2) {
-                    int x = xy[i];
-                    int y = xy[i + 1];
-                    int k = l.get(y, x);
-                    boolean edge = x == 0 || y == 0 || x == w - 1 || y == h - 1 || l.get(y, x - 1) != k
-                            || l.get(y, x + 1) != k || l.get(y - 1, x) != k || l.get(y + 1, x) != k;
-                    st.add(k, x, y, edge);
-                }
+        return apply(List.of(new Piece(in, new Box(0, 0, in.cols(), in.rows()))), wormAreaPx);
+    }
+
+    /**
+     * A piece of a field: its 8-bit mask (nonzero set) and where it lies, in the field's pixels.
+     * Pieces must not meet or touch, and the field is unset outside them.
+     */
+    public record Piece(Mat mask, Box at) {
+    }
+
+    /**
+     * The candidate regions of a field given as {@code pieces} ({@link #apply(Mat, double)} on the
+     * whole field gives the same), in the field's scan order and coordinates.
+     */
+    public List<Region> apply(List<Piece> pieces, double wormAreaPx) {
+        List<Mat> labelled = new ArrayList<>();
+        try {
+            List<Found> found = new ArrayList<>();
+            for (Piece piece : pieces) {
+                Mat labels = new Mat();
+                labelled.add(labels);
+                found.addAll(label(piece, labels));
             }
             double largest = 0;
-            for (int k = 1; k < n; k++) {
-                if (st.sized(k) && st.shaped(k) && st.area[k] > largest) {
-                    largest = st.area[k];
+            for (Found f : found) {
+                if (f.sized && f.shaped && f.area > largest) {
+                    largest = f.area;
                 }
             }
             double worm = Double.isNaN(wormAreaPx) ? largest : wormAreaPx;
+            found.sort(Comparator.comparingInt((Found f) -> f.box.y()).thenComparingInt(f -> f.firstX));
             List<Region> out = new ArrayList<>();
-            for (int k = 1; k < n; k++) {
-                if (!st.sized(k) || st.area[k] < settings.minAreaOfWorm() * worm) {
+            for (Found f : found) {
+                if (!f.sized || f.area < settings.minAreaOfWorm() * worm) {
                     continue;
                 }
-                Box box = new Box(st.x0[k], st.y0[k], st.x1[k] - st.x0[k] + 1, st.y1[k] - st.y0[k] + 1);
-                try (Rect r = new Rect(box.x(), box.y(), box.w(), box.h()); Mat view = new Mat(labels, r);
-                        MatExpr label = opencv_core.equals(view, k)) {
-                    out.add(new Region(box, st.area[k], st.sx[k] / st.area[k], st.sy[k] / st.area[k],
-                            st.elongation(k), st.shaped(k), label.asMat()));
+                Box local = f.box.shifted(-f.piece.x(), -f.piece.y());
+                try (Rect r = new Rect(local.x(), local.y(), local.w(), local.h()); Mat view = new Mat(f.labels, r);
+                        MatExpr label = opencv_core.equals(view, f.label)) {
+                    out.add(new Region(f.box, f.area, f.xPx, f.yPx, f.elongation, f.shaped, label.asMat()));
                 }
             }
             return out;
+        } finally {
+            labelled.forEach(Mat::close);
         }
+    }
+
+    /** A labelled region of a piece, in the field's coordinates. */
+    private record Found(Box box, int area, double xPx, double yPx, double elongation, boolean sized, boolean shaped,
+            int firstX, Mat labels, int label, Box piece) {
+    }
+
+    /** The regions of one piece, labelled into {@code labels}; counted over the set pixels only. */
+    private List<Found> label(Piece piece, Mat labels) {
+        Mat in = piece.mask();
+        int n = opencv_imgproc.connectedComponents(in, labels, 8, opencv_core.CV_32S);
+        if (n <= 1) {
+            return List.of();
+        }
+        int w = labels.cols();
+        int h = labels.rows();
+        int ox = piece.at().x();
+        int oy = piece.at().y();
+        Stats st = new Stats(n);
+        try (Mat set = new Mat(); IntIndexer l = labels.createIndexer()) {
+            opencv_core.findNonZero(in, set);
+            int[] xy = new int[2 * set.rows()];
+            try (IntPointer p = new IntPointer(set.data())) {
+                p.get(xy);
+            }
+            for (int i = 0; i < xy.length; i += 2) {
+                int x = xy[i];
+                int y = xy[i + 1];
+                int k = l.get(y, x);
+                boolean edge = x == 0 || y == 0 || x == w - 1 || y == h - 1 || l.get(y, x - 1) != k
+                        || l.get(y, x + 1) != k || l.get(y - 1, x) != k || l.get(y + 1, x) != k;
+                st.add(k, x + ox, y + oy, edge);
+            }
+        }
+        List<Found> out = new ArrayList<>(n - 1);
+        for (int k = 1; k < n; k++) {
+            Box box = new Box(st.x0[k], st.y0[k], st.x1[k] - st.x0[k] + 1, st.y1[k] - st.y0[k] + 1);
+            out.add(new Found(box, st.area[k], st.sx[k] / st.area[k], st.sy[k] / st.area[k], st.elongation(k),
+                    st.sized(k), st.shaped(k), st.firstX[k], labels, k, piece.at()));
+        }
+        return out;
     }
 
     /** Per-label counts of one pass over the labels. */
@@ -137,6 +181,7 @@ public final class WormRegions {
         final int[] y1;
         final double[] sx;
         final double[] sy;
+        final int[] firstX;
 
         Stats(int n) {
             area = new int[n];
@@ -147,6 +192,7 @@ public final class WormRegions {
             y1 = new int[n];
             sx = new double[n];
             sy = new double[n];
+            firstX = new int[n];
             Arrays.fill(x0, Integer.MAX_VALUE);
             Arrays.fill(y0, Integer.MAX_VALUE);
             Arrays.fill(x1, -1);
@@ -154,6 +200,9 @@ public final class WormRegions {
         }
 
         void add(int k, int x, int y, boolean edge) {
+            if (area[k] == 0) {
+                firstX[k] = x;
+            }
             area[k]++;
             if (edge) {
                 boundary[k]++;
