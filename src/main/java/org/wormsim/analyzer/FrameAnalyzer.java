@@ -42,6 +42,8 @@ public final class FrameAnalyzer {
     private static final int RECENT_MIN = 10;
     private final AnalyzerConfig config;
     private final Thresholder threshold;
+    /** The threshold when it is the local rule, else null. */
+    private final LocalThreshold local;
     private final Opening opening;
     private final LargestRegion largest = new LargestRegion();
     private final HoleFilling holes = new HoleFilling();
@@ -65,6 +67,7 @@ public final class FrameAnalyzer {
     public FrameAnalyzer(AnalyzerConfig config, Box roi) {
         this.config = config;
         this.threshold = config.threshold().stage();
+        this.local = threshold instanceof LocalThreshold l ? l : null;
         this.loops = new LoopDetection(new LoopDetection.Settings(config.shape().minHoleRadiusPx(),
                 config.shape().minRingOfBody()));
         this.thinning = new Thinning(config.thinning());
@@ -98,10 +101,13 @@ public final class FrameAnalyzer {
     public static final class Prepared implements AutoCloseable {
         private final Mat image;
         private final BackgroundMap background;
+        /** A plate's dark areas ({@link LocalThreshold#applyIn}), found here off the analysing thread; null on one worm. */
+        private final DarkAreas.Found dark;
 
-        private Prepared(Mat image, BackgroundMap background) {
+        private Prepared(Mat image, BackgroundMap background, DarkAreas.Found dark) {
             this.image = image;
             this.background = background;
+            this.dark = dark;
         }
 
         @Override
@@ -113,7 +119,7 @@ public final class FrameAnalyzer {
 
     /**
      * The per-frame work that needs no other frame: the polarity (decided on the first frame when
-     * auto), the ROI as a Mat, the background map. Call it from one thread in frame order; it may
+     * auto), the ROI as a Mat, the background map, and on a plate its dark areas. Call it from one thread in frame order; it may
      * run on another thread than {@link #analyze(Prepared)} (the decode side of a clip), handing
      * frames over through a queue.
      */
@@ -126,7 +132,14 @@ public final class FrameAnalyzer {
             if (light) {
                 opencv_core.bitwise_not(roiMat, roiMat);
             }
-            return new Prepared(roiMat, BackgroundMap.of(roiMat, BACKGROUND_STEP));
+            BackgroundMap bg = BackgroundMap.of(roiMat, BACKGROUND_STEP);
+            try {
+                return new Prepared(roiMat, bg, config.plate().single() || local == null ? null
+                        : local.darkAreas(roiMat, bg));
+            } catch (RuntimeException e) {
+                bg.close();
+                throw e;
+            }
         } catch (RuntimeException e) {
             roiMat.close();
             throw e;
@@ -205,7 +218,8 @@ public final class FrameAnalyzer {
             AnalyzerConfig.Plate p = config.plate();
             WormRegions stage = new WormRegions(new WormRegions.Settings(config.region().minAreaPx(),
                     (long) (config.region().maxAreaFraction() * full.w() * full.h()), p.minElongation(), p.minAreaOfWorm()));
-            try (Thresholder.Sparse bin = threshold.applySparse(roiMat, frame.background)) {
+            try (Thresholder.Sparse bin = frame.dark != null ? local.applyIn(roiMat, frame.background, frame.dark)
+                    : threshold.applySparse(roiMat, frame.background)) {
                 List<WormRegions.Piece> pieces = new java.util.ArrayList<>();
                 for (Box a : bin.areas()) {
                     try (Mat view = new Mat(bin.out(), rect(a))) {

@@ -101,9 +101,18 @@ public final class LocalThreshold implements Thresholder {
      */
     @Override
     public Sparse applySparse(Mat img, BackgroundMap background) {
+        return applyIn(img, background, darkAreas(img, background));
+    }
+
+    /** The dark areas of {@code img} that {@link #applySparse} looks at; thread-safe (it uses no work image). */
+    DarkAreas.Found darkAreas(Mat img, BackgroundMap background) {
         double sigma = Math.max(settings.minNoise(), background.sigma());
+        return new DarkAreas(settings.darkSigmas(), SPARSE_MARGIN_PX).apply(img, background, sigma);
+    }
+
+    /** {@link #applySparse} in dark areas found before ({@link #darkAreas}). */
+    Sparse applyIn(Mat img, BackgroundMap background, DarkAreas.Found found) {
         Mat out = new Mat(img.rows(), img.cols(), opencv_core.CV_8UC1, new Scalar(0.0));
-        DarkAreas.Found found = new DarkAreas(settings.darkSigmas(), SPARSE_MARGIN_PX).apply(img, background, sigma);
         if (found.areas().isEmpty()) {
             return new Sparse(out, List.of());
         }
