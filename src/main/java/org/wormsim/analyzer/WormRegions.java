@@ -25,7 +25,7 @@ import org.wormsim.base.ConfigException;
  * start one). Area, bounding box, centroid and boundary length of every label are
  * counted here in one pass over the set pixels ({@code findNonZero}, in scan order), so the cost
  * beyond labelling grows with the worms' pixels, not with the frame (OpenCV's {@code
- * connectedComponentsWithStats} visits every pixel, ten times slower at 2 MP). The elongation is
+ * connectedComponentsWithStats} visits every pixel). The elongation is
  * B²/(4A) for a region of area A with B boundary pixels (set pixels with a 4-neighbour outside the
  * region): about L/w for a ribbon of length L and width w, whatever its shape (a worm lying in a
  * coil is still a ribbon), and at most π for a disc (a digital disc has fewer boundary pixels

@@ -128,7 +128,7 @@ public final class AnalyzerBench {
                 double fps = config.input().hasFps() ? config.input().fps() : src.nativeFps();
                 FramePipeline.PlateRun r = FramePipeline.plate(src, a, config, fps, ClipProgress.NONE);
                 String tracks = r.tracks() + (r.tracks() == 1 ? " track" : " tracks");
-                return new Pass(r.frames(), r.lineFrames(), (System.nanoTime() - t) / 1e9,
+                return new Pass(r.frames(), r.okFrames(), (System.nanoTime() - t) / 1e9,
                         (CpuClock.processNs() - c) / 1e9, r.coils().isEmpty() ? tracks : tracks + "; " + r.coils());
             }
             String[] coils = {""};

@@ -90,9 +90,10 @@ public final class FramePipeline {
 
     /**
      * What the plate path ({@code plate.worms} other than 1) made of a clip without writing
-     * anything: frames read, worm-frames with a centre line, tracks, and the pose fits' note.
+     * anything: frames read, worm-frames whose clean path found the centre line ({@code ok}, as
+     * the single-worm path counts them), tracks, and the pose fits' note.
      */
-    public record PlateRun(int frames, long lineFrames, int tracks, String coils) {
+    public record PlateRun(int frames, long okFrames, int tracks, String coils) {
     }
 
     /** Runs the plate path on {@code src} as {@code analyze} would, without stage motion or outputs. */
@@ -101,7 +102,7 @@ public final class FramePipeline {
         long[] lines = {0};
         int[] frames = {0};
         PlateTracking plate = new PlateTracking(config, analyzer, null, fps, (id, f, a, line) -> {
-            lines[0] += line.hasLine() ? 1 : 0;
+            lines[0] += line.ok() ? 1 : 0;
         }, (f, ids) -> frames[0]++);
         drive(src, analyzer, plate, progress);
         return new PlateRun(frames[0], lines[0], plate.tracks().size(), plate.coilSummary().note());
