@@ -55,7 +55,8 @@ final class Group implements Target {
         return members.get(0).id();
     }
 
-    Box box() {
+    @Override
+    public Box box() {
         return box;
     }
 
@@ -80,19 +81,23 @@ final class Group implements Target {
     }
 
     @Override
-    public double predictedXPx(int frame) {
-        return xPx + vxPxPerFrame * coastFrames(frame);
+    public double xPx() {
+        return xPx;
     }
 
     @Override
-    public double predictedYPx(int frame) {
-        return yPx + vyPxPerFrame * coastFrames(frame);
+    public double yPx() {
+        return yPx;
     }
 
     @Override
-    public Box predictedBox(int frame) {
-        int e = coastFrames(frame);
-        return box.shifted((int) Math.round(vxPxPerFrame * e), (int) Math.round(vyPxPerFrame * e));
+    public double vxPxPerFrame() {
+        return vxPxPerFrame;
+    }
+
+    @Override
+    public double vyPxPerFrame() {
+        return vyPxPerFrame;
     }
 
     @Override

@@ -14,11 +14,31 @@ interface Target {
     /** Frames its prediction extrapolates over to reach {@code frame}, ≥ 1. */
     int coastFrames(int frame);
 
-    double predictedXPx(int frame);
+    /** The box it was last placed with, px. */
+    Box box();
 
-    double predictedYPx(int frame);
+    /** Its last centroid, px. */
+    double xPx();
 
-    Box predictedBox(int frame);
+    double yPx();
+
+    /** Its smoothed velocity, px a frame. */
+    double vxPxPerFrame();
+
+    double vyPxPerFrame();
+
+    default double predictedXPx(int frame) {
+        return xPx() + vxPxPerFrame() * coastFrames(frame);
+    }
+
+    default double predictedYPx(int frame) {
+        return yPx() + vyPxPerFrame() * coastFrames(frame);
+    }
+
+    default Box predictedBox(int frame) {
+        int e = coastFrames(frame);
+        return box().shifted((int) Math.round(vxPxPerFrame() * e), (int) Math.round(vyPxPerFrame() * e));
+    }
 
     /** The area a detection of it should have, px. */
     double expectedAreaPx();

@@ -74,19 +74,28 @@ final class TrackState implements Target {
         return aloneFrame;
     }
 
-    double xPx() {
+    @Override
+    public Box box() {
+        return box;
+    }
+
+    @Override
+    public double xPx() {
         return xPx;
     }
 
-    double yPx() {
+    @Override
+    public double yPx() {
         return yPx;
     }
 
-    double vxPxPerFrame() {
+    @Override
+    public double vxPxPerFrame() {
         return vxPxPerFrame;
     }
 
-    double vyPxPerFrame() {
+    @Override
+    public double vyPxPerFrame() {
         return vyPxPerFrame;
     }
 
@@ -110,22 +119,6 @@ final class TrackState implements Target {
     @Override
     public int coastFrames(int frame) {
         return Math.max(1, Math.min(MAX_COAST_FRAMES, frame - aloneFrame));
-    }
-
-    @Override
-    public double predictedXPx(int frame) {
-        return xPx + vxPxPerFrame * coastFrames(frame);
-    }
-
-    @Override
-    public double predictedYPx(int frame) {
-        return yPx + vyPxPerFrame * coastFrames(frame);
-    }
-
-    @Override
-    public Box predictedBox(int frame) {
-        int e = coastFrames(frame);
-        return box.shifted((int) Math.round(vxPxPerFrame * e), (int) Math.round(vyPxPerFrame * e));
     }
 
     /** Placed ALONE on {@code d}: the velocity is updated from the step since its last ALONE frame. */
