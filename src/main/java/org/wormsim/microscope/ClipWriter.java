@@ -131,12 +131,7 @@ public final class ClipWriter {
                     : MicroscopeClip.render(sim, config.body(), settings, video, frames(sink, pngs), renderers,
                             simulating, rendering);
         } catch (RuntimeException | IOException | Error e) {
-            if (sink != null) {
-                sink.abort();
-            }
-            if (pngs != null) {
-                pngs.abort();
-            }
+            abort(sink, pngs);
             throw e;
         }
     }
@@ -185,13 +180,18 @@ public final class ClipWriter {
                     config.numerics()), worms, config.body(), settings, video, frames(sink, pngs), renderers,
                     simulating, rendering);
         } catch (RuntimeException | IOException | Error e) {
-            if (sink != null) {
-                sink.abort();
-            }
-            if (pngs != null) {
-                pngs.abort();
-            }
+            abort(sink, pngs);
             throw e;
+        }
+    }
+
+    /** Removes what a failed render had begun writing: the video's temporary file and the frames' staging folder. */
+    private static void abort(VideoSink sink, PngFrames pngs) {
+        if (sink != null) {
+            sink.abort();
+        }
+        if (pngs != null) {
+            pngs.abort();
         }
     }
 

@@ -12,6 +12,7 @@ import java.util.Map;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
+import org.wormsim.analyzer.PathDistance;
 import org.wormsim.clip.ClipPipeline;
 import org.wormsim.headtag.HeadTracker;
 import org.wormsim.io.CentreLineFile;
@@ -175,7 +176,7 @@ class PlateAnalysisTest {
             }
             double sum = 0;
             for (int i = 0; i < line.size(); i++) {
-                sum += toPolyline(line.x(i), line.y(i), t.spine());
+                sum += PathDistance.nearest(line.x(i), line.y(i), t.spine())[0];
             }
             double mean = sum / line.size();
             if (mean < bestPx) {
@@ -215,21 +216,7 @@ class PlateAnalysisTest {
     private static double distance(Spine a, Spine b) {
         double d = Double.POSITIVE_INFINITY;
         for (int i = 0; i < a.size(); i++) {
-            d = Math.min(d, toPolyline(a.x(i), a.y(i), b));
-        }
-        return d;
-    }
-
-    private static double toPolyline(double x, double y, Spine p) {
-        double d = Double.POSITIVE_INFINITY;
-        for (int i = 0; i + 1 < p.size(); i++) {
-            double ax = p.x(i);
-            double ay = p.y(i);
-            double dx = p.x(i + 1) - ax;
-            double dy = p.y(i + 1) - ay;
-            double len2 = dx * dx + dy * dy;
-            double u = len2 == 0 ? 0 : Math.max(0, Math.min(1, ((x - ax) * dx + (y - ay) * dy) / len2));
-            d = Math.min(d, Math.hypot(x - ax - u * dx, y - ay - u * dy));
+            d = Math.min(d, PathDistance.nearest(a.x(i), a.y(i), b)[0]);
         }
         return d;
     }
