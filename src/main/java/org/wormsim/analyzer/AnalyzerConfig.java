@@ -227,8 +227,11 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
      *     as 0, in [0, 1)
      * @param autoProbeS length of the auto mode's probe, s &gt; 0
      * @param autoMinPx background path length over the probe from which the camera moves, px &gt; 0
+     * @param reducedSidePx short side to which frames are reduced (by an integer factor) before
+     *     they are correlated, px, ≥ 32
      */
-    public record Stage(StageMode mode, int marginPx, double minResponse, double autoProbeS, double autoMinPx) {
+    public record Stage(StageMode mode, int marginPx, double minResponse, double autoProbeS, double autoMinPx,
+            int reducedSidePx) {
         public Stage {
             present("mode", mode);
             Bounds.check("marginPx", marginPx, 0, 100_000, "px, within a frame");
@@ -237,10 +240,11 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
             }
             Bounds.check("autoProbeS", autoProbeS, 0.04, 3600, "from one frame at 25/s to an hour");
             Bounds.check("autoMinPx", autoMinPx, 0.01, 100_000, "px of background path, within a frame");
+            Bounds.check("reducedSidePx", reducedSidePx, 32, 100_000, "px, from a coarse texture to a whole frame");
         }
 
         public Stage withMode(StageMode m) {
-            return new Stage(m, marginPx, minResponse, autoProbeS, autoMinPx);
+            return new Stage(m, marginPx, minResponse, autoProbeS, autoMinPx, reducedSidePx);
         }
     }
 

@@ -152,46 +152,47 @@ public final class ClipAnalysis {
             Path logFile = out.stageLog();
             StageLog log = java.nio.file.Files.isRegularFile(logFile)
                     ? StageLog.read(logFile, in.hasPixelSize() ? in.umPerPx() : Double.NaN) : null;
-            StageTracking stage = new StageTracking(config.stage(), log);
-            String[] coilNote = {""};
-            if (!config.plate().single()) {
-                return plate(input, out, src, analyzer, stage, fps, content);
-            }
-            try (OverlayWriter ow = overlay ? new OverlayWriter(out.overlayPath(), out.imageFolder(), fps, src.roi()) : null) {
-                frames = FramePipeline.run(src, analyzer, stage, (f, a, line) -> {
-                    if (f.frameWidth() > 0 && (f.frameWidth() != src.width() || f.frameHeight() != src.height())) {
-                        sizesDiffer[0] = true;
-                    }
-                    if (ow == null) {
-                        return;
-                    }
-                    if (a == null) {
-                        ow.write(f.index(), f.image(), null, null, null, FrameStatus.DECODE_ERROR.token());
-                    } else {
-                        ow.write(f.index(), f.image(), a.mask(), a.maskBox(), line.pathPx(), line.status().token());
-                    }
-                }, progress, coilNote);
-                if (frames.isEmpty()) {
-                    throw new InputException(input + ": no frames");
+            try (StageTracking stage = new StageTracking(config.stage(), log)) {
+                String[] coilNote = {""};
+                if (!config.plate().single()) {
+                    return plate(input, out, src, analyzer, stage, fps, content);
                 }
-                progress.finish();
-                if (!stage.measured()) {
-                    frames = frames.stream().map(CentreLineFrame::withoutStage).toList();
+                try (OverlayWriter ow = overlay ? new OverlayWriter(out.overlayPath(), out.imageFolder(), fps, src.roi()) : null) {
+                    frames = FramePipeline.run(src, analyzer, stage, (f, a, line) -> {
+                        if (f.frameWidth() > 0 && (f.frameWidth() != src.width() || f.frameHeight() != src.height())) {
+                            sizesDiffer[0] = true;
+                        }
+                        if (ow == null) {
+                            return;
+                        }
+                        if (a == null) {
+                            ow.write(f.index(), f.image(), null, null, null, FrameStatus.DECODE_ERROR.token());
+                        } else {
+                            ow.write(f.index(), f.image(), a.mask(), a.maskBox(), line.pathPx(), line.status().token());
+                        }
+                    }, progress, coilNote);
+                    if (frames.isEmpty()) {
+                        throw new InputException(input + ": no frames");
+                    }
+                    progress.finish();
+                    if (!stage.measured()) {
+                        frames = frames.stream().map(CentreLineFrame::withoutStage).toList();
+                    }
+                    CentreLineRecording rec = new CentreLineRecording(input.toAbsolutePath().normalize().toString(),
+                            src.width(), src.height(), src.roi(), fps, in.hasPixelSize() ? in.umPerPx() : Double.NaN,
+                            provenance(analyzer, stage, sizesDiffer[0], content), frames, null);
+                    out.writeWcon(rec);
+                    if (ow != null) {
+                        ow.commit();
+                    }
+                    CentreLineFile.write(out.centreLineFile(), rec);
                 }
-                CentreLineRecording rec = new CentreLineRecording(input.toAbsolutePath().normalize().toString(),
-                        src.width(), src.height(), src.roi(), fps, in.hasPixelSize() ? in.umPerPx() : Double.NaN,
-                        provenance(analyzer, stage, sizesDiffer[0], content), frames, null);
-                out.writeWcon(rec);
-                if (ow != null) {
-                    ow.commit();
+                Map<FrameStatus, Integer> counts = new EnumMap<>(FrameStatus.class);
+                for (CentreLineFrame f : frames) {
+                    counts.merge(f.status(), 1, Integer::sum);
                 }
-                CentreLineFile.write(out.centreLineFile(), rec);
+                return new Outcome(input, frames.size(), counts, false, out.centreLineFile(), join(stage.note(), coilNote[0]));
             }
-            Map<FrameStatus, Integer> counts = new EnumMap<>(FrameStatus.class);
-            for (CentreLineFrame f : frames) {
-                counts.merge(f.status(), 1, Integer::sum);
-            }
-            return new Outcome(input, frames.size(), counts, false, out.centreLineFile(), join(stage.note(), coilNote[0]));
         }
     }
 

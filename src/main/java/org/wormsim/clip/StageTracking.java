@@ -12,7 +12,11 @@ import org.wormsim.io.StageLog;
  * The plate position of each decoded frame under {@code analyze --stage-motion off|on|auto}
  * (docs/ANALYZER.md, "Stage motion"). The first decoded frame is at (0, 0); each later one at the
  * previous one's position minus the background's shift between them ({@link StageMotion}; plate =
- * image + stage), a shift whose correlation peak is below {@code minResponse} counting as 0. In
+ * image + stage). Each frame is measured against a reference frame, not the one before, so that the
+ * sub-pixel errors of the shifts do not add up frame by frame: the reference is the first frame, and
+ * it is renewed on a frame whose shift from it passes an eighth of the image's short side (the
+ * overlap stays above 7/8) or whose correlation peak is below {@code minResponse}; such a frame keeps
+ * the previous frame's position. In
  * {@code auto} it measures the first {@code autoProbeS} s and then goes on only when the
  * background's net displacement over them was at least {@code autoMinPx} and at least half its path
  * (a tracking camera or a moving plate moves the background one way; shifts of a background with
@@ -21,11 +25,11 @@ import org.wormsim.io.StageLog;
  * found beside it) takes its positions from the log instead, relative to the first decoded frame's,
  * unless the mode is off. Use one instance per clip, in frame order.
  */
-final class StageTracking {
+final class StageTracking implements AutoCloseable {
     private final AnalyzerConfig.Stage settings;
-    private final StageMotion motion;
-    private GrayImage prevImage;
-    private Box[] prevBoxes = new Box[0];
+    private StageMotion motion;
+    private double refX;
+    private double refY;
     private double sx;
     private double sy;
     private double t0 = Double.NaN;
@@ -34,6 +38,7 @@ final class StageTracking {
     private int probeFrames;
     private String refused = "";
     private int unreliable;
+    private int references = 1;
     /** Null while undecided (auto, probing); then whether positions are measured. */
     private Boolean measured;
     private final StageLog log;
@@ -42,7 +47,6 @@ final class StageTracking {
     /** @param log the clip's stage log, or null to measure the stage's motion from the images */
     StageTracking(AnalyzerConfig.Stage settings, StageLog log) {
         this.settings = settings;
-        this.motion = new StageMotion(settings.marginPx());
         this.log = settings.mode() == StageMode.OFF ? null : log;
         this.measured = this.log != null ? Boolean.TRUE : switch (settings.mode()) {
             case ON -> Boolean.TRUE;
@@ -77,7 +81,7 @@ final class StageTracking {
                 return null;
             }
         }
-        if (prevImage != null && (prevImage.width() != image.width() || prevImage.height() != image.height())) {
+        if (motion != null && (motion.width() != image.width() || motion.height() != image.height())) {
             if (settings.mode() == StageMode.ON) {
                 throw new org.wormsim.base.InputException("--stage-motion on needs frames of one size; frame at "
                         + timeS + " s differs (use --stage-motion off)");
@@ -86,32 +90,47 @@ final class StageTracking {
             refused = "images differ in size";
             return null;
         }
-        if (prevImage != null) {
-            Box[] both = java.util.Arrays.copyOf(prevBoxes, prevBoxes.length + boxes.length);
-            System.arraycopy(boxes, 0, both, prevBoxes.length, boxes.length);
-            StageMotion.Shift d = motion.apply(prevImage, image, both);
+        if (motion == null) {
+            motion = new StageMotion(settings.marginPx(), settings.reducedSidePx(), image.width(), image.height());
+            motion.reference(image, boxes);
+        } else {
+            StageMotion.Shift d = motion.from(image, boxes);
             if (d.response() >= settings.minResponse()) {
-                sx -= d.dx();
-                sy -= d.dy();
+                double x = refX - d.dx();
+                double y = refY - d.dy();
                 if (measured == null) {
-                    probePathPx += Math.hypot(d.dx(), d.dy());
-                    probeNetPx = Math.hypot(sx, sy);
+                    probePathPx += Math.hypot(x - sx, y - sy);
+                    probeNetPx = Math.hypot(x, y);
                 }
+                sx = x;
+                sy = y;
             } else {
                 unreliable++;
+            }
+            if (d.response() < settings.minResponse()
+                    || Math.hypot(d.dx(), d.dy()) > Math.min(image.width(), image.height()) / 8.0) {
+                motion.reference(image, boxes);
+                refX = sx;
+                refY = sy;
+                references++;
             }
         }
         if (measured == null) {
             probeFrames++;
         }
-        prevImage = image;
-        prevBoxes = boxes.clone();
         return new double[] {sx, sy};
     }
 
     /** Whether the clip's frames keep their plate positions (in auto: the probe saw the camera move). */
     boolean measured() {
         return measured == null ? refused.isEmpty() && cameraMoved() : measured;
+    }
+
+    @Override
+    public void close() {
+        if (motion != null) {
+            motion.close();
+        }
     }
 
     private boolean cameraMoved() {
@@ -132,6 +151,8 @@ final class StageTracking {
                         + " along its path", probeFrames, probeNetPx, probePathPx);
         String bad = unreliable == 0 ? "" : String.format(Locale.ROOT, ", %d frame shifts unreliable (peak < %.2f) taken as 0",
                 unreliable, settings.minResponse());
-        return (measured() ? "stage motion measured (" : "stage motion not measured (") + how + bad + ")";
+        String refs = motion == null || !measured() ? "" : String.format(Locale.ROOT, ", %d reference frames, images reduced %d times",
+                references, motion.factor());
+        return (measured() ? "stage motion measured (" : "stage motion not measured (") + how + refs + bad + ")";
     }
 }

@@ -22,7 +22,7 @@ import org.wormsim.io.StageLog;
 /** {@code analyze --stage-motion auto}: measured when the background moves one way, not otherwise; a stage log read instead. */
 class StageTrackingTest {
     private static final double FPS = 10;
-    private static final AnalyzerConfig.Stage AUTO = new AnalyzerConfig.Stage(StageMode.AUTO, 10, 0.05, 2.0, 10.0);
+    private static final AnalyzerConfig.Stage AUTO = new AnalyzerConfig.Stage(StageMode.AUTO, 10, 0.05, 2.0, 10.0, 256);
 
     /** 160×120 crop at plate offset (ox, oy) of a plate of dark and light specks on grey 170. */
     private static GrayImage plate(int ox, int oy) {
@@ -43,6 +43,48 @@ class StageTrackingTest {
             p[i] = (byte) (r.nextInt(3) == 0 ? 1 : 0);
         }
         return GrayImage.of(160, 120, p);
+    }
+
+    /**
+     * A band-limited texture (a sum of 80 plane waves of 4–40 px wavelength; exact at any real
+     * offset) seen from plate offset (ox, oy): sub-pixel camera steps can be made without resampling.
+     */
+    private static GrayImage smoothPlate(double ox, double oy) {
+        SplittableRandom r = new SplittableRandom(17);
+        double[][] waves = new double[80][];
+        for (int i = 0; i < waves.length; i++) {
+            double k = 2 * Math.PI / (4 + 36 * r.nextDouble());
+            double a = 2 * Math.PI * r.nextDouble();
+            waves[i] = new double[] {k * Math.cos(a), k * Math.sin(a), 2 * Math.PI * r.nextDouble()};
+        }
+        byte[] p = new byte[160 * 120];
+        for (int y = 0; y < 120; y++) {
+            for (int x = 0; x < 160; x++) {
+                double v = 0;
+                for (double[] w : waves) {
+                    v += Math.cos(w[0] * (x + ox) + w[1] * (y + oy) + w[2]);
+                }
+                p[y * 160 + x] = (byte) Math.round(160 + 6 * v);
+            }
+        }
+        return GrayImage.of(160, 120, p);
+    }
+
+    /**
+     * The camera moves by (0.37, −0.23) px a frame for 300 frames: the plate positions do not drift
+     * from the truth by more than 1 px. Summing frame-to-frame shifts, each with its own sub-pixel
+     * bias, drifted by several px here.
+     */
+    @Test
+    void subPixelStepsDoNotAddUpToADrift() {
+        StageTracking t = new StageTracking(AUTO.withMode(StageMode.ON), null);
+        double worst = 0;
+        for (int i = 0; i < 300; i++) {
+            double[] at = t.next(i, i / FPS, smoothPlate(0.37 * i, -0.23 * i), null);
+            worst = Math.max(worst, Math.hypot(at[0] - 0.37 * i, at[1] + 0.23 * i));
+        }
+        assertTrue(worst <= 1.0, "drift up to " + worst + " px; " + t.note());
+        System.out.printf("stage positions over 300 sub-pixel steps: worst drift %.3f px%n", worst);
     }
 
     @Test
@@ -106,7 +148,7 @@ class StageTrackingTest {
     void stageMotionOffIgnoresTheLog(@TempDir Path dir) throws Exception {
         Path f = dir.resolve("clip.stage.csv");
         Files.writeString(f, "t_s,x_px,y_px\n0,0,0\n1,5,5\n");
-        StageTracking t = new StageTracking(new AnalyzerConfig.Stage(StageMode.OFF, 10, 0.05, 2.0, 10.0), StageLog.read(f, 1));
+        StageTracking t = new StageTracking(new AnalyzerConfig.Stage(StageMode.OFF, 10, 0.05, 2.0, 10.0, 256), StageLog.read(f, 1));
         assertNull(t.next(0, 0, blank(0), null));
         assertFalse(t.measured());
     }
