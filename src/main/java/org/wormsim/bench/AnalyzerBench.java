@@ -16,9 +16,10 @@ import org.wormsim.video.FrameSource;
 
 /**
  * Frames per second of decoding alone and of the analysis pipeline (decode, prepare and analysis
- * threads, {@link FramePipeline}; the plate path of every worm, or the largest region's with
- * {@code plate.worms} 1, as {@code analyze} would run; no stage motion, no files written) on one
- * clip, in one process. With several worms the "ok" count is of worm-frames with a centre line. First one
+ * threads; {@link FramePipeline#analyse}: what {@code analyze} runs with the same settings, the
+ * plate path of every worm or the largest region's with {@code plate.worms} 1, the pose fits, and
+ * the stage motion when the mode or auto's probe turns it on, or the clip's stage log; no files
+ * written) on one clip, in one process. With several worms the "ok" count is of worm-frames with a centre line. First one
  * decoding pass and one pipeline pass, "cold": the latter includes the JIT compiling the analyzer
  * (what a single-clip {@code analyze} pays). Then unmeasured passes of both until the JIT is quiet
  * (it compiles for less than {@value #QUIET_JIT_MS} ms in one; at most {@value #MAX_WARM_UPS}
@@ -59,8 +60,10 @@ public final class AnalyzerBench {
      * @param lastWarmUpJitMs JIT compilation time during the last of them, ms
      * @param decode the median warm decode-only pass
      * @param warm the median warm pipeline pass
+     * @param stages which stages ran, for the header
      */
-    public record Report(Pass firstDecode, Pass cold, int warmUps, double lastWarmUpJitMs, Pass decode, Pass warm) {
+    public record Report(Pass firstDecode, Pass cold, int warmUps, double lastWarmUpJitMs, Pass decode, Pass warm,
+            String stages) {
         /** The report as printed by {@code bench analyze}, after its header line. */
         public List<String> lines() {
             List<String> out = new ArrayList<>();
@@ -85,6 +88,7 @@ public final class AnalyzerBench {
 
     private final Path clip;
     private final AnalyzerConfig config;
+    private String stageNote = "";
 
     /** @param config the settings the clip is analysed with (its ROI, frames and frame rate among them) */
     public AnalyzerBench(Path clip, AnalyzerConfig config) {
@@ -111,7 +115,16 @@ public final class AnalyzerBench {
             decodes.add(decodeOnly());
             warms.add(pipeline());
         }
-        return new Report(firstDecode, cold, warmUps, jitMs, median(decodes), median(warms));
+        return new Report(firstDecode, cold, warmUps, jitMs, median(decodes), median(warms), stages());
+    }
+
+    /** The stages the pipeline passes ran, as {@code analyze} would. */
+    private String stages() {
+        String worms = config.plate().single() ? "largest region, skeleton"
+                : "plate path (worm regions, tracking, a skeleton per worm)";
+        String coils = !config.coils().enabled() ? "pose fits off" : "pose fits on";
+        String stage = stageNote.isEmpty() ? "stage motion off" : stageNote;
+        return "stages: decode, prepare (polarity, background map), " + worms + ", " + coils + ", " + stage;
     }
 
     private FrameSource open() {
@@ -124,17 +137,13 @@ public final class AnalyzerBench {
             FrameAnalyzer a = new FrameAnalyzer(config, src.roi());
             long t = System.nanoTime();
             long c = CpuClock.processNs();
-            if (!config.plate().single()) {
-                double fps = config.input().hasFps() ? config.input().fps() : src.nativeFps();
-                FramePipeline.PlateRun r = FramePipeline.plate(src, a, config, fps, ClipProgress.NONE);
-                String tracks = r.tracks() + (r.tracks() == 1 ? " track" : " tracks");
-                return new Pass(r.frames(), r.okFrames(), (System.nanoTime() - t) / 1e9,
-                        (CpuClock.processNs() - c) / 1e9, r.coils().isEmpty() ? tracks : tracks + "; " + r.coils());
-            }
-            String[] coils = {""};
-            List<CentreLineFrame> frames = FramePipeline.run(src, a, (fr, an, line) -> { }, ClipProgress.NONE, coils);
-            return new Pass(frames.size(), frames.stream().filter(CentreLineFrame::ok).count(),
-                    (System.nanoTime() - t) / 1e9, (CpuClock.processNs() - c) / 1e9, coils[0]);
+            double fps = config.input().hasFps() ? config.input().fps() : src.nativeFps();
+            FramePipeline.Run r = FramePipeline.analyse(clip, src, a, config, fps, ClipProgress.NONE);
+            String tracks = config.plate().single() ? "" : r.tracks() + (r.tracks() == 1 ? " track" : " tracks");
+            String notes = String.join("; ", java.util.stream.Stream.of(tracks, r.coils()).filter(x -> !x.isEmpty()).toList());
+            stageNote = r.stage();
+            return new Pass(r.frames(), r.okFrames(), (System.nanoTime() - t) / 1e9,
+                    (CpuClock.processNs() - c) / 1e9, notes);
         }
     }
 

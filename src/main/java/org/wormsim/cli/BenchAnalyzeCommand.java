@@ -32,8 +32,9 @@ public final class BenchAnalyzeCommand implements Callable<Integer> {
         out.println("clip: " + clip + (cfg.input().roi().wholeFrame() ? "" : " (ROI " + cfg.input().roi() + ")")
                 + ", threshold " + cfg.threshold().method().name().toLowerCase(Locale.ROOT)
                 + ", worms " + cfg.plate().worms() + (cfg.plate().single() ? " (largest region)" : " (plate path)") + ", "
-                + Runtime.getRuntime().availableProcessors() + " cores, stage motion not timed, load average "
+                + Runtime.getRuntime().availableProcessors() + " cores, load average "
                 + String.format(Locale.ROOT, "%.1f", CpuClock.loadAverage()));
+        out.println(r.stages());
         r.lines().forEach(out::println);
         out.flush();
         return 0;

@@ -159,7 +159,12 @@ record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip, bo
 
     /** Where this clip's stage log would be: {@code NAME.stage.csv} beside it ({@link StageLog}). */
     Path stageLog() {
-        return input.toAbsolutePath().normalize().resolveSibling(name() + StageLog.SUFFIX);
+        return stageLogOf(input);
+    }
+
+    /** Where clip {@code input}'s stage log would be: {@code NAME.stage.csv} beside it. */
+    static Path stageLogOf(Path input) {
+        return input.toAbsolutePath().normalize().resolveSibling(baseName(input) + StageLog.SUFFIX);
     }
 
     private String clipContent() throws IOException {

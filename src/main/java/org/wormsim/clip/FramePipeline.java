@@ -1,6 +1,8 @@
 package org.wormsim.clip;
 
 import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.ArrayBlockingQueue;
@@ -10,6 +12,7 @@ import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.base.InputException;
+import org.wormsim.io.StageLog;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.video.FrameSource;
@@ -89,23 +92,39 @@ public final class FramePipeline {
     }
 
     /**
-     * What the plate path ({@code plate.worms} other than 1) made of a clip without writing
-     * anything: frames read, worm-frames whose clean path found the centre line ({@code ok}, as
-     * the single-worm path counts them), tracks, and the pose fits' note.
+     * What {@code analyze} made of a clip without writing anything: frames read, worm-frames whose
+     * clean path found the centre line ({@code ok}; on the plate path, of every worm), tracks (0 on
+     * the single-worm path), and the notes of the pose fits and of the stage motion, which say what
+     * ran.
      */
-    public record PlateRun(int frames, long okFrames, int tracks, String coils) {
+    public record Run(int frames, long okFrames, int tracks, String coils, String stage) {
     }
 
-    /** Runs the plate path on {@code src} as {@code analyze} would, without stage motion or outputs. */
-    public static PlateRun plate(FrameSource src, FrameAnalyzer analyzer, AnalyzerConfig config, double fps,
+    /**
+     * Runs clip {@code input} from {@code src} as {@code analyze} would, its stage motion (or stage
+     * log) included, without outputs.
+     */
+    public static Run analyse(Path input, FrameSource src, FrameAnalyzer analyzer, AnalyzerConfig config, double fps,
             ClipProgress progress) throws IOException {
-        long[] lines = {0};
-        int[] frames = {0};
-        PlateTracking plate = new PlateTracking(config, analyzer, null, fps, (id, f, a, line) -> {
-            lines[0] += line.ok() ? 1 : 0;
-        }, (f, ids) -> frames[0]++);
-        drive(src, analyzer, plate, progress);
-        return new PlateRun(frames[0], lines[0], plate.tracks().size(), plate.coilSummary().note());
+        Path logFile = ClipOutputs.stageLogOf(input);
+        AnalyzerConfig.Input in = config.input();
+        StageLog log = Files.isRegularFile(logFile) ? StageLog.read(logFile, in.hasPixelSize() ? in.umPerPx() : Double.NaN)
+                : null;
+        try (StageTracking stage = new StageTracking(config.stage(), log)) {
+            if (config.plate().single()) {
+                String[] coils = {""};
+                List<CentreLineFrame> frames = run(src, analyzer, stage, (f, a, line) -> { }, progress, coils);
+                return new Run(frames.size(), frames.stream().filter(CentreLineFrame::ok).count(), 0, coils[0],
+                        stage.note());
+            }
+            long[] lines = {0};
+            int[] frames = {0};
+            PlateTracking plate = new PlateTracking(config, analyzer, stage, fps, (id, f, a, line) -> {
+                lines[0] += line.ok() ? 1 : 0;
+            }, (f, ids) -> frames[0]++);
+            drive(src, analyzer, plate, progress);
+            return new Run(frames[0], lines[0], plate.tracks().size(), plate.coilSummary().note(), stage.note());
+        }
     }
 
     /**
