@@ -7,6 +7,7 @@ import org.bytedeco.javacpp.indexer.IntIndexer;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
+import org.bytedeco.opencv.opencv_core.Rect;
 import org.bytedeco.opencv.opencv_core.Size;
 import org.wormsim.base.Box;
 
@@ -51,7 +52,11 @@ final class DarkAreas {
         double meanLevel;
         try (Size size = new Size(w, h); Mat small = new Mat(); Mat smallF = new Mat();
                 Mat smallLevels = background.levelsReduced(size); Mat dark = new Mat(); Mat labels = new Mat()) {
-            opencv_imgproc.resize(img, small, size, 0, 0, opencv_imgproc.INTER_AREA);
+            // a multiple of the factor: each reduced pixel is one block, and OpenCV takes its fast integer-scale path
+            try (Rect blocks = new Rect(0, 0, Math.min(img.cols(), w * FACTOR), Math.min(img.rows(), h * FACTOR));
+                    Mat whole = new Mat(img, blocks)) {
+                opencv_imgproc.resize(whole, small, size, 0, 0, opencv_imgproc.INTER_AREA);
+            }
             meanLevel = background.meanLevel(new Box(0, 0, img.cols(), img.rows()));
             small.convertTo(smallF, opencv_core.CV_32F, 1, darkSigmas * sigma);
             opencv_core.compare(smallF, smallLevels, dark, opencv_core.CMP_LT);

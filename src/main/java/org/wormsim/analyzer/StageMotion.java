@@ -20,8 +20,9 @@ import org.wormsim.video.MatImages;
  * Hines 1975) on a reduced image. Each frame is reduced by an integer factor (area average) so that
  * its short side is about {@code reducedSidePx}, high-passed (minus its box mean over
  * {@value #BLUR} full-size px) so that the agar's texture, not uneven light, carries the signal, and
- * the worms' boxes, grown by {@code marginPx}, are set to 0; then a Hanning window, zero padding to
- * a fast DFT size and OpenCV's DFT give its spectrum. The reference's spectrum is kept, so a frame
+ * the worms' boxes, grown by {@code marginPx}, are set to 0; then its central part of a fast DFT
+ * size (a product of 2s, 3s and 5s; the window is near 0 at the edges cut off), a Hanning window
+ * and OpenCV's DFT give its spectrum. The reference's spectrum is kept, so a frame
  * costs one forward and one inverse DFT of the reduced size. The reference's own worm boxes are also
  * left out of the frame, where the last shift puts them.
  *
@@ -40,15 +41,14 @@ public final class StageMotion implements AutoCloseable {
     private final Mat window = kept(new Mat());
     private final Mat work = kept(new Mat());
     private final Mat mean = kept(new Mat());
-    private final Mat padded = kept(new Mat());
+    private final Mat windowed = kept(new Mat());
     private final Mat cross = kept(new Mat());
     private final Mat corr = kept(new Mat());
     private final Mat magnitude = kept(new Mat());
     private final MatVector parts = kept(new MatVector(2));
     private final Size reduced;
     private final Size blur;
-    private final int padRows;
-    private final int padCols;
+    private final Rect fast;
     private Mat referenceSpectrum;
     private Box[] referenceWorms = new Box[0];
     private double lastDx;
@@ -89,9 +89,21 @@ public final class StageMotion implements AutoCloseable {
         this.reduced = kept(new Size(width / factor, height / factor));
         int b = Math.max(3, (BLUR / factor) | 1);
         this.blur = kept(new Size(b, b));
-        this.padRows = opencv_core.getOptimalDFTSize(reduced.height());
-        this.padCols = opencv_core.getOptimalDFTSize(reduced.width());
-        opencv_imgproc.createHanningWindow(window, reduced, opencv_core.CV_32F);
+        int rows = fastSize(reduced.height());
+        int cols = fastSize(reduced.width());
+        this.fast = kept(new Rect((reduced.width() - cols) / 2, (reduced.height() - rows) / 2, cols, rows));
+        try (Size s = new Size(cols, rows)) {
+            opencv_imgproc.createHanningWindow(window, s, opencv_core.CV_32F);
+        }
+    }
+
+    /** The largest length ≤ {@code n} whose DFT OpenCV does fastest (a product of 2s, 3s and 5s). */
+    private static int fastSize(int n) {
+        int k = n;
+        while (k > 1 && opencv_core.getOptimalDFTSize(k) != k) {
+            k--;
+        }
+        return k;
     }
 
     /** The integer factor by which frames are reduced before they are correlated. */
@@ -156,8 +168,10 @@ public final class StageMotion implements AutoCloseable {
         }
         try (Mat m = MatImages.toMat(g)) {
             if (factor > 1) {
-                try (Mat r = new Mat()) {
-                    opencv_imgproc.resize(m, r, reduced, 0, 0, opencv_imgproc.INTER_AREA);
+                // cut to a multiple of the factor, so that OpenCV takes its fast integer-scale path
+                try (Mat r = new Mat(); Rect whole = new Rect(0, 0, reduced.width() * factor, reduced.height() * factor);
+                        Mat exact = m.apply(whole)) {
+                    opencv_imgproc.resize(exact, r, reduced, 0, 0, opencv_imgproc.INTER_AREA);
                     r.convertTo(work, opencv_core.CV_32F);
                 }
             } else {
@@ -180,13 +194,11 @@ public final class StageMotion implements AutoCloseable {
                 }
             }
         }
-        opencv_core.multiply(work, window, work);
-        try (Scalar zero = new Scalar(0.0)) {
-            opencv_core.copyMakeBorder(work, padded, 0, padRows - work.rows(), 0, padCols - work.cols(),
-                    opencv_core.BORDER_CONSTANT, zero);
+        try (Mat centre = work.apply(fast)) {
+            opencv_core.multiply(centre, window, windowed);
         }
         Mat spectrum = new Mat();
-        opencv_core.dft(padded, spectrum, opencv_core.DFT_COMPLEX_OUTPUT, 0);
+        opencv_core.dft(windowed, spectrum, opencv_core.DFT_COMPLEX_OUTPUT, 0);
         return spectrum;
     }
 
@@ -241,7 +253,7 @@ public final class StageMotion implements AutoCloseable {
             referenceSpectrum.releaseReference();
             referenceSpectrum = null;
         }
-        for (Pointer p : new Pointer[] {window, work, mean, padded, cross, corr, magnitude, parts, reduced, blur}) {
+        for (Pointer p : new Pointer[] {window, work, mean, windowed, cross, corr, magnitude, parts, reduced, blur, fast}) {
             p.releaseReference();
         }
     }

@@ -140,7 +140,10 @@ public final class AnalyzerBench {
             double fps = config.input().hasFps() ? config.input().fps() : src.nativeFps();
             FramePipeline.Run r = FramePipeline.analyse(clip, src, a, config, fps, ClipProgress.NONE);
             String tracks = config.plate().single() ? "" : r.tracks() + (r.tracks() == 1 ? " track" : " tracks");
-            String notes = String.join("; ", java.util.stream.Stream.of(tracks, r.coils()).filter(x -> !x.isEmpty()).toList());
+            String stage = r.stageMsPerFrame() > 0
+                    ? String.format(Locale.ROOT, "stage motion %.2f ms CPU a frame", r.stageMsPerFrame()) : "";
+            String notes = String.join("; ", java.util.stream.Stream.of(tracks, r.coils(), stage).filter(x -> !x.isEmpty())
+                    .toList());
             stageNote = r.stage();
             return new Pass(r.frames(), r.okFrames(), (System.nanoTime() - t) / 1e9,
                     (CpuClock.processNs() - c) / 1e9, notes);

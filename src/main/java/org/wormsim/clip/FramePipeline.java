@@ -94,10 +94,10 @@ public final class FramePipeline {
     /**
      * What {@code analyze} made of a clip without writing anything: frames read, worm-frames whose
      * clean path found the centre line ({@code ok}; on the plate path, of every worm), tracks (0 on
-     * the single-worm path), and the notes of the pose fits and of the stage motion, which say what
-     * ran.
+     * the single-worm path), the notes of the pose fits and of the stage motion, which say what
+     * ran, and the stage motion's CPU time per frame measured, ms (0 when not measured).
      */
-    public record Run(int frames, long okFrames, int tracks, String coils, String stage) {
+    public record Run(int frames, long okFrames, int tracks, String coils, String stage, double stageMsPerFrame) {
     }
 
     /**
@@ -115,7 +115,7 @@ public final class FramePipeline {
                 String[] coils = {""};
                 List<CentreLineFrame> frames = run(src, analyzer, stage, (f, a, line) -> { }, progress, coils);
                 return new Run(frames.size(), frames.stream().filter(CentreLineFrame::ok).count(), 0, coils[0],
-                        stage.note());
+                        stage.note(), stage.cpuMsPerFrame());
             }
             long[] lines = {0};
             int[] frames = {0};
@@ -123,7 +123,8 @@ public final class FramePipeline {
                 lines[0] += line.ok() ? 1 : 0;
             }, (f, ids) -> frames[0]++);
             drive(src, analyzer, plate, progress);
-            return new Run(frames[0], lines[0], plate.tracks().size(), plate.coilSummary().note(), stage.note());
+            return new Run(frames[0], lines[0], plate.tracks().size(), plate.coilSummary().note(), stage.note(),
+                    stage.cpuMsPerFrame());
         }
     }
 

@@ -5,6 +5,7 @@ import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.StageMode;
 import org.wormsim.analyzer.StageMotion;
 import org.wormsim.base.Box;
+import org.wormsim.base.CpuClock;
 import org.wormsim.base.GrayImage;
 import org.wormsim.io.StageLog;
 
@@ -39,6 +40,8 @@ final class StageTracking implements AutoCloseable {
     private String refused = "";
     private int unreliable;
     private int references = 1;
+    private long cpuNs;
+    private int measuredFrames;
     /** Null while undecided (auto, probing); then whether positions are measured. */
     private Boolean measured;
     private final StageLog log;
@@ -58,7 +61,7 @@ final class StageTracking implements AutoCloseable {
     /**
      * The plate position {x, y} of the next decoded frame, number {@code frame}, or null when not
      * measured (any more); {@code wormBoxes} are the frame's worms (null, or null entries, for none), left out
-     * of the images compared, with those of the frame before.
+     * of the images compared, with those of the reference frame.
      */
     double[] next(int frame, double timeS, GrayImage image, Box... wormBoxes) {
         Box[] boxes = wormBoxes == null ? new Box[0] : wormBoxes;
@@ -90,6 +93,18 @@ final class StageTracking implements AutoCloseable {
             refused = "images differ in size";
             return null;
         }
+        long c0 = CpuClock.threadNs();
+        measure(image, boxes);
+        measuredFrames++;
+        cpuNs += CpuClock.threadNs() - c0;
+        if (measured == null) {
+            probeFrames++;
+        }
+        return new double[] {sx, sy};
+    }
+
+    /** Moves the position to {@code image}'s, measured against the reference (which it may renew). */
+    private void measure(GrayImage image, Box[] boxes) {
         if (motion == null) {
             motion = new StageMotion(settings.marginPx(), settings.reducedSidePx(), image.width(), image.height());
             motion.reference(image, boxes);
@@ -115,10 +130,11 @@ final class StageTracking implements AutoCloseable {
                 references++;
             }
         }
-        if (measured == null) {
-            probeFrames++;
-        }
-        return new double[] {sx, sy};
+    }
+
+    /** CPU time of the stage measurement per frame measured, ms (0 when none was), for {@code bench analyze}. */
+    double cpuMsPerFrame() {
+        return measuredFrames == 0 ? 0 : cpuNs / 1e6 / measuredFrames;
     }
 
     /** Whether the clip's frames keep their plate positions (in auto: the probe saw the camera move). */

@@ -30,6 +30,12 @@ record ThinEnd(boolean atFirst, double fraction) {
         BinaryImage m = a.mask();
         double ox = roi.x() + a.maskBox().x();
         double oy = roi.y() + a.maskBox().y();
+        double[] px = new double[p.size()];
+        double[] py = new double[p.size()];
+        for (int i = 0; i < p.size(); i++) {
+            px[i] = p.x(i) - ox;
+            py[i] = p.y(i) - oy;
+        }
         boolean[] keep = new boolean[m.width() * m.height()];
         for (int y = 0; y < m.height(); y++) {
             for (int x = 0; x < m.width(); x++) {
@@ -38,8 +44,10 @@ record ThinEnd(boolean atFirst, double fraction) {
                 }
                 int nearest = 0;
                 double best = Double.MAX_VALUE;
-                for (int i = 0; i < p.size(); i++) {
-                    double d = (p.x(i) - ox - x) * (p.x(i) - ox - x) + (p.y(i) - oy - y) * (p.y(i) - oy - y);
+                for (int i = 0; i < px.length; i++) {
+                    double dx = px[i] - x;
+                    double dy = py[i] - y;
+                    double d = dx * dx + dy * dy;
                     if (d < best) {
                         best = d;
                         nearest = i;
