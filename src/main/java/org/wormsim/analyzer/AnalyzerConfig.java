@@ -218,13 +218,13 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
     }
 
     /**
-     * @param mode {@code OFF}, {@code ON} (measure the background's motion between frames,
+     * @param mode {@code OFF}, {@code ON} (measure the background's motion from frame to frame,
      *     {@link StageMotion}, and record the plate position of every frame) or {@code AUTO}
      *     (measure it over the first {@code autoProbeS} s and keep measuring only when the
      *     background moved at least {@code autoMinPx} there)
      * @param marginPx margin around the worm's boxes left out of that measurement, px, ≥ 0
-     * @param minResponse phase-correlation peak below which a frame's shift is unreliable and taken
-     *     as 0, in [0, 1)
+     * @param minResponse phase-correlation peak below which a frame's shift is unreliable: the frame
+     *     keeps the previous frame's position and becomes the reference, in [0, 1)
      * @param autoProbeS length of the auto mode's probe, s &gt; 0
      * @param autoMinPx background path length over the probe from which the camera moves, px &gt; 0
      * @param reducedSidePx short side to which frames are reduced (by an integer factor) before

@@ -238,7 +238,7 @@ public final class ClipAnalysis {
         }
         if (!stage.note().isEmpty()) {
             prov.put("stage_motion", stage.note() + (stage.measured()
-                    ? "; phase correlation of consecutive frames, worm masked; plate = image + stage" : ""));
+                    ? "; phase correlation against a reference frame, worms masked; plate = image + stage" : ""));
         }
         prov.put("settings", settingsJson);
         prov.put(ClipOutputs.INPUT_CONTENT, content);
