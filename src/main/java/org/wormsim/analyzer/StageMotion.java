@@ -133,11 +133,6 @@ public final class StageMotion implements AutoCloseable {
         lastDy = 0;
     }
 
-    /** Whether a reference has been set. */
-    public boolean hasReference() {
-        return referenceSpectrum != null;
-    }
-
     /**
      * The shift of the background from the reference to {@code frame}, whose worms' boxes are {@code worms}.
      *
