@@ -11,7 +11,6 @@ import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.base.CpuClock;
 import org.wormsim.clip.ClipProgress;
 import org.wormsim.clip.FramePipeline;
-import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.video.FrameSource;
 
 /**
