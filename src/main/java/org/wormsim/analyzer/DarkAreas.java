@@ -2,7 +2,6 @@ package org.wormsim.analyzer;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.bytedeco.javacpp.IntPointer;
 import org.bytedeco.javacpp.indexer.IntIndexer;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
@@ -10,6 +9,7 @@ import org.bytedeco.opencv.opencv_core.Mat;
 import org.bytedeco.opencv.opencv_core.Rect;
 import org.bytedeco.opencv.opencv_core.Size;
 import org.wormsim.base.Box;
+import org.wormsim.video.MatImages;
 
 /**
  * Where in a large field anything is darker than the field: the areas a plate's threshold has to
@@ -67,12 +67,8 @@ final class DarkAreas {
             int[] y1 = new int[n];
             java.util.Arrays.fill(x0, Integer.MAX_VALUE);
             java.util.Arrays.fill(y0, Integer.MAX_VALUE);
-            try (Mat set = new Mat(); IntIndexer l = labels.createIndexer()) {
-                opencv_core.findNonZero(dark, set);
-                int[] xy = new int[2 * set.rows()];
-                try (IntPointer p = new IntPointer(set.data())) {
-                    p.get(xy);
-                }
+            try (IntIndexer l = labels.createIndexer()) {
+                int[] xy = MatImages.setPixels(dark);
                 for (int i = 0; i < xy.length; i += 2) {
                     int k = l.get(xy[i + 1], xy[i]);
                     x0[k] = Math.min(x0[k], xy[i]);

@@ -4,7 +4,6 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.Arrays;
 import java.util.List;
-import org.bytedeco.javacpp.IntPointer;
 import org.bytedeco.javacpp.indexer.IntIndexer;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
@@ -14,6 +13,7 @@ import org.bytedeco.opencv.opencv_core.Rect;
 import org.wormsim.base.Bounds;
 import org.wormsim.base.Box;
 import org.wormsim.base.ConfigException;
+import org.wormsim.video.MatImages;
 
 /**
  * The candidate worm regions of a thresholded field, for plates of several worms: the
@@ -147,12 +147,8 @@ public final class WormRegions {
         int ox = piece.at().x();
         int oy = piece.at().y();
         Stats st = new Stats(n);
-        try (Mat set = new Mat(); IntIndexer l = labels.createIndexer()) {
-            opencv_core.findNonZero(in, set);
-            int[] xy = new int[2 * set.rows()];
-            try (IntPointer p = new IntPointer(set.data())) {
-                p.get(xy);
-            }
+        try (IntIndexer l = labels.createIndexer()) {
+            int[] xy = MatImages.setPixels(in);
             for (int i = 0; i < xy.length; i += 2) {
                 int x = xy[i];
                 int y = xy[i + 1];

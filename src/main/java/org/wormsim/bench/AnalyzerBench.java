@@ -38,9 +38,10 @@ public final class AnalyzerBench {
 
     /**
      * One timed pass over the clip: frames, frames with a centre line, wall and process CPU
-     * seconds, and what the pose fit did (empty when it fitted nothing, and for decode-only).
+     * seconds, what the pose fit did (empty when it fitted nothing, and for decode-only), and what
+     * the stage motion did (empty for decode-only).
      */
-    public record Pass(int frames, long ok, double wallS, double cpuS, String coils) {
+    public record Pass(int frames, long ok, double wallS, double cpuS, String coils, String stage) {
         public double fps() {
             return frames / wallS;
         }
@@ -87,7 +88,6 @@ public final class AnalyzerBench {
 
     private final Path clip;
     private final AnalyzerConfig config;
-    private String stageNote = "";
 
     /** @param config the settings the clip is analysed with (its ROI, frames and frame rate among them) */
     public AnalyzerBench(Path clip, AnalyzerConfig config) {
@@ -114,11 +114,12 @@ public final class AnalyzerBench {
             decodes.add(decodeOnly());
             warms.add(pipeline());
         }
-        return new Report(firstDecode, cold, warmUps, jitMs, median(decodes), median(warms), stages());
+        Pass warm = median(warms);
+        return new Report(firstDecode, cold, warmUps, jitMs, median(decodes), warm, stages(warm.stage()));
     }
 
     /** The stages the pipeline passes ran, as {@code analyze} would. */
-    private String stages() {
+    private String stages(String stageNote) {
         String worms = config.plate().single() ? "largest region, skeleton"
                 : "plate path (worm regions, tracking, a skeleton per worm)";
         String coils = !config.coils().enabled() ? "pose fits off" : "pose fits on";
@@ -143,9 +144,8 @@ public final class AnalyzerBench {
                     ? String.format(Locale.ROOT, "stage motion %.2f ms CPU a frame", r.stageMsPerFrame()) : "";
             String notes = String.join("; ", java.util.stream.Stream.of(tracks, r.coils(), stage).filter(x -> !x.isEmpty())
                     .toList());
-            stageNote = r.stage();
             return new Pass(r.frames(), r.okFrames(), (System.nanoTime() - t) / 1e9,
-                    (CpuClock.processNs() - c) / 1e9, notes);
+                    (CpuClock.processNs() - c) / 1e9, notes, r.stage());
         }
     }
 
@@ -157,7 +157,7 @@ public final class AnalyzerBench {
             while (src.next() != null) {
                 decoded++;
             }
-            return new Pass(decoded, decoded, (System.nanoTime() - t0) / 1e9, (CpuClock.processNs() - c0) / 1e9, "");
+            return new Pass(decoded, decoded, (System.nanoTime() - t0) / 1e9, (CpuClock.processNs() - c0) / 1e9, "", "");
         }
     }
 

@@ -18,7 +18,6 @@ import org.wormsim.base.OutputLock;
 import org.wormsim.base.Version;
 import org.wormsim.batch.BatchItem;
 import org.wormsim.io.CentreLineFile;
-import org.wormsim.io.StageLog;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.CentreLineRecording;
 import org.wormsim.skeleton.FrameStatus;
@@ -149,10 +148,7 @@ public final class ClipAnalysis {
             progress.start(out.name(), expected);
             boolean[] sizesDiffer = {false};
             List<CentreLineFrame> frames;
-            Path logFile = out.stageLog();
-            StageLog log = java.nio.file.Files.isRegularFile(logFile)
-                    ? StageLog.read(logFile, in.hasPixelSize() ? in.umPerPx() : Double.NaN) : null;
-            try (StageTracking stage = new StageTracking(config.stage(), log)) {
+            try (StageTracking stage = StageTracking.forClip(input, config)) {
                 String[] coilNote = {""};
                 if (!config.plate().single()) {
                     return plate(input, out, src, analyzer, stage, fps, content);

@@ -152,17 +152,12 @@ record ClipOutputs(Path input, Path outDir, boolean overlay, boolean wconZip, bo
      */
     String inputContent() throws IOException {
         IoProblem.requireFileOrFolder(input);
-        Path log = stageLog();
+        Path log = stageLogOf(input);
         String withLog = Files.isRegularFile(log) ? "; stage log " + Files.size(log) + " bytes, sha256 " + sha256(log) : "";
         return clipContent() + withLog;
     }
 
-    /** Where this clip's stage log would be: {@code NAME.stage.csv} beside it ({@link StageLog}). */
-    Path stageLog() {
-        return stageLogOf(input);
-    }
-
-    /** Where clip {@code input}'s stage log would be: {@code NAME.stage.csv} beside it. */
+    /** Where clip {@code input}'s stage log would be: {@code NAME.stage.csv} beside it ({@link StageLog}). */
     static Path stageLogOf(Path input) {
         return input.toAbsolutePath().normalize().resolveSibling(baseName(input) + StageLog.SUFFIX);
     }

@@ -1,7 +1,6 @@
 package org.wormsim.clip;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -12,7 +11,6 @@ import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.FrameAnalyzer;
 import org.wormsim.base.InputException;
-import org.wormsim.io.StageLog;
 import org.wormsim.skeleton.CentreLineFrame;
 import org.wormsim.skeleton.FrameStatus;
 import org.wormsim.video.FrameSource;
@@ -106,11 +104,7 @@ public final class FramePipeline {
      */
     public static Run analyse(Path input, FrameSource src, FrameAnalyzer analyzer, AnalyzerConfig config, double fps,
             ClipProgress progress) throws IOException {
-        Path logFile = ClipOutputs.stageLogOf(input);
-        AnalyzerConfig.Input in = config.input();
-        StageLog log = Files.isRegularFile(logFile) ? StageLog.read(logFile, in.hasPixelSize() ? in.umPerPx() : Double.NaN)
-                : null;
-        try (StageTracking stage = new StageTracking(config.stage(), log)) {
+        try (StageTracking stage = StageTracking.forClip(input, config)) {
             if (config.plate().single()) {
                 String[] coils = {""};
                 List<CentreLineFrame> frames = run(src, analyzer, stage, (f, a, line) -> { }, progress, coils);

@@ -1,5 +1,7 @@
 package org.wormsim.clip;
 
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.Locale;
 import org.wormsim.analyzer.AnalyzerConfig;
 import org.wormsim.analyzer.StageMode;
@@ -46,6 +48,15 @@ final class StageTracking implements AutoCloseable {
     private Boolean measured;
     private final StageLog log;
     private double[] logOrigin;
+
+    /** The tracking of clip {@code input} under {@code config}: from its stage log when one lies beside it. */
+    static StageTracking forClip(Path input, AnalyzerConfig config) {
+        Path logFile = ClipOutputs.stageLogOf(input);
+        AnalyzerConfig.Input in = config.input();
+        StageLog log = Files.isRegularFile(logFile) ? StageLog.read(logFile, in.hasPixelSize() ? in.umPerPx() : Double.NaN)
+                : null;
+        return new StageTracking(config.stage(), log);
+    }
 
     /** @param log the clip's stage log, or null to measure the stage's motion from the images */
     StageTracking(AnalyzerConfig.Stage settings, StageLog log) {

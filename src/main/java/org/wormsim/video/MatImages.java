@@ -1,5 +1,6 @@
 package org.wormsim.video;
 
+import org.bytedeco.javacpp.IntPointer;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.opencv_core.Mat;
 import org.wormsim.base.BinaryImage;
@@ -53,6 +54,23 @@ public final class MatImages {
             s[i] = p[i] != 0;
         }
         return BinaryImage.wrap(m.cols(), m.rows(), s);
+    }
+
+    /**
+     * The coordinates of the nonzero pixels of an 8-bit single-channel Mat, in scan order, as
+     * {x, y, x, y, …} ({@code findNonZero}, copied out in one go).
+     */
+    public static int[] setPixels(Mat m) {
+        try (Mat set = new Mat()) {
+            opencv_core.findNonZero(m, set);
+            int[] xy = new int[2 * set.rows()];
+            if (xy.length > 0) {
+                try (IntPointer p = new IntPointer(set.data())) {
+                    p.get(xy);
+                }
+            }
+            return xy;
+        }
     }
 
     /** The bytes of an 8-bit single-channel Mat, row by row (copied; the Mat may be a view). */
