@@ -26,25 +26,32 @@ public final class StateBounds {
     private StateBounds() {
     }
 
-    /** Throws unless a point at (x, y) m moving at (vx, vy) m/s is within bounds at {@code timeS}. */
-    public static void checkPoint(double timeS, String part, double x, double y, double vx, double vy) {
+    /**
+     * Throws unless segment {@code segment}'s (0-based) centre at (x, y) m moving at (vx, vy) m/s is
+     * within bounds at {@code timeS}. The check allocates nothing unless it fails (it runs every step).
+     */
+    public static void checkSegment(double timeS, int segment, double x, double y, double vx, double vy) {
         if (!Double.isFinite(x) || !Double.isFinite(y)) {
-            throw new SimulationFailure(timeS, part + " position is not finite");
+            throw new SimulationFailure(timeS, part(segment) + " position is not finite");
         }
         if (!Double.isFinite(vx) || !Double.isFinite(vy)) {
-            throw new SimulationFailure(timeS, part + " velocity is not finite");
+            throw new SimulationFailure(timeS, part(segment) + " velocity is not finite");
         }
         if (vx * vx + vy * vy > MAX_SPEED_M_PER_S * MAX_SPEED_M_PER_S) {
             throw new SimulationFailure(timeS, String.format(Locale.ROOT,
                     "%s moves at %.3g m/s, beyond the %.1f m/s any worm motion stays under: the state diverged",
-                    part, Math.hypot(vx, vy), MAX_SPEED_M_PER_S));
+                    part(segment), Math.hypot(vx, vy), MAX_SPEED_M_PER_S));
         }
         double reach = START_RADIUS_M + MAX_SPEED_M_PER_S * timeS;
         if (x * x + y * y > reach * reach) {
             throw new SimulationFailure(timeS, String.format(Locale.ROOT,
-                    "%s is %.3g m from the start, farther than it could have moved: the state diverged", part,
-                    Math.hypot(x, y)));
+                    "%s is %.3g m from the start, farther than it could have moved: the state diverged",
+                    part(segment), Math.hypot(x, y)));
         }
+    }
+
+    private static String part(int segment) {
+        return "segment S" + (segment + 1);
     }
 
     /** Throws unless joint {@code k}'s (0-based) bend and bend rate are finite and the bend within ±π. */

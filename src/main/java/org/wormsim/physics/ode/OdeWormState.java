@@ -123,7 +123,7 @@ final class OdeWormState {
                 throw new SimulationFailure(timeS, "segment S" + (i + 1) + " has a non-finite position, orientation or velocity");
             }
             double toMps = OdeUnits.toUm(1) * 1e-6 / OdeUnits.toSeconds(1);
-            StateBounds.checkPoint(timeS, "segment S" + (i + 1), OdeUnits.toUm(c.get0()) * 1e-6,
+            StateBounds.checkSegment(timeS, i, OdeUnits.toUm(c.get0()) * 1e-6,
                     OdeUnits.toUm(c.get1()) * 1e-6, v.get0() * toMps, v.get1() * toMps);
             if (c.get2() < 0) {
                 throw new SimulationFailure(timeS, String.format(Locale.ROOT,

@@ -93,18 +93,9 @@ final class PlanarJointLaw {
 
     /** Index of the linear piece of τ containing {@code theta}: the number of breakpoints below it. */
     int piece(double theta) {
-        // the breakpoints are symmetric about the middle one (0): one comparison picks the half
-        int mid = breaks.length / 2;
-        if (theta > breaks[mid]) {
-            int q = mid + 1;
-            while (q < breaks.length && theta > breaks[q]) {
-                q++;
-            }
-            return q;
-        }
         int q = 0;
-        while (q < mid && theta > breaks[q]) {
-            q++;
+        for (double b : breaks) {
+            q += theta > b ? 1 : 0;
         }
         return q;
     }

@@ -45,6 +45,9 @@ final class PlanarStepObjective {
     private final double[] theta0;
     private final double[] drive;
     private final double[] bFit;
+    /** The stiffness and step {@code bFit} was last fitted for, per joint (NaN: never). */
+    private final double[] fitStiffness;
+    private final double[] fitStep;
     private final double[] servoK;
     private final double[] servoTarget;
     private final BreakpointLineSearch lineSearch;
@@ -70,8 +73,16 @@ final class PlanarStepObjective {
         theta0 = new double[bodies - 1];
         drive = new double[bodies - 1];
         bFit = new double[bodies - 1];
+        fitStiffness = new double[bodies - 1];
+        fitStep = new double[bodies - 1];
+        java.util.Arrays.fill(fitStiffness, Double.NaN);
         servoK = new double[bodies - 1];
         servoTarget = new double[bodies - 1];
+    }
+
+    /** Friction or drag rows, the first entries of a pattern. */
+    int rowCount() {
+        return ROWS * n;
     }
 
     /** Length of a pattern: one entry per row, then one per joint. */
@@ -154,7 +165,17 @@ final class PlanarStepObjective {
     void setJoint(int k, double theta, double u, boolean fitted) {
         theta0[k] = theta;
         drive[k] = u;
-        bFit[k] = fitted ? law.fittedDamping(h, law.stiffness(theta, u)) : law.damping();
+        if (!fitted) {
+            bFit[k] = law.damping();
+            return;
+        }
+        // the fitted damping depends only on h and the piece's stiffness: most steps reuse the last one's
+        double stiffness = law.stiffness(theta, u);
+        if (stiffness != fitStiffness[k] || h != fitStep[k]) {
+            fitStiffness[k] = stiffness;
+            fitStep[k] = h;
+            bFit[k] = law.fittedDamping(h, stiffness);
+        }
     }
 
     /**
@@ -209,9 +230,11 @@ final class PlanarStepObjective {
                 if (inBand) {
                     s += curv;
                 }
-                if (dv != 0) {
-                    double lo = (-eps - v) / dv;
-                    double hi = (eps - v) / dv;
+                double vEnd = v + dv;
+                if (dv != 0 && !(v > eps && vEnd > eps) && !(v < -eps && vEnd < -eps)) {
+                    double inv = 1 / dv;
+                    double lo = (-eps - v) * inv;
+                    double hi = (eps - v) * inv;
                     if (lo > 0 && lo <= 1) {
                         lineSearch.add(lo, dv > 0 ? curv : -curv);
                     }
@@ -232,9 +255,13 @@ final class PlanarStepObjective {
             }
             f += h * (-law.torque(th, u) + servoK[k] * (th - servoTarget[k]) + bFit[k] * x[k]) * dX[k];
             s += h * (h * (law.stiffnessOnPiece(u, piece) + servoK[k]) + bFit[k]) * dX[k] * dX[k];
-            if (dth != 0) {
+            int pieceEnd = dth == 0 ? piece : law.piece(th + dth);
+            if (pieceEnd != piece) {
+                // only the breakpoints between θ and θ + Δθ (and one beyond each, for round-off) can be
+                // crossed; on one piece none is (one at exactly α = 1 would not move the root)
+                int last = Math.min(breaks - 1, Math.max(piece, pieceEnd));
                 double scale = h * h * dX[k] * dX[k];
-                for (int b = 0; b < breaks; b++) {
+                for (int b = Math.max(0, Math.min(piece, pieceEnd) - 1); b <= last; b++) {
                     double alpha = (law.breakpoint(b) - th) / dth;
                     if (alpha > 0 && alpha <= 1) {
                         double jump = scale * (law.stiffnessOnPiece(u, b + 1) - law.stiffnessOnPiece(u, b));

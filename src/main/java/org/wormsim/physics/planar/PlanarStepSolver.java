@@ -6,13 +6,18 @@ package org.wormsim.physics.planar;
  * the base twist and the joint rates. Φ is C¹ and piecewise quadratic; Newton's method with an exact
  * line search on the piecewise-linear derivative ({@link BreakpointLineSearch}) terminates when the
  * active pattern (which rows stick, which linear piece each joint is on) stops changing and the full
- * step is taken: the minimiser of that piece is then the exact minimiser. The first iteration tries
- * the last step's final pattern (an active-set guess). The Newton system is solved in O(n) by
- * {@link ChainSolver}.
+ * step is taken: the minimiser of that piece is then the exact minimiser. Before it, up to
+ * {@value #GUESSES} active-set guesses (a primal-dual active-set step, as in Hintermüller, Ito &amp;
+ * Kunisch 2002) minimise a piece's quadratic directly: first the last step's final pattern, then the
+ * pattern at that minimiser, with a friction row whose sliding reversed taken as sticking. Three
+ * solves in four end at the first guess; when no guess holds, Newton starts from the last guess's
+ * minimiser. The Newton system is solved in O(n) by {@link ChainSolver}.
  */
 final class PlanarStepSolver {
     /** A joint-angle change this small over a step is round-off (10⁻¹⁰ of the pressure's ε). */
     private static final double ROUND_OFF_RAD = 1e-12;
+    /** Active-set guesses before the damped Newton iteration takes over. */
+    private static final int GUESSES = 2;
     private final int n;
     private final int maxIterations;
     private final PlanarStepObjective phi;
@@ -97,29 +102,39 @@ final class PlanarStepSolver {
         double[] dX = chain.rate();
         int it = 0;
         lastConverged = false;
+        // Active-set guesses. Each minimises a fixed quadratic (the piece extended beyond its borders),
+        // whatever the iterate; a piece whose minimiser lies on it gives the exact minimiser of Φ.
+        for (int guess = 0; havePattern && guess < GUESSES && it < maxIterations; guess++) {
+            it++;
+            phi.assemble(tw, x, true, pattern, chain);
+            if (!chain.solve()) {
+                return singular(it);
+            }
+            if (patternHolds(dT, dX) || negligible(dT, dX)) {
+                takeFullStep(dT, dX);
+                return converged(it);
+            }
+            if (guess == GUESSES - 1) {
+                takeFullStep(dT, dX);
+            } else {
+                nextGuess();
+            }
+        }
+        // Damped Newton (from the last guess's minimiser when guesses were made): the pattern at the
+        // iterate, an exact line search.
         while (it < maxIterations) {
             it++;
-            // First iteration: minimise the quadratic of the last step's final pattern (an active-set
-            // guess, usually right); later ones: plain Newton on the pattern at the iterate.
-            boolean guess = it == 1 && havePattern;
-            phi.assemble(tw, x, guess, pattern, chain);
+            phi.assemble(tw, x, false, pattern, chain);
             if (!chain.solve()) {
-                lastIterations = it;
-                havePattern = false;
-                return false;
+                return singular(it);
             }
-            // a guessed piece whose minimiser lies on that piece gives the exact minimiser of Φ
-            if (guess && patternHolds(dT, dX) || negligible(dT, dX)) {
+            if (negligible(dT, dX)) {
                 takeFullStep(dT, dX);
-                lastConverged = true;
-                break;
+                return converged(it);
             }
             double alpha = phi.search(tw, x, dT, dX);
             double slope0 = phi.slope0();
             if (!(slope0 < 0)) {
-                if (guess) {
-                    continue;
-                }
                 lastConverged = Double.isFinite(slope0);
                 break;
             }
@@ -137,6 +152,34 @@ final class PlanarStepSolver {
         }
         lastIterations = it;
         havePattern = lastConverged;
+        return true;
+    }
+
+    /**
+     * The next active-set guess: the pattern at the last guess's minimiser, except that a friction
+     * row whose sliding direction reversed is taken as sticking (its band): the minimiser of a piece
+     * with the row sliding one way has it sliding the other way only when the true answer lies between.
+     */
+    private void nextGuess() {
+        int rows = phi.rowCount();
+        for (int r = 0; r < rows; r++) {
+            byte was = pattern[r];
+            byte now = trialPattern[r];
+            pattern[r] = was != 1 && now != 1 && was != now ? 1 : now;
+        }
+        System.arraycopy(trialPattern, rows, pattern, rows, pattern.length - rows);
+    }
+
+    private boolean singular(int iterations) {
+        lastIterations = iterations;
+        havePattern = false;
+        return false;
+    }
+
+    private boolean converged(int iterations) {
+        lastIterations = iterations;
+        lastConverged = true;
+        havePattern = true;
         return true;
     }
 

@@ -286,9 +286,7 @@ public final class PlanarWorm implements WormPhysics {
             q[3 + k] += hs * rate[k];
         }
         kinematics(q);
-        q[0] += targetX - cx[ref];
-        q[1] += targetY - cy[ref];
-        kinematics(q);
+        translate(targetX - cx[ref], targetY - cy[ref]);
         validate(t0 + hBase);
     }
 
@@ -328,7 +326,21 @@ public final class PlanarWorm implements WormPhysics {
             throw new SimulationFailure(t, "segment S1 heading is not finite");
         }
         for (int i = 0; i < n; i++) {
-            StateBounds.checkPoint(t, "segment S" + (i + 1), cx[i], cy[i], vel[3 * i + 1], vel[3 * i + 2]);
+            StateBounds.checkSegment(t, i, cx[i], cy[i], vel[3 * i + 1], vel[3 * i + 2]);
+        }
+    }
+
+    /** Moves the whole body by (dx, dy) m: S1's centre in q, the centres and the joint pivots. */
+    private void translate(double dx, double dy) {
+        q[0] += dx;
+        q[1] += dy;
+        for (int i = 0; i < n; i++) {
+            cx[i] += dx;
+            cy[i] += dy;
+        }
+        for (int k = 0; k < n - 1; k++) {
+            jx[k] += dx;
+            jy[k] += dy;
         }
     }
 
