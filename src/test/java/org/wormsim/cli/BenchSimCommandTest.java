@@ -18,7 +18,7 @@ class BenchSimCommandTest {
             "speed: ([0-9.]+) x real time \\(wall\\), ([0-9.]+) x real time \\(one core, thread CPU\\)");
 
     @ParameterizedTest(name = "--engine {0}")
-    @CsvSource({"ode, ODE_3D, 10.0", "planar, PLANAR, 2.50"})
+    @CsvSource({"ode, ODE_3D, 20.0", "planar, PLANAR, 2.50"})
     void printsTheSpeedOfTheChosenEngine(String engine, String name, String stepMs) {
         CliRun r = CliRun.of("bench", "sim", "--engine", engine, "--seconds", "1", "--warmup", "0");
         assertEquals(0, r.exit(), r.err());

@@ -157,10 +157,14 @@ class SimulateCommandTest {
         assertEquals(0, r.exit(), r.err());
         var config = org.wormsim.base.Json.mapper().readTree(out.resolve("config.json").toFile());
         assertEquals("ODE_3D", config.at("/numerics/engine").asText());
-        assertEquals(10, config.at("/numerics/stepMs").asDouble(), 0);
+        double shippedStepMs;
+        try (var in = getClass().getResourceAsStream(org.wormsim.io.ModelConfigs.ENGINES + "ode.json")) {
+            shippedStepMs = org.wormsim.base.Json.mapper().readTree(in).at("/numerics/stepMs").asDouble();
+        }
+        assertEquals(shippedStepMs, config.at("/numerics/stepMs").asDouble(), 0);
         var run = org.wormsim.base.Json.mapper().readTree(out.resolve("run.json").toFile());
         assertEquals("ODE_3D", run.at("/options/engine").asText());
-        assertTrue(run.at("/solver/physicsSteps").asLong() >= 48, run.toString());
+        assertTrue(run.at("/solver/physicsSteps").asLong() >= Math.round(500 / shippedStepMs) - 2, run.toString());
     }
 
     /** {@code --controller proprioceptive} is recorded in the run's config and drives the worm. */

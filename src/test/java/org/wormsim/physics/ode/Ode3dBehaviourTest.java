@@ -29,6 +29,8 @@ class Ode3dBehaviourTest {
     /** First lifting joint (1-based): the muscles of J20…J24 lift the posterior S21…S25. */
     private static final int LIFT_FROM = 20;
     private static final int JOINTS = 24;
+    /** The circle runs' path is sampled every 100 ms, whatever the step. */
+    private static final double SAMPLE_S = 0.1;
 
     private static WormConfig withoutAdhesion() {
         WormConfig c = OdeReference.config();
@@ -205,6 +207,7 @@ class Ode3dBehaviourTest {
         int n = 0;
         try (OdeWorm w = new OdeWorm(c)) {
             long steps = Math.round(40 / c.numerics().stepS());
+            long every = Math.max(1, Math.round(SAMPLE_S / c.numerics().stepS()));
             for (long s = 0; s < steps; s++) {
                 MuscleActivations a = cpg.update(w.timeS(), null);
                 double[] v = new double[JOINTS * 4];
@@ -215,7 +218,7 @@ class Ode3dBehaviourTest {
                     }
                 }
                 w.step(MuscleActivations.of(v));
-                if (w.timeS() > 10 && s % 5 == 0) {
+                if (w.timeS() > 10 && s % every == 0) {
                     BodyState b = w.snapshot();
                     path.add(new double[] {b.point(12, 0), b.point(12, 1)});
                     for (int k = 0; k < JOINTS; k++) {
@@ -303,10 +306,10 @@ class Ode3dBehaviourTest {
         assertEquals(fit[2], mirror[2], 0.05 * fit[2], "mirror circle radius, µm");
     }
 
-    /** Total signed turn of the path's direction, rad (counter-clockwise positive). */
+    /** Total signed turn of the path's direction (chords of half a second), rad (counter-clockwise positive). */
     private static double turning(List<double[]> p) {
         double total = 0;
-        int step = 10;
+        int step = (int) Math.round(0.5 / SAMPLE_S);
         for (int i = 2 * step; i < p.size(); i += step) {
             double ax = p.get(i - step)[0] - p.get(i - 2 * step)[0];
             double ay = p.get(i - step)[1] - p.get(i - 2 * step)[1];

@@ -14,7 +14,7 @@ import org.wormsim.physics.GaitDeviation;
 
 /**
  * The default 3D worm is converged in its numerical settings (docs/PHYSICS.md §5): against a quarter
- * of its step (10 ms → 2.5 ms) and against a support compliance (contact CFM) a decade softer and a
+ * of its step (20 ms → 2.5 ms, an eighth) and against a support compliance (contact CFM) a decade softer and a
  * decade stiffer than the default, its forward speed agrees within 3 %, its amplitude and every
  * joint's mean |bend| within 5 %, on {@value EngineFidelityTest#SECONDS} s runs under the CPG. These are
  * the convergence criteria PHYSICS.md quotes for both engines. It fails for a step-dependent drive or

@@ -5,7 +5,7 @@ import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.Engine;
 import org.wormsim.model.WormConfig;
 
-/** The default worm on the 3D engine with that engine's numerics ({@code --engine ode}: 10 ms steps). */
+/** The default worm on the 3D engine with that engine's numerics ({@code --engine ode}: 20 ms steps). */
 public final class OdeReference {
     private OdeReference() {
     }
