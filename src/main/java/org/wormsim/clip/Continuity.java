@@ -48,11 +48,17 @@ final class Continuity {
         return null;
     }
 
-    /** Mean distance between corresponding nodes of two chains of the same length, px. */
+    /**
+     * Mean distance between corresponding nodes of two chains of the same length, px. (√(dx² + dy²),
+     * not {@code Math.hypot}: pixel distances cannot overflow, and hypot's care costs 5 times as much
+     * in the slide search of {@link TrackSlide}.)
+     */
     static double distance(double[] a, double[] b) {
         double sum = 0;
         for (int k = 0; k < a.length; k += 2) {
-            sum += Math.hypot(a[k] - b[k], a[k + 1] - b[k + 1]);
+            double dx = a[k] - b[k];
+            double dy = a[k + 1] - b[k + 1];
+            sum += Math.sqrt(dx * dx + dy * dy);
         }
         return sum / (a.length / 2);
     }

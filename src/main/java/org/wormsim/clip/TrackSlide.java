@@ -63,9 +63,10 @@ final class TrackSlide {
         double step = length(from) / (from.length / 2 - 1);
         double best = 0;
         double bestD = Double.POSITIVE_INFINITY;
+        double[] buffer = new double[from.length];
         for (int k = -100; k <= 100; k++) {
             double s = k * step / 50;
-            double d = Continuity.distance(slid(from, s, step), to);
+            double d = Continuity.distance(slid(from, s, step, buffer), to);
             if (d < bestD) {
                 bestD = d;
                 best = s;
@@ -76,13 +77,12 @@ final class TrackSlide {
 
     /** {@code nodes} (N+1, evenly spaced) slid {@code s} px along their own line, straight on beyond its ends. */
     static double[] slid(double[] nodes, double s) {
-        return slid(nodes, s, length(nodes) / (nodes.length / 2 - 1));
+        return slid(nodes, s, length(nodes) / (nodes.length / 2 - 1), new double[nodes.length]);
     }
 
-    /** As {@link #slid(double[], double)}, the nodes {@code step} px apart. */
-    private static double[] slid(double[] nodes, double s, double step) {
+    /** As {@link #slid(double[], double)}, the nodes {@code step} px apart, into {@code out}. */
+    private static double[] slid(double[] nodes, double s, double step, double[] out) {
         int count = nodes.length / 2 - 1;
-        double[] out = new double[nodes.length];
         for (int i = 0; i <= count; i++) {
             double at = step > 0 ? i + s / step : i;
             int k = Math.max(0, Math.min(count - 1, (int) Math.floor(at)));
