@@ -9,9 +9,10 @@ package org.wormsim.physics.planar;
  * step is taken: the minimiser of that piece is then the exact minimiser. Before it, up to
  * {@value #GUESSES} active-set guesses (a primal-dual active-set step, as in Hintermüller, Ito &amp;
  * Kunisch 2002) minimise a piece's quadratic directly: first the last step's final pattern, then the
- * pattern at that minimiser, with a friction row whose sliding reversed taken as sticking. Three
- * solves in four end at the first guess; when no guess holds, Newton starts from the last guess's
- * minimiser. The Newton system is solved in O(n) by {@link ChainSolver}.
+ * pattern at that minimiser, with a friction row whose sliding reversed taken as sticking. When no
+ * guess holds, Newton starts from the last guess's minimiser (more guesses, or a line search along a
+ * guess, measured slower: such steps can cycle when many rows change at once). The Newton system is
+ * solved in O(n) by {@link ChainSolver}.
  */
 final class PlanarStepSolver {
     /** A joint-angle change this small over a step is round-off (10⁻¹⁰ of the pressure's ε). */
@@ -157,8 +158,8 @@ final class PlanarStepSolver {
 
     /**
      * The next active-set guess: the pattern at the last guess's minimiser, except that a friction
-     * row whose sliding direction reversed is taken as sticking (its band): the minimiser of a piece
-     * with the row sliding one way has it sliding the other way only when the true answer lies between.
+     * row whose sliding direction reversed is taken as sticking (its band): for a row on its own, a
+     * minimiser that slides it the other way means the answer lies between, where it sticks.
      */
     private void nextGuess() {
         int rows = phi.rowCount();
