@@ -19,7 +19,8 @@ import org.wormsim.skeleton.SkeletonSeries;
 
 /**
  * Evaluates one point of a fit: the configuration at that point is simulated (one run per distinct
- * target frame rate, so that each target is compared with frames sampled like its own), the
+ * target frame rate and medium, so that each target is compared with frames sampled like its own
+ * and with the worm in the medium it was measured in), the
  * simulated skeletons are cut like each target's, measured by the feature code, and scored by the
  * {@link Objective}; a path target's postures are replayed through the physics at that point and
  * scored by the path error. A run that fails numerically, or a point the model rejects, is a failed
@@ -27,6 +28,13 @@ import org.wormsim.skeleton.SkeletonSeries;
  * safe to call from several threads.
  */
 public final class Evaluator {
+    /** Warm-up of a run in a target's own medium, in periods of its frequency goal. */
+    static final int WARMUP_PERIODS = 2;
+    /** Measured span of a run in a target's own medium, in periods of its frequency goal. */
+    static final int MEASURED_PERIODS = 6;
+    /** The longest run an evaluation may make, s. */
+    static final int MAX_RUN_S = 3600;
+
     /**
      * The simulated run behind every evaluation.
      *
@@ -35,7 +43,7 @@ public final class Evaluator {
      */
     public record RunLength(double seconds, double warmupS) {
         public RunLength {
-            if (!(seconds > 0) || !(warmupS >= 0) || !(warmupS < seconds) || seconds > 3600) {
+            if (!(seconds > 0) || !(warmupS >= 0) || !(warmupS < seconds) || seconds > MAX_RUN_S) {
                 throw new org.wormsim.base.InputException("--seconds/--warmup: need 0 <= warmup < seconds <= 3600, got "
                         + warmupS + " and " + seconds);
             }
@@ -68,6 +76,7 @@ public final class Evaluator {
         this.targets = List.copyOf(targets);
         this.objective = objective;
         this.length = length;
+        this.targets.forEach(this::lengthFor);
     }
 
     public ParameterSpace space() {
@@ -126,12 +135,12 @@ public final class Evaluator {
     }
 
     /**
-     * Measures {@code cfg} for every target: one run per distinct frame rate of the clip targets (a
-     * target without frames shares the first clip target's), and for each path target the replay of
+     * Measures {@code cfg} for every target: one run per distinct frame rate and medium of the clip
+     * and literature targets (a target without frames is sampled like the first clip target), and for each path target the replay of
      * its postures ({@link ReplayRun#replay}); throws the {@link SimulationFailure} of a failed run.
      */
     public Measurement measurement(WormConfig cfg) {
-        Map<Double, MeasuredRun.Result> runs = new TreeMap<>();
+        Map<String, MeasuredRun.Result> runs = new TreeMap<>();
         List<ClipFeatures> clips = new ArrayList<>();
         List<Map<Feature, double[]>> values = new ArrayList<>();
         Sampling shared = targets.stream().filter(t -> t.replay() == null).map(Target::sampling).filter(s -> !s.any())
@@ -154,8 +163,11 @@ public final class Evaluator {
             }
             Sampling s = t.sampling().any() ? shared : t.sampling();
             double fps = Math.min(s.fps(), 1 / cfg.numerics().stepS());
-            MeasuredRun.Result r = runs.computeIfAbsent(fps, f -> MeasuredRun.run(cfg,
-                    new MeasuredRun.Plan(length.seconds(), length.warmupS(), f, 0)));
+            WormConfig in = t.medium() == null ? cfg : cfg.withEnvironment(t.medium().applyTo(cfg.environment()));
+            RunLength len = lengthFor(t);
+            String key = fps + " " + t.medium() + " " + len.seconds() + " " + len.warmupS();
+            MeasuredRun.Result r = runs.computeIfAbsent(key, k -> MeasuredRun.run(in,
+                    new MeasuredRun.Plan(len.seconds(), len.warmupS(), fps, 0)));
             if (!r.complete()) {
                 throw r.recording().failure();
             }
@@ -164,6 +176,27 @@ public final class Evaluator {
             values.add(Measures.of(Measures.Summary.of(cf)));
         }
         return new Measurement(clips, values);
+    }
+
+    /**
+     * The run a target is compared with. A target in a medium of its own whose frequency goal f is
+     * known gets at least {@value #WARMUP_PERIODS} periods 1/f of warm-up and {@value #MEASURED_PERIODS}
+     * measured ones, so a slow gait in a viscous fluid is measured over as many undulations as a fast
+     * one; every other target gets {@link #length()}.
+     */
+    public RunLength lengthFor(Target t) {
+        Goal f = t.goals().get(Feature.FREQUENCY);
+        if (t.medium() == null || f == null || !(f.values()[0] > 0)) {
+            return length;
+        }
+        double period = 1 / f.values()[0];
+        double warm = Math.max(length.warmupS(), WARMUP_PERIODS * period);
+        double seconds = Math.max(length.seconds(), warm + MEASURED_PERIODS * period);
+        if (seconds > MAX_RUN_S) {
+            throw new org.wormsim.base.InputException(String.format(java.util.Locale.ROOT, "target %s: its frequency goal"
+                    + " of %.3g Hz would need runs of %.0f s, more than %d", t.name(), f.values()[0], seconds, MAX_RUN_S));
+        }
+        return new RunLength(seconds, warm);
     }
 
     /** Features of a run's measured frames, cut into the target's segmentation first if it is uniform. */

@@ -4,6 +4,7 @@ import java.util.Collections;
 import java.util.EnumMap;
 import java.util.LinkedHashMap;
 import java.util.Map;
+import org.wormsim.model.MediumChoice;
 
 /**
  * One thing the model is fitted to: a filmed or simulated worm, a features summary, or published
@@ -17,10 +18,18 @@ import java.util.Map;
  * @param sampling how to record the simulated worm for comparison with it
  * @param clip the target's own features when it is a clip (for reports), else null
  * @param replay the postures and real path a {@code --motion path} target is replayed with, else null
+ * @param medium the medium the target was measured in, where the model is run to be compared with
+ *     it (a literature value's {@code "medium"}); null: the model's own medium
  */
 public record Target(String name, String description, Map<Feature, Goal> goals, Map<Feature, String> unusable,
         Sampling sampling, org.wormsim.features.ClipFeatures clip,
-        org.wormsim.replay.ReplayInput replay) {
+        org.wormsim.replay.ReplayInput replay, MediumChoice medium) {
+    /** A target compared with the model in its own medium. */
+    public Target(String name, String description, Map<Feature, Goal> goals, Map<Feature, String> unusable,
+            Sampling sampling, org.wormsim.features.ClipFeatures clip, org.wormsim.replay.ReplayInput replay) {
+        this(name, description, goals, unusable, sampling, clip, replay, null);
+    }
+
     public Target {
         EnumMap<Feature, Goal> g = new EnumMap<>(Feature.class);
         g.putAll(goals);

@@ -1,17 +1,14 @@
 package org.wormsim.fit;
 
-import com.fasterxml.jackson.databind.JsonNode;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.EnumMap;
-import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.wormsim.base.InputException;
 import org.wormsim.base.IoProblem;
-import org.wormsim.base.Json;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
 import org.wormsim.features.MotionThresholds;
@@ -30,8 +27,7 @@ import org.wormsim.skeleton.SkeletonSeries;
  * restricted to frames {@code from:to} (inclusive frame indices), measured here by the feature code;
  * every worm of a WCON file is its own target, or only those of the ids given;</li>
  * <li>features summaries ({@code *.summary.csv} from {@code features} or {@code simulate});</li>
- * <li>literature values: a JSON object {@code {"name": …, "source": …, "features": {"frequency_hz":
- * {"mean": 0.36, "sd": 0.08}, …}}} with any of the scalar features' column names.</li>
+ * <li>literature values ({@link LiteratureTargets}), each optionally in its own medium.</li>
  * </ul>
  * The scale that normalises each difference (docs/FIT.md, "Objective"): a literature sd as given;
  * for a clip, the standard error of the clip's own estimate, from the n = 2 f T independent
@@ -117,6 +113,10 @@ public final class Targets {
 
     /** The targets of {@code spec}: one per worm of a WCON file, else the one target of the file. */
     public static List<Target> loadAll(Spec spec) {
+        if (spec.file().getFileName().toString().endsWith(".json") && Files.isRegularFile(spec.file())) {
+            rejectRange(spec, "a literature file");
+            return LiteratureTargets.load(spec.file());
+        }
         if (!SkeletonInputs.isWcon(spec.file()) || !Files.isRegularFile(spec.file())) {
             return List.of(load(spec));
         }
@@ -137,7 +137,11 @@ public final class Targets {
         }
         if (name.endsWith(".json")) {
             rejectRange(spec, "a literature file");
-            return literature(f);
+            List<Target> all = LiteratureTargets.load(f);
+            if (all.size() != 1) {
+                throw new InputException(f + ": holds " + all.size() + " points; read it with loadAll");
+            }
+            return all.get(0);
         }
         if (name.endsWith(".summary.csv")) {
             rejectRange(spec, "a features summary");
@@ -299,35 +303,6 @@ public final class Targets {
     private static double[] series(ClipFeatures c, Feature f) {
         return c.frames().stream().mapToDouble(fr -> f == Feature.AMPLITUDE ? fr.amplitudePercent() : fr.forwardVelocity())
                 .toArray();
-    }
-
-    private static Target literature(Path f) {
-        JsonNode root = Json.readFile(f);
-        JsonNode features = root == null ? null : root.get("features");
-        if (features == null || !features.isObject() || features.isEmpty()) {
-            throw new InputException(f + ": literature target needs a non-empty \"features\" object, e.g."
-                    + " {\"features\": {\"frequency_hz\": {\"mean\": 0.36, \"sd\": 0.08}}}");
-        }
-        Map<Feature, Goal> goals = new EnumMap<>(Feature.class);
-        Iterator<Map.Entry<String, JsonNode>> it = features.fields();
-        while (it.hasNext()) {
-            Map.Entry<String, JsonNode> e = it.next();
-            Feature feat = Feature.named(e.getKey());
-            if (feat == null || feat.profile() || feat == Feature.PATH) {
-                throw new InputException(f + ": features." + e.getKey() + ": unknown feature (known: frequency_hz,"
-                        + " wavelength_body_lengths, amplitude_pct, forward_speed_um_per_s)");
-            }
-            JsonNode mean = e.getValue().get("mean");
-            JsonNode sd = e.getValue().get("sd");
-            if (mean == null || !mean.isNumber() || sd == null || !sd.isNumber() || !(sd.asDouble() > 0)) {
-                throw new InputException(f + ": features." + e.getKey() + ": needs numbers \"mean\" and \"sd\" > 0");
-            }
-            goals.put(feat, Goal.scalar(mean.asDouble(), sd.asDouble(), "literature sd"));
-        }
-        String name = root.path("name").asText(stem(f));
-        String source = root.path("source").asText("");
-        return new Target(name, "literature values" + (source.isEmpty() ? "" : " (" + source + ")"), goals, Map.of(),
-                Sampling.ANY, null, null);
     }
 
     private static String stem(Path f) {
