@@ -14,6 +14,7 @@ package org.wormsim.model;
  * @param pressureSmoothingRad ε: pressure is scaled by min(1, |θ|/ε) so it vanishes smoothly at
  *     straight, rad, &gt; 0
  * @param muscleAngleDeg angle of each muscle row from the D/V midline, degrees
+ * @param forceVelocity how an active cell's force falls as it shortens faster ({@link ForceVelocity})
  */
 public record Muscles(
         double fMaxNm,
@@ -22,7 +23,8 @@ public record Muscles(
         double pressureNm,
         double dampingNmsPerRad,
         double pressureSmoothingRad,
-        double muscleAngleDeg) {
+        double muscleAngleDeg,
+        ForceVelocity forceVelocity) {
     public Muscles {
         Check.range("fMaxNm", fMaxNm, 1e-16, 1e-9, "10^-4 to 400 times an adult's 2.5e-12 N·m");
         Check.range("thetaMaxRad", thetaMaxRad, 0.01, Math.PI / 2, "a joint balances between 0.6° and a right angle");
@@ -32,5 +34,6 @@ public record Muscles(
         Check.range("dampingNmsPerRad", dampingNmsPerRad, 1e-17, 1e-10, "10^-4 to 500 times an adult's 2e-13 N·m·s/rad");
         Check.range("pressureSmoothingRad", pressureSmoothingRad, 1e-4, 1, "a smoothing angle, 0.006° to 57°");
         Check.range("muscleAngleDeg", muscleAngleDeg, 0, 85, "at 90° the rows pull along the midline and bend nothing");
+        Check.present("forceVelocity", forceVelocity);
     }
 }

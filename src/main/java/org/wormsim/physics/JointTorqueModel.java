@@ -1,5 +1,6 @@
 package org.wormsim.physics;
 
+import org.wormsim.model.ForceVelocity;
 import org.wormsim.model.Muscle;
 import org.wormsim.model.MuscleActivations;
 import org.wormsim.model.Muscles;
@@ -59,6 +60,73 @@ public final class JointTorqueModel {
     public double zeroForceBendRad() {
         double s = cellForceSlope();
         return s < 0 ? p.fMaxNm() / -s : Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * Hill's force–velocity factor g(v) of {@link org.wormsim.model.ForceVelocity} at shortening rate
+     * {@code v} (rad/s; negative: lengthening): 1 without a force–velocity law.
+     */
+    public double forceVelocityFactor(double v) {
+        ForceVelocity fv = p.forceVelocity();
+        if (!fv.active() || v <= 0) {
+            return 1;
+        }
+        double x = v / fv.maxShorteningRadPerS();
+        return x >= 1 ? 0 : (1 - x) / (1 + x / fv.curvature());
+    }
+
+    /** dg/dv at shortening rate {@code v}, s/rad (0 while lengthening, beyond v_max, or without the law). */
+    public double forceVelocitySlope(double v) {
+        ForceVelocity fv = p.forceVelocity();
+        if (!fv.active() || v <= 0) {
+            return 0;
+        }
+        double x = v / fv.maxShorteningRadPerS();
+        if (x >= 1) {
+            return 0;
+        }
+        double d = 1 + x / fv.curvature();
+        return -(1 + 1 / fv.curvature()) / (d * d * fv.maxShorteningRadPerS());
+    }
+
+    /**
+     * The muscle torque under the force–velocity law, linearised in the bend rate ω about ω₀ =
+     * ({@code dvRate}, {@code lrRate}) (a linearly implicit step of the nonlinear damper). With
+     * v_m = n̂_m·ω₀ and g, g' at v_m, M(θ, ω) ≈ u'·F(|θ|) − diag(b_dv, b_lr) ω + c:
+     * u' = Σ a_m (g_m − g'_m v_m) n̂_m, b = −F(|θ|) Σ a_m g'_m n̂_m² per axis (≥ 0), and c the
+     * off-diagonal part F Σ a_m g'_m n_dv n_lr (ω₀_lr, ω₀_dv), taken at ω₀.
+     *
+     * @param unit u', in place of {@link #muscleUnit}
+     * @param dampingDv b_dv, N·m·s/rad
+     * @param dampingLr b_lr, N·m·s/rad
+     * @param cross c, N·m
+     */
+    public record LinearisedMuscle(Torque unit, double dampingDv, double dampingLr, Torque cross) {
+    }
+
+    /** {@link LinearisedMuscle} at joint {@code joint}, bend (dv, lr) rad and bend rate (dvRate, lrRate) rad/s. */
+    public LinearisedMuscle linearised(MuscleActivations a, int joint, double dv, double lr, double dvRate,
+            double lrRate) {
+        double f = cellForce(Math.hypot(dv, lr));
+        double udv = 0;
+        double ulr = 0;
+        double bdv = 0;
+        double blr = 0;
+        double gCross = 0;
+        for (Muscle m : Muscle.values()) {
+            double am = a.get(joint, m);
+            double ndv = m.dvSign() * cosA;
+            double nlr = m.lrSign() * sinA;
+            double v = ndv * dvRate + nlr * lrRate;
+            double g = forceVelocityFactor(v);
+            double d = forceVelocitySlope(v);
+            udv += am * (g - d * v) * ndv;
+            ulr += am * (g - d * v) * nlr;
+            bdv -= f * am * d * ndv * ndv;
+            blr -= f * am * d * nlr * nlr;
+            gCross += f * am * d * ndv * nlr;
+        }
+        return new LinearisedMuscle(new Torque(udv, ulr), bdv, blr, new Torque(gCross * lrRate, gCross * dvRate));
     }
 
     /** Unit pulling direction of one muscle row, as (D/V, L/R) components. */

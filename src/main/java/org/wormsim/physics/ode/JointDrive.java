@@ -21,6 +21,9 @@ import org.wormsim.physics.Torque;
  * θ_eq + (θ − θ_eq)e^{−hk/b} of a joint with negligible inertia under a constant load; b' → b − hk/2
  * as h → 0. Without it, b' = b (plain backward Euler, relaxation factor b/(b + hk)).</li>
  * </ol>
+ * With a force–velocity law the muscle torque is first linearised in the bend rate about the joint's
+ * current rate ({@link JointTorqueModel#linearised}): its drive replaces the muscle drive and its
+ * damping is added to b on each axis.
  * Angles are taken from ODE's universal joint with the signs {@link #SIGN_DV} / {@link #SIGN_LR}
  * so that positive D/V torque increases θ_dv and positive θ_lr lifts the posterior segment.
  */
@@ -35,6 +38,7 @@ final class JointDrive {
     private final JointTorqueModel model;
     private final DUniversalJoint[] joints;
     private final double dampingInternal;
+    private final boolean hill;
     private final double floorSi;
     private final boolean fitted;
     private final double springSi;
@@ -45,6 +49,7 @@ final class JointDrive {
         this.model = new JointTorqueModel(muscles);
         this.joints = joints;
         this.dampingInternal = OdeUnits.damping(muscles.dampingNmsPerRad());
+        this.hill = muscles.forceVelocity().active();
         this.floorSi = options.stiffnessFloor() * muscles.cuticleStiffnessNmPerRad();
         this.fitted = options.fittedDamping();
         this.springSi = JointTorqueModel.SPRING_SHARE * muscles.cuticleStiffnessNmPerRad();
@@ -63,6 +68,18 @@ final class JointDrive {
             double lr = SIGN_LR * j.getAngle2();
             Torque tau = model.elastic(a, k, dv, lr);
             Torque u = model.muscleUnit(a, k);
+            double bdv = dampingInternal;
+            double blr = dampingInternal;
+            if (hill) {
+                JointTorqueModel.LinearisedMuscle m = model.linearised(a, k, dv, lr,
+                        OdeUnits.ratePerSecond(SIGN_DV * j.getAngle1Rate()), OdeUnits.ratePerSecond(SIGN_LR * j.getAngle2Rate()));
+                u = m.unit();
+                double f = model.cellForce(Math.hypot(dv, lr));
+                tau = new Torque(u.dv() * f, u.lr() * f).plus(model.spring(dv, lr)).plus(model.pressure(dv, lr))
+                        .plus(m.cross());
+                bdv += OdeUnits.damping(m.dampingDv());
+                blr += OdeUnits.damping(m.dampingLr());
+            }
             double mag = Math.hypot(dv, lr);
             double slope = model.cellForceSlope(mag);
             double kdv = springSi;
@@ -80,9 +97,9 @@ final class JointDrive {
                 klr += pressureSi * dv * dv / m3;
             }
             setStop(j, PARAM_N.dParamLoStop1, PARAM_N.dParamHiStop1, PARAM_N.dParamStopERP1,
-                    PARAM_N.dParamStopCFM1, SIGN_DV, dv, tau.dv(), kdv, h);
+                    PARAM_N.dParamStopCFM1, SIGN_DV, dv, tau.dv(), kdv, bdv, h);
             setStop(j, PARAM_N.dParamLoStop2, PARAM_N.dParamHiStop2, PARAM_N.dParamStopERP2,
-                    PARAM_N.dParamStopCFM2, SIGN_LR, lr, tau.lr(), klr, h);
+                    PARAM_N.dParamStopCFM2, SIGN_LR, lr, tau.lr(), klr, blr, h);
         }
     }
 
@@ -96,24 +113,24 @@ final class JointDrive {
         for (int i = 0; i < joints.length; i++) {
             DUniversalJoint j = joints[i];
             stop(j, PARAM_N.dParamLoStop1, PARAM_N.dParamHiStop1, PARAM_N.dParamStopERP1, PARAM_N.dParamStopCFM1,
-                    SIGN_DV, dvTargetsRad[i], k, h);
+                    SIGN_DV, dvTargetsRad[i], k, dampingInternal, h);
             stop(j, PARAM_N.dParamLoStop2, PARAM_N.dParamHiStop2, PARAM_N.dParamStopERP2, PARAM_N.dParamStopCFM2,
-                    SIGN_LR, 0, k, h);
+                    SIGN_LR, 0, k, dampingInternal, h);
         }
     }
 
     private void setStop(DUniversalJoint j, PARAM_N lo, PARAM_N hi, PARAM_N erpParam, PARAM_N cfmParam,
-            double sign, double theta, double tauSi, double kSi, double h) {
+            double sign, double theta, double tauSi, double kSi, double damping, double h) {
         double k = OdeUnits.torque(Math.max(kSi, floorSi));
-        stop(j, lo, hi, erpParam, cfmParam, sign, theta + OdeUnits.torque(tauSi) / k, k, h);
+        stop(j, lo, hi, erpParam, cfmParam, sign, theta + OdeUnits.torque(tauSi) / k, k, damping, h);
     }
 
-    /** A spring k (internal units) and damper toward {@code eqRad}, integrated by backward Euler in the solver. */
+    /** A spring k and damper {@code damping} (internal units) toward {@code eqRad}, integrated by backward Euler in the solver. */
     private void stop(DUniversalJoint j, PARAM_N lo, PARAM_N hi, PARAM_N erpParam, PARAM_N cfmParam,
-            double sign, double eqRad, double k, double h) {
+            double sign, double eqRad, double k, double damping, double h) {
         double eq = Math.max(-MAX_STOP, Math.min(MAX_STOP, eqRad));
         double hk = h * k;
-        double b = fitted ? fittedDamping(hk, dampingInternal) : dampingInternal;
+        double b = fitted ? fittedDamping(hk, damping) : damping;
         j.setParam(lo, sign * eq);
         j.setParam(hi, sign * eq);
         j.setParam(erpParam, hk / (hk + b));

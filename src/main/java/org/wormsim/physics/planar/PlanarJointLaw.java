@@ -144,9 +144,14 @@ final class PlanarJointLaw {
      * b when hk/b is tiny or k ≤ 0.
      */
     double fittedDamping(double h, double k) {
-        double z = h * k / damping;
+        return fittedDamping(h, k, damping);
+    }
+
+    /** {@link #fittedDamping(double, double)} for a joint damped by {@code b} instead of the law's own b. */
+    double fittedDamping(double h, double k, double b) {
+        double z = h * k / b;
         if (!(z > 1e-6)) {
-            return damping;
+            return b;
         }
         return h * k / Math.expm1(z);
     }

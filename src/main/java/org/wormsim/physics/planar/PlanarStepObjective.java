@@ -45,9 +45,10 @@ final class PlanarStepObjective {
     private final double[] theta0;
     private final double[] drive;
     private final double[] bFit;
-    /** The stiffness and step {@code bFit} was last fitted for, per joint (NaN: never). */
+    /** The stiffness, step and damping {@code bFit} was last fitted for, per joint (NaN: never). */
     private final double[] fitStiffness;
     private final double[] fitStep;
+    private final double[] fitDamping;
     private final double[] servoK;
     private final double[] servoTarget;
     private final BreakpointLineSearch lineSearch;
@@ -75,6 +76,7 @@ final class PlanarStepObjective {
         bFit = new double[bodies - 1];
         fitStiffness = new double[bodies - 1];
         fitStep = new double[bodies - 1];
+        fitDamping = new double[bodies - 1];
         java.util.Arrays.fill(fitStiffness, Double.NaN);
         servoK = new double[bodies - 1];
         servoTarget = new double[bodies - 1];
@@ -161,20 +163,25 @@ final class PlanarStepObjective {
         tPrev[3 * i + 2] = vy;
     }
 
-    /** Sets joint {@code k}'s bend at the step start, muscle drive and whether to fit the damping exponentially. */
-    void setJoint(int k, double theta, double u, boolean fitted) {
+    /**
+     * Sets joint {@code k}'s bend at the step start, muscle drive, the damping the muscles' force–velocity
+     * law adds this step (N·m·s/rad, ≥ 0) and whether to fit the damping exponentially.
+     */
+    void setJoint(int k, double theta, double u, double extraDamping, boolean fitted) {
         theta0[k] = theta;
         drive[k] = u;
+        double b = law.damping() + extraDamping;
         if (!fitted) {
-            bFit[k] = law.damping();
+            bFit[k] = b;
             return;
         }
-        // the fitted damping depends only on h and the piece's stiffness: most steps reuse the last one's
+        // the fitted damping depends only on h, the piece's stiffness and the damping: most steps reuse the last one's
         double stiffness = law.stiffness(theta, u);
-        if (stiffness != fitStiffness[k] || h != fitStep[k]) {
+        if (stiffness != fitStiffness[k] || h != fitStep[k] || b != fitDamping[k]) {
             fitStiffness[k] = stiffness;
             fitStep[k] = h;
-            bFit[k] = law.fittedDamping(h, stiffness);
+            fitDamping[k] = b;
+            bFit[k] = law.fittedDamping(h, stiffness, b);
         }
     }
 

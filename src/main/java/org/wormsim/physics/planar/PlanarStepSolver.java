@@ -75,12 +75,13 @@ final class PlanarStepSolver {
      * Sets joint {@code k}: pivot (relative to the reference point), bend at the step start, muscle
      * drive, the bend sign σ (ω_{k+1} = ω_k − σ x_k) and whether to fit the damping exponentially.
      */
-    void setJoint(int k, double px, double py, double sigma, double theta, double u, boolean fitted) {
+    void setJoint(int k, double px, double py, double sigma, double theta, double u, double extraDamping,
+            boolean fitted) {
         double[] s = chain.s();
         s[3 * k] = -sigma;
         s[3 * k + 1] = -sigma * py;
         s[3 * k + 2] = sigma * px;
-        phi.setJoint(k, theta, u, fitted);
+        phi.setJoint(k, theta, u, extraDamping, fitted);
     }
 
     /** Servo on joint {@code k} ({@link PlanarStepObjective#setServo}); stiffness 0 removes it. */

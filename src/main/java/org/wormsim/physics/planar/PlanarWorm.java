@@ -10,7 +10,6 @@ import org.wormsim.physics.JointTorqueModel;
 import org.wormsim.physics.PostureServo;
 import org.wormsim.physics.SimulationFailure;
 import org.wormsim.physics.StateBounds;
-import org.wormsim.physics.Torque;
 import org.wormsim.physics.WormPhysics;
 
 /**
@@ -78,13 +77,12 @@ public final class PlanarWorm implements WormPhysics {
     private final double[] cy;
     private final double[] jx;
     private final double[] jy;
-    private final double[] drive;
+    private final PlanarDrive drive;
     /** A replay's servo ({@link #stepPosed}): stiffness, and the bends at the start and end of the current step. */
     private final double servoK;
     private final double[] servoFrom;
     private final double[] servoTo;
     private boolean posed;
-    private MuscleActivations lastActivations;
     private long steps;
     private long newtonIterations;
     private long unconvergedSteps;
@@ -138,7 +136,7 @@ public final class PlanarWorm implements WormPhysics {
                 options.maxNewtonIterations(), law);
         q = new double[n + 2];
         rate = new double[n - 1];
-        drive = new double[n - 1];
+        drive = new PlanarDrive(torques, n - 1);
         servoK = PostureServo.stiffnessNmPerRad(config.muscles(), hSub);
         servoFrom = new double[n - 1];
         servoTo = new double[n - 1];
@@ -169,7 +167,7 @@ public final class PlanarWorm implements WormPhysics {
         if (closed) {
             throw new IllegalStateException("planar worm is closed");
         }
-        setDrive(activations);
+        drive.set(activations);
         posed = false;
         advance();
     }
@@ -186,7 +184,7 @@ public final class PlanarWorm implements WormPhysics {
         if (bendsRad.length != n - 1) {
             throw new IllegalArgumentException("bends for " + bendsRad.length + " joints, worm has " + (n - 1));
         }
-        setDrive(MuscleActivations.relaxed(n - 1));
+        drive.set(MuscleActivations.relaxed(n - 1));
         System.arraycopy(q, 3, servoFrom, 0, n - 1);
         System.arraycopy(bendsRad, 0, servoTo, 0, n - 1);
         posed = true;
@@ -251,7 +249,9 @@ public final class PlanarWorm implements WormPhysics {
             solver.setPreviousTwist(i, w, vel[3 * i + 1] + w * y, vel[3 * i + 2] - w * x);
         }
         for (int k = 0; k < n - 1; k++) {
-            solver.setJoint(k, jx[k] - rx, jy[k] - ry, SIGMA, q[3 + k], drive[k], fitted);
+            double th = q[3 + k];
+            solver.setJoint(k, jx[k] - rx, jy[k] - ry, SIGMA, th, drive.drive(k, rate[k]), drive.damping(k, th, rate[k]),
+                    fitted);
             double at = (t0 + hs - steps * h) / h;
             solver.setServo(k, posed ? servoK : 0, servoFrom[k] + at * (servoTo[k] - servoFrom[k]));
         }
@@ -297,24 +297,6 @@ public final class PlanarWorm implements WormPhysics {
             vel[3 * i + 1] = vxMPerS;
             vel[3 * i + 2] = vyMPerS;
         }
-    }
-
-    private void setDrive(MuscleActivations a) {
-        if (a == lastActivations) {
-            return;
-        }
-        if (a.jointCount() != n - 1) {
-            throw new IllegalArgumentException("activations for " + a.jointCount() + " joints, worm has " + (n - 1));
-        }
-        for (int k = 0; k < n - 1; k++) {
-            Torque u = torques.muscleUnit(a, k);
-            if (Math.abs(u.lr()) > 1e-12) {
-                throw new IllegalArgumentException("planar engine drops the L/R muscle torque and accepts only "
-                        + "left/right-symmetric activations; joint " + (k + 1) + " has L/R drive " + u.lr());
-            }
-            drive[k] = u.dv();
-        }
-        lastActivations = a;
     }
 
     /** Checks the state at time {@code t} (geometry already updated) against {@link StateBounds}. */
