@@ -14,6 +14,11 @@ public enum Feature {
     AMPLITUDE("amplitude", "amplitude_pct", false),
     /** Mean forward velocity of the centroid on the plate, µm/s. */
     SPEED("speed", "forward_speed_um_per_s", false),
+    /**
+     * Mean forward velocity of the centroid on the plate over the mean body length, body lengths/s:
+     * a clip in pixels gives it without a pixel size.
+     */
+    SPEED_L("speed_l", "forward_speed_body_lengths_per_s", false),
     /** Standard deviation over time of each joint's bend, rad. */
     BEND("bend", "bend_sd_rad", true),
     /** Standard deviation over time of each joint's angular velocity, rad/s. */

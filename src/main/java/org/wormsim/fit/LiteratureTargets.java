@@ -67,7 +67,7 @@ final class LiteratureTargets {
             Feature feat = Feature.named(e.getKey());
             if (feat == null || feat.profile() || feat == Feature.PATH) {
                 throw new InputException(f + ": " + key + ": unknown feature (known: frequency_hz,"
-                        + " wavelength_body_lengths, amplitude_pct, forward_speed_um_per_s)");
+                        + " wavelength_body_lengths, amplitude_pct, forward_speed_um_per_s, forward_speed_body_lengths_per_s)");
             }
             JsonNode mean = e.getValue().get("mean");
             JsonNode sd = e.getValue().get("sd");

@@ -39,6 +39,8 @@ final class Measures {
         m.put(Feature.WAVELENGTH, new double[] {s.clipValue("wavelength_body_lengths")});
         m.put(Feature.AMPLITUDE, new double[] {s.stat("amplitude_pct").mean()});
         m.put(Feature.SPEED, new double[] {s.stat("forward_velocity_" + s.unit() + "_per_s").mean()});
+        m.put(Feature.SPEED_L, new double[] {s.stat("forward_velocity_" + s.unit() + "_per_s").mean()
+                / s.stat("length_" + s.unit()).mean()});
         double[] bend = new double[s.joints()];
         double[] angvel = new double[s.joints()];
         for (int j = 1; j <= s.joints(); j++) {

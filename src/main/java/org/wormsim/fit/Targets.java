@@ -191,10 +191,14 @@ public final class Targets {
         String frame = all.provenance().getOrDefault("frame_of_reference", "");
         boolean plate = frame.startsWith("plate");
         Map<Feature, String> unusable = new LinkedHashMap<>();
-        if (all.unit() != LengthUnit.UM) {
-            unusable.put(Feature.SPEED, "coordinates in pixels (no pixel size), so no speed in µm/s");
-        } else if (!plate) {
+        if (!plate) {
             unusable.put(Feature.SPEED, "coordinates in the camera's frame, not the plate's (analyze --stage-motion)");
+            unusable.put(Feature.SPEED_L, unusable.get(Feature.SPEED));
+        } else if (all.unit() != LengthUnit.UM) {
+            unusable.put(Feature.SPEED, "coordinates in pixels (no pixel size), so no speed in µm/s; it is compared in"
+                    + " body lengths/s");
+        } else {
+            unusable.put(Feature.SPEED_L, "the clip has a pixel size: its speed is compared in µm/s");
         }
         int pieces = all.points() - 1;
         String seg = all.segmentation();
@@ -223,6 +227,7 @@ public final class Targets {
         }
         Map<Feature, String> unusable = new LinkedHashMap<>();
         unusable.put(Feature.SPEED, "a features summary does not record its frame of reference");
+        unusable.put(Feature.SPEED_L, unusable.get(Feature.SPEED));
         if (joints != 24) {
             unusable.put(Feature.BEND, joints + " joints: a features summary does not record its segmentation, and only"
                     + " 24 joints are taken as Table 1");
@@ -253,6 +258,12 @@ public final class Targets {
                 case FREQUENCY, WAVELENGTH -> {
                     scale[0] = TRACKER_AGREEMENT * v[0];
                     basis = "5 % of the value, the agreement of two trackers on one clip";
+                }
+                case SPEED_L -> {
+                    double length = s.stat("length_" + s.unit()).mean();
+                    scale[0] = clip == null ? s.stat(columns[Feature.SPEED.ordinal()]).sd() / length / Math.sqrt(halfWaves)
+                            : Precision.standardErrorOfMean(series(clip, Feature.SPEED)) / length;
+                    basis = "standard error of the mean over the clip's autocorrelated frames, over the mean length";
                 }
                 case AMPLITUDE, SPEED -> {
                     double[] series = clip == null ? null : series(clip, feat);
