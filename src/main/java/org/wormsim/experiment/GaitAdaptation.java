@@ -22,8 +22,8 @@ import org.wormsim.sim.MeasuredRun;
 
 /**
  * Gait adaptation (docs/MODEL.md §4.1): both controllers in Newtonian fluids from water (1 mPa·s)
- * to 10⁵ mPa·s and on the agar film, the film's drag also scaled up (×3, ×10, ×30) because
- * published estimates of agar's resistance differ by two orders of magnitude. Frequency,
+ * to 10⁵ mPa·s and on the agar film, the film's drag also scaled up (×3, ×10, ×30, as far as the
+ * film's range allows) because published estimates of agar's resistance differ by two orders of magnitude. Frequency,
  * wavelength, amplitude and speed are plotted against viscosity with the published values of
  * {@link PublishedGait}; a film is placed at the viscosity of the fluid whose normal drag equals
  * its lateral drag.
@@ -69,6 +69,9 @@ final class GaitAdaptation implements Experiment {
             boolean film = agar.law() == AgarLaw.VISCOUS;
             for (double s : film ? FILM_SCALES : new double[] {1}) {
                 Film f = agar.film();
+                if (Math.max(f.axialDragNsPerM2(), f.lateralDragNsPerM2()) * s > Film.MAX_DRAG_NS_PER_M2) {
+                    continue;
+                }
                 WormConfig w = c.withEnvironment(s == 1 ? agar : agar.withFilm(
                         new Film(f.axialDragNsPerM2() * s, f.lateralDragNsPerM2() * s, f.adhesionNPerM())));
                 v.add(variant(k, String.format(Locale.ROOT, "%s, agar%s", tag(k), s == 1 ? "" : " film ×" + number(s)),

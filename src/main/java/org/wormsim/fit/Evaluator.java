@@ -29,7 +29,7 @@ import org.wormsim.skeleton.SkeletonSeries;
  */
 public final class Evaluator {
     /** Warm-up of a run in a target's own medium, in periods of its frequency goal. */
-    static final int WARMUP_PERIODS = 2;
+    static final int WARMUP_PERIODS = 4;
     /** Measured span of a run in a target's own medium, in periods of its frequency goal. */
     static final int MEASURED_PERIODS = 6;
     /** The longest run an evaluation may make, s. */

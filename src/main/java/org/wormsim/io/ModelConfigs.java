@@ -38,7 +38,7 @@ public final class ModelConfigs {
 
     /** Names of the presets shipped in the jar (resource folder {@value #PRESETS}). */
     public static List<String> presets() {
-        return List.of("paper", "n2-agar", "swim-crawl");
+        return List.of("paper", "n2-agar", "swim-crawl", "n2");
     }
 
     /** The loader of {@link WormConfig}, with presets and engines as layers between defaults and file. */

@@ -15,9 +15,12 @@ package org.wormsim.model;
  *     body rests on the agar by its weight alone)
  */
 public record Film(double axialDragNsPerM2, double lateralDragNsPerM2, double adhesionNPerM) {
+    /** The largest drag either coefficient may take (a gel), N·s/m². */
+    public static final double MAX_DRAG_NS_PER_M2 = 1e3;
+
     public Film {
-        Check.range("axialDragNsPerM2", axialDragNsPerM2, 1e-5, 1e3, "from 1/2000 of a wet agar film's 0.022 N·s/m² to a gel");
-        Check.range("lateralDragNsPerM2", lateralDragNsPerM2, 1e-5, 1e3, "from 1/20000 of a wet agar film's 0.22 N·s/m² to a gel");
+        Check.range("axialDragNsPerM2", axialDragNsPerM2, 1e-5, MAX_DRAG_NS_PER_M2, "from 1/2000 of a wet agar film's 0.022 N·s/m² to a gel");
+        Check.range("lateralDragNsPerM2", lateralDragNsPerM2, 1e-5, MAX_DRAG_NS_PER_M2, "from 1/20000 of a wet agar film's 0.22 N·s/m² to a gel");
         Check.range("adhesionNPerM", adhesionNPerM, 0, 10, "at most 70 times two water menisci's 0.144 N/m");
     }
 

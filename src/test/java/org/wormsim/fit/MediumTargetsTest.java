@@ -81,7 +81,7 @@ class MediumTargetsTest {
                 + " {\"medium\": \"water\", \"features\": {\"frequency_hz\": {\"mean\": 2, \"sd\": 0.1}}}]}");
         List<Target> ts = Targets.loadAll(Targets.Spec.of(f, null));
         Evaluator ev = evaluator(ts);
-        assertEquals(new Evaluator.RunLength(20 + 60, 20), ev.lengthFor(ts.get(0)), "2 periods warm-up, 6 measured");
+        assertEquals(new Evaluator.RunLength(40 + 60, 40), ev.lengthFor(ts.get(0)), "4 periods warm-up, 6 measured");
         assertEquals(ev.length(), ev.lengthFor(ts.get(1)), "a fast goal keeps the fit's run");
         Target own = Targets.load(Targets.Spec.of(write("{\"features\": {\"frequency_hz\": {\"mean\": 0.1, \"sd\": 0.01}}}"), null));
         assertNull(own.medium());

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Fits the n2 preset: one proprioceptive worm, with Hill's force-velocity law, fitted at once to
+# Fang-Yen et al. 2010's frequency and wavelength at eight viscosities (data/targets/fang-yen-2010.json)
+# and to the forward stretch of the Broekmans clip S1 on agar (frames 0-180, analysed as
+# scripts/fit-n2-agar.sh does; its speed in body lengths per second, as S1 has no pixel size).
+# The fit starts from the point a wider search on the planar engine found (the --set values below,
+# docs/FIT.md "The n2 preset") and frees the body's stiffness, damping and force, the controller's
+# thresholds, fields and lag, the motor weights (five knots), the force-velocity law and the agar
+# film's two drags.
+# Usage: [EVALUATIONS=N] scripts/fit-n2.sh [OUT] [extra fit options]   (default OUT: out/n2, N 2000)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out/n2}
+shift || true
+jar=target/wormsim.jar
+[ -f "$jar" ] || mvn -B -ntp -q package -DskipTests
+mkdir -p "$out"
+java -jar "$jar" analyze data/broekmans-omega-turn/Video_S1_omega_turn.avi --roi 25,61,691,515 --frames 0:180 \
+    --stage-motion --out "$out/body" --force
+java -jar "$jar" tag "$out/body" --auto
+java -jar "$jar" skeletonize "$out/body" --out "$out/skeletons"
+java -jar "$jar" fit --target data/targets/fang-yen-2010.json \
+    --target "$out/skeletons/Video_S1_omega_turn.skeleton.csv" \
+    --controller proprioceptive --set muscles.forceVelocity.law=HILL \
+    --set muscles.dampingNmsPerRad=2.452e-12 --set muscles.cuticleStiffnessNmPerRad=1.226e-10 --set muscles.pressureNm=7.702e-12 \
+    --set muscles.fMaxNm=5.238e-11 \
+    --set controller.proprioceptive.headThresholdRad=2.053 --set controller.proprioceptive.bodyThresholdRad=0.042 --set controller.proprioceptive.receptiveJoints=8 \
+    --set controller.proprioceptive.headSensedJoints=11 --set controller.proprioceptive.muscleTimeConstantMs=11.37 --set muscles.forceVelocity.maxShorteningRadPerS=17.9 \
+    --set muscles.forceVelocity.curvature=0.03798 --set environment.film.lateralDragNsPerM2=200 --set environment.film.axialDragNsPerM2=0.874 \
+    --no-default-free \
+    --free muscles.cuticleStiffnessNmPerRad=1e-11:1e-9:log --free muscles.dampingNmsPerRad=2e-13:2e-11:log \
+    --free muscles.fMaxNm=1e-12:1e-9:log \
+    --free controller.proprioceptive.headThresholdRad=0.5:4:log \
+    --free controller.proprioceptive.bodyThresholdRad=0.003:0.5:log \
+    --free controller.proprioceptive.receptiveJoints=4:16:int --free controller.proprioceptive.headSensedJoints=3:12:int \
+    --free controller.proprioceptive.muscleTimeConstantMs=5:3000:log \
+    --free muscles.forceVelocity.maxShorteningRadPerS=3:300:log --free muscles.forceVelocity.curvature=0.02:1:log \
+    --free environment.film.lateralDragNsPerM2=0.1:1000:log --free environment.film.axialDragNsPerM2=0.01:100:log \
+    --free cpg.weights@j1=0:1 --free cpg.weights@j4=0:1 --free cpg.weights@j10=0:1 --free cpg.weights@j17=0:1 \
+    --free cpg.weights@j24=0:1 \
+    --evaluations "${EVALUATIONS:-2000}" --sigma 0.05 --seconds 20 --warmup 6 --out "$out/fit" --force "$@"
+echo "fitted parameters: $out/fit/fitted.json (the preset resources/presets/n2.json is a copy of it)"
