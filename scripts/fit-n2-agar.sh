@@ -10,12 +10,7 @@ cd "$(dirname "$0")/.."
 out=${1:-out/n2-agar}
 shift || true
 jar=target/wormsim.jar
-[ -f "$jar" ] || mvn -B -ntp -q package -DskipTests
-mkdir -p "$out"
-java -jar "$jar" analyze data/broekmans-omega-turn/Video_S1_omega_turn.avi --roi 25,61,691,515 --frames 0:180 \
-    --stage-motion --out "$out/body" --force
-java -jar "$jar" tag "$out/body" --auto
-java -jar "$jar" skeletonize "$out/body" --out "$out/skeletons"
+scripts/s1-forward-stretch.sh "$out"
 java -jar "$jar" fit --target "$out/skeletons/Video_S1_omega_turn.skeleton.csv" \
     --target data/targets/n2-forward-speed.json --preset paper --weight speed_l=0 --out "$out/fit" --force "$@"
 echo "fitted parameters: $out/fit/fitted.json (the preset resources/presets/n2-agar.json is a copy of it)"

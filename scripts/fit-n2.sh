@@ -13,12 +13,7 @@ cd "$(dirname "$0")/.."
 out=${1:-out/n2}
 shift || true
 jar=target/wormsim.jar
-[ -f "$jar" ] || mvn -B -ntp -q package -DskipTests
-mkdir -p "$out"
-java -jar "$jar" analyze data/broekmans-omega-turn/Video_S1_omega_turn.avi --roi 25,61,691,515 --frames 0:180 \
-    --stage-motion --out "$out/body" --force
-java -jar "$jar" tag "$out/body" --auto
-java -jar "$jar" skeletonize "$out/body" --out "$out/skeletons"
+scripts/s1-forward-stretch.sh "$out"
 java -jar "$jar" fit --target data/targets/fang-yen-2010.json \
     --target "$out/skeletons/Video_S1_omega_turn.skeleton.csv" \
     --controller proprioceptive --set muscles.forceVelocity.law=HILL \
