@@ -21,6 +21,9 @@ import org.wormsim.physics.Torque;
  * </pre>
  * with every g and g' taken at ω₀: a drive u' in place of the muscle drive u and an extra damping
  * b_m. Since g − g' v ≤ 1, |u'| ≤ |u|, so the convexity bounds of {@link PlanarJointLaw} still hold.
+ * It is {@link JointTorqueModel#linearised} with no L/R bend, summed by side and without allocating
+ * on the step's path; calling that method instead changes the sums' rounding, and with it the fit
+ * that made the n2 preset (scripts/fit-n2.sh would no longer reproduce it).
  */
 final class PlanarDrive {
     private final JointTorqueModel model;
