@@ -63,8 +63,8 @@ public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weigh
         return times;
     }
 
-    /** The shape of a turn when none is configured: full ventral drive at its peak, 2 s long (docs/MODEL.md §4). */
-    public static final Turn DEFAULT_TURN = new Turn(1, BodySide.VENTRAL, 2);
+    /** The shape of a turn when none is configured: full ventral drive at its peak, 4 s long (docs/MODEL.md §4). */
+    public static final Turn DEFAULT_TURN = new Turn(1, BodySide.VENTRAL, 4);
 
     /** The paper's forward CPG without reversals or turns. */
     public Cpg(double wavelengthJoints, double intervalMs, List<Double> weights) {

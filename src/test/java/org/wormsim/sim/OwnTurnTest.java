@@ -2,8 +2,14 @@ package org.wormsim.sim;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import org.junit.jupiter.api.Test;
+import org.wormsim.features.Posture;
+import org.wormsim.features.TurnEvent;
+import org.wormsim.features.TurnEvents;
+import org.wormsim.features.TurnKind;
 import org.wormsim.io.ModelConfigs;
 import org.wormsim.model.WormConfig;
 import org.wormsim.skeleton.SkeletonFrame;
@@ -11,14 +17,23 @@ import org.wormsim.skeleton.SkeletonSeries;
 import org.wormsim.skeleton.Spine;
 
 /**
- * A turn of the worm's own ({@code cpg.omegaTurns}) on the crawling preset: the body bends far
- * deeper than any crawling bend of the same run and leaves on a new heading, turned far more than
- * crawling alone turns it. Measured here from the skeletons with plain geometry: the bend depth is
- * the largest angle the line's direction turns through along any stretch of it, the heading the
- * direction of the centroid's displacement over 4 s. docs/MODEL.md §4 ("Turns") gives the figures
- * and why the turn is no closed omega.
+ * A turn of the worm's own ({@code cpg.omegaTurns}) on the crawling preset: the body closes into an
+ * omega that the turn-event code finds, bends far deeper than any crawling bend, and the worm leaves
+ * it heading at least 90° away from where it came. Measured here with plain geometry: the bend depth
+ * is the largest angle the line's direction turns through along any stretch of it, the heading the
+ * direction of the centroid's displacement over 4 s (two wave periods, so the sideways wiggle
+ * cancels), before the turn starts and after it has passed the tail. docs/MODEL.md §4 ("Turns")
+ * gives the figures.
  */
 class OwnTurnTest {
+    /** A turn started at {@code startS}, run to 14 s past it (the turn has left the tail by +8 s). */
+    private static SkeletonSeries turnAt(double startS, String... more) {
+        List<String> sets = new ArrayList<>(List.of("cpg.omegaTurns=[" + startS + "]"));
+        sets.addAll(List.of(more));
+        WormConfig c = ModelConfigs.loader().load("n2-agar", null, sets);
+        return MeasuredRun.run(c, new MeasuredRun.Plan(startS + 14, 0.001, 25, 0)).measured();
+    }
+
     private static double depthDeg(Spine s) {
         int n = s.size();
         double[] h = new double[n - 1];
@@ -39,7 +54,7 @@ class OwnTurnTest {
     private static double[] centroid(SkeletonSeries s, double t) {
         SkeletonFrame f = s.frames().stream().min((a, b) -> Double.compare(Math.abs(a.timeS() - t), Math.abs(b.timeS() - t)))
                 .orElseThrow();
-        org.wormsim.features.Posture p = org.wormsim.features.Posture.of(f.spine());
+        Posture p = Posture.of(f.spine());
         return new double[] {p.cx(), p.cy()};
     }
 
@@ -49,45 +64,80 @@ class OwnTurnTest {
         return Math.toDegrees(Math.atan2(b[1] - a[1], b[0] - a[0]));
     }
 
+    /** |heading over 4 s after the turn has passed the tail − heading over the 4 s before it|, degrees. */
+    private static double reorientationDeg(SkeletonSeries s, double startS) {
+        return Math.abs(Math.IEEEremainder(headingDeg(s, startS + 9, startS + 13) - headingDeg(s, startS - 4, startS), 360));
+    }
+
     private static double maxDepth(SkeletonSeries s, double from, double to) {
         return s.frames().stream().filter(f -> f.timeS() >= from && f.timeS() < to)
                 .mapToDouble(f -> depthDeg(f.spine())).max().orElseThrow();
     }
 
+    private static boolean omegaWithin4s(List<TurnEvent> events, double startS) {
+        return events.stream().anyMatch(e -> e.kind() == TurnKind.OMEGA && e.startS() >= startS && e.startS() <= startS + 4);
+    }
+
     @Test
-    void aTurnOfItsOwnBendsDeeperThanCrawlingAndLeavesOnANewHeading() {
-        WormConfig c = ModelConfigs.loader().load("n2-agar", null, List.of("cpg.omegaTurns=[10]"));
-        SkeletonSeries s = MeasuredRun.run(c, new MeasuredRun.Plan(22, 0.001, 25, 0)).measured();
+    void aTurnOfItsOwnClosesIntoAnOmegaAndLeavesHeadingAtLeast90DegreesAway() {
+        SkeletonSeries s = turnAt(10);
+        List<TurnEvent> events = TurnEvents.detect(s);
         double crawl = maxDepth(s, 4, 10);
-        double turn = maxDepth(s, 10, 16);
+        double turn = maxDepth(s, 10, 18);
+        double turned = reorientationDeg(s, 10);
         double crawlTurned = Math.abs(Math.IEEEremainder(headingDeg(s, 6, 10) - headingDeg(s, 2, 6), 360));
-        double turned = Math.abs(Math.IEEEremainder(headingDeg(s, 16, 20) - headingDeg(s, 6, 10), 360));
-        System.out.printf("n2-agar, cpg.omegaTurns=[10]: bend depth %.0f° (crawling up to %.0f°); heading turned"
-                + " %.1f° across the turn, %.1f° over 4 s of crawling%n", turn, crawl, turned, crawlTurned);
+        System.out.printf(Locale.ROOT, "n2-agar, cpg.omegaTurns=[10]: turn events %s; bend depth %.0f° (crawling up to %.0f°);"
+                + " heading turned %.1f° across the turn, %.1f° over 4 s of crawling%n", events, turn, crawl, turned, crawlTurned);
+        assertTrue(omegaWithin4s(events, 10), "an omega starting between 10 and 14 s: " + events);
         assertTrue(turn > 1.5 * crawl, "turn " + turn + "°, crawling " + crawl + "°");
-        assertTrue(turned > 3 * crawlTurned, "turned " + turned + "°, crawling " + crawlTurned + "°");
+        assertTrue(turned >= 90, "turned " + turned + "°");
+        assertTrue(crawlTurned < 20, "crawling alone turned " + crawlTurned + "°");
+    }
+
+    /** Of eight turns of {@code durationS} started over one wave period, how many close and how many turn the worm away. */
+    private static int[] overOnePeriod(double durationS, StringBuilder report) {
+        double periodS = ModelConfigs.loader().load("n2-agar", null, List.of()).cpg().periodS();
+        int closed = 0;
+        int away = 0;
+        for (int i = 0; i < 8; i++) {
+            double start = 10 + i * periodS / 8;
+            SkeletonSeries s = turnAt(start, "cpg.turn.durationS=" + durationS);
+            boolean omega = omegaWithin4s(TurnEvents.detect(s), start);
+            double turned = reorientationDeg(s, start);
+            closed += omega ? 1 : 0;
+            away += turned >= 90 ? 1 : 0;
+            report.append(String.format(Locale.ROOT, " %.2f s: %s %.0f°;", start, omega ? "omega" : "no omega", turned));
+        }
+        return new int[] {closed, away};
     }
 
     /**
-     * The muscle law is what stops the turn closing (docs/MODEL.md §4): with a fully active pair
-     * balancing at 0.5 rad instead of π/10, the same turn closes into an omega that the turn-event
-     * code finds, but the crawl bends deeper too, so the preset's fit to S1's crawl would no longer hold.
+     * The wave is at a different phase at each start; the turn must not depend on catching it at one.
+     * The default duration is what makes it so: half as long, the turn closes at fewer phases.
      */
     @Test
-    void withALargerBalanceBendTheTurnClosesIntoAnOmegaAndTheCrawlDeepens() {
-        WormConfig paper = ModelConfigs.loader().load("n2-agar", null, List.of("cpg.omegaTurns=[10]"));
-        WormConfig strong = ModelConfigs.loader().load("n2-agar", null, List.of("cpg.omegaTurns=[10]", "muscles.thetaMaxRad=0.5"));
-        SkeletonSeries a = MeasuredRun.run(paper, new MeasuredRun.Plan(22, 0.001, 25, 0)).measured();
-        SkeletonSeries b = MeasuredRun.run(strong, new MeasuredRun.Plan(22, 0.001, 25, 0)).measured();
-        List<org.wormsim.features.TurnEvent> none = org.wormsim.features.TurnEvents.detect(a);
-        List<org.wormsim.features.TurnEvent> turns = org.wormsim.features.TurnEvents.detect(b);
-        double crawlA = maxDepth(a, 4, 10);
-        double crawlB = maxDepth(b, 4, 10);
-        System.out.printf("n2-agar with muscles.thetaMaxRad=0.5: turn events %s; crawling bends up to %.0f° (%.0f° at π/10)%n",
-                turns, crawlB, crawlA);
-        assertTrue(none.isEmpty(), "at π/10 no turn event: " + none);
-        assertTrue(turns.stream().anyMatch(e -> e.kind() == org.wormsim.features.TurnKind.OMEGA && e.startS() >= 10
-                && e.startS() <= 14), "an omega between 10 and 14 s: " + turns);
-        assertTrue(crawlB > 1.2 * crawlA, "crawl " + crawlB + "° against " + crawlA + "°");
+    void aTurnStartedAtAnyPhaseOfTheWaveClosesAndTurnsTheWormAway() {
+        StringBuilder report = new StringBuilder();
+        int[] full = overOnePeriod(ModelConfigs.loader().load("n2-agar", null, List.of()).cpg().turn().durationS(), report);
+        StringBuilder shortReport = new StringBuilder();
+        int[] half = overOnePeriod(ModelConfigs.loader().load("n2-agar", null, List.of()).cpg().turn().durationS() / 2, shortReport);
+        System.out.println("n2-agar, a turn at eight phases of the wave:" + report);
+        System.out.println("n2-agar, a turn of half the duration at the same phases:" + shortReport);
+        assertTrue(full[0] == 8 && full[1] == 8, report.toString());
+        assertTrue(half[0] < 8, shortReport.toString());
+    }
+
+    /**
+     * The muscle law is what limits a turn (docs/MODEL.md §4): at the paper's balance bend of a fully
+     * active pair, π/10 instead of the fitted one, no joint bends beyond ≈ 0.31 rad and the same turn
+     * does not close.
+     */
+    @Test
+    void atThePapersBalanceBendTheSameTurnDoesNotClose() {
+        SkeletonSeries s = turnAt(10, "muscles.thetaMaxRad=" + Math.PI / 10);
+        List<TurnEvent> events = TurnEvents.detect(s);
+        System.out.printf(Locale.ROOT, "n2-agar with muscles.thetaMaxRad=π/10: turn events %s, bend depth %.0f°%n", events,
+                maxDepth(s, 10, 18));
+        assertTrue(events.isEmpty(), "at π/10 no turn event: " + events);
     }
 }
