@@ -73,6 +73,9 @@ final class CoilResolution {
     private int coiled;
     private int fits;
     private long fitCpuNs;
+    /** Frames fitted as coils (not thin-end refits), and the CPU time of their fits, ns. */
+    private int coilFrames;
+    private long coilCpuNs;
     /** Whether the clean frame that ended the last coil is turned round to keep the coil's end order. */
     private boolean flipAfterLine;
     private int unresolved;
@@ -105,26 +108,37 @@ final class CoilResolution {
      * @param unresolved frames whose best fit was rejected
      * @param fits fits run (a frame between two clean frames is fitted twice)
      * @param fitCpuNs CPU time of those fits, ns
+     * @param coilFrames frames fitted as coils, kept or not (the rest were clean paths with a thin end)
+     * @param coilCpuNs CPU time of the coil frames' fits, ns
      */
-    record Summary(int coiled, int refitted, int unresolved, int fits, long fitCpuNs) {
+    record Summary(int coiled, int refitted, int unresolved, int fits, long fitCpuNs, int coilFrames, long coilCpuNs) {
         /**
-         * E.g. {@code coils: 36 coiled, 0 unresolved (72 fits, 9.1 ms CPU a fit, 18.2 ms a fitted
-         * frame)}, with {@code , 5 refitted for a thin end} after the coiled count when there were
-         * such; empty when nothing was fitted.
+         * E.g. {@code coils: 36 coiled, 0 unresolved (72 fits, 9.1 ms CPU a fit, 18.2 ms a coiled
+         * frame)}, with {@code , 5 refitted for a thin end} after the coiled count and {@code , 2.3 ms
+         * a refit} after the coiled frame's cost when there were such; empty when nothing was fitted.
          */
         String note() {
             if (fits == 0) {
                 return "";
             }
-            return String.format(java.util.Locale.ROOT,
-                    "coils: %d coiled%s, %d unresolved (%d fits, %.1f ms CPU a fit, %.1f ms a fitted frame)", coiled,
-                    refitted == 0 ? "" : ", " + refitted + " refitted for a thin end", unresolved, fits,
-                    fitCpuNs / 1e6 / fits, fitCpuNs / 1e6 / Math.max(1, coiled + refitted + unresolved));
+            int thinFrames = coiled + refitted + unresolved - coilFrames;
+            return String.format(java.util.Locale.ROOT, "coils: %d coiled%s, %d unresolved (%d fits, %.1f ms CPU a fit, %s%s)",
+                    coiled, refitted == 0 ? "" : ", " + refitted + " refitted for a thin end", unresolved, fits,
+                    fitCpuNs / 1e6 / fits, coilFrames == 0 ? "no coiled frame"
+                            : String.format(java.util.Locale.ROOT, "%.1f ms a coiled frame", coilCpuNs / 1e6 / coilFrames),
+                    thinFrames <= 0 ? "" : String.format(java.util.Locale.ROOT, ", %.1f ms a refit",
+                            (fitCpuNs - coilCpuNs) / 1e6 / thinFrames));
+        }
+
+        /** The sum of this and {@code o}. */
+        Summary plus(Summary o) {
+            return new Summary(coiled + o.coiled, refitted + o.refitted, unresolved + o.unresolved, fits + o.fits,
+                    fitCpuNs + o.fitCpuNs, coilFrames + o.coilFrames, coilCpuNs + o.coilCpuNs);
         }
     }
 
     Summary summary() {
-        return new Summary(coiled, refitted, unresolved, fits, fitCpuNs);
+        return new Summary(coiled, refitted, unresolved, fits, fitCpuNs, coilFrames, coilCpuNs);
     }
 
     /** Takes the next frame in order. */
@@ -243,6 +257,7 @@ final class CoilResolution {
             }
             boolean keep = r.residual() <= settings.maxResidual() && whole[i];
             boolean thin = thinFrames.contains(f.line().index());
+            coilFrames += thin ? 0 : 1;
             Spine path = keep ? densified(r.nodesXY()) : null;
             CentreLineFrame line = thin ? f.line().refitted(path, r.residual()) : f.line().fitted(path, r.residual());
             if (keep) {
@@ -287,7 +302,9 @@ final class CoilResolution {
         long t0 = org.wormsim.base.CpuClock.threadNs();
         PoseFit.Result r = fit.apply(a.mask(), a.bodyPixels() == null ? a.mask() : a.bodyPixels(), roi.x() + a.maskBox().x(),
                 roi.y() + a.maskBox().y(), start, body, others.toArray(double[][]::new));
-        fitCpuNs += org.wormsim.base.CpuClock.threadNs() - t0;
+        long ns = org.wormsim.base.CpuClock.threadNs() - t0;
+        fitCpuNs += ns;
+        coilCpuNs += thinFrames.contains(f.line().index()) ? 0 : ns;
         fits++;
         return r;
     }

@@ -218,19 +218,10 @@ final class PlateTracking implements FramePipeline.Consumer {
 
     /** What the pose fits of all worms did, summed. */
     CoilResolution.Summary coilSummary() {
-        int c = 0;
-        int rf = 0;
-        int u = 0;
-        int fits = 0;
-        long ns = 0;
+        CoilResolution.Summary sum = new CoilResolution.Summary(0, 0, 0, 0, 0, 0, 0);
         for (Worm w : worms.values()) {
-            CoilResolution.Summary s = w.coils.summary();
-            c += s.coiled();
-            rf += s.refitted();
-            u += s.unresolved();
-            fits += s.fits();
-            ns += s.fitCpuNs();
+            sum = sum.plus(w.coils.summary());
         }
-        return new CoilResolution.Summary(c, rf, u, fits, ns);
+        return sum;
     }
 }
