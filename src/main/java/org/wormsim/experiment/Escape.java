@@ -105,6 +105,9 @@ final class Escape implements Experiment {
         double duration = cpg.turn().durationS() + (cpg.weights().size() - 1) * cpg.intervalMs() / 1000;
         f.put("model_reversal_s", model == null ? Double.NaN : first(model, Motion.BACKWARD));
         f.put("model_turn_state_s", model == null ? Double.NaN : first(model, Motion.TURN));
+        List<TurnEvent> modelTurns = model == null ? List.of() : TurnEvents.detect(m.measured());
+        f.put("model_turn_events", model == null ? Double.NaN : modelTurns.size());
+        f.put("model_turn_event_s", modelTurns.isEmpty() ? Double.NaN : modelTurns.get(0).startS());
         f.put("model_turn_depth_deg", model == null ? Double.NaN : maxDepth(model, mTurn, mTurn + duration));
         f.put("model_reorientation_deg", model == null ? Double.NaN : reorientation(model, mTurn, mTurn + duration));
         f.put("s1_crawl_depth_deg", maxDepth(real, 0, reversal));

@@ -1,6 +1,7 @@
 package org.wormsim.experiment;
 
 import org.wormsim.features.ClipFeatures;
+import org.wormsim.skeleton.SkeletonSeries;
 
 /**
  * A variant's measured gait (the feature code of docs/FEATURES.md over the frames after the
@@ -8,9 +9,10 @@ import org.wormsim.features.ClipFeatures;
  *
  * @param variant what was run
  * @param features its features, null when the run failed
+ * @param measured the frames its features were measured on (µm), null when the run failed
  * @param failure the failure message, or null
  */
-public record Outcome(Variant variant, ClipFeatures features, String failure) {
+public record Outcome(Variant variant, ClipFeatures features, SkeletonSeries measured, String failure) {
     public boolean ok() {
         return features != null;
     }

@@ -36,7 +36,8 @@ final class Runner {
             for (Variant v : variants) {
                 fs.add(pool.submit(() -> {
                     MeasuredRun.Result r = MeasuredRun.run(v.config(), planOf.apply(v, plan));
-                    return new Outcome(v, r.features(), r.complete() ? null : r.recording().failure().getMessage());
+                    return new Outcome(v, r.features(), r.features() == null ? null : r.measured(),
+                            r.complete() ? null : r.recording().failure().getMessage());
                 }));
             }
             List<Outcome> out = new ArrayList<>();

@@ -32,6 +32,9 @@ class EscapeExperimentTest {
         assertEquals(1, f.path("s1_turn_events").asInt(), f.toString());
         assertEquals(f.path("s1_reversal_s").asDouble(), f.path("model_reversal_s").asDouble(), 0.5, f.toString());
         assertTrue(f.path("model_turn_depth_deg").asDouble() > 1.5 * f.path("model_crawl_depth_deg").asDouble(), f.toString());
+        double turnStart = f.path("s1_turn_s").asDouble();
+        assertTrue(f.path("model_turn_events").asInt() >= 1 && f.path("model_turn_event_s").asDouble() >= turnStart
+                && f.path("model_turn_event_s").asDouble() <= turnStart + 4, "the model's turn closes within 4 s: " + f);
         assertTrue(f.path("replay_base_mean_L").asDouble() < f.path("replay_default_film_mean_L").asDouble(), f.toString());
         for (String png : new String[] {"path.png", "bend_depth.png"}) {
             assertTrue(Files.size(out.resolve(png)) > 0, png);
