@@ -5,7 +5,9 @@ import java.util.Arrays;
 import java.util.Comparator;
 import java.util.LinkedHashSet;
 import java.util.List;
+import java.util.Map;
 import java.util.Set;
+import java.util.TreeMap;
 
 /**
  * One frame of {@link Tracker}: its detections linked to the open targets by the Kuhn–Munkres
@@ -287,9 +289,11 @@ final class FrameStep {
     /**
      * A free detection near a placed track's box is a PART of it when it is smaller than
      * partAreaFraction of the track's typical area, or when it makes up what the track's own
-     * detection lacks ({@link #completes}).
+     * detection lacks ({@link #completes}); the pieces' area counts towards an ALONE owner's area
+     * of the frame.
      */
     private void parts() {
+        Map<TrackState, Integer> partAreas = new TreeMap<>(Comparator.comparingInt(TrackState::id));
         for (int j = 0; j < dets.size(); j++) {
             if (taken[j]) {
                 continue;
@@ -312,8 +316,10 @@ final class FrameStep {
             if (owner != null) {
                 out.add(new Placement(owner.id(), j, Role.PART));
                 taken[j] = true;
+                partAreas.merge(owner, d.areaPx(), Integer::sum);
             }
         }
+        partAreas.forEach((t, a) -> t.addPartArea(frame, a));
     }
 
     /**

@@ -9,7 +9,7 @@ import org.wormsim.base.Box;
  * One open track's state: its last ALONE box, centroid and velocity (a constant-velocity model,
  * the velocity smoothed exponentially with weight {@value #VELOCITY_SMOOTHING} on the newest step),
  * its typical area (the median of the areas of its last {@value #AREA_HISTORY} ALONE frames off the
- * field's edge, where a worm is seen whole), and
+ * field's edge, where a worm is seen whole, each with the PART pieces placed with it), and
  * the bookkeeping the finished {@link Track} is made of. While the worm is in a touching group its
  * own position and velocity stay frozen at its last ALONE frame.
  */
@@ -136,6 +136,18 @@ final class TrackState implements Target {
     /** Placed ALONE on {@code d} after parting from a touching group: it keeps its pre-touch velocity. */
     void placeAloneAfterTouch(int frame, Detection d) {
         setAlone(frame, d);
+    }
+
+    /**
+     * A PART of it in {@code frame} ({@code areaPx}) counts towards that frame's area when it was
+     * placed ALONE there: a worm whose region fell apart (across a light body core, say) is still
+     * the whole worm, and its typical area must not shrink to its largest piece.
+     */
+    void addPartArea(int frame, int areaPx) {
+        if (aloneFrame == frame && group == null) {
+            Deque<Integer> areas = lastAtEdge ? edgeAreasPx : areasPx;
+            areas.addLast(areas.removeLast() + areaPx);
+        }
     }
 
     /** Placed TOUCHING on {@code d}: its own position and velocity stay as they were. */

@@ -102,6 +102,28 @@ class TrackerEdgeAndPartTest {
         assertEquals(new Tracker.Summary(1, 0, 0), tracker.summary(), "a body split 55/45 is not a second worm");
     }
 
+    /**
+     * A light body core can split a coiled worm's region into a body and a piece for longer than
+     * the {@value TrackState#AREA_HISTORY} frames its typical area is the median of; the piece is
+     * part of the worm, so the whole worm after the coil (200 px, more than 1.5 times the body's
+     * 130 alone) is still one worm alone and not touching an unseen one.
+     */
+    @Test
+    void aWormSplitLongerThanItsAreaHistoryIsAloneWhenItsRegionIsWholeAgain() {
+        Tracker tracker = new Tracker(SETTINGS);
+        for (int t = 0; t < 60; t++) {
+            double x = 40 + t;
+            boolean split = t >= 10 && t < 40;
+            List<Detection> dets = split
+                    ? List.of(Blobs.worm(x - 3, 50, 24, 8, 130, FIELD), new Detection(new Box((int) x + 12, 46, 6, 8), x + 15, 50, 60, false))
+                    : List.of(Blobs.worm(x, 50, 30, 8, 200, FIELD));
+            List<Placement> ps = tracker.next(t, dets);
+            assertEquals(split ? List.of(new Placement(1, 0, Role.ALONE), new Placement(1, 1, Role.PART))
+                    : List.of(new Placement(1, 0, Role.ALONE)), ps, "frame " + t);
+        }
+        assertEquals(new Tracker.Summary(1, 0, 0), tracker.summary());
+    }
+
     @Test
     void aBlipFarAwayNeverJoinsAWormAsATouchingPartner() {
         Tracker tracker = new Tracker(new Tracker.Settings(10, 10, 1.5, 0.5, 0.5));
