@@ -119,6 +119,8 @@ class CoiledTurnsTest {
                 lines, median, tip, swapped, median(coiledPoints), median(coiledTips), coiledSwapped + startSwapped,
                 startSwapped);
         assertEquals(0, unfitted, "frames left loop or too_short");
+        assertEquals(List.of(), rec.frames().stream().filter(f -> f.status() == FrameStatus.TOUCHING)
+                .map(CentreLineFrame::index).toList(), "frames of the clip's one worm taken as touching another");
         assertTrue(fitted > 0, "the turn's frames went through the pose fit");
         assertEquals(0, coiledSwapped, "coiled frames after an ok one with the head on the tail's side");
         double limit = SyntheticClips.defaults().coils().maxResidual();
