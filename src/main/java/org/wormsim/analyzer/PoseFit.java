@@ -1,5 +1,7 @@
 package org.wormsim.analyzer;
 
+import java.util.ArrayList;
+import java.util.List;
 import org.bytedeco.javacpp.BytePointer;
 import org.bytedeco.javacpp.FloatPointer;
 import org.bytedeco.javacpp.PointerScope;
@@ -46,18 +48,27 @@ public final class PoseFit {
      * @param priorWeight weight of the change of curvature from the starting pose
      * @param lengthWeight weight of the length against the worm's
      * @param maxIterations Levenberg–Marquardt iterations at most
+     * @param retryResidual a pose whose residual exceeds this is fitted again, from the same starts,
+     *     on the sealed silhouette ({@link #sealed}), and the one of lower residual kept
      */
-    public record Settings(int segments, double smoothWeight, double priorWeight, double lengthWeight, int maxIterations) {
+    public record Settings(int segments, double smoothWeight, double priorWeight, double lengthWeight, int maxIterations,
+            double retryResidual) {
         public Settings {
             if (segments < 4 || segments > 200 || !(smoothWeight >= 0) || !(priorWeight >= 0) || !(lengthWeight >= 0)
-                    || maxIterations < 1) {
-                throw new IllegalArgumentException("pose fit: need 4–200 segments, weights >= 0 and iterations >= 1");
+                    || maxIterations < 1 || !(retryResidual > 0)) {
+                throw new IllegalArgumentException("pose fit: need 4–200 segments, weights >= 0, iterations >= 1 and a"
+                        + " retry residual > 0");
             }
         }
 
-        /** The defaults the analyzer uses. */
+        /** The defaults the analyzer uses, with {@code retryResidual} (the residual above which a fit is rejected). */
+        public static Settings standard(double retryResidual) {
+            return new Settings(24, 0.3, 0.15, 0.5, 40, retryResidual);
+        }
+
+        /** The defaults, retrying above the analyzer's default limit of 0.2. */
         public static Settings standard() {
-            return new Settings(24, 0.3, 0.15, 0.5, 40);
+            return standard(0.2);
         }
     }
 
@@ -87,8 +98,11 @@ public final class PoseFit {
      *     plus its origin (full-frame px)
      * @param residual worm pixels the drawn body leaves out plus drawn pixels on background, over
      *     the worm's pixels
+     * @param silhouetteAreaPx pixels of the silhouette the verdict compares with: the frame's, with
+     *     channels up to about the worm's half-width sealed and the holes they close filled ({@link
+     *     #sealed})
      */
-    public record Result(double[] nodesXY, double residual) {
+    public record Result(double[] nodesXY, double residual, int silhouetteAreaPx) {
         public Result {
             nodesXY = nodesXY.clone();
         }
@@ -145,10 +159,11 @@ public final class PoseFit {
         double ox = originX - pad;
         double oy = originY - pad;
         try (PointerScope scope = new PointerScope()) {
-            Mat m = padded(mask, pad, w, h);
-            Mat own = bodyPixels == mask ? m : padded(bodyPixels, pad, w, h);
+            Mat framed = padded(mask, pad, w, h);
+            Mat own = bodyPixels == mask ? framed : padded(bodyPixels, pad, w, h);
+            Mat m = sealed(framed, maxHw);
             int area = opencv_core.countNonZero(own);
-            float[] sdf = signedDistance(m, w, h);
+            int silhouette = opencv_core.countNonZero(m);
             double[] sdfHalf = new double[n + 1];
             for (int i = 0; i <= n; i++) {
                 sdfHalf[i] = Math.max(0, hw[i] - 0.5);
@@ -156,26 +171,45 @@ public final class PoseFit {
             int step = Math.max(1, (int) Math.round(Math.sqrt(area / (double) COVER_SAMPLES)));
             double[][] cover = coverSamples(bodyPixels, pad, step);
             double[] p0 = PoseModel.parameters(n, shifted(startXY, -ox, -oy));
-            PoseModel model = new PoseModel(n, sdf, w, h, sdfHalf, cover[0], cover[1], p0, body.lengthPx(),
-                    new PoseModel.Weights(settings.smoothWeight(), settings.priorWeight(), settings.lengthWeight()));
-            double[] best = optimum(model, p0);
-            double bestCost = cost(model, best);
+            List<double[]> starts = new ArrayList<>(List.of(p0));
             for (double[] start : otherStarts) {
-                double[] p = optimum(model, PoseModel.parameters(n, shifted(start, -ox, -oy)));
-                double c = cost(model, p);
-                if (c < bestCost) {
-                    bestCost = c;
-                    best = p;
-                }
+                starts.add(PoseModel.parameters(n, shifted(start, -ox, -oy)));
             }
+            double[] best = best(signedDistance(framed, w, h), w, h, sdfHalf, cover, starts, body);
             double[] nodes = PoseModel.nodes(n, best);
             double residual = residual(m, own, nodes, sdfHalf, area);
+            if (residual > settings.retryResidual() && silhouette > opencv_core.countNonZero(framed)) {
+                double[] again = PoseModel.nodes(n, best(signedDistance(m, w, h), w, h, sdfHalf, cover, starts, body));
+                double r = residual(m, own, again, sdfHalf, area);
+                if (r < residual) {
+                    nodes = again;
+                    residual = r;
+                }
+            }
             for (int i = 0; i < nodes.length; i += 2) {
                 nodes[i] += ox;
                 nodes[i + 1] += oy;
             }
-            return new Result(nodes, residual);
+            return new Result(nodes, residual, silhouette);
         }
+    }
+
+    /** The least-cost pose on the signed distance {@code sdf} from {@code starts} (the first one's curvature the prior). */
+    private double[] best(float[] sdf, int w, int h, double[] sdfHalf, double[][] cover, List<double[]> starts, Body body) {
+        int n = settings.segments();
+        PoseModel model = new PoseModel(n, sdf, w, h, sdfHalf, cover[0], cover[1], starts.get(0), body.lengthPx(),
+                new PoseModel.Weights(settings.smoothWeight(), settings.priorWeight(), settings.lengthWeight()));
+        double[] best = optimum(model, starts.get(0));
+        double bestCost = cost(model, best);
+        for (double[] start : starts.subList(1, starts.size())) {
+            double[] p = optimum(model, start);
+            double c = cost(model, p);
+            if (c < bestCost) {
+                bestCost = c;
+                best = p;
+            }
+        }
+        return best;
     }
 
     /**
@@ -323,6 +357,25 @@ public final class PoseFit {
         opencv_core.subtract(own, grownDrawn, missed);
         opencv_core.subtract(drawn, grownWorm, extra);
         return (opencv_core.countNonZero(missed) + opencv_core.countNonZero(extra)) / (double) Math.max(1, area);
+    }
+
+    /**
+     * The silhouette {@code m} closed with a square of side 2⌊h/2⌋ + 1, h the worm's largest
+     * half-width (a gap up to about h px wide is bridged), and its holes then filled: a light body
+     * core that reaches the outline, at a thin tail or where the flanks part, is a channel, not a
+     * hole, so hole filling leaves it open and a third of the body reads as background. The
+     * verdict and the silhouette's area judge the drawn body against this; the fit runs on the
+     * frame's silhouette, and again on this one only when its verdict fails (sealing also bridges
+     * narrow agar between body parts that cross, which misleads the fit there).
+     */
+    private static Mat sealed(Mat m, double maxHalfWidthPx) {
+        int side = 2 * (int) Math.floor(maxHalfWidthPx / 2) + 1;
+        Mat closed = new Mat();
+        try (Mat kernel = opencv_imgproc.getStructuringElement(opencv_imgproc.MORPH_RECT,
+                new org.bytedeco.opencv.opencv_core.Size(side, side))) {
+            opencv_imgproc.morphologyEx(m, closed, opencv_imgproc.MORPH_CLOSE, kernel);
+        }
+        return new HoleFilling().apply(closed);
     }
 
     /** {@code v} resampled linearly onto {@code count} evenly spaced fractions. */

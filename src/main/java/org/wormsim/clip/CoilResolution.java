@@ -33,8 +33,9 @@ import org.wormsim.video.SourceFrame;
  * better one. The body's continuity through time so decides which branch continues where it
  * crosses itself. {@link Continuity} keeps the forward fits, in the end order of the clean frame
  * before, and turns the clean frame after to match. A fit whose residual exceeds {@code
- * coils.maxResidual}, or whose silhouette holds less than {@code coils.minAreaOfBody} of the
- * worm's area in its clean frames (only part of the worm is there), is {@code unresolved}. The
+ * coils.maxResidual}, or whose sealed silhouette ({@link PoseFit.Result#silhouetteAreaPx}) holds
+ * less than {@code coils.minAreaOfBody} of the worm's area in its clean frames (only part of the
+ * worm is there), is {@code unresolved}. The
  * worm's length, half-width profile and area are those of its last clean frames ({@link
  * LearnedBody}). Frames keep their
  * order; a coil longer than {@code coils.maxGapFrames}, or one whose waiting frames hold more than
@@ -63,8 +64,8 @@ final class CoilResolution {
     private final AnalyzerConfig.Coils settings;
     private final Box roi;
     private final Downstream out;
-    private final PoseFit fit = new PoseFit(PoseFit.Settings.standard());
-    private final int n = fit.settings().segments();
+    private final PoseFit fit;
+    private final int n;
     private final List<Frame> waiting = new ArrayList<>();
     private long waitingBytes;
     private final LearnedBody worm = new LearnedBody();
@@ -98,6 +99,8 @@ final class CoilResolution {
         this.settings = settings;
         this.roi = roi;
         this.out = out;
+        this.fit = new PoseFit(PoseFit.Settings.standard(settings.maxResidual()));
+        this.n = fit.settings().segments();
     }
 
     /**
@@ -223,7 +226,6 @@ final class CoilResolution {
         double minArea = body == null ? 0 : settings.minAreaOfBody() * worm.areaPx();
         for (int i : idx) {
             centroids[i] = centroid(waiting.get(i).analysis());
-            whole[i] = body != null && waiting.get(i).analysis().mask().count() >= minArea;
         }
         PoseFit.Result[] fwd = new PoseFit.Result[waiting.size()];
         PoseFit.Result[] bwd = new PoseFit.Result[waiting.size()];
@@ -234,6 +236,7 @@ final class CoilResolution {
             for (int k = idx.size() - 1; k >= 0; k--) {
                 int i = idx.get(k);
                 bwd[i] = fitFrom(a, waiting.get(i), centroids[i], body, null);
+                whole[i] = bwd[i].silhouetteAreaPx() >= minArea;
                 a = next(a, whole[i] ? bwd[i] : null, centroids[i]);
             }
         }
@@ -241,6 +244,7 @@ final class CoilResolution {
             Anchor a = before;
             for (int i : idx) {
                 fwd[i] = fitFrom(a, waiting.get(i), centroids[i], body, bwd[i]);
+                whole[i] = fwd[i].silhouetteAreaPx() >= minArea;
                 a = next(a, whole[i] ? fwd[i] : null, centroids[i]);
             }
         }

@@ -173,4 +173,56 @@ class PoseFitTest {
         assertTrue(alone > 3, "the far start alone ends " + alone + " px off");
         assertTrue(both < 1, "with the near start too, median error " + both);
     }
+
+    /**
+     * A light body core from a seventh of the way down to the tail, 3 px wide in a 10 px body: at
+     * the thin tail it breaks through the outline, so it is a channel and not a hole, and no hole
+     * filling closes it. Judged against the sealed silhouette, the true pose explains the frame
+     * (a residual within the limit, not the core's third of the body on background) and the
+     * silhouette is the whole body's.
+     */
+    @Test
+    void aLightCoreOpenAtTheTailCountsAsBodyNotBackground() {
+        double[] truth = chain(30, 40, 0.1, k -> 0.1 * Math.sin(2 * Math.PI * k / N));
+        BinaryImage whole = draw(truth, profile(), 180, 120);
+        boolean[] set = new boolean[180 * 120];
+        int wholeArea = 0;
+        int coreArea = 0;
+        for (int y = 0; y < 120; y++) {
+            for (int x = 0; x < 180; x++) {
+                double[] near = nearest(truth, x, y);
+                boolean core = near[0] <= 1.6 && near[1] >= 1.0 / 7;
+                set[y * 180 + x] = whole.get(x, y) && !core;
+                wholeArea += whole.get(x, y) ? 1 : 0;
+                coreArea += whole.get(x, y) && core ? 1 : 0;
+            }
+        }
+        BinaryImage cored = BinaryImage.of(180, 120, set);
+        assertTrue(coreArea > 0.2 * wholeArea, "the core is " + coreArea + " of " + wholeArea + " px");
+        PoseFit.Result r = new PoseFit(PoseFit.Settings.standard()).apply(cored, 0, 0, truth, new PoseFit.Body(LENGTH, profile()));
+        double limit = AnalyzerConfig.loader().load(null, java.util.List.of()).coils().maxResidual();
+        assertTrue(r.residual() <= limit, "residual " + r.residual() + " above the limit " + limit);
+        assertTrue(r.silhouetteAreaPx() >= 0.95 * wholeArea, "silhouette " + r.silhouetteAreaPx() + " of the body's " + wholeArea + " px");
+        double[] e = errors(r.nodesXY(), truth);
+        assertTrue(median(e) < 1.5, "median error " + median(e));
+    }
+
+    /** Distance from (x, y) to the chain {@code nodes} and the arc fraction of the nearest point. */
+    private static double[] nearest(double[] nodes, double x, double y) {
+        double best = Double.POSITIVE_INFINITY;
+        double arc = 0;
+        for (int k = 0; k < N; k++) {
+            double ax = nodes[2 * k];
+            double ay = nodes[2 * k + 1];
+            double vx = nodes[2 * k + 2] - ax;
+            double vy = nodes[2 * k + 3] - ay;
+            double t = Math.max(0, Math.min(1, ((x - ax) * vx + (y - ay) * vy) / (vx * vx + vy * vy)));
+            double d = Math.hypot(x - ax - t * vx, y - ay - t * vy);
+            if (d < best) {
+                best = d;
+                arc = (k + t) / N;
+            }
+        }
+        return new double[] {best, arc};
+    }
 }

@@ -125,8 +125,8 @@ class CoiledTurnsTest {
         assertEquals(0, coiledSwapped, "coiled frames after an ok one with the head on the tail's side");
         double limit = SyntheticClips.defaults().coils().maxResidual();
         for (CentreLineFrame f : rec.frames()) {
-            assertTrue(!f.status().fitted() || (f.residual() <= limit) == (f.status() == FrameStatus.COILED),
-                    "frame " + f.index() + ": residual " + f.residual() + " against the limit " + limit);
+            assertTrue(!f.status().fitted() || (f.residual() <= limit) == (f.status() != FrameStatus.UNRESOLVED),
+                    "frame " + f.index() + " (" + f.status() + "): residual " + f.residual() + " against the limit " + limit);
         }
     }
 
