@@ -5,9 +5,7 @@ import java.util.Arrays;
 import java.util.Comparator;
 import java.util.LinkedHashSet;
 import java.util.List;
-import java.util.Map;
 import java.util.Set;
-import java.util.TreeMap;
 
 /**
  * One frame of {@link Tracker}: its detections linked to the open targets by the Kuhn–Munkres
@@ -251,7 +249,7 @@ final class FrameStep {
                 continue;
             }
             boolean touching = h.size() >= 2
-                    || (!d.atEdge() && h.get(0).seenWhole() && d.areaPx() >= settings.mergeAreaRatio() * h.get(0).typicalAreaPx());
+                    || (!d.atEdge() && h.get(0).seenWhole() && d.areaPx() >= settings.mergeAreaRatio() * h.get(0).wholeAreaPx());
             if (!touching) {
                 TrackState t = h.get(0);
                 if (afterTouch.contains(t) || t.group() != null) {
@@ -289,11 +287,9 @@ final class FrameStep {
     /**
      * A free detection near a placed track's box is a PART of it when it is smaller than
      * partAreaFraction of the track's typical area, or when it makes up what the track's own
-     * detection lacks ({@link #completes}); the pieces' area counts towards an ALONE owner's area
-     * of the frame.
+     * detection lacks ({@link #completes}).
      */
     private void parts() {
-        Map<TrackState, Integer> partAreas = new TreeMap<>(Comparator.comparingInt(TrackState::id));
         for (int j = 0; j < dets.size(); j++) {
             if (taken[j]) {
                 continue;
@@ -316,10 +312,8 @@ final class FrameStep {
             if (owner != null) {
                 out.add(new Placement(owner.id(), j, Role.PART));
                 taken[j] = true;
-                partAreas.merge(owner, d.areaPx(), Integer::sum);
             }
         }
-        partAreas.forEach((t, a) -> t.addPartArea(frame, a));
     }
 
     /**

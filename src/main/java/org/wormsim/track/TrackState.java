@@ -9,7 +9,7 @@ import org.wormsim.base.Box;
  * One open track's state: its last ALONE box, centroid and velocity (a constant-velocity model,
  * the velocity smoothed exponentially with weight {@value #VELOCITY_SMOOTHING} on the newest step),
  * its typical area (the median of the areas of its last {@value #AREA_HISTORY} ALONE frames off the
- * field's edge, where a worm is seen whole, each with the PART pieces placed with it), and
+ * field's edge, where a worm is seen whole), and
  * the bookkeeping the finished {@link Track} is made of. While the worm is in a touching group its
  * own position and velocity stay frozen at its last ALONE frame.
  */
@@ -37,6 +37,7 @@ final class TrackState implements Target {
     private int aloneFrame;
     private final Deque<Integer> areasPx = new ArrayDeque<>();
     private final Deque<Integer> edgeAreasPx = new ArrayDeque<>();
+    private double wholeAreaPx;
 
     TrackState(int id, int frame, TrackStart start, Detection d) {
         this.id = id;
@@ -105,6 +106,16 @@ final class TrackState implements Target {
         return a.length % 2 == 1 ? a[a.length / 2] : 0.5 * (a[a.length / 2 - 1] + a[a.length / 2]);
     }
 
+    /**
+     * The largest typical area it has had off the field's edge, px (0 before): a worm does not
+     * grow by half within a clip, but its typical area shrinks for a while in a coil (the body
+     * hides itself) or when its region falls apart (across a light core), and against that a
+     * whole worm afterwards would look like two.
+     */
+    double wholeAreaPx() {
+        return wholeAreaPx;
+    }
+
     /** Whether it has been seen whole (ALONE off the field's edge), so that its typical area is its own. */
     boolean seenWhole() {
         return !areasPx.isEmpty();
@@ -138,18 +149,6 @@ final class TrackState implements Target {
         setAlone(frame, d);
     }
 
-    /**
-     * A PART of it in {@code frame} ({@code areaPx}) counts towards that frame's area when it was
-     * placed ALONE there: a worm whose region fell apart (across a light body core, say) is still
-     * the whole worm, and its typical area must not shrink to its largest piece.
-     */
-    void addPartArea(int frame, int areaPx) {
-        if (aloneFrame == frame && group == null) {
-            Deque<Integer> areas = lastAtEdge ? edgeAreasPx : areasPx;
-            areas.addLast(areas.removeLast() + areaPx);
-        }
-    }
-
     /** Placed TOUCHING on {@code d}: its own position and velocity stay as they were. */
     void placeTouching(int frame, Detection d) {
         lastFrame = frame;
@@ -181,6 +180,9 @@ final class TrackState implements Target {
         areas.addLast(d.areaPx());
         if (areas.size() > AREA_HISTORY) {
             areas.removeFirst();
+        }
+        if (!d.atEdge()) {
+            wholeAreaPx = Math.max(wholeAreaPx, typicalAreaPx());
         }
     }
 

@@ -104,9 +104,9 @@ class TrackerEdgeAndPartTest {
 
     /**
      * A light body core can split a coiled worm's region into a body and a piece for longer than
-     * the {@value TrackState#AREA_HISTORY} frames its typical area is the median of; the piece is
-     * part of the worm, so the whole worm after the coil (200 px, more than 1.5 times the body's
-     * 130 alone) is still one worm alone and not touching an unseen one.
+     * the {@value TrackState#AREA_HISTORY} frames its typical area is the median of, so that area
+     * shrinks to the body's 130 px alone; the whole worm afterwards (200 px, more than 1.5 times
+     * that) is no larger than it was before, and is one worm alone, not touching an unseen one.
      */
     @Test
     void aWormSplitLongerThanItsAreaHistoryIsAloneWhenItsRegionIsWholeAgain() {
@@ -122,6 +122,18 @@ class TrackerEdgeAndPartTest {
                     : List.of(new Placement(1, 0, Role.ALONE)), ps, "frame " + t);
         }
         assertEquals(new Tracker.Summary(1, 0, 0), tracker.summary());
+    }
+
+    /** A tight coil hides part of the body for 30 frames (130 px of 200); uncoiled, the worm is alone again. */
+    @Test
+    void aWormWhoseCoilHidItsAreaIsAloneWhenItUncoils() {
+        Tracker tracker = new Tracker(SETTINGS);
+        for (int t = 0; t < 60; t++) {
+            boolean coiled = t >= 10 && t < 40;
+            List<Placement> ps = tracker.next(t, List.of(coiled ? Blobs.worm(40 + t, 50, 16, 12, 130, FIELD)
+                    : Blobs.worm(40 + t, 50, 30, 8, 200, FIELD)));
+            assertEquals(List.of(new Placement(1, 0, Role.ALONE)), ps, "frame " + t);
+        }
     }
 
     @Test
