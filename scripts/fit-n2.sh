@@ -6,7 +6,8 @@
 # The fit starts from the point a wider search on the planar engine found (the --set values below,
 # docs/FIT.md "The n2 preset") and frees the body's stiffness, damping and force, the controller's
 # thresholds, fields and lag, the motor weights (five knots), the force-velocity law, the agar
-# film's two drags and the muscles' balance bend (muscles.thetaMaxRad, pi/10 in the paper).
+# film's two drags and the muscles' balance bend (muscles.thetaMaxRad, pi/10 in the paper); the
+# bends weigh 4, as in scripts/fit-n2-agar.sh.
 # Usage: [EVALUATIONS=N] scripts/fit-n2.sh [OUT] [extra fit options]   (default OUT: out/n2, N 2000)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,6 +33,6 @@ java -jar "$jar" fit --target data/targets/fang-yen-2010.json \
     --free muscles.forceVelocity.maxShorteningRadPerS=3:300:log --free muscles.forceVelocity.curvature=0.02:1:log \
     --free environment.film.lateralDragNsPerM2=0.1:1000:log --free environment.film.axialDragNsPerM2=0.01:100:log \
     --free cpg.weights@j1=0:1 --free cpg.weights@j4=0:1 --free cpg.weights@j10=0:1 --free cpg.weights@j17=0:1 \
-    --free cpg.weights@j24=0:1 --free muscles.thetaMaxRad=0.3:0.7 \
+    --free cpg.weights@j24=0:1 --free muscles.thetaMaxRad=0.3:0.7 --weight bend=4 \
     --evaluations "${EVALUATIONS:-2000}" --sigma 0.05 --seconds 20 --warmup 6 --out "$out/fit" --force "$@"
 echo "fitted parameters: $out/fit/fitted.json (the preset resources/presets/n2.json is a copy of it)"

@@ -125,7 +125,7 @@ class N2PresetTest {
             System.out.printf(Locale.ROOT, "N2PresetTest: bend sd J%d-%d %+.0f %%%n", g[0], g[1],
                     100 * (groupSd(crawl, g[0], g[1]) / groupSd(real, g[0], g[1]) - 1));
         }
-        // the per-group bends are not met (head +61 %, tail −26 %): the shortfall docs/VALIDATION.md §4 states
+        // the per-group bends are not met (head +48 %, tail −33 %): the shortfall docs/VALIDATION.md §4 states
     }
 
     private static double bodyLengthsPerS(ClipFeatures f) {
