@@ -37,7 +37,7 @@ final class TrackState implements Target {
     private int aloneFrame;
     private final Deque<Integer> areasPx = new ArrayDeque<>();
     private final Deque<Integer> edgeAreasPx = new ArrayDeque<>();
-    private double wholeAreaPx;
+    private double largestTypicalPx;
 
     TrackState(int id, int frame, TrackStart start, Detection d) {
         this.id = id;
@@ -107,13 +107,14 @@ final class TrackState implements Target {
     }
 
     /**
-     * The largest typical area it has had off the field's edge, px (0 before): a worm does not
-     * grow by half within a clip, but its typical area shrinks for a while in a coil (the body
-     * hides itself) or when its region falls apart (across a light core), and against that a
-     * whole worm afterwards would look like two.
+     * The largest typical area it has had off the field's edge over a full history of {@value
+     * #AREA_HISTORY} frames, or its typical area now when that is larger (so too before the history
+     * is full), px: a worm does not grow by half within a clip, but its typical area shrinks for a
+     * while in a coil (the body hides itself) or when its region falls apart (across a light core),
+     * and against that a whole worm afterwards would look like two.
      */
     double wholeAreaPx() {
-        return wholeAreaPx;
+        return Math.max(largestTypicalPx, typicalAreaPx());
     }
 
     /** Whether it has been seen whole (ALONE off the field's edge), so that its typical area is its own. */
@@ -181,8 +182,8 @@ final class TrackState implements Target {
         if (areas.size() > AREA_HISTORY) {
             areas.removeFirst();
         }
-        if (!d.atEdge()) {
-            wholeAreaPx = Math.max(wholeAreaPx, typicalAreaPx());
+        if (!d.atEdge() && areasPx.size() == AREA_HISTORY) {
+            largestTypicalPx = Math.max(largestTypicalPx, typicalAreaPx());
         }
     }
 

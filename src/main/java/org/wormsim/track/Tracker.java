@@ -17,8 +17,8 @@ import java.util.Set;
  * unlinked tracks whose prediction lies on (or within maxStepPx of) a detection large enough for
  * them and its holders join it as a touching group, as do two or more targets whose best
  * candidate is the same large detection; a track alone on a detection at least mergeAreaRatio times
- * the largest typical area it has had (off the field's edge) is taken as touching a worm no track
- * follows; a small
+ * the largest typical area it has had over a full area history (off the field's edge) is taken
+ * as touching a worm no track follows; a small
  * unlinked detection near a placed track is a PART of it; every other unlinked detection starts a
  * track. A track unseen for more than maxMissingFrames ends. Ties go to the lower track id and the
  * lower detection index.

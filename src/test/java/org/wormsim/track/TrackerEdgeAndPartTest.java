@@ -111,9 +111,9 @@ class TrackerEdgeAndPartTest {
     @Test
     void aWormSplitLongerThanItsAreaHistoryIsAloneWhenItsRegionIsWholeAgain() {
         Tracker tracker = new Tracker(SETTINGS);
-        for (int t = 0; t < 60; t++) {
+        for (int t = 0; t < 70; t++) {
             double x = 40 + t;
-            boolean split = t >= 10 && t < 40;
+            boolean split = t >= 20 && t < 50;
             List<Detection> dets = split
                     ? List.of(Blobs.worm(x - 3, 50, 24, 8, 130, FIELD), new Detection(new Box((int) x + 12, 46, 6, 8), x + 15, 50, 60, false))
                     : List.of(Blobs.worm(x, 50, 30, 8, 200, FIELD));
@@ -128,11 +128,26 @@ class TrackerEdgeAndPartTest {
     @Test
     void aWormWhoseCoilHidItsAreaIsAloneWhenItUncoils() {
         Tracker tracker = new Tracker(SETTINGS);
-        for (int t = 0; t < 60; t++) {
-            boolean coiled = t >= 10 && t < 40;
+        for (int t = 0; t < 70; t++) {
+            boolean coiled = t >= 20 && t < 50;
             List<Placement> ps = tracker.next(t, List.of(coiled ? Blobs.worm(40 + t, 50, 16, 12, 130, FIELD)
                     : Blobs.worm(40 + t, 50, 30, 8, 200, FIELD)));
             assertEquals(List.of(new Placement(1, 0, Role.ALONE)), ps, "frame " + t);
+        }
+    }
+
+    /**
+     * The worm's first two frames come with an unseen neighbour on its region (400 px); the area it
+     * is judged against is learned over a full history, so when an unseen worm lies on it later
+     * (380 px, 1.9 times the worm's 200) it is touching.
+     */
+    @Test
+    void anOutsizedFirstFrameDoesNotHideALaterTouch() {
+        Tracker tracker = new Tracker(SETTINGS);
+        for (int t = 0; t < 40; t++) {
+            int area = t < 2 ? 400 : t >= 30 ? 380 : 200;
+            List<Placement> ps = tracker.next(t, List.of(Blobs.worm(40 + t, 50, 30, 8, area, FIELD)));
+            assertEquals(List.of(new Placement(1, 0, t >= 30 ? Role.TOUCHING : Role.ALONE)), ps, "frame " + t);
         }
     }
 
