@@ -16,7 +16,8 @@ import org.wormsim.base.ConfigException;
  * @param reversals times at which the direction flips, s, increasing, each in (0, 86400] (empty: none)
  * @param omegaTurns times at which an omega turn of the shape {@code turn} starts, s, increasing,
  *     each in (0, 86400] and after the previous turn has ended (empty: none); a turn starts a
- *     forward wave, ending a reversal as real worms' omega turns do (docs/MODEL.md §4)
+ *     forward wave ({@code turn.forwardAfterS} after its start), ending a reversal as real worms'
+ *     omega turns do (docs/MODEL.md §4)
  * @param turn the shape of those turns
  * @param behaviour reversals and turns drawn at random instead ({@link Behaviour}); with any rate
  *     above 0, {@code reversals} and {@code omegaTurns} must be empty
@@ -82,16 +83,17 @@ public record Cpg(double wavelengthJoints, double intervalMs, List<Double> weigh
 
     /**
      * The direction in force at time {@code timeS}: the start direction, flipped at each reversal
-     * and set forward at each turn's start, up to then.
+     * and set forward {@code turn.forwardAfterS} after each turn's start, up to then.
      */
     public Direction directionAt(double timeS) {
-        int turns = atMost(omegaTurns, timeS);
+        double after = turn.forwardAfterS();
+        int turns = atMost(omegaTurns, timeS - after);
         int flips = atMost(reversals, timeS);
         if (turns == 0) {
             return flips % 2 == 0 ? direction : direction.flipped();
         }
-        // the last turn set the wave forward; reversals at or after its start (a tie counts after it) flip it since
-        int since = flips - below(reversals, omegaTurns.get(turns - 1));
+        // the last turn set the wave forward; reversals at or after that instant (a tie counts after it) flip it since
+        int since = flips - below(reversals, omegaTurns.get(turns - 1) + after);
         return since % 2 == 0 ? Direction.FORWARD : Direction.BACKWARD;
     }
 

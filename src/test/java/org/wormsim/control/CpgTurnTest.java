@@ -73,6 +73,24 @@ class CpgTurnTest {
     }
 
     @Test
+    void aTurnWhoseForwardWaveComesLaterBendsTheBodyWhileTheReversalRunsOn() {
+        Turn late = new Turn(1, BodySide.VENTRAL, 4, 1.5);
+        Cpg c = withTurns(Direction.FORWARD, List.of(2.0), List.of(5.0), late);
+        assertEquals(Direction.BACKWARD, c.directionAt(5.0), "the turn has started, its forward wave not yet");
+        assertEquals(Direction.BACKWARD, c.directionAt(6.49));
+        assertEquals(Direction.FORWARD, c.directionAt(6.5));
+        Cpg now = withTurns(Direction.FORWARD, List.of(2.0), List.of(5.0), Cpg.DEFAULT_TURN);
+        for (double t = 4.9; t < 10; t += 0.1) {
+            assertEquals(now.turnAt(t), c.turnAt(t), 0, "the bend keeps its own time, t = " + t);
+        }
+        Cpg tie = withTurns(Direction.FORWARD, List.of(6.5), List.of(5.0), late);
+        assertEquals(Direction.BACKWARD, tie.directionAt(6.6), "a reversal at the forward wave's start counts after it");
+        ConfigException e = assertThrows(ConfigException.class, () -> ModelConfigs.loader().load(null, null,
+                List.of("cpg.turn.forwardAfterS=-1")));
+        assertEquals("cpg.turn.forwardAfterS", e.field());
+    }
+
+    @Test
     void aTurnThatStartsBeforeTheLastOneEndsIsRefused() {
         ConfigException e = assertThrows(ConfigException.class, () -> ModelConfigs.loader().load(null, null,
                 List.of("cpg.omegaTurns=[10, 12]", "cpg.turn.durationS=4")));
