@@ -248,6 +248,11 @@ public class ConfigLoader<T> {
         }
     }
 
+    /** The JSON object of an override file as written, provenance included; one line naming the file when it is not one. */
+    public JsonNode fileTree(Path file) {
+        return readFile(file);
+    }
+
     private static JsonNode readFile(Path file) {
         JsonNode n = Json.readFile(file);
         if (n == null || !n.isObject()) {

@@ -83,7 +83,7 @@ public final class FitCommand implements Callable<Integer> {
         ParameterSpace space = new ParameterSpace(base, ParameterSpace.choose(defaults,
                 free.stream().map(FreeParameter::parse).toList(), fix));
         Evaluator evaluator = new Evaluator(space, ts, new Objective(Objective.weights(weights)), search.length());
-        FitSession session = new FitSession(evaluator, search.settings(), model.describe(), out);
+        FitSession session = new FitSession(evaluator, search.settings(), model.describe(), model.baseFit(), out);
         session.prepare(folder.resume(), folder.force());
         session.targetLines().forEach(o::println);
         o.flush();

@@ -6,7 +6,7 @@ import java.util.List;
 import org.wormsim.fit.Targets;
 import picocli.CommandLine.Option;
 
-/** One {@code --target FILE [--frames from:to] [--motion all|forward|path] [--id ID,...]} of {@code fit}. */
+/** One {@code --target FILE [--frames from:to] [--motion all|forward|path|turn] [--id ID,...]} of {@code fit}. */
 final class FitTargetOptions {
     @Option(names = "--target", required = true, paramLabel = "T",
             description = "Skeleton file, WCON, features summary (*.summary.csv) or literature JSON.")
@@ -15,8 +15,9 @@ final class FitTargetOptions {
     @Option(names = "--frames", paramLabel = "FROM:TO", description = "Frames of the preceding skeleton/WCON target (inclusive).")
     private String frames;
 
-    @Option(names = "--motion", paramLabel = "all|forward|path", description = "forward: measure the preceding skeleton/WCON"
-            + " target over its forward stretches only; path: replay its postures and score the path error (docs/FIT.md).")
+    @Option(names = "--motion", paramLabel = "all|forward|path|turn", description = "forward: measure the preceding skeleton/WCON"
+            + " target over its forward stretches only; path: replay its postures and score the path error; turn: score"
+            + " its first turn event against the model's own turn (docs/FIT.md).")
     private String motion;
 
     @Option(names = "--id", split = ",", paramLabel = "ID",

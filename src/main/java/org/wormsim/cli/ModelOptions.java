@@ -54,6 +54,15 @@ final class ModelOptions {
         return ModelConfigs.loader().bind(tree());
     }
 
+    /**
+     * The {@code @fit} block of the model file ({@code --config}) when it has one, else of the
+     * preset: the fit the base model came from; null when neither was fitted.
+     */
+    com.fasterxml.jackson.databind.JsonNode baseFit() {
+        com.fasterxml.jackson.databind.JsonNode f = config == null ? null : ModelConfigs.loader().fileTree(config).get("@fit");
+        return f != null || preset == null ? f : ModelConfigs.loader().presetTree(preset).get("@fit");
+    }
+
     /** The merged model tree before binding (a fit's or a sweep's base). */
     ObjectNode tree() {
         ModelConfigs.Loader loader = ModelConfigs.loader();

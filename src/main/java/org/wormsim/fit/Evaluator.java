@@ -23,7 +23,8 @@ import org.wormsim.skeleton.SkeletonSeries;
  * and with the worm in the medium it was measured in), the
  * simulated skeletons are cut like each target's, measured by the feature code, and scored by the
  * {@link Objective}; a path target's postures are replayed through the physics at that point and
- * scored by the path error. A run that fails numerically, or a point the model rejects, is a failed
+ * scored by the path error; a turn target's worm is run with the target's reversal and turn
+ * ({@link TurnSchedule}) and scored by its first turn event ({@link TurnTargets}). A run that fails numerically, or a point the model rejects, is a failed
  * evaluation with the penalty {@link Objective#FAILED}, never data. Pure function of the point:
  * safe to call from several threads.
  */
@@ -32,6 +33,11 @@ public final class Evaluator {
     static final int WARMUP_PERIODS = 4;
     /** Measured span of a run in a target's own medium, in periods of its frequency goal. */
     static final int MEASURED_PERIODS = 6;
+    /**
+     * What a turn target's run leaves unmeasured, s: nothing but its first instant, since the
+     * target's reversal and turn are placed on its own clock from 0.
+     */
+    static final double TURN_WARMUP_S = 1e-6;
     /** The longest run an evaluation may make, s. */
     static final int MAX_RUN_S = 3600;
 
@@ -109,6 +115,8 @@ public final class Evaluator {
             return new Evaluation(point.clone(), values, null, objective.score(targets, measured), measured);
         } catch (SimulationFailure e) {
             return failed(point, values, e.getMessage());
+        } catch (ConfigException e) {
+            return failed(point, values, "the model rejects the point's turn schedule: " + e.getMessage());
         } catch (IllegalArgumentException e) {
             return failed(point, values, "the engine rejects the point: " + e.getMessage());
         }
@@ -158,6 +166,21 @@ public final class Evaluator {
                 }
                 v.put(Feature.PATH, new double[] {m.path().meanAlignedL()});
                 clips.add(cf);
+                values.add(v);
+                continue;
+            }
+            if (t.turn() != null) {
+                double fps = Math.min(t.sampling().fps(), 1 / cfg.numerics().stepS());
+                TurnSchedule sc = t.turn();
+                String key = fps + " turn " + sc;
+                MeasuredRun.Result r = runs.computeIfAbsent(key, k -> MeasuredRun.run(sc.applyTo(cfg),
+                        new MeasuredRun.Plan(sc.seconds(), TURN_WARMUP_S, fps, 0)));
+                if (!r.complete()) {
+                    throw r.recording().failure();
+                }
+                clips.add(r.features());
+                Map<Feature, double[]> v = new EnumMap<>(Measures.of(Measures.Summary.of(r.features())));
+                v.putAll(TurnTargets.measure(r.measured(), r.features()));
                 values.add(v);
                 continue;
             }

@@ -27,7 +27,18 @@ public enum Feature {
      * Mean distance of a replay's centroid path from the real one after the best rigid alignment,
      * body lengths (a skeleton or WCON target with {@code --motion path}; docs/FIT.md).
      */
-    PATH("path", "path_error_body_lengths", false);
+    PATH("path", "path_error_body_lengths", false),
+    /**
+     * Time from the end of the reversal before a turn to the turn event's start (the head meets
+     * the body), s (a {@code --motion turn} target; docs/FIT.md "Turn targets").
+     */
+    TURN_LAG("turn_lag", "turn_lag_s", false),
+    /** The first turn event's duration, s. */
+    TURN_DURATION("turn_duration", "turn_duration_s", false),
+    /** The first turn event's bend depth, degrees. */
+    TURN_DEPTH("turn_depth", "turn_depth_deg", false),
+    /** The size of the first turn event's reorientation, degrees. */
+    TURN_REORIENTATION("turn_reorientation", "turn_reorientation_deg", false);
 
     private final String shortName;
     private final String column;
@@ -47,6 +58,11 @@ public enum Feature {
     /** The name with its unit, used in literature JSON and in CSV columns. */
     public String column() {
         return column;
+    }
+
+    /** Whether the feature is read off a turn target's turn event. */
+    public boolean turn() {
+        return ordinal() >= TURN_LAG.ordinal();
     }
 
     /** Whether the feature has one value per joint. */

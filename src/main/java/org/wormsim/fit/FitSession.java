@@ -47,6 +47,17 @@ public final class FitSession {
      * @param out the fit's folder
      */
     public FitSession(Evaluator evaluator, FitRun.Settings settings, String model, Path out) {
+        this(evaluator, settings, model, null, out);
+    }
+
+    /**
+     * As {@link #FitSession(Evaluator, FitRun.Settings, String, Path)}, for a base model that was
+     * itself fitted.
+     *
+     * @param baseFit the {@code @fit} block of the fitted model this fit starts from, kept in this
+     *     fit's provenance as {@code base}; null for none
+     */
+    public FitSession(Evaluator evaluator, FitRun.Settings settings, String model, JsonNode baseFit, Path out) {
         if (!evaluator.objective().hasTerms(evaluator.targets())) {
             throw new InputException("--target: no target offers a feature of positive weight");
         }
@@ -54,6 +65,9 @@ public final class FitSession {
         this.settings = settings;
         this.out = out;
         this.settingsJson = settingsJson(model);
+        if (baseFit != null) {
+            settingsJson.set("base", baseFit.deepCopy());
+        }
     }
 
     /** One line per target: {@code target NAME: DESCRIPTION} and what it is used for. */
@@ -172,8 +186,12 @@ public final class FitSession {
             fr.add(p.toString());
         }
         ObjectNode w = n.putObject("weights");
+        // a turn feature's weight is listed where a target offers it, so other fits' settings read as before
+        boolean turns = evaluator.targets().stream().anyMatch(t -> t.turn() != null);
         for (Feature f : Feature.values()) {
-            w.put(f.shortName(), evaluator.objective().weight(f));
+            if (turns || !f.turn()) {
+                w.put(f.shortName(), evaluator.objective().weight(f));
+            }
         }
         ArrayNode tj = n.putArray("targets");
         for (Target t : evaluator.targets()) {

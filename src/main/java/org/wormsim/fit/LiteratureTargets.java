@@ -65,7 +65,7 @@ final class LiteratureTargets {
             Map.Entry<String, JsonNode> e = it.next();
             String key = where + "features." + e.getKey();
             Feature feat = Feature.named(e.getKey());
-            if (feat == null || feat.profile() || feat == Feature.PATH) {
+            if (feat == null || feat.profile() || feat == Feature.PATH || feat.turn()) {
                 throw new InputException(f + ": " + key + ": unknown feature (known: frequency_hz,"
                         + " wavelength_body_lengths, amplitude_pct, forward_speed_um_per_s, forward_speed_body_lengths_per_s)");
             }

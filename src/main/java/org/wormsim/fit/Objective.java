@@ -47,7 +47,8 @@ public final class Objective {
             Feature f = eq > 0 ? Feature.named(s.substring(0, eq).trim()) : null;
             if (f == null) {
                 throw new InputException("--weight " + s + ": expected FEATURE=W with FEATURE one of frequency, wavelength,"
-                        + " amplitude, speed, speed_l, bend, angvel, path");
+                        + " amplitude, speed, speed_l, bend, angvel, path, turn_lag, turn_duration, turn_depth,"
+                        + " turn_reorientation");
             }
             try {
                 double v = Double.parseDouble(s.substring(eq + 1).trim());

@@ -20,14 +20,23 @@ import org.wormsim.model.MediumChoice;
  * @param replay the postures and real path a {@code --motion path} target is replayed with, else null
  * @param medium the medium the target was measured in, where the model is run to be compared with
  *     it (a literature value's {@code "medium"}); null: the model's own medium
+ * @param turn for a {@code --motion turn} target, when the model reverses and turns and how long it
+ *     runs ({@link TurnTargets}); else null
  */
 public record Target(String name, String description, Map<Feature, Goal> goals, Map<Feature, String> unusable,
         Sampling sampling, org.wormsim.features.ClipFeatures clip,
-        org.wormsim.replay.ReplayInput replay, MediumChoice medium) {
+        org.wormsim.replay.ReplayInput replay, MediumChoice medium, TurnSchedule turn) {
     /** A target compared with the model in its own medium. */
     public Target(String name, String description, Map<Feature, Goal> goals, Map<Feature, String> unusable,
             Sampling sampling, org.wormsim.features.ClipFeatures clip, org.wormsim.replay.ReplayInput replay) {
-        this(name, description, goals, unusable, sampling, clip, replay, null);
+        this(name, description, goals, unusable, sampling, clip, replay, null, null);
+    }
+
+    /** A target compared with the model in {@code medium}. */
+    public Target(String name, String description, Map<Feature, Goal> goals, Map<Feature, String> unusable,
+            Sampling sampling, org.wormsim.features.ClipFeatures clip, org.wormsim.replay.ReplayInput replay,
+            MediumChoice medium) {
+        this(name, description, goals, unusable, sampling, clip, replay, medium, null);
     }
 
     public Target {

@@ -65,9 +65,11 @@ public final class Targets {
      * @param toFrame last frame index to use (inclusive), or −1 for all
      * @param forwardOnly measure only its forward stretches of at least {@value #MIN_FORWARD_S} s
      * @param path score it by replaying its postures through the physics: the path error ({@link Feature#PATH})
+     * @param turn score it by its first turn event, against the model's own turn ({@link TurnTargets})
      * @param ids the worm ids to take from a WCON target; empty for every worm
      */
-    public record Spec(Path file, int fromFrame, int toFrame, boolean forwardOnly, boolean path, List<String> ids) {
+    public record Spec(Path file, int fromFrame, int toFrame, boolean forwardOnly, boolean path, boolean turn,
+            List<String> ids) {
         public Spec {
             ids = List.copyOf(ids);
         }
@@ -78,17 +80,18 @@ public final class Targets {
         }
 
         /**
-         * As {@link #of(Path, String)}, with {@code motion} {@code forward}, {@code path} (or null /
+         * As {@link #of(Path, String)}, with {@code motion} {@code forward}, {@code path}, {@code turn} (or null /
          * {@code all}) and the worm ids to take from a WCON target.
          */
         public static Spec of(Path file, String frames, String motion, List<String> ids) {
-            if (motion != null && !List.of("all", "forward", "path").contains(motion)) {
-                throw new InputException("--motion " + motion + " (target " + file + "): expected all, forward or path");
+            if (motion != null && !List.of("all", "forward", "path", "turn").contains(motion)) {
+                throw new InputException("--motion " + motion + " (target " + file + "): expected all, forward, path or turn");
             }
             boolean forward = "forward".equals(motion);
             boolean path = "path".equals(motion);
+            boolean turn = "turn".equals(motion);
             if (frames == null || frames.isBlank()) {
-                return new Spec(file, -1, -1, forward, path, ids);
+                return new Spec(file, -1, -1, forward, path, turn, ids);
             }
             String[] p = frames.split(":");
             try {
@@ -97,7 +100,7 @@ public final class Targets {
                 if (p.length != 2 || a < 0 || b < a) {
                     throw new NumberFormatException();
                 }
-                return new Spec(file, a, b, forward, path, ids);
+                return new Spec(file, a, b, forward, path, turn, ids);
             } catch (RuntimeException e) {
                 throw new InputException("--frames " + frames + " (target " + file + "): expected from:to, 0 <= from <= to");
             }
@@ -155,7 +158,7 @@ public final class Targets {
     }
 
     private static void rejectRange(Spec spec, String what) {
-        if (spec.ranged() || spec.forwardOnly() || spec.path()) {
+        if (spec.ranged() || spec.forwardOnly() || spec.path() || spec.turn()) {
             throw new InputException(spec.file() + ": --frames and --motion apply to skeleton and WCON targets, not to "
                     + what);
         }
@@ -174,6 +177,9 @@ public final class Targets {
         SkeletonSeries s = new SkeletonSeries(all.unit(), all.points(), all.fps(), all.segmentation(), all.provenance(), frames);
         if (spec.path()) {
             return path(spec, name, s, range, ok);
+        }
+        if (spec.turn()) {
+            return TurnTargets.of(spec.file().toString(), name, s, range);
         }
         ClipFeatures cf;
         if (spec.forwardOnly()) {

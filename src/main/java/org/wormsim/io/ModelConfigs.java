@@ -57,6 +57,14 @@ public final class ModelConfigs {
             return bind(tree(preset, engine, overrideFile, sets), overrideFile, sets);
         }
 
+        /** Shipped preset {@code preset} as written, its provenance ({@code @fit}) included. */
+        public JsonNode presetTree(String preset) {
+            if (!presets().contains(preset)) {
+                throw new InputException("--preset " + preset + ": no such preset (known: " + String.join(", ", presets()) + ")");
+            }
+            return resourceTree(PRESETS + preset + ".json", "preset " + preset);
+        }
+
         /**
          * The merged tree before binding: defaults, preset {@code preset} (null for none), engine
          * {@code engine}'s numerics (null for none; after the preset, so that a file or a set can
