@@ -36,7 +36,9 @@ import org.wormsim.skeleton.SkeletonSeries;
  * The escape sequence, reversal → omega turn → forward, of the model against the Broekmans clip S1
  * (data/broekmans-omega-turn): S1 is analysed (stage motion on, head tagged automatically, Table 1
  * skeletons) and measured by the feature code; the model is run with a reversal and a turn of its
- * own ({@code cpg.reversals}, {@code cpg.omegaTurns}) at the times S1's motion states give, and the
+ * own ({@code cpg.reversals}, {@code cpg.omegaTurns}) at the times S1's motion states give (the
+ * reversal where S1's starts, the turn's forward wave where it ends, as {@code fit --motion turn}
+ * runs it), and the
  * two are compared by the timing of their states, the turn's bend depth (the largest angle the
  * line turns through along any stretch of it, as {@link TurnEvents} measures it) and the
  * reorientation (the heading of travel over {@value #HEADING_WINDOW_S} s after the turn minus that
@@ -72,11 +74,15 @@ final class Escape implements Experiment {
         s1 = analyseS1();
         ClipFeatures f = FeatureExtractor.extract(s1);
         double reversal = first(f, Motion.BACKWARD);
-        double turn = first(f, Motion.TURN);
+        double turnState = first(f, Motion.TURN);
+        // as a turn target runs it (fit --motion turn): the turn's forward wave where S1's reversal ends
+        double forward = f.events().stream().filter(e -> e.state() == Motion.BACKWARD && e.endS() <= turnState + 1e-9)
+                .mapToDouble(MotionEvent::endS).max().orElse(turnState);
+        Cpg c = base.cpg();
+        double turn = forward - c.turn().forwardAfterS();
         Map<String, Double> s = new LinkedHashMap<>();
         s.put("reversal_s", reversal);
         s.put("turn_s", turn);
-        Cpg c = base.cpg();
         WormConfig escape = base.withCpg(c.withSchedules(List.of(reversal), List.of(turn)));
         return List.of(new Variant("model", s, escape));
     }
@@ -109,7 +115,9 @@ final class Escape implements Experiment {
         f.put("model_turn_events", model == null ? Double.NaN : modelTurns.size());
         f.put("model_turn_event_s", modelTurns.isEmpty() ? Double.NaN : modelTurns.get(0).startS());
         f.put("model_turn_depth_deg", model == null ? Double.NaN : maxDepth(model, mTurn, mTurn + duration));
-        f.put("model_reorientation_deg", model == null ? Double.NaN : reorientation(model, mTurn, mTurn + duration));
+        // the heading before: of the reversal, up to the turn's forward wave
+        f.put("model_reorientation_deg", model == null ? Double.NaN
+                : reorientation(model, mTurn + cpg.turn().forwardAfterS(), mTurn + duration));
         f.put("s1_crawl_depth_deg", maxDepth(real, 0, reversal));
         f.put("model_crawl_depth_deg", model == null ? Double.NaN : maxDepth(model, 0, first(model, Motion.BACKWARD)));
         ReplayInput in = ReplayInput.of(S1, s1, s1.fps());
