@@ -40,6 +40,8 @@ import org.wormsim.skeleton.Skeletonizer;
  */
 class CoiledTurnsTest {
     private static final Body BODY = ModelConfigs.defaults().body();
+    /** A tip this far from the truth's is printed by frame: where the fit takes the wrong branch. */
+    private static final double FAR_TIP_PX = 10;
 
     static Stream<Arguments> clips() {
         List<Arguments> a = new ArrayList<>();
@@ -79,6 +81,7 @@ class CoiledTurnsTest {
         List<Double> tips = new ArrayList<>();
         List<Double> coiledPoints = new ArrayList<>();
         List<Double> coiledTips = new ArrayList<>();
+        List<String> farTips = new ArrayList<>();
         int coiledSwapped = 0;
         int startSwapped = 0;
         boolean entered = false;
@@ -104,6 +107,9 @@ class CoiledTurnsTest {
                 }
                 same += e;
                 turned += Math.hypot(t.spine().x(last - i) - o.spine().x(i), t.spine().y(last - i) - o.spine().y(i));
+                if (coiled && (i == 0 || i == last) && e > FAR_TIP_PX) {
+                    farTips.add(String.format(Locale.ROOT, "%d %s %.0f", k, i == 0 ? "head" : "tail", e));
+                }
             }
             // the whole line against the truth in both orders: in a closed coil the two tips lie close together
             boolean swap = turned < same;
@@ -118,6 +124,7 @@ class CoiledTurnsTest {
                 + " (%d of them before the first ok frame)%n", turn, widthPx, look, rec.frames().size(), fitted, unresolved,
                 lines, median, tip, swapped, median(coiledPoints), median(coiledTips), coiledSwapped + startSwapped,
                 startSwapped);
+        System.out.println("  coiled frames with a tip beyond " + FAR_TIP_PX + " px (frame, end, px): " + farTips);
         assertEquals(0, unfitted, "frames left loop or too_short");
         assertEquals(List.of(), rec.frames().stream().filter(f -> f.status() == FrameStatus.TOUCHING)
                 .map(CentreLineFrame::index).toList(), "frames of the clip's one worm taken as touching another");
