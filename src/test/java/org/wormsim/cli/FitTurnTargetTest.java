@@ -16,7 +16,7 @@ import org.wormsim.model.WormConfig;
  * {@code fit --motion turn}: the model's own turn fitted to a clip's turn event. The target here is
  * the n2-agar worm's own escape sequence (a reversal at 6 s, its turn at 10 s, 2.5 s long, its
  * forward wave at the turn's start), so the
- * turn's duration that made it is known; a fit started at the preset's 4.3 s must find it again,
+ * turn's duration that made it is known; a fit started at the preset's 4.1 s must find it again,
  * within 10 % (the target's schedule is read off its motion states, which place the reversal a
  * quarter of a second late, and show its reversal as two backward stretches, which the target
  * reads as one).
