@@ -24,7 +24,8 @@ import org.wormsim.skeleton.SkeletonSeries;
  * simulated skeletons are cut like each target's, measured by the feature code, and scored by the
  * {@link Objective}; a path target's postures are replayed through the physics at that point and
  * scored by the path error; a turn target's worm is run with the target's reversal and turn
- * ({@link TurnSchedule}) and scored by its first turn event ({@link TurnTargets}). A run that fails numerically, or a point the model rejects, is a failed
+ * ({@link TurnSchedule}) and scored by its first turn event ({@link TurnTargets}). A run that
+ * fails numerically, or a point the model rejects, is a failed
  * evaluation with the penalty {@link Objective#FAILED}, never data. Pure function of the point:
  * safe to call from several threads.
  */

@@ -62,7 +62,7 @@ public enum Feature {
 
     /** Whether the feature is read off a turn target's turn event. */
     public boolean turn() {
-        return ordinal() >= TURN_LAG.ordinal();
+        return this == TURN_LAG || this == TURN_DURATION || this == TURN_DEPTH || this == TURN_REORIENTATION;
     }
 
     /** Whether the feature has one value per joint. */

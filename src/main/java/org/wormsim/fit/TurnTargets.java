@@ -54,8 +54,8 @@ final class TurnTargets {
         MotionEvent back = backwardBefore(cf, e);
         double forwardAt = back != null ? back.endS() : turnStateAt(cf, e);
         double frame = 1 / s.fps();
-        TurnSchedule sc = new TurnSchedule(back == null ? Double.NaN : reversalStart(cf, back), forwardAt, s.frames().get(s.frames().size() - 1).timeS()
-                + frame);
+        double end = s.frames().get(s.frames().size() - 1).timeS() + frame;
+        TurnSchedule sc = new TurnSchedule(back == null ? Double.NaN : reversalStart(cf, back), forwardAt, end);
         Map<Feature, double[]> v = measure(s, cf);
         Map<Feature, Goal> goals = new EnumMap<>(Feature.class);
         Map<Feature, String> unusable = new LinkedHashMap<>();
