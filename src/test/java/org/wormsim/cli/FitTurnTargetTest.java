@@ -62,6 +62,18 @@ class FitTurnTargetTest {
     }
 
     @Test
+    void aTurnWithoutAReversalBeforeItIsFittedWithoutItsLag() throws Exception {
+        Path target = simulated("cpg.omegaTurns=[10]");
+        Path out = dir.resolve("fit");
+        String[] a = fit(target, out);
+        a[java.util.Arrays.asList(a).indexOf("30")] = "4";
+        CliRun r = CliRun.of(a);
+        assertEquals(0, r.exit(), r.err());
+        assertTrue(r.out().contains("the model run with no reversal and its turn's forward wave at"), r.out());
+        assertTrue(r.out().contains("not turn_lag (no backward stretch before the turn)"), r.out());
+    }
+
+    @Test
     void aClipWithoutATurnIsRefusedInOneLine() {
         Path target = simulated();
         CliRun r = CliRun.of(fit(target, dir.resolve("fit")));
