@@ -21,6 +21,7 @@ import org.wormsim.features.Motion;
 import org.wormsim.features.MotionEvent;
 import org.wormsim.features.TurnEvent;
 import org.wormsim.features.TurnEvents;
+import org.wormsim.fit.TurnSchedule;
 import org.wormsim.io.ModelConfigs;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.model.Cpg;
@@ -73,18 +74,16 @@ final class Escape implements Experiment {
     public List<Variant> variants(WormConfig base) {
         s1 = analyseS1();
         ClipFeatures f = FeatureExtractor.extract(s1);
-        double reversal = first(f, Motion.BACKWARD);
-        double turnState = first(f, Motion.TURN);
-        // as a turn target runs it (fit --motion turn): the turn's forward wave where S1's reversal ends
-        double forward = f.events().stream().filter(e -> e.state() == Motion.BACKWARD && e.endS() <= turnState + 1e-9)
-                .mapToDouble(MotionEvent::endS).max().orElse(turnState);
-        Cpg c = base.cpg();
-        double turn = forward - c.turn().forwardAfterS();
+        List<TurnEvent> turns = TurnEvents.detect(s1);
+        if (turns.isEmpty()) {
+            throw new InputException(S1 + ": no turn event found; experiment escape compares the model's with it");
+        }
+        // as a turn target runs it (fit --motion turn)
+        TurnSchedule sc = TurnSchedule.of(f, turns.get(0), s1.frames().get(s1.frames().size() - 1).timeS());
         Map<String, Double> s = new LinkedHashMap<>();
-        s.put("reversal_s", reversal);
-        s.put("turn_s", turn);
-        WormConfig escape = base.withCpg(c.withSchedules(List.of(reversal), List.of(turn)));
-        return List.of(new Variant("model", s, escape));
+        s.put("reversal_s", sc.reversalS());
+        s.put("turn_s", sc.forwardS() - base.cpg().turn().forwardAfterS());
+        return List.of(new Variant("model", s, sc.applyTo(base)));
     }
 
     @Override

@@ -8,7 +8,6 @@ import java.util.Map;
 import org.wormsim.base.InputException;
 import org.wormsim.features.ClipFeatures;
 import org.wormsim.features.FeatureExtractor;
-import org.wormsim.features.Motion;
 import org.wormsim.features.MotionEvent;
 import org.wormsim.features.TurnEvent;
 import org.wormsim.features.TurnEvents;
@@ -51,11 +50,8 @@ final class TurnTargets {
             throw new InputException(file + ": target " + name + " has no turn event in " + range + " (--motion turn)");
         }
         TurnEvent e = turns.get(0);
-        MotionEvent back = backwardBefore(cf, e);
-        double forwardAt = back != null ? back.endS() : turnStateAt(cf, e);
         double frame = 1 / s.fps();
-        double end = s.frames().get(s.frames().size() - 1).timeS() + frame;
-        TurnSchedule sc = new TurnSchedule(back == null ? Double.NaN : reversalStart(cf, back), forwardAt, end);
+        TurnSchedule sc = TurnSchedule.of(cf, e, s.frames().get(s.frames().size() - 1).timeS() + frame);
         Map<Feature, double[]> v = measure(s, cf);
         Map<Feature, Goal> goals = new EnumMap<>(Feature.class);
         Map<Feature, String> unusable = new LinkedHashMap<>();
@@ -73,8 +69,8 @@ final class TurnTargets {
         }
         String desc = String.format(Locale.ROOT, "%s, its first turn event (%s, frames %d-%d, %.2f-%.2f s), the model run"
                 + " with %s its turn's forward wave at %.2f s, %.4g frames/s", range, e.kind().name().toLowerCase(Locale.ROOT),
-                e.startFrame(), e.endFrame(), e.startS(), e.endS(), back == null ? "no reversal and"
-                        : String.format(Locale.ROOT, "a reversal at %.2f s and", sc.reversalS()), forwardAt, s.fps());
+                e.startFrame(), e.endFrame(), e.startS(), e.endS(), Double.isNaN(sc.reversalS()) ? "no reversal and"
+                        : String.format(Locale.ROOT, "a reversal at %.2f s and", sc.reversalS()), sc.forwardS(), s.fps());
         return new Target(name, desc, goals, unusable, new Sampling(s.fps(), 0), cf, null, null, sc);
     }
 
@@ -83,52 +79,11 @@ final class TurnTargets {
         Map<Feature, double[]> m = new EnumMap<>(Feature.class);
         List<TurnEvent> turns = TurnEvents.detect(s);
         TurnEvent e = turns.isEmpty() ? null : turns.get(0);
-        MotionEvent back = e == null ? null : backwardBefore(cf, e);
+        MotionEvent back = e == null ? null : TurnSchedule.backwardBefore(cf, e);
         m.put(Feature.TURN_LAG, new double[] {back == null ? Double.NaN : e.startS() - back.endS()});
         m.put(Feature.TURN_DURATION, new double[] {e == null ? Double.NaN : e.durationS()});
         m.put(Feature.TURN_DEPTH, new double[] {e == null ? Double.NaN : e.bendDepthDeg()});
         m.put(Feature.TURN_REORIENTATION, new double[] {e == null ? Double.NaN : Math.abs(e.reorientationDeg())});
         return m;
-    }
-
-    /** The last backward stretch that ends before the event's end, or null. */
-    private static MotionEvent backwardBefore(ClipFeatures cf, TurnEvent e) {
-        MotionEvent last = null;
-        for (MotionEvent m : cf.events()) {
-            if (m.state() == Motion.BACKWARD && m.endS() <= e.endS()) {
-                last = m;
-            }
-        }
-        return last;
-    }
-
-    /**
-     * The start of the reversal that {@code back} ends: the earliest backward stretch after the
-     * last forward one before it (a reversal's backward run can be cut by a pause or a short stretch
-     * of another state).
-     */
-    private static double reversalStart(ClipFeatures cf, MotionEvent back) {
-        double start = back.startS();
-        for (MotionEvent m : cf.events()) {
-            if (m.startS() >= back.startS()) {
-                break;
-            }
-            if (m.state() == Motion.FORWARD) {
-                start = back.startS();
-            } else if (m.state() == Motion.BACKWARD && start == back.startS()) {
-                start = m.startS();
-            }
-        }
-        return start;
-    }
-
-    /** The start of the turn motion state that overlaps the event, else the event's own start. */
-    private static double turnStateAt(ClipFeatures cf, TurnEvent e) {
-        for (MotionEvent m : cf.events()) {
-            if (m.state() == Motion.TURN && m.startS() <= e.endS() && m.endS() >= e.startS()) {
-                return Math.min(m.startS(), e.startS());
-            }
-        }
-        return e.startS();
     }
 }
