@@ -1,6 +1,7 @@
 package org.wormsim.clip;
 
 import java.util.ArrayDeque;
+import java.util.Arrays;
 import java.util.Deque;
 import org.wormsim.analyzer.FrameAnalysis;
 import org.wormsim.analyzer.PoseFit;
@@ -23,6 +24,8 @@ final class LearnedBody {
     private final Deque<Double> lengths = new ArrayDeque<>();
     private final Deque<Double> areas = new ArrayDeque<>();
     private PoseFit.Body body;
+    /** Profile medians computed since the last {@link #learn}, NaN where not yet (a clean frame's check reads few). */
+    private final double[] profileMedians = new double[FrameAnalysis.PROFILE];
 
     /** Adds a clean frame, forgetting the oldest beyond {@value #FRAMES}. */
     void learn(FrameAnalysis a) {
@@ -35,6 +38,7 @@ final class LearnedBody {
             areas.removeFirst();
         }
         body = null;
+        Arrays.fill(profileMedians, Double.NaN);
     }
 
     /** Whether a clean frame has been seen. */
@@ -45,19 +49,27 @@ final class LearnedBody {
     /** The body from the recent clean frames, or null before the first. */
     PoseFit.Body body() {
         if (body == null && known()) {
-            int k = FrameAnalysis.PROFILE;
-            double[] prof = new double[k];
-            double[] column = new double[profiles.size()];
-            for (int j = 0; j < k; j++) {
-                int i = 0;
-                for (double[] p : profiles) {
-                    column[i++] = (p[j] + p[k - 1 - j]) / 2;
-                }
-                prof[j] = Stats.of(column).median();
+            double[] prof = new double[FrameAnalysis.PROFILE];
+            for (int j = 0; j < prof.length; j++) {
+                prof[j] = profileMedian(j);
             }
             body = new PoseFit.Body(median(lengths), prof);
         }
         return body;
+    }
+
+    /** Sample j of the symmetric median profile (known() holds), px. */
+    private double profileMedian(int j) {
+        if (Double.isNaN(profileMedians[j])) {
+            int k = FrameAnalysis.PROFILE;
+            double[] column = new double[profiles.size()];
+            int i = 0;
+            for (double[] p : profiles) {
+                column[i++] = (p[j] + p[k - 1 - j]) / 2;
+            }
+            profileMedians[j] = Stats.of(column).median();
+        }
+        return profileMedians[j];
     }
 
     /** The median silhouette area of the recent clean frames, px; 0 before the first. */
@@ -79,14 +91,13 @@ final class LearnedBody {
         if (!known() || minOfBody <= 0) {
             return null;
         }
-        double[] want = body().halfWidthsPx();
         int k = halfWidthsPx.length;
         int first = 0;
         int last = 0;
-        while (first < k / 2 && halfWidthsPx[first + 1] < minOfBody * want[first + 1]) {
+        while (first < k / 2 && halfWidthsPx[first + 1] < minOfBody * profileMedian(first + 1)) {
             first++;
         }
-        while (last < k / 2 && halfWidthsPx[k - 2 - last] < minOfBody * want[k - 2 - last]) {
+        while (last < k / 2 && halfWidthsPx[k - 2 - last] < minOfBody * profileMedian(k - 2 - last)) {
             last++;
         }
         if (Math.max(first, last) < END_SAMPLES) {

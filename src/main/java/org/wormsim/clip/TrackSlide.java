@@ -58,21 +58,48 @@ final class TrackSlide {
         return same ? s : -s;
     }
 
-    /** The slide s that best carries {@code from} onto {@code to} (same order): the least mean node distance of {@link #slid}(from, s) to {@code to}, px. */
+    /**
+     * The slide s that best carries {@code from} onto {@code to} (same order): the least mean node
+     * distance of {@link #slid}(from, s) to {@code to}, px; of equal ones the least s. A slide's sum
+     * is abandoned once it exceeds the best so far, or that of no slide, which is tried first: it
+     * can no longer win, so the result is that of the whole grid.
+     */
     static double between(double[] from, double[] to) {
         double step = length(from) / (from.length / 2 - 1);
+        double still = distance(from, 0, step, to, Double.POSITIVE_INFINITY);
         double best = 0;
         double bestD = Double.POSITIVE_INFINITY;
-        double[] buffer = new double[from.length];
         for (int k = -100; k <= 100; k++) {
             double s = k * step / 50;
-            double d = Continuity.distance(slid(from, s, step, buffer), to);
+            double d = k == 0 ? still : distance(from, s, step, to, Math.min(bestD, Math.nextUp(still)));
             if (d < bestD) {
                 bestD = d;
                 best = s;
             }
         }
         return best;
+    }
+
+    /**
+     * {@link Continuity#distance} of {@link #slid}(nodes, s) to {@code to}, the same sums in the same
+     * order; or, as soon as the running mean reaches {@code stop}, a value at least {@code stop}.
+     */
+    private static double distance(double[] nodes, double s, double step, double[] to, double stop) {
+        int count = nodes.length / 2 - 1;
+        int points = nodes.length / 2;
+        double sum = 0;
+        for (int i = 0; i <= count; i++) {
+            double at = step > 0 ? i + s / step : i;
+            int k = Math.max(0, Math.min(count - 1, (int) Math.floor(at)));
+            double t = at - k;
+            double dx = nodes[2 * k] + t * (nodes[2 * k + 2] - nodes[2 * k]) - to[2 * i];
+            double dy = nodes[2 * k + 1] + t * (nodes[2 * k + 3] - nodes[2 * k + 1]) - to[2 * i + 1];
+            sum += Math.sqrt(dx * dx + dy * dy);
+            if (sum / points >= stop) {
+                return sum / points;
+            }
+        }
+        return sum / points;
     }
 
     /** {@code nodes} (N+1, evenly spaced) slid {@code s} px along their own line, straight on beyond its ends. */

@@ -53,6 +53,42 @@ class TrackSlideTest {
         assertEquals(-3.7, TrackSlide.between(from, to), 5.0 / 50);
     }
 
+    /**
+     * The search gives up on a slide once its sum can no longer win; on lines that are no slid copy
+     * of each other (noise, a bend that changed, the worm turned round) its answer is still that of
+     * the plain grid: every slide's whole mean distance, the least one, the first of equal ones.
+     */
+    @Test
+    void theSlideIsTheWholeGridsLeastMeanDistance() {
+        java.util.Random rnd = new java.util.Random(7);
+        double[] base = sine(0);
+        for (int trial = 0; trial < 200; trial++) {
+            double[] to = TrackSlide.slid(sine(trial % 7), rnd.nextGaussian() * 4);
+            for (int i = 0; i < to.length; i++) {
+                to[i] += rnd.nextGaussian() * (trial % 3);
+            }
+            if (trial % 5 == 0) {
+                to = Continuity.reversed(to);
+            }
+            double[] from = trial % 11 == 0 ? to.clone() : base;
+            double step = 0;
+            for (int k = 0; k + 3 < from.length; k += 2) {
+                step += Math.hypot(from[k + 2] - from[k], from[k + 3] - from[k + 1]);
+            }
+            step /= N;
+            double best = 0;
+            double bestD = Double.POSITIVE_INFINITY;
+            for (int k = -100; k <= 100; k++) {
+                double d = Continuity.distance(TrackSlide.slid(from, k * step / 50), to);
+                if (d < bestD) {
+                    bestD = d;
+                    best = k * step / 50;
+                }
+            }
+            assertEquals(best, TrackSlide.between(from, to), 0.0, "trial " + trial);
+        }
+    }
+
     @Test
     void thePredictionIsTheMedianOfRecentSlidesInTheNodesOwnOrder() {
         TrackSlide t = new TrackSlide();
