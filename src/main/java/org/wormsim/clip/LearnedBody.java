@@ -27,6 +27,10 @@ final class LearnedBody {
     /** Profile medians computed since the last {@link #learn}, NaN where not yet (a clean frame's check reads few). */
     private final double[] profileMedians = new double[FrameAnalysis.PROFILE];
 
+    {
+        Arrays.fill(profileMedians, Double.NaN);
+    }
+
     /** Adds a clean frame, forgetting the oldest beyond {@value #FRAMES}. */
     void learn(FrameAnalysis a) {
         profiles.addLast(a.halfWidthsPx());
