@@ -17,6 +17,7 @@ import org.wormsim.batch.BatchSummary;
 import org.wormsim.clip.ClipAnalysis;
 import org.wormsim.clip.ProgressLine;
 import org.wormsim.sim.ProgressListener;
+import org.wormsim.video.NativeLibraries;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -56,6 +57,9 @@ public final class AnalyzeCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
+        if (!slurm.slurm) {
+            NativeLibraries.loadInBackground();
+        }
         AnalyzerConfig cfg = analyzer.settings();
         PrintWriter stdout = spec.commandLine().getOut();
         ClipAnalysis.requireDistinctNames(inputs);
