@@ -94,24 +94,40 @@ final class DarkAreas {
         return new Box(a, b, Math.min(w, x1) - a, Math.min(h, y1) - b);
     }
 
-    /** Boxes that meet or touch merged into their union until none do; in order of their first box. */
-    private static List<Box> merged(List<Box> in) {
-        List<Box> out = new ArrayList<>(in);
+    /**
+     * Boxes that meet or touch merged into their union until none do; in order of their first box.
+     * The result does not depend on the order of the merges (a union meets whatever its parts met,
+     * so any order ends in the same groups), so each sweep merges every later box that meets a box
+     * into it and the sweeps go on until one merges nothing.
+     */
+    static List<Box> merged(List<Box> in) {
+        int n = in.size();
+        Box[] box = in.toArray(new Box[0]);
+        boolean[] gone = new boolean[n];
         boolean changed = true;
         while (changed) {
             changed = false;
-            for (int i = 0; i < out.size() && !changed; i++) {
-                for (int j = i + 1; j < out.size() && !changed; j++) {
-                    Box a = out.get(i);
-                    Box b = out.get(j);
-                    if (a.meets(b, 1)) {
+            for (int i = 0; i < n; i++) {
+                if (gone[i]) {
+                    continue;
+                }
+                for (int j = i + 1; j < n; j++) {
+                    if (!gone[j] && box[i].meets(box[j], 1)) {
+                        Box a = box[i];
+                        Box b = box[j];
                         int x = Math.min(a.x(), b.x());
                         int y = Math.min(a.y(), b.y());
-                        out.set(i, new Box(x, y, Math.max(a.right(), b.right()) - x, Math.max(a.bottom(), b.bottom()) - y));
-                        out.remove(j);
+                        box[i] = new Box(x, y, Math.max(a.right(), b.right()) - x, Math.max(a.bottom(), b.bottom()) - y);
+                        gone[j] = true;
                         changed = true;
                     }
                 }
+            }
+        }
+        List<Box> out = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            if (!gone[i]) {
+                out.add(box[i]);
             }
         }
         return out;

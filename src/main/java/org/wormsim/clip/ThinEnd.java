@@ -36,27 +36,60 @@ record ThinEnd(boolean atFirst, double fraction) {
             px[i] = p.x(i) - ox;
             py[i] = p.y(i) - oy;
         }
+        boolean[] thin = new boolean[p.size()];
+        int thinFrom = thin.length;
+        int thinTo = -1;
+        for (int i = 0; i < thin.length; i++) {
+            double f = arc[i] / total;
+            thin[i] = !(atFirst ? f > fraction : f < 1 - fraction);
+            if (thin[i]) {
+                thinFrom = Math.min(thinFrom, i);
+                thinTo = i;
+            }
+        }
         boolean[] keep = new boolean[m.width() * m.height()];
+        int hint = 0;
         for (int y = 0; y < m.height(); y++) {
             for (int x = 0; x < m.width(); x++) {
                 if (!m.get(x, y)) {
                     continue;
                 }
-                int nearest = 0;
-                double best = Double.MAX_VALUE;
-                for (int i = 0; i < px.length; i++) {
-                    double dx = px[i] - x;
-                    double dy = py[i] - y;
-                    double d = dx * dx + dy * dy;
-                    if (d < best) {
-                        best = d;
-                        nearest = i;
-                    }
+                double nearThin = Double.MAX_VALUE;
+                for (int i = thinFrom; i <= thinTo; i++) {
+                    nearThin = Math.min(nearThin, squared(px[i] - x, py[i] - y));
                 }
-                double f = arc[nearest] / total;
-                keep[y * m.width() + x] = atFirst ? f > fraction : f < 1 - fraction;
+                int witness = witness(px, py, thin, x, y, nearThin, hint);
+                if (witness >= 0) {
+                    hint = witness;
+                    keep[y * m.width() + x] = true;
+                }
             }
         }
         return BinaryImage.wrap(m.width(), m.height(), keep);
+    }
+
+    /**
+     * A path point off the thin end that is nearer to (x, y) than every point on it, {@code
+     * nearThin} their least squared distance, or −1: so the pixel's nearest point (the first of
+     * equal ones, in path order) is off the thin end. A thin run at the first end comes before the
+     * others in path order and wins a tie, one at the last end loses it. {@code hint} is looked at
+     * first (the last pixel's witness, which its neighbours mostly share).
+     */
+    private int witness(double[] px, double[] py, boolean[] thin, int x, int y, double nearThin, int hint) {
+        for (int k = -1; k < px.length; k++) {
+            int i = k < 0 ? hint : k;
+            if (thin[i]) {
+                continue;
+            }
+            double d = squared(px[i] - x, py[i] - y);
+            if (atFirst ? d < nearThin : d <= nearThin) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    private static double squared(double dx, double dy) {
+        return dx * dx + dy * dy;
     }
 }
