@@ -1,5 +1,6 @@
 package org.wormsim.cli;
 
+import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -58,8 +59,8 @@ final class ModelOptions {
      * The {@code @fit} block of the model file ({@code --config}) when it has one, else of the
      * preset: the fit the base model came from; null when neither was fitted.
      */
-    com.fasterxml.jackson.databind.JsonNode baseFit() {
-        com.fasterxml.jackson.databind.JsonNode f = config == null ? null : ModelConfigs.loader().fileTree(config).get("@fit");
+    JsonNode baseFit() {
+        JsonNode f = config == null ? null : ModelConfigs.loader().fileTree(config).get("@fit");
         return f != null || preset == null ? f : ModelConfigs.loader().presetTree(preset).get("@fit");
     }
 

@@ -82,7 +82,7 @@ final class Escape implements Experiment {
         TurnSchedule sc = TurnSchedule.of(f, turns.get(0), s1.frames().get(s1.frames().size() - 1).timeS());
         Map<String, Double> s = new LinkedHashMap<>();
         s.put("reversal_s", sc.reversalS());
-        s.put("turn_s", sc.forwardS() - base.cpg().turn().forwardAfterS());
+        s.put("turn_s", sc.turnStartS(base));
         return List.of(new Variant("model", s, sc.applyTo(base)));
     }
 

@@ -7,6 +7,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Objects;
 import org.wormsim.base.InputException;
 import org.wormsim.base.IoProblem;
 import org.wormsim.features.ClipFeatures;
@@ -57,20 +58,30 @@ public final class Targets {
     /** The scale of a path error, body lengths ({@link #path}). */
     public static final double PATH_SCALE_L = 0.1;
 
+    /** How a skeleton or WCON target is scored ({@code --motion}). */
+    public enum Scoring {
+        /** By the features of all its frames. */
+        ALL,
+        /** By the features of its forward stretches of at least {@value #MIN_FORWARD_S} s. */
+        FORWARD,
+        /** By replaying its postures through the physics: the path error ({@link Feature#PATH}). */
+        PATH,
+        /** By its first turn event, against the model's own turn ({@link TurnTargets}). */
+        TURN
+    }
+
     /**
      * A target as given on the command line.
      *
      * @param file the file
      * @param fromFrame first frame index to use, or −1 for all
      * @param toFrame last frame index to use (inclusive), or −1 for all
-     * @param forwardOnly measure only its forward stretches of at least {@value #MIN_FORWARD_S} s
-     * @param path score it by replaying its postures through the physics: the path error ({@link Feature#PATH})
-     * @param turn score it by its first turn event, against the model's own turn ({@link TurnTargets})
+     * @param scoring how a skeleton or WCON target is scored
      * @param ids the worm ids to take from a WCON target; empty for every worm
      */
-    public record Spec(Path file, int fromFrame, int toFrame, boolean forwardOnly, boolean path, boolean turn,
-            List<String> ids) {
+    public record Spec(Path file, int fromFrame, int toFrame, Scoring scoring, List<String> ids) {
         public Spec {
+            Objects.requireNonNull(scoring, "scoring");
             ids = List.copyOf(ids);
         }
 
@@ -87,11 +98,9 @@ public final class Targets {
             if (motion != null && !List.of("all", "forward", "path", "turn").contains(motion)) {
                 throw new InputException("--motion " + motion + " (target " + file + "): expected all, forward, path or turn");
             }
-            boolean forward = "forward".equals(motion);
-            boolean path = "path".equals(motion);
-            boolean turn = "turn".equals(motion);
+            Scoring scoring = motion == null ? Scoring.ALL : Scoring.valueOf(motion.toUpperCase(Locale.ROOT));
             if (frames == null || frames.isBlank()) {
-                return new Spec(file, -1, -1, forward, path, turn, ids);
+                return new Spec(file, -1, -1, scoring, ids);
             }
             String[] p = frames.split(":");
             try {
@@ -100,7 +109,7 @@ public final class Targets {
                 if (p.length != 2 || a < 0 || b < a) {
                     throw new NumberFormatException();
                 }
-                return new Spec(file, a, b, forward, path, turn, ids);
+                return new Spec(file, a, b, scoring, ids);
             } catch (RuntimeException e) {
                 throw new InputException("--frames " + frames + " (target " + file + "): expected from:to, 0 <= from <= to");
             }
@@ -158,7 +167,7 @@ public final class Targets {
     }
 
     private static void rejectRange(Spec spec, String what) {
-        if (spec.ranged() || spec.forwardOnly() || spec.path() || spec.turn()) {
+        if (spec.ranged() || spec.scoring() != Scoring.ALL) {
             throw new InputException(spec.file() + ": --frames and --motion apply to skeleton and WCON targets, not to "
                     + what);
         }
@@ -175,14 +184,14 @@ public final class Targets {
                     + " frames, " + ok + " with a skeleton)");
         }
         SkeletonSeries s = new SkeletonSeries(all.unit(), all.points(), all.fps(), all.segmentation(), all.provenance(), frames);
-        if (spec.path()) {
+        if (spec.scoring() == Scoring.PATH) {
             return path(spec, name, s, range, ok);
         }
-        if (spec.turn()) {
+        if (spec.scoring() == Scoring.TURN) {
             return TurnTargets.of(spec.file().toString(), name, s, range);
         }
         ClipFeatures cf;
-        if (spec.forwardOnly()) {
+        if (spec.scoring() == Scoring.FORWARD) {
             FeatureExtractor.Stretches st = FeatureExtractor.forwardStretches(s, MotionThresholds.DEFAULT, MIN_FORWARD_S);
             if (st.features() == null) {
                 throw new InputException(spec.file() + ": target " + name + " has no forward stretch of at least " + MIN_FORWARD_S

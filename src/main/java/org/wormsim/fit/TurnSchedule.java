@@ -33,8 +33,12 @@ public record TurnSchedule(double reversalS, double forwardS, double seconds) {
      */
     public WormConfig applyTo(WormConfig cfg) {
         List<Double> rev = Double.isNaN(reversalS) ? List.of() : List.of(reversalS);
-        double start = forwardS - cfg.cpg().turn().forwardAfterS();
-        return cfg.withCpg(cfg.cpg().withSchedules(rev, List.of(start)));
+        return cfg.withCpg(cfg.cpg().withSchedules(rev, List.of(turnStartS(cfg))));
+    }
+
+    /** When {@code cfg}'s turn starts under this schedule: {@code cpg.turn.forwardAfterS} before {@link #forwardS}, s. */
+    public double turnStartS(WormConfig cfg) {
+        return forwardS - cfg.cpg().turn().forwardAfterS();
     }
 
     /**
