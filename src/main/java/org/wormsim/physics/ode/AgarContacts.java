@@ -11,16 +11,27 @@ import org.ode4j.ode.OdeHelper;
 import org.wormsim.model.Friction;
 
 /**
- * The agar of the Coulomb law (docs/MODEL.md §3): contacts between the segment boxes and the plane
- * z = 0 with anisotropic Coulomb friction proportional to the normal force, {@code dContactMu2 |
- * dContactFDir1 | dContactApprox1}, {@code mu} = μ_ax along fdir1 = the segment axis projected on the
- * plane, {@code mu2} = μ_lat across. Contacts are rebuilt before every step in a fixed order
- * (deterministic) and emptied after it.
+ * The agar of the Coulomb law (docs/MODEL.md §3; docs/PHYSICS.md §4.2): contacts between the
+ * segment boxes and the plane z = 0 with anisotropic Coulomb friction, {@code dContactMu2 |
+ * dContactFDir1}, fdir1 = the segment axis projected on the plane. Contacts are rebuilt before
+ * every step in a fixed order (deterministic) and emptied after it.
  * <p>
- * The support points are the four corners of each box's bottom face (body −z). A point below
- * {@code MARGIN · r} becomes a contact: penetrating (z &lt; 0) with depth −z, corrected by the
- * contact ERP; above the plane (z &gt; 0) as a <em>speculative</em> contact, depth 0 and
- * {@code dContactMotionN} = −z/h, i.e. the solver lets the point approach by at most its gap
+ * The planar engine's law, in ODE's rows: the four bottom corners (±l/2, ±r, −r) of a box, each
+ * loaded with N = m g/4, share their velocities in pairs (the two at one end the lateral velocity
+ * v_lat + ω·l/2, the two on one side the axial velocity v_ax − ω·r), so the law is exactly that of
+ * two contacts on one diagonal of the bottom face (alternating from box to box, as the viscous
+ * law's support) with the pairs' bounds: 2μ_ax N along the axis and 2μ_lat N across it, constant
+ * ({@code mu} without {@code dContactApprox1}: a force bound, not a coefficient of the solved
+ * normal force). Bounds taken from the weight, as on the planar engine, rather than from the
+ * normal forces the step solves for: the roll moment of the lateral friction shifts normal force
+ * between a box's corners by an amount the contact compliance sets, and friction bounded by those
+ * shares made the gait depend on that compliance (measured in docs/VALIDATION.md §6); half the
+ * contacts and constant bounds also halve the pivoting solver's cost. The normal rows stay
+ * one-sided, so a box lifted off the plane beyond the margin has no contact and no friction.
+ * <p>
+ * A corner below {@code MARGIN · r} becomes a contact: penetrating (z &lt; 0) with depth −z,
+ * corrected by the contact ERP; above the plane (z &gt; 0) as a <em>speculative</em> contact, depth
+ * 0 and {@code dContactMotionN} = −z/h, i.e. the solver lets the point approach by at most its gap
  * this step and no further. (ODE clamps a negative depth to 0, which would hold a point that is
  * slightly above the plane where it is: every small drift upward would then be kept, a ratchet
  * that would float the body.)
@@ -29,22 +40,30 @@ final class AgarContacts implements AutoCloseable {
     /** A support point becomes a contact when it is below MARGIN · r_i (above the plane: speculative). */
     static final double MARGIN = 1.0;
     private static final int MODE = OdeConstants.dContactMu2 | OdeConstants.dContactFDir1
-            | OdeConstants.dContactApprox1 | OdeConstants.dContactSoftERP | OdeConstants.dContactSoftCFM;
+            | OdeConstants.dContactSoftERP | OdeConstants.dContactSoftCFM;
 
     private final DWorld world;
     private final OdeWormBody worm;
-    private final double mu;
-    private final double mu2;
+    /** Friction bounds of each box's contacts, internal force units: 2μ_ax·m_i g/4 and 2μ_lat·m_i g/4. */
+    private final double[] axialBound;
+    private final double[] lateralBound;
     private final double erp;
     private final double cfm;
     private final DJointGroup group = OdeHelper.createJointGroup();
     private int count;
 
-    AgarContacts(OdeWormBody worm, Friction friction, OdeOptions options) {
+    AgarContacts(OdeWormBody worm, Friction friction, double gravityMPerS2, OdeOptions options) {
         this.world = worm.world;
         this.worm = worm;
-        this.mu = friction.axial();
-        this.mu2 = friction.lateral();
+        int n = worm.segmentCount();
+        axialBound = new double[n];
+        lateralBound = new double[n];
+        double g = OdeUnits.accel(gravityMPerS2);
+        for (int i = 0; i < n; i++) {
+            double perCorner = worm.bodies[i].getMass().getMass() * g / 4;
+            axialBound[i] = 2 * friction.axial() * perCorner;
+            lateralBound[i] = 2 * friction.lateral() * perCorner;
+        }
         this.erp = options.contactErp();
         this.cfm = options.contactCfm();
     }
@@ -65,11 +84,9 @@ final class AgarContacts implements AutoCloseable {
             }
             fx /= fn;
             fy /= fn;
-            for (int sx = -1; sx <= 1; sx += 2) {
-                for (int sy = -1; sy <= 1; sy += 2) {
-                    corner(i, b, r, sx, sy, fx, fy, h);
-                }
-            }
+            int side = i % 2 == 0 ? 1 : -1;
+            corner(i, b, r, 1, side, fx, fy, h);
+            corner(i, b, r, -1, -side, fx, fy, h);
         }
         return count;
     }
@@ -84,11 +101,11 @@ final class AgarContacts implements AutoCloseable {
         double y = c.get1() + r.get(1, 0) * bx + r.get(1, 1) * by + r.get(1, 2) * bz;
         double z = c.get2() + r.get(2, 0) * bx + r.get(2, 1) * by + r.get(2, 2) * bz;
         if (z < MARGIN * worm.radius[i]) {
-            add(b, x, y, z, Math.max(0, -z), Math.max(0, z), fx, fy, h);
+            add(i, b, x, y, z, Math.max(0, -z), Math.max(0, z), fx, fy, h);
         }
     }
 
-    private void add(DBody b, double x, double y, double z, double depth, double gap, double fx, double fy,
+    private void add(int i, DBody b, double x, double y, double z, double depth, double gap, double fx, double fy,
             double h) {
         DContact ct = new DContact();
         ct.surface.mode = MODE;
@@ -96,8 +113,8 @@ final class AgarContacts implements AutoCloseable {
             ct.surface.mode |= OdeConstants.dContactMotionN;
             ct.surface.motionN = -gap / h;
         }
-        ct.surface.mu = mu;
-        ct.surface.mu2 = mu2;
+        ct.surface.mu = axialBound[i];
+        ct.surface.mu2 = lateralBound[i];
         ct.surface.soft_erp = erp;
         ct.surface.soft_cfm = cfm;
         ct.geom.pos.set(x, y, z);

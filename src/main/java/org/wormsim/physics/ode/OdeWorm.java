@@ -29,8 +29,8 @@ import org.wormsim.physics.WormPhysics;
  * redone as two half steps and counted in {@link #unconvergedSteps()}). This is the active-set method for the linear
  * complementarity problem of unilateral contact (e.g. Murty 1988, ch. 2), run outside ODE so that
  * ODE only ever sees unbounded rows.</li>
- * <li>{@link AgarLaw#COULOMB}: {@link AgarContacts}, ODE contact joints with friction pyramids on the
- * four bottom corners of each box, solved by ODE's pivoting LCP solver (the paper's model).</li>
+ * <li>{@link AgarLaw#COULOMB}: {@link AgarContacts}, ODE contact joints with the planar engine's Coulomb
+ * law (friction bounds from the weight, two contacts a box), solved by ODE's pivoting LCP solver.</li>
  * </ul>
  * A step that leaves a joint open by more than {@value #SPLIT_GAP} of the shorter segment is redone
  * as two half steps (error control by step halving, recursively, at most {@value #MAX_SPLITS} times),
@@ -92,7 +92,7 @@ public final class OdeWorm implements WormPhysics {
                 v = new ViscousAgar(worm, env.axialDragNsPerM2(config.body()), env.lateralDragNsPerM2(config.body()),
                         env.film().adhesionNPerM(), env.immersed(), options.contactErp(), options.contactCfm());
             } else {
-                c = new AgarContacts(worm, config.environment().friction(), options);
+                c = new AgarContacts(worm, config.environment().friction(), env.gravityMPerS2(), options);
             }
         } finally {
             if (c == null && v == null) {

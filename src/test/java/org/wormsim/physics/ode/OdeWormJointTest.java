@@ -89,11 +89,18 @@ class OdeWormJointTest {
         assertEquals(0, s.dvRate(J), 0.01);
     }
 
+    /**
+     * Nearly weightless (the least gravity a model takes, 10⁻³ of Earth's) as well as
+     * frictionless: a lifted segment of a loaded chain rests on the agar contacts of one diagonal
+     * of each box (AgarContacts), an uneven support that would itself turn the lifted segment;
+     * without its weight only the joint acts.
+     */
     @Test
     void rightMusclesBendLeftRightAxisPositive() {
         MuscleActivations right = only(J, Muscle.MDR, Muscle.MVR);
-        assertTrue(new JointTorqueModel(frictionless().muscles()).elastic(right, J, 0, 0.05).lr() > 0);
-        BodyState s = settle(frictionless(), right, 0.2);
+        WormConfig weightless = frictionless().withEnvironment(frictionless().environment().withGravity(0.01));
+        assertTrue(new JointTorqueModel(weightless.muscles()).elastic(right, J, 0, 0.05).lr() > 0);
+        BodyState s = settle(weightless, right, 0.2);
         assertTrue(s.lrAngle(J) > 0.02, "θ_lr = " + s.lrAngle(J));
         assertEquals(0, s.dvAngle(J), 1e-3);
         // positive θ_lr turns the posterior segment up relative to the anterior one
