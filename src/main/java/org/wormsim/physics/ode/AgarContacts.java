@@ -27,7 +27,8 @@ import org.wormsim.model.Friction;
  * between a box's corners by an amount the contact compliance sets, and friction bounded by those
  * shares made the gait depend on that compliance (measured in docs/VALIDATION.md §6); half the
  * contacts and constant bounds also halve the pivoting solver's cost. The normal rows stay
- * one-sided, so a box lifted off the plane beyond the margin has no contact and no friction.
+ * one-sided; a corner within the margin below carries its full friction bound, one lifted beyond
+ * it has no contact and no friction.
  * <p>
  * A corner below {@code MARGIN · r} becomes a contact: penetrating (z &lt; 0) with depth −z,
  * corrected by the contact ERP; above the plane (z &gt; 0) as a <em>speculative</em> contact, depth
