@@ -19,8 +19,8 @@ public record Numerics(Engine engine, double stepMs, double controlIntervalMs) {
         Check.range("controlIntervalMs", controlIntervalMs, stepMs, 1000, "at least one physics step, at most a second");
         double ratio = controlIntervalMs / stepMs;
         if (Math.abs(ratio - Math.rint(ratio)) > 1e-9 || Math.rint(ratio) < 1) {
-            throw new ConfigException("controlIntervalMs",
-                    "must be a whole multiple of stepMs (" + stepMs + "), got " + controlIntervalMs);
+            throw new ConfigException("controlIntervalMs", "must be a whole multiple of numerics.stepMs (" + stepMs
+                    + " ms), got " + controlIntervalMs + " ms; set the two together");
         }
     }
 
