@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.net.InetAddress;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.FileAlreadyExistsException;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
@@ -12,12 +13,21 @@ import java.util.Optional;
 
 /**
  * Keeps a second writer out of an output: a lock file {@code .NAME.lock} beside the output
- * {@code NAME}, created with {@code O_CREAT|O_EXCL} ({@link Files#createFile}) and holding the
- * holder's process id, its start time and host. A lock whose holder has died on this host (a run
- * killed with SIGKILL) is stale and taken over; a live holder, or one on another host, is named in
- * the one-line refusal.
+ * {@code NAME}, holding the holder's process id, its start time and host. The token is written to
+ * a file of this process's own first and then hard-linked to the lock's name ({@link
+ * Files#createLink}: atomic, and refused when the name exists), so a lock is never seen empty or
+ * half written, even when its writer is killed while taking it; where the file system has no hard
+ * links the lock is created with {@code O_CREAT|O_EXCL} ({@link Files#createFile}) and then
+ * written, and an empty lock is taken as one being written for 10 s. A lock whose holder has died
+ * on this host (a run killed with SIGKILL), or that is not a token (a file left by a writer that
+ * died writing it), is stale and taken over; a live holder, or one on another host, is named in the
+ * one-line refusal.
  */
 public final class OutputLock implements AutoCloseable {
+    /** What {@link #read} gives for a lock it cannot read. */
+    private static final String UNREADABLE = "unreadable";
+    /** How long a garbled lock is given to become a token before it is taken as stale, ms. */
+    private static final long GARBLED_WAIT_MS = 50;
     private final Path file;
     private final String token;
     private boolean held = true;
@@ -44,8 +54,7 @@ public final class OutputLock implements AutoCloseable {
         for (int attempt = 0; attempt < 3; attempt++) {
             try {
                 Files.createDirectories(parent);
-                Files.createFile(file);
-                Files.writeString(file, token + "\n");
+                create(file, token);
                 return new OutputLock(file, token);
             } catch (FileAlreadyExistsException e) {
                 Optional<String> holder = read(file);
@@ -58,6 +67,7 @@ public final class OutputLock implements AutoCloseable {
                 }
                 try {
                     Files.deleteIfExists(file);
+                    removeDeadWritersFiles(file);
                 } catch (IOException gone) {
                     throw new InputException(option + " " + output + ": cannot remove the stale lock " + file + ": "
                             + IoProblem.reason(gone));
@@ -68,6 +78,43 @@ public final class OutputLock implements AutoCloseable {
             }
         }
         throw new InputException(option + " " + output + ": the lock " + file + " keeps changing; another writer is starting");
+    }
+
+    /**
+     * Creates {@code file} holding {@code token}, whole: a hard link to a file of this process's
+     * own, or, where hard links are not supported, created exclusively and then written.
+     *
+     * @throws FileAlreadyExistsException when {@code file} exists
+     */
+    private static void create(Path file, String token) throws IOException {
+        Path own = file.resolveSibling(file.getFileName() + "." + ProcessHandle.current().pid() + ".tmp");
+        Files.writeString(own, token + "\n");
+        try {
+            Files.createLink(file, own);
+        } catch (UnsupportedOperationException | FileSystemException e) {
+            if (e instanceof FileAlreadyExistsException exists) {
+                throw exists;
+            }
+            Files.createFile(file);
+            Files.writeString(file, token + "\n");
+        } finally {
+            Files.deleteIfExists(own);
+        }
+    }
+
+    /** Deletes the files {@link #create} left beside {@code lock} in processes that have died ({@code LOCK.PID.tmp}). */
+    private static void removeDeadWritersFiles(Path lock) throws IOException {
+        String prefix = lock.getFileName() + ".";
+        try (var files = Files.newDirectoryStream(lock.getParent(),
+                f -> f.getFileName().toString().startsWith(prefix) && f.getFileName().toString().endsWith(".tmp"))) {
+            for (Path f : files) {
+                String name = f.getFileName().toString();
+                String pid = name.substring(prefix.length(), name.length() - ".tmp".length());
+                if (pid.matches("[0-9]{1,18}") && ProcessHandle.of(Long.parseLong(pid)).map(p -> !p.isAlive()).orElse(true)) {
+                    Files.deleteIfExists(f);
+                }
+            }
+        }
     }
 
     /** The lock file, beside the output. */
@@ -97,7 +144,7 @@ public final class OutputLock implements AutoCloseable {
         } catch (NoSuchFileException e) {
             return Optional.empty();
         } catch (IOException e) {
-            return Optional.of("unreadable");
+            return Optional.of(UNREADABLE);
         }
     }
 
@@ -111,18 +158,41 @@ public final class OutputLock implements AutoCloseable {
         if (holder.isEmpty()) {
             return olderThanSeconds(file, 10);
         }
+        if (UNREADABLE.equals(holder)) {
+            return false;
+        }
+        if (!isToken(holder)) {
+            return garbled(file);
+        }
         String[] f = holder.split(" ");
-        if (f.length != 3 || !f[2].equals(host())) {
+        if (!f[2].equals(host())) {
             return false;
         }
-        long pid;
-        try {
-            pid = Long.parseLong(f[0]);
-        } catch (NumberFormatException e) {
-            return false;
-        }
+        long pid = Long.parseLong(f[0]);
         Optional<ProcessHandle> p = ProcessHandle.of(pid);
         return p.isEmpty() || !p.get().isAlive() || !start(p.get()).equals(f[1]);
+    }
+
+    /**
+     * Whether a lock that is neither empty nor a holder's token still is not one a moment later: a
+     * writer writes its whole token at once, so such a lock is one whose writer died writing it (or
+     * a file that is no lock), and no live writer holds it.
+     */
+    private static boolean garbled(Path file) {
+        try {
+            Thread.sleep(GARBLED_WAIT_MS);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return false;
+        }
+        Optional<String> again = read(file);
+        return again.isPresent() && !again.get().isEmpty() && !UNREADABLE.equals(again.get()) && !isToken(again.get());
+    }
+
+    /** Whether {@code holder} reads as {@code pid start host}. */
+    private static boolean isToken(String holder) {
+        String[] f = holder.split(" ");
+        return f.length == 3 && f[0].matches("[0-9]{1,18}");
     }
 
     /** An empty lock is one being written; older than this, its writer died between create and write. */
@@ -135,8 +205,13 @@ public final class OutputLock implements AutoCloseable {
     }
 
     private static String describe(String holder) {
+        if (holder.isEmpty()) {
+            return "a writer that is starting (its lock is still empty)";
+        }
         String[] f = holder.split(" ");
-        return f.length == 3 ? "process " + f[0] + " on " + f[2] + " (started " + f[1] + ")" : "another process";
+        return f.length == 3 ? "process " + f[0] + " on " + f[2] + " (started " + f[1] + ")"
+                : "another process (its lock reads \"" + holder.replaceAll("[^\\x20-\\x7e]", "?").substring(0, Math.min(80, holder.length()))
+                        + "\")";
     }
 
     private static String start(ProcessHandle p) {
