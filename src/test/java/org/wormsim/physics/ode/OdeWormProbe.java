@@ -30,9 +30,10 @@ import org.wormsim.physics.planar.PlanarWorm;
  * A run is {@code engine:stepMs[:key=value…]} with engine {@code ode} or {@code planar}; keys:
  * {@code cfm} and {@code erp} (the support rows' compliance, {@link OdeOptions}), {@code gap} (the
  * joint-gap failure threshold, a fraction of the shorter segment), {@code plain} (backward-Euler
- * joint damping instead of the fitted one), and any model key of {@code --set} form written with
- * {@code set.} in front ({@code set.environment.law=COULOMB}). Global arguments: {@code seconds=},
- * {@code warmup=}, {@code preset=}, {@code bends} (per-joint figures). The control interval is the
+ * joint damping instead of the fitted one), {@code control} (the control interval, ms), and any
+ * model key of {@code --set} form written with {@code set.} in front ({@code
+ * set.environment.law=COULOMB}). Global arguments: {@code seconds=}, {@code warmup=}, {@code
+ * preset=}, {@code bends} (per-joint figures). The control interval is, unless given, the
  * smallest multiple of the step ≥ 10 ms. Cost: thread-CPU time per step and the real-time factor
  * from it; ODE solves per step (more than one when the contact set was corrected) and agar rows.
  */
@@ -61,6 +62,7 @@ public final class OdeWormProbe {
         double step = Double.parseDouble(p[1]);
         OdeOptions o = OdeOptions.defaults();
         List<String> sets = new ArrayList<>();
+        double control = step * Math.ceil(10.0 / step - 1e-9);
         for (int i = 2; i < p.length; i++) {
             String[] kv = p[i].split("=", 2);
             switch (kv[0]) {
@@ -68,6 +70,7 @@ public final class OdeWormProbe {
                 case "erp" -> o = o.withContactSoftness(Double.parseDouble(kv[1]), o.contactCfm());
                 case "gap" -> o = o.withGapFraction(Double.parseDouble(kv[1]));
                 case "plain" -> o = o.withFittedDamping(false);
+                case "control" -> control = Double.parseDouble(kv[1]);
                 default -> {
                     if (!kv[0].startsWith("set.")) {
                         throw new IllegalArgumentException("unknown run key " + kv[0]);
@@ -76,7 +79,6 @@ public final class OdeWormProbe {
                 }
             }
         }
-        double control = step * Math.ceil(10.0 / step - 1e-9);
         WormConfig config = ModelConfigs.loader().load(preset, null, sets)
                 .withNumerics(new Numerics(ode ? Engine.ODE_3D : Engine.PLANAR, step, control));
         long total = Math.round(seconds / (step / 1000));
