@@ -44,6 +44,8 @@ final class PoseModel implements MultivariateJacobianFunction {
     static final double EXCESS = 0.3;
     /** Weight of a tip's signed distance short of its half-width: a tip does not stick out of the body (inside it, where the body lies on itself, it weighs {@link #EXCESS}). */
     static final double TIP = 3;
+    /** Slack on the nearest-segment search's skip test, px (far above the rounding of pixel distances). */
+    private static final double NEAREST_MARGIN_PX = 1e-6;
 
     private final int n;
     private final int c;
@@ -202,26 +204,15 @@ final class PoseModel implements MultivariateJacobianFunction {
             pointJacobian(xy, p, a, b, t, wt * s[1], wt * s[2], jac);
             out.add(jac, wt * e);
         }
+        double[] mid = midpoints(n, xy);
+        double reachPad = reachPad(n, xy);
+        double[] near = new double[2];
+        int guess = 0;
         for (int j = 0; j < coverX.length; j++) {
-            double best = Double.MAX_VALUE;
-            int bestSeg = 0;
-            double bestT = 0;
-            for (int k = 0; k < n; k++) {
-                double ax = xy[2 * k];
-                double ay = xy[2 * k + 1];
-                double vx = xy[2 * k + 2] - ax;
-                double vy = xy[2 * k + 3] - ay;
-                double vv = vx * vx + vy * vy;
-                double t = vv > 0 ? Math.max(0, Math.min(1, ((coverX[j] - ax) * vx + (coverY[j] - ay) * vy) / vv)) : 0;
-                double dx = coverX[j] - ax - t * vx;
-                double dy = coverY[j] - ay - t * vy;
-                double d2 = dx * dx + dy * dy;
-                if (d2 < best) {
-                    best = d2;
-                    bestSeg = k;
-                    bestT = t;
-                }
-            }
+            int bestSeg = nearest(n, xy, mid, reachPad, coverX[j], coverY[j], guess, near);
+            double best = near[0];
+            double bestT = near[1];
+            guess = bestSeg;
             double d = Math.sqrt(best);
             double e = d - halfWidthAt((bestSeg + bestT) / n) - 1;
             if (e > 0 && d > 0) {
@@ -252,6 +243,83 @@ final class PoseModel implements MultivariateJacobianFunction {
         java.util.Arrays.fill(jac, 0);
         jac[3] = weights.length() * n;
         out.add(jac, weights.length() * (n * ds - lengthPx));
+    }
+
+    /** Midpoints of the chain's n segments, {x, y, …}. */
+    static double[] midpoints(int n, double[] xy) {
+        double[] mid = new double[2 * n];
+        for (int k = 0; k < n; k++) {
+            mid[2 * k] = 0.5 * (xy[2 * k] + xy[2 * k + 2]);
+            mid[2 * k + 1] = 0.5 * (xy[2 * k + 1] + xy[2 * k + 3]);
+        }
+        return mid;
+    }
+
+    /** Half the chain's longest segment plus {@value #NEAREST_MARGIN_PX} px: how far a segment's points lie from its midpoint at most. */
+    static double reachPad(int n, double[] xy) {
+        double longest = 0;
+        for (int k = 0; k < n; k++) {
+            longest = Math.max(longest, Math.hypot(xy[2 * k + 2] - xy[2 * k], xy[2 * k + 3] - xy[2 * k + 1]));
+        }
+        return 0.5 * longest + NEAREST_MARGIN_PX;
+    }
+
+    /**
+     * The segment of the chain {@code xy} (n segments) nearest (px, py): the least squared distance
+     * and, among segments at that distance, the first, as a plain search over all of them finds
+     * it; {@code out} receives the squared distance and the segment's parameter t of the nearest
+     * point. The search starts at segment {@code guess} (the previous sample's, usually near) and
+     * skips a segment whose midpoint ({@code mid}) lies farther than the best distance so far plus
+     * {@code reachPad}: none of its points can be nearer.
+     */
+    static int nearest(int n, double[] xy, double[] mid, double reachPad, double px, double py, int guess, double[] out) {
+        segmentDistance(xy, guess, px, py, out);
+        double best = out[0];
+        int bestSeg = guess;
+        double bestT = out[1];
+        if (!Double.isFinite(best)) {
+            best = Double.MAX_VALUE;
+            bestSeg = 0;
+            bestT = 0;
+        }
+        double reach = Math.sqrt(best) + reachPad;
+        double reach2 = reach * reach;
+        for (int k = 0; k < n; k++) {
+            double mx = px - mid[2 * k];
+            double my = py - mid[2 * k + 1];
+            if (k == guess && bestSeg == guess || mx * mx + my * my > reach2) {
+                continue;
+            }
+            segmentDistance(xy, k, px, py, out);
+            double d2 = out[0];
+            if (d2 < best || d2 == best && k < bestSeg) {
+                best = d2;
+                bestSeg = k;
+                bestT = out[1];
+                reach = Math.sqrt(best) + reachPad;
+                reach2 = reach * reach;
+            }
+        }
+        out[0] = best;
+        out[1] = bestT;
+        return bestSeg;
+    }
+
+    /**
+     * Squared distance from (px, py) to segment k of the chain {@code xy} and the segment's
+     * parameter t ∈ [0, 1] of the nearest point, into {@code out}.
+     */
+    static void segmentDistance(double[] xy, int k, double px, double py, double[] out) {
+        double ax = xy[2 * k];
+        double ay = xy[2 * k + 1];
+        double vx = xy[2 * k + 2] - ax;
+        double vy = xy[2 * k + 3] - ay;
+        double vv = vx * vx + vy * vy;
+        double t = vv > 0 ? Math.max(0, Math.min(1, ((px - ax) * vx + (py - ay) * vy) / vv)) : 0;
+        double dx = px - ax - t * vx;
+        double dy = py - ay - t * vy;
+        out[0] = dx * dx + dy * dy;
+        out[1] = t;
     }
 
     /** The half-width at arc fraction {@code s}, linear between the N+1 samples. */
