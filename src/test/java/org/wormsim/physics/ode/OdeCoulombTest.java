@@ -22,10 +22,12 @@ import org.wormsim.physics.planar.PlanarWorm;
  * and every joint's mean |bend| within 5 %, the convergence criteria of PHYSICS.md), and at the 3D
  * engine's 20 ms step it crawls as the planar worm does in speed (3 %) and amplitude (5 %); its
  * tail's small bends converge to the planar engine's only at finer steps (VALIDATION.md §6, where
- * the 5 ms step meets every criterion). It fails for friction bounds taken from the solved normal
- * forces, as the law was until 2026-12-25 (ODE's {@code dContactApprox1} on the four corners: a
- * decade softer support then moved the speed by 4.1 % and J21's bend by 28 %, and the speed and
- * amplitude were 6.0 % and 16 % from the planar worm's).
+ * the 5 ms step meets every criterion). The n2-agar worm, whose friction is far less anisotropic,
+ * crawls as the planar one within every criterion at 20 ms. It fails for friction bounds taken
+ * from the solved normal forces, as the law was until 2026-12-25 (ODE's {@code dContactApprox1} on
+ * the four corners: a decade softer support then moved the speed by 4.1 % and J21's bend by 28 %,
+ * the paper worm's speed and amplitude were 6.0 % and 16 % from the planar worm's, the n2-agar
+ * worm's 19.6 % and 7.1 %).
  */
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
 class OdeCoulombTest {
@@ -54,6 +56,21 @@ class OdeCoulombTest {
         GaitDeviation dev = new GaitDeviation(ode, other);
         System.out.println("OdeCoulombTest contact CFM ×10: " + dev.line());
         dev.assertWithin("contact CFM ×10", SPEED_TOLERANCE, SHAPE_TOLERANCE);
+    }
+
+    /**
+     * The n2-agar worm (Coulomb, μ_lat/μ_ax = 3.7 against the paper's 100) slips more, and its
+     * bends converge at 20 ms: the 3D worm crawls as the planar one within every criterion.
+     */
+    @Test
+    void theN2AgarWormCrawlsAsThePlanarOneInSpeedAmplitudeAndEveryJoint() {
+        EngineGait ode3d = EngineGait.of(ModelConfigs.loader().load("n2-agar", Engine.ODE_3D, null, List.of()), OdeWorm::new,
+                SECONDS, WARMUP_S);
+        EngineGait planar = EngineGait.of(ModelConfigs.loader().load("n2-agar", Engine.PLANAR, null, List.of()),
+                PlanarWorm::new, SECONDS, WARMUP_S);
+        GaitDeviation dev = new GaitDeviation(ode3d, planar);
+        System.out.println("OdeCoulombTest n2-agar, planar against ODE: " + dev.line());
+        dev.assertWithin("n2-agar, planar against ODE", SPEED_TOLERANCE, SHAPE_TOLERANCE);
     }
 
     @Test
