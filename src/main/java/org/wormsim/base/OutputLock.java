@@ -26,8 +26,6 @@ import java.util.Optional;
 public final class OutputLock implements AutoCloseable {
     /** What {@link #read} gives for a lock it cannot read. */
     private static final String UNREADABLE = "unreadable";
-    /** How long a garbled lock is given to become a token before it is taken as stale, ms. */
-    private static final long GARBLED_WAIT_MS = 50;
     private final Path file;
     private final String token;
     private boolean held = true;
@@ -162,7 +160,9 @@ public final class OutputLock implements AutoCloseable {
             return false;
         }
         if (!isToken(holder)) {
-            return garbled(file);
+            // a writer's token appears whole (create), so a lock that is none was left by a writer
+            // that died writing it on a file system without hard links, or is no lock
+            return true;
         }
         String[] f = holder.split(" ");
         if (!f[2].equals(host())) {
@@ -171,22 +171,6 @@ public final class OutputLock implements AutoCloseable {
         long pid = Long.parseLong(f[0]);
         Optional<ProcessHandle> p = ProcessHandle.of(pid);
         return p.isEmpty() || !p.get().isAlive() || !start(p.get()).equals(f[1]);
-    }
-
-    /**
-     * Whether a lock that is neither empty nor a holder's token still is not one a moment later: a
-     * writer writes its whole token at once, so such a lock is one whose writer died writing it (or
-     * a file that is no lock), and no live writer holds it.
-     */
-    private static boolean garbled(Path file) {
-        try {
-            Thread.sleep(GARBLED_WAIT_MS);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            return false;
-        }
-        Optional<String> again = read(file);
-        return again.isPresent() && !again.get().isEmpty() && !UNREADABLE.equals(again.get()) && !isToken(again.get());
     }
 
     /** Whether {@code holder} reads as {@code pid start host}. */
