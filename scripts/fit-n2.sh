@@ -3,12 +3,13 @@
 # Fang-Yen et al. 2010's frequency and wavelength at eight viscosities (data/targets/fang-yen-2010.json)
 # and to the forward stretch of the Broekmans clip S1 on agar (frames 0-180, analysed as
 # scripts/fit-n2-agar.sh does; its speed in body lengths per second, as S1 has no pixel size).
-# The fit starts from the point a wider search on the planar engine found (the --set values below,
-# docs/FIT.md "The n2 preset") and frees the body's stiffness, damping and force, the controller's
+# The fit starts from the preset this fit replaced (scripts/n2-start.json, fitted on 2026-12-25 with a
+# fixed head threshold), adds the head's adaptation (controller.proprioceptive.headAdaptationMs, from
+# 20 s) and frees, besides it, the body's stiffness, damping and force, the controller's
 # thresholds, fields and lag, the motor weights (five knots), the force-velocity law, the agar
 # film's two drags and the muscles' balance bend (muscles.thetaMaxRad, pi/10 in the paper); the
-# bends weigh 4, as in scripts/fit-n2-agar.sh.
-# Usage: [EVALUATIONS=N] scripts/fit-n2.sh [OUT] [extra fit options]   (default OUT: out/n2, N 2000)
+# bends weigh 4, as in scripts/fit-n2-agar.sh (docs/FIT.md "The n2 preset").
+# Usage: [EVALUATIONS=N] scripts/fit-n2.sh [OUT] [extra fit options]   (default OUT: out/n2, N 4000)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/n2}
@@ -17,13 +18,8 @@ jar=target/wormsim.jar
 scripts/s1-forward-stretch.sh "$out"
 java -jar "$jar" fit --target data/targets/fang-yen-2010.json \
     --target "$out/skeletons/Video_S1_omega_turn.skeleton.csv" \
-    --controller proprioceptive --set muscles.forceVelocity.law=HILL \
-    --set muscles.dampingNmsPerRad=2.452e-12 --set muscles.cuticleStiffnessNmPerRad=1.226e-10 --set muscles.pressureNm=7.702e-12 \
-    --set muscles.fMaxNm=5.238e-11 \
-    --set controller.proprioceptive.headThresholdRad=2.053 --set controller.proprioceptive.bodyThresholdRad=0.042 --set controller.proprioceptive.receptiveJoints=8 \
-    --set controller.proprioceptive.headSensedJoints=11 --set controller.proprioceptive.muscleTimeConstantMs=11.37 --set muscles.forceVelocity.maxShorteningRadPerS=17.9 \
-    --set muscles.forceVelocity.curvature=0.03798 --set environment.film.lateralDragNsPerM2=200 --set environment.film.axialDragNsPerM2=0.874 \
-    --no-default-free \
+    --config scripts/n2-start.json --set controller.proprioceptive.headAdaptationMs=20000 \
+    --no-default-free --free controller.proprioceptive.headAdaptationMs=2000:1e6:log \
     --free muscles.cuticleStiffnessNmPerRad=1e-11:1e-9:log --free muscles.dampingNmsPerRad=2e-13:2e-11:log \
     --free muscles.fMaxNm=1e-12:1e-9:log \
     --free controller.proprioceptive.headThresholdRad=0.5:4:log \
@@ -34,5 +30,5 @@ java -jar "$jar" fit --target data/targets/fang-yen-2010.json \
     --free environment.film.lateralDragNsPerM2=0.1:1000:log --free environment.film.axialDragNsPerM2=0.01:100:log \
     --free cpg.weights@j1=0:1 --free cpg.weights@j4=0:1 --free cpg.weights@j10=0:1 --free cpg.weights@j17=0:1 \
     --free cpg.weights@j24=0:1 --free muscles.thetaMaxRad=0.3:0.7 --weight bend=4 \
-    --evaluations "${EVALUATIONS:-2000}" --sigma 0.05 --seconds 20 --warmup 6 --out "$out/fit" --force "$@"
+    --evaluations "${EVALUATIONS:-4000}" --sigma 0.05 --seconds 20 --warmup 6 --out "$out/fit" --force "$@"
 echo "fitted parameters: $out/fit/fitted.json (the preset resources/presets/n2.json is a copy of it)"

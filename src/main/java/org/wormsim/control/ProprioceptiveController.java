@@ -17,7 +17,10 @@ import org.wormsim.model.Proprioception;
  * <ul>
  * <li><b>Head</b> (joints 1 … H): a relaxation oscillator on the summed bend of the head and neck,
  * Θ = Σ_{j≤S} θ_j. Driving ventral, it switches to dorsal once Θ &gt; θ_h; driving dorsal, to ventral
- * once Θ &lt; −θ_h (hysteresis: between the thresholds it keeps its side).</li>
+ * once Θ &lt; −θ_h (hysteresis: between the thresholds it keeps its side). With an adaptation time
+ * τ_a &gt; 0 the threshold relaxes after each switch, θ_h e^{−(t − t_s)/τ_a} with t_s the time of the
+ * head's last switch (0 before the first): a head held bent against a heavy load switches before
+ * its bend reaches θ_h (docs/MODEL.md §4.1).</li>
  * <li><b>Body</b> (joints k &gt; H): the unit senses the mean bend u_k of the R joints just anterior
  * to it (fewer next to the head) and switches to ventral once u_k &gt; θ_b, to dorsal once
  * u_k &lt; −θ_b, else keeps its side; so a bend made at the head is copied backwards unit by unit,
@@ -41,6 +44,7 @@ public final class ProprioceptiveController implements Controller {
     private final double[] ventral;
     private final double[] dorsal;
     private double lastTimeS;
+    private double headSwitchS;
 
     /**
      * @param p the controller's parameters
@@ -66,7 +70,7 @@ public final class ProprioceptiveController implements Controller {
             throw new IllegalArgumentException(
                     "body has " + state.jointCount() + " joints, controller " + sides.length);
         }
-        switchHead(state);
+        switchHead(timeS, state);
         for (int k = p.headJoints(); k < sides.length; k++) {
             sides[k] = switched(sides[k], anteriorBend(state, k), p.bodyThresholdRad());
         }
@@ -79,16 +83,21 @@ public final class ProprioceptiveController implements Controller {
         return activations();
     }
 
-    private void switchHead(BodyState state) {
+    private void switchHead(double timeS, BodyState state) {
         double bend = 0;
         for (int j = 0; j < p.headSensedJoints(); j++) {
             bend += state.dvAngle(j);
         }
         Side head = sides[0];
-        if (head == Side.VENTRAL && bend > p.headThresholdRad()) {
+        double threshold = p.headAdaptationMs() > 0
+                ? p.headThresholdRad() * Math.exp(-(timeS - headSwitchS) * 1000.0 / p.headAdaptationMs())
+                : p.headThresholdRad();
+        if (head == Side.VENTRAL && bend > threshold) {
             head = Side.DORSAL;
-        } else if (head == Side.DORSAL && bend < -p.headThresholdRad()) {
+            headSwitchS = timeS;
+        } else if (head == Side.DORSAL && bend < -threshold) {
             head = Side.VENTRAL;
+            headSwitchS = timeS;
         }
         Arrays.fill(sides, 0, p.headJoints(), head);
     }

@@ -15,9 +15,11 @@ package org.wormsim.model;
  * @param bodyThresholdRad θ_b, mean anterior bend at which a body unit switches side, rad
  * @param muscleTimeConstantMs τ_m, first-order lag of each muscle's activation behind its motor
  *     neuron, ms, &gt; 0
+ * @param headAdaptationMs τ_a, time constant with which the head's threshold relaxes after each
+ *     switch, θ_h e^{−(t − t_switch)/τ_a}, ms; 0 (the default) keeps it fixed
  */
 public record Proprioception(int headJoints, int headSensedJoints, double headThresholdRad, int receptiveJoints,
-        double bodyThresholdRad, double muscleTimeConstantMs) {
+        double bodyThresholdRad, double muscleTimeConstantMs, double headAdaptationMs) {
     public Proprioception {
         Check.range("headJoints", headJoints, 1, Body.MAX_SEGMENTS, "joints of a body, counted from the head");
         Check.range("headSensedJoints", headSensedJoints, 1, Body.MAX_SEGMENTS, "joints of a body, counted from the head");
@@ -25,5 +27,8 @@ public record Proprioception(int headJoints, int headSensedJoints, double headTh
         Check.range("receptiveJoints", receptiveJoints, 1, Body.MAX_SEGMENTS, "joints of a body, counted from the head");
         Check.range("bodyThresholdRad", bodyThresholdRad, 1e-4, Math.PI, "a joint bends at most π");
         Check.range("muscleTimeConstantMs", muscleTimeConstantMs, 1e-3, 10_000, "from an instant (1 µs) to 10 s");
+        if (headAdaptationMs != 0) {
+            Check.range("headAdaptationMs", headAdaptationMs, 1, 1e6, "0 (a fixed threshold), or from 1 ms to 1000 s");
+        }
     }
 }

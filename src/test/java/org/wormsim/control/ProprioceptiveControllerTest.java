@@ -16,7 +16,7 @@ class ProprioceptiveControllerTest {
     private static final List<Double> WEIGHTS = List.of(0.5, 0.6, 0.7, 0.8, 0.9, 1.0);
     /** Head drives joints 1–2 and senses 1–3 (threshold 1 rad); body units sense 2 joints (0.1 rad). */
     private static Proprioception params(double muscleMs) {
-        return new Proprioception(2, 3, 1.0, 2, 0.1, muscleMs);
+        return new Proprioception(2, 3, 1.0, 2, 0.1, muscleMs, 0);
     }
 
     /** A body lying in the plane with these D/V bends and no L/R bend. */
@@ -83,6 +83,28 @@ class ProprioceptiveControllerTest {
                 assertEquals(ventralExpected[i] ? 0 : w, dorsal(a, k), 1e-12, "step " + i + " joint " + k);
             }
         }
+    }
+
+    /**
+     * A head held at half its threshold (Θ = θ_h / 2) switches once θ_h e^{−t/τ_a} falls below Θ, at
+     * t = τ_a ln 2 (within the 10 ms update interval); with a fixed threshold it never does.
+     */
+    @Test
+    void adaptingHeadThresholdSwitchesAHeldBendAfterTauTimesLnOfTheRatio() {
+        double tauMs = 400;
+        ProprioceptiveController adapting = new ProprioceptiveController(
+                new Proprioception(2, 3, 1.0, 2, 0.1, 1e-3, tauMs), WEIGHTS);
+        ProprioceptiveController fixed = instant();
+        double[] held = {1.0 / 6, 1.0 / 6, 1.0 / 6, 0, 0, 0};
+        double switchedS = Double.NaN;
+        for (int i = 1; i <= 200; i++) {
+            double t = 0.01 * i;
+            if (Double.isNaN(switchedS) && dorsal(adapting.update(t, bent(t, held)), 0) > 0) {
+                switchedS = t;
+            }
+            assertEquals(0.0, dorsal(fixed.update(t, bent(t, held)), 0), "fixed threshold at " + t + " s");
+        }
+        assertEquals(tauMs / 1000 * Math.log(2), switchedS, 0.01);
     }
 
     @Test

@@ -35,6 +35,7 @@ class N2PresetTest {
     private final List<double[]> curve = new ArrayList<>();
     private final List<double[]> model = new ArrayList<>();
     private final List<double[]> withoutLaw = new ArrayList<>();
+    private final List<double[]> withoutAdaptation = new ArrayList<>();
     private ClipFeatures real;
     private ClipFeatures crawl;
 
@@ -64,6 +65,15 @@ class N2PresetTest {
                     100 * (withoutLaw.get(i)[0] / curve.get(i)[1] - 1), withoutLaw.get(i)[1],
                     100 * (withoutLaw.get(i)[1] / curve.get(i)[2] - 1));
         }
+        List<ClipFeatures> fixed = ev.clipFeatures(ModelConfigs.loader().load("n2", null,
+                List.of("controller.proprioceptive.headAdaptationMs=0")));
+        for (int i = 0; i < targets.size(); i++) {
+            withoutAdaptation.add(new double[] {fixed.get(i).frequencyHz(), fixed.get(i).wavelengthBodyLengths()});
+            System.out.printf(Locale.ROOT, "N2PresetTest: without the head's adaptation %8.1f mPa·s  %.3f Hz (%+.0f %%)"
+                    + "  %.3f L (%+.0f %%)%n", curve.get(i)[0], withoutAdaptation.get(i)[0],
+                    100 * (withoutAdaptation.get(i)[0] / curve.get(i)[1] - 1), withoutAdaptation.get(i)[1],
+                    100 * (withoutAdaptation.get(i)[1] / curve.get(i)[2] - 1));
+        }
         SkeletonSeries s1 = ClipPipeline.run(dir, Path.of("data/broekmans-omega-turn/Video_S1_omega_turn.avi"),
                 ClipPipeline.settings("input.roi=25,61,691,515", "input.frames=\"0:180\"", "stage.mode=on"),
                 ClipPipeline.table1());
@@ -71,20 +81,12 @@ class N2PresetTest {
         crawl = MeasuredRun.run(n2, new MeasuredRun.Plan(30, 5, s1.fps(), 0)).features();
     }
 
-    /**
-     * Within the band at every viscosity but the highest's frequency: at 28,050 mPa·s the worm swims
-     * slower than real worms, the shortfall docs/VALIDATION.md §4 states.
-     */
     @Test
-    void swimsFangYensCurveWithinTheBandFromWaterTo9016MilliPascalSeconds() {
+    void swimsFangYensCurveWithinTheBandAtAllEightViscosities() {
         for (int i = 0; i < curve.size(); i++) {
             double[] c = curve.get(i);
+            assertEquals(c[1], model.get(i)[0], CURVE_TOLERANCE * c[1], "frequency at " + c[0] + " mPa·s");
             assertEquals(c[2], model.get(i)[1], CURVE_TOLERANCE * c[2], "wavelength at " + c[0] + " mPa·s");
-            if (c[0] < 10_000) {
-                assertEquals(c[1], model.get(i)[0], CURVE_TOLERANCE * c[1], "frequency at " + c[0] + " mPa·s");
-            } else {
-                assertTrue(model.get(i)[0] < c[1], "slower than real worms at " + c[0] + " mPa·s");
-            }
         }
     }
 
@@ -98,20 +100,38 @@ class N2PresetTest {
 
     /**
      * Switched off, Hill's law leaves the same body and controller without its constant-power
-     * muscles: the rhythm is then set by the body alone until the fluid's load overtakes it, and the
-     * worm swims a thick fluid at more than twice the real worm's frequency (docs/MODEL.md §4.4).
+     * muscles: in the thin and middle fluids the rhythm is then set by the body alone, and the worm
+     * swims above the band at every viscosity up to 798 mPa·s (docs/MODEL.md §4.4).
      */
     @Test
-    void withoutTheForceVelocityLawTheSameWormDoesNotSlowInThickFluids() {
-        int far = 0;
+    void withoutTheForceVelocityLawTheSameWormSwimsTooFastUpTo798MilliPascalSeconds() {
         for (int i = 0; i < curve.size(); i++) {
-            far += withoutLaw.get(i)[0] > 2 * curve.get(i)[1] ? 1 : 0;
+            double[] c = curve.get(i);
+            if (c[0] <= 798) {
+                assertTrue(withoutLaw.get(i)[0] > (1 + CURVE_TOLERANCE) * c[1],
+                        "without the law at " + c[0] + " mPa·s: " + withoutLaw.get(i)[0] + " Hz, real " + c[1]);
+            }
         }
-        assertTrue(far >= 3, "viscosities where the frequency without the law is over twice the real one: " + far);
+    }
+
+    /**
+     * Switched off, the head's adaptation leaves a fixed threshold that a head bent against a heavy
+     * load reaches ever more slowly: above 1000 mPa·s the worm swims below the band
+     * (docs/MODEL.md §4.1).
+     */
+    @Test
+    void withoutTheHeadsAdaptationTheSameWormSwimsTooSlowlyAbove1000MilliPascalSeconds() {
+        for (int i = 0; i < curve.size(); i++) {
+            double[] c = curve.get(i);
+            if (c[0] > 1000) {
+                assertTrue(withoutAdaptation.get(i)[0] < (1 - CURVE_TOLERANCE) * c[1],
+                        "without the adaptation at " + c[0] + " mPa·s: " + withoutAdaptation.get(i)[0] + " Hz, real " + c[1]);
+            }
+        }
     }
 
     @Test
-    void crawlsLikeTheForwardStretchOfS1InFrequencyWavelengthAmplitudeAndSpeed() {
+    void crawlsLikeTheForwardStretchOfS1InFrequencyWavelengthAmplitudeSpeedAndBodyBends() {
         String report = String.format(Locale.ROOT, "sim %.3f Hz %.3f L %.2f %% %.4f L/s; real %.3f Hz %.3f L %.2f %% %.4f L/s",
                 crawl.frequencyHz(), crawl.wavelengthBodyLengths(), crawl.amplitudePercent(), bodyLengthsPerS(crawl),
                 real.frequencyHz(), real.wavelengthBodyLengths(), real.amplitudePercent(), bodyLengthsPerS(real));
@@ -125,7 +145,11 @@ class N2PresetTest {
             System.out.printf(Locale.ROOT, "N2PresetTest: bend sd J%d-%d %+.0f %%%n", g[0], g[1],
                     100 * (groupSd(crawl, g[0], g[1]) / groupSd(real, g[0], g[1]) - 1));
         }
-        // the per-group bends are not met (head +48 %, tail −33 %): the shortfall docs/VALIDATION.md §4 states
+        for (int[] g : new int[][] {{7, 12}, {13, 18}, {19, 24}}) {
+            double t = groupSd(real, g[0], g[1]);
+            assertEquals(t, groupSd(crawl, g[0], g[1]), 0.25 * t, "bend sd of joints " + g[0] + "-" + g[1] + "; " + report);
+        }
+        // the head's bends (joints 1-6, +40 %) miss N2AgarPresetTest's 25 %: the shortfall docs/VALIDATION.md §4 states
     }
 
     private static double bodyLengthsPerS(ClipFeatures f) {

@@ -26,7 +26,7 @@ class ProprioceptionConfigTest {
     /** Out of range, or a field larger than the 24-joint body: the error names the key. */
     @ParameterizedTest
     @CsvSource({"headThresholdRad, 0", "bodyThresholdRad, -0.1", "muscleTimeConstantMs, 0", "receptiveJoints, 0",
-        "headJoints, 24", "headSensedJoints, 25", "receptiveJoints, 24"})
+        "headAdaptationMs, 0.5", "headAdaptationMs, -1", "headJoints, 24", "headSensedJoints, 25", "receptiveJoints, 24"})
     void badParameterNamesItsField(String key, String value) {
         String field = "controller.proprioceptive." + key;
         assertEquals(field, fieldOf(field + "=" + value));
