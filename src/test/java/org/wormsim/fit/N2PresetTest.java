@@ -56,29 +56,26 @@ class N2PresetTest {
                     curve.get(i)[0], model.get(i)[0], curve.get(i)[1], 100 * (model.get(i)[0] / curve.get(i)[1] - 1),
                     model.get(i)[1], curve.get(i)[2], 100 * (model.get(i)[1] / curve.get(i)[2] - 1));
         }
-        List<ClipFeatures> plain = ev.clipFeatures(ModelConfigs.loader().load("n2", null,
-                List.of("muscles.forceVelocity.law=NONE")));
-        for (int i = 0; i < targets.size(); i++) {
-            withoutLaw.add(new double[] {plain.get(i).frequencyHz(), plain.get(i).wavelengthBodyLengths()});
-            System.out.printf(Locale.ROOT, "N2PresetTest: without the force-velocity law %8.1f mPa·s  %.3f Hz (%+.0f %%)"
-                    + "  %.3f L (%+.0f %%)%n", curve.get(i)[0], withoutLaw.get(i)[0],
-                    100 * (withoutLaw.get(i)[0] / curve.get(i)[1] - 1), withoutLaw.get(i)[1],
-                    100 * (withoutLaw.get(i)[1] / curve.get(i)[2] - 1));
-        }
-        List<ClipFeatures> fixed = ev.clipFeatures(ModelConfigs.loader().load("n2", null,
-                List.of("controller.proprioceptive.headAdaptationMs=0")));
-        for (int i = 0; i < targets.size(); i++) {
-            withoutAdaptation.add(new double[] {fixed.get(i).frequencyHz(), fixed.get(i).wavelengthBodyLengths()});
-            System.out.printf(Locale.ROOT, "N2PresetTest: without the head's adaptation %8.1f mPa·s  %.3f Hz (%+.0f %%)"
-                    + "  %.3f L (%+.0f %%)%n", curve.get(i)[0], withoutAdaptation.get(i)[0],
-                    100 * (withoutAdaptation.get(i)[0] / curve.get(i)[1] - 1), withoutAdaptation.get(i)[1],
-                    100 * (withoutAdaptation.get(i)[1] / curve.get(i)[2] - 1));
-        }
+        withoutLaw.addAll(curveWith(ev, "muscles.forceVelocity.law=NONE", "without the force-velocity law"));
+        withoutAdaptation.addAll(curveWith(ev, "controller.proprioceptive.headAdaptationMs=0", "without the head's adaptation"));
         SkeletonSeries s1 = ClipPipeline.run(dir, Path.of("data/broekmans-omega-turn/Video_S1_omega_turn.avi"),
                 ClipPipeline.settings("input.roi=25,61,691,515", "input.frames=\"0:180\"", "stage.mode=on"),
                 ClipPipeline.table1());
         real = FeatureExtractor.extract(s1);
         crawl = MeasuredRun.run(n2, new MeasuredRun.Plan(30, 5, s1.fps(), 0)).features();
+    }
+
+    /** Frequency and wavelength of the preset with one setting changed, at each viscosity of the curve, printed. */
+    private List<double[]> curveWith(Evaluator ev, String set, String label) {
+        List<ClipFeatures> f = ev.clipFeatures(ModelConfigs.loader().load("n2", null, List.of(set)));
+        List<double[]> out = new ArrayList<>();
+        for (int i = 0; i < f.size(); i++) {
+            double[] c = curve.get(i);
+            out.add(new double[] {f.get(i).frequencyHz(), f.get(i).wavelengthBodyLengths()});
+            System.out.printf(Locale.ROOT, "N2PresetTest: %s %8.1f mPa·s  %.3f Hz (%+.0f %%)  %.3f L (%+.0f %%)%n", label, c[0],
+                    out.get(i)[0], 100 * (out.get(i)[0] / c[1] - 1), out.get(i)[1], 100 * (out.get(i)[1] / c[2] - 1));
+        }
+        return out;
     }
 
     @Test
