@@ -26,8 +26,8 @@ final class ModelOptions {
             description = "Start from a shipped preset: paper (the original model: Coulomb friction), n2-agar "
                     + "(the paper's worm fitted to real N2 worms) or swim-crawl (a ten times more resistive agar film, "
                     + "twice the muscle force and the proprioceptive controller: one worm that swims and crawls) or n2 "
-                    + "(the proprioceptive worm with Hill's force-velocity law, fitted at once to Fang-Yen's curve across "
-                    + "viscosities and to S1's crawl on agar).")
+                    + "(the proprioceptive worm with Hill's force-velocity law and an adapting head, fitted at once to "
+                    + "Fang-Yen's curve across viscosities and to S1's crawl on agar).")
     private String preset;
 
     @Option(names = "--engine", paramLabel = "ENGINE",
