@@ -9,6 +9,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.wormsim.base.ExitCode;
+import org.wormsim.base.InputException;
 import org.wormsim.batch.BatchPlan;
 import org.wormsim.batch.CommandItem;
 import org.wormsim.fit.Evaluator;
@@ -51,6 +52,11 @@ public final class FitCommand implements Callable<Integer> {
             description = "Weight of a feature: frequency, wavelength, amplitude, speed, bend, angvel (defaults 1; angvel 0.25).")
     private List<String> weights = new ArrayList<>();
 
+    @Option(names = "--joint-group", paramLabel = "K",
+            description = "Compare the bend and angular-velocity profiles as sums over runs of K consecutive joints"
+                    + " (default 1: joint by joint; 6: the four groups the preset tests check).")
+    private int jointGroup = 1;
+
     @CommandLine.Mixin
     private FitSearchOptions search = new FitSearchOptions();
 
@@ -82,7 +88,10 @@ public final class FitCommand implements Callable<Integer> {
                 : ParameterSpace.defaults(ModelConfigs.defaults(), env.law(), env.immersed());
         ParameterSpace space = new ParameterSpace(base, ParameterSpace.choose(defaults,
                 free.stream().map(FreeParameter::parse).toList(), fix));
-        Evaluator evaluator = new Evaluator(space, ts, new Objective(Objective.weights(weights)), search.length());
+        if (jointGroup < 1) {
+            throw new InputException("--joint-group " + jointGroup + ": must be a whole number >= 1");
+        }
+        Evaluator evaluator = new Evaluator(space, ts, new Objective(Objective.weights(weights), jointGroup), search.length());
         FitSession session = new FitSession(evaluator, search.settings(), model.describe(), model.baseFit(), out);
         session.prepare(folder.resume(), folder.force());
         session.targetLines().forEach(o::println);

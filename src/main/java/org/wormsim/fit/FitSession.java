@@ -181,6 +181,9 @@ public final class FitSession {
         s.put("sigma", settings.sigma());
         s.put("seconds", evaluator.length().seconds());
         s.put("warmupS", evaluator.length().warmupS());
+        if (evaluator.objective().jointsPerGroup() > 1) {
+            s.put("jointsPerGroup", evaluator.objective().jointsPerGroup());
+        }
         ArrayNode fr = n.putArray("free");
         for (FreeParameter p : evaluator.space().parameters()) {
             fr.add(p.toString());

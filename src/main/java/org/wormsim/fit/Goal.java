@@ -36,6 +36,26 @@ public record Goal(double[] values, double[] scales, String basis) {
         return scales.clone();
     }
 
+    /**
+     * The profile summed over runs of {@code jointsPerGroup} consecutive joints (the last run may be
+     * shorter): each group's value is the sum of its values and its scale the sum of its scales,
+     * the scale of a sum whose terms err together (neighbouring joints lie on one wave, so their
+     * sampling errors are correlated). {@code jointsPerGroup} 1 gives this goal.
+     */
+    Goal grouped(int jointsPerGroup) {
+        return jointsPerGroup == 1 ? this
+                : new Goal(groupSums(values, jointsPerGroup), groupSums(scales, jointsPerGroup), basis);
+    }
+
+    /** Sums of runs of {@code n} consecutive values (the last run may be shorter). */
+    static double[] groupSums(double[] v, int n) {
+        double[] g = new double[(v.length + n - 1) / n];
+        for (int i = 0; i < v.length; i++) {
+            g[i / n] += v[i];
+        }
+        return g;
+    }
+
     /** Mean over the values of ((measured − value) / scale)²; NaN measured values give NaN. */
     double meanSquaredZ(double[] measured) {
         if (measured.length != values.length) {

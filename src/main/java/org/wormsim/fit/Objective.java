@@ -16,7 +16,10 @@ import org.wormsim.base.InputException;
  *   J = Σ_t Σ_f w_f · mean(z²) / Σ_t Σ_f w_f
  * </pre>
  *
- * J = 0 is a perfect match and J = 1 means every feature is one scale off. A feature the simulated
+ * J = 0 is a perfect match and J = 1 means every feature is one scale off. With joints per group
+ * k &gt; 1 ({@code fit --joint-group}) a profile is compared as sums over runs of k consecutive
+ * joints ({@link Goal#grouped}) instead of joint by joint.
+ * A feature the simulated
  * worm did not produce (no wave, so no frequency) counts {@value #MISSING}; a run that failed
  * counts {@value #FAILED} as a whole and is never used as data.
  */
@@ -89,9 +92,22 @@ public final class Objective {
     }
 
     private final Map<Feature, Double> weights;
+    private final int jointsPerGroup;
 
     /** @param weights weight of each feature, ≥ 0; features absent from the map weigh 0 */
     public Objective(Map<Feature, Double> weights) {
+        this(weights, 1);
+    }
+
+    /**
+     * @param weights weight of each feature, ≥ 0; features absent from the map weigh 0
+     * @param jointsPerGroup joints summed into one value of a profile, ≥ 1 (1: joint by joint)
+     */
+    public Objective(Map<Feature, Double> weights, int jointsPerGroup) {
+        if (jointsPerGroup < 1) {
+            throw new IllegalArgumentException("joints per group must be >= 1");
+        }
+        this.jointsPerGroup = jointsPerGroup;
         this.weights = new EnumMap<>(Feature.class);
         for (Map.Entry<Feature, Double> e : weights.entrySet()) {
             if (!(e.getValue() >= 0) || !Double.isFinite(e.getValue())) {
@@ -103,6 +119,11 @@ public final class Objective {
 
     public double weight(Feature f) {
         return weights.getOrDefault(f, 0.0);
+    }
+
+    /** Joints summed into one value of a profile (1: joint by joint). */
+    public int jointsPerGroup() {
+        return jointsPerGroup;
     }
 
     /** Whether some target has a usable feature of positive weight. */
@@ -126,7 +147,10 @@ public final class Objective {
                 if (w == 0) {
                     continue;
                 }
-                double z2 = g.getValue().meanSquaredZ(measured.get(i).get(g.getKey()));
+                double[] m = measured.get(i).get(g.getKey());
+                double z2 = g.getKey().profile() && jointsPerGroup > 1 && m.length == g.getValue().values().length
+                        ? g.getValue().grouped(jointsPerGroup).meanSquaredZ(Goal.groupSums(m, jointsPerGroup))
+                        : g.getValue().meanSquaredZ(m);
                 if (!Double.isFinite(z2)) {
                     z2 = MISSING;
                 }

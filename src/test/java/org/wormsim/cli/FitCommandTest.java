@@ -130,6 +130,8 @@ class FitCommandTest {
         Files.writeString(badLit, "{\"features\": {\"frequency_hz\": {\"mean\": 0.3}}}");
         assertUsageError(CliRun.of("fit", "--target", badLit.toString(), "--out", out.toString()), "\"sd\" > 0");
         assertUsageError(CliRun.of("fit", "--target", lit, "--out", out.toString(), "--weight", "tail=2"), "--weight tail=2");
+        assertUsageError(CliRun.of("fit", "--target", lit, "--out", out.toString(), "--joint-group", "0"),
+                "--joint-group 0: must be a whole number >= 1");
         Path plate = org.wormsim.wcon.WconTestFiles.write(dir.resolve("plate.wcon"), org.wormsim.wcon.WconTestFiles.threeWorms(41));
         assertUsageError(CliRun.of("fit", "--target", plate.toString(), "--id", "9", "--out", out.toString()),
                 "no worm with id 9 (ids in the file: 1, 2, 3)");

@@ -24,6 +24,7 @@ import org.wormsim.model.WormConfig;
  * </pre>
  *
  * Without {@code config=} the model is {@code --preset n2}; every {@code key=value} is a {@code --set}.
+ * With {@code -DperJoint=true} a second line gives each joint's bend sd, the model's against S1's.
  */
 public final class N2Probe {
     private N2Probe() {
@@ -70,6 +71,13 @@ public final class N2Probe {
             line.append(String.format(Locale.ROOT, " J%d-%d %+.0f", 6 * g + 1, 6 * g + 6, 100 * (sim / goal - 1)));
         }
         System.out.println(line);
+        if (Boolean.getBoolean("perJoint")) {
+            StringBuilder pj = new StringBuilder("bend sd per joint, rad (sim/S1):");
+            for (int j = 0; j < real.length; j++) {
+                pj.append(String.format(Locale.ROOT, " %d:%.3f/%.3f", j + 1, c.bendStats(j + 1).sd(), real[j]));
+            }
+            System.out.println(pj);
+        }
     }
 
     private static double off(double sim, Target t, Feature f) {
