@@ -262,9 +262,14 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
      * @param minEndWidthOfBody a clean path is fitted like a coil when, next to either of its tips,
      *     it is thinner than this fraction of the worm's own half-width there, in [0, 1) (0: never):
      *     its end then runs along a track in the agar, debris or the body's edge, not the worm
+     * @param maxEndSpeedLengthsPerS a clean path one of whose ends moved from where the line of
+     *     the frame before put it (after the silhouette's shift) faster than this, in the worm's
+     *     lengths a second, is also fitted from that line, in [0, 100] (0: never)
+     * @param minResidualGain such a fit replaces the clean path when its residual is lower than the
+     *     clean path's own (drawn with the worm's widths) by more than this, in [0, 1)
      */
     public record Coils(boolean enabled, double maxResidual, int maxGapFrames, double minAreaOfBody,
-            double minEndWidthOfBody) {
+            double minEndWidthOfBody, double maxEndSpeedLengthsPerS, double minResidualGain) {
         public Coils {
             if (!(maxResidual > 0 && maxResidual <= 1)) {
                 throw new ConfigException("maxResidual", "must be in (0, 1] (a fraction of the worm's pixels), got "
@@ -279,10 +284,17 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
                 throw new ConfigException("minEndWidthOfBody", "must be in [0, 1) (a fraction of the worm's half-width), got "
                         + minEndWidthOfBody);
             }
+            Bounds.check("maxEndSpeedLengthsPerS", maxEndSpeedLengthsPerS, 0, 100,
+                    "body lengths a second; 0 never checks a clean path");
+            if (!(minResidualGain >= 0 && minResidualGain < 1)) {
+                throw new ConfigException("minResidualGain", "must be in [0, 1) (a fraction of the worm's pixels), got "
+                        + minResidualGain);
+            }
         }
 
         public Coils withEnabled(boolean on) {
-            return new Coils(on, maxResidual, maxGapFrames, minAreaOfBody, minEndWidthOfBody);
+            return new Coils(on, maxResidual, maxGapFrames, minAreaOfBody, minEndWidthOfBody, maxEndSpeedLengthsPerS,
+                    minResidualGain);
         }
     }
 

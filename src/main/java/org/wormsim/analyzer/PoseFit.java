@@ -2,14 +2,11 @@ package org.wormsim.analyzer;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.bytedeco.javacpp.BytePointer;
 import org.bytedeco.javacpp.FloatPointer;
 import org.bytedeco.javacpp.PointerScope;
 import org.bytedeco.opencv.global.opencv_core;
 import org.bytedeco.opencv.global.opencv_imgproc;
 import org.bytedeco.opencv.opencv_core.Mat;
-import org.bytedeco.opencv.opencv_core.Point;
-import org.bytedeco.opencv.opencv_core.Scalar;
 import org.hipparchus.exception.MathIllegalStateException;
 import org.hipparchus.optim.ConvergenceChecker;
 import org.hipparchus.optim.nonlinear.vector.leastsquares.LeastSquaresBuilder;
@@ -28,7 +25,7 @@ import org.wormsim.base.BinaryImage;
  * curvature prior is the first start's), and the least-cost pose kept. The
  * silhouette's signed distance comes from two OpenCV distance transforms; the verdict from the
  * fitted body drawn with OpenCV (discs at the nodes, quadrilaterals between them) against the
- * worm's pixels, each compared with a one-pixel margin ({@link #residual}). No I/O, no state
+ * worm's pixels, each compared with a one-pixel margin ({@link DrawnBody#residual}). No I/O, no state
  * between calls.
  */
 public final class PoseFit {
@@ -49,7 +46,7 @@ public final class PoseFit {
      * @param lengthWeight weight of the length against the worm's
      * @param maxIterations Levenberg–Marquardt iterations at most
      * @param retryResidual a pose whose residual exceeds this is fitted again, from the same starts,
-     *     on the sealed silhouette ({@link #sealed}), and the one of lower residual kept
+     *     on the sealed silhouette ({@link DrawnBody#sealed}), and the one of lower residual kept
      */
     public record Settings(int segments, double smoothWeight, double priorWeight, double lengthWeight, int maxIterations,
             double retryResidual) {
@@ -159,9 +156,9 @@ public final class PoseFit {
         double ox = originX - pad;
         double oy = originY - pad;
         try (PointerScope scope = new PointerScope()) {
-            Mat framed = padded(mask, pad, w, h);
-            Mat own = bodyPixels == mask ? framed : padded(bodyPixels, pad, w, h);
-            Mat m = sealed(framed, maxHw);
+            Mat framed = DrawnBody.padded(mask, pad, w, h);
+            Mat own = bodyPixels == mask ? framed : DrawnBody.padded(bodyPixels, pad, w, h);
+            Mat m = DrawnBody.sealed(framed, maxHw);
             int area = opencv_core.countNonZero(own);
             int silhouette = opencv_core.countNonZero(m);
             double[] sdfHalf = new double[n + 1];
@@ -177,10 +174,10 @@ public final class PoseFit {
             }
             double[] best = best(signedDistance(framed, w, h), w, h, sdfHalf, cover, starts, body);
             double[] nodes = PoseModel.nodes(n, best);
-            double residual = residual(m, own, nodes, sdfHalf, area);
+            double residual = DrawnBody.residual(m, own, nodes, sdfHalf, area);
             if (residual > settings.retryResidual() && silhouette > opencv_core.countNonZero(framed)) {
                 double[] again = PoseModel.nodes(n, best(signedDistance(m, w, h), w, h, sdfHalf, cover, starts, body));
-                double r = residual(m, own, again, sdfHalf, area);
+                double r = DrawnBody.residual(m, own, again, sdfHalf, area);
                 if (r < residual) {
                     nodes = again;
                     residual = r;
@@ -191,6 +188,34 @@ public final class PoseFit {
                 nodes[i + 1] += oy;
             }
             return new Result(nodes, residual, silhouette);
+        }
+    }
+
+    /**
+     * The residual of the chain {@code nodesXY} (N+1 nodes, placed like {@link #apply}'s) drawn
+     * with {@code body}'s half-widths, judged as {@link #apply} judges its fits: against the
+     * sealed silhouette and the worm's own pixels.
+     */
+    public double residualOf(BinaryImage mask, BinaryImage bodyPixels, double originX, double originY, double[] nodesXY,
+            Body body) {
+        int n = settings.segments();
+        double[] hw = resample(body.halfWidthsPx(), n + 1);
+        double maxHw = 0;
+        for (double v : hw) {
+            maxHw = Math.max(maxHw, v);
+        }
+        int pad = (int) Math.ceil(2 * maxHw) + PAD_PX;
+        int w = mask.width() + 2 * pad;
+        int h = mask.height() + 2 * pad;
+        try (PointerScope scope = new PointerScope()) {
+            Mat framed = DrawnBody.padded(mask, pad, w, h);
+            Mat own = bodyPixels == mask ? framed : DrawnBody.padded(bodyPixels, pad, w, h);
+            double[] sdfHalf = new double[n + 1];
+            for (int i = 0; i <= n; i++) {
+                sdfHalf[i] = Math.max(0, hw[i] - 0.5);
+            }
+            return DrawnBody.residual(DrawnBody.sealed(framed, maxHw), own, shifted(nodesXY, pad - originX, pad - originY), sdfHalf,
+                    opencv_core.countNonZero(own));
         }
     }
 
@@ -255,22 +280,6 @@ public final class PoseFit {
         return all;
     }
 
-    /** {@code mask} with {@code pad} pixels of background round it, 0/255, {@code w × h}. */
-    private static Mat padded(BinaryImage mask, int pad, int w, int h) {
-        Mat m = new Mat(h, w, opencv_core.CV_8UC1, new Scalar(0.0));
-        byte[] row = new byte[w];
-        for (int y = 0; y < mask.height(); y++) {
-            java.util.Arrays.fill(row, (byte) 0);
-            for (int x = 0; x < mask.width(); x++) {
-                if (mask.get(x, y)) {
-                    row[x + pad] = (byte) 255;
-                }
-            }
-            new BytePointer(m.ptr(y + pad)).put(row, 0, w);
-        }
-        return m;
-    }
-
     /** S = D_in − ½ inside the silhouette, −(D_out − ½) outside: continuous across its boundary, px. */
     private static float[] signedDistance(Mat m, int w, int h) {
         Mat inside = new Mat();
@@ -312,70 +321,6 @@ public final class PoseFit {
             }
         }
         return new double[][] {xs, ys};
-    }
-
-    /**
-     * The fitted body drawn (a disc of the half-width at each node, the quadrilateral between
-     * neighbouring nodes' discs) against the silhouette {@code m}: the worm's own pixels ({@code
-     * own}) more than a pixel from the drawn body, plus drawn pixels more than a pixel from the
-     * silhouette, over the worm's own area.
-     */
-    static double residual(Mat m, Mat own, double[] nodes, double[] half, int area) {
-        Mat drawn = new Mat(m.rows(), m.cols(), opencv_core.CV_8UC1, new Scalar(0.0));
-        int shift = 4;
-        double f = 1 << shift;
-        Scalar white = new Scalar(255.0);
-        int n = half.length - 1;
-        for (int i = 0; i <= n; i++) {
-            int r = (int) Math.round(Math.max(0.5, half[i]) * f);
-            opencv_imgproc.circle(drawn, new Point((int) Math.round(nodes[2 * i] * f), (int) Math.round(nodes[2 * i + 1] * f)),
-                    r, white, -1, opencv_imgproc.LINE_8, shift);
-            if (i < n) {
-                double dx = nodes[2 * i + 2] - nodes[2 * i];
-                double dy = nodes[2 * i + 3] - nodes[2 * i + 1];
-                double len = Math.max(1e-9, Math.hypot(dx, dy));
-                double nx = -dy / len;
-                double ny = dx / len;
-                int[] xy = {
-                    (int) Math.round((nodes[2 * i] + nx * half[i]) * f), (int) Math.round((nodes[2 * i + 1] + ny * half[i]) * f),
-                    (int) Math.round((nodes[2 * i + 2] + nx * half[i + 1]) * f),
-                    (int) Math.round((nodes[2 * i + 3] + ny * half[i + 1]) * f),
-                    (int) Math.round((nodes[2 * i + 2] - nx * half[i + 1]) * f),
-                    (int) Math.round((nodes[2 * i + 3] - ny * half[i + 1]) * f),
-                    (int) Math.round((nodes[2 * i] - nx * half[i]) * f), (int) Math.round((nodes[2 * i + 1] - ny * half[i]) * f)};
-                opencv_imgproc.fillConvexPoly(drawn, new Point(new org.bytedeco.javacpp.IntPointer(xy)), 4, white,
-                        opencv_imgproc.LINE_8, shift);
-            }
-        }
-        Mat grownDrawn = new Mat();
-        Mat grownWorm = new Mat();
-        Mat kernel = opencv_imgproc.getStructuringElement(opencv_imgproc.MORPH_RECT, new org.bytedeco.opencv.opencv_core.Size(3, 3));
-        opencv_imgproc.dilate(drawn, grownDrawn, kernel);
-        opencv_imgproc.dilate(m, grownWorm, kernel);
-        Mat missed = new Mat();
-        Mat extra = new Mat();
-        opencv_core.subtract(own, grownDrawn, missed);
-        opencv_core.subtract(drawn, grownWorm, extra);
-        return (opencv_core.countNonZero(missed) + opencv_core.countNonZero(extra)) / (double) Math.max(1, area);
-    }
-
-    /**
-     * The silhouette {@code m} closed with a square of side 2⌊h/2⌋ + 1, h the worm's largest
-     * half-width (a gap up to about h px wide is bridged), and its holes then filled: a light body
-     * core that reaches the outline, at a thin tail or where the flanks part, is a channel, not a
-     * hole, so hole filling leaves it open and a third of the body reads as background. The
-     * verdict and the silhouette's area judge the drawn body against this; the fit runs on the
-     * frame's silhouette, and again on this one only when its verdict fails (sealing also bridges
-     * narrow agar between body parts that cross, which misleads the fit there).
-     */
-    private static Mat sealed(Mat m, double maxHalfWidthPx) {
-        int side = 2 * (int) Math.floor(maxHalfWidthPx / 2) + 1;
-        Mat closed = new Mat();
-        try (Mat kernel = opencv_imgproc.getStructuringElement(opencv_imgproc.MORPH_RECT,
-                new org.bytedeco.opencv.opencv_core.Size(side, side))) {
-            opencv_imgproc.morphologyEx(m, closed, opencv_imgproc.MORPH_CLOSE, kernel);
-        }
-        return new HoleFilling().apply(closed);
     }
 
     /** {@code v} resampled linearly onto {@code count} evenly spaced fractions. */

@@ -21,7 +21,9 @@ import org.wormsim.video.SourceFrame;
  * around them; so too a clean path with an end thinner than the worm ({@link LearnedBody#thinEnd},
  * {@code coils.minEndWidthOfBody}: it runs along a track in the agar, not the worm; such a frame
  * is no closed coil, so its fit has no slid starts, and a stretch of them alone is fitted forward
- * only). Frames wait from the first unresolved one to the next clean frame (a clean path too long
+ * only). A clean path one of whose ends moved from where the line of the frame before left it
+ * too fast ({@code coils.maxEndSpeedLengthsPerS}) is fitted from that line and refitted when the fit explains
+ * the silhouette better ({@link #checkedAgainst}). Frames wait from the first unresolved one to the next clean frame (a clean path too long
  * for the worm, {@link #runsRound}, does not end them). Then they are
  * fitted backward in time from the clean frame after, and forward from the clean frame before;
  * each fit starts from the one before it in its direction, moved by the shift of the silhouette's
@@ -84,12 +86,11 @@ final class CoilResolution {
     /** The waiting frames that are clean paths with a thin end, by frame index. */
     private final Set<Integer> thinFrames = new HashSet<>();
 
-    /** A pose a fit starts from: its nodes, its silhouette's centroid, and the slide along its track expected of the next frame, px. */
-    private record Anchor(double[] nodes, double[] centroid, double slidePx) {
-    }
-
     private final TrackSlide track = new TrackSlide();
     private boolean lastWasClean;
+    /** The line of the frame before, as it left (a clean frame's refitted line where it was refitted), or null, and its time, s. */
+    private Anchor lastLine;
+    private double lastLineTimeS;
 
     /**
      * @param settings the coils settings; when disabled, frames pass unchanged
@@ -107,7 +108,7 @@ final class CoilResolution {
      * What the pose fit did in one clip.
      *
      * @param coiled frames given a fitted line
-     * @param refitted clean paths with a thin end given a fitted line
+     * @param refitted clean paths with a thin end, or an end that jumped, given a fitted line
      * @param unresolved frames whose best fit was rejected
      * @param fits fits run (a frame between two clean frames is fitted twice)
      * @param fitCpuNs CPU time of those fits, ns
@@ -117,7 +118,7 @@ final class CoilResolution {
     record Summary(int coiled, int refitted, int unresolved, int fits, long fitCpuNs, int coilFrames, long coilCpuNs) {
         /**
          * E.g. {@code coils: 36 coiled, 0 unresolved (72 fits, 9.1 ms CPU a fit, 18.2 ms a coiled
-         * frame)}, with {@code , 5 refitted for a thin end} after the coiled count and {@code , 2.3 ms
+         * frame)}, with {@code , 5 refitted for a thin or jumped end} after the coiled count and {@code , 2.3 ms
          * a refit} after the coiled frame's cost when there were such; empty when nothing was fitted.
          */
         String note() {
@@ -126,7 +127,7 @@ final class CoilResolution {
             }
             int thinFrames = coiled + refitted + unresolved - coilFrames;
             return String.format(java.util.Locale.ROOT, "coils: %d coiled%s, %d unresolved (%d fits, %.1f ms CPU a fit, %s%s)",
-                    coiled, refitted == 0 ? "" : ", " + refitted + " refitted for a thin end", unresolved, fits,
+                    coiled, refitted == 0 ? "" : ", " + refitted + " refitted for a thin or jumped end", unresolved, fits,
                     fitCpuNs / 1e6 / fits, coilFrames == 0 ? "no coiled frame"
                             : String.format(java.util.Locale.ROOT, "%.1f ms a coiled frame", coilCpuNs / 1e6 / coilFrames),
                     thinFrames <= 0 ? "" : String.format(java.util.Locale.ROOT, ", %.1f ms a refit",
@@ -162,14 +163,17 @@ final class CoilResolution {
         }
         if (a != null && a.ok()) {
             worm.learn(a);
-            Anchor after = anchor(a.pathPx(), a);
-            resolve(after);
+            Anchor after = Anchor.of(a.pathPx(), a, roi, n);
+            double prevTimeS = waiting.isEmpty() ? lastLineTimeS : waiting.get(waiting.size() - 1).line().timeS();
+            Anchor prev = waiting.isEmpty() ? lastLine : resolve(after);
             if (flipAfterLine && after != null) {
                 f = new Frame(f.source(), a, f.line().reversed());
-                after = new Anchor(Continuity.reversed(after.nodes()), after.centroid(), 0);
+                after = after.reversed();
                 flipAfterLine = false;
             }
-            out.accept(f);
+            lastLine = after;
+            lastLineTimeS = f.line().timeS();
+            out.accept(prev == null ? f : checkedAgainst(prev, f, after, f.line().timeS() - prevTimeS));
             boolean same = track.observe(after.nodes(), lastWasClean);
             lastWasClean = true;
             before = new Anchor(after.nodes(), after.centroid(), track.predicted(same));
@@ -177,6 +181,7 @@ final class CoilResolution {
         }
         lastWasClean = false;
         if (waiting.isEmpty() && !candidate(f)) {
+            lastLine = null;
             out.accept(f);
             return;
         }
@@ -208,10 +213,45 @@ final class CoilResolution {
         return a != null && a.mask() != null && (a.status() == FrameStatus.LOOP || a.status() == FrameStatus.TOO_SHORT);
     }
 
-    /** Fits the waiting frames between {@link #before} and {@code after} (either may be null) and passes them on. */
-    private void resolve(Anchor after) throws IOException {
+    /**
+     * The clean frame {@code f} (line {@code after}) as it leaves: refitted when an end of its path
+     * moved from the line of the frame before ({@code prev}, {@code dtS} earlier) faster than
+     * {@code coils.maxEndSpeedLengthsPerS} and the pose fitted from that line explains the
+     * silhouette better than the path by more than {@code coils.minResidualGain}; else as it
+     * came. The refitted line is what the next frame is checked against, in the path's end order;
+     * the fits of a coil still start from the clean path.
+     */
+    private Frame checkedAgainst(Anchor prev, Frame f, Anchor after, double dtS) {
+        FrameAnalysis a = f.analysis();
+        if (settings.maxEndSpeedLengthsPerS() == 0 || !worm.known() || !(dtS > 0)
+                || prev.endJumpPx(after) <= settings.maxEndSpeedLengthsPerS() * dtS * worm.body().lengthPx()) {
+            return f;
+        }
+        PoseFit.Body body = worm.body();
+        PoseFit.Result r = fitFrom(prev, f, after.centroid(), body, null, false);
+        double ox = roi.x() + a.maskBox().x();
+        double oy = roi.y() + a.maskBox().y();
+        if (!(r.residual() <= settings.maxResidual()
+                && r.residual() < fit.residualOf(a.mask(), a.mask(), ox, oy, after.nodes(), body) - settings.minResidualGain())) {
+            return f;
+        }
+        double[] nodes = r.nodesXY();
+        if (Continuity.distance(nodes, after.nodes()) > Continuity.distance(Continuity.reversed(nodes), after.nodes())) {
+            nodes = Continuity.reversed(nodes);
+        }
+        refitted++;
+        lastLine = new Anchor(nodes, after.centroid(), prev.slidePx());
+        return new Frame(f.source(), a, f.line().refitted(densified(nodes), r.residual()));
+    }
+
+    /**
+     * Fits the waiting frames between {@link #before} and {@code after} (either may be null) and
+     * passes them on; returns the anchor of the last waiting frame when it was fitted forward and
+     * kept, else null.
+     */
+    private Anchor resolve(Anchor after) throws IOException {
         if (waiting.isEmpty()) {
-            return;
+            return null;
         }
         List<Integer> idx = new ArrayList<>();
         for (int i = 0; i < waiting.size(); i++) {
@@ -225,7 +265,7 @@ final class CoilResolution {
         // coils.minAreaOfBody: a silhouette holding less of the worm's clean-frame area shows only part of it
         double minArea = body == null ? 0 : settings.minAreaOfBody() * worm.areaPx();
         for (int i : idx) {
-            centroids[i] = centroid(waiting.get(i).analysis());
+            centroids[i] = Anchor.centroid(waiting.get(i).analysis(), roi);
         }
         PoseFit.Result[] fwd = new PoseFit.Result[waiting.size()];
         PoseFit.Result[] bwd = new PoseFit.Result[waiting.size()];
@@ -235,7 +275,7 @@ final class CoilResolution {
             Anchor a = after;
             for (int k = idx.size() - 1; k >= 0; k--) {
                 int i = idx.get(k);
-                bwd[i] = fitFrom(a, waiting.get(i), centroids[i], body, null);
+                bwd[i] = fitFrom(a, waiting.get(i), centroids[i], body, null, true);
                 whole[i] = bwd[i].silhouetteAreaPx() >= minArea;
                 a = next(a, whole[i] ? bwd[i] : null, centroids[i]);
             }
@@ -243,7 +283,7 @@ final class CoilResolution {
         if (body != null && before != null) {
             Anchor a = before;
             for (int i : idx) {
-                fwd[i] = fitFrom(a, waiting.get(i), centroids[i], body, bwd[i]);
+                fwd[i] = fitFrom(a, waiting.get(i), centroids[i], body, bwd[i], true);
                 whole[i] = fwd[i].silhouetteAreaPx() >= minArea;
                 a = next(a, whole[i] ? fwd[i] : null, centroids[i]);
             }
@@ -251,7 +291,9 @@ final class CoilResolution {
         boolean[] flipAfter = {false};
         PoseFit.Result[] chosen = Continuity.choose(fwd, bwd, after == null ? null : after.nodes(), flipAfter);
         flipAfterLine = flipAfter[0];
+        boolean forward = body != null && before != null;
         Anchor lastFitted = before;
+        Anchor lastOfRun = null;
         for (int i = 0; i < waiting.size(); i++) {
             Frame f = waiting.get(i);
             PoseFit.Result r = chosen[i];
@@ -268,6 +310,7 @@ final class CoilResolution {
                 coiled += thin ? 0 : 1;
                 refitted += thin ? 1 : 0;
                 lastFitted = next(lastFitted, r, centroids[i]);
+                lastOfRun = i == waiting.size() - 1 ? lastFitted : null;
             } else {
                 unresolved++;
             }
@@ -279,15 +322,19 @@ final class CoilResolution {
         waiting.clear();
         thinFrames.clear();
         waitingBytes = 0;
+        // without a frame before, the fits came backward from after: no check of it against itself
+        return forward ? lastOfRun : null;
     }
 
     /**
      * The fit of {@code f}, whose silhouette's centroid is {@code c}: started from {@code from}
      * moved by the centroids' shift, and from that pose slid a third of a segment either way along
      * itself; when the other direction of time has fitted this frame ({@code other}), from its
-     * pose too, in the end order nearer {@code from}'s.
+     * pose too, in the end order nearer {@code from}'s. {@code waited}: a waiting frame's fit (a
+     * coil's, unless the frame is a thin end's), not a clean frame's check.
      */
-    private PoseFit.Result fitFrom(Anchor from, Frame f, double[] c, PoseFit.Body body, PoseFit.Result other) {
+    private PoseFit.Result fitFrom(Anchor from, Frame f, double[] c, PoseFit.Body body, PoseFit.Result other,
+            boolean waited) {
         FrameAnalysis a = f.analysis();
         double[] start = from.nodes().clone();
         for (int i = 0; i < start.length; i += 2) {
@@ -308,7 +355,7 @@ final class CoilResolution {
                 roi.y() + a.maskBox().y(), start, body, others.toArray(double[][]::new));
         long ns = org.wormsim.base.CpuClock.threadNs() - t0;
         fitCpuNs += ns;
-        coilCpuNs += thinFrames.contains(f.line().index()) ? 0 : ns;
+        coilCpuNs += !waited || thinFrames.contains(f.line().index()) ? 0 : ns;
         fits++;
         return r;
     }
@@ -319,55 +366,6 @@ final class CoilResolution {
             return from;
         }
         return new Anchor(r.nodesXY(), c, from == null ? 0 : from.slidePx());
-    }
-
-    /** The clean frame's line as N+1 evenly spaced nodes. */
-    private Anchor anchor(Spine path, FrameAnalysis a) {
-        return new Anchor(resampled(path, n), centroid(a), 0);
-    }
-
-    /** Centroid of the frame's silhouette, full-frame px. */
-    private double[] centroid(FrameAnalysis a) {
-        BinaryImage m = a.mask();
-        double sx = 0;
-        double sy = 0;
-        int count = 0;
-        for (int y = 0; y < m.height(); y++) {
-            for (int x = 0; x < m.width(); x++) {
-                if (m.get(x, y)) {
-                    sx += x;
-                    sy += y;
-                    count++;
-                }
-            }
-        }
-        count = Math.max(1, count);
-        return new double[] {roi.x() + a.maskBox().x() + sx / count, roi.y() + a.maskBox().y() + sy / count};
-    }
-
-    /**
-     * {@code count}+1 points evenly spaced in arc length along {@code path}: {x_0, y_0, …}; all at
-     * the first point when the path has no length. ({@code Segmentation.cut} does the same, with
-     * the arc positions rounded differently; the fit's start is kept bit for bit as it was.)
-     */
-    private static double[] resampled(Spine path, int count) {
-        double[] arc = new double[path.size()];
-        for (int i = 1; i < path.size(); i++) {
-            arc[i] = arc[i - 1] + Math.hypot(path.x(i) - path.x(i - 1), path.y(i) - path.y(i - 1));
-        }
-        double[] xy = new double[2 * (count + 1)];
-        int j = 1;
-        for (int k = 0; k <= count; k++) {
-            double s = arc[arc.length - 1] * k / count;
-            while (j < arc.length - 1 && arc[j] < s) {
-                j++;
-            }
-            double seg = arc[j] - arc[j - 1];
-            double t = seg > 0 ? Math.max(0, Math.min(1, (s - arc[j - 1]) / seg)) : 0;
-            xy[2 * k] = path.x(j - 1) + t * (path.x(j) - path.x(j - 1));
-            xy[2 * k + 1] = path.y(j - 1) + t * (path.y(j) - path.y(j - 1));
-        }
-        return xy;
     }
 
     /** The chain through {@code nodes} as a path of points about 1 px apart, like the skeleton path's. */

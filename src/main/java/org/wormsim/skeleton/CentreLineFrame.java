@@ -96,7 +96,7 @@ public record CentreLineFrame(int index, double timeS, FrameStatus status, Spine
     }
 
     /**
-     * This clean frame as the pose fit left it when its path had a thin end: {@link
+     * This clean frame as the pose fit left it when its path had a thin end or an end that jumped: {@link
      * FrameStatus#REFITTED} with the fitted {@code path}, or {@link FrameStatus#UNRESOLVED} without
      * one when {@code path} is null; as {@link #fitted} otherwise.
      */

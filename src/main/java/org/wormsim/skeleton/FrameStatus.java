@@ -21,8 +21,10 @@ public enum FrameStatus {
     COILED,
     /**
      * A clean path whose end ran along something thinner than the worm (a track in the agar,
-     * debris); its centre line was fitted to the silhouette instead (analyzer {@code coils}) and
-     * explains the worm's pixels within the residual limit. Not a fold of the body.
+     * debris), or whose end jumped from the frame before's line and which the pose fitted from
+     * that line explains better (a hooked head cut across); its centre line was fitted to the
+     * silhouette instead (analyzer {@code coils}) and explains the worm's pixels within the
+     * residual limit. Not a fold of the body.
      */
     REFITTED,
     /** The body is coiled or touches itself and no fitted centre line explains its pixels well enough. */

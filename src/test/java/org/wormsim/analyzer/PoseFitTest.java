@@ -75,6 +75,32 @@ class PoseFitTest {
         return s[s.length / 2];
     }
 
+    /**
+     * A line is judged as the fit judges its poses: the true line explains its own silhouette
+     * (within the one-pixel margins), and the same line cut short by a quarter, drawn with the
+     * worm's widths, leaves about a quarter of the worm's pixels unexplained.
+     */
+    @Test
+    void aGivenLinesResidualIsNearZeroOnItsOwnSilhouetteAndAboutTheMissingShareWhenCutShort() {
+        double[] truth = chain(30, 40, 0.2, k -> 0.12 * Math.sin(2 * Math.PI * k / N * 1.5));
+        BinaryImage mask = draw(truth, profile(), 180, 140);
+        PoseFit fit = new PoseFit(PoseFit.Settings.standard());
+        PoseFit.Body body = new PoseFit.Body(LENGTH, profile());
+        assertTrue(fit.residualOf(mask, mask, 0, 0, truth, body) < 0.02, "own line");
+        double[] shortened = new double[truth.length];
+        for (int i = 0; i <= N; i++) {
+            // the nodes spread over the first three quarters of the line
+            double at = 0.75 * i;
+            int k = Math.min(N - 1, (int) at);
+            double t = at - k;
+            shortened[2 * i] = truth[2 * k] + t * (truth[2 * k + 2] - truth[2 * k]);
+            shortened[2 * i + 1] = truth[2 * k + 1] + t * (truth[2 * k + 3] - truth[2 * k + 1]);
+        }
+        double r = fit.residualOf(mask, mask, 0, 0, shortened, body);
+        assertTrue(r > 0.15 && r < 0.35, "a line a quarter short leaves " + r + " of the worm unexplained");
+        assertTrue(fit.residualOf(mask, mask, -10, 0, truth, body) > 0.5, "the line placed 10 px off its silhouette");
+    }
+
     @Test
     void aBentWormStartedRotatedAndShiftedIsFoundWithinAPixel() {
         double[] truth = chain(30, 40, 0.2, k -> 0.12 * Math.sin(2 * Math.PI * k / N * 1.5));

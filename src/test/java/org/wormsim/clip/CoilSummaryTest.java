@@ -10,7 +10,7 @@ class CoilSummaryTest {
     void aCoiledFramesCostLeavesTheRefitsOut() {
         // 3 coil frames (2 kept, 1 rejected), 6 fits of 10 ms; 3 refits of one 4 ms fit each
         CoilResolution.Summary s = new CoilResolution.Summary(2, 3, 1, 9, 72_000_000L, 3, 60_000_000L);
-        assertEquals("coils: 2 coiled, 3 refitted for a thin end, 1 unresolved (9 fits, 8.0 ms CPU a fit, 20.0 ms a coiled frame,"
+        assertEquals("coils: 2 coiled, 3 refitted for a thin or jumped end, 1 unresolved (9 fits, 8.0 ms CPU a fit, 20.0 ms a coiled frame,"
                 + " 4.0 ms a refit)", s.note());
     }
 

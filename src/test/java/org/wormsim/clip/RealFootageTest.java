@@ -182,9 +182,11 @@ class RealFootageTest {
      * Through the Broekmans worm's omega turn (frames 342–377 are loop or too_short for the
      * skeleton path) the pose fit gives every one of them a line, and at least 99 % of the clip's
      * frames have one after tagging (the auto head leaves a few undecided); the coiled frames' bend
-     * angles, the auto head's end first, follow ElegansBot's kymogram at r ≥ 0.7. Printed
-     * (docs/VALIDATION.md §7, "Coils"): the correlation over all frames 330–390, whose goal
-     * |r| ≥ 0.85 is not met.
+     * angles, the auto head's end first, follow ElegansBot's kymogram at r ≥ 0.7, and over all
+     * frames 330–390 at r ≥ 0.85 (docs/VALIDATION.md §7, "Coils"; 0.833 before clean paths whose
+     * end moved too fast were checked against the frame before, {@code coils.maxEndSpeedLengthsPerS}:
+     * the hooked head of frames 335–341 cut short by the skeleton path). Printed too: how fast an
+     * end moves between consecutive ok frames, the figure that setting is set against.
      */
     @Test
     void broekmansOmegaTurnHasACentreLineInEveryFrame(@TempDir Path dir) throws Exception {
@@ -211,9 +213,45 @@ class RealFootageTest {
         assertTrue(s.count(FrameStatus.COILED) >= 30, "coiled frames " + s.count(FrameStatus.COILED));
         assertTrue(Bends.pearson(oursCoiled, theirsCoiled) >= 0.7, "coiled frames against the kymogram: r = "
                 + Bends.pearson(oursCoiled, theirsCoiled));
+        assertTrue(Bends.pearson(ours, theirs) >= 0.85, "frames 330-390 against the kymogram: r = " + Bends.pearson(ours, theirs));
         System.out.printf("broekmans turn: centre lines in %d of %d frames (%d coiled); frames 330-390: r = %.3f,"
                 + " their coiled frames alone r = %.3f%n", s.lineCount(), s.frames().size(), s.count(FrameStatus.COILED),
                 Bends.pearson(ours, theirs), Bends.pearson(oursCoiled, theirsCoiled));
+        double[] speeds = endSpeedsLengthsPerS(s);
+        System.out.printf("broekmans: an end's speed between consecutive ok frames, body lengths/s: median %.2f,"
+                + " 95th percentile %.2f, largest %.2f, over %d pairs (coils.maxEndSpeedLengthsPerS: 2)%n",
+                speeds[speeds.length / 2], speeds[(int) (0.95 * speeds.length)], speeds[speeds.length - 1], speeds.length);
+    }
+
+    /**
+     * For each pair of consecutive ok frames, how far the farther end moved after the centroid's
+     * shift, over the line's length and the time between them, sorted, body lengths/s (as {@code
+     * coils.maxEndSpeedLengthsPerS} measures it).
+     */
+    private static double[] endSpeedsLengthsPerS(SkeletonSeries s) {
+        List<Double> out = new ArrayList<>();
+        for (int k = 1; k < s.frames().size(); k++) {
+            SkeletonFrame a = s.frames().get(k - 1);
+            SkeletonFrame b = s.frames().get(k);
+            if (!a.ok() || !b.ok() || b.index() != a.index() + 1) {
+                continue;
+            }
+            Spine p = a.spine();
+            Spine q = b.spine();
+            int last = p.size() - 1;
+            double dx = 0;
+            double dy = 0;
+            double length = 0;
+            for (int i = 0; i <= last; i++) {
+                dx += (q.x(i) - p.x(i)) / p.size();
+                dy += (q.y(i) - p.y(i)) / p.size();
+                length += i == 0 ? 0 : Math.hypot(p.x(i) - p.x(i - 1), p.y(i) - p.y(i - 1));
+            }
+            double head = Math.hypot(q.x(0) - p.x(0) - dx, q.y(0) - p.y(0) - dy);
+            double tail = Math.hypot(q.x(last) - p.x(last) - dx, q.y(last) - p.y(last) - dy);
+            out.add(Math.max(head, tail) / length / (b.timeS() - a.timeS()));
+        }
+        return out.stream().mapToDouble(Double::doubleValue).sorted().toArray();
     }
 
     @Test
