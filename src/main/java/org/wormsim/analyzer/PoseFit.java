@@ -145,12 +145,10 @@ public final class PoseFit {
                 throw new IllegalArgumentException("need " + (n + 1) + " start nodes, got " + start.length / 2);
             }
         }
-        double[] hw = resample(body.halfWidthsPx(), n + 1);
-        double maxHw = 0;
-        for (double v : hw) {
-            maxHw = Math.max(maxHw, v);
-        }
-        int pad = (int) Math.ceil(2 * maxHw) + PAD_PX;
+        Widths wd = widths(body);
+        double maxHw = wd.largestPx();
+        double[] sdfHalf = wd.sdfHalf();
+        int pad = wd.padPx();
         int w = mask.width() + 2 * pad;
         int h = mask.height() + 2 * pad;
         double ox = originX - pad;
@@ -161,10 +159,6 @@ public final class PoseFit {
             Mat m = DrawnBody.sealed(framed, maxHw);
             int area = opencv_core.countNonZero(own);
             int silhouette = opencv_core.countNonZero(m);
-            double[] sdfHalf = new double[n + 1];
-            for (int i = 0; i <= n; i++) {
-                sdfHalf[i] = Math.max(0, hw[i] - 0.5);
-            }
             int step = Math.max(1, (int) Math.round(Math.sqrt(area / (double) COVER_SAMPLES)));
             double[][] cover = coverSamples(bodyPixels, pad, step);
             double[] p0 = PoseModel.parameters(n, shifted(startXY, -ox, -oy));
@@ -198,25 +192,30 @@ public final class PoseFit {
      */
     public double residualOf(BinaryImage mask, BinaryImage bodyPixels, double originX, double originY, double[] nodesXY,
             Body body) {
+        Widths wd = widths(body);
+        int pad = wd.padPx();
+        try (PointerScope scope = new PointerScope()) {
+            Mat framed = DrawnBody.padded(mask, pad, mask.width() + 2 * pad, mask.height() + 2 * pad);
+            Mat own = bodyPixels == mask ? framed : DrawnBody.padded(bodyPixels, pad, mask.width() + 2 * pad, mask.height() + 2 * pad);
+            return DrawnBody.residual(DrawnBody.sealed(framed, wd.largestPx()), own, shifted(nodesXY, pad - originX, pad - originY),
+                    wd.sdfHalf(), opencv_core.countNonZero(own));
+        }
+    }
+
+    /** The half-widths the chain is drawn with at its nodes, less the half pixel of the signed distance; the largest; the padding for it. */
+    private record Widths(double[] sdfHalf, double largestPx, int padPx) {
+    }
+
+    private Widths widths(Body body) {
         int n = settings.segments();
         double[] hw = resample(body.halfWidthsPx(), n + 1);
         double maxHw = 0;
-        for (double v : hw) {
-            maxHw = Math.max(maxHw, v);
+        double[] sdfHalf = new double[n + 1];
+        for (int i = 0; i <= n; i++) {
+            maxHw = Math.max(maxHw, hw[i]);
+            sdfHalf[i] = Math.max(0, hw[i] - 0.5);
         }
-        int pad = (int) Math.ceil(2 * maxHw) + PAD_PX;
-        int w = mask.width() + 2 * pad;
-        int h = mask.height() + 2 * pad;
-        try (PointerScope scope = new PointerScope()) {
-            Mat framed = DrawnBody.padded(mask, pad, w, h);
-            Mat own = bodyPixels == mask ? framed : DrawnBody.padded(bodyPixels, pad, w, h);
-            double[] sdfHalf = new double[n + 1];
-            for (int i = 0; i <= n; i++) {
-                sdfHalf[i] = Math.max(0, hw[i] - 0.5);
-            }
-            return DrawnBody.residual(DrawnBody.sealed(framed, maxHw), own, shifted(nodesXY, pad - originX, pad - originY), sdfHalf,
-                    opencv_core.countNonZero(own));
-        }
+        return new Widths(sdfHalf, maxHw, (int) Math.ceil(2 * maxHw) + PAD_PX);
     }
 
     /** The least-cost pose on the signed distance {@code sdf} from {@code starts} (the first one's curvature the prior). */
