@@ -88,6 +88,15 @@ public final class PoseFit {
         public double[] halfWidthsPx() {
             return halfWidthsPx.clone();
         }
+
+        /** The largest of the half-widths, px. */
+        public double largestHalfWidthPx() {
+            double most = 0;
+            for (double v : halfWidthsPx) {
+                most = Math.max(most, v);
+            }
+            return most;
+        }
     }
 
     /**

@@ -9,7 +9,6 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.wormsim.base.ExitCode;
-import org.wormsim.base.InputException;
 import org.wormsim.batch.BatchPlan;
 import org.wormsim.batch.CommandItem;
 import org.wormsim.fit.Evaluator;
@@ -52,9 +51,8 @@ public final class FitCommand implements Callable<Integer> {
             description = "Weight of a feature: frequency, wavelength, amplitude, speed, bend, angvel (defaults 1; angvel 0.25).")
     private List<String> weights = new ArrayList<>();
 
-    @Option(names = "--joint-group", paramLabel = "K",
-            description = "Compare the bend and angular-velocity profiles as sums over runs of K consecutive joints"
-                    + " (default 1: joint by joint; 6: the four groups the preset tests check).")
+    @Option(names = "--joint-group", paramLabel = "K", description = "Compare the bend and angular-velocity profiles as"
+            + " sums over runs of K consecutive joints (default 1: joint by joint; 6: the preset tests' four groups).")
     private int jointGroup = 1;
 
     @CommandLine.Mixin
@@ -88,10 +86,7 @@ public final class FitCommand implements Callable<Integer> {
                 : ParameterSpace.defaults(ModelConfigs.defaults(), env.law(), env.immersed());
         ParameterSpace space = new ParameterSpace(base, ParameterSpace.choose(defaults,
                 free.stream().map(FreeParameter::parse).toList(), fix));
-        if (jointGroup < 1) {
-            throw new InputException("--joint-group " + jointGroup + ": must be a whole number >= 1");
-        }
-        Evaluator evaluator = new Evaluator(space, ts, new Objective(Objective.weights(weights), jointGroup), search.length());
+        Evaluator evaluator = new Evaluator(space, ts, Objective.of(weights, jointGroup), search.length());
         FitSession session = new FitSession(evaluator, search.settings(), model.describe(), model.baseFit(), out);
         session.prepare(folder.resume(), folder.force());
         session.targetLines().forEach(o::println);
@@ -106,10 +101,7 @@ public final class FitCommand implements Callable<Integer> {
         return r.interrupted() ? ExitCode.PARTIAL.code() : 0;
     }
 
-    /**
-     * With {@code --slurm}: one independent fit per {@code --target} (with its own --frames,
-     * --motion, --id), each {@code DIR/NAME/} a fit folder, as one array job; {@code fits.csv} merges.
-     */
+    /** With {@code --slurm}: one fit per {@code --target} (its own --frames, --motion, --id) in DIR/NAME/, one array job. */
     private int submitToSlurm(PrintWriter o) throws IOException {
         java.util.Set<String> ids = new java.util.HashSet<>();
         List<BatchPlan.PlanItem> items = new ArrayList<>();

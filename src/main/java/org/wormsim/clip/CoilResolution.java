@@ -216,9 +216,10 @@ final class CoilResolution {
     /**
      * The clean frame {@code f} (line {@code after}) as it leaves: refitted when an end of its path
      * moved from the line of the frame before ({@code prev}, {@code dtS} earlier) faster than
-     * {@code coils.maxEndSpeedLengthsPerS} and the pose fitted from that line explains the
-     * silhouette better than the path by more than {@code coils.minResidualGain}; else as it
-     * came. The refitted line is what the next frame is checked against, in the path's end order;
+     * {@code coils.maxEndSpeedLengthsPerS}, the pose fitted from that line explains the
+     * silhouette better than the path by more than {@code coils.minResidualGain}, and the two lie
+     * farther apart somewhere than the worm is wide (else they are one line, placed a little
+     * differently, and the path is kept); else as it came. The refitted line is what the next frame is checked against, in the path's end order;
      * the fits of a coil still start from the clean path.
      */
     private Frame checkedAgainst(Anchor prev, Frame f, Anchor after, double dtS) {
@@ -238,6 +239,9 @@ final class CoilResolution {
         double[] nodes = r.nodesXY();
         if (Continuity.distance(nodes, after.nodes()) > Continuity.distance(Continuity.reversed(nodes), after.nodes())) {
             nodes = Continuity.reversed(nodes);
+        }
+        if (Continuity.largestDistance(nodes, after.nodes()) <= 2 * body.largestHalfWidthPx()) {
+            return f;
         }
         refitted++;
         lastLine = new Anchor(nodes, after.centroid(), prev.slidePx());

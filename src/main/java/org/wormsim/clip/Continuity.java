@@ -48,6 +48,15 @@ final class Continuity {
         return null;
     }
 
+    /** Largest distance between corresponding nodes of two chains of the same length, px. */
+    static double largestDistance(double[] a, double[] b) {
+        double most = 0;
+        for (int k = 0; k < a.length; k += 2) {
+            most = Math.max(most, Math.hypot(a[k] - b[k], a[k + 1] - b[k + 1]));
+        }
+        return most;
+    }
+
     /**
      * Mean distance between corresponding nodes of two chains of the same length, px. (√(dx² + dy²),
      * not {@code Math.hypot}: pixel distances cannot overflow, and hypot's care costs 5 times as much

@@ -66,6 +66,19 @@ public final class Objective {
         return w;
     }
 
+    /**
+     * The objective of {@code fit}: {@link #weights} of {@code specs}, profiles in groups of
+     * {@code jointsPerGroup} joints ({@code --joint-group}).
+     *
+     * @throws InputException naming the bad weight, or the group when it is below 1
+     */
+    public static Objective of(List<String> specs, int jointsPerGroup) {
+        if (jointsPerGroup < 1) {
+            throw new InputException("--joint-group " + jointsPerGroup + ": must be a whole number >= 1");
+        }
+        return new Objective(weights(specs), jointsPerGroup);
+    }
+
     /** One term: a target's feature, its weight and mean z². */
     public record Term(String target, Feature feature, double weight, double meanSquaredZ) {
     }

@@ -69,7 +69,7 @@ class AnalyzerRangesTest {
                 probed++;
             }
         }
-        assertEquals(31, keys.size(), "rows read: " + keys);
-        assertEquals(52, probed, "bounds probed (the rows with a number on each side)");
+        assertEquals(33, keys.size(), "rows read: " + keys);
+        assertEquals(55, probed, "bounds probed (the rows with a number on each side)");
     }
 }
