@@ -265,11 +265,15 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
      * @param maxEndSpeedLengthsPerS a clean path one of whose ends moved from where the line of
      *     the frame before put it (after the silhouette's shift) faster than this, in the worm's
      *     lengths a second, is also fitted from that line, in [0, 100] (0: never)
-     * @param minResidualGain such a fit replaces the clean path when its residual is lower than the
-     *     clean path's own (drawn with the worm's widths) by more than this, in [0, 1)
+     * @param minPathResidual such a path is fitted only when, drawn with the worm's widths, its
+     *     residual (a fraction of the worm's pixels) exceeds this, in [0, 1): a path that explains
+     *     its silhouette this well has lost no end
+     * @param minResidualGain the fit replaces the clean path when its residual is lower than the
+     *     path's own by more than this, in [0, 1)
      */
     public record Coils(boolean enabled, double maxResidual, int maxGapFrames, double minAreaOfBody,
-            double minEndWidthOfBody, double maxEndSpeedLengthsPerS, double minResidualGain) {
+            double minEndWidthOfBody, double maxEndSpeedLengthsPerS, double minPathResidual,
+            double minResidualGain) {
         public Coils {
             if (!(maxResidual > 0 && maxResidual <= 1)) {
                 throw new ConfigException("maxResidual", "must be in (0, 1] (a fraction of the worm's pixels), got "
@@ -286,6 +290,10 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
             }
             Bounds.check("maxEndSpeedLengthsPerS", maxEndSpeedLengthsPerS, 0, 100,
                     "body lengths a second; 0 never checks a clean path");
+            if (!(minPathResidual >= 0 && minPathResidual < 1)) {
+                throw new ConfigException("minPathResidual", "must be in [0, 1) (a fraction of the worm's pixels), got "
+                        + minPathResidual);
+            }
             if (!(minResidualGain >= 0 && minResidualGain < 1)) {
                 throw new ConfigException("minResidualGain", "must be in [0, 1) (a fraction of the worm's pixels), got "
                         + minResidualGain);
@@ -294,7 +302,7 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
 
         public Coils withEnabled(boolean on) {
             return new Coils(on, maxResidual, maxGapFrames, minAreaOfBody, minEndWidthOfBody, maxEndSpeedLengthsPerS,
-                    minResidualGain);
+                    minPathResidual, minResidualGain);
         }
     }
 

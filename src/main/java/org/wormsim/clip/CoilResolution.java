@@ -216,7 +216,8 @@ final class CoilResolution {
     /**
      * The clean frame {@code f} (line {@code after}) as it leaves: refitted when an end of its path
      * moved from the line of the frame before ({@code prev}, {@code dtS} earlier) faster than
-     * {@code coils.maxEndSpeedLengthsPerS}, the pose fitted from that line explains the
+     * {@code coils.maxEndSpeedLengthsPerS}, the path drawn with the worm's widths leaves more than
+     * {@code coils.minPathResidual} of its silhouette unexplained, the pose fitted from that line explains the
      * silhouette better than the path by more than {@code coils.minResidualGain}, and the two lie
      * farther apart somewhere than the worm is wide (else they are one line, placed a little
      * differently, and the path is kept); else as it came. The refitted line is what the next frame is checked against, in the path's end order;
@@ -229,11 +230,14 @@ final class CoilResolution {
             return f;
         }
         PoseFit.Body body = worm.body();
+        // a path that explains its silhouette this well has lost no end (and no fit could better it by the gain)
+        double pathResidual = fit.residualOf(a.mask(), a.mask(), roi.x() + a.maskBox().x(), roi.y() + a.maskBox().y(),
+                after.nodes(), body);
+        if (pathResidual <= Math.max(settings.minResidualGain(), settings.minPathResidual())) {
+            return f;
+        }
         PoseFit.Result r = fitFrom(prev, f, after.centroid(), body, null, false);
-        double ox = roi.x() + a.maskBox().x();
-        double oy = roi.y() + a.maskBox().y();
-        if (!(r.residual() <= settings.maxResidual()
-                && r.residual() < fit.residualOf(a.mask(), a.mask(), ox, oy, after.nodes(), body) - settings.minResidualGain())) {
+        if (!(r.residual() <= settings.maxResidual() && r.residual() < pathResidual - settings.minResidualGain())) {
             return f;
         }
         double[] nodes = r.nodesXY();

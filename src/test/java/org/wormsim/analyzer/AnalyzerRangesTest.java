@@ -69,7 +69,7 @@ class AnalyzerRangesTest {
                 probed++;
             }
         }
-        assertEquals(33, keys.size(), "rows read: " + keys);
-        assertEquals(55, probed, "bounds probed (the rows with a number on each side)");
+        assertEquals(34, keys.size(), "rows read: " + keys);
+        assertEquals(56, probed, "bounds probed (the rows with a number on each side)");
     }
 }
