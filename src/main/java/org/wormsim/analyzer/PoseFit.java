@@ -203,15 +203,20 @@ public final class PoseFit {
             Body body) {
         Widths wd = widths(body);
         int pad = wd.padPx();
+        int w = mask.width() + 2 * pad;
+        int h = mask.height() + 2 * pad;
         try (PointerScope scope = new PointerScope()) {
-            Mat framed = DrawnBody.padded(mask, pad, mask.width() + 2 * pad, mask.height() + 2 * pad);
-            Mat own = bodyPixels == mask ? framed : DrawnBody.padded(bodyPixels, pad, mask.width() + 2 * pad, mask.height() + 2 * pad);
-            return DrawnBody.residual(DrawnBody.sealed(framed, wd.largestPx()), own, shifted(nodesXY, pad - originX, pad - originY),
-                    wd.sdfHalf(), opencv_core.countNonZero(own));
+            Mat framed = DrawnBody.padded(mask, pad, w, h);
+            Mat own = bodyPixels == mask ? framed : DrawnBody.padded(bodyPixels, pad, w, h);
+            return DrawnBody.residual(DrawnBody.sealed(framed, wd.largestPx()), own,
+                    shifted(nodesXY, pad - originX, pad - originY), wd.sdfHalf(), opencv_core.countNonZero(own));
         }
     }
 
-    /** The half-widths the chain is drawn with at its nodes, less the half pixel of the signed distance; the largest; the padding for it. */
+    /**
+     * The half-widths the chain is drawn with at its nodes, less the half pixel of the signed
+     * distance; the largest half-width; the padding round the silhouette for it.
+     */
     private record Widths(double[] sdfHalf, double largestPx, int padPx) {
     }
 

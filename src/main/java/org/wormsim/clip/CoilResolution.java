@@ -22,9 +22,10 @@ import org.wormsim.video.SourceFrame;
  * {@code coils.minEndWidthOfBody}: it runs along a track in the agar, not the worm; such a frame
  * is no closed coil, so its fit has no slid starts, and a stretch of them alone is fitted forward
  * only). A clean path one of whose ends moved from where the line of the frame before left it
- * too fast ({@code coils.maxEndSpeedLengthsPerS}) is fitted from that line and refitted when the fit explains
- * the silhouette better ({@link #checkedAgainst}). Frames wait from the first unresolved one to the next clean frame (a clean path too long
- * for the worm, {@link #runsRound}, does not end them). Then they are
+ * too fast ({@code coils.maxEndSpeedLengthsPerS}) is fitted from that line and refitted when the
+ * fit explains the silhouette better ({@link #checkedAgainst}). Frames wait from the first
+ * unresolved one to the next clean frame (a clean path too long for the worm, {@link
+ * #runsRound}, does not end them). Then they are
  * fitted backward in time from the clean frame after, and forward from the clean frame before;
  * each fit starts from the one before it in its direction, moved by the shift of the silhouette's
  * centroid and slid along its own line by the slide the worm's last clean frames showed ({@link
@@ -217,11 +218,11 @@ final class CoilResolution {
      * The clean frame {@code f} (line {@code after}) as it leaves: refitted when an end of its path
      * moved from the line of the frame before ({@code prev}, {@code dtS} earlier) faster than
      * {@code coils.maxEndSpeedLengthsPerS}, the path drawn with the worm's widths leaves more than
-     * {@code coils.minPathResidual} of its silhouette unexplained, the pose fitted from that line explains the
-     * silhouette better than the path by more than {@code coils.minResidualGain}, and the two lie
-     * farther apart somewhere than the worm is wide (else they are one line, placed a little
-     * differently, and the path is kept); else as it came. The refitted line is what the next frame is checked against, in the path's end order;
-     * the fits of a coil still start from the clean path.
+     * {@code coils.minPathResidual} of its silhouette unexplained, the pose fitted from that line
+     * explains the silhouette better than the path by more than {@code coils.minResidualGain},
+     * and the two lie farther apart somewhere than the worm is wide (else they are one line,
+     * placed a little differently); else as it came. The refitted line, in the path's end order,
+     * is what the next frame is checked against; a coil's fits still start from the clean path.
      */
     private Frame checkedAgainst(Anchor prev, Frame f, Anchor after, double dtS) {
         FrameAnalysis a = f.analysis();
