@@ -101,7 +101,7 @@ public final class FitCommand implements Callable<Integer> {
         return r.interrupted() ? ExitCode.PARTIAL.code() : 0;
     }
 
-    /** With {@code --slurm}: one fit per {@code --target} (its own --frames, --motion, --id) in DIR/NAME/, one array job. */
+    /** With {@code --slurm}: one fit per {@code --target} (own --frames, --motion, --id) in DIR/NAME/, one array job; fits.csv merges. */
     private int submitToSlurm(PrintWriter o) throws IOException {
         java.util.Set<String> ids = new java.util.HashSet<>();
         List<BatchPlan.PlanItem> items = new ArrayList<>();

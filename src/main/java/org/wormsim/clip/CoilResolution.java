@@ -241,10 +241,7 @@ final class CoilResolution {
         if (!(r.residual() <= settings.maxResidual() && r.residual() < pathResidual - settings.minResidualGain())) {
             return f;
         }
-        double[] nodes = r.nodesXY();
-        if (Continuity.distance(nodes, after.nodes()) > Continuity.distance(Continuity.reversed(nodes), after.nodes())) {
-            nodes = Continuity.reversed(nodes);
-        }
+        double[] nodes = Continuity.orderedLike(r.nodesXY(), after.nodes());
         if (Continuity.largestDistance(nodes, after.nodes()) <= 2 * body.largestHalfWidthPx()) {
             return f;
         }
@@ -355,9 +352,7 @@ final class CoilResolution {
         List<double[]> others = thinFrames.contains(f.line().index()) ? new ArrayList<>()
                 : new ArrayList<>(List.of(TrackSlide.slid(start, -slide), TrackSlide.slid(start, slide)));
         if (other != null) {
-            double[] o = other.nodesXY();
-            double[] turned = Continuity.reversed(o);
-            others.add(Continuity.distance(o, start) <= Continuity.distance(turned, start) ? o : turned);
+            others.add(Continuity.orderedLike(other.nodesXY(), start));
         }
         long t0 = org.wormsim.base.CpuClock.threadNs();
         PoseFit.Result r = fit.apply(a.mask(), a.bodyPixels() == null ? a.mask() : a.bodyPixels(), roi.x() + a.maskBox().x(),

@@ -48,6 +48,12 @@ final class Continuity {
         return null;
     }
 
+    /** {@code xy}, or its nodes in the other order when that lies nearer {@code ref} (a tie keeps {@code xy}). */
+    static double[] orderedLike(double[] xy, double[] ref) {
+        double[] turned = reversed(xy);
+        return distance(xy, ref) <= distance(turned, ref) ? xy : turned;
+    }
+
     /** Largest distance between corresponding nodes of two chains of the same length, px. */
     static double largestDistance(double[] a, double[] b) {
         double most = 0;

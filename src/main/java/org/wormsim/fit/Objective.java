@@ -18,10 +18,9 @@ import org.wormsim.base.InputException;
  *
  * J = 0 is a perfect match and J = 1 means every feature is one scale off. With joints per group
  * k &gt; 1 ({@code fit --joint-group}) a profile is compared as sums over runs of k consecutive
- * joints ({@link Goal#grouped}) instead of joint by joint.
- * A feature the simulated
- * worm did not produce (no wave, so no frequency) counts {@value #MISSING}; a run that failed
- * counts {@value #FAILED} as a whole and is never used as data.
+ * joints ({@link Goal#grouped}) instead of joint by joint. A feature the simulated worm did not
+ * produce (no wave, so no frequency) counts {@value #MISSING}; a run that failed counts {@value
+ * #FAILED} as a whole and is never used as data.
  */
 public final class Objective {
     /** J of a run that stopped with a numerical failure. */
