@@ -12,10 +12,16 @@ import org.wormsim.model.WormConfig;
 public interface Controller {
     /**
      * @param timeS simulated time, s ≥ 0, non-decreasing between calls
-     * @param state the body at that time (a proprioceptive controller reads it; the CPG does not)
+     * @param state the body at that time (a proprioceptive controller reads it; the CPG does not);
+     *     null for a controller whose {@link #readsBody} is false
      * @return activation of every muscle cell
      */
     MuscleActivations update(double timeS, BodyState state);
+
+    /** Whether {@link #update} reads the body state; when false, callers may pass null and skip taking it. */
+    default boolean readsBody() {
+        return true;
+    }
 
     /**
      * A fresh controller of the kind {@code config.controller()} names.

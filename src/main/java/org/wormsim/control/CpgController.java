@@ -45,6 +45,12 @@ public final class CpgController implements Controller {
         this.interneurons = new double[cpg.weights().size()];
     }
 
+    /** The clock CPG runs on time alone. */
+    @Override
+    public boolean readsBody() {
+        return false;
+    }
+
     @Override
     public MuscleActivations update(double timeS, BodyState state) {
         if (draw != null && draw.extendTo(timeS)) {

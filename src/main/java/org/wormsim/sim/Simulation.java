@@ -94,7 +94,7 @@ public final class Simulation implements AutoCloseable {
             physics.stepPosed(track.bendsAt(timeS() + stepS));
         } else {
             if (steps % stepsPerControl == 0) {
-                activations = controller.update(timeS(), physics.snapshot());
+                activations = controller.update(timeS(), controller.readsBody() ? physics.snapshot() : null);
             }
             physics.step(activations);
         }
