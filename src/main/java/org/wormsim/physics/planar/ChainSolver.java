@@ -29,7 +29,8 @@ final class ChainSolver {
     private final double[] twist;
     private final double[] rate;
     private final double[] uVec;
-    private final double[] dJ;
+    /** Per joint: 1/d_k, the inverse of its articulated pivot. */
+    private final double[] dInv;
     private final double[] eJ;
 
     ChainSolver(int bodies) {
@@ -42,7 +43,7 @@ final class ChainSolver {
         twist = new double[3 * bodies];
         rate = new double[bodies - 1];
         uVec = new double[3 * (bodies - 1)];
-        dJ = new double[bodies - 1];
+        dInv = new double[bodies - 1];
         eJ = new double[bodies - 1];
     }
 
@@ -104,9 +105,9 @@ final class ChainSolver {
             uVec[3 * k] = u0;
             uVec[3 * k + 1] = u1;
             uVec[3 * k + 2] = u2;
-            dJ[k] = d;
-            eJ[k] = e;
             double inv = 1.0 / d;
+            dInv[k] = inv;
+            eJ[k] = e;
             int o = 6 * k;
             a00 = dMat[o] + a00 - u0 * u0 * inv;
             a01 = dMat[o + 1] + a01 - u0 * u1 * inv;
@@ -147,7 +148,7 @@ final class ChainSolver {
         twist[1] = t1;
         twist[2] = t2;
         for (int k = 0; k < n - 1; k++) {
-            double x = (eJ[k] - uVec[3 * k] * t0 - uVec[3 * k + 1] * t1 - uVec[3 * k + 2] * t2) / dJ[k];
+            double x = (eJ[k] - uVec[3 * k] * t0 - uVec[3 * k + 1] * t1 - uVec[3 * k + 2] * t2) * dInv[k];
             rate[k] = x;
             t0 += s[3 * k] * x;
             t1 += s[3 * k + 1] * x;

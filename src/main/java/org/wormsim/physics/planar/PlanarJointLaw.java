@@ -32,6 +32,12 @@ final class PlanarJointLaw {
     private final double eps;
     private final double damping;
     private final double[] breaks;
+    /** The breakpoints as fields for {@link #piece} (its hottest caller), +∞ past the last one. */
+    private final double b0;
+    private final double b1;
+    private final double b2;
+    private final double b3;
+    private final double b4;
     /** Per piece: the sign of θ on it, whether the cells pull there (|θ| &lt; θ₀), whether pressure is in its linear band. */
     private final double[] side;
     private final boolean[] pulling;
@@ -49,6 +55,13 @@ final class PlanarJointLaw {
         double[] b = Double.isInfinite(zero) ? new double[] {-eps, 0, eps} : new double[] {-zero, -eps, 0, eps, zero};
         Arrays.sort(b);
         this.breaks = Arrays.stream(b).distinct().toArray();
+        double[] padded = Arrays.copyOf(breaks, 5);
+        Arrays.fill(padded, breaks.length, 5, Double.POSITIVE_INFINITY);
+        b0 = padded[0];
+        b1 = padded[1];
+        b2 = padded[2];
+        b3 = padded[3];
+        b4 = padded[4];
         int pieces = breaks.length + 1;
         side = new double[pieces];
         pulling = new boolean[pieces];
@@ -93,11 +106,8 @@ final class PlanarJointLaw {
 
     /** Index of the linear piece of τ containing {@code theta}: the number of breakpoints below it. */
     int piece(double theta) {
-        int q = 0;
-        for (double b : breaks) {
-            q += theta > b ? 1 : 0;
-        }
-        return q;
+        return (theta > b0 ? 1 : 0) + (theta > b1 ? 1 : 0) + (theta > b2 ? 1 : 0) + (theta > b3 ? 1 : 0)
+                + (theta > b4 ? 1 : 0);
     }
 
     /** The breakpoints of τ in increasing order (a copy), rad. */
