@@ -40,6 +40,11 @@ final class PlanarStepObjective {
     private final double[] rowA;
     private final double[] rowW;
     private final double[] rowC;
+    /** Each row's velocity a_rᵀ t at the iterate of the last {@link #assemble}, m/s. */
+    private final double[] rowV;
+    /** Per row, for the coming solve ({@link #prepare}): h·w_r and h·w_r/ε, the band's curvature. */
+    private final double[] rowHw;
+    private final double[] rowK;
     private final double[] mass;
     private final double[] tPrev;
     private final double[] theta0;
@@ -69,6 +74,9 @@ final class PlanarStepObjective {
         rowA = new double[3 * ROWS * bodies];
         rowW = new double[ROWS * bodies];
         rowC = new double[ROWS * bodies];
+        rowV = new double[ROWS * bodies];
+        rowHw = new double[ROWS * bodies];
+        rowK = new double[ROWS * bodies];
         mass = new double[6 * bodies];
         tPrev = new double[3 * bodies];
         theta0 = new double[bodies - 1];
@@ -137,13 +145,24 @@ final class PlanarStepObjective {
         mass[o + 5] = m;
     }
 
-    /** Row r through point p in direction d: Coulomb bound w (0 for none) and viscous coefficient c. */
+    /** Row r through point p in direction d: Coulomb bound w or viscous coefficient c (the other 0). */
     private void row(int r, double px, double py, double dx, double dy, double w, double c) {
+        if (w != 0 && c != 0) {
+            throw new IllegalArgumentException("a row is Coulomb or viscous, got w = " + w + ", c = " + c);
+        }
         rowA[3 * r] = px * dy - py * dx;
         rowA[3 * r + 1] = dx;
         rowA[3 * r + 2] = dy;
         rowW[r] = w;
         rowC[r] = c;
+    }
+
+    /** Scales the rows' Coulomb bounds by the step for the coming solve (after the step and every body are set). */
+    void prepare() {
+        for (int r = 0; r < rowW.length; r++) {
+            rowHw[r] = h * rowW[r];
+            rowK[r] = rowHw[r] / eps;
+        }
     }
 
     /** Step length h of the coming solve, s (set before {@link #setJoint}). */
@@ -197,9 +216,12 @@ final class PlanarStepObjective {
     /**
      * Exact line search from the iterate (tw, x) along (dT, dX): the minimiser over α ∈ [0, 1] of
      * Φ(u + αΔ), from φ'(0), φ''(0⁺) and the breakpoints where a friction row enters or leaves its
-     * rounded band or a joint changes piece. Stores φ'(0) for {@link #slope0}.
+     * rounded band or a joint changes piece. Stores φ'(0) for {@link #slope0}. The rows' velocities
+     * and the joints' terms are read from the last {@link #assemble} (its row velocities,
+     * {@code chain}'s c and g, the pieces in {@code pattern}), which must have been made at this
+     * iterate on its own pattern.
      */
-    double search(double[] tw, double[] x, double[] dT, double[] dX) {
+    double search(double[] tw, double[] x, double[] dT, double[] dX, byte[] pattern, ChainSolver chain) {
         searches++;
         lineSearch.clear();
         double f = 0;
@@ -222,23 +244,29 @@ final class PlanarStepObjective {
                 double a0 = rowA[3 * r];
                 double a1 = rowA[3 * r + 1];
                 double a2 = rowA[3 * r + 2];
-                double v = a0 * tw[q] + a1 * tw[q + 1] + a2 * tw[q + 2];
+                double v = rowV[r];
                 double dv = a0 * d0 + a1 * d1 + a2 * d2;
                 double hc = h * rowC[r];
-                f += hc * v * dv;
-                s += hc * dv * dv;
-                double hw = h * rowW[r];
+                if (hc != 0) {
+                    f += hc * v * dv;
+                    s += hc * dv * dv;
+                }
+                double hw = rowHw[r];
                 if (hw == 0) {
                     continue;
                 }
-                f += hw * Math.max(-1, Math.min(1, v / eps)) * dv;
-                double curv = hw / eps * dv * dv;
+                f += (v >= eps ? hw : v <= -eps ? -hw : rowK[r] * v) * dv;
                 boolean inBand = Math.abs(v) < eps || (v == eps && dv < 0) || (v == -eps && dv > 0);
+                double vEnd = v + dv;
+                boolean crosses = dv != 0 && !(v > eps && vEnd > eps) && !(v < -eps && vEnd < -eps);
+                if (!inBand && !crosses) {
+                    continue;
+                }
+                double curv = rowK[r] * dv * dv;
                 if (inBand) {
                     s += curv;
                 }
-                double vEnd = v + dv;
-                if (dv != 0 && !(v > eps && vEnd > eps) && !(v < -eps && vEnd < -eps)) {
+                if (crosses) {
                     double inv = 1 / dv;
                     double lo = (-eps - v) * inv;
                     double hi = (eps - v) * inv;
@@ -252,16 +280,23 @@ final class PlanarStepObjective {
             }
         }
         int breaks = law.breakpointCount();
+        double[] c = chain.c();
+        double[] g = chain.g();
+        int base = ROWS * n;
         for (int k = 0; k < n - 1; k++) {
             double th = theta0[k] + h * x[k];
             double dth = h * dX[k];
             double u = drive[k];
-            int piece = law.piece(th);
+            int piece = pattern[base + k];
+            // the assembled gradient −c and curvature g at the iterate, unless θ sits on a breakpoint
+            // and the direction leaves it to the right, onto the next piece
+            f += -c[k] * dX[k];
             if (dth > 0 && piece < breaks && th == law.breakpoint(piece)) {
                 piece++;
+                s += h * (h * (law.stiffnessOnPiece(u, piece) + servoK[k]) + bFit[k]) * dX[k] * dX[k];
+            } else {
+                s += g[k] * dX[k] * dX[k];
             }
-            f += h * (-law.torque(th, u) + servoK[k] * (th - servoTarget[k]) + bFit[k] * x[k]) * dX[k];
-            s += h * (h * (law.stiffnessOnPiece(u, piece) + servoK[k]) + bFit[k]) * dX[k] * dX[k];
             int pieceEnd = dth == 0 ? piece : law.piece(th + dth);
             if (pieceEnd != piece) {
                 // only the breakpoints between θ and θ + Δθ (and one beyond each, for round-off) can be
@@ -314,30 +349,54 @@ final class PlanarStepObjective {
             double g0 = mass[o] * e0 + mass[o + 1] * e1 + mass[o + 2] * e2;
             double g1 = mass[o + 1] * e0 + mass[o + 3] * e1 + mass[o + 4] * e2;
             double g2 = mass[o + 2] * e0 + mass[o + 4] * e1 + mass[o + 5] * e2;
-            System.arraycopy(mass, o, d, o, 6);
+            double d00 = mass[o];
+            double d01 = mass[o + 1];
+            double d02 = mass[o + 2];
+            double d11 = mass[o + 3];
+            double d12 = mass[o + 4];
+            double d22 = mass[o + 5];
             for (int r = ROWS * i; r < ROWS * i + ROWS; r++) {
                 double a0 = rowA[3 * r];
                 double a1 = rowA[3 * r + 1];
                 double a2 = rowA[3 * r + 2];
                 double v = a0 * t0 + a1 * t1 + a2 * t2;
-                double hw = h * rowW[r];
-                double hc = h * rowC[r];
-                double force = hc * v;
-                addCurvature(d, o, hc, a0, a1, a2);
-                int piece = hw == 0 ? 1 : keepPattern ? pattern[r] : v >= eps ? 2 : v <= -eps ? 0 : 1;
-                pattern[r] = (byte) piece;
-                if (piece == 2 && hw > 0) {
-                    force += hw;
-                } else if (piece == 0) {
-                    force -= hw;
-                } else if (hw > 0) {
-                    force += hw * v / eps;
-                    addCurvature(d, o, hw / eps, a0, a1, a2);
+                rowV[r] = v;
+                double hw = rowHw[r];
+                // a row is viscous (c > 0, w = 0) or Coulomb: one curvature k at most
+                double k = h * rowC[r];
+                double force = k * v;
+                if (hw > 0) {
+                    int piece = keepPattern ? pattern[r] : v >= eps ? 2 : v <= -eps ? 0 : 1;
+                    pattern[r] = (byte) piece;
+                    if (piece == 2) {
+                        force = hw;
+                    } else if (piece == 0) {
+                        force = -hw;
+                    } else {
+                        k = rowK[r];
+                        force = k * v;
+                    }
+                } else {
+                    pattern[r] = 1;
+                }
+                if (k != 0) {
+                    d00 += k * a0 * a0;
+                    d01 += k * a0 * a1;
+                    d02 += k * a0 * a2;
+                    d11 += k * a1 * a1;
+                    d12 += k * a1 * a2;
+                    d22 += k * a2 * a2;
                 }
                 g0 += force * a0;
                 g1 += force * a1;
                 g2 += force * a2;
             }
+            d[o] = d00;
+            d[o + 1] = d01;
+            d[o + 2] = d02;
+            d[o + 3] = d11;
+            d[o + 4] = d12;
+            d[o + 5] = d22;
             f[q] = -g0;
             f[q + 1] = -g1;
             f[q + 2] = -g2;
@@ -352,18 +411,6 @@ final class PlanarStepObjective {
             c[k] = -h * (-law.torqueOnPiece(th, drive[k], piece) + servoK[k] * (th - servoTarget[k]) + bFit[k] * x[k]);
             g[k] = h * (h * (law.stiffnessOnPiece(drive[k], piece) + servoK[k]) + bFit[k]);
         }
-    }
-
-    private static void addCurvature(double[] d, int o, double k, double a0, double a1, double a2) {
-        if (k == 0) {
-            return;
-        }
-        d[o] += k * a0 * a0;
-        d[o + 1] += k * a0 * a1;
-        d[o + 2] += k * a0 * a2;
-        d[o + 3] += k * a1 * a1;
-        d[o + 4] += k * a1 * a2;
-        d[o + 5] += k * a2 * a2;
     }
 
     /** Records in {@code out} the pattern (row bands, joint pieces) at (tw, x) + (dT, dX). */

@@ -10,9 +10,12 @@ package org.wormsim.physics.planar;
  * {@value #GUESSES} active-set guesses (a primal-dual active-set step, as in Hintermüller, Ito &amp;
  * Kunisch 2002) minimise a piece's quadratic directly: first the last step's final pattern, then the
  * pattern at that minimiser, with a friction row whose sliding reversed taken as sticking. When no
- * guess holds, Newton starts from the last guess's minimiser (more guesses, or a line search along a
- * guess, measured slower: such steps can cycle when many rows change at once). The Newton system is
- * solved in O(n) by {@link ChainSolver}.
+ * guess holds, Newton starts from the minimiser of the guess whose pattern it changed in the fewest
+ * entries (more guesses, or a line search along a guess, measured slower: such steps can cycle when
+ * many rows change at once). Most such steps follow a jump of the muscle drive (a tick of the clock
+ * CPG moves every joint's drive at once), where the second guess is often the worse start: starting
+ * from the better one cut the line searches by 7 % on the n2-agar worm, 13 % on the fit's start and
+ * 24 % on the paper's worm. The Newton system is solved in O(n) by {@link ChainSolver}.
  */
 final class PlanarStepSolver {
     /** A joint-angle change this small over a step is round-off (10⁻¹⁰ of the pressure's ε). */
@@ -28,6 +31,9 @@ final class PlanarStepSolver {
     private final double[] x;
     private final byte[] pattern;
     private final byte[] trialPattern;
+    /** The step from the iterate to the guess minimiser Newton starts from when no guess holds. */
+    private final double[] startT;
+    private final double[] startX;
     private int lastIterations;
     private boolean havePattern;
     private boolean lastConverged;
@@ -47,6 +53,8 @@ final class PlanarStepSolver {
         x = new double[bodies - 1];
         pattern = new byte[phi.patternLength()];
         trialPattern = new byte[pattern.length];
+        startT = new double[3 * bodies];
+        startX = new double[bodies - 1];
     }
 
     /** Sets body {@code i}'s mass block and Coulomb friction rows ({@link PlanarStepObjective#setBody}). */
@@ -100,12 +108,14 @@ final class PlanarStepSolver {
         tw[1] = vx0;
         tw[2] = vy0;
         propagate(tw, x);
+        phi.prepare();
         double[] dT = chain.twist();
         double[] dX = chain.rate();
         int it = 0;
         lastConverged = false;
         // Active-set guesses. Each minimises a fixed quadratic (the piece extended beyond its borders),
         // whatever the iterate; a piece whose minimiser lies on it gives the exact minimiser of Φ.
+        int fewestChanged = Integer.MAX_VALUE;
         for (int guess = 0; havePattern && guess < GUESSES && it < maxIterations; guess++) {
             it++;
             phi.assemble(tw, x, true, pattern, chain);
@@ -116,8 +126,14 @@ final class PlanarStepSolver {
                 takeFullStep(dT, dX);
                 return converged(it);
             }
+            int changed = changedEntries();
+            if (changed < fewestChanged) {
+                fewestChanged = changed;
+                System.arraycopy(dT, 0, startT, 0, dT.length);
+                System.arraycopy(dX, 0, startX, 0, dX.length);
+            }
             if (guess == GUESSES - 1) {
-                takeFullStep(dT, dX);
+                takeFullStep(startT, startX);
             } else {
                 nextGuess();
             }
@@ -134,7 +150,7 @@ final class PlanarStepSolver {
                 takeFullStep(dT, dX);
                 return converged(it);
             }
-            double alpha = phi.search(tw, x, dT, dX);
+            double alpha = phi.search(tw, x, dT, dX, pattern, chain);
             double slope0 = phi.slope0();
             if (!(slope0 < 0)) {
                 lastConverged = Double.isFinite(slope0);
@@ -170,6 +186,15 @@ final class PlanarStepSolver {
             pattern[r] = was != 1 && now != 1 && was != now ? 1 : now;
         }
         System.arraycopy(trialPattern, rows, pattern, rows, pattern.length - rows);
+    }
+
+    /** Entries in which the pattern at the last guess's minimiser differs from the guess. */
+    private int changedEntries() {
+        int changed = 0;
+        for (int r = 0; r < pattern.length; r++) {
+            changed += pattern[r] != trialPattern[r] ? 1 : 0;
+        }
+        return changed;
     }
 
     private boolean singular(int iterations) {
