@@ -16,11 +16,9 @@ package org.wormsim.physics.planar;
  * joints hold exactly). Its stationarity condition is the backward-Euler equation
  * M(v − v⁻) = h(τ(θ_{n+1}) − b'ω − f), f in the Coulomb set. E_k is the convex, piecewise-quadratic
  * energy of {@link PlanarJointLaw} (so the elastic torque is fully implicit, not linearised). The
- * friction rows are the contact corners merged exactly: a box's two corners at the same axial
- * position share one lateral velocity, and the two at the same side share one axial velocity, so 4
- * corners with N = mg/4 give 2 axial rows (at ±r, weight 2μ_ax N) and 2 lateral rows (at ±l/2,
- * weight 2μ_lat N), each bounded independently (ODE's friction pyramid). Directions and lever arms
- * are frozen at the start of the step, as in ODE. A viscous law puts linear drag rows in their place.
+ * friction rows ({@link PlanarBodyRows}: the contact corners merged exactly, N = mg/4 a corner) are
+ * each bounded independently (ODE's friction pyramid). Directions and lever arms are frozen at the
+ * start of the step, as in ODE. A viscous law puts linear drag rows in their place.
  *
  * <p>ψ_ε is |s| with the kink rounded by a quadratic (Huber) over |s| &lt; ε: the friction force is
  * exactly Coulomb (w·sign s) once the contact slides faster than ε, and a stuck contact may creep at
@@ -31,18 +29,17 @@ package org.wormsim.physics.planar;
  * {@link BreakpointLineSearch}) and classifies a point's pattern; {@link PlanarStepSolver} minimises it.
  */
 final class PlanarStepObjective {
-    /** Friction or drag rows per body. */
-    private static final int ROWS = 4;
+    private static final int ROWS = PlanarBodyRows.ROWS;
     private final int n;
     private double h;
     private final double eps;
     private final PlanarJointLaw law;
+    private final PlanarBodyRows rows;
     private final double[] rowA;
     private final double[] rowW;
     private final double[] rowC;
     /** Each row's velocity a_rᵀ t at the iterate of the last {@link #assemble}, m/s. */
     private final double[] rowV;
-    /** Per row, for the coming solve ({@link #prepare}): h·w_r and h·w_r/ε, the band's curvature. */
     private final double[] rowHw;
     private final double[] rowK;
     private final double[] mass;
@@ -63,22 +60,24 @@ final class PlanarStepObjective {
     /**
      * @param bodies number of segments
      * @param stepS step h, s
-     * @param frictionSmoothing ε, m/s: width of the rounded Coulomb kink
+     * @param frictionSmoothing ε, m/s: width of the rounded Coulomb kink (the one {@code rows} was made with)
+     * @param rows the bodies' mass blocks and rows, set by the caller before each solve
      */
-    PlanarStepObjective(int bodies, double stepS, double frictionSmoothing, PlanarJointLaw law) {
+    PlanarStepObjective(int bodies, double stepS, double frictionSmoothing, PlanarJointLaw law, PlanarBodyRows rows) {
         this.n = bodies;
         this.h = stepS;
         this.eps = frictionSmoothing;
         this.law = law;
+        this.rows = rows;
         this.lineSearch = new BreakpointLineSearch(2 * ROWS * bodies + law.breakpointCount() * (bodies - 1));
-        rowA = new double[3 * ROWS * bodies];
-        rowW = new double[ROWS * bodies];
-        rowC = new double[ROWS * bodies];
+        rowA = rows.directions();
+        rowW = rows.bounds();
+        rowC = rows.drags();
+        rowHw = rows.stepBounds();
+        rowK = rows.bandCurvatures();
+        mass = rows.mass();
+        tPrev = rows.previousTwists();
         rowV = new double[ROWS * bodies];
-        rowHw = new double[ROWS * bodies];
-        rowK = new double[ROWS * bodies];
-        mass = new double[6 * bodies];
-        tPrev = new double[3 * bodies];
         theta0 = new double[bodies - 1];
         drive = new double[bodies - 1];
         bFit = new double[bodies - 1];
@@ -100,69 +99,9 @@ final class PlanarStepObjective {
         return ROWS * n + n - 1;
     }
 
-    /** Sets body {@code i}'s mass block and Coulomb friction rows from its pose relative to the reference point. */
-    void setBody(int i, double cx, double cy, double ex, double ey, double halfLength, double radius,
-            double m, double inertia, double normalPerCorner, double muAx, double muLat) {
-        massBlock(i, cx, cy, m, inertia);
-        double nx = -ey;
-        double ny = ex;
-        int r = ROWS * i;
-        // axial rows: direction e, through the corners at ±r across the body
-        row(r, cx + radius * nx, cy + radius * ny, ex, ey, 2 * muAx * normalPerCorner, 0);
-        row(r + 1, cx - radius * nx, cy - radius * ny, ex, ey, 2 * muAx * normalPerCorner, 0);
-        // lateral rows: direction n, through the corners at ±l/2 along the body
-        row(r + 2, cx + halfLength * ex, cy + halfLength * ey, nx, ny, 2 * muLat * normalPerCorner, 0);
-        row(r + 3, cx - halfLength * ex, cy - halfLength * ey, nx, ny, 2 * muLat * normalPerCorner, 0);
-    }
-
-    /**
-     * Sets body {@code i}'s mass block and viscous drag rows: the drag of its length 2·halfLength
-     * distributed uniformly along the axis, integrated exactly by one axial row at the centre
-     * (coefficient c_ax·l) and two lateral rows at the Gauss points ±l/(2√3) (c_lat·l/2 each: the
-     * same force and the same yaw torque c_lat l³ω/12 as the distributed drag).
-     */
-    void setBodyViscous(int i, double cx, double cy, double ex, double ey, double halfLength, double m,
-            double inertia, double cAxPerLength, double cLatPerLength) {
-        massBlock(i, cx, cy, m, inertia);
-        double nx = -ey;
-        double ny = ex;
-        double l = 2 * halfLength;
-        double g = halfLength / Math.sqrt(3);
-        int r = ROWS * i;
-        row(r, cx, cy, ex, ey, 0, cAxPerLength * l);
-        row(r + 1, cx, cy, ex, ey, 0, 0);
-        row(r + 2, cx + g * ex, cy + g * ey, nx, ny, 0, cLatPerLength * l / 2);
-        row(r + 3, cx - g * ex, cy - g * ey, nx, ny, 0, cLatPerLength * l / 2);
-    }
-
-    private void massBlock(int i, double cx, double cy, double m, double inertia) {
-        int o = 6 * i;
-        mass[o] = inertia + m * (cx * cx + cy * cy);
-        mass[o + 1] = -m * cy;
-        mass[o + 2] = m * cx;
-        mass[o + 3] = m;
-        mass[o + 4] = 0;
-        mass[o + 5] = m;
-    }
-
-    /** Row r through point p in direction d: Coulomb bound w or viscous coefficient c (the other 0). */
-    private void row(int r, double px, double py, double dx, double dy, double w, double c) {
-        if (w != 0 && c != 0) {
-            throw new IllegalArgumentException("a row is Coulomb or viscous, got w = " + w + ", c = " + c);
-        }
-        rowA[3 * r] = px * dy - py * dx;
-        rowA[3 * r + 1] = dx;
-        rowA[3 * r + 2] = dy;
-        rowW[r] = w;
-        rowC[r] = c;
-    }
-
-    /** Scales the rows' Coulomb bounds by the step for the coming solve (after the step and every body are set). */
+    /** Readies the rows for the coming solve (after the step and every body are set). */
     void prepare() {
-        for (int r = 0; r < rowW.length; r++) {
-            rowHw[r] = h * rowW[r];
-            rowK[r] = rowHw[r] / eps;
-        }
+        rows.prepare(h);
     }
 
     /** Step length h of the coming solve, s (set before {@link #setJoint}). */
@@ -173,13 +112,6 @@ final class PlanarStepObjective {
     /** The step length h, s. */
     double step() {
         return h;
-    }
-
-    /** Body {@code i}'s twist at the end of the last step, (ω, velocity of the point at the reference). */
-    void setPreviousTwist(int i, double omega, double vx, double vy) {
-        tPrev[3 * i] = omega;
-        tPrev[3 * i + 1] = vx;
-        tPrev[3 * i + 2] = vy;
     }
 
     /**

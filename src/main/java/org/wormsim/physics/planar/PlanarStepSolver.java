@@ -14,8 +14,8 @@ package org.wormsim.physics.planar;
  * entries (more guesses, or a line search along a guess, measured slower: such steps can cycle when
  * many rows change at once). Most such steps follow a jump of the muscle drive (a tick of the clock
  * CPG moves every joint's drive at once), where the second guess is often the worse start: starting
- * from the better one cut the line searches by 7 % on the n2-agar worm, 13 % on the fit's start and
- * 24 % on the paper's worm. The Newton system is solved in O(n) by {@link ChainSolver}.
+ * from the better one cut the paper worm's line searches from 0.51 to 0.39 a step ({@code
+ * PlanarProbe 2.5 40 6.6}, PHYSICS.md §8.2). The Newton system is solved in O(n) by {@link ChainSolver}.
  */
 final class PlanarStepSolver {
     /** A joint-angle change this small over a step is round-off (10⁻¹⁰ of the pressure's ε). */
@@ -24,6 +24,7 @@ final class PlanarStepSolver {
     private static final int GUESSES = 2;
     private final int n;
     private final int maxIterations;
+    private final PlanarBodyRows rows;
     private final PlanarStepObjective phi;
     private final ChainSolver chain;
     /** Iterate: twists (3 per body) and joint rates. */
@@ -47,7 +48,8 @@ final class PlanarStepSolver {
     PlanarStepSolver(int bodies, double stepS, double frictionSmoothing, int maxIterations, PlanarJointLaw law) {
         this.n = bodies;
         this.maxIterations = maxIterations;
-        this.phi = new PlanarStepObjective(bodies, stepS, frictionSmoothing, law);
+        this.rows = new PlanarBodyRows(bodies, frictionSmoothing);
+        this.phi = new PlanarStepObjective(bodies, stepS, frictionSmoothing, law, rows);
         this.chain = new ChainSolver(bodies);
         tw = new double[3 * bodies];
         x = new double[bodies - 1];
@@ -57,16 +59,16 @@ final class PlanarStepSolver {
         startX = new double[bodies - 1];
     }
 
-    /** Sets body {@code i}'s mass block and Coulomb friction rows ({@link PlanarStepObjective#setBody}). */
+    /** Sets body {@code i}'s mass block and Coulomb friction rows ({@link PlanarBodyRows#setBody}). */
     void setBody(int i, double cx, double cy, double ex, double ey, double halfLength, double radius,
             double m, double inertia, double normalPerCorner, double muAx, double muLat) {
-        phi.setBody(i, cx, cy, ex, ey, halfLength, radius, m, inertia, normalPerCorner, muAx, muLat);
+        rows.setBody(i, cx, cy, ex, ey, halfLength, radius, m, inertia, normalPerCorner, muAx, muLat);
     }
 
-    /** Sets body {@code i}'s mass block and viscous drag rows ({@link PlanarStepObjective#setBodyViscous}). */
+    /** Sets body {@code i}'s mass block and viscous drag rows ({@link PlanarBodyRows#setBodyViscous}). */
     void setBodyViscous(int i, double cx, double cy, double ex, double ey, double halfLength, double m,
             double inertia, double cAxPerLength, double cLatPerLength) {
-        phi.setBodyViscous(i, cx, cy, ex, ey, halfLength, m, inertia, cAxPerLength, cLatPerLength);
+        rows.setBodyViscous(i, cx, cy, ex, ey, halfLength, m, inertia, cAxPerLength, cLatPerLength);
     }
 
     /** Step length of the coming solve, s (set before {@link #setJoint}). */
@@ -76,7 +78,7 @@ final class PlanarStepSolver {
 
     /** Body {@code i}'s twist at the end of the last step, (ω, velocity of the point at the reference). */
     void setPreviousTwist(int i, double omega, double vx, double vy) {
-        phi.setPreviousTwist(i, omega, vx, vy);
+        rows.setPreviousTwist(i, omega, vx, vy);
     }
 
     /**
@@ -179,13 +181,13 @@ final class PlanarStepSolver {
      * minimiser that slides it the other way means the answer lies between, where it sticks.
      */
     private void nextGuess() {
-        int rows = phi.rowCount();
-        for (int r = 0; r < rows; r++) {
+        int rowCount = phi.rowCount();
+        for (int r = 0; r < rowCount; r++) {
             byte was = pattern[r];
             byte now = trialPattern[r];
             pattern[r] = was != 1 && now != 1 && was != now ? 1 : now;
         }
-        System.arraycopy(trialPattern, rows, pattern, rows, pattern.length - rows);
+        System.arraycopy(trialPattern, rowCount, pattern, rowCount, pattern.length - rowCount);
     }
 
     /** Entries in which the pattern at the last guess's minimiser differs from the guess. */
