@@ -18,10 +18,11 @@ import org.wormsim.physics.GaitDeviation;
  *   mvn -q -B -o test-compile
  *   java -cp target/classes:target/test-classes:$(cat cp.txt) org.wormsim.physics.planar.PlanarProbe \
  *       [stepMs=10] [seconds=40] [warmupS=6.6] [epsUmPerS=1e-3] [fitted=true] [lateral=10] [axial=0.1] [controlMs=10] \
- *       [vs=BASE_STEP_MS]
+ *       [vs=BASE_STEP_MS] [preset=paper]
  * </pre>
  *
- * The worm is the paper preset's (Coulomb friction, whose coefficients the arguments set).
+ * The worm is the paper preset's, or {@code preset=NAME}'s (Coulomb friction, whose coefficients the
+ * arguments set; by default the preset's own).
  * {@code vs=BASE_STEP_MS} also runs the same worm at that step and prints this run's differences
  * from it ({@link GaitDeviation}), the convergence table of docs/VALIDATION.md §6.
  */
@@ -30,13 +31,15 @@ public final class PlanarProbe {
     }
 
     public static void main(String[] all) {
-        String[] args = java.util.Arrays.stream(all).filter(a -> !a.startsWith("vs=")).toArray(String[]::new);
+        String[] args = java.util.Arrays.stream(all).filter(a -> !a.contains("=")).toArray(String[]::new);
+        String preset = java.util.Arrays.stream(all).filter(a -> a.startsWith("preset=")).map(a -> a.substring(7))
+                .findFirst().orElse("paper");
         double stepMs = arg(args, 0, 10);
         double seconds = arg(args, 1, 40);
         double warmup = arg(args, 2, 6.6);
         double eps = arg(args, 3, 1e-3);
         boolean fitted = args.length <= 4 || Boolean.parseBoolean(args[4]);
-        WormConfig base = ModelConfigs.loader().load("paper", null, java.util.List.of());
+        WormConfig base = ModelConfigs.loader().load(preset, null, java.util.List.of());
         double lateral = arg(args, 5, base.environment().friction().lateral());
         double axial = arg(args, 6, base.environment().friction().axial());
         double control = arg(args, 7, base.numerics().controlIntervalMs());
