@@ -43,7 +43,7 @@ final class StageTracking implements AutoCloseable {
     private int unreliable;
     private int references = 1;
     private long cpuNs;
-    private int measuredFrames;
+    private int frames;
     /** Null while undecided (auto, probing); then whether positions are measured. */
     private Boolean measured;
     private final StageLog log;
@@ -76,6 +76,7 @@ final class StageTracking implements AutoCloseable {
      */
     double[] next(int frame, double timeS, GrayImage image, Box... wormBoxes) {
         Box[] boxes = wormBoxes == null ? new Box[0] : wormBoxes;
+        frames++;
         if (Boolean.FALSE.equals(measured)) {
             return null;
         }
@@ -106,7 +107,6 @@ final class StageTracking implements AutoCloseable {
         }
         long c0 = CpuClock.threadNs();
         measure(image, boxes);
-        measuredFrames++;
         cpuNs += CpuClock.threadNs() - c0;
         if (measured == null) {
             probeFrames++;
@@ -143,9 +143,13 @@ final class StageTracking implements AutoCloseable {
         }
     }
 
-    /** CPU time of the stage measurement per frame measured, ms (0 when none was), for {@code bench analyze}. */
+    /**
+     * CPU time of the stage measurement per frame of the clip, ms, for {@code bench analyze}: its share
+     * of the pipeline's cost a frame (auto's probe alone, spread over the clip, when it turned the
+     * measurement off); 0 when none was made.
+     */
     double cpuMsPerFrame() {
-        return measuredFrames == 0 ? 0 : cpuNs / 1e6 / measuredFrames;
+        return frames == 0 ? 0 : cpuNs / 1e6 / frames;
     }
 
     /** Whether the clip's frames keep their plate positions (in auto: the probe saw the camera move). */
