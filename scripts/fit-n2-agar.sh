@@ -10,7 +10,10 @@
 # standard error of an sd over 5.6 half-waves, is wider). A second fit, from the first one's model,
 # fits the model's own turn (cpg.turn: depth, duration, and how long its reversal runs on into it)
 # to S1's omega turn, the whole clip analysed the same way (fit --motion turn, docs/FIT.md "Turn
-# targets"); the gait is held. docs/guides/fit-the-model.md explains each step.
+# targets"); the gait is held. The turn fit starts from the turn fitted on 2026-12-25 to the analysis
+# of S1 before the check of ends that jumped (4.144 s, its forward wave 2.462 s in): from the default
+# turn the same search ends in a turn whose head meets the body a second late (docs/FIT.md).
+# docs/guides/fit-the-model.md explains each step.
 # Usage: scripts/fit-n2-agar.sh [OUT] [extra options of the first fit]   (default OUT: out/n2-agar)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,6 +29,7 @@ java -jar "$jar" analyze data/broekmans-omega-turn/Video_S1_omega_turn.avi --roi
 java -jar "$jar" tag "$out/whole/body" --auto
 java -jar "$jar" skeletonize "$out/whole/body" --out "$out/whole/skeletons"
 java -jar "$jar" fit --target "$out/whole/skeletons/Video_S1_omega_turn.skeleton.csv" --motion turn \
-    --config "$out/fit/fitted.json" --no-default-free --free cpg.turn.depth=0.3:1 --free cpg.turn.durationS=1:6:log \
+    --config "$out/fit/fitted.json" --set cpg.turn.durationS=4.144 --set cpg.turn.forwardAfterS=2.462 \
+    --no-default-free --free cpg.turn.depth=0.3:1 --free cpg.turn.durationS=1:6:log \
     --free cpg.turn.forwardAfterS=0:3 --evaluations 600 --out "$out/turn" --force
 echo "fitted parameters: $out/turn/fitted.json (the preset resources/presets/n2-agar.json is a copy of it)"
