@@ -204,9 +204,7 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
             new LoopDetection.Settings(minHoleRadiusPx, minRingOfBody);
             Bounds.check("minLengthPx", minLengthPx, 0, 100_000, "px, within a frame's diagonal");
             Bounds.check("minLengthPerWidth", minLengthPerWidth, 0, 1000, "body widths; an adult is about 15");
-            if (!(minLengthOfRecent >= 0 && minLengthOfRecent < 1)) {
-                throw new ConfigException("minLengthOfRecent", "must be in [0, 1), got " + minLengthOfRecent);
-            }
+            Bounds.fraction("minLengthOfRecent", minLengthOfRecent, "of the recent frames' median length");
         }
     }
 
@@ -235,9 +233,7 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
         public Stage {
             present("mode", mode);
             Bounds.check("marginPx", marginPx, 0, 100_000, "px, within a frame");
-            if (!(minResponse >= 0 && minResponse < 1)) {
-                throw new ConfigException("minResponse", "must be in [0, 1), got " + minResponse);
-            }
+            Bounds.fraction("minResponse", minResponse, "a phase-correlation peak");
             Bounds.check("autoProbeS", autoProbeS, 0.04, 3600, "from one frame at 25/s to an hour");
             Bounds.check("autoMinPx", autoMinPx, 0.01, 100_000, "px of background path, within a frame");
             Bounds.check("reducedSidePx", reducedSidePx, 32, 100_000, "px, from a coarse texture to a whole frame");
@@ -280,24 +276,12 @@ public record AnalyzerConfig(Input input, Threshold threshold, Region region, Th
                         + maxResidual);
             }
             Bounds.check("maxGapFrames", maxGapFrames, 1, 100_000, "frames held in memory while a coil lasts");
-            if (!(minAreaOfBody >= 0 && minAreaOfBody < 1)) {
-                throw new ConfigException("minAreaOfBody", "must be in [0, 1) (a fraction of the worm's area), got "
-                        + minAreaOfBody);
-            }
-            if (!(minEndWidthOfBody >= 0 && minEndWidthOfBody < 1)) {
-                throw new ConfigException("minEndWidthOfBody", "must be in [0, 1) (a fraction of the worm's half-width), got "
-                        + minEndWidthOfBody);
-            }
+            Bounds.fraction("minAreaOfBody", minAreaOfBody, "a fraction of the worm's area");
+            Bounds.fraction("minEndWidthOfBody", minEndWidthOfBody, "a fraction of the worm's half-width");
             Bounds.check("maxEndSpeedLengthsPerS", maxEndSpeedLengthsPerS, 0, 100,
                     "body lengths a second; 0 never checks a clean path");
-            if (!(minPathResidual >= 0 && minPathResidual < 1)) {
-                throw new ConfigException("minPathResidual", "must be in [0, 1) (a fraction of the worm's pixels), got "
-                        + minPathResidual);
-            }
-            if (!(minResidualGain >= 0 && minResidualGain < 1)) {
-                throw new ConfigException("minResidualGain", "must be in [0, 1) (a fraction of the worm's pixels), got "
-                        + minResidualGain);
-            }
+            Bounds.fraction("minPathResidual", minPathResidual, "a fraction of the worm's pixels");
+            Bounds.fraction("minResidualGain", minResidualGain, "a fraction of the worm's pixels");
         }
 
         public Coils withEnabled(boolean on) {

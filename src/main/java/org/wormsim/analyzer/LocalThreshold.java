@@ -10,7 +10,6 @@ import org.bytedeco.opencv.opencv_core.Scalar;
 import org.bytedeco.opencv.opencv_core.Size;
 import org.wormsim.base.Bounds;
 import org.wormsim.base.Box;
-import org.wormsim.base.ConfigException;
 
 /**
  * The 3×3 local rule of docs/ANALYZER.md, after the original WormAnalyzer: a pixel is worm when its 3×3
@@ -42,9 +41,7 @@ public final class LocalThreshold implements Thresholder {
             Bounds.check("darkSigmas", darkSigmas, 0.1, 100, "noise standard deviations");
             Bounds.check("edgeSigmas", edgeSigmas, 0.1, 100, "noise standard deviations");
             Bounds.check("minNoise", minNoise, 0.01, 255, "gray levels of an 8-bit image");
-            if (!(minDarkContrast >= 0 && minDarkContrast < 1)) {
-                throw new ConfigException("minDarkContrast", "must be in [0, 1), got " + minDarkContrast);
-            }
+            Bounds.fraction("minDarkContrast", minDarkContrast, "a fraction of the window's contrast");
         }
 
         public Settings withDarkSigmas(double k) {

@@ -18,6 +18,14 @@ public final class Bounds {
         return v;
     }
 
+    /** {@code v} a fraction in [0, 1); {@code why} says of what. */
+    public static double fraction(String field, double v, String why) {
+        if (!(v >= 0 && v < 1)) {
+            throw new ConfigException(field, "must be in [0, 1) (" + why + "), got " + v);
+        }
+        return v;
+    }
+
     /** {@code v} in [lo, hi] for a whole number. */
     public static int check(String field, int v, int lo, int hi, String why) {
         if (v < lo || v > hi) {
