@@ -44,7 +44,7 @@ import org.wormsim.skeleton.Spine;
 class PlateAnalysisTest {
     private static final Body BODY = ModelConfigs.defaults().body();
     /** The worm's widest body, µm. */
-    private static final double WIDTH_UM = 2 * BODY.segments().stream().mapToDouble(g -> g.radiusUm()).max().orElseThrow();
+    static final double WIDTH_UM = 2 * BODY.segments().stream().mapToDouble(g -> g.radiusUm()).max().orElseThrow();
 
     @ParameterizedTest(name = "{0} worms")
     @CsvSource({"2, 1024, 768, 4, 3", "10, 1024, 768, 6, 5", "30, 1280, 960, 8, 7"})

@@ -3,7 +3,6 @@ package org.wormsim.microscope;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.wormsim.io.ModelConfigs;
 import org.wormsim.io.SkeletonFile;
 import org.wormsim.skeleton.SkeletonSeries;
 
@@ -31,9 +30,7 @@ public final class PlateScoreProbe {
         for (int w = 1; w <= Integer.parseInt(args[2]); w++) {
             truth.add(SkeletonFile.read(Path.of(args[0] + ".worm" + w + ".skeleton.csv")));
         }
-        double widthUm = 2 * ModelConfigs.defaults().body().segments().stream().mapToDouble(g -> g.radiusUm()).max()
-                .orElseThrow();
         System.out.println(PlateAnalysisTest.score(truth, Path.of(args[1]), clip.getFileName().toString(),
-                widthUm / Double.parseDouble(args[3])));
+                PlateAnalysisTest.WIDTH_UM / Double.parseDouble(args[3])));
     }
 }
